@@ -1,0 +1,5 @@
+file(GLOB bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(bench_sources)
+  add_executable(rotorftc_bench ${bench_sources})
+  target_link_libraries(rotorftc_bench PRIVATE rotorftc_io rotorftc_options benchmark::benchmark benchmark::benchmark_main)
+endif()

@@ -1,0 +1,40 @@
+# Warnings as errors for every rotorftc target, and the optional sanitizer configuration.
+add_library(rotorftc_options INTERFACE)
+target_compile_options(rotorftc_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
+  -Wdouble-promotion -Wformat=2 -Werror)
+if(ROTORFTC_SANITIZE)
+  target_compile_options(rotorftc_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(rotorftc_options INTERFACE -fsanitize=address,undefined)
+  target_compile_definitions(rotorftc_options INTERFACE ROTORFTC_SANITIZE=1)
+endif()
+
+# rotorftc_module(NAME <name> [SOURCES ...] [DEPS ...])
+# One library target per folder under src/rotorftc, headers included as "rotorftc/<name>/x.hpp".
+function(rotorftc_module)
+  cmake_parse_arguments(M "" "NAME" "SOURCES;DEPS" ${ARGN})
+  set(target rotorftc_${M_NAME})
+  if(M_SOURCES)
+    add_library(${target} STATIC ${M_SOURCES})
+    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${target} PUBLIC ${M_DEPS} PRIVATE rotorftc_options)
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${target} INTERFACE ${M_DEPS})
+  endif()
+  add_library(rotorftc::${M_NAME} ALIAS ${target})
+endfunction()
+
+# rotorftc_test(NAME <name> SOURCES ... DEPS ... [LABELS ...])
+function(rotorftc_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_DEPS} rotorftc_options GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${T_NAME} PRIVATE
+    ROTORFTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ROTORFTC_CLI="$<TARGET_FILE:rotorftc>")
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,7 @@
+# Dependency arrows point one way: app -> io -> sim -> control/sensors/environment -> model -> math.
+foreach(module math model environment sensors control sim io report)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rotorftc/${module}/CMakeLists.txt)
+    add_subdirectory(rotorftc/${module})
+  endif()
+endforeach()
+add_subdirectory(app)

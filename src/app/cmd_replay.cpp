@@ -1,0 +1,164 @@
+// rotorftc replay: open-loop replay of recorded rotor commands through the plant.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "rotorftc/io/command_table.hpp"
+#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/io/error.hpp"
+#include "rotorftc/io/output_dir.hpp"
+#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/io/vehicle_file.hpp"
+#include "rotorftc/math/random.hpp"
+
+namespace rotorftc::app {
+namespace {
+
+struct ReplayOptions {
+  std::string commands;
+  std::string vehicle = "vehicles/s500.yaml";
+  std::vector<std::string> faults;
+  double duration_s = NAN;
+  double log_rate_hz = 100.0;
+  double dt_s = 1e-3;
+  std::string out;
+  bool force = false;
+  std::vector<double> wind{0.0, 0.0, 0.0};
+  double turbulence_w20_mps = NAN;
+  std::uint64_t seed = 1;
+};
+
+/// "ROTOR:LOSS@TIME", e.g. "1:0.5@10" = rotor 1 loses 50% at t = 10 s.
+model::FaultEvent parse_fault(const std::string& spec) {
+  const auto colon = spec.find(':');
+  const auto at = spec.find('@');
+  auto bad = [&](const std::string& why) -> model::FaultEvent {
+    throw io::InputError("--fault '" + spec + "': " + why +
+                         "; expected ROTOR:LOSS@TIME, e.g. 1:0.5@10 (rotor 1..4, loss 0..1, "
+                         "time in s)");
+  };
+  if (colon == std::string::npos || at == std::string::npos || at < colon) return bad("malformed");
+  double rotor = 0, loss = 0, t = 0;
+  if (!io::parse_finite_double(spec.substr(0, colon), &rotor) || rotor != std::floor(rotor))
+    return bad("rotor is not an integer");
+  if (!io::parse_finite_double(spec.substr(colon + 1, at - colon - 1), &loss))
+    return bad("loss is not a number");
+  if (!io::parse_finite_double(spec.substr(at + 1), &t)) return bad("time is not a number");
+  model::FaultEvent e;
+  e.rotor = static_cast<int>(rotor) - 1;
+  e.loss = loss;
+  e.t_start_s = t;
+  try {
+    e.validate();
+  } catch (const std::invalid_argument& ex) {
+    return bad(ex.what());
+  }
+  return e;
+}
+
+int run_replay(const ReplayOptions& o) {
+  const model::VehicleParams vehicle = io::load_vehicle_file(o.vehicle);
+  const io::CommandTable table = io::load_command_table(o.commands);
+  model::FaultSchedule faults;
+  for (const auto& f : o.faults) faults.add(parse_fault(f));
+
+  sim::SimConfig cfg;
+  cfg.dt_s = o.dt_s;
+  cfg.duration_s = std::isnan(o.duration_s) ? table.t_s.back() : o.duration_s;
+  if (!(cfg.duration_s > 0))
+    throw io::InputError(o.commands + ": the last row is at t = " +
+                         std::to_string(table.t_s.back()) +
+                         " s, so the replay would be empty; give --duration S");
+  try {
+    cfg.validate();
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(std::string("--duration/--dt: ") + e.what());
+  }
+  if (!(o.log_rate_hz >= 0 && std::isfinite(o.log_rate_hz)))
+    throw io::InputError("--log-rate-hz = " + std::to_string(o.log_rate_hz) +
+                         ": expected a rate >= 0 Hz (0 = no log)");
+
+  environment::WindParams wind_params;
+  wind_params.mean_W_mps = Vec3(o.wind[0], o.wind[1], o.wind[2]);
+  if (!std::isnan(o.turbulence_w20_mps)) {
+    wind_params.dryden.enabled = true;
+    wind_params.dryden.w20_mps = o.turbulence_w20_mps;
+  }
+  try {
+    wind_params.validate();
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(std::string("--wind/--turbulence: ") + e.what());
+  }
+
+  const model::QuadrotorPlant plant(vehicle);
+  io::prepare_output_dir(o.out, o.force);
+  const std::filesystem::path dir(o.out);
+
+  environment::WindModel wind(wind_params,
+                              math::derive_seed(o.seed, static_cast<std::uint64_t>(math::Stream::kTurbulence)));
+  model::PlantState initial;
+  initial.rotor_speed_rpm = plant.mixer().saturate(table.rotor_cmd_rpm.front());
+  io::TableCommandSource source(table);
+  sim::Simulation sim(plant, cfg, faults, &wind, nullptr);
+
+  std::unique_ptr<io::CsvLog> log;
+  if (o.log_rate_hz > 0) log = std::make_unique<io::CsvLog>((dir / "log.csv").string(), o.log_rate_hz, plant);
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::RunResult res = sim.run(initial, source, log.get());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json j;
+  j["command"] = "replay";
+  j["commands_file"] = o.commands;
+  j["vehicle_file"] = o.vehicle;
+  j["status"] = sim::to_string(res.status);
+  j["status_time_s"] = res.end_time_s;
+  if (!res.message.empty()) j["status_reason"] = res.message;
+  j["steps"] = res.steps;
+  j["dt_s"] = cfg.dt_s;
+  j["duration_s"] = cfg.duration_s;
+  j["log_rows"] = log ? log->rows() : 0;
+  j["seed"] = o.seed;
+  j["fault_onset_s"] = std::isfinite(faults.first_onset_s()) ? nlohmann::json(faults.first_onset_s()) : nlohmann::json(nullptr);
+  const auto& s = res.final_state;
+  j["final"] = {{"position_m", {s.p_W_m.x(), s.p_W_m.y(), s.p_W_m.z()}},
+                {"velocity_mps", {s.v_W_mps.x(), s.v_W_mps.y(), s.v_W_mps.z()}},
+                {"rotor_speed_rpm", {s.rotor_speed_rpm[0], s.rotor_speed_rpm[1], s.rotor_speed_rpm[2], s.rotor_speed_rpm[3]}}};
+  j["limits"] = {{"rotor_speed_max_rpm", vehicle.rotor_speed_max_rpm},
+                 {"thrust_max_N", plant.mixer().thrust_max_N()},
+                 {"moment_xy_max_Nm", plant.mixer().moment_xy_max_Nm()},
+                 {"moment_z_max_Nm", plant.mixer().moment_z_max_Nm()}};
+  j["wall_time_s"] = wall;
+  io::write_text_file_atomic((dir / "summary.json").string(), j.dump(2) + "\n");
+  std::printf("replay %s: %s at t = %.3f s (%lld steps, %.3f s wall); wrote %s\n",
+              o.commands.c_str(), sim::to_string(res.status), res.end_time_s,
+              static_cast<long long>(res.steps), wall, o.out.c_str());
+  if (res.status != sim::Status::kCompleted)
+    std::fprintf(stderr, "rotorftc: the simulation stopped early: %s\n", res.message.c_str());
+  return res.status == sim::Status::kCompleted ? 0 : 1;
+}
+
+}  // namespace
+
+void add_replay_command(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<ReplayOptions>();
+  CLI::App* c = app.add_subcommand("replay", "Open-loop replay of recorded rotor speed commands");
+  c->add_option("commands", o->commands, "CSV: t_s,omega1_cmd_rpm,...,omega4_cmd_rpm")->required();
+  c->add_option("--vehicle", o->vehicle, "vehicle file")->capture_default_str();
+  c->add_option("--fault", o->faults, "ROTOR:LOSS@TIME, e.g. 1:0.5@10 (repeatable)");
+  c->add_option("--duration", o->duration_s, "seconds (default: time of the last row)");
+  c->add_option("--log-rate-hz", o->log_rate_hz, "log rows per second, 0 = no log")->capture_default_str();
+  c->add_option("--dt", o->dt_s, "physics step (s)")->capture_default_str();
+  c->add_option("--wind", o->wind, "mean wind N,E,D (m/s)")->expected(3)->delimiter(',');
+  c->add_option("--turbulence", o->turbulence_w20_mps, "enable Dryden turbulence with this W20 (m/s)");
+  c->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  c->add_option("--out", o->out, "output directory")->required();
+  c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
+  c->callback([o, &run]() { run = [o]() { return run_replay(*o); }; });
+}
+
+}  // namespace rotorftc::app

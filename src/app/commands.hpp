@@ -1,0 +1,12 @@
+#pragma once
+// Sub-commands of the rotorftc tool; each registers itself on the CLI11 app.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace rotorftc::app {
+
+/// Each returns the exit code of the sub-command once parsed.
+using Runner = std::function<int()>;
+void add_replay_command(CLI::App& app, Runner& run);
+
+}  // namespace rotorftc::app

@@ -1,0 +1,92 @@
+#pragma once
+// Wind at the vehicle: a constant mean wind plus Dryden turbulence (MIL-F-8785C, with the
+// conventions and defaults of Simulink's Dryden block; MODEL.md section 6).
+#include <cstdint>
+
+#include "rotorftc/math/random.hpp"
+#include "rotorftc/math/types.hpp"
+
+namespace rotorftc::environment {
+
+struct DrydenParams {
+  bool enabled = false;
+  double w20_mps = 15.0;               // wind speed at 20 ft (6.1 m): low-altitude intensity
+  double prob_exceedance = 1e-2;       // row of the high-altitude intensity table
+  double scale_length_high_m = 533.4;  // L above 2000 ft (1750 ft)
+  double min_airspeed_mps = 1.0;       // floor on V in the shaping filters (V -> 0)
+  double sample_rate_hz = 100.0;       // turbulence update rate (held between updates)
+  double ground_altitude_m = 0.0;      // height of the NED origin above ground (m)
+
+  /// Throws std::invalid_argument naming the field, value and expected range.
+  void validate() const;
+};
+
+struct WindParams {
+  Vec3 mean_W_mps = Vec3::Zero();  // constant mean wind, NED (m/s): the air's velocity
+  DrydenParams dryden;
+
+  void validate() const;
+};
+
+/// Intensities and scale lengths at a height above ground (MODEL.md section 6).
+struct DrydenScales {
+  double sigma_u_mps, sigma_v_mps, sigma_w_mps;
+  double L_u_m, L_v_m, L_w_m;
+};
+/// Clamps the height at 10 ft; blends linearly between 1000 ft and 2000 ft. height_m above
+/// ground (m); SI out. Never throws (an unsupported prob_exceedance falls back to the 1e-2 row;
+/// validate() rejects it).
+DrydenScales dryden_scales(const DrydenParams& p, double height_m);
+
+/// Exact one-step transition of the normalised second-order Dryden filter (v and w) over
+/// h = dt V / L: z+ = Phi z + w, w ~ N(0, Q), z = (z1, z2) with unit stationary variances and
+/// correlation 1/sqrt(2) (docs/environment.md). Phi = [[decay, 0], [coupling, decay]].
+struct DrydenPairStep {
+  double decay;     // e^-h
+  double coupling;  // sqrt(2) h e^-h
+  double q11, q12, q22;
+};
+DrydenPairStep dryden_pair_step(double h);
+
+class WindModel {
+ public:
+  /// seed is a master seed: the turbulence draws from derive_seed(seed, Stream::kTurbulence).
+  /// Throws std::invalid_argument if params.validate() does.
+  WindModel(const WindParams& params, std::uint64_t seed);
+
+  /// Restart the turbulence from its initial state with a new seed.
+  void reset(std::uint64_t seed);
+
+  /// Advance by dt_s with the vehicle at p_W_m moving at v_W_mps; returns the air velocity at
+  /// the vehicle in NED (mean wind + turbulence). Allocates nothing, never throws.
+  Vec3 step(double dt_s, const Vec3& p_W_m, const Vec3& v_W_mps);
+
+  /// Turbulence part of the last step's wind, NED (m/s).
+  const Vec3& turbulence_W_mps() const { return turbulence_W_; }
+  const WindParams& params() const { return params_; }
+
+ private:
+  void initialise(const Vec3& p_W_m);
+  void update(double step_s, const Vec3& p_W_m, const Vec3& v_W_mps);
+  void refresh_scales(double height_m);
+  void advance_pair(double* z, double h);
+  void compose_output();
+
+  WindParams params_;
+  math::Rng rng_;
+  Vec3 turbulence_W_ = Vec3::Zero();
+  Vec3 e_u_W_ = Vec3::UnitX();    // turbulence axes in NED: u along the mean wind, horizontal
+  Vec3 e_v_W_ = Vec3::UnitY();    // v = e_w x e_u (east of u), w down
+  DrydenScales scales_{};
+  double scales_height_m_ = 0.0;  // height the cached scales belong to
+  bool scales_valid_ = false;
+  double inv_L_u_ = 0.0, inv_L_v_ = 0.0, inv_L_w_ = 0.0;  // 1/m
+  double update_threshold_s_ = 0.0;
+  double state_u_ = 0.0;          // normalised filter states (unit stationary variance)
+  double state_v_[2] = {0.0, 0.0};
+  double state_w_[2] = {0.0, 0.0};
+  double time_since_update_s_ = 0.0;
+  bool initialised_ = false;
+};
+
+}  // namespace rotorftc::environment

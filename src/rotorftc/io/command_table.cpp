@@ -1,0 +1,94 @@
+#include "rotorftc/io/command_table.hpp"
+
+#include <array>
+#include <sstream>
+
+#include "rotorftc/io/error.hpp"
+#include "rotorftc/io/text_file.hpp"
+
+namespace rotorftc::io {
+
+CommandTable load_command_table(const std::string& path) {
+  const std::string text = read_text_file(path);
+  const std::vector<std::string_view> lines = split(text, '\n');
+  static const std::array<const char*, 5> kColumns = {
+      "t_s", "omega1_cmd_rpm", "omega2_cmd_rpm", "omega3_cmd_rpm", "omega4_cmd_rpm"};
+
+  // Header: first non-blank line.
+  std::size_t li = 0;
+  while (li < lines.size() && trim(lines[li]).empty()) ++li;
+  if (li == lines.size())
+    throw InputError(located(path, 0,
+                             "empty file, expected the header t_s,omega1_cmd_rpm,omega2_cmd_rpm,"
+                             "omega3_cmd_rpm,omega4_cmd_rpm and at least one row"));
+  const long header_line = static_cast<long>(li) + 1;
+  const auto header = split(lines[li], ',');
+  std::array<int, 5> col{-1, -1, -1, -1, -1};
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    const std::string_view name = trim(header[c]);
+    for (std::size_t k = 0; k < kColumns.size(); ++k) {
+      if (name == kColumns[k]) {
+        if (col[k] >= 0)
+          throw InputError(located(path, header_line,
+                                   "column '" + std::string(name) + "' appears twice"));
+        col[k] = static_cast<int>(c);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < kColumns.size(); ++k) {
+    if (col[k] < 0) {
+      std::ostringstream os;
+      os << "missing column '" << kColumns[k] << "' in the header '" << trim(lines[li])
+         << "', expected t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm";
+      throw InputError(located(path, header_line, os.str()));
+    }
+  }
+
+  CommandTable table;
+  for (++li; li < lines.size(); ++li) {
+    const std::string_view line = trim(lines[li]);
+    if (line.empty()) continue;
+    const long lineno = static_cast<long>(li) + 1;
+    const auto fields = split(line, ',');
+    if (fields.size() != header.size()) {
+      std::ostringstream os;
+      os << "row has " << fields.size() << " fields, expected " << header.size()
+         << " as in the header";
+      throw InputError(located(path, lineno, os.str()));
+    }
+    std::array<double, 5> v{};
+    for (std::size_t k = 0; k < kColumns.size(); ++k) {
+      const std::string_view f = trim(fields[static_cast<std::size_t>(col[k])]);
+      if (!parse_finite_double(f, &v[k])) {
+        std::ostringstream os;
+        os << "column '" << kColumns[k] << "' = '" << f << "': expected a finite number";
+        throw InputError(located(path, lineno, os.str()));
+      }
+    }
+    if (v[0] < 0) {
+      std::ostringstream os;
+      os << "t_s = " << v[0] << ": expected a time >= 0 s";
+      throw InputError(located(path, lineno, os.str()));
+    }
+    if (!table.t_s.empty() && v[0] <= table.t_s.back()) {
+      std::ostringstream os;
+      os << "t_s = " << v[0] << " does not increase (previous row " << table.t_s.back()
+         << " s): expected strictly increasing times";
+      throw InputError(located(path, lineno, os.str()));
+    }
+    for (std::size_t k = 1; k < 5; ++k) {
+      if (v[k] < 0) {
+        std::ostringstream os;
+        os << "column '" << kColumns[k] << "' = " << v[k] << ": expected a speed >= 0 rpm";
+        throw InputError(located(path, lineno, os.str()));
+      }
+    }
+    table.t_s.push_back(v[0]);
+    table.rotor_cmd_rpm.emplace_back(v[1], v[2], v[3], v[4]);
+  }
+  if (table.t_s.empty())
+    throw InputError(located(path, header_line, "header but no rows, expected at least one row"));
+  return table;
+}
+
+}  // namespace rotorftc::io

@@ -1,0 +1,95 @@
+#include "rotorftc/io/csv_log.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "rotorftc/io/error.hpp"
+#include "rotorftc/math/rotation.hpp"
+
+namespace rotorftc::io {
+
+const std::vector<std::string>& plant_columns() {
+  static const std::vector<std::string> cols = {
+      "t_s",          "x_m",          "y_m",          "z_m",          "vx_mps",
+      "vy_mps",       "vz_mps",       "phi_rad",      "theta_rad",    "psi_rad",
+      "p_radps",      "q_radps",      "r_radps",      "omega1_rpm",   "omega2_rpm",
+      "omega3_rpm",   "omega4_rpm",   "omega1_cmd_rpm", "omega2_cmd_rpm", "omega3_cmd_rpm",
+      "omega4_cmd_rpm", "thrust_N",   "mx_Nm",        "my_Nm",        "mz_Nm",
+      "fault1",       "fault2",       "fault3",       "fault4",       "wind_n_mps",
+      "wind_e_mps",   "wind_d_mps"};
+  return cols;
+}
+
+void fill_plant_columns(const model::QuadrotorPlant& plant, const sim::StepContext& ctx,
+                        double* o) {
+  const model::PlantState& s = ctx.state;
+  const Vec3 e = math::euler_from_quat(s.q_WB);
+  const model::Wrench U = plant.rotor_wrench(s.rotor_speed_rpm, ctx.input.effectiveness);
+  int i = 0;
+  o[i++] = ctx.t_s;
+  for (int k = 0; k < 3; ++k) o[i++] = s.p_W_m[k];
+  for (int k = 0; k < 3; ++k) o[i++] = s.v_W_mps[k];
+  for (int k = 0; k < 3; ++k) o[i++] = e[k];
+  for (int k = 0; k < 3; ++k) o[i++] = s.omega_B_radps[k];
+  for (int k = 0; k < 4; ++k) o[i++] = s.rotor_speed_rpm[k];
+  for (int k = 0; k < 4; ++k) o[i++] = ctx.input.rotor_cmd_rpm[k];
+  for (int k = 0; k < 4; ++k) o[i++] = U[k];
+  for (int k = 0; k < 4; ++k) o[i++] = 1.0 - ctx.input.effectiveness[k];
+  for (int k = 0; k < 3; ++k) o[i++] = ctx.input.wind_W_mps[k];
+}
+
+CsvLog::CsvLog(const std::string& path, double rate_hz, const model::QuadrotorPlant& plant,
+               const ExtraColumns* extra)
+    : path_(path), period_s_(1.0 / rate_hz), plant_(plant), extra_(extra) {
+  file_ = std::fopen(path.c_str(), "wb");
+  if (file_ == nullptr) throw InputError(located(path, 0, "cannot be opened for writing"));
+  std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
+  std::vector<std::string> names = plant_columns();
+  n_plant_ = names.size();
+  if (extra_ != nullptr) {
+    const auto more = extra_->names();
+    names.insert(names.end(), more.begin(), more.end());
+  }
+  std::string header;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k) header += ',';
+    header += names[k];
+  }
+  header += '\n';
+  std::fwrite(header.data(), 1, header.size(), file_);
+  values_.assign(names.size(), 0.0);
+  line_.assign(names.size() * 32 + 2, '\0');
+}
+
+CsvLog::~CsvLog() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void CsvLog::write_row(const sim::StepContext& ctx) {
+  fill_plant_columns(plant_, ctx, values_.data());
+  if (extra_ != nullptr) extra_->fill(ctx, values_.data() + n_plant_);
+  char* p = line_.data();
+  char* end = line_.data() + line_.size();
+  for (std::size_t k = 0; k < values_.size(); ++k) {
+    if (k) *p++ = ',';
+    const auto r = std::to_chars(p, end, values_[k]);
+    p = r.ptr;
+  }
+  *p++ = '\n';
+  std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), file_);
+  ++rows_;
+}
+
+void CsvLog::on_step(const sim::StepContext& ctx) {
+  // Row n is due at n * period; the small tolerance absorbs k * dt rounding.
+  if (ctx.t_s + 1e-9 >= next_t_s_) {
+    write_row(ctx);
+    next_t_s_ = static_cast<double>(rows_) * period_s_;
+  }
+}
+
+void CsvLog::on_end(double, sim::Status) {
+  if (file_ != nullptr) std::fflush(file_);
+}
+
+}  // namespace rotorftc::io

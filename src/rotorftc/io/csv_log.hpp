@@ -1,0 +1,57 @@
+#pragma once
+// The CSV flight log: a header of SI column names with units, then one row at t = 0 and one every
+// log period. Numbers are written in the shortest form that reads back to the same double, so a
+// log is bit-exact and two runs can be compared byte for byte. Per row nothing is allocated.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "rotorftc/sim/simulation.hpp"
+
+namespace rotorftc::io {
+
+/// Extra columns appended after the plant's (e.g. a controller's references and internals).
+class ExtraColumns {
+ public:
+  virtual ~ExtraColumns() = default;
+  virtual std::vector<std::string> names() const = 0;
+  /// Writes names().size() values for the current step into out.
+  virtual void fill(const sim::StepContext& ctx, double* out) const = 0;
+};
+
+/// The plant's columns, in order: t_s, x_m ... wind_d_mps (see docs/file-formats.md).
+const std::vector<std::string>& plant_columns();
+
+/// Fills the plant's columns for one step into out (plant_columns().size() values).
+void fill_plant_columns(const model::QuadrotorPlant& plant, const sim::StepContext& ctx,
+                        double* out);
+
+class CsvLog final : public sim::Observer {
+ public:
+  /// Opens `path` for writing (throws InputError if it cannot). rate_hz > 0.
+  CsvLog(const std::string& path, double rate_hz, const model::QuadrotorPlant& plant,
+         const ExtraColumns* extra = nullptr);
+  ~CsvLog() override;
+  CsvLog(const CsvLog&) = delete;
+  CsvLog& operator=(const CsvLog&) = delete;
+
+  void on_step(const sim::StepContext& ctx) override;
+  void on_end(double t_s, sim::Status status) override;
+  long rows() const { return rows_; }
+
+ private:
+  void write_row(const sim::StepContext& ctx);
+
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  double period_s_;
+  double next_t_s_ = 0.0;
+  long rows_ = 0;
+  const model::QuadrotorPlant& plant_;
+  const ExtraColumns* extra_;
+  std::vector<double> values_;   // sized once
+  std::vector<char> line_;       // sized once
+  std::size_t n_plant_ = 0;
+};
+
+}  // namespace rotorftc::io

@@ -1,0 +1,88 @@
+#include "rotorftc/io/yaml_util.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "rotorftc/io/error.hpp"
+#include "rotorftc/io/text_file.hpp"
+
+namespace rotorftc::io {
+
+YAML::Node load_yaml_string(const std::string& text, const std::string& origin) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(located(origin, e.mark.is_null() ? 0 : e.mark.line + 1,
+                             "YAML syntax error: " + e.msg));
+  }
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  const std::string text = read_text_file(path);
+  YAML::Node n = load_yaml_string(text, path);
+  if (!n || n.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!n.IsMap())
+    throw InputError(located(path, line_of(n), "expected a YAML mapping of key: value at the top"));
+  return n;
+}
+
+long line_of(const YAML::Node& node) {
+  if (!node.IsDefined()) return 0;
+  const YAML::Mark m = node.Mark();
+  return m.is_null() ? 0 : m.line + 1;
+}
+
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "(empty)";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  std::string s = e.c_str();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+void fail_at(const YAML::Node& n, const std::string& file, const std::string& key,
+             const std::string& expected) {
+  throw InputError(located(file, line_of(n), key + " = " + describe(n) + ": expected " + expected));
+}
+
+double read_double(const YAML::Node& n, const std::string& file, const std::string& key) {
+  double v = 0.0;
+  if (!n.IsScalar()) fail_at(n, file, key, "a number");
+  const std::string& s = n.Scalar();
+  if (s == ".inf" || s == "inf" || s == "+.inf") return INFINITY;
+  if (s == "-.inf" || s == "-inf") return -INFINITY;
+  if (!parse_finite_double(s, &v)) fail_at(n, file, key, "a finite number");
+  return v;
+}
+
+long read_int(const YAML::Node& n, const std::string& file, const std::string& key) {
+  const double v = read_double(n, file, key);
+  if (v != std::floor(v) || std::fabs(v) > 1e15) fail_at(n, file, key, "an integer");
+  return static_cast<long>(v);
+}
+
+bool read_bool(const YAML::Node& n, const std::string& file, const std::string& key) {
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+  }
+  fail_at(n, file, key, "true or false");
+}
+
+std::string read_string(const YAML::Node& n, const std::string& file, const std::string& key) {
+  if (!n.IsScalar()) fail_at(n, file, key, "a string");
+  return n.Scalar();
+}
+
+Vec3 read_vec3(const YAML::Node& n, const std::string& file, const std::string& key) {
+  if (!n.IsSequence() || n.size() != 3) fail_at(n, file, key, "a list of 3 numbers [a, b, c]");
+  Vec3 v;
+  for (std::size_t i = 0; i < 3; ++i)
+    v[static_cast<int>(i)] = read_double(n[i], file, key + "[" + std::to_string(i) + "]");
+  return v;
+}
+
+}  // namespace rotorftc::io

@@ -1,0 +1,1 @@
+rotorftc_module(NAME math DEPS Eigen3::Eigen)

@@ -1,0 +1,39 @@
+#pragma once
+// Inertial sensors: gyroscope and accelerometer with white noise and a constant bias.
+#include <cstdint>
+
+#include "rotorftc/math/random.hpp"
+#include "rotorftc/math/types.hpp"
+
+namespace rotorftc::sensors {
+
+struct ImuParams {
+  // White noise given as a noise density; per sample sigma = density / sqrt(dt_sample).
+  double gyro_noise_density_radps_rthz = 0.0;  // rad/s/sqrt(Hz)
+  Vec3 gyro_bias_radps = Vec3::Zero();
+  double accel_noise_density_mps2_rthz = 0.0;  // m/s^2/sqrt(Hz)
+  Vec3 accel_bias_mps2 = Vec3::Zero();
+
+  void validate() const;
+};
+
+struct ImuSample {
+  Vec3 gyro_B_radps = Vec3::Zero();
+  Vec3 accel_B_mps2 = Vec3::Zero();  // specific force, body FRD
+};
+
+class Imu {
+ public:
+  Imu(const ImuParams& params, std::uint64_t seed);
+  void reset(std::uint64_t seed);
+  /// One sample, taken every dt_sample_s seconds. Allocates nothing.
+  ImuSample sample(const Vec3& omega_B_radps, const Vec3& specific_force_B_mps2,
+                   double dt_sample_s);
+  const ImuParams& params() const { return params_; }
+
+ private:
+  ImuParams params_;
+  math::Rng gyro_rng_, accel_rng_;
+};
+
+}  // namespace rotorftc::sensors

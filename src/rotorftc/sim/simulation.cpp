@@ -1,0 +1,135 @@
+#include "rotorftc/sim/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace rotorftc::sim {
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::kRunning: return "running";
+    case Status::kCompleted: return "completed";
+    case Status::kDiverged: return "diverged";
+    case Status::kCrashed: return "crashed";
+  }
+  return "unknown";
+}
+
+namespace {
+void require(bool ok, const char* key, double value, const char* expected) {
+  if (!ok || std::isnan(value)) {
+    std::ostringstream os;
+    os << key << " = " << value << ": expected " << expected;
+    throw std::invalid_argument(os.str());
+  }
+}
+}  // namespace
+
+void SimConfig::validate() const {
+  require(std::isfinite(dt_s) && dt_s >= 1e-6 && dt_s <= 0.1, "dt_s", dt_s,
+          "a physics step in [1e-6, 0.1] s");
+  require(std::isfinite(duration_s) && duration_s > 0 && duration_s <= 1e6, "duration_s",
+          duration_s, "a duration in (0, 1e6] s");
+  require(control_decimation >= 1 && control_decimation <= 1000, "control_decimation",
+          control_decimation, "an integer in [1, 1000]");
+  require(max_speed_mps > 0, "max_speed_mps", max_speed_mps, "a positive speed");
+  require(max_rate_radps > 0, "max_rate_radps", max_rate_radps, "a positive rate");
+  require(max_distance_m > 0, "max_distance_m", max_distance_m, "a positive distance");
+  require(!std::isnan(crash_altitude_m) && crash_altitude_m < 1e6, "crash_altitude_m",
+          crash_altitude_m, "an altitude below 1e6 m (or -inf for no ground)");
+}
+
+std::int64_t SimConfig::num_steps() const {
+  // Round, so that 40 s at 1 ms is exactly 40000 steps despite floating point.
+  return static_cast<std::int64_t>(std::llround(duration_s / dt_s));
+}
+
+Simulation::Simulation(const model::QuadrotorPlant& plant, const SimConfig& config,
+                       const model::FaultSchedule& faults, environment::WindModel* wind,
+                       sensors::Imu* imu)
+    : plant_(plant), config_(config), faults_(faults), wind_(wind), imu_(imu) {
+  config_.validate();
+}
+
+Status Simulation::check(const model::StateVector& x, std::string* why) const {
+  if (!x.allFinite()) {
+    *why = "state is not finite";
+    return Status::kDiverged;
+  }
+  const Vec3 p = x.segment<3>(0), v = x.segment<3>(3), w = x.segment<3>(10);
+  if (v.norm() > config_.max_speed_mps) {
+    *why = "speed exceeds max_speed_mps";
+    return Status::kDiverged;
+  }
+  if (w.norm() > config_.max_rate_radps) {
+    *why = "body rate exceeds max_rate_radps";
+    return Status::kDiverged;
+  }
+  if (p.norm() > config_.max_distance_m) {
+    *why = "distance from the origin exceeds max_distance_m";
+    return Status::kDiverged;
+  }
+  if (-p.z() < config_.crash_altitude_m) {
+    *why = "altitude below crash_altitude_m";
+    return Status::kCrashed;
+  }
+  return Status::kRunning;
+}
+
+RunResult Simulation::run(const model::PlantState& initial, CommandSource& source,
+                          Observer* observer) {
+  const double dt = config_.dt_s;
+  const std::int64_t n = config_.num_steps();
+  const int decim = config_.control_decimation;
+  const double dt_ctrl = dt * decim;
+  const model::Mixer& mixer = plant_.mixer();
+
+  RunResult res;
+  model::StateVector x = model::pack(initial);
+  model::PlantState state = initial;
+  model::PlantInput input;
+  sensors::ImuSample imu{initial.omega_B_radps, Vec3(0.0, 0.0, -plant_.params().gravity_mps2)};
+  Vec4 cmd = Vec4::Zero();
+  std::string why;
+
+  std::int64_t k = 0;
+  for (; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const bool control_step = (k % decim) == 0;
+    input.effectiveness = faults_.effectiveness(t);
+    input.wind_W_mps =
+        wind_ != nullptr ? wind_->step(dt, state.p_W_m, state.v_W_mps) : Vec3::Zero();
+    if (control_step) {
+      if (imu_ != nullptr)
+        imu = imu_->sample(state.omega_B_radps, plant_.specific_force_B(state, input), dt_ctrl);
+      else
+        imu = {state.omega_B_radps, plant_.specific_force_B(state, input)};
+      cmd = source.command(Observation{t, state, imu});
+    }
+    input.rotor_cmd_rpm = mixer.saturate(cmd);
+    if (observer != nullptr) observer->on_step(StepContext{k, t, state, input, imu, control_step});
+
+    x = integrate(plant_, config_.integrator, x, input, dt);
+    state = model::unpack(x);
+    res.status = check(x, &why);
+    if (res.status != Status::kRunning) {
+      ++k;
+      break;
+    }
+  }
+  res.steps = k;
+  res.end_time_s = static_cast<double>(k) * dt;
+  if (res.status == Status::kRunning) res.status = Status::kCompleted;
+  else res.message = why;
+  if (observer != nullptr) {
+    // The final state, with the last step's input (it is not integrated further).
+    if (res.status == Status::kCompleted)
+      observer->on_step(StepContext{k, res.end_time_s, state, input, imu, false});
+    observer->on_end(res.end_time_s, res.status);
+  }
+  res.final_state = state;
+  return res;
+}
+
+}  // namespace rotorftc::sim

@@ -1,0 +1,116 @@
+#pragma once
+// The simulation engine: fixed-step integration of plant + rotors, a multi-rate loop (the command
+// source runs every `control_decimation` physics steps, its output held in between), faults,
+// wind and sensors, and a per-step status that stops a run cleanly.
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "rotorftc/environment/wind.hpp"
+#include "rotorftc/model/fault.hpp"
+#include "rotorftc/model/quadrotor.hpp"
+#include "rotorftc/sensors/imu.hpp"
+#include "rotorftc/sim/integrator.hpp"
+
+namespace rotorftc::sim {
+
+enum class Status { kRunning, kCompleted, kDiverged, kCrashed };
+const char* to_string(Status s);
+
+struct SimConfig {
+  double dt_s = 1e-3;                    // physics step
+  double duration_s = 10.0;
+  Integrator integrator = Integrator::kRk4;
+  int control_decimation = 1;            // command source every N physics steps
+  double crash_altitude_m = -std::numeric_limits<double>::infinity();  // crash if -z below
+  double max_speed_mps = 1.0e3;          // diverged if |v| exceeds
+  double max_rate_radps = 1.0e3;         // diverged if |omega_B| exceeds
+  double max_distance_m = 1.0e5;         // diverged if |p| exceeds
+
+  void validate() const;  // throws std::invalid_argument naming the key
+  std::int64_t num_steps() const;
+};
+
+/// What a command source sees when it runs.
+struct Observation {
+  double t_s;
+  const model::PlantState& truth;
+  const sensors::ImuSample& imu;
+};
+
+/// Produces rotor speed commands (rpm), e.g. a recorded table or a flight controller.
+class CommandSource {
+ public:
+  virtual ~CommandSource() = default;
+  virtual Vec4 command(const Observation& obs) = 0;
+};
+
+/// Everything known at the start of physics step k (time t_k), before integration.
+struct StepContext {
+  std::int64_t step;
+  double t_s;
+  const model::PlantState& state;
+  const model::PlantInput& input;   // saturated rotor command, effectiveness, wind of this step
+  const sensors::ImuSample& imu;    // latest IMU sample
+  bool control_step;                // the command source ran at this step
+};
+
+/// Called at every physics step (and once more at the final time); logs and metrics hook here.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_step(const StepContext& ctx) = 0;
+  virtual void on_end(double /*t_s*/, Status /*status*/) {}
+};
+
+struct RunResult {
+  Status status = Status::kRunning;
+  double end_time_s = 0.0;
+  std::int64_t steps = 0;
+  std::string message;  // why the run stopped, for diverged/crashed
+  model::PlantState final_state;
+};
+
+class Simulation {
+ public:
+  /// wind and imu may be null (calm air, perfect sensors). Validates the configuration.
+  Simulation(const model::QuadrotorPlant& plant, const SimConfig& config,
+             const model::FaultSchedule& faults, environment::WindModel* wind,
+             sensors::Imu* imu);
+
+  /// Runs from `initial` to the configured duration or until the status leaves kRunning.
+  RunResult run(const model::PlantState& initial, CommandSource& source, Observer* observer);
+
+  const SimConfig& config() const { return config_; }
+  const model::QuadrotorPlant& plant() const { return plant_; }
+
+ private:
+  Status check(const model::StateVector& x, std::string* why) const;
+
+  const model::QuadrotorPlant& plant_;
+  SimConfig config_;
+  const model::FaultSchedule& faults_;
+  environment::WindModel* wind_;
+  sensors::Imu* imu_;
+};
+
+/// Forwards to up to four observers (e.g. a CSV log and a metrics accumulator).
+class ObserverList final : public Observer {
+ public:
+  void add(Observer* o) {
+    if (o != nullptr && n_ < kMax) list_[n_++] = o;
+  }
+  void on_step(const StepContext& ctx) override {
+    for (int i = 0; i < n_; ++i) list_[i]->on_step(ctx);
+  }
+  void on_end(double t_s, Status s) override {
+    for (int i = 0; i < n_; ++i) list_[i]->on_end(t_s, s);
+  }
+
+ private:
+  static constexpr int kMax = 4;
+  Observer* list_[kMax] = {};
+  int n_ = 0;
+};
+
+}  // namespace rotorftc::sim
