@@ -12,6 +12,7 @@ endif()
 option(ROTORFTC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROTORFTC_BUILD_TESTS "Build the unit and integration tests" ON)
 option(ROTORFTC_BUILD_BENCH "Build the Google Benchmark suite" ON)
+set(ROTORFTC_EXCLUDE "" CACHE STRING "Modules (and their test folders) to leave out, for development")
 
 include(cmake/RotorftcOptions.cmake)
 

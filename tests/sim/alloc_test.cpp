@@ -1,0 +1,97 @@
+// Per-step work allocates nothing: count heap allocations around thousands of steps with
+// turbulence, noisy sensors, faults and the CSV log all on.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <new>
+
+#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/sim/simulation.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rotorftc::sim {
+namespace {
+
+// Counts allocations while the wrapped observer and source run inside the step loop.
+class CountingObserver final : public Observer {
+ public:
+  explicit CountingObserver(Observer* inner) : inner_(inner) {}
+  void on_step(const StepContext& ctx) override {
+    if (ctx.step == 1000) g_counting = true;  // after warm-up (first rows, lazy set-up)
+    inner_->on_step(ctx);
+  }
+  void on_end(double t, Status s) override {
+    g_counting = false;
+    inner_->on_end(t, s);
+  }
+
+ private:
+  Observer* inner_;
+};
+
+class WobbleSource final : public CommandSource {
+ public:
+  Vec4 command(const Observation& obs) override {
+    const double a = 50.0 * std::sin(3.0 * obs.t_s);
+    return Vec4(4408 + a, 4408 - a, 4408 + 0.5 * a, 4408 - 0.5 * a) + 1e-3 * obs.imu.gyro_B_radps.norm() * Vec4::Ones();
+  }
+};
+
+TEST(Simulation, StepsAllocateNothingOnTheHeap) {
+  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  SimConfig cfg;
+  cfg.duration_s = 10.0;
+  cfg.control_decimation = 2;
+  model::FaultSchedule faults;
+  model::FaultEvent e;
+  e.loss = 0.2;
+  e.t_start_s = 3.0;
+  faults.add(e);
+  environment::WindParams wp;
+  wp.mean_W_mps = Vec3(2, 1, 0);
+  wp.dryden.enabled = true;
+  environment::WindModel wind(wp, 7);
+  sensors::ImuParams ip;
+  ip.gyro_noise_density_radps_rthz = 3e-3;
+  ip.accel_noise_density_mps2_rthz = 1e-2;
+  sensors::Imu imu(ip, 9);
+  Simulation sim(plant, cfg, faults, &wind, &imu);
+  const auto path = std::filesystem::temp_directory_path() / "rotorftc_alloc_test_log.csv";
+  io::CsvLog log(path.string(), 100.0, plant);
+  CountingObserver obs(&log);
+  WobbleSource src;
+  g_allocations = 0;
+  const RunResult r = sim.run(plant.hover_state(Vec3(0, 0, -2)), src, &obs);
+  EXPECT_EQ(r.status, Status::kCompleted);
+  EXPECT_GT(log.rows(), 900);
+  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations during 9000 steps";
+  std::filesystem::remove(path);
+}
+
+// The counter itself works (a test that cannot fail is a defect).
+TEST(Simulation, AllocationCounterSeesAnAllocation) {
+  g_allocations = 0;
+  g_counting = true;
+  auto* v = new std::vector<int>(100);
+  g_counting = false;
+  delete v;
+  EXPECT_GE(g_allocations.load(), 1);
+}
+
+}  // namespace
+}  // namespace rotorftc::sim

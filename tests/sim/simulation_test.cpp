@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "rotorftc/sim/simulation.hpp"
+
+namespace rotorftc::sim {
+namespace {
+
+class ConstantSource final : public CommandSource {
+ public:
+  explicit ConstantSource(const Vec4& c) : c_(c) {}
+  Vec4 command(const Observation& obs) override {
+    times.push_back(obs.t_s);
+    return c_;
+  }
+  std::vector<double> times;
+
+ private:
+  Vec4 c_;
+};
+
+class Recorder final : public Observer {
+ public:
+  void on_step(const StepContext& ctx) override {
+    t.push_back(ctx.t_s);
+    eff1.push_back(ctx.input.effectiveness[0]);
+  }
+  void on_end(double, Status s) override { end = s; }
+  std::vector<double> t, eff1;
+  Status end = Status::kRunning;
+};
+
+TEST(Simulation, HoverStaysPutAndCompletes) {
+  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  SimConfig cfg;
+  cfg.duration_s = 5.0;
+  model::FaultSchedule none;
+  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  const model::PlantState s0 = plant.hover_state(Vec3(0, 0, -2));
+  ConstantSource src(s0.rotor_speed_rpm);
+  const RunResult r = sim.run(s0, src, nullptr);
+  EXPECT_EQ(r.status, Status::kCompleted);
+  EXPECT_EQ(r.steps, 5000);
+  EXPECT_LT((r.final_state.p_W_m - s0.p_W_m).norm(), 1e-9);
+}
+
+TEST(Simulation, CommandSourceRunsEveryDecimationSteps) {
+  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  SimConfig cfg;
+  cfg.duration_s = 0.1;
+  cfg.control_decimation = 4;
+  model::FaultSchedule none;
+  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  const model::PlantState s0 = plant.hover_state(Vec3::Zero());
+  ConstantSource src(s0.rotor_speed_rpm);
+  sim.run(s0, src, nullptr);
+  ASSERT_EQ(src.times.size(), 25u);
+  EXPECT_NEAR(src.times[1] - src.times[0], 4e-3, 1e-12);
+}
+
+TEST(Simulation, FaultOnsetIsSeenAtItsTime) {
+  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  SimConfig cfg;
+  cfg.duration_s = 0.02;
+  model::FaultSchedule faults;
+  model::FaultEvent e;
+  e.loss = 0.3;
+  e.t_start_s = 0.01;
+  faults.add(e);
+  Simulation sim(plant, cfg, faults, nullptr, nullptr);
+  const model::PlantState s0 = plant.hover_state(Vec3::Zero());
+  ConstantSource src(s0.rotor_speed_rpm);
+  Recorder rec;
+  sim.run(s0, src, &rec);
+  ASSERT_EQ(rec.t.size(), 21u);  // steps 0..19 plus the final state
+  EXPECT_DOUBLE_EQ(rec.eff1[9], 1.0);
+  EXPECT_DOUBLE_EQ(rec.eff1[10], 0.7);
+  EXPECT_EQ(rec.end, Status::kCompleted);
+}
+
+TEST(Simulation, StopsAsCrashedBelowTheAltitudeFloor) {
+  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  SimConfig cfg;
+  cfg.duration_s = 10.0;
+  cfg.crash_altitude_m = 0.0;
+  model::FaultSchedule none;
+  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  model::PlantState s0;
+  s0.p_W_m = Vec3(0, 0, -1.0);  // 1 m up, rotors off: falls
+  ConstantSource src(Vec4::Zero());
+  Recorder rec;
+  const RunResult r = sim.run(s0, src, &rec);
+  EXPECT_EQ(r.status, Status::kCrashed);
+  EXPECT_EQ(rec.end, Status::kCrashed);
+  // Free fall from 1 m with little drag takes about sqrt(2 h / g) = 0.45 s.
+  EXPECT_NEAR(r.end_time_s, std::sqrt(2.0 / 9.81), 0.02);
+}
+
+TEST(Simulation, StopsAsDivergedWhenRatesExceedTheGuard) {
+  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  SimConfig cfg;
+  cfg.duration_s = 100.0;
+  cfg.max_rate_radps = 20.0;  // rotational drag alone would stop the spin-up near 44 rad/s
+  model::FaultSchedule none;
+  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  ConstantSource src(Vec4(6250, 0, 0, 0));  // one rotor flat out: rolls up fast
+  const RunResult r = sim.run(plant.hover_state(Vec3::Zero()), src, nullptr);
+  EXPECT_EQ(r.status, Status::kDiverged);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_LT(r.end_time_s, 100.0);
+}
+
+TEST(SimConfig, ValidateRejectsAZeroStep) {
+  SimConfig cfg;
+  cfg.dt_s = 0.0;
+  EXPECT_THROW(cfg.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rotorftc::sim
