@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian machine: install what is missing, build, run the main job
+# (the paper's experiments) on its defaults. Results go to results/paper (or $1).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh release
+out="${1:-results/paper}"
+if [ -e "$out" ]; then
+  echo "quickstart: $out exists; pass another directory (scripts/quickstart.sh DIR) or remove it"
+  exit 2
+fi
+./build/src/app/rotorftc paper --out "$out"
