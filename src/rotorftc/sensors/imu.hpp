@@ -24,9 +24,13 @@ struct ImuSample {
 
 class Imu {
  public:
+  /// seed is a master seed: the gyro draws from derive_seed(seed, Stream::kGyro), the
+  /// accelerometer from derive_seed(seed, Stream::kAccel). Throws if params.validate() does.
   Imu(const ImuParams& params, std::uint64_t seed);
   void reset(std::uint64_t seed);
-  /// One sample, taken every dt_sample_s seconds. Allocates nothing.
+  /// One sample, taken every dt_sample_s seconds: truth + bias + white noise of per-sample sigma
+  /// density / sqrt(dt_sample_s). Allocates nothing, never throws; a dt_sample_s that is not
+  /// finite and > 0 gives truth + bias (noise omitted).
   ImuSample sample(const Vec3& omega_B_radps, const Vec3& specific_force_B_mps2,
                    double dt_sample_s);
   const ImuParams& params() const { return params_; }
@@ -34,6 +38,9 @@ class Imu {
  private:
   ImuParams params_;
   math::Rng gyro_rng_, accel_rng_;
+  double cached_dt_s_ = 0.0;       // dt of the cached per-sample sigmas
+  double gyro_sigma_radps_ = 0.0;  // per-sample sigma at cached_dt_s_
+  double accel_sigma_mps2_ = 0.0;
 };
 
 }  // namespace rotorftc::sensors

@@ -1,0 +1,1 @@
+rotorftc_module(NAME sensors SOURCES imu.cpp DEPS rotorftc::math)
