@@ -1,0 +1,254 @@
+#include "rotorftc/report/figure_script.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace rotorftc::report::detail {
+namespace {
+
+// Layout of stacked panels, in screen coordinates (0..1) so panels align exactly.
+constexpr double kLeft = 0.09, kRight = 0.80;  // key sits right of kRight
+constexpr double kTop = 0.91, kBottom = 0.09, kGap = 0.015;
+constexpr const char* kEventColor = "#555555";
+
+std::string file_stem_comment(std::string_view text) {
+  std::string out(text);
+  for (auto& c : out) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return out;
+}
+
+// Header shared by all scripts: how to rerun, settings, own folder, styles.
+std::string preamble(std::string_view name, std::string_view title, const ScriptSettings& s,
+                     const std::vector<std::string>& data_files) {
+  std::ostringstream o;
+  std::string formats;
+  if (s.png) formats += "png";
+  if (s.svg) formats += formats.empty() ? "svg" : " svg";
+  o << "# rotorftc figure '" << name << "': " << file_stem_comment(title) << "\n"
+    << "# Written by rotorftc::report. Rerun from any folder:  gnuplot "
+    << file_stem_comment((s.folder / (std::string(name) + ".gp")).string()) << "\n"
+    << "# It reads the data beside this script and writes " << name << ".png / " << name
+    << ".svg beside it.\n"
+    << "# Restyle freely: settings, line styles, labels below; each data file's header names its "
+       "columns.\n\n"
+    << "# ---- settings ----------------------------------------------------------------\n"
+    << "formats = " << gp_quote(formats) << "        # files to write: png and/or svg\n"
+    << "width = " << s.width_px << "                 # canvas size (px)\n"
+    << "height = " << s.height_px << "\n"
+    << "font_spec = " << gp_quote(s.font) << "\n\n"
+    << "# ---- this script's folder: gnuplot sets ARG0 to the script's path --------------\n"
+    << "script = exists(\"ARG0\") ? ARG0 : ''\n"
+    << "here = ''\n"
+    << "do for [i = strlen(script):1:-1] { if (script[i:i] eq '/') { here = script[1:i]; break } }\n";
+  const auto folder = s.folder.string();
+  if (!folder.empty() && folder.find_first_of("\r\n") == std::string::npos) {
+    o << "if (strlen(script) == 0) { here = " << gp_quote(folder + "/") << " }  # read from stdin\n";
+  }
+  for (std::size_t i = 0; i < data_files.size(); ++i) {
+    o << "data" << (i + 1) << " = here." << gp_quote(data_files[i]) << "\n";
+  }
+  o << "\n# ---- style -------------------------------------------------------------------\n"
+    << "set encoding utf8\n"
+    << "set datafile separator comma\n"
+    << "set datafile columnheaders\n"
+    << "set grid xtics ytics lc rgb '#cccccc' lw 1 dt 1\n"
+    << "set key outside right top Left reverse\n"
+    << "set style line 1 lc rgb '#0072BD' lw 2        # measured\n"
+    << "set style line 2 lc rgb '#D95319' lw 2 dt 2   # command / reference\n"
+    << "set style line 3 lc rgb '#0072BD' lw 2        # components x/p/north\n"
+    << "set style line 4 lc rgb '#D95319' lw 2        #            y/q/east\n"
+    << "set style line 5 lc rgb '#77AC30' lw 2        #            z/r/altitude\n"
+    << "set style line 6 lc rgb '#0072BD' lw 1.5 dt 2\n"
+    << "set style line 7 lc rgb '#D95319' lw 1.5 dt 2\n"
+    << "set style line 8 lc rgb '#77AC30' lw 1.5 dt 2\n"
+    << "set style line 9 lc rgb '#A2142F' lw 1.5 dt 4 # actuator limits (Eq. 10)\n";
+  const char* run_colors[kRunStyles] = {"#0072BD", "#D95319", "#EDB120", "#7E2F8E",
+                                        "#77AC30", "#4DBEEE", "#A2142F", "#000000"};
+  for (int k = 0; k < kRunStyles; ++k) {
+    o << "set style line " << (kRun1 + k) << " lc rgb '" << run_colors[k] << "' lw 2"
+      << (k == 0 ? "        # comparison runs\n" : "\n");
+  }
+  return o.str();
+}
+
+std::string terminal_loop_begin(std::string_view name) {
+  std::ostringstream o;
+  o << "\n# ---- draw once per format ------------------------------------------------------\n"
+    << "do for [fmt in formats] {\n"
+    << "  if (fmt ne 'png' && fmt ne 'svg') { print 'unknown format '.fmt.' (use png or svg)'; continue }\n"
+    << "  if (fmt eq 'svg') {\n"
+    << "    set terminal svg size width, height noenhanced font font_spec background rgb 'white'\n"
+    << "  } else {\n"
+    << "    set terminal pngcairo size width, height noenhanced font font_spec background rgb 'white'\n"
+    << "  }\n"
+    << "  set output here." << gp_quote(std::string(name) + ".") << ".fmt\n";
+  return o.str();
+}
+
+// Distinct data files in order of first use, and the variable naming each.
+struct DataVars {
+  std::vector<std::string> files;
+  std::map<std::string, std::string> var;
+  void add(const std::string& f) {
+    if (var.count(f) != 0) return;
+    files.push_back(f);
+    var[f] = "data" + std::to_string(files.size());
+  }
+};
+
+std::string using_clause(const std::string& x, const std::string& y) {
+  return "using " + gp_quote(x) + ":" + gp_quote(y);
+}
+
+std::string title_clause(const std::string& title) {
+  return title.empty() ? std::string("notitle") : "title " + gp_quote(title);
+}
+
+}  // namespace
+
+bool DataTable::has(std::string_view name) const {
+  for (const auto& n : names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+void write_data_csv(const std::filesystem::path& file, const DataTable& table, std::size_t max_rows) {
+  std::ofstream out(file, std::ios::trunc);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write the figure data");
+  for (std::size_t c = 0; c < table.names.size(); ++c) out << (c ? "," : "") << table.names[c];
+  out << '\n';
+  const std::size_t n = table.rows();
+  const std::size_t stride = (max_rows == 0 || n <= max_rows) ? 1 : (n + max_rows - 1) / max_rows;
+  char buf[64];
+  auto write_row = [&](std::size_t r) {
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      const auto res = std::to_chars(buf, buf + sizeof buf, table.columns[c][r]);
+      if (c) out << ',';
+      out.write(buf, res.ptr - buf);
+    }
+    out << '\n';
+  };
+  for (std::size_t r = 0; r < n; r += stride) write_row(r);
+  if (n > 0 && (n - 1) % stride != 0) write_row(n - 1);
+  if (!out) throw std::runtime_error(file.string() + ": error while writing the figure data");
+}
+
+std::string gp_quote(std::string_view text) {
+  std::string out = "'";
+  for (const char c : text) {
+    if (c == '\'') out += "''";
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
+  }
+  out += '\'';
+  return out;
+}
+
+std::string gp_number(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, res.ptr);
+  // gnuplot reads "3" as an integer (integer division!), so keep numbers real.
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string time_figure_script(const TimeFigure& fig, const ScriptSettings& settings) {
+  DataVars vars;
+  for (const auto& p : fig.panels) {
+    for (const auto& c : p.curves) vars.add(c.data_file);
+  }
+  std::ostringstream o;
+  o << preamble(fig.name, fig.title, settings, vars.files);
+  o << "set lmargin at screen " << gp_number(kLeft) << "\n"
+    << "set rmargin at screen " << gp_number(kRight) << "\n";
+  if (fig.t1_s > fig.t0_s) {
+    o << "set xrange [" << gp_number(fig.t0_s) << ":" << gp_number(fig.t1_s) << "]\n";
+  }
+  if (!fig.events.empty()) o << "\n# ---- events (from metrics.json) ---------------------------------------------\n";
+  for (std::size_t k = 0; k < fig.events.size(); ++k) {
+    const auto& e = fig.events[k];
+    const auto color = gp_quote(e.color.empty() ? kEventColor : e.color);
+    o << "set arrow " << (k + 1) << " from " << gp_number(e.t_s) << ", graph 0 to "
+      << gp_number(e.t_s) << ", graph 1 nohead front lc rgb " << color << " lw 1.5 dt 3\n"
+      << "set label " << (k + 1) << " " << gp_quote(e.label) << " at " << gp_number(e.t_s)
+      << ", graph 1 offset 0.5,-0.9 front textcolor rgb " << color << "\n";
+  }
+  o << terminal_loop_begin(fig.name);
+  o << "  set multiplot title " << gp_quote(fig.title) << " font ',13'\n";
+  const std::size_t n = fig.panels.size();
+  const double h = (kTop - kBottom - kGap * static_cast<double>(n > 0 ? n - 1 : 0)) /
+                   static_cast<double>(n > 0 ? n : 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = fig.panels[i];
+    const double top = kTop - static_cast<double>(i) * (h + kGap);
+    const bool last = i + 1 == n;
+    o << "\n  # panel " << (i + 1) << ": " << file_stem_comment(p.ylabel) << "\n"
+      << "  set tmargin at screen " << gp_number(top) << "; set bmargin at screen "
+      << gp_number(top - h) << "\n";
+    if (last) o << "  set format x '%g'; set xlabel " << gp_quote(fig.xlabel) << "\n";
+    else o << "  set format x ''; unset xlabel\n";
+    o << "  set ylabel " << gp_quote(p.ylabel) << "\n";
+    if (p.yrange) {
+      o << "  set yrange [" << gp_number(p.yrange->first) << ":" << gp_number(p.yrange->second) << "]\n";
+    } else {
+      o << "  set autoscale y\n";
+    }
+    std::vector<std::string> items;
+    for (const auto& c : p.curves) {
+      items.push_back(vars.var[c.data_file] + " " + using_clause(c.x_column, c.y_column) +
+                      " with lines ls " + std::to_string(c.style) + " " + title_clause(c.title));
+    }
+    for (const auto& l : p.hlines) {
+      items.push_back(gp_number(l.value) + " with lines ls " + std::to_string(l.style) + " " +
+                      title_clause(l.title));
+    }
+    o << "  plot ";
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      o << (k ? ", \\\n       " : "") << items[k];
+    }
+    o << "\n";
+  }
+  o << "  unset multiplot\n  set output\n}\n";
+  return o.str();
+}
+
+std::string path_figure_script(const PathFigure& fig, const ScriptSettings& settings) {
+  DataVars vars;
+  for (const auto& c : fig.curves) vars.add(c.data_file);
+  std::ostringstream o;
+  o << preamble(fig.name, fig.title, settings, vars.files);
+  o << "set xlabel " << gp_quote(fig.xlabel) << "\n"
+    << "set ylabel " << gp_quote(fig.ylabel) << "\n"
+    << "set zlabel " << gp_quote(fig.zlabel) << " rotate parallel\n"
+    << "set grid xtics ytics ztics lc rgb '#d9d9d9'\n"
+    << "set view 60, 30, 1.25, 1.0\n"
+    << "set view equal xy   # same scale east and north: circles stay circles\n"
+    << "set xyplane relative 0\n";
+  for (std::size_t k = 0; k < fig.markers.size(); ++k) {
+    const auto& m = fig.markers[k];
+    o << "set label " << (k + 1) << " " << gp_quote(m.label) << " at " << gp_number(m.x) << ", "
+      << gp_number(m.y) << ", " << gp_number(m.z)
+      << " point pt 7 ps 1.2 lc rgb '#333333' offset 1,0.5 front\n";
+  }
+  o << terminal_loop_begin(fig.name);
+  o << "  set title " << gp_quote(fig.title) << " font ',13'\n  splot ";
+  for (std::size_t k = 0; k < fig.curves.size(); ++k) {
+    const auto& c = fig.curves[k];
+    o << (k ? ", \\\n        " : "") << vars.var[c.data_file] << " using " << gp_quote(c.x_column)
+      << ":" << gp_quote(c.y_column) << ":" << gp_quote(fig.z_columns.at(k)) << " with lines ls "
+      << c.style << " " << title_clause(c.title);
+  }
+  o << "\n  set output\n}\n";
+  return o.str();
+}
+
+}  // namespace rotorftc::report::detail

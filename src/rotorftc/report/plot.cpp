@@ -1,0 +1,673 @@
+#include "rotorftc/report/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <system_error>
+
+#include "rotorftc/report/figure_script.hpp"
+#include "rotorftc/report/gnuplot.hpp"
+#include "rotorftc/report/log_table.hpp"
+#include "rotorftc/report/run_info.hpp"
+
+namespace rotorftc::report {
+namespace {
+
+using detail::Curve;
+using detail::DataTable;
+using detail::HLine;
+using detail::Panel;
+using detail::PathFigure;
+using detail::TimeFigure;
+using detail::VLine;
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr const char* kTime = "t_s";
+constexpr const char* kFaultColor = "#555555";
+constexpr const char* kStatusColor = "#A2142F";
+
+bool any_finite(const std::vector<double>& v) {
+  return std::any_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+// Finite min and max of a column (NaN when it has none).
+std::pair<double, double> finite_range(const std::vector<double>& v) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const double x : v) {
+    if (std::isfinite(x)) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  }
+  if (lo > hi) return {std::nan(""), std::nan("")};
+  return {lo, hi};
+}
+
+std::string fmt_limit(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// One figure's data table, filled from log columns by name.
+class FigureData {
+ public:
+  FigureData(const LogTable& log, std::string figure, std::vector<std::string>* warnings)
+      : log_(log), figure_(std::move(figure)), warnings_(warnings) {
+    table.add(kTime, log.require(kTime));
+  }
+  std::string file() const { return figure_ + ".csv"; }
+
+  /// Adds log column `log_name` times `scale` as `out_name`; false when absent or never finite.
+  bool add(std::string_view log_name, const std::string& out_name, double scale = 1.0) {
+    const auto* col = log_.column(log_name);
+    if (col == nullptr) return false;
+    std::vector<double> v(*col);
+    if (scale != 1.0) {
+      for (auto& x : v) x *= scale;
+    }
+    return add_values(out_name, std::move(v), log_name);
+  }
+  bool add_values(const std::string& out_name, std::vector<double> v, std::string_view source) {
+    if (table.has(out_name)) return true;
+    if (!any_finite(v)) {
+      warnings_->push_back(figure_ + ": " + std::string(source) +
+                           " has no finite value in " + log_.file().string() + ", not plotted");
+      return false;
+    }
+    table.add(out_name, std::move(v));
+    return true;
+  }
+  Curve curve(const std::string& column, const std::string& title, int style) const {
+    return Curve{file(), kTime, column, title, style};
+  }
+  const std::vector<double>& values(const std::string& column) const {
+    for (std::size_t c = 0; c < table.names.size(); ++c) {
+      if (table.names[c] == column) return table.columns[c];
+    }
+    throw std::logic_error("no column " + column);
+  }
+
+  DataTable table;
+
+ private:
+  const LogTable& log_;
+  std::string figure_;
+  std::vector<std::string>* warnings_;
+};
+
+// A log column to plot: name in the log, name in the figure data, key title, scale, style.
+struct Item {
+  std::string log_name;
+  std::string out_name;
+  std::string title;
+  double scale = 1.0;
+  int style = detail::kMeasured;
+};
+
+Panel make_panel(FigureData& d, const std::string& ylabel, const std::vector<Item>& items) {
+  Panel p;
+  p.ylabel = ylabel;
+  for (const auto& it : items) {
+    if (d.add(it.log_name, it.out_name, it.scale)) p.curves.push_back(d.curve(it.out_name, it.title, it.style));
+  }
+  return p;
+}
+
+// A figure ready to be written: script text plus the data files it reads.
+struct Pending {
+  std::string name;
+  std::string script;
+  std::vector<std::pair<std::string, DataTable>> data;  // file name (beside the script), table
+};
+
+struct RunContext {
+  const LogTable& log;
+  const RunInfo& info;
+  detail::ScriptSettings settings;
+  std::vector<VLine> events;
+  double t0 = 0.0, t1 = 0.0;
+  std::vector<std::string>* warnings;
+};
+
+std::vector<VLine> events_in_span(const RunInfo& info, double t0, double t1,
+                                  std::vector<std::string>* warnings) {
+  std::vector<VLine> events;
+  auto add = [&](double t, const std::string& label, const char* color) {
+    if (t < t0 || t > t1) {
+      warnings->push_back(label + " at t = " + fmt_limit(t) + " s lies outside the log's time span [" +
+                          fmt_limit(t0) + ", " + fmt_limit(t1) + "] s, not marked");
+      return;
+    }
+    events.push_back(VLine{t, label, color});
+  };
+  if (info.fault_onset_s) add(*info.fault_onset_s, "fault", kFaultColor);
+  if (info.status_time_s && !info.status.empty() && info.status != "completed") {
+    add(*info.status_time_s, info.status, kStatusColor);
+  }
+  return events;
+}
+
+// A y range for a panel whose curves and lines are all one constant (gnuplot would warn about an
+// empty range); empty otherwise, to let gnuplot autoscale.
+std::optional<std::pair<double, double>> flat_panel_range(const FigureData& d, const Panel& p) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& c : p.curves) {
+    const auto [a, b] = finite_range(d.values(c.y_column));
+    lo = std::min(lo, a);
+    hi = std::max(hi, b);
+  }
+  for (const auto& l : p.hlines) {
+    lo = std::min(lo, l.value);
+    hi = std::max(hi, l.value);
+  }
+  if (!(lo <= hi) || hi - lo > 1e-12 * std::max(1.0, std::abs(hi))) return std::nullopt;
+  const double half = lo != 0.0 ? 0.1 * std::abs(lo) : 1.0;
+  return std::make_pair(lo - half, hi + half);
+}
+
+std::optional<Pending> finish_time_figure(const RunContext& ctx, FigureData& d, const std::string& name,
+                                          const std::string& subject, std::vector<Panel> panels,
+                                          const std::string& needs) {
+  std::erase_if(panels, [](const Panel& p) { return p.curves.empty(); });
+  if (panels.empty()) {
+    ctx.warnings->push_back(name + ": skipped, " + ctx.log.file().string() + " has none of " + needs);
+    return std::nullopt;
+  }
+  for (auto& p : panels) {
+    if (!p.yrange) p.yrange = flat_panel_range(d, p);
+  }
+  TimeFigure fig;
+  fig.name = name;
+  fig.title = ctx.info.scenario + ": " + subject;
+  fig.panels = std::move(panels);
+  fig.events = ctx.events;
+  fig.t0_s = ctx.t0;
+  fig.t1_s = ctx.t1;
+  Pending p{name, detail::time_figure_script(fig, ctx.settings), {}};
+  p.data.emplace_back(d.file(), std::move(d.table));
+  return p;
+}
+
+std::string axis_cols(const char* a, const char* b, const char* c, const char* unit) {
+  return std::string(a) + unit + ", " + b + unit + ", " + c + unit;
+}
+
+// ---- per-run figures ----------------------------------------------------------------------------
+
+std::optional<Pending> rates_figure(const RunContext& ctx) {
+  FigureData d(ctx.log, "rates", ctx.warnings);
+  std::vector<Panel> panels;
+  const char* axes[3] = {"p", "q", "r"};
+  const char* names[3] = {"roll rate p", "pitch rate q", "yaw rate r"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string a = axes[i];
+    panels.push_back(make_panel(d, std::string(names[i]) + " (deg/s)",
+                                {{a + "_radps", a + "_degps", a, kRadToDeg, detail::kMeasured},
+                                 {a + "_cmd_radps", a + "_cmd_degps", a + " command", kRadToDeg,
+                                  detail::kCommand}}));
+  }
+  return finish_time_figure(ctx, d, "rates", "body rates", std::move(panels),
+                            "p/q/r_radps, p/q/r_cmd_radps");
+}
+
+std::optional<Pending> euler_figure(const RunContext& ctx) {
+  FigureData d(ctx.log, "euler", ctx.warnings);
+  std::vector<Panel> panels;
+  const char* axes[3] = {"phi", "theta", "psi"};
+  const char* names[3] = {"roll phi", "pitch theta", "yaw psi"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string a = axes[i];
+    panels.push_back(make_panel(d, std::string(names[i]) + " (deg)",
+                                {{a + "_rad", a + "_deg", a, kRadToDeg, detail::kMeasured},
+                                 {a + "_cmd_rad", a + "_cmd_deg", a + " command", kRadToDeg,
+                                  detail::kCommand}}));
+  }
+  return finish_time_figure(ctx, d, "euler", "Euler angles", std::move(panels),
+                            "phi/theta/psi_rad, phi/theta/psi_cmd_rad");
+}
+
+std::optional<Pending> rotors_figure(const RunContext& ctx) {
+  FigureData d(ctx.log, "rotors", ctx.warnings);
+  std::vector<Panel> panels;
+  const auto limit = ctx.info.limits.rotor_speed_max_rpm;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int i = 1; i <= 4; ++i) {
+    const std::string w = "omega" + std::to_string(i);
+    auto p = make_panel(d, "rotor " + std::to_string(i) + " (rpm)",
+                        {{w + "_rpm", w + "_rpm", "speed", 1.0, detail::kMeasured},
+                         {w + "_cmd_rpm", w + "_cmd_rpm", "command", 1.0, detail::kCommand}});
+    for (const auto& c : p.curves) {
+      const auto [a, b] = finite_range(d.values(c.y_column));
+      lo = std::min(lo, a);
+      hi = std::max(hi, b);
+    }
+    if (limit && !p.curves.empty()) p.hlines.push_back(HLine{*limit, "limit " + fmt_limit(*limit) + " rpm"});
+    panels.push_back(std::move(p));
+  }
+  // One y range for all rotors, so the faulty rotor compares at a glance with the others.
+  if (limit) {
+    lo = std::min(lo, *limit);
+    hi = std::max(hi, *limit);
+  }
+  if (lo < hi) {
+    const double pad = 0.05 * (hi - lo);
+    for (auto& p : panels) p.yrange = std::make_pair(lo - pad, hi + pad);
+  }
+  return finish_time_figure(ctx, d, "rotors", "rotor speeds", std::move(panels),
+                            "omega1..4_rpm, omega1..4_cmd_rpm");
+}
+
+std::optional<Pending> moments_figure(const RunContext& ctx) {
+  FigureData d(ctx.log, "moments", ctx.warnings);
+  const auto& lim = ctx.info.limits;
+  std::vector<Panel> panels;
+  auto panel = [&](const std::string& base, const std::string& unit, const std::string& label,
+                   std::optional<double> limit, bool symmetric) {
+    auto p = make_panel(d, label,
+                        {{base + "_" + unit, base + "_" + unit, "produced", 1.0, detail::kMeasured},
+                         {base + "_cmd_" + unit, base + "_cmd_" + unit, "command", 1.0, detail::kCommand}});
+    if (limit && !p.curves.empty()) {
+      // Eq. 10: |m_xy| <= moment_xy_max, |m_z| <= moment_z_max, 0 <= T <= thrust_max.
+      p.hlines.push_back(HLine{*limit, (symmetric ? "limit ±" : "limit ") + fmt_limit(*limit)});
+      if (symmetric) p.hlines.push_back(HLine{-*limit, ""});
+    }
+    panels.push_back(std::move(p));
+  };
+  panel("thrust", "N", "thrust (N)", lim.thrust_max_N, false);
+  panel("mx", "Nm", "roll mx (N m)", lim.moment_xy_max_Nm, true);
+  panel("my", "Nm", "pitch my (N m)", lim.moment_xy_max_Nm, true);
+  panel("mz", "Nm", "yaw mz (N m)", lim.moment_z_max_Nm, true);
+  return finish_time_figure(ctx, d, "moments", "thrust and moments", std::move(panels),
+                            "thrust_N, mx/my/mz_Nm and their _cmd columns");
+}
+
+std::optional<Pending> position_figure(const RunContext& ctx) {
+  FigureData d(ctx.log, "position", ctx.warnings);
+  std::vector<Panel> panels;
+  panels.push_back(make_panel(d, "north x (m)",
+                              {{"x_m", "north_m", "north", 1.0, detail::kMeasured},
+                               {"x_ref_m", "north_ref_m", "reference", 1.0, detail::kCommand}}));
+  panels.push_back(make_panel(d, "east y (m)",
+                              {{"y_m", "east_m", "east", 1.0, detail::kMeasured},
+                               {"y_ref_m", "east_ref_m", "reference", 1.0, detail::kCommand}}));
+  panels.push_back(make_panel(d, "altitude -z (m)",
+                              {{"z_m", "altitude_m", "altitude", -1.0, detail::kMeasured},
+                               {"z_ref_m", "altitude_ref_m", "reference", -1.0, detail::kCommand}}));
+  return finish_time_figure(ctx, d, "position", "position", std::move(panels),
+                            "x/y/z_m, x/y/z_ref_m");
+}
+
+std::optional<Pending> position_error_figure(const RunContext& ctx) {
+  FigureData d(ctx.log, "position_error", ctx.warnings);
+  struct Axis {
+    const char* pos;
+    const char* ref;
+    const char* out;
+    const char* title;
+    double sign;  // altitude error = -(z - z_ref)
+    int style;
+  };
+  const Axis axes[3] = {{"x_m", "x_ref_m", "e_north_m", "north", 1.0, detail::kComponent1},
+                        {"y_m", "y_ref_m", "e_east_m", "east", 1.0, detail::kComponent2},
+                        {"z_m", "z_ref_m", "e_altitude_m", "altitude", -1.0, detail::kComponent3}};
+  Panel components;
+  components.ylabel = "error p - p_ref (m)";
+  std::vector<double> sq(ctx.log.rows(), 0.0);
+  int n_axes = 0;
+  for (const auto& a : axes) {
+    const auto* p = ctx.log.column(a.pos);
+    const auto* r = ctx.log.column(a.ref);
+    if (p == nullptr || r == nullptr) continue;
+    std::vector<double> e(p->size());
+    for (std::size_t k = 0; k < e.size(); ++k) {
+      e[k] = a.sign * ((*p)[k] - (*r)[k]);
+      sq[k] += e[k] * e[k];
+    }
+    ++n_axes;
+    if (d.add_values(a.out, std::move(e), std::string(a.pos) + " - " + a.ref)) {
+      components.curves.push_back(d.curve(a.out, a.title, a.style));
+    }
+  }
+  std::vector<Panel> panels;
+  if (n_axes == 3) {
+    for (auto& x : sq) x = std::sqrt(x);
+    Panel norm;
+    norm.ylabel = "|p - p_ref| (m)";
+    if (d.add_values("e_norm_m", std::move(sq), "|p - p_ref|")) {
+      norm.curves.push_back(d.curve("e_norm_m", "|p - p_ref|", detail::kMeasured));
+    }
+    panels.push_back(std::move(norm));
+  }
+  panels.push_back(std::move(components));
+  return finish_time_figure(ctx, d, "position_error", "position error", std::move(panels),
+                            "the pairs x_m/x_ref_m, y_m/y_ref_m, z_m/z_ref_m");
+}
+
+std::optional<Pending> adaptive_figure(const RunContext& ctx) {
+  FigureData d(ctx.log, "adaptive", ctx.warnings);
+  auto three = [](const std::string& base, const std::string& out_suffix) {
+    return std::vector<Item>{{base + "_p", base + "_p" + out_suffix, "p axis", 1.0, detail::kComponent1},
+                             {base + "_q", base + "_q" + out_suffix, "q axis", 1.0, detail::kComponent2},
+                             {base + "_r", base + "_r" + out_suffix, "r axis", 1.0, detail::kComponent3}};
+  };
+  std::vector<Panel> panels;
+  panels.push_back(make_panel(d, "adaptive gain theta_hat", three("theta_hat", "")));
+  panels.push_back(make_panel(d, "disturbance sigma_hat", three("sigma_hat", "")));
+  auto omega = make_panel(d, "predictor omega_hat (rad/s)", three("omega_hat", ""));
+  if (!omega.curves.empty()) {
+    // The measured rates beside the predictor's, dashed, to show the prediction error.
+    const std::vector<Item> measured = {{"p_radps", "p_radps", "p measured", 1.0, detail::kComponent1Dashed},
+                                        {"q_radps", "q_radps", "q measured", 1.0, detail::kComponent2Dashed},
+                                        {"r_radps", "r_radps", "r measured", 1.0, detail::kComponent3Dashed}};
+    for (const auto& it : measured) {
+      if (d.add(it.log_name, it.out_name)) omega.curves.push_back(d.curve(it.out_name, it.title, it.style));
+    }
+  }
+  panels.push_back(std::move(omega));
+  return finish_time_figure(ctx, d, "adaptive", "adaptive estimates", std::move(panels),
+                            axis_cols("theta_hat_", "sigma_hat_", "omega_hat_", "p/q/r"));
+}
+
+std::optional<Pending> wind_figure(const RunContext& ctx) {
+  const char* cols[3] = {"wind_n_mps", "wind_e_mps", "wind_d_mps"};
+  bool nonzero = false;
+  for (const auto* c : cols) {
+    if (const auto* v = ctx.log.column(c)) {
+      nonzero = nonzero || std::any_of(v->begin(), v->end(), [](double x) { return std::isfinite(x) && x != 0.0; });
+    }
+  }
+  if (!nonzero) return std::nullopt;  // calm air or no wind columns: nothing to show
+  FigureData d(ctx.log, "wind", ctx.warnings);
+  std::vector<Panel> panels;
+  panels.push_back(make_panel(d, "wind velocity (m/s)",
+                              {{"wind_n_mps", "wind_n_mps", "north", 1.0, detail::kComponent1},
+                               {"wind_e_mps", "wind_e_mps", "east", 1.0, detail::kComponent2},
+                               {"wind_d_mps", "wind_d_mps", "down", 1.0, detail::kComponent3}}));
+  return finish_time_figure(ctx, d, "wind", "wind (NED)", std::move(panels), "wind_n/e/d_mps");
+}
+
+std::optional<Pending> path3d_figure(const RunContext& ctx) {
+  const auto* x = ctx.log.column("x_m");
+  const auto* y = ctx.log.column("y_m");
+  const auto* z = ctx.log.column("z_m");
+  if (x == nullptr || y == nullptr || z == nullptr) {
+    ctx.warnings->push_back("path3d: skipped, " + ctx.log.file().string() + " lacks one of x_m, y_m, z_m");
+    return std::nullopt;
+  }
+  FigureData d(ctx.log, "path3d", ctx.warnings);
+  PathFigure fig;
+  fig.name = "path3d";
+  fig.title = ctx.info.scenario + ": 3D path";
+  // East on x, north on y, altitude up: a right-handed (ENU) frame, so the view from above is a
+  // map (north up, east right) and turns are not mirrored.
+  fig.xlabel = "east y (m)";
+  fig.ylabel = "north x (m)";
+  fig.zlabel = "altitude -z (m)";
+  if (d.add("y_m", "east_m") && d.add("x_m", "north_m") && d.add("z_m", "altitude_m", -1.0)) {
+    fig.curves.push_back(Curve{d.file(), "east_m", "north_m", "flown", detail::kMeasured});
+    fig.z_columns.push_back("altitude_m");
+  }
+  if (ctx.log.has("x_ref_m") && ctx.log.has("y_ref_m") && ctx.log.has("z_ref_m") &&
+      d.add("y_ref_m", "east_ref_m") && d.add("x_ref_m", "north_ref_m") &&
+      d.add("z_ref_m", "altitude_ref_m", -1.0)) {
+    fig.curves.push_back(Curve{d.file(), "east_ref_m", "north_ref_m", "reference", detail::kCommand});
+    fig.z_columns.push_back("altitude_ref_m");
+  }
+  if (fig.curves.empty()) return std::nullopt;
+  // Markers at the first row, and at the rows nearest the fault onset and a divergence/crash.
+  const auto& t = ctx.log.require(kTime);
+  auto marker_at = [&](double t_s, const std::string& label) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < t.size(); ++k) {
+      if (std::abs(t[k] - t_s) < std::abs(t[best] - t_s)) best = k;
+    }
+    if (std::isfinite((*x)[best]) && std::isfinite((*y)[best]) && std::isfinite((*z)[best])) {
+      fig.markers.push_back(detail::Marker{(*y)[best], (*x)[best], -(*z)[best], label});
+    }
+  };
+  marker_at(t.front(), "start");
+  for (const auto& e : ctx.events) marker_at(e.t_s, e.label);
+  Pending p{fig.name, detail::path_figure_script(fig, ctx.settings), {}};
+  p.data.emplace_back(d.file(), std::move(d.table));
+  return p;
+}
+
+// ---- writing and rendering ------------------------------------------------------------------------
+
+detail::ScriptSettings settings_for(const PlotOptions& o, const std::filesystem::path& folder) {
+  detail::ScriptSettings s;
+  s.width_px = o.width_px;
+  s.height_px = o.height_px;
+  s.png = o.png;
+  s.svg = o.svg;
+  s.font = o.font;
+  s.folder = folder;
+  return s;
+}
+
+std::string trim_text(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
+  return s;
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error(file.string() + ": cannot write the gnuplot script");
+}
+
+// Writes each figure's data and script into folder, then renders them with gnuplot if found.
+void write_and_render(const std::vector<Pending>& figures, const std::filesystem::path& folder,
+                      const PlotOptions& options, PlotResult* result) {
+  for (const auto& f : figures) {
+    for (const auto& [file, table] : f.data) detail::write_data_csv(folder / file, table, options.max_points);
+    const auto script = folder / (f.name + ".gp");
+    write_text(script, f.script);
+    result->scripts.push_back(script);
+  }
+  const auto command = gnuplot_command(options.gnuplot);
+  const auto exe = find_executable(command);
+  result->gnuplot_found = exe.has_value();
+  if (!exe) {
+    result->errors.push_back(std::string(kGnuplotMissingHint) + " (looked for '" + command +
+                             "'; set " + kGnuplotEnvVar + " to use another); scripts are in " +
+                             folder.string());
+    return;
+  }
+  for (const auto& f : figures) {
+    const auto script = folder / (f.name + ".gp");
+    std::vector<std::filesystem::path> outputs;
+    if (options.png) outputs.push_back(folder / (f.name + ".png"));
+    if (options.svg) outputs.push_back(folder / (f.name + ".svg"));
+    for (const auto& out : outputs) {
+      std::error_code ec;
+      std::filesystem::remove(out, ec);  // a stale image must not pass for a new one
+    }
+    const auto run = run_gnuplot(*exe, script);
+    const auto err = trim_text(run.stderr_text);
+    if (!run.ok()) {
+      result->errors.push_back("gnuplot failed on " + script.string() + " (exit " +
+                               std::to_string(run.exit_code) + ")" + (err.empty() ? "" : ": " + err));
+      continue;
+    }
+    if (!err.empty()) result->warnings.push_back(script.string() + ": gnuplot: " + err);
+    for (const auto& out : outputs) {
+      std::error_code ec;
+      if (std::filesystem::file_size(out, ec) > 0 && !ec) {
+        result->figures.push_back(out);
+      } else {
+        result->errors.push_back("gnuplot ran " + script.string() + " but wrote no " + out.string());
+      }
+    }
+  }
+}
+
+std::pair<double, double> time_span(const LogTable& log) {
+  const auto [t0, t1] = finite_range(log.require(kTime));
+  if (!std::isfinite(t0)) {
+    throw std::runtime_error(log.file().string() + " line 2: column t_s has no finite value, expected times in s");
+  }
+  return {t0, t1};
+}
+
+}  // namespace
+
+void PlotOptions::validate() const {
+  if (width_px <= 0) throw std::invalid_argument("PlotOptions.width_px must be > 0, got " + std::to_string(width_px));
+  if (height_px <= 0) throw std::invalid_argument("PlotOptions.height_px must be > 0, got " + std::to_string(height_px));
+  if (!png && !svg) throw std::invalid_argument("PlotOptions: png and svg are both false, no format to write");
+}
+
+PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& options) {
+  options.validate();
+  const auto log = LogTable::read_csv(run_dir / "log.csv");
+  log.require(kTime);
+  const auto info = read_run_info(run_dir);
+  const auto folder = std::filesystem::absolute(run_dir / "figures").lexically_normal();
+  std::filesystem::create_directories(folder);
+
+  PlotResult result;
+  const auto [t0, t1] = time_span(log);
+  RunContext ctx{log, info, settings_for(options, folder), {}, t0, t1, &result.warnings};
+  ctx.events = events_in_span(info, t0, t1, &result.warnings);
+
+  std::vector<Pending> figures;
+  for (auto make : {rates_figure, euler_figure, rotors_figure, moments_figure, position_figure,
+                    path3d_figure, position_error_figure, adaptive_figure, wind_figure}) {
+    if (auto f = make(ctx)) figures.push_back(std::move(*f));
+  }
+  write_and_render(figures, folder, options, &result);
+  return result;
+}
+
+PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out_dir,
+                           const std::string& title_prefix, const PlotOptions& options) {
+  options.validate();
+  if (runs.empty()) throw std::invalid_argument("plot_comparison: no runs given");
+  const auto folder = std::filesystem::absolute(out_dir).lexically_normal();
+  PlotResult result;
+
+  struct Run {
+    std::string label;
+    std::string file;
+    DataTable table;
+    RunInfo info;
+  };
+  std::vector<Run> loaded;
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto& [label, dir] = runs[k];
+    const auto log = LogTable::read_csv(dir / "log.csv");
+    const auto [a, b] = time_span(log);
+    t0 = std::min(t0, a);
+    t1 = std::max(t1, b);
+    Run run{label, "compare_run" + std::to_string(k + 1) + ".csv", {}, read_run_info(dir)};
+    FigureData d(log, "compare (" + label + ")", &result.warnings);
+    if (log.has("x_m") && log.has("y_m") && log.has("z_m") && log.has("x_ref_m") && log.has("y_ref_m") &&
+        log.has("z_ref_m")) {
+      std::vector<double> e(log.rows());
+      const auto &x = *log.column("x_m"), &y = *log.column("y_m"), &z = *log.column("z_m");
+      const auto &xr = *log.column("x_ref_m"), &yr = *log.column("y_ref_m"), &zr = *log.column("z_ref_m");
+      for (std::size_t i = 0; i < e.size(); ++i) {
+        e[i] = std::sqrt((x[i] - xr[i]) * (x[i] - xr[i]) + (y[i] - yr[i]) * (y[i] - yr[i]) +
+                         (z[i] - zr[i]) * (z[i] - zr[i]));
+      }
+      d.add_values("e_norm_m", std::move(e), "|p - p_ref|");
+    }
+    d.add("omega1_rpm", "omega1_rpm");
+    d.add("phi_rad", "phi_deg", kRadToDeg);
+    d.add("psi_rad", "psi_deg", kRadToDeg);
+    run.table = std::move(d.table);
+    loaded.push_back(std::move(run));
+  }
+
+  // Fault onsets: one mark per distinct time, named by run when the runs disagree.
+  std::vector<VLine> events;
+  std::vector<std::pair<double, std::vector<std::string>>> onsets;
+  for (const auto& r : loaded) {
+    if (!r.info.fault_onset_s) continue;
+    const double t = *r.info.fault_onset_s;
+    auto it = std::find_if(onsets.begin(), onsets.end(), [&](const auto& o) { return std::abs(o.first - t) <= 1e-9; });
+    if (it == onsets.end()) onsets.push_back({t, {r.label}});
+    else it->second.push_back(r.label);
+  }
+  for (const auto& [t, labels] : onsets) {
+    if (t < t0 || t > t1) continue;
+    std::string label = "fault";
+    if (onsets.size() > 1) {
+      label += " (";
+      for (std::size_t i = 0; i < labels.size(); ++i) label += (i ? ", " : "") + labels[i];
+      label += ")";
+    }
+    events.push_back(VLine{t, label, kFaultColor});
+  }
+  std::optional<double> rpm_limit;
+  for (const auto& r : loaded) {
+    const auto l = r.info.limits.rotor_speed_max_rpm;
+    if (!l) continue;
+    if (!rpm_limit) rpm_limit = l;
+    else if (*l != *rpm_limit) {
+      result.warnings.push_back("compare_rotor1_speed: runs have different rotor speed limits; drawing " +
+                                fmt_limit(*rpm_limit) + " rpm (" + loaded.front().label + "'s or the first found)");
+      break;
+    }
+  }
+
+  const auto settings = settings_for(options, folder);
+  auto title = [&](const std::string& subject) {
+    return title_prefix.empty() ? subject : title_prefix + ": " + subject;
+  };
+  struct Spec {
+    std::string name, column, subject, ylabel;
+  };
+  const Spec specs[] = {
+      {"compare_position_error", "e_norm_m", "position error", "position error |p - p_ref| (m)"},
+      {"compare_rotor1_speed", "omega1_rpm", "rotor 1 speed", "rotor 1 speed (rpm)"},
+      {"compare_roll", "phi_deg", "roll angle", "roll phi (deg)"},
+      {"compare_yaw", "psi_deg", "yaw angle", "yaw psi (deg)"},
+  };
+  std::vector<Pending> figures;
+  for (const auto& s : specs) {
+    Panel p;
+    p.ylabel = s.ylabel;
+    Pending pending{s.name, "", {}};
+    for (std::size_t k = 0; k < loaded.size(); ++k) {
+      if (!loaded[k].table.has(s.column)) {
+        result.warnings.push_back(s.name + ": run '" + loaded[k].label + "' has no " + s.column + ", left out");
+        continue;
+      }
+      p.curves.push_back(Curve{loaded[k].file, kTime, s.column, loaded[k].label,
+                               detail::kRun1 + static_cast<int>(k % detail::kRunStyles)});
+    }
+    if (p.curves.empty()) {
+      result.warnings.push_back(s.name + ": skipped, no run has " + s.column);
+      continue;
+    }
+    if (s.column == "omega1_rpm" && rpm_limit) {
+      p.hlines.push_back(HLine{*rpm_limit, "limit " + fmt_limit(*rpm_limit) + " rpm"});
+    }
+    TimeFigure fig;
+    fig.name = s.name;
+    fig.title = title(s.subject);
+    fig.panels.push_back(std::move(p));
+    fig.events = events;
+    fig.t0_s = t0;
+    fig.t1_s = t1;
+    pending.script = detail::time_figure_script(fig, settings);
+    figures.push_back(std::move(pending));
+  }
+  // The per-run data go with the first figure; every comparison script reads them.
+  std::filesystem::create_directories(folder);
+  if (!figures.empty()) {
+    for (auto& r : loaded) figures.front().data.emplace_back(r.file, std::move(r.table));
+  }
+  write_and_render(figures, folder, options, &result);
+  return result;
+}
+
+}  // namespace rotorftc::report
