@@ -254,6 +254,22 @@ TEST(PlotRunWithoutGnuplot, WritesDataAndScriptsAndSaysGnuplotIsNotFound) {
   }
 }
 
+TEST(PlotRunWithoutGnuplot, MarksADivergenceAndWarnsOfAnOnsetOutsideTheLog) {
+  TempDir dir("diverged");
+  write_log(dir.path(), all_columns());
+  std::ofstream(dir.path() / "metrics.json")
+      << R"({"status": "diverged", "status_time_s": 3.5, "fault_onset_s": 99, "scenario": "s"})";
+  PlotOptions o;
+  o.gnuplot = "/nonexistent/gnuplot";
+  const auto result = plot_run(dir.path(), o);
+  const auto gp = read_text(dir.path() / "figures" / "euler.gp");
+  EXPECT_NE(gp.find("set label 1 'diverged' at 3.5"), std::string::npos);
+  EXPECT_EQ(gp.find("'fault'"), std::string::npos);
+  bool warned = false;
+  for (const auto& w : result.warnings) warned = warned || w.find("fault at t = 99 s") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
 TEST(PlotRunWithoutGnuplot, EnvironmentVariableNamesTheExecutableWhenNoOptionIsGiven) {
   TempDir dir("envvar");
   write_log(dir.path(), all_columns());
