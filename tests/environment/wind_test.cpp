@@ -21,6 +21,10 @@ std::atomic<long> g_allocations{0};
 }  // namespace
 
 // Count every allocation of this test binary (STYLE.md: prove that the loop allocates nothing).
+// The replacement pair is malloc/free by design; GCC's -Wmismatched-new-delete cannot see that
+// once it inlines them (seen at -O1 in the sanitizer build).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -28,6 +32,7 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace rotorftc::environment {
 namespace {

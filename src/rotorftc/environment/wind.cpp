@@ -22,7 +22,7 @@ constexpr double kHighBottomFt = 2000.0;  // high-altitude model from here
 constexpr double kRescaleHeightM = 0.01;  // recompute the scales when height moves > 1 cm
 constexpr double kMaxStepRatio = 50.0;    // h = dt V / L beyond this: e^-h is below 2e-22
 constexpr double kSeriesBelow = 1.0;      // x = 2h below which Q uses its Taylor series
-constexpr int kSeriesTerms = 25;          // 1/25! < 1e-25: full double precision for x < 1
+constexpr int kSeriesTerms = 20;          // 1/20! < 1e-18: full double precision for x < 1
 constexpr double kMinMeanForAxes = 0.1;   // m/s of horizontal mean wind to define the u axis
 
 // MIL-F-8785C Fig. 7 (as tabulated by Simulink's Dryden block and JSBSim's FGWinds): high-altitude
@@ -44,6 +44,29 @@ constexpr ExceedanceRow kTable[] = {
     {1e-6, {18.7, 21.5, 28.4, 30.2, 30.7, 31.0, 25.2, 23.1, 17.5, 10.7, 8.4, 7.2}},
 };
 constexpr int kDefaultRow = 2;  // 1e-2, the Simulink default
+
+// Taylor coefficients (-1)^j / (j! (j + shift)) of P2(x)/x^2 (shift 2) and 2 P3(x)/x^3 (shift 3).
+struct SeriesCoeffs {
+  double c[kSeriesTerms];
+};
+constexpr SeriesCoeffs series_coeffs(int shift) {
+  SeriesCoeffs s{};
+  double factorial = 1.0, sign = 1.0;
+  for (int j = 0; j < kSeriesTerms; ++j) {
+    s.c[j] = sign / (factorial * (j + shift));
+    factorial *= j + 1;
+    sign = -sign;
+  }
+  return s;
+}
+constexpr SeriesCoeffs kP2Series = series_coeffs(2);
+constexpr SeriesCoeffs kP3Series = series_coeffs(3);
+
+double horner(const SeriesCoeffs& s, double x) {
+  double sum = s.c[kSeriesTerms - 1];
+  for (int j = kSeriesTerms - 2; j >= 0; --j) sum = sum * x + s.c[j];
+  return sum;
+}
 
 const ExceedanceRow* find_row(double prob) {
   for (const ExceedanceRow& row : kTable)
@@ -137,14 +160,8 @@ DrydenPairStep dryden_pair_step(double h) {
   double p2, p3;
   if (x < kSeriesBelow) {
     // P2 = x^2 sum_j (-x)^j / (j! (j+2)),  P3 = x^3/2 sum_j (-x)^j / (j! (j+3)): no cancellation.
-    double term = 1.0, s2 = 0.0, s3 = 0.0;
-    for (int j = 0; j < kSeriesTerms; ++j) {
-      s2 += term / (j + 2);
-      s3 += term / (j + 3);
-      term *= -x / (j + 1);
-    }
-    p2 = x * x * s2;
-    p3 = 0.5 * x * x * x * s3;
+    p2 = x * x * horner(kP2Series, x);
+    p3 = 0.5 * x * x * x * horner(kP3Series, x);
   } else {
     const double e2 = decay * decay;
     p2 = 1.0 - e2 * (1.0 + x);
