@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "rotorftc 0.1.0");
   rotorftc::app::Runner run;
   rotorftc::app::add_replay_command(app, run);
+  rotorftc::app::add_run_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

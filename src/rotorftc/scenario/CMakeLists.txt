@@ -1,0 +1,2 @@
+rotorftc_module(NAME scenario SOURCES scenario.cpp keys.cpp metrics.cpp runner.cpp
+  DEPS rotorftc::io rotorftc::control)
