@@ -423,7 +423,7 @@ TEST(WindModel, MatchesAnIndependentReferenceImplementation) {
   const LowAltitude f = low_altitude(10.0, wp.dryden.w20_mps);
   const double tau_u = f.L_u_m / 10.0, tau_w = f.L_w_m / 10.0;
   WindModel model(wp, kSeed);
-  math::Rng rng(math::derive_seed(kSeed, static_cast<std::uint64_t>(math::Stream::kTurbulence)));
+  math::Rng rng(kSeed);  // the model's seed is its stream seed
   double zu = rng.normal();
   ReferencePair v, w;
   v.init(tau_u, rng);

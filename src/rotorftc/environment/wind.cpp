@@ -181,7 +181,7 @@ WindModel::WindModel(const WindParams& params, std::uint64_t seed) : params_(par
 }
 
 void WindModel::reset(std::uint64_t seed) {
-  rng_.reseed(math::derive_seed(seed, static_cast<std::uint64_t>(math::Stream::kTurbulence)));
+  rng_.reseed(seed);  // a stream seed: the caller derives it (Stream::kTurbulence)
   turbulence_W_.setZero();
   state_u_ = 0.0;
   state_v_[0] = state_v_[1] = 0.0;

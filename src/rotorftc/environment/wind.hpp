@@ -50,7 +50,8 @@ DrydenPairStep dryden_pair_step(double h);
 
 class WindModel {
  public:
-  /// seed is a master seed: the turbulence draws from derive_seed(seed, Stream::kTurbulence).
+  /// seed seeds the turbulence's own Rng as given: callers derive it, e.g.
+  /// derive_seed(master, Stream::kTurbulence). Five normal() per update (docs/environment.md).
   /// Throws std::invalid_argument if params.validate() does.
   WindModel(const WindParams& params, std::uint64_t seed);
 
