@@ -1,0 +1,173 @@
+#include "rotorftc/control/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "rotorftc/control/detail/require.hpp"
+#include "rotorftc/math/rotation.hpp"
+
+namespace rotorftc::control {
+namespace {
+
+// Quintic smoothstep s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 and its first two derivatives.
+struct Smoothstep {
+  double s, ds, dds;
+};
+Smoothstep smoothstep(double tau) {
+  if (tau <= 0.0) return {0.0, 0.0, 0.0};
+  if (tau >= 1.0) return {1.0, 0.0, 0.0};
+  const double t2 = tau * tau, t3 = t2 * tau;
+  return {t3 * (10.0 - 15.0 * tau + 6.0 * t2), 30.0 * t2 * (1.0 - 2.0 * tau + t2),
+          60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2)};
+}
+
+// Phase of a rate that ramps with the smoothstep from 0 to 1 over T and holds 1 after:
+// returns [integral, value, derivative] of the normalised rate at time t >= 0.
+struct RampedPhase {
+  double phase_s, rate, rate_dot_1ps;
+};
+RampedPhase ramped_phase(double t, double T) {
+  if (t <= 0.0) return {0.0, 0.0, 0.0};
+  if (T <= 0.0) return {t, 1.0, 0.0};
+  if (t >= T) return {0.5 * T + (t - T), 1.0, 0.0};
+  const double tau = t / T, t2 = tau * tau;
+  // Integral of s over [0, tau] is 2.5 tau^4 - 3 tau^5 + tau^6.
+  const double integral = T * t2 * t2 * (2.5 - 3.0 * tau + t2);
+  const Smoothstep s = smoothstep(tau);
+  return {integral, s.s, s.ds / T};
+}
+
+}  // namespace
+
+void HelixParams::validate() const {
+  for (int i = 0; i < 3; ++i)
+    detail::require(std::abs(centre_W_m[i]) < 1e6, "helix.centre_W_m", centre_W_m[i],
+                    "finite coordinates below 1e6 m");
+  detail::require(radius_m >= 0 && radius_m < 1e5, "helix.radius_m", radius_m,
+                  "a radius in [0, 1e5) m");
+  detail::require(std::abs(angular_rate_radps) < 100, "helix.angular_rate_radps",
+                  angular_rate_radps, "a finite rate below 100 rad/s in magnitude");
+  detail::require(std::abs(climb_rate_mps) < 100, "helix.climb_rate_mps", climb_rate_mps,
+                  "a finite climb rate below 100 m/s in magnitude");
+  detail::require(std::abs(start_angle_rad) < 1e3, "helix.start_angle_rad", start_angle_rad,
+                  "a finite angle (rad)");
+  detail::require(t_start_s >= 0, "helix.t_start_s", t_start_s, "a finite time >= 0 s");
+  detail::require(ramp_s >= 0 && ramp_s < 1e4, "helix.ramp_s", ramp_s,
+                  "a finite duration in [0, 1e4) s");
+  detail::require(std::abs(yaw_rad) < 1e3, "helix.yaw_rad", yaw_rad, "a finite angle (rad)");
+}
+
+HelixTrajectory::HelixTrajectory(const HelixParams& params) : params_(params) {
+  params_.validate();
+}
+
+Vec3 HelixTrajectory::start_point_W_m() const {
+  const HelixParams& P = params_;
+  return P.centre_W_m +
+         P.radius_m * Vec3(std::cos(P.start_angle_rad), std::sin(P.start_angle_rad), 0.0);
+}
+
+TrajectoryPoint HelixTrajectory::evaluate(double t_s) const {
+  const HelixParams& P = params_;
+  const RampedPhase ph = ramped_phase(t_s - P.t_start_s, P.ramp_s);
+  const double w = P.angular_rate_radps;
+  const double angle = P.start_angle_rad + w * ph.phase_s;
+  const double rate = w * ph.rate, rate_dot = w * ph.rate_dot_1ps;
+  const double c = std::cos(angle), s = std::sin(angle), r = P.radius_m;
+  TrajectoryPoint out;
+  out.p_W_m = P.centre_W_m + Vec3(r * c, r * s, -P.climb_rate_mps * ph.phase_s);
+  out.v_W_mps = Vec3(-r * s * rate, r * c * rate, -P.climb_rate_mps * ph.rate);
+  out.a_W_mps2 = Vec3(-r * (c * rate * rate + s * rate_dot), r * (-s * rate * rate + c * rate_dot),
+                      -P.climb_rate_mps * ph.rate_dot_1ps);
+  if (P.yaw_mode == YawMode::kTangent) {
+    // Direction of travel of angle -> [cos, sin]: angle + pi/2 for w > 0, angle - pi/2 for w < 0.
+    const double side = w >= 0.0 ? 0.5 * kPi : -0.5 * kPi;
+    out.yaw_rad = math::wrap_pi(angle + side + P.yaw_rad);
+    out.yaw_rate_radps = rate;
+  } else {
+    out.yaw_rad = math::wrap_pi(P.yaw_rad);
+    out.yaw_rate_radps = 0.0;
+  }
+  return out;
+}
+
+void HoverParams::validate() const {
+  for (int i = 0; i < 3; ++i)
+    detail::require(std::abs(p_W_m[i]) < 1e6, "hover.p_W_m", p_W_m[i],
+                    "finite coordinates below 1e6 m");
+  detail::require(std::abs(yaw_rad) < 1e3, "hover.yaw_rad", yaw_rad, "a finite angle (rad)");
+}
+
+HoverTrajectory::HoverTrajectory(const HoverParams& params) {
+  params.validate();
+  point_.p_W_m = params.p_W_m;
+  point_.yaw_rad = math::wrap_pi(params.yaw_rad);
+}
+
+TrajectoryPoint HoverTrajectory::evaluate(double /*t_s*/) const { return point_; }
+
+void WaypointParams::validate() const {
+  detail::require(!waypoints.empty(), "waypoints.size", static_cast<double>(waypoints.size()),
+                  "at least one waypoint");
+  for (const Waypoint& w : waypoints) {
+    for (int i = 0; i < 3; ++i)
+      detail::require(std::abs(w.p_W_m[i]) < 1e6, "waypoints.p_W_m", w.p_W_m[i],
+                      "finite coordinates below 1e6 m");
+    detail::require(std::abs(w.yaw_rad) < 1e3, "waypoints.yaw_rad", w.yaw_rad,
+                    "a finite angle (rad)");
+  }
+  detail::require(cruise_speed_mps > 0 && cruise_speed_mps < 100, "waypoints.cruise_speed_mps",
+                  cruise_speed_mps, "a speed in (0, 100) m/s");
+  detail::require(yaw_rate_max_radps > 0 && yaw_rate_max_radps < 100,
+                  "waypoints.yaw_rate_max_radps", yaw_rate_max_radps,
+                  "a rate in (0, 100) rad/s");
+  detail::require(min_segment_s > 0 && min_segment_s < 1e4, "waypoints.min_segment_s",
+                  min_segment_s, "a duration in (0, 1e4) s");
+  detail::require(t_start_s >= 0, "waypoints.t_start_s", t_start_s, "a finite time >= 0 s");
+}
+
+WaypointTrajectory::WaypointTrajectory(const WaypointParams& params)
+    : waypoints_(params.waypoints), t_start_s_(params.t_start_s) {
+  params.validate();
+  constexpr double kPeakOfSmoothstepSlope = 1.875;  // max of s'(tau) = 30 tau^2 (1 - tau)^2
+  double t = t_start_s_;
+  for (std::size_t i = 0; i + 1 < waypoints_.size(); ++i) {
+    const double d = (waypoints_[i + 1].p_W_m - waypoints_[i].p_W_m).norm();
+    const double dpsi = math::wrap_pi(waypoints_[i + 1].yaw_rad - waypoints_[i].yaw_rad);
+    const double T = std::max({kPeakOfSmoothstepSlope * d / params.cruise_speed_mps,
+                               kPeakOfSmoothstepSlope * std::abs(dpsi) / params.yaw_rate_max_radps,
+                               params.min_segment_s});
+    t += T;
+    segment_end_s_.push_back(t);
+    yaw_delta_rad_.push_back(dpsi);
+  }
+}
+
+TrajectoryPoint WaypointTrajectory::evaluate(double t_s) const {
+  TrajectoryPoint out;
+  if (segment_end_s_.empty() || t_s <= t_start_s_) {
+    out.p_W_m = waypoints_.front().p_W_m;
+    out.yaw_rad = math::wrap_pi(waypoints_.front().yaw_rad);
+    return out;
+  }
+  if (t_s >= segment_end_s_.back()) {
+    out.p_W_m = waypoints_.back().p_W_m;
+    out.yaw_rad = math::wrap_pi(waypoints_.back().yaw_rad);
+    return out;
+  }
+  const auto it = std::upper_bound(segment_end_s_.begin(), segment_end_s_.end(), t_s);
+  const std::size_t i = static_cast<std::size_t>(it - segment_end_s_.begin());
+  const double t0 = i == 0 ? t_start_s_ : segment_end_s_[i - 1];
+  const double T = segment_end_s_[i] - t0;
+  const Smoothstep s = smoothstep((t_s - t0) / T);
+  const Vec3 d = waypoints_[i + 1].p_W_m - waypoints_[i].p_W_m;
+  out.p_W_m = waypoints_[i].p_W_m + s.s * d;
+  out.v_W_mps = (s.ds / T) * d;
+  out.a_W_mps2 = (s.dds / (T * T)) * d;
+  out.yaw_rad = math::wrap_pi(waypoints_[i].yaw_rad + s.s * yaw_delta_rad_[i]);
+  out.yaw_rate_radps = (s.ds / T) * yaw_delta_rad_[i];
+  return out;
+}
+
+}  // namespace rotorftc::control
