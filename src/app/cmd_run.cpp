@@ -1,12 +1,10 @@
-// rotorftc run: one closed-loop flight of a scenario.
-#include <chrono>
-#include <cmath>
+// rotorftc run: one closed-loop flight of a scenario; rotorftc plot: redraw a run's figures.
 #include <cstdio>
-#include <filesystem>
 
 #include "commands.hpp"
+#include "rotorftc/io/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
-#include "rotorftc/scenario/runner.hpp"
+#include "run_dir.hpp"
 
 namespace rotorftc::app {
 namespace {
@@ -19,45 +17,52 @@ struct RunCliOptions {
   bool no_plot = false;
 };
 
+int print_plot_messages(const std::vector<std::string>& msgs) {
+  for (const auto& m : msgs) std::fprintf(stderr, "rotorftc: figures: %s\n", m.c_str());
+  return msgs.empty() ? 0 : 1;
+}
+
 int run_run(const RunCliOptions& o) {
   const scenario::Scenario s =
       o.scenario.empty() ? scenario::default_scenario(o.sets) : scenario::load_scenario(o.scenario, o.sets);
   io::prepare_output_dir(o.out, o.force);
-  const std::filesystem::path dir(o.out);
-  io::write_text_file_atomic((dir / "scenario.yaml").string(), scenario::to_yaml(s));
-  scenario::RunOptions ro;
-  if (s.log_rate_hz > 0) ro.log_path = (dir / "log.csv").string();
-  const auto t0 = std::chrono::steady_clock::now();
-  const scenario::RunOutput r = scenario::run_scenario(s, ro);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const model::QuadrotorPlant plant(s.vehicle);
-  io::write_text_file_atomic((dir / "metrics.json").string(),
-                             scenario::metrics_json(r.metrics, s.name, plant.mixer()));
-  const auto& m = r.metrics;
-  std::printf("%s: %s at t = %.2f s; position RMSE %.4f m", s.name.c_str(), m.status.c_str(),
-              m.status_time_s, m.position_rmse_m);
-  if (m.fault_onset_s >= 0) std::printf(", after fault %.4f m", m.position_rmse_after_fault_m);
-  std::printf("; rotor max [%.0f %.0f %.0f %.0f] rpm; %.2f s wall\n", m.rotor_speed_max_rpm[0],
-              m.rotor_speed_max_rpm[1], m.rotor_speed_max_rpm[2], m.rotor_speed_max_rpm[3], wall);
-  if (!o.no_plot) plot_run_dir(o.out);
+  const RunDirResult r = run_into_dir(s, o.out, !o.no_plot);
+  std::printf("%s (%.2f s wall)\n", describe_run(s.name, r.output.metrics).c_str(), r.wall_s);
+  print_plot_messages(r.plot_messages);
   std::printf("wrote %s\n", o.out.c_str());
-  if (r.result.status != sim::Status::kCompleted)
-    std::fprintf(stderr, "rotorftc: the flight stopped early (%s): %s\n", m.status.c_str(),
-                 r.result.message.c_str());
-  return r.result.status == sim::Status::kCompleted ? 0 : 1;
+  if (r.output.result.status != sim::Status::kCompleted)
+    std::fprintf(stderr, "rotorftc: the flight stopped early (%s at t = %.3f s): %s; its log is kept\n",
+                 r.output.metrics.status.c_str(), r.output.result.end_time_s, r.output.result.message.c_str());
+  return r.output.result.status == sim::Status::kCompleted ? 0 : 1;
 }
 
 }  // namespace
 
 void add_run_command(CLI::App& app, Runner& run) {
   auto o = std::make_shared<RunCliOptions>();
-  CLI::App* c = app.add_subcommand("run", "Fly one scenario closed loop; writes log.csv, metrics.json, scenario.yaml, figures");
+  CLI::App* c = app.add_subcommand(
+      "run", "Fly one scenario closed loop; writes log.csv, metrics.json, scenario.yaml, figures/");
   c->add_option("scenario", o->scenario, "scenario YAML file (omit for the built-in defaults)");
   c->add_option("--set", o->sets, "override a scenario key: key.path=value (repeatable)");
   c->add_option("--out", o->out, "output directory")->required();
   c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
   c->add_flag("--no-plot", o->no_plot, "do not draw figures");
   c->callback([o, &run]() { run = [o]() { return run_run(*o); }; });
+
+  auto dir = std::make_shared<std::string>();
+  CLI::App* p = app.add_subcommand("plot", "Redraw the figures of a run directory from its log.csv");
+  p->add_option("dir", *dir, "run directory (holds log.csv and metrics.json)")->required();
+  p->callback([dir, &run]() {
+    run = [dir]() {
+      try {
+        const int rc = print_plot_messages(plot_run_dir(*dir));
+        if (rc == 0) std::printf("wrote %s/figures\n", dir->c_str());
+        return rc;
+      } catch (const std::runtime_error& e) {
+        throw io::InputError(e.what());
+      }
+    };
+  });
 }
 
 }  // namespace rotorftc::app

@@ -10,8 +10,6 @@ namespace rotorftc::app {
 using Runner = std::function<int()>;
 void add_replay_command(CLI::App& app, Runner& run);
 void add_run_command(CLI::App& app, Runner& run);
-
-/// Draws the figures of a run directory (prints how to install gnuplot when it is missing).
-void plot_run_dir(const std::string& dir);
+void add_paper_command(CLI::App& app, Runner& run);
 
 }  // namespace rotorftc::app

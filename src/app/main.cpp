@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   rotorftc::app::Runner run;
   rotorftc::app::add_replay_command(app, run);
   rotorftc::app::add_run_command(app, run);
+  rotorftc::app::add_paper_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -103,7 +103,7 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
 
   using math::Stream;
   environment::WindModel wind(s.wind, math::derive_seed(s.seed, static_cast<std::uint64_t>(Stream::kTurbulence)));
-  sensors::Imu imu(s.imu, math::derive_seed(s.seed, static_cast<std::uint64_t>(Stream::kGyro)));
+  sensors::Imu imu(s.imu, s.seed);  // derives its gyro and accelerometer streams itself
 
   const auto traj = make_trajectory(s);
   const control::TrajectoryPoint start = traj->evaluate(0.0);

@@ -31,6 +31,15 @@ struct MetricsSpec {
   double settle_time_s = 0.0;     // position RMSE ignores the first settle_time_s
 };
 
+/// Gyro 1e-3 rad/s/sqrt(Hz), accelerometer 2e-2 m/s^2/sqrt(Hz): MEMS datasheet noise (ICM-20602,
+/// BMI088) times a motor-vibration factor of about 5-20 (docs/environment.md).
+inline sensors::ImuParams default_imu() {
+  sensors::ImuParams p;
+  p.gyro_noise_density_radps_rthz = 1e-3;
+  p.accel_noise_density_mps2_rthz = 2e-2;
+  return p;
+}
+
 struct Scenario {
   std::string name = "unnamed";
   std::string description;
@@ -48,7 +57,7 @@ struct Scenario {
   Vec3 initial_offset_m = Vec3::Zero();   // initial position minus the trajectory's start
   std::vector<model::FaultEvent> faults;
   environment::WindParams wind;
-  sensors::ImuParams imu;
+  sensors::ImuParams imu = default_imu();  // realistic MEMS noise with vibration (docs/environment.md)
   bool measured_rotor_speed = false;      // controller sees the rotor speeds (ESC telemetry)
   double log_rate_hz = 100.0;             // 0 = no log
   MetricsSpec metrics;
