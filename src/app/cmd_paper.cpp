@@ -2,6 +2,7 @@
 // scenarios/paper/, calm and in Dryden turbulence, with INDI + MRAC and with INDI alone, in
 // parallel; per-run directories, comparison figures across fault levels, a summary table.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,32 @@ struct Job {
 int fault_order(const std::string& stem) {
   const auto d = stem.find_first_of("0123456789");
   return d == std::string::npos ? 0 : std::stoi(stem.substr(d));
+}
+
+/// Fixed-point text with `digits` decimals; "-" for absent (negative or non-finite) values.
+std::string num(double v, int digits) {
+  if (!std::isfinite(v) || v < 0) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+std::string key_table(const std::vector<Job>& jobs, const std::vector<RunDirResult>& results) {
+  std::ostringstream os;
+  os << "| run | status | position RMSE (m) | RMSE after fault (m) | max error after fault (m) | "
+        "rotor 1 max (rpm) | rotor 1 saturated (%) | recovery (s) | attitude RMSE (rad) |\n"
+     << "|:---|:---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const scenario::Metrics& m = results[i].output.metrics;
+    std::string status = m.status;
+    if (m.status != "completed") status += " at " + num(m.status_time_s, 1) + " s";
+    os << "| " << jobs[i].name << " | " << status << " | " << num(m.position_rmse_m, 4) << " | "
+       << num(m.position_rmse_after_fault_m, 4) << " | " << num(m.max_position_error_after_fault_m, 3)
+       << " | " << num(m.rotor_speed_max_rpm[0], 0) << " | "
+       << num(100.0 * m.rotor_saturation_fraction[0], 1) << " | " << num(m.recovery_time_s, 2) << " | "
+       << num(m.attitude_rmse_rad, 4) << " |\n";
+  }
+  return os.str();
 }
 
 int run_paper(const PaperOptions& o) {
@@ -128,8 +155,18 @@ int run_paper(const PaperOptions& o) {
     }
   }
 
-  std::ifstream md(out / "summary.md");
-  std::printf("\n%s\n", std::string(std::istreambuf_iterator<char>(md), {}).c_str());
+  // summary.md: the key figures first (also printed), then every metric.
+  const std::string table = key_table(jobs, results);
+  std::string full;
+  {
+    std::ifstream md(out / "summary.md");
+    full.assign(std::istreambuf_iterator<char>(md), {});
+  }
+  io::write_text_file_atomic((out / "summary.md").string(),
+                             "# rotorftc paper: summary\n\nKey figures (all metrics below and in summary.csv; "
+                             "RMSE after the fault runs from the onset to the end; '-' = no fault or not recovered):\n\n" +
+                                 table + "\n## All metrics\n\n" + full);
+  std::printf("\n%s\n", table.c_str());
   std::printf("wrote %s (runs/, comparison/, summary.md, summary.csv)\n", o.out.c_str());
   std::size_t failed = 0;
   for (const auto& r : results) failed += r.output.result.status != sim::Status::kCompleted;

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "rotorftc/io/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
+#include "rotorftc/scenario/reference.hpp"
 #include "run_dir.hpp"
 
 namespace rotorftc::app {
@@ -48,6 +49,14 @@ void add_run_command(CLI::App& app, Runner& run) {
   c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
   c->add_flag("--no-plot", o->no_plot, "do not draw figures");
   c->callback([o, &run]() { run = [o]() { return run_run(*o); }; });
+
+  CLI::App* k = app.add_subcommand("keys", "Print every scenario key with its unit, default and range (Markdown)");
+  k->callback([&run]() {
+    run = []() {
+      std::fputs(scenario::key_reference_markdown().c_str(), stdout);
+      return 0;
+    };
+  });
 
   auto dir = std::make_shared<std::string>();
   CLI::App* p = app.add_subcommand("plot", "Redraw the figures of a run directory from its log.csv");

@@ -207,7 +207,7 @@ std::vector<KeySpec> build_keys() {
   b.string("description", "free text", [](Scenario& s) -> std::string& { return s.description; });
   b.string("vehicle", "vehicle file, relative to the scenario file; empty = built-in S500",
            [](Scenario& s) -> std::string& { return s.vehicle_file; });
-  b.integer("seed", "", 0, 9.007199254740992e15, "master seed of turbulence and sensor noise",
+  b.integer("seed", "", 0, 1e15, "master seed of turbulence and sensor noise",
             [](Scenario& s, int, long v) { s.seed = static_cast<std::uint64_t>(v); },
             [](const Scenario& s, int) { return static_cast<long>(s.seed); });
   b.number("duration_s", "s", 0, 1e6, "flight duration", ACC(s.duration_s), true);
@@ -387,10 +387,15 @@ std::vector<KeySpec> build_keys() {
   C.number("controller.mrac.projection_tolerance", "", 0, 1e3, "epsilon of Eq. 24",
            ACC(s.controller.mrac.projection_tolerance), true);
   C.enumeration<control::AllocationMode>("controller.allocation.mode",
-                                         "clamp (the paper) or give up yaw first when rotors saturate",
+                                         "what gives way when the rotors saturate: clamp each rotor (the paper), "
+                                         "thrust last, or yaw last",
                                          {{"clamp", control::AllocationMode::kClamp},
+                                          {"thrust_last", control::AllocationMode::kThrustLast},
                                           {"yaw_last", control::AllocationMode::kYawLast}},
                                          ACC(s.controller.allocation.mode));
+  C.number("controller.allocation.yaw_error_budget_rad", "rad", 0, 3.2,
+           "yaw_last: yaw error at which yaw takes full priority again",
+           ACC(s.controller.allocation.yaw_error_budget_rad), true);
   C.boolean("controller.thrust_limit_from_allocation",
             "the thrust that fits with the last moments limits the next step's thrust",
             ACC(s.controller.thrust_limit_from_allocation));
@@ -414,10 +419,10 @@ std::string KeySpec::type_text() const {
 std::string KeySpec::range_text() const {
   if (type == KeyType::kEnum) {
     std::string s;
-    for (const auto& c : choices) s += (s.empty() ? "" : " | ") + c;
+    for (const auto& c : choices) s += (s.empty() ? "" : ", ") + c;
     return s;
   }
-  if (type == KeyType::kBool) return "true | false";
+  if (type == KeyType::kBool) return "true, false";
   if (type == KeyType::kString) return "";
   return std::string(lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + (hi_open ? ")" : "]");
 }

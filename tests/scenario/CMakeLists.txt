@@ -1,0 +1,2 @@
+rotorftc_test(NAME scenario_test SOURCES scenario_test.cpp DEPS rotorftc::scenario LABELS unit)
+rotorftc_test(NAME paper_results_test SOURCES paper_results_test.cpp DEPS rotorftc::scenario LABELS slow)

@@ -1,0 +1,201 @@
+// Scenario files, --set overrides, the key registry and its documentation.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "rotorftc/io/error.hpp"
+#include "rotorftc/io/vehicle_file.hpp"
+#include "rotorftc/scenario/keys.hpp"
+#include "rotorftc/scenario/reference.hpp"
+#include "rotorftc/scenario/runner.hpp"
+
+namespace rotorftc::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kRoot = ROTORFTC_SOURCE_DIR;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class TempFile {
+ public:
+  TempFile(const std::string& name, const std::string& text)
+      : path_(fs::temp_directory_path() / ("rotorftc_scn_" + std::to_string(::getpid()) + "_" + name)) {
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() { fs::remove(path_); }
+  std::string str() const { return path_.string(); }
+
+ private:
+  fs::path path_;
+};
+
+// Expects an InputError whose message contains every fragment.
+template <class F>
+void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
+  try {
+    f();
+    FAIL() << "no error";
+  } catch (const io::InputError& e) {
+    for (const auto& s : fragments) EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioDocs, KeyTableMatchesTheParser) {
+  const std::string doc = read(kRoot + "/docs/scenarios.md");
+  const auto b = doc.find("<!-- keys:begin -->\n");
+  const auto e = doc.find("<!-- keys:end -->");
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  const std::string table = doc.substr(b + 20, e - b - 20);
+  EXPECT_EQ(table, key_reference_markdown())
+      << "docs/scenarios.md is out of date: regenerate the table with `rotorftc keys`";
+}
+
+TEST(ScenarioKeys, EveryKeySetsAndReadsBackItsDefault) {
+  // Applying each key's own default text must leave the scenario as it was.
+  for (const auto& k : scenario_keys()) {
+    Scenario s;
+    s.faults.assign(1, model::FaultEvent{});
+    s.trajectory.waypoints.waypoints.assign(1, control::Waypoint{});
+    const int index = k.is_list_item() ? 0 : -1;
+    const YAML::Node before = k.get(s, index);
+    k.set(s, index, YAML::Load(k.default_text()), Origin{"test", 0});
+    YAML::Emitter a, c;
+    a << YAML::Flow << before;
+    c << YAML::Flow << k.get(s, index);
+    EXPECT_STREQ(a.c_str(), c.c_str()) << k.path;
+  }
+}
+
+TEST(Scenario, BuiltInVehicleEqualsTheVehicleFile) {
+  const model::VehicleParams file = io::load_vehicle_file(kRoot + "/vehicles/s500.yaml");
+  const model::VehicleParams def;
+  EXPECT_NEAR(file.mass_kg, def.mass_kg, 1e-12);
+  EXPECT_NEAR(file.arm_length_m, def.arm_length_m, 1e-12);
+  EXPECT_NEAR(file.thrust_coeff_N_per_rpm2 / def.thrust_coeff_N_per_rpm2, 1.0, 1e-6);
+  EXPECT_NEAR(file.torque_coeff_Nm_per_rpm2 / def.torque_coeff_Nm_per_rpm2, 1.0, 1e-6);
+  EXPECT_LT((file.inertia_kgm2 - def.inertia_kgm2).norm(), 1e-12);
+  EXPECT_NEAR(file.rotor_inertia_kgm2, def.rotor_inertia_kgm2, 1e-12);
+  EXPECT_NEAR(file.motor_bandwidth_radps, def.motor_bandwidth_radps, 1e-12);
+  EXPECT_NEAR(file.rotor_speed_max_rpm, def.rotor_speed_max_rpm, 1e-12);
+  EXPECT_LT((file.drag_translational_Nspm - def.drag_translational_Nspm).norm(), 1e-12);
+  EXPECT_LT((file.drag_rotational_Nms2 - def.drag_rotational_Nms2).norm(), 1e-12);
+}
+
+TEST(Scenario, PaperScenariosLoadWithTheirFaultOnRotor1) {
+  for (const char* f : {"healthy", "fault20", "fault40", "fault50", "fault60"}) {
+    const Scenario s = load_scenario(kRoot + "/scenarios/paper/" + f + ".yaml");
+    EXPECT_EQ(s.name, f);
+    EXPECT_EQ(s.trajectory.type, TrajectoryType::kHelix);
+    EXPECT_DOUBLE_EQ(s.trajectory.helix.radius_m, 2.0);  // inherited from healthy.yaml
+    if (std::string(f) == "healthy") {
+      EXPECT_TRUE(s.faults.empty());
+    } else {
+      ASSERT_EQ(s.faults.size(), 1u);
+      EXPECT_EQ(s.faults[0].rotor, 0);
+      EXPECT_NEAR(s.faults[0].loss, std::stod(std::string(f).substr(5)) / 100.0, 1e-12);
+    }
+  }
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineAndANearMiss) {
+  TempFile f("typo.yaml", "name: x\ncontroller:\n  mrac:\n    gama_theta: 3\n");
+  expect_input_error([&] { load_scenario(f.str()); },
+                     {f.str() + ":4", "unknown key 'controller.mrac.gama_theta'",
+                      "did you mean 'controller.mrac.gamma_theta'"});
+  TempFile g("top.yaml", "colour: red\n");
+  expect_input_error([&] { load_scenario(g.str()); }, {g.str() + ":1", "unknown key 'colour'"});
+}
+
+TEST(Scenario, WrongTypesAndRangesNameKeyValueAndRange) {
+  TempFile a("type.yaml", "duration_s: long\n");
+  expect_input_error([&] { load_scenario(a.str()); }, {a.str() + ":1", "duration_s = 'long'", "(0, 1000000]"});
+  TempFile b("range.yaml", "faults:\n  - rotor: 5\n");
+  expect_input_error([&] { load_scenario(b.str()); }, {b.str() + ":2", "faults[].rotor = '5'", "[1, 4]"});
+  TempFile c("loss.yaml", "faults:\n  - {rotor: 1, loss: 1.5}\n");
+  expect_input_error([&] { load_scenario(c.str()); }, {"faults[].loss = '1.5'", "[0, 1]"});
+  TempFile d("enum.yaml", "trajectory:\n  type: circle\n");
+  expect_input_error([&] { load_scenario(d.str()); }, {d.str() + ":2", "'circle'", "helix, hover, waypoints"});
+  TempFile e("vec.yaml", "wind:\n  mean_mps: [1, 2]\n");
+  expect_input_error([&] { load_scenario(e.str()); }, {e.str() + ":2", "wind.mean_mps", "3 numbers"});
+  TempFile g("bool.yaml", "controller:\n  mrac:\n    enabled: maybe\n");
+  expect_input_error([&] { load_scenario(g.str()); }, {g.str() + ":3", "true or false"});
+}
+
+TEST(Scenario, CrossFieldChecksRunAfterEverythingIsApplied) {
+  expect_input_error([] { default_scenario({"controller.rate_hz=300"}); },
+                     {"controller.rate_hz", "whole number of physics steps"});
+  expect_input_error([] { default_scenario({"trajectory.type=waypoints"}); },
+                     {"trajectory.waypoints.points", "at least one waypoint"});
+}
+
+TEST(Scenario, SetOverridesAnyKeyWithTheSameChecks) {
+  const Scenario s = default_scenario({"duration_s=400", "log.rate_hz=0", "faults.0.loss=0.3",
+                                       "faults.0.rotor=2", "wind.mean_mps=[2, 0, 0]"});
+  EXPECT_DOUBLE_EQ(s.duration_s, 400.0);
+  EXPECT_DOUBLE_EQ(s.log_rate_hz, 0.0);
+  ASSERT_EQ(s.faults.size(), 1u);
+  EXPECT_EQ(s.faults[0].rotor, 1);
+  EXPECT_DOUBLE_EQ(s.faults[0].loss, 0.3);
+  EXPECT_DOUBLE_EQ(s.wind.mean_W_mps.x(), 2.0);
+  expect_input_error([] { default_scenario({"faults.3.loss=0.3"}); }, {"faults.3.loss", "does not exist"});
+  expect_input_error([] { default_scenario({"nosuch=1"}); }, {"unknown key 'nosuch'"});
+  expect_input_error([] { default_scenario({"duration_s=-1"}); }, {"--set duration_s=-1", "duration_s = '-1'"});
+  expect_input_error([] { default_scenario({"duration_s"}); }, {"key.path=value"});
+}
+
+TEST(Scenario, ResolvedYamlRepeatsTheScenarioExactly) {
+  const Scenario s = load_scenario(kRoot + "/scenarios/paper/fault40.yaml", {"seed=77", "wind.dryden.enabled=true"});
+  const std::string text = to_yaml(s);
+  TempFile f("resolved.yaml", text);
+  const Scenario again = load_scenario(f.str());
+  EXPECT_EQ(to_yaml(again), text);
+  EXPECT_EQ(again.seed, 77u);
+  EXPECT_TRUE(again.wind.dryden.enabled);
+}
+
+Scenario short_noisy_flight(std::uint64_t seed) {
+  return default_scenario({"duration_s=3", "log.rate_hz=0", "wind.dryden.enabled=true",
+                           "seed=" + std::to_string(seed), "faults.0.loss=0.3", "faults.0.t_start_s=1"});
+}
+
+TEST(Scenario, SameSeedSameNumbersAndAnotherSeedOthers) {
+  const Metrics a = run_scenario(short_noisy_flight(3)).metrics;
+  const Metrics b = run_scenario(short_noisy_flight(3)).metrics;
+  const Metrics c = run_scenario(short_noisy_flight(4)).metrics;
+  EXPECT_EQ(a.position_rmse_m, b.position_rmse_m);
+  EXPECT_EQ(a.rotor_speed_max_rpm, b.rotor_speed_max_rpm);
+  EXPECT_NE(a.position_rmse_m, c.position_rmse_m);
+}
+
+TEST(Scenario, RunsInParallelThreadsGiveTheSerialNumbers) {
+  const Metrics serial = run_scenario(short_noisy_flight(9)).metrics;
+  Metrics t1, t2;
+  std::thread a([&] { t1 = run_scenario(short_noisy_flight(9)).metrics; });
+  std::thread b([&] { t2 = run_scenario(short_noisy_flight(9)).metrics; });
+  a.join();
+  b.join();
+  EXPECT_EQ(t1.position_rmse_m, serial.position_rmse_m);
+  EXPECT_EQ(t2.position_rmse_m, serial.position_rmse_m);
+}
+
+TEST(Scenario, ModelErrorChangesThePlantNotTheController) {
+  // A heavier plant than the model: hover needs more thrust, so the rotors spin faster.
+  const Metrics nominal = run_scenario(default_scenario({"duration_s=5", "log.rate_hz=0", "trajectory.type=hover"})).metrics;
+  const Metrics heavy = run_scenario(default_scenario({"duration_s=5", "log.rate_hz=0", "trajectory.type=hover",
+                                                       "uncertainty.mass_scale=1.2"})).metrics;
+  // sqrt(1.2) more speed for 1.2 times the weight.
+  EXPECT_NEAR(heavy.rotor_speed_mean_rpm[0] / nominal.rotor_speed_mean_rpm[0], std::sqrt(1.2), 0.01);
+}
+
+}  // namespace
+}  // namespace rotorftc::scenario
