@@ -29,7 +29,7 @@ struct HarnessConfig {
 };
 
 struct HarnessResult {
-  bool diverged = false;
+  bool diverged = false;           // attitude lost or state non-finite (run stopped)
   double t_end_s = 0.0;
   double rmse_total_m = 0.0;        // whole flight
   double rmse_before_fault_m = 0.0;
@@ -42,6 +42,7 @@ struct HarnessResult {
   Vec3 max_euler_error_settled_rad = Vec3::Zero();  // |euler_cmd - euler| after fault + settle
   Vec3 rms_euler_error_settled_rad = Vec3::Zero();
   double max_yaw_deviation_settled_rad = 0.0;  // |psi - psi_ref| after fault + settle
+  double max_tilt_rad = 0.0;                   // whole flight
   Vec3 final_omega_hat = Vec3::Ones();
   Vec3 final_sigma_hat = Vec3::Zero();
   Vec3 final_theta_hat = Vec3::Zero();
@@ -51,11 +52,14 @@ struct HarnessResult {
 using StepObserver =
     std::function<void(double, const model::PlantState&, const ControllerStatus&)>;
 
+/// Flies `traj` with the plant `vehicle`; the controller uses `ctrl_vehicle` as its model
+/// (the plant's parameters when not given).
 inline HarnessResult run_closed_loop(const model::VehicleParams& vehicle,
                                      const ControllerParams& ctrl_params, const Trajectory& traj,
-                                     const HarnessConfig& cfg, const StepObserver& observer = {}) {
+                                     const HarnessConfig& cfg, const StepObserver& observer = {},
+                                     const model::VehicleParams* ctrl_vehicle = nullptr) {
   const model::QuadrotorPlant plant(vehicle);
-  CascadeController ctrl(vehicle, ctrl_params);
+  CascadeController ctrl(ctrl_vehicle ? *ctrl_vehicle : vehicle, ctrl_params);
   model::FaultSchedule faults;
   if (cfg.fault_loss > 0.0) {
     model::FaultEvent e;
@@ -106,12 +110,15 @@ inline HarnessResult run_closed_loop(const model::VehicleParams& vehicle,
     if (observer) observer(t, s, st);
 
     // Metrics at the sample instant.
+    // Lost: non-finite state, beyond 1 km, or tilted past 80 degrees (attitude control lost).
     const double e2 = (ref.p_W_m - s.p_W_m).squaredNorm();
-    if (!std::isfinite(e2) || e2 > 2500.0) {
+    const double cos_tilt = std::cos(in.euler_rad[0]) * std::cos(in.euler_rad[1]);
+    if (!std::isfinite(e2) || e2 > 1e6 || cos_tilt < std::cos(80.0 * kPi / 180.0)) {
       res.diverged = true;
       res.t_end_s = t;
       break;
     }
+    res.max_tilt_rad = std::max(res.max_tilt_rad, std::acos(std::clamp(cos_tilt, -1.0, 1.0)));
     se_total += e2;
     ++n_total;
     if (t < cfg.fault_time_s) {

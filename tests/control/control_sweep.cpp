@@ -65,9 +65,12 @@ int main(int argc, char** argv) {
     else if (k == "aw") cp.position.anti_windup = v == "none" ? AntiWindup::kNone : v == "cond" ? AntiWindup::kConditional : AntiWindup::kBackCalculation;
     else if (k == "drag_ff") cp.position.drag_feedforward = d != 0.0;
     else if (k == "trace") trace = v;
-    else if (k == "motor_bw") continue;
+    else if (k == "motor_bw" || k == "inertia_scale") continue;
     else if (k == "ybud") cp.allocation.yaw_error_budget_rad = d;
     else if (k == "tfilt") cp.thrust_available_filter_s = d;
+    else if (k == "om_min") cp.mrac.omega_min = d;
+    else if (k == "om_max") cp.mrac.omega_max = d;
+    else if (k == "filt_wn") cp.indi.filter.natural_freq_radps = d;
     else if (k == "tlim") cp.thrust_limit_from_allocation = d != 0.0;
     else if (k == "hprio") cp.position.horizontal_priority_accel_mps2 = d;
     else {
@@ -80,10 +83,16 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a.rfind("motor_bw=", 0) == 0) vehicle.motor_bandwidth_radps = std::atof(a.c_str() + 9);
   }
+  // Controller's model of the vehicle: inertia scaled by inertia_scale (model mismatch).
+  model::VehicleParams ctrl_vehicle = vehicle;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("inertia_scale=", 0) == 0) ctrl_vehicle.inertia_kgm2 *= std::atof(a.c_str() + 14);
+  }
   const HelixTrajectory traj(hp);
-  std::printf("%5s %8s %8s %8s %8s %7s %7s %7s %7s %7s %6s %6s %6s %6s %6s\n", "loss", "rmse", "before",
+  std::printf("%5s %8s %8s %8s %8s %7s %7s %7s %7s %7s %6s %6s %6s %6s %6s %6s\n", "loss", "rmse", "before",
               "after", "maxerr", "w1_rpm", "w2_rpm", "w1max", "atmax", "yawdev", "rollE", "pitchE",
-              "yawE", "om_r", "om_y");
+              "yawE", "om_r", "om_y", "tilt");
   for (double loss : losses) {
     cfg.fault_loss = loss;
     std::ofstream out;
@@ -101,17 +110,17 @@ int main(int argc, char** argv) {
         out << ',' << st.position_integral_mps2[2] << '\n';
       };
     }
-    const testing::HarnessResult r = testing::run_closed_loop(vehicle, cp, traj, cfg, obs);
+    const testing::HarnessResult r = testing::run_closed_loop(vehicle, cp, traj, cfg, obs, &ctrl_vehicle);
     if (r.diverged) {
       std::printf("%5.2f diverged at t = %.2f s\n", loss, r.t_end_s);
       continue;
     }
-    std::printf("%5.2f %8.4f %8.4f %8.4f %8.4f %7.0f %7.0f %7.0f %7.3f %7.4f %6.3f %6.3f %6.3f %6.3f %6.3f\n",
+    std::printf("%5.2f %8.4f %8.4f %8.4f %8.4f %7.0f %7.0f %7.0f %7.3f %7.4f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f\n",
                 loss, r.rmse_total_m, r.rmse_before_fault_m, r.rmse_after_fault_m,
                 r.max_error_after_fault_m, r.mean_rotor_after_rpm[0], r.mean_rotor_after_rpm[1],
                 r.max_rotor1_after_rpm, r.rotor_cmd_at_max_fraction, r.max_yaw_deviation_settled_rad,
                 r.max_euler_error_settled_rad[0], r.max_euler_error_settled_rad[1],
-                r.max_euler_error_settled_rad[2], r.final_omega_hat[0], r.final_omega_hat[2]);
+                r.max_euler_error_settled_rad[2], r.final_omega_hat[0], r.final_omega_hat[2], r.max_tilt_rad);
   }
   return 0;
 }

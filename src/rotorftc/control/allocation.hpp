@@ -19,7 +19,7 @@ namespace rotorftc::control {
 enum class AllocationMode { kClamp, kThrustLast, kYawLast };
 
 struct AllocationParams {
-  AllocationMode mode = AllocationMode::kClamp;
+  AllocationMode mode = AllocationMode::kThrustLast;
   double yaw_error_budget_rad = 0.15;  // kYawLast: yaw error at which yaw takes full priority
 
   void validate() const;
@@ -51,6 +51,8 @@ class Allocator {
  private:
   AllocationParams params_;
   model::Mixer mixer_;
+  double lo_ = 0.0, hi_ = 0.0;   // Omega^2 bounds (rpm^2)
+  double inv_yaw_budget_ = 1.0;
   AllocationStatus status_;
 };
 

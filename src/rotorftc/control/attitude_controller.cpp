@@ -20,7 +20,7 @@ AttitudeController::AttitudeController(const AttitudeParams& params) : params_(p
 
 Vec3 AttitudeController::update(const Vec3& euler, const Vec3& euler_cmd, const Vec3& ff) {
   Vec3 e = euler_cmd - euler;
-  e[2] = math::wrap_pi(e[2]);
+  if (e[2] > kPi || e[2] <= -kPi) e[2] = math::wrap_pi(e[2]);  // shorter way round
   Vec3 euler_rate = params_.gain_1ps.cwiseProduct(e);
   if (params_.euler_rate_feedforward) euler_rate += ff;
   // Inverse of Eq. 3 at the measured attitude.

@@ -30,11 +30,11 @@ enum class OmegaMode {
 struct MracParams {
   bool enabled = true;  // false: "INDI alone", v = A_m x + k_g R with estimates frozen
   OmegaMode omega_mode = OmegaMode::kScalar;
-  Vec3 reference_poles_radps{16.0, 16.0, 8.0};  // a in A_m = -diag(a)
+  Vec3 reference_poles_radps{30.0, 30.0, 8.0};  // a in A_m = -diag(a)
   Vec3 lyapunov_q{1.0, 1.0, 1.0};               // Q = diag(q)
   double gamma_theta = 50.0;   // adaptation gains (Eq. 23)
-  double gamma_sigma = 500.0;
-  double gamma_omega = 10.0;
+  double gamma_sigma = 200.0;
+  double gamma_omega = 0.0;
   double theta_max_1ps = 5.0;        // |theta_hat| <= theta_max (rad/s^2 per rad/s)
   double sigma_max_radps2 = 50.0;    // |sigma_hat| <= sigma_max
   double omega_min = 0.5;            // omega_L

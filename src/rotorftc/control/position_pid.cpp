@@ -59,6 +59,7 @@ PositionPid::PositionPid(const PositionPidParams& params, const model::VehiclePa
   detail::require(params_.thrust_min_N < thrust_max_N_, "position.thrust_min_N",
                   params_.thrust_min_N, "a thrust below the maximum thrust (Eq. 9)");
   drag_per_mass_ = vehicle.drag_translational_Nspm / vehicle.mass_kg;
+  tan_tilt_max_ = std::tan(params_.tilt_max_rad);
 }
 
 void PositionPid::reset(const Vec3& integral_mps2) {
@@ -84,8 +85,8 @@ PositionSetpoint PositionPid::update(const Vec3& p, const Vec3& v, const Traject
     f.z() = P.min_vertical_accel_mps2;
     thrust_limited = true;
   }
-  const double fh = std::hypot(f.x(), f.y());
-  const double fh_tilt = f.z() * std::tan(P.tilt_max_rad);
+  const double fh = std::sqrt(f.x() * f.x() + f.y() * f.y());
+  const double fh_tilt = f.z() * tan_tilt_max_;
   if (fh > fh_tilt) {
     const double k = fh_tilt / fh;
     f.x() *= k;
@@ -98,7 +99,7 @@ PositionSetpoint PositionPid::update(const Vec3& p, const Vec3& v, const Traject
   if (fn2 > f_max * f_max) {
     thrust_limited = true;
     // Priority: horizontal up to horizontal_priority_accel, then vertical, then the rest.
-    const double h = std::hypot(f.x(), f.y());
+    const double h = std::sqrt(f.x() * f.x() + f.y() * f.y());
     const double h_prio = std::min({h, P.horizontal_priority_accel_mps2, f_max});
     const double z = std::min(f.z(), std::sqrt(f_max * f_max - h_prio * h_prio));
     const double h_new = std::sqrt(std::max(f_max * f_max - z * z, 0.0));
@@ -131,8 +132,12 @@ PositionSetpoint PositionPid::update(const Vec3& p, const Vec3& v, const Traject
   integral_ += dt_s_ * di;
   integral_ = integral_.cwiseMax(-P.integral_limit_mps2).cwiseMin(P.integral_limit_mps2);
 
-  const double spsi = std::sin(ref.yaw_rad), cpsi = std::cos(ref.yaw_rad);
-  const ThrustAttitude ta = invert_thrust_attitude(a_ach, spsi, cpsi, mass_kg_, g_);
+  if (ref.yaw_rad != yaw_cached_rad_) {  // constant heading: no trig per step
+    yaw_cached_rad_ = ref.yaw_rad;
+    sin_yaw_ = std::sin(ref.yaw_rad);
+    cos_yaw_ = std::cos(ref.yaw_rad);
+  }
+  const ThrustAttitude ta = invert_thrust_attitude(a_ach, sin_yaw_, cos_yaw_, mass_kg_, g_);
 
   status_.error_m = e;
   status_.integral_mps2 = integral_;

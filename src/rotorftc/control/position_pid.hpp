@@ -91,9 +91,10 @@ class PositionPid {
 
  private:
   PositionPidParams params_;
-  double dt_s_, mass_kg_, g_, thrust_max_N_;
+  double dt_s_, mass_kg_, g_, thrust_max_N_, tan_tilt_max_;
   Vec3 drag_per_mass_;
   Vec3 integral_ = Vec3::Zero();
+  double yaw_cached_rad_ = 0.0, sin_yaw_ = 0.0, cos_yaw_ = 1.0;
   PositionStatus status_;
 };
 

@@ -60,6 +60,7 @@ void HelixParams::validate() const {
 
 HelixTrajectory::HelixTrajectory(const HelixParams& params) : params_(params) {
   params_.validate();
+  yaw_wrapped_rad_ = math::wrap_pi(params_.yaw_rad);
 }
 
 Vec3 HelixTrajectory::start_point_W_m() const {
@@ -83,10 +84,11 @@ TrajectoryPoint HelixTrajectory::evaluate(double t_s) const {
   if (P.yaw_mode == YawMode::kTangent) {
     // Direction of travel of angle -> [cos, sin]: angle + pi/2 for w > 0, angle - pi/2 for w < 0.
     const double side = w >= 0.0 ? 0.5 * kPi : -0.5 * kPi;
-    out.yaw_rad = math::wrap_pi(angle + side + P.yaw_rad);
+    const double yaw = angle + side + P.yaw_rad;
+    out.yaw_rad = (yaw > kPi || yaw <= -kPi) ? math::wrap_pi(yaw) : yaw;
     out.yaw_rate_radps = rate;
   } else {
-    out.yaw_rad = math::wrap_pi(P.yaw_rad);
+    out.yaw_rad = yaw_wrapped_rad_;
     out.yaw_rate_radps = 0.0;
   }
   return out;

@@ -57,6 +57,7 @@ class HelixTrajectory final : public Trajectory {
 
  private:
   HelixParams params_;
+  double yaw_wrapped_rad_ = 0.0;
 };
 
 struct HoverParams {
