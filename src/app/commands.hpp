@@ -11,5 +11,7 @@ using Runner = std::function<int()>;
 void add_replay_command(CLI::App& app, Runner& run);
 void add_run_command(CLI::App& app, Runner& run);
 void add_paper_command(CLI::App& app, Runner& run);
+void add_campaign_command(CLI::App& app, Runner& run);
+void add_merge_command(CLI::App& app, Runner& run);
 
 }  // namespace rotorftc::app

@@ -1,0 +1,50 @@
+#pragma once
+// A campaign's output directory: campaign.yaml (the resolved campaign, its id and shard),
+// runs.csv, summary.md, figures/, runs/<index>/ (kept logs).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "rotorftc/campaign/campaign.hpp"
+
+namespace rotorftc::campaign {
+
+inline constexpr const char* kCampaignFile = "campaign.yaml";
+inline constexpr const char* kRunsFile = "runs.csv";
+inline constexpr const char* kSummaryFile = "summary.md";
+inline constexpr const char* kFiguresDir = "figures";
+inline constexpr const char* kRunDirs = "runs";
+
+/// Runs index, index + count, index + 2 count, ... (0 <= index < count).
+struct Shard {
+  std::int64_t index = 0;
+  std::int64_t count = 1;
+  bool contains(std::int64_t run) const { return run % count == index; }
+  /// Runs of this shard among `runs`.
+  std::int64_t size(std::int64_t runs) const { return runs > index ? (runs - index + count - 1) / count : 0; }
+  std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+/// Parses "K/N". Throws io::InputError "--shard TEXT: expected K/N with 0 <= K < N".
+Shard parse_shard(const std::string& text);
+
+/// What campaign.yaml says (enough to summarise and merge without the campaign file).
+struct DirInfo {
+  std::string id;
+  std::string source;  // the campaign file it was run from
+  Shard shard;
+  std::string name;
+  std::string base;                // base scenario (absolute)
+  std::vector<std::string> sets;   // base overrides
+  std::int64_t runs = 0;           // runs of the whole campaign
+};
+
+/// Text of campaign.yaml for this campaign and shard.
+std::string campaign_file_text(const CampaignSpec& c, const Shard& shard);
+/// Reads DIR/campaign.yaml. Throws io::InputError naming the file when missing or malformed.
+DirInfo read_dir_info(const std::filesystem::path& dir);
+
+/// Folder of a kept run log: DIR/runs/<index, zero-padded to the digits of runs - 1>.
+std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index, std::int64_t runs);
+
+}  // namespace rotorftc::campaign

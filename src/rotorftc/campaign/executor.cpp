@@ -1,0 +1,227 @@
+#include "rotorftc/campaign/executor.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "rotorftc/campaign/progress.hpp"
+#include "rotorftc/campaign/runs_table.hpp"
+#include "rotorftc/campaign/summary.hpp"
+#include "rotorftc/io/error.hpp"
+#include "rotorftc/io/output_dir.hpp"
+#include "rotorftc/scenario/runner.hpp"
+
+namespace rotorftc::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kDefaultLogRateHz = 100.0;  // kept logs when the base scenario logs nothing
+
+// runs.csv opened for appending: one write(2) per row, so rows never interleave and a killed
+// campaign leaves at most one row cut short (dropped on resume).
+class RowWriter {
+ public:
+  explicit RowWriter(const fs::path& path) : path_(path.string()) {
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw io::InputError(io::located(path_, 0, std::string("cannot be opened: ") + std::strerror(errno)));
+  }
+  ~RowWriter() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  RowWriter(const RowWriter&) = delete;
+  RowWriter& operator=(const RowWriter&) = delete;
+  void write(const std::string& row) {
+    std::size_t off = 0;
+    while (off < row.size()) {
+      const ssize_t n = ::write(fd_, row.data() + off, row.size() - off);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw io::InputError(io::located(path_, 0, std::string("write failed: ") + std::strerror(errno)));
+      off += static_cast<std::size_t>(n);
+    }
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+void remove_outputs(const fs::path& dir) {
+  for (const char* name : {kRunsFile, kSummaryFile, kFiguresDir, kRunDirs}) fs::remove_all(dir / name);
+}
+
+// Flies one run into a kept run directory: scenario.yaml, log.csv, metrics.json.
+scenario::Metrics fly_with_log(const CampaignSpec& c, scenario::Scenario s, const RunSpec& r, const fs::path& dir) {
+  fs::create_directories(dir);
+  s.name = c.name + "_" + std::to_string(r.index);
+  if (!(s.log_rate_hz > 0)) s.log_rate_hz = c.base.log_rate_hz > 0 ? c.base.log_rate_hz : kDefaultLogRateHz;
+  io::write_text_file_atomic((dir / "scenario.yaml").string(), scenario::to_yaml(s));
+  scenario::RunOptions ro;
+  ro.log_path = (dir / "log.csv").string();
+  const scenario::RunOutput out = scenario::run_scenario(s, ro);
+  const model::QuadrotorPlant plant(s.vehicle);
+  io::write_text_file_atomic((dir / "metrics.json").string(),
+                             scenario::metrics_json(out.metrics, s.name, plant.mixer()));
+  return out.metrics;
+}
+
+bool success(const scenario::Metrics& m) { return m.status == "completed" && m.recovered; }
+
+}  // namespace
+
+KeepLogs parse_keep_logs(const std::string& text) {
+  if (text == "none") return KeepLogs::kNone;
+  if (text == "failures") return KeepLogs::kFailures;
+  if (text == "all") return KeepLogs::kAll;
+  throw io::InputError("--keep-logs " + text + ": expected none, failures or all");
+}
+
+std::string shell_quote(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.,/=:+@%") ==
+                        std::string::npos)
+    return w;
+  std::string q = "'";
+  for (const char ch : w) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+std::string rerun_command(const std::string& base, const std::vector<std::string>& sets, const std::string& out) {
+  std::string cmd = "rotorftc run " + shell_quote(base);
+  for (const auto& s : sets) cmd += " --set " + shell_quote(s);
+  return cmd + " --out " + shell_quote(out);
+}
+
+CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(o.out_dir);
+  const std::int64_t runs = c.runs();
+  const std::vector<std::string> header = runs_header(c.varied_keys());
+  const std::string id = campaign_id(identity_yaml(c));
+  CampaignResult result;
+  result.shard_runs = o.shard.size(runs);
+
+  // ---- the output directory: check everything before writing anything
+  std::error_code ec;
+  const bool has_campaign = fs::is_regular_file(dir / kCampaignFile, ec);
+  bool resuming = false;
+  if (o.resume && has_campaign) {
+    const DirInfo info = read_dir_info(dir);
+    if (info.id != id)
+      throw io::InputError(io::located((dir / kCampaignFile).string(), 0,
+                                       "written by another campaign (or the campaign or its base scenario changed "
+                                       "since; id " + info.id + ", now " + id + "): nothing to resume"));
+    if (info.shard.index != o.shard.index || info.shard.count != o.shard.count)
+      throw io::InputError(io::located((dir / kCampaignFile).string(), 0,
+                                       "holds shard " + info.shard.text() + ", not --shard " + o.shard.text()));
+    const auto h = read_header(dir / kRunsFile);
+    if (!h.empty() && h != header)
+      throw io::InputError(io::located((dir / kRunsFile).string(), 1, "the header differs from this campaign's columns"));
+    resuming = true;
+  } else if (o.resume && fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+    throw io::InputError(io::located(o.out_dir, 0, "--resume: no campaign.yaml here, and the directory is not empty"));
+  } else if (!o.resume) {
+    io::prepare_output_dir(o.out_dir, o.force);
+    if (has_campaign) remove_outputs(dir);  // --force over an old campaign: start over
+  }
+  fs::create_directories(dir);
+
+  // ---- runs.csv: the finished runs (resume), then append
+  std::vector<bool> done(static_cast<std::size_t>(runs), false);
+  const fs::path runs_csv = dir / kRunsFile;
+  if (resuming && fs::exists(runs_csv)) {
+    const fs::path tmp = runs_csv.string() + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out << join_csv(header);
+      std::size_t dropped = 0;
+      scan_runs_file(runs_csv, header, runs, &done, &dropped, nullptr,
+                     [&](std::int64_t index, const std::string& line) {
+                       if (!o.shard.contains(index)) return;
+                       out << line;
+                       ++result.resumed;
+                     });
+      result.dropped = static_cast<std::int64_t>(dropped);
+      if (!out) throw io::InputError(io::located(tmp.string(), 0, "write failed"));
+    }
+    fs::rename(tmp, runs_csv);
+  } else {
+    io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
+    io::write_text_file_atomic(runs_csv.string(), join_csv(header));
+  }
+  if (resuming) io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
+
+  // ---- fly the rest
+  RowWriter writer(runs_csv);
+  std::mutex mutex;
+  Progress progress(result.shard_runs, result.resumed, o.progress);
+  std::atomic<std::int64_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  std::int64_t flown = 0, errors = 0;
+  const std::size_t n_varied = c.varied_keys().size();
+  auto worker = [&]() {
+    for (;;) {
+      const std::int64_t j = next.fetch_add(1);
+      const std::int64_t index = o.shard.index + j * o.shard.count;
+      if (index >= runs || stop) return;
+      if (done[static_cast<std::size_t>(index)]) continue;
+      try {
+        const RunSpec r = run_spec(c, index);
+        std::string row;
+        bool is_error = false;
+        try {
+          scenario::Scenario s = make_scenario(c, r);
+          scenario::Metrics m;
+          if (o.keep_logs == KeepLogs::kAll) {
+            m = fly_with_log(c, s, r, run_dir(dir, index, runs));
+          } else {
+            s.log_rate_hz = 0.0;  // metrics only
+            m = scenario::run_scenario(s).metrics;
+            if (o.keep_logs == KeepLogs::kFailures && !success(m)) fly_with_log(c, s, r, run_dir(dir, index, runs));
+          }
+          row = format_row(r, s, m);
+        } catch (const std::exception& e) {
+          row = error_row(r, n_varied, e.what());
+          is_error = true;
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        writer.write(row);
+        ++flown;
+        errors += is_error;
+        progress.tick();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  const unsigned jobs = std::max(1u, o.jobs);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < jobs; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  progress.finish();
+  result.flown = flown;
+  result.errors = errors;
+
+  // ---- sorted runs.csv, summary, figures
+  sort_runs_file(runs_csv);
+  SummaryOptions so;
+  so.plot = o.plot;
+  result.messages = write_summary(dir, so).messages;
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace rotorftc::campaign

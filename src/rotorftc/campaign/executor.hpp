@@ -1,0 +1,51 @@
+#pragma once
+// Flying a campaign into an output directory: runs in parallel, one runs.csv row per finished
+// run (appended as runs finish, sorted by index at the end), resume, shards, kept logs, summary.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rotorftc/campaign/campaign.hpp"
+#include "rotorftc/campaign/campaign_dir.hpp"
+
+namespace rotorftc::campaign {
+
+/// Which runs keep a run directory (scenario.yaml, log.csv, metrics.json) under DIR/runs/.
+/// failures: a run that did not succeed (status not completed, or not recovered) is flown again
+/// with its log right after it finished (the same run: bit-identical), so the others pay nothing.
+enum class KeepLogs { kNone, kFailures, kAll };
+/// "none" | "failures" | "all"; throws io::InputError otherwise.
+KeepLogs parse_keep_logs(const std::string& text);
+
+struct CampaignOptions {
+  std::string out_dir;
+  unsigned jobs = 1;          // threads
+  bool resume = false;        // finish the runs missing from out_dir/runs.csv
+  bool force = false;         // start over in an existing directory
+  KeepLogs keep_logs = KeepLogs::kNone;
+  Shard shard;
+  bool progress = true;       // progress on stderr
+  bool plot = true;           // figures (gnuplot) with the summary
+};
+
+struct CampaignResult {
+  std::int64_t shard_runs = 0;  // runs of this shard
+  std::int64_t resumed = 0;     // found finished in runs.csv
+  std::int64_t flown = 0;       // flown by this call
+  std::int64_t errors = 0;      // of those, status "error" (the run threw)
+  std::int64_t dropped = 0;     // incomplete rows dropped from runs.csv on resume
+  double wall_s = 0.0;
+  std::vector<std::string> messages;  // summary and figure notes
+};
+
+/// Checks the output directory (resume identity, --force) before writing anything, then flies
+/// every run of the shard not yet in runs.csv. Throws io::InputError for bad directories.
+CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o);
+
+/// "rotorftc run BASE --set k=v ... --out OUT": the command that flies run `r` alone (with a log).
+std::string rerun_command(const std::string& base, const std::vector<std::string>& sets, const std::string& out);
+
+/// Quotes a word for a POSIX shell when it needs it.
+std::string shell_quote(const std::string& word);
+
+}  // namespace rotorftc::campaign

@@ -1,0 +1,97 @@
+#include "rotorftc/campaign/merge.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "rotorftc/campaign/campaign_dir.hpp"
+#include "rotorftc/campaign/runs_table.hpp"
+#include "rotorftc/campaign/summary.hpp"
+#include "rotorftc/io/error.hpp"
+#include "rotorftc/io/output_dir.hpp"
+#include "rotorftc/io/text_file.hpp"
+
+namespace rotorftc::campaign {
+namespace {
+namespace fs = std::filesystem;
+
+// campaign.yaml with its shard line replaced by 0/1.
+std::string as_whole(const std::string& text, const std::string& file) {
+  const auto at = text.find("\nshard: ");
+  if (at == std::string::npos) throw io::InputError(io::located(file, 0, "no shard line"));
+  const auto end = text.find('\n', at + 1);
+  return text.substr(0, at) + "\nshard: 0/1" + text.substr(end);
+}
+}  // namespace
+
+MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::string& out_dir, bool force,
+                            bool plot) {
+  if (inputs.empty()) throw io::InputError("merge: expected at least one campaign directory");
+  // ---- check every input before writing
+  std::vector<DirInfo> infos;
+  for (const auto& in : inputs) {
+    infos.push_back(read_dir_info(in));
+    if (infos.back().id != infos.front().id)
+      throw io::InputError(io::located((fs::path(in) / kCampaignFile).string(), 0,
+                                       "another campaign than " + inputs.front() + " (id " + infos.back().id +
+                                           " versus " + infos.front().id + "): only shards of one campaign merge"));
+    if (fs::weakly_canonical(in) == fs::weakly_canonical(out_dir))
+      throw io::InputError(in + ": an input cannot also be the --out directory");
+  }
+  const std::int64_t runs = infos.front().runs;
+  const auto header = read_header(fs::path(inputs.front()) / kRunsFile);
+  if (header.empty()) throw io::InputError(io::located((fs::path(inputs.front()) / kRunsFile).string(), 0, "missing or empty"));
+  std::vector<bool> done(static_cast<std::size_t>(runs), false);
+  {
+    std::vector<int> who(static_cast<std::size_t>(runs), -1);
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      std::size_t dropped = 0;
+      std::vector<std::int64_t> repeated;
+      std::vector<bool> mine(static_cast<std::size_t>(runs), false);
+      scan_runs_file(fs::path(inputs[k]) / kRunsFile, header, runs, &mine, &dropped, &repeated,
+                     [&](std::int64_t index, const std::string&) {
+                       const auto i = static_cast<std::size_t>(index);
+                       if (who[i] >= 0)
+                         throw io::InputError(inputs[k] + ": run " + std::to_string(index) + " is also in " +
+                                              inputs[static_cast<std::size_t>(who[i])] + ": the inputs overlap");
+                       who[i] = static_cast<int>(k);
+                     });
+    }
+  }
+  // ---- write
+  io::prepare_output_dir(out_dir, force);
+  const fs::path out(out_dir);
+  for (const char* name : {kRunsFile, kSummaryFile, kFiguresDir, kRunDirs}) fs::remove_all(out / name);
+  const std::string first_yaml = (fs::path(inputs.front()) / kCampaignFile).string();
+  io::write_text_file_atomic((out / kCampaignFile).string(), as_whole(io::read_text_file(first_yaml), first_yaml));
+  MergeResult r;
+  r.runs = runs;
+  {
+    std::ofstream o(out / kRunsFile, std::ios::binary | std::ios::trunc);
+    o << join_csv(header);
+    for (const auto& in : inputs) {
+      std::size_t dropped = 0;
+      r.merged += scan_runs_file(fs::path(in) / kRunsFile, header, runs, &done, &dropped, nullptr,
+                                 [&](std::int64_t, const std::string& line) { o << line; });
+    }
+    if (!o) throw io::InputError(io::located((out / kRunsFile).string(), 0, "write failed"));
+  }
+  for (const auto& in : inputs) {
+    const fs::path logs = fs::path(in) / kRunDirs;
+    if (fs::is_directory(logs)) {
+      fs::create_directories(out / kRunDirs);
+      fs::copy(logs, out / kRunDirs, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+  }
+  sort_runs_file(out / kRunsFile);
+  for (std::int64_t i = 0; i < runs; ++i)
+    if (!done[static_cast<std::size_t>(i)]) {
+      ++r.missing;
+      if (r.missing_first.size() < 20) r.missing_first.push_back(i);
+    }
+  SummaryOptions so;
+  so.plot = plot;
+  r.messages = write_summary(out, so).messages;
+  return r;
+}
+
+}  // namespace rotorftc::campaign

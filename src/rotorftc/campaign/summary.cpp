@@ -1,0 +1,387 @@
+#include "rotorftc/campaign/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "rotorftc/campaign/campaign_dir.hpp"
+#include "rotorftc/campaign/executor.hpp"
+#include "rotorftc/campaign/runs_table.hpp"
+#include "rotorftc/campaign/sampler.hpp"
+#include "rotorftc/campaign/xy_plot.hpp"
+#include "rotorftc/io/error.hpp"
+#include "rotorftc/io/output_dir.hpp"
+#include "rotorftc/io/text_file.hpp"
+
+namespace rotorftc::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxExactLosses = 101;  // more distinct losses: bins of kLossBin
+constexpr double kLossBin = 0.05;
+constexpr std::size_t kMaxExactOnsets = 20;   // more distinct onsets: kOnsetBins equal bins
+constexpr int kOnsetBins = 10;
+
+// Severity classes of a run, worst first.
+enum Class { kError = 0, kLost = 1, kNotRecovered = 2, kSuccess = 3 };
+
+struct Columns {
+  std::size_t status, time, loss, rotor, turbulence, onset, rmse, rmse_fault, recovered, message, seed, index;
+  std::size_t first_key, n_keys;
+  std::vector<std::string> keys;
+
+  explicit Columns(const std::vector<std::string>& h, const std::string& file) {
+    auto at = [&](const char* name) {
+      const auto it = std::find(h.begin(), h.end(), name);
+      if (it == h.end()) throw io::InputError(io::located(file, 1, std::string("no column '") + name + "'"));
+      return static_cast<std::size_t>(it - h.begin());
+    };
+    index = at("index");
+    seed = at("seed");
+    rotor = at("fault_rotor");
+    loss = at("fault_loss");
+    turbulence = at("turbulence");
+    status = at("status");
+    time = at("status_time_s");
+    onset = at("fault_onset_s");
+    rmse = at("position_rmse_m");
+    rmse_fault = at("position_rmse_after_fault_m");
+    recovered = at("recovered");
+    message = at("message");
+    first_key = seed + 1;
+    n_keys = rotor - first_key;
+    keys.assign(h.begin() + static_cast<std::ptrdiff_t>(first_key), h.begin() + static_cast<std::ptrdiff_t>(rotor));
+  }
+};
+
+double num(const std::string& s) {
+  double v = 0.0;
+  return io::parse_finite_double(s, &v) ? v : std::nan("");
+}
+
+struct Row {
+  std::vector<std::string> f;
+  const Columns& c;
+  const std::string& get(std::size_t i) const { return f[i]; }
+  Class cls() const {
+    const std::string& s = f[c.status];
+    if (s == "error") return kError;
+    if (s != "completed") return kLost;
+    return f[c.recovered] == "true" ? kSuccess : kNotRecovered;
+  }
+  double loss() const { const double v = num(f[c.loss]); return std::isfinite(v) ? v : 0.0; }
+  std::string rotor() const { return f[c.rotor].empty() ? "none" : f[c.rotor]; }
+  std::string condition() const { return f[c.turbulence] == "true" ? "turbulent" : "calm"; }
+  double onset() const { return num(f[c.onset]); }
+  double rmse() const {
+    const double a = num(f[c.rmse_fault]);
+    return std::isfinite(a) ? a : num(f[c.rmse]);
+  }
+};
+
+struct Agg {
+  std::int64_t n = 0, success = 0, completed = 0;
+  double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  void add(const Row& r) {
+    ++n;
+    const Class k = r.cls();
+    success += k == kSuccess;
+    if (k == kSuccess || k == kNotRecovered) {
+      const double e = r.rmse();
+      if (std::isfinite(e)) {
+        ++completed;
+        sum += e;
+        lo = std::min(lo, e);
+        hi = std::max(hi, e);
+      }
+    }
+  }
+  double rate() const { return n ? 100.0 * static_cast<double>(success) / static_cast<double>(n) : std::nan(""); }
+  double mean() const { return completed ? sum / static_cast<double>(completed) : std::nan(""); }
+};
+
+enum class Fmt { kG4, kG6, kF1 };
+std::string fmt(double v, Fmt f = Fmt::kG4) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  switch (f) {
+    case Fmt::kG4: std::snprintf(buf, sizeof buf, "%.4g", v); break;
+    case Fmt::kG6: std::snprintf(buf, sizeof buf, "%.6g", v); break;
+    case Fmt::kF1: std::snprintf(buf, sizeof buf, "%.1f", v); break;
+  }
+  return buf;
+}
+
+// Reads runs.csv row by row.
+template <class Fn>
+void for_each_row(const fs::path& file, const Columns& cols, std::size_t n_fields, Fn&& fn) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    if (in.eof() && line.empty()) break;
+    Row r{split_csv(line), cols};
+    if (r.f.size() != n_fields) continue;
+    fn(r);
+  }
+}
+
+struct Binner {
+  std::set<double> exact;
+  bool binned = false;
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  std::size_t cap;
+  explicit Binner(std::size_t c) : cap(c) {}
+  void see(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    if (!binned) {
+      exact.insert(v);
+      if (exact.size() > cap) binned = true;
+    }
+  }
+};
+
+}  // namespace
+
+SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) {
+  SummaryResult result;
+  const DirInfo info = read_dir_info(dir);
+  const fs::path runs_csv = dir / kRunsFile;
+  const auto header = read_header(runs_csv);
+  if (header.empty()) throw io::InputError(io::located(runs_csv.string(), 0, "missing or empty"));
+  const Columns cols(header, runs_csv.string());
+
+  // Pass 1: counts and the distinct loss and onset values.
+  std::map<std::string, std::int64_t> by_status;
+  Binner losses(kMaxExactLosses), onsets(kMaxExactOnsets);
+  std::vector<bool> seen(static_cast<std::size_t>(std::max<std::int64_t>(info.runs, 0)), false);
+  std::int64_t success = 0;
+  for_each_row(runs_csv, cols, header.size(), [&](const Row& r) {
+    ++result.rows;
+    ++by_status[r.get(cols.status)];
+    success += r.cls() == kSuccess;
+    losses.see(r.loss());
+    onsets.see(r.onset());
+    const std::int64_t i = row_index(r.get(cols.index) + ",");
+    if (i >= 0 && i < info.runs) seen[static_cast<std::size_t>(i)] = true;
+  });
+  std::vector<std::int64_t> missing;
+  for (std::int64_t i = info.shard.index; i < info.runs; i += info.shard.count)
+    if (!seen[static_cast<std::size_t>(i)]) {
+      ++result.missing;
+      if (missing.size() < 20) missing.push_back(i);
+    }
+  auto loss_bin = [&](double v) {
+    return losses.binned ? std::round(v / kLossBin) * kLossBin : v;
+  };
+  const double onset_w = onsets.binned && onsets.hi > onsets.lo ? (onsets.hi - onsets.lo) / kOnsetBins : 0.0;
+  auto onset_bin = [&](double v) {
+    if (!std::isfinite(v)) return std::nan("");
+    if (onset_w <= 0) return v;
+    const int b = std::min(kOnsetBins - 1, static_cast<int>((v - onsets.lo) / onset_w));
+    return onsets.lo + (b + 0.5) * onset_w;
+  };
+
+  // Pass 2: per (condition, rotor, loss) and per (condition, rotor, onset, loss); worst cases.
+  using Curve = std::pair<std::string, std::string>;  // condition, rotor
+  std::map<Curve, std::map<double, Agg>> by_loss;
+  std::map<std::pair<Curve, double>, std::map<double, Agg>> by_onset;
+  struct Worst {
+    Class cls;
+    double loss, rmse;
+    std::int64_t index;
+    std::vector<std::string> f;
+  };
+  std::vector<Worst> worst;
+  auto worse = [](const Worst& a, const Worst& b) {
+    if (a.cls != b.cls) return a.cls < b.cls;
+    if (a.cls != kSuccess && a.loss != b.loss) return a.loss < b.loss;  // failing at a small loss: most surprising
+    if (a.rmse != b.rmse) return a.rmse > b.rmse || (std::isnan(b.rmse) && !std::isnan(a.rmse));
+    return a.index < b.index;
+  };
+  for_each_row(runs_csv, cols, header.size(), [&](const Row& r) {
+    const Curve curve{r.condition(), r.rotor()};
+    const double l = loss_bin(r.loss());
+    by_loss[curve][l].add(r);
+    by_onset[{curve, onset_bin(r.onset())}][l].add(r);
+    Worst w{r.cls(), r.loss(), r.rmse(), row_index(r.get(cols.index) + ","), r.f};
+    if (worst.size() < options.worst || worse(w, worst.back())) {
+      worst.push_back(std::move(w));
+      std::sort(worst.begin(), worst.end(), worse);
+      if (worst.size() > options.worst) worst.pop_back();
+    }
+  });
+
+  // ---- figures: data, scripts, images
+  const fs::path figdir = dir / kFiguresDir;
+  fs::create_directories(figdir);
+  std::vector<Curve> curves;
+  for (const auto& [c, _] : by_loss) curves.push_back(c);
+  auto curve_title = [&](const Curve& c) {
+    return (c.second == "none" ? std::string("no fault") : "rotor " + c.second) + ", " + c.first;
+  };
+  std::set<double> all_losses;
+  for (const auto& [c, m] : by_loss)
+    for (const auto& [l, a] : m) all_losses.insert(l);
+  {
+    std::ofstream o(figdir / "by_loss.csv", std::ios::trunc);
+    o << "loss";
+    for (std::size_t k = 0; k < curves.size(); ++k)
+      o << ",success_" << k << ",rmse_mean_" << k << ",rmse_min_" << k << ",rmse_max_" << k << ",runs_" << k;
+    o << "\n";
+    for (const double l : all_losses) {
+      o << number_text(l);
+      for (const auto& c : curves) {
+        const auto& m = by_loss[c];
+        const auto it = m.find(l);
+        if (it == m.end()) {
+          o << ",,,,,";
+          continue;
+        }
+        const Agg& a = it->second;
+        o << "," << fmt(a.rate(), Fmt::kG6) << "," << fmt(a.mean(), Fmt::kG6) << "," << fmt(a.completed ? a.lo : std::nan(""), Fmt::kG6)
+          << "," << fmt(a.completed ? a.hi : std::nan(""), Fmt::kG6) << "," << a.n;
+      }
+      o << "\n";
+    }
+  }
+  // Envelope: largest loss up to which every run of the (condition, rotor, onset) succeeded.
+  struct Env {
+    Curve curve;
+    double onset, recovered, any;
+  };
+  std::vector<Env> envelope;
+  for (const auto& [key, m] : by_onset) {
+    double all_ok = std::nan(""), any = std::nan("");
+    bool broken = false;
+    for (const auto& [l, a] : m) {
+      if (a.success == a.n && !broken) all_ok = l;
+      else broken = true;
+      if (a.success > 0) any = l;
+    }
+    envelope.push_back(Env{key.first, key.second, all_ok, any});
+  }
+  std::set<double> all_onsets;
+  for (const auto& e : envelope)
+    if (std::isfinite(e.onset)) all_onsets.insert(e.onset);
+  {
+    std::ofstream o(figdir / "envelope.csv", std::ios::trunc);
+    o << "onset_s";
+    for (std::size_t k = 0; k < curves.size(); ++k) o << ",recovered_" << k << ",any_" << k;
+    o << "\n";
+    for (const double t : all_onsets) {
+      o << number_text(t);
+      for (const auto& c : curves) {
+        const auto it = std::find_if(envelope.begin(), envelope.end(),
+                                     [&](const Env& e) { return e.curve == c && e.onset == t; });
+        if (it == envelope.end()) o << ",,";
+        else o << "," << fmt(it->recovered, Fmt::kG6) << "," << fmt(it->any, Fmt::kG6);
+      }
+      o << "\n";
+    }
+  }
+  std::vector<XyFigure> figures;
+  if (!all_losses.empty()) {
+    XyFigure s{"success_vs_loss", info.name + ": success rate against loss of effectiveness", "loss of effectiveness f",
+               "success rate (%): completed and recovered", "by_loss.csv", "loss", {}, false, -2.0, 102.0};
+    XyFigure e{"rmse_vs_loss", info.name + ": position RMSE after the fault (completed runs; bars: min to max)",
+               "loss of effectiveness f", "position RMSE after fault (m)", "by_loss.csv", "loss", {}, true, 0.0, 0.0};
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      const std::string ks = std::to_string(k);
+      s.curves.push_back({"success_" + ks, curve_title(curves[k]), "", ""});
+      e.curves.push_back({"rmse_mean_" + ks, curve_title(curves[k]), "rmse_min_" + ks, "rmse_max_" + ks});
+    }
+    figures.push_back(std::move(s));
+    figures.push_back(std::move(e));
+  }
+  if (!all_onsets.empty()) {
+    XyFigure f{"envelope", info.name + ": fault-tolerance envelope (largest loss every run recovered from)",
+               "fault onset time (s)", "largest loss recovered", "envelope.csv", "onset_s", {}, false, -0.02, 1.02};
+    for (std::size_t k = 0; k < curves.size(); ++k)
+      if (curves[k].second != "none") f.curves.push_back({"recovered_" + std::to_string(k), curve_title(curves[k]), "", ""});
+    if (!f.curves.empty()) figures.push_back(std::move(f));
+  }
+  result.messages = write_figures(figures, figdir, options.plot);
+
+  // ---- summary.md
+  std::ostringstream md;
+  md << "# Campaign " << info.name << "\n\n"
+     << "Base scenario `" << info.base << "`";
+  if (!info.sets.empty()) {
+    md << " with";
+    for (const auto& s : info.sets) md << " `" << s << "`";
+  }
+  md << "; " << info.runs << " runs";
+  if (info.shard.count > 1) md << ", this directory is shard " << info.shard.text() << " (" << info.shard.size(info.runs) << " runs)";
+  md << "; " << result.rows << " in runs.csv";
+  if (result.missing > 0) {
+    md << ", **" << result.missing << " missing** (first:";
+    for (const auto i : missing) md << " " << i;
+    md << "; finish them with `rotorftc campaign " << info.source << " --out " << dir.string() << " --resume"
+       << (info.shard.count > 1 ? " --shard " + info.shard.text() : std::string()) << "`)";
+  }
+  md << ".\n\nA run **succeeds** when the flight completed and, with a fault, recovered: the position error came "
+        "back inside `metrics.recovery_band_m` and stayed there to the end.\n\n";
+  md << "| status | runs | share |\n|---|---:|---:|\n";
+  for (const auto& [s, n] : by_status)
+    md << "| " << s << " | " << n << " | " << fmt(100.0 * static_cast<double>(n) / static_cast<double>(std::max<std::int64_t>(result.rows, 1)), Fmt::kF1) << "% |\n";
+  md << "| **succeeded** | " << success << " | "
+     << fmt(100.0 * static_cast<double>(success) / static_cast<double>(std::max<std::int64_t>(result.rows, 1)), Fmt::kF1) << "% |\n\n";
+
+  md << "## Fault-tolerance envelope\n\nLargest loss of effectiveness up to which every run recovered (all lower loss "
+        "levels too), and the largest with at least one success"
+     << (onsets.binned ? "; onset times in " + std::to_string(kOnsetBins) + " equal bins" : std::string())
+     << (losses.binned ? "; losses in bins of " + fmt(kLossBin) : std::string()) << ".\n\n"
+     << "| condition | rotor | fault onset (s) | largest loss recovered | largest loss with a success |\n|---|---|---:|---:|---:|\n";
+  for (const auto& e : envelope) {
+    if (e.curve.second == "none") continue;
+    md << "| " << e.curve.first << " | " << e.curve.second << " | " << fmt(e.onset) << " | "
+       << (std::isfinite(e.recovered) ? fmt(e.recovered) : std::string("none")) << " | "
+       << (std::isfinite(e.any) ? fmt(e.any) : std::string("none")) << " |\n";
+  }
+  md << "\n## Success rate and position RMSE by loss level\n\nRMSE: position RMSE after the fault (whole flight without "
+        "one) of the completed runs, mean and range.\n\n"
+     << "| condition | rotor | loss | runs | success | RMSE mean (m) | RMSE min (m) | RMSE max (m) |\n"
+     << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [c, m] : by_loss)
+    for (const auto& [l, a] : m)
+      md << "| " << c.first << " | " << c.second << " | " << fmt(l) << " | " << a.n << " | " << fmt(a.rate(), Fmt::kF1)
+         << "% | " << fmt(a.mean()) << " | " << fmt(a.completed ? a.lo : std::nan("")) << " | " << fmt(a.completed ? a.hi : std::nan(""))
+         << " |\n";
+
+  md << "\n## Worst cases\n\nFailures first (errors, then diverged or crashed, then not recovered; at the smallest loss "
+        "first), then the largest position RMSE. Each command flies the run alone, with its log and figures.\n\n";
+  const fs::path abs_dir = fs::absolute(dir).lexically_normal();
+  for (const auto& w : worst) {
+    md << "- run " << w.index << ":";
+    std::vector<std::string> sets = info.sets;
+    for (std::size_t k = 0; k < cols.n_keys; ++k) {
+      md << " " << cols.keys[k] << " = " << w.f[cols.first_key + k] << (k + 1 < cols.n_keys ? "," : "");
+      sets.push_back(cols.keys[k] + "=" + w.f[cols.first_key + k]);
+    }
+    sets.push_back("seed=" + w.f[cols.seed]);
+    md << (cols.n_keys ? ";" : "") << " **" << w.f[cols.status] << "** at t = " << w.f[cols.time] << " s";
+    if (w.f[cols.status] == "completed") md << (w.f[cols.recovered] == "true" ? ", recovered" : ", not recovered");
+    if (std::isfinite(w.rmse)) md << ", position RMSE " << fmt(w.rmse) << " m";
+    if (!w.f[cols.message].empty()) md << " (" << w.f[cols.message] << ")";
+    md << "\n\n  ```\n  "
+       << rerun_command(info.base, sets, (abs_dir / "rerun" / std::to_string(w.index)).string()) << "\n  ```\n";
+  }
+  md << "\n## Figures\n\n";
+  for (const auto& f : figures) md << "- `figures/" << f.name << ".png` (`.svg`, data `" << f.data_file << "`, script `" << f.name << ".gp`): " << f.title << "\n";
+  if (!result.messages.empty()) {
+    md << "\nFigures not drawn:\n";
+    for (const auto& m : result.messages) md << "- " << m << "\n";
+  }
+  io::write_text_file_atomic((dir / kSummaryFile).string(), md.str());
+  return result;
+}
+
+}  // namespace rotorftc::campaign

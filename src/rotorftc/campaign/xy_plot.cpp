@@ -1,0 +1,100 @@
+#include "rotorftc/campaign/xy_plot.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "rotorftc/report/gnuplot.hpp"
+
+namespace rotorftc::campaign {
+namespace {
+
+std::string quote(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) {
+    if (c == '\'') out += "''";
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
+  }
+  return out + "'";
+}
+
+// Colours of the report module's comparison runs, then dashed repeats.
+constexpr const char* kColors[] = {"#0072BD", "#D95319", "#EDB120", "#7E2F8E",
+                                   "#77AC30", "#4DBEEE", "#A2142F", "#000000"};
+constexpr int kNumColors = 8;
+
+}  // namespace
+
+std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) {
+  std::ostringstream o;
+  o << "# rotorftc campaign figure '" << fig.name << "': " << fig.title << "\n"
+    << "# Written by rotorftc campaign. Rerun from any folder:  gnuplot " << (folder / (fig.name + ".gp")).string()
+    << "\n# It reads " << fig.data_file << " beside this script and writes " << fig.name << ".png / " << fig.name
+    << ".svg beside it.\n\n"
+    << "# ---- settings (override: gnuplot -e \"formats='svg'; width=1600\" " << fig.name << ".gp) ----\n"
+    << "if (!exists(\"formats\")) formats = 'png svg'\n"
+    << "if (!exists(\"width\")) width = 1200\n"
+    << "if (!exists(\"height\")) height = 800\n"
+    << "if (!exists(\"font_spec\")) font_spec = 'Sans,11'\n\n"
+    << "script = exists(\"ARG0\") ? ARG0 : ''\n"
+    << "here = ''\n"
+    << "do for [i = strlen(script):1:-1] { if (script[i:i] eq '/') { here = script[1:i]; break } }\n"
+    << "if (strlen(script) == 0) { here = " << quote(folder.string() + "/") << " }  # read from stdin\n"
+    << "data = here." << quote(fig.data_file) << "\n\n"
+    << "set encoding utf8\nset datafile separator comma\nset datafile columnheaders\n"
+    << "set datafile missing ''\n"
+    << "set grid xtics ytics lc rgb '#cccccc' lw 1 dt 1\n"
+    << "set key outside right top Left reverse\n";
+  for (int k = 0; k < 2 * kNumColors; ++k)
+    o << "set style line " << (k + 1) << " lc rgb '" << kColors[k % kNumColors] << "' lw 2 pt 7 ps 0.8"
+      << (k >= kNumColors ? " dt 2" : "") << "\n";
+  o << "set xlabel " << quote(fig.xlabel) << "\nset ylabel " << quote(fig.ylabel) << "\n";
+  if (fig.log_y) o << "set logscale y\n";
+  if (fig.y_max > fig.y_min) o << "set yrange [" << fig.y_min << ":" << fig.y_max << "]\n";
+  o << "\ndo for [fmt in formats] {\n"
+    << "  if (fmt eq 'svg') {\n"
+    << "    set terminal svg size width, height noenhanced font font_spec background rgb 'white'\n"
+    << "  } else {\n"
+    << "    set terminal pngcairo size width, height noenhanced font font_spec background rgb 'white'\n"
+    << "  }\n"
+    << "  set output here." << quote(fig.name + ".") << ".fmt\n"
+    << "  set title " << quote(fig.title) << " font ',13'\n"
+    << "  plot ";
+  for (std::size_t k = 0; k < fig.curves.size(); ++k) {
+    const auto& c = fig.curves[k];
+    const int style = static_cast<int>(k % (2 * kNumColors)) + 1;
+    o << (k ? ", \\\n       " : "") << "data using " << quote(fig.x_column) << ":" << quote(c.y_column);
+    if (!c.low_column.empty() && !c.high_column.empty())
+      o << ":" << quote(c.low_column) << ":" << quote(c.high_column) << " with yerrorlines";
+    else
+      o << " with linespoints";
+    o << " ls " << style << " title " << quote(c.title);
+  }
+  o << "\n  set output\n}\n";
+  return o.str();
+}
+
+std::vector<std::string> write_figures(const std::vector<XyFigure>& figures, const std::filesystem::path& folder,
+                                       bool render) {
+  std::vector<std::string> messages;
+  for (const auto& f : figures) {
+    std::ofstream out(folder / (f.name + ".gp"), std::ios::trunc);
+    out << xy_script(f, folder);
+    if (!out) messages.push_back((folder / (f.name + ".gp")).string() + ": cannot be written");
+  }
+  if (!render || figures.empty()) return messages;
+  const auto command = report::gnuplot_command("");
+  const auto exe = report::find_executable(command);
+  if (!exe) {
+    messages.push_back(std::string(report::kGnuplotMissingHint) + "; scripts are in " + folder.string());
+    return messages;
+  }
+  for (const auto& f : figures) {
+    const auto run = report::run_gnuplot(*exe, folder / (f.name + ".gp"));
+    if (!run.ok())
+      messages.push_back("gnuplot failed on " + (folder / (f.name + ".gp")).string() + ": " + run.stderr_text);
+  }
+  return messages;
+}
+
+}  // namespace rotorftc::campaign
