@@ -1,0 +1,10 @@
+# The paper's fault sweep on rotor 1: loss of effectiveness 0 to 0.70 in steps of 0.01 at t = 10 s
+# of the 40 s helix, in calm air and in Dryden turbulence, 20 seeds each: 71 x 2 x 20 = 2840 flights.
+#   rotorftc campaign campaigns/paper_sweep.yaml --out out/paper_sweep --jobs 2
+name: paper_sweep
+base: ../scenarios/paper/fault50.yaml
+seed: 2024
+seeds: 20
+grid:
+  faults.0.loss: {from: 0.0, to: 0.70, step: 0.01}
+  wind.dryden.enabled: [false, true]
