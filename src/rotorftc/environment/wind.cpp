@@ -1,6 +1,7 @@
 // Mean wind plus Dryden turbulence (MIL-F-8785C, Simulink Dryden block conventions), with the
 // shaping filters discretised exactly (docs/environment.md).
 #include "rotorftc/environment/wind.hpp"
+#include "rotorftc/math/require.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -86,13 +87,6 @@ double high_altitude_sigma_fps(const ExceedanceRow& row, double h_ft) {
   return row.sigma_fps[kTableCols - 1];
 }
 
-void require(bool ok, const char* key, double value, const char* expected) {
-  if (!ok || !std::isfinite(value)) {
-    std::ostringstream os;
-    os << key << " = " << value << ": expected " << expected;
-    throw std::invalid_argument(os.str());
-  }
-}
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "rotorftc/model/fault.hpp"
+#include "rotorftc/math/require.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,13 +9,6 @@
 namespace rotorftc::model {
 namespace {
 
-void require(bool ok, const char* key, double value, const char* expected) {
-  if (!ok || std::isnan(value)) {
-    std::ostringstream os;
-    os << key << " = " << value << ": expected " << expected;
-    throw std::invalid_argument(os.str());
-  }
-}
 
 }  // namespace
 
@@ -37,17 +31,17 @@ double FaultEvent::loss_at(double t) const {
 }
 
 void FaultEvent::validate() const {
-  require(rotor >= 0 && rotor < kNumRotors, "rotor", rotor + 1, "a rotor number from 1 to 4");
-  require(std::isfinite(t_start_s) && t_start_s >= 0, "t_start_s", t_start_s,
+  require_not_nan(rotor >= 0 && rotor < kNumRotors, "rotor", rotor + 1, "a rotor number from 1 to 4");
+  require_not_nan(std::isfinite(t_start_s) && t_start_s >= 0, "t_start_s", t_start_s,
           "a finite time >= 0 s");
-  require(t_end_s > t_start_s, "t_end_s", t_end_s, "a time after t_start_s (or infinity)");
-  require(loss >= 0 && loss <= 1, "loss", loss, "a loss of effectiveness in [0, 1]");
-  require(loss_start >= 0 && loss_start <= 1, "loss_start", loss_start,
+  require_not_nan(t_end_s > t_start_s, "t_end_s", t_end_s, "a time after t_start_s (or infinity)");
+  require_not_nan(loss >= 0 && loss <= 1, "loss", loss, "a loss of effectiveness in [0, 1]");
+  require_not_nan(loss_start >= 0 && loss_start <= 1, "loss_start", loss_start,
           "a loss of effectiveness in [0, 1]");
-  require(std::isfinite(ramp_s) && ramp_s >= 0, "ramp_s", ramp_s, "a finite duration >= 0 s");
-  require(std::isfinite(period_s) && period_s > 0, "period_s", period_s,
+  require_not_nan(std::isfinite(ramp_s) && ramp_s >= 0, "ramp_s", ramp_s, "a finite duration >= 0 s");
+  require_not_nan(std::isfinite(period_s) && period_s > 0, "period_s", period_s,
           "a finite period > 0 s");
-  require(duty > 0 && duty <= 1, "duty", duty, "a fraction in (0, 1]");
+  require_not_nan(duty > 0 && duty <= 1, "duty", duty, "a fraction in (0, 1]");
 }
 
 void FaultSchedule::add(const FaultEvent& e) {

@@ -1,4 +1,5 @@
 #include "rotorftc/model/vehicle_params.hpp"
+#include "rotorftc/math/require.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -7,13 +8,6 @@
 namespace rotorftc::model {
 namespace {
 
-void require(bool ok, const char* key, double value, const char* expected) {
-  if (!ok || !std::isfinite(value)) {
-    std::ostringstream os;
-    os << key << " = " << value << ": expected " << expected;
-    throw std::invalid_argument(os.str());
-  }
-}
 
 }  // namespace
 

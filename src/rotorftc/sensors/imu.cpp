@@ -1,6 +1,7 @@
 // Gyroscope and accelerometer: truth + constant bias + white noise (Kalibr noise-density
 // convention, docs/environment.md).
 #include "rotorftc/sensors/imu.hpp"
+#include "rotorftc/math/require.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -9,13 +10,6 @@
 namespace rotorftc::sensors {
 namespace {
 
-void require(bool ok, const char* key, double value, const char* expected) {
-  if (!ok || !std::isfinite(value)) {
-    std::ostringstream os;
-    os << key << " = " << value << ": expected " << expected;
-    throw std::invalid_argument(os.str());
-  }
-}
 
 std::uint64_t stream_seed(std::uint64_t seed, math::Stream stream) {
   return math::derive_seed(seed, static_cast<std::uint64_t>(stream));

@@ -1,4 +1,5 @@
 #include "rotorftc/sim/simulation.hpp"
+#include "rotorftc/math/require.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -17,26 +18,19 @@ const char* to_string(Status s) {
 }
 
 namespace {
-void require(bool ok, const char* key, double value, const char* expected) {
-  if (!ok || std::isnan(value)) {
-    std::ostringstream os;
-    os << key << " = " << value << ": expected " << expected;
-    throw std::invalid_argument(os.str());
-  }
-}
 }  // namespace
 
 void SimConfig::validate() const {
-  require(std::isfinite(dt_s) && dt_s >= 1e-6 && dt_s <= 0.1, "dt_s", dt_s,
+  require_not_nan(std::isfinite(dt_s) && dt_s >= 1e-6 && dt_s <= 0.1, "dt_s", dt_s,
           "a physics step in [1e-6, 0.1] s");
-  require(std::isfinite(duration_s) && duration_s > 0 && duration_s <= 1e6, "duration_s",
+  require_not_nan(std::isfinite(duration_s) && duration_s > 0 && duration_s <= 1e6, "duration_s",
           duration_s, "a duration in (0, 1e6] s");
-  require(control_decimation >= 1 && control_decimation <= 1000, "control_decimation",
+  require_not_nan(control_decimation >= 1 && control_decimation <= 1000, "control_decimation",
           control_decimation, "an integer in [1, 1000]");
-  require(max_speed_mps > 0, "max_speed_mps", max_speed_mps, "a positive speed");
-  require(max_rate_radps > 0, "max_rate_radps", max_rate_radps, "a positive rate");
-  require(max_distance_m > 0, "max_distance_m", max_distance_m, "a positive distance");
-  require(!std::isnan(crash_altitude_m) && crash_altitude_m < 1e6, "crash_altitude_m",
+  require_not_nan(max_speed_mps > 0, "max_speed_mps", max_speed_mps, "a positive speed");
+  require_not_nan(max_rate_radps > 0, "max_rate_radps", max_rate_radps, "a positive rate");
+  require_not_nan(max_distance_m > 0, "max_distance_m", max_distance_m, "a positive distance");
+  require_not_nan(!std::isnan(crash_altitude_m) && crash_altitude_m < 1e6, "crash_altitude_m",
           crash_altitude_m, "an altitude below 1e6 m (or -inf for no ground)");
 }
 
