@@ -16,6 +16,10 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// The replacement pair is malloc/free by design; GCC's -Wmismatched-new-delete cannot see that
+// once it inlines them (seen at -O1 in the sanitizer build).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
@@ -26,6 +30,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace rotorftc::control {
 namespace {
