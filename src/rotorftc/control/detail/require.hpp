@@ -1,21 +1,16 @@
 #pragma once
-// Parameter checks shared by the control blocks: "key = value: expected ..." (as model/).
+// Parameter checks of the control blocks: "key = value: expected ..." (math/require.hpp), plus a
+// per-component check of 3-vectors.
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "rotorftc/math/require.hpp"
 #include "rotorftc/math/types.hpp"
 
 namespace rotorftc::control::detail {
 
-/// Throws std::invalid_argument "key = value: expected <expected>" unless ok and value is finite.
-inline void require(bool ok, const char* key, double value, const char* expected) {
-  if (!ok || !std::isfinite(value)) {
-    std::ostringstream os;
-    os << key << " = " << value << ": expected " << expected;
-    throw std::invalid_argument(os.str());
-  }
-}
+using rotorftc::require;
 
 /// Same check per component of a 3-vector; the key gets the index ("key[1]").
 template <typename Pred>
