@@ -57,7 +57,12 @@ void apply(scenario::Scenario& s, const std::string& key, const std::string& tex
     scenario::apply_override(s, assignment, origin);
     if (is_vehicle_key(key)) s.vehicle = io::load_vehicle_file(s.vehicle_file);
   } catch (const io::InputError& e) {
-    fail(file, line, context + ": " + override_message(e.what(), origin + " " + assignment));
+    std::string rest = override_message(e.what(), origin + " " + assignment);
+    // The registry names list items generically ("faults[].loss"): name the concrete key.
+    int index = -1;
+    if (const scenario::KeySpec* k = scenario::find_key(key, &index); k != nullptr && rest.rfind(k->path, 0) == 0)
+      rest = key + rest.substr(k->path.size());
+    fail(file, line, context + ": " + rest);
   }
 }
 

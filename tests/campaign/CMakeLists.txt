@@ -1,0 +1,6 @@
+rotorftc_test(NAME campaign_test SOURCES campaign_spec_test.cpp sampler_test.cpp runs_table_test.cpp
+  DEPS rotorftc::campaign LABELS unit)
+rotorftc_test(NAME campaign_cli_test SOURCES campaign_cli_test.cpp DEPS rotorftc::campaign LABELS cli)
+target_include_directories(campaign_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+target_include_directories(campaign_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+add_dependencies(campaign_cli_test rotorftc)

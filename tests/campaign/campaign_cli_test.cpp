@@ -1,0 +1,246 @@
+// rotorftc campaign and rotorftc merge end to end: results independent of --jobs, resume after an
+// interruption, shards merged equal to the whole, kept logs, and bad input that writes nothing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <sstream>
+
+#include "cli_helpers.hpp"
+#include "rotorftc/campaign/runs_table.hpp"
+#include "test_campaigns.hpp"
+
+namespace rotorftc::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kGridRuns = 12;  // grid_campaign(): 3 losses x 2 winds x 2 seeds
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// Column `name` of every row of a runs.csv.
+std::vector<std::string> column(const fs::path& runs_csv, const std::string& name) {
+  const auto ls = lines(read_file(runs_csv));
+  const auto h = campaign::split_csv(ls.at(0));
+  const auto c = static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+  std::vector<std::string> out;
+  for (std::size_t i = 1; i < ls.size(); ++i) out.push_back(campaign::split_csv(ls[i]).at(c));
+  return out;
+}
+
+CliResult campaign_cli(const std::string& args) { return run_cli("campaign " + args + " --quiet --no-plot"); }
+
+class CampaignCli : public ::testing::Test {
+ protected:
+  void SetUp() override { write_text(dir_.path() / "grid.yaml", grid_campaign()); }
+  std::string file() const { return dir_ / "grid.yaml"; }
+  std::string out(const std::string& name) const { return dir_ / name; }
+  std::string runs(const std::string& name) const { return read_file(fs::path(out(name)) / "runs.csv"); }
+  // The uninterrupted campaign on one thread: the reference of the other tests.
+  const std::string& whole() {
+    if (whole_.empty()) {
+      const CliResult r = campaign_cli(file() + " --out " + out("whole") + " --jobs 1");
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      whole_ = runs("whole");
+    }
+    return whole_;
+  }
+  TempDir dir_{"campaign_cli"};
+  std::string whole_;
+};
+
+TEST_F(CampaignCli, WritesOneSortedRowPerRunAndTheZeroLossRunsComplete) {
+  const auto ls = lines(whole());
+  ASSERT_EQ(ls.size(), 1u + kGridRuns);
+  const auto index = column(fs::path(out("whole")) / "runs.csv", "index");
+  for (int i = 0; i < kGridRuns; ++i) EXPECT_EQ(index[static_cast<std::size_t>(i)], std::to_string(i));
+  const auto loss = column(fs::path(out("whole")) / "runs.csv", "faults.0.loss");
+  const auto status = column(fs::path(out("whole")) / "runs.csv", "status");
+  const auto recovered = column(fs::path(out("whole")) / "runs.csv", "recovered");
+  for (std::size_t i = 0; i < loss.size(); ++i) {
+    if (std::stod(loss[i]) == 0.0) {
+      EXPECT_EQ(status[i], "completed") << i;
+      EXPECT_EQ(recovered[i], "true") << i;
+    }
+    // A 97% loss of one rotor cannot be flown: a result, not a crash of the campaign.
+    if (std::stod(loss[i]) > 0.9) {
+      EXPECT_NE(status[i], "completed") << i;
+    }
+  }
+  EXPECT_TRUE(fs::exists(fs::path(out("whole")) / "summary.md"));
+  EXPECT_TRUE(fs::exists(fs::path(out("whole")) / "campaign.yaml"));
+  EXPECT_FALSE(fs::exists(fs::path(out("whole")) / "runs"));  // no logs by default
+}
+
+TEST_F(CampaignCli, OneAndTwoJobsGiveIdenticalRuns) {
+  const CliResult r = campaign_cli(file() + " --out " + out("two") + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(runs("two"), whole());
+}
+
+TEST_F(CampaignCli, ResumedAfterAnInterruptionEqualsUninterrupted) {
+  const std::string reference = whole();
+  // An interrupted campaign: some rows, out of order (as threads finish them), a row cut short.
+  auto ls = lines(reference);
+  std::vector<std::string> rows(ls.begin() + 1, ls.end());
+  std::mt19937 rng(7);
+  std::shuffle(rows.begin(), rows.end(), rng);
+  constexpr std::size_t kKept = 5;
+  std::string text = ls[0] + "\n";
+  for (std::size_t i = 0; i < kKept; ++i) text += rows[i] + "\n";
+  text += rows[kKept].substr(0, rows[kKept].size() / 2);  // killed mid-write
+  fs::create_directories(out("cut"));
+  fs::copy_file(fs::path(out("whole")) / "campaign.yaml", fs::path(out("cut")) / "campaign.yaml");
+  write_file(fs::path(out("cut")) / "runs.csv", text);
+
+  const CliResult r = campaign_cli(file() + " --out " + out("cut") + " --resume --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("flew " + std::to_string(kGridRuns - kKept) + " runs"), std::string::npos) << r.output;
+  EXPECT_EQ(runs("cut"), reference);
+
+  // Resuming a finished campaign flies nothing and changes nothing.
+  const CliResult again = campaign_cli(file() + " --out " + out("cut") + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("flew 0 runs"), std::string::npos) << again.output;
+  EXPECT_EQ(runs("cut"), reference);
+}
+
+TEST_F(CampaignCli, ResumeRefusesAnotherCampaignAndWritesNothing) {
+  whole();
+  const std::string before = read_file(fs::path(out("whole")) / "campaign.yaml");
+  write_text(dir_.path() / "other.yaml", grid_campaign() + "seed: 4\n");
+  write_text(dir_.path() / "other.yaml", campaign_head() + "seeds: 3\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n");
+  const CliResult r = campaign_cli(dir_ / "other.yaml" + " --out " + out("whole") + " --resume");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("another campaign"), std::string::npos) << r.output;
+  EXPECT_EQ(runs("whole"), whole());
+  EXPECT_EQ(read_file(fs::path(out("whole")) / "campaign.yaml"), before);
+  // A shard other than the one in the directory.
+  const CliResult s = campaign_cli(file() + " --out " + out("whole") + " --resume --shard 1/2");
+  EXPECT_NE(s.exit_code, 0) << s.output;
+  EXPECT_EQ(runs("whole"), whole());
+}
+
+TEST_F(CampaignCli, ShardsMergedEqualTheWholeAndMergeReportsGapsAndOverlaps) {
+  constexpr int kShards = 3;
+  std::string dirs;
+  for (int k = 0; k < kShards; ++k) {
+    const std::string name = "shard" + std::to_string(k);
+    const CliResult r = campaign_cli(file() + " --out " + out(name) + " --jobs 1 --shard " + std::to_string(k) + "/" +
+                                     std::to_string(kShards));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(lines(runs(name)).size(), 1u + kGridRuns / kShards);
+    for (const auto& i : column(fs::path(out(name)) / "runs.csv", "index")) EXPECT_EQ(std::stoi(i) % kShards, k);
+    dirs += ' ';
+    dirs += out(name);
+  }
+  const CliResult m = run_cli("merge" + dirs + " --out " + out("merged") + " --no-plot");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_EQ(runs("merged"), whole());
+
+  // Two shards of three: the missing runs are reported, with a non-zero exit.
+  const CliResult gap = run_cli("merge " + out("shard0") + " " + out("shard2") + " --out " + out("gap") + " --no-plot");
+  EXPECT_EQ(gap.exit_code, 1) << gap.output;
+  std::string expected = std::to_string(kGridRuns / kShards);
+  expected += " runs are in no input (first: 1 4 7 10)";
+  EXPECT_NE(gap.output.find(expected), std::string::npos) << gap.output;
+  // ... and a --resume there flies exactly those.
+  const CliResult fill = campaign_cli(file() + " --out " + out("gap") + " --resume");
+  ASSERT_EQ(fill.exit_code, 0) << fill.output;
+  EXPECT_EQ(runs("gap"), whole());
+
+  // The same shard twice overlaps: an error, and nothing is written.
+  const CliResult twice = run_cli("merge " + out("shard0") + " " + out("shard0") + " --out " + out("twice"));
+  EXPECT_NE(twice.exit_code, 0) << twice.output;
+  EXPECT_NE(twice.output.find("overlap"), std::string::npos) << twice.output;
+  EXPECT_FALSE(fs::exists(out("twice")));
+  // Another campaign's directory does not merge.
+  write_text(dir_.path() / "other.yaml", campaign_head() + "grid:\n  faults.0.loss: [0.0]\n");
+  ASSERT_EQ(campaign_cli(dir_ / "other.yaml" + " --out " + out("other")).exit_code, 0);
+  const CliResult other = run_cli("merge " + out("shard0") + " " + out("other") + " --out " + out("mixed"));
+  EXPECT_NE(other.exit_code, 0) << other.output;
+  EXPECT_NE(other.output.find("another campaign"), std::string::npos) << other.output;
+  EXPECT_FALSE(fs::exists(out("mixed")));
+}
+
+TEST_F(CampaignCli, KeepLogsFailuresKeepsARunDirectoryForEachFailureOnly) {
+  const CliResult r = campaign_cli(file() + " --out " + out("logs") + " --keep-logs failures");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(runs("logs"), whole());  // logging changes no result
+  const auto status = column(fs::path(out("logs")) / "runs.csv", "status");
+  const auto recovered = column(fs::path(out("logs")) / "runs.csv", "recovered");
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    const bool failed = status[i] != "completed" || recovered[i] != "true";
+    char name[24];
+    std::snprintf(name, sizeof name, "%02zu", i);  // zero-padded to the digits of runs - 1
+    const fs::path d = fs::path(out("logs")) / "runs" / name;
+    EXPECT_EQ(fs::exists(d / "log.csv"), failed) << d;
+    EXPECT_EQ(fs::exists(d / "scenario.yaml"), failed) << d;
+  }
+}
+
+TEST_F(CampaignCli, SummaryListsWorstCasesWithACommandThatRerunsThem) {
+  whole();
+  const std::string md = read_file(fs::path(out("whole")) / "summary.md");
+  EXPECT_NE(md.find("## Fault-tolerance envelope"), std::string::npos);
+  const auto at = md.find("rotorftc run ");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string cmd = md.substr(at + std::string("rotorftc ").size(), md.find('\n', at) - at - 9);
+  // Rerun the worst case alone; its metrics equal its row (same seed, same values).
+  const std::string rerun = cmd.substr(0, cmd.find(" --out ")) + " --out " + out("rerun") + " --no-plot";
+  const CliResult r = run_cli(rerun);
+  ASSERT_TRUE(fs::exists(fs::path(out("rerun")) / "metrics.json")) << rerun << "\n" << r.output;
+  const std::string metrics = read_file(fs::path(out("rerun")) / "metrics.json");
+  const auto seed_at = cmd.find("seed=");
+  const std::string seed = cmd.substr(seed_at + 5, cmd.find(' ', seed_at) - seed_at - 5);
+  const auto seeds = column(fs::path(out("whole")) / "runs.csv", "seed");
+  const auto rmse = column(fs::path(out("whole")) / "runs.csv", "position_rmse_m");
+  const auto row = static_cast<std::size_t>(std::find(seeds.begin(), seeds.end(), seed) - seeds.begin());
+  ASSERT_LT(row, seeds.size());
+  EXPECT_NE(metrics.find("\"position_rmse_m\": " + rmse[row]), std::string::npos) << metrics << rmse[row];
+}
+
+// Each bad input: non-zero exit, one message naming the file:line and the key, nothing written.
+TEST_F(CampaignCli, BadInputGivesOneClearErrorAndWritesNothing) {
+  struct Case {
+    std::string text, args, fragment;
+  };
+  const std::string head = campaign_head();
+  const std::vector<Case> cases = {
+      {head + "grid:\n  faults.0.los: [0.1]\n", "", ":8: grid: unknown key 'faults.0.los'"},
+      {head + "grid:\n  faults.0.loss: []\n", "", ":8: grid: faults.0.loss: empty"},
+      {head + "sample:\n  samples: 0\n  keys:\n    faults.0.loss: {uniform: [0, 1]}\n", "", ":8: sample: samples"},
+      {head + "sample:\n  samples: 10000001\n  keys:\n    faults.0.loss: {uniform: [0, 1]}\n", "", ":8: sample: samples"},
+      {head + "sample:\n  samples: 2\n  keys:\n    faults.0.loss: {uniform: [0.5, 0.5]}\n", "", ":10: sample: faults.0.loss"},
+      {grid_campaign(), " --shard 3/2", "--shard 3/2"},
+      {grid_campaign(), " --keep-logs some", "--keep-logs some"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string f = dir_ / ("bad" + std::to_string(i) + ".yaml");
+    write_text(f, cases[i].text);
+    const std::string o = out("bad_out" + std::to_string(i));
+    const CliResult r = campaign_cli(f + " --out " + o + cases[i].args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(cases[i].fragment), std::string::npos) << "case " << i << ": " << r.output;
+    if (cases[i].args.empty()) {
+      EXPECT_NE(r.output.find(f), std::string::npos) << r.output;
+    }
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(o)) << "case " << i;
+  }
+  // An existing, non-empty directory without --resume or --force.
+  whole();
+  const CliResult r = campaign_cli(file() + " --out " + out("whole"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(runs("whole"), whole());
+}
+
+}  // namespace
+}  // namespace rotorftc::testing
