@@ -13,6 +13,7 @@ Allocator::Allocator(const AllocationParams& params, const model::VehicleParams&
   lo_ = mixer_.speed_min_rpm() * mixer_.speed_min_rpm();
   hi_ = mixer_.speed_max_rpm() * mixer_.speed_max_rpm();
   inv_yaw_budget_ = 1.0 / params_.yaw_error_budget_rad;
+  thrust_per_share_ = 1.0 / mixer_.K_inv()(0, 0);  // 4 b: thrust of one rpm^2 on every rotor
 }
 
 void AllocationParams::validate() const {
@@ -43,7 +44,7 @@ Vec4 Allocator::allocate(double thrust_N, const Vec3& moment_Nm, double yaw_erro
   status_.yaw_scale = 1.0;
   status_.thrust_shift_N = 0.0;
   if (params_.mode == AllocationMode::kClamp) {
-    status_.thrust_available_N = std::max(hi - (w2.maxCoeff() - c0), 0.0) / Ki(0, 0);
+    status_.thrust_available_N = std::max(hi - (w2.maxCoeff() - c0), 0.0) * thrust_per_share_;
   } else {
     Vec4 r = w2 - Vec4::Constant(c0) - y;
     // Yaw fraction that must be kept: all of it (kThrustLast), or more as the yaw error uses up
@@ -80,10 +81,10 @@ Vec4 Allocator::allocate(double thrust_N, const Vec3& moment_Nm, double yaw_erro
     const double c = std::clamp(c0, lo - m.minCoeff(), hi - m.maxCoeff());
     shifted = shifted || c != c0;
     status_.yaw_scale = alpha;
-    status_.thrust_shift_N = (c - c0) / Ki(0, 0);
+    status_.thrust_shift_N = (c - c0) * thrust_per_share_;
     // Thrust the position loop may ask for: what fits with the yaw fraction that must be kept.
     const double keep = std::min(alpha_min, alpha_fit);
-    status_.thrust_available_N = std::max(hi - (r + keep * y).maxCoeff(), 0.0) / Ki(0, 0);
+    status_.thrust_available_N = std::max(hi - (r + keep * y).maxCoeff(), 0.0) * thrust_per_share_;
     w2 = Vec4::Constant(c) + m;
   }
   bool clamped = shifted || status_.yaw_scale < 1.0;

@@ -53,6 +53,7 @@ class Allocator {
   model::Mixer mixer_;
   double lo_ = 0.0, hi_ = 0.0;   // Omega^2 bounds (rpm^2)
   double inv_yaw_budget_ = 1.0;
+  double thrust_per_share_ = 0.0;
   AllocationStatus status_;
 };
 
