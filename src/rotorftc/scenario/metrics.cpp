@@ -25,7 +25,8 @@ void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
   const control::ControllerStatus& st = controller_.status();
   const model::PlantState& s = ctx.state;
   const double e = (s.p_W_m - st.p_ref_W_m).norm();
-  const Vec3 euler = math::euler_from_quat(s.q_WB);
+  const Vec3 euler =
+      shared_ != nullptr && shared_->t_s == ctx.t_s ? shared_->euler_rad : math::euler_from_quat(s.q_WB);
   Vec3 de = st.euler_cmd_rad - euler;
   de[2] = math::wrap_pi(de[2]);
   const double t = ctx.t_s;

@@ -28,6 +28,12 @@ struct Metrics {
   long control_steps = 0;
 };
 
+/// Euler angles of the true attitude at time t_s, as the controller computed them.
+struct AttitudeSample {
+  double t_s = -1.0;
+  Vec3 euler_rad = Vec3::Zero();
+};
+
 /// Accumulates Metrics from the plant state and the controller's status at control steps.
 class MetricsAccumulator final : public sim::Observer {
  public:
@@ -38,6 +44,9 @@ class MetricsAccumulator final : public sim::Observer {
   void on_end(double t_s, sim::Status status) override;
   const Metrics& metrics() const { return m_; }
   void set_reason(const std::string& why) { m_.status_reason = why; }
+  /// Reuse these angles at a control step of the same time instead of recomputing them from
+  /// the same state (saves two atan2 and an asin per control step; same numbers).
+  void share_attitude(const AttitudeSample* shared) { shared_ = shared; }
 
  private:
   const control::CascadeController& controller_;
@@ -47,6 +56,7 @@ class MetricsAccumulator final : public sim::Observer {
   long n_settled_ = 0, n_fault_ = 0;
   std::array<double, 4> sum_speed_{}, n_sat_{};
   double last_outside_band_s_ = -1.0;
+  const AttitudeSample* shared_ = nullptr;
 };
 
 /// metrics.json text, with the limits and scenario name the figures use.

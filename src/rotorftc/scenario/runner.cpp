@@ -20,13 +20,17 @@ class ControllerSource final : public sim::CommandSource {
     in.p_W_m = obs.truth.p_W_m;
     in.v_W_mps = obs.truth.v_W_mps;
     in.euler_rad = math::euler_from_quat(obs.truth.q_WB);
+    attitude_.t_s = obs.t_s;  // the metrics of this control step reuse the angles
+    attitude_.euler_rad = in.euler_rad;
     in.gyro_B_radps = obs.imu.gyro_B_radps;
     in.rotor_speed_rpm = obs.truth.rotor_speed_rpm;
     in.has_rotor_speed = rotor_speed_;
     return c_.update(in, traj_.evaluate(obs.t_s));
   }
+  const AttitudeSample& attitude() const { return attitude_; }
 
  private:
+  AttitudeSample attitude_;
   control::CascadeController& c_;
   const control::Trajectory& traj_;
   bool rotor_speed_;
@@ -121,6 +125,7 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
   MetricsAccumulator metrics(controller, std::isfinite(faults.first_onset_s()) ? faults.first_onset_s() : -1.0,
                              truth.rotor_speed_min_rpm, truth.rotor_speed_max_rpm, s.metrics.recovery_band_m,
                              s.metrics.settle_time_s);
+  metrics.share_attitude(&source.attitude());
   sim::ObserverList observers;
   observers.add(&metrics);
   ControllerColumns columns(controller);

@@ -52,6 +52,14 @@ Status Simulation::check(const model::StateVector& x, std::string* why) const {
     return Status::kDiverged;
   }
   const Vec3 p = x.segment<3>(0), v = x.segment<3>(3), w = x.segment<3>(10);
+  // Fast path without square roots: well inside every limit the norms cannot exceed them
+  // (sqrt is monotonic; the 1e-9 margin covers the rounding of the squared limits).
+  constexpr double kInside = 1.0 - 1e-9;
+  if (v.squaredNorm() < kInside * config_.max_speed_mps * config_.max_speed_mps &&
+      w.squaredNorm() < kInside * config_.max_rate_radps * config_.max_rate_radps &&
+      p.squaredNorm() < kInside * config_.max_distance_m * config_.max_distance_m &&
+      !(-p.z() < config_.crash_altitude_m))
+    return Status::kRunning;
   if (v.norm() > config_.max_speed_mps) {
     *why = "speed exceeds max_speed_mps";
     return Status::kDiverged;

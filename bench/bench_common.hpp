@@ -1,0 +1,18 @@
+#pragma once
+// Shared set-up of the benchmarks: the paper's scenario (S500, helix, 50% loss on rotor 1 at
+// 10 s), with Dryden turbulence on and logging off.
+#include <string>
+
+#include "rotorftc/scenario/scenario.hpp"
+
+namespace rotorftc::bench {
+
+inline std::string paper_file() { return std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/fault50.yaml"; }
+
+/// scenarios/paper/fault50.yaml with turbulence on, no log, and `duration_s`.
+inline scenario::Scenario paper_scenario(double duration_s, bool turbulence = true) {
+  return scenario::load_scenario(paper_file(), {"wind.dryden.enabled=" + std::string(turbulence ? "true" : "false"),
+                                                "log.rate_hz=0", "duration_s=" + std::to_string(duration_s)});
+}
+
+}  // namespace rotorftc::bench

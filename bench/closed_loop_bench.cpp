@@ -1,0 +1,132 @@
+// The controller and the closed loop: one CascadeController::update, its trajectory and metrics
+// neighbours, one closed-loop physics step, and whole flights of the paper's scenario.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "bench_common.hpp"
+#include "rotorftc/math/rotation.hpp"
+#include "rotorftc/scenario/metrics.hpp"
+#include "rotorftc/scenario/runner.hpp"
+
+namespace rotorftc::bench {
+namespace {
+
+// Per-step counters: ns per physics step and physics steps per second.
+void step_counters(benchmark::State& st, std::int64_t steps) {
+  st.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps) * 1e-9,
+                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+struct Loop {
+  scenario::Scenario s = paper_scenario(40.0);
+  std::unique_ptr<control::Trajectory> traj = scenario::make_trajectory(s);
+  model::QuadrotorPlant plant{s.vehicle};
+  control::CascadeController controller{s.vehicle, s.controller};
+  control::ControllerInput in;
+  Loop() {
+    const model::PlantState h = plant.hover_state(traj->evaluate(0).p_W_m);
+    in.p_W_m = h.p_W_m;
+    in.rotor_speed_rpm = h.rotor_speed_rpm;
+    in.has_rotor_speed = true;
+    controller.reset(in);
+    in.has_rotor_speed = false;
+  }
+};
+
+// One controller step (position PID, attitude, INDI, MRAC, allocation) along the helix, with a
+// small tracking error and gyro noise-like inputs.
+void BM_ControllerStep(benchmark::State& st) {
+  Loop l;
+  double t = 5.0;
+  const double dt = l.controller.dt_s();
+  for (auto _ : st) {
+    const control::TrajectoryPoint ref = l.traj->evaluate(t);
+    l.in.t_s = t;
+    l.in.p_W_m = ref.p_W_m + Vec3(0.01 * std::sin(t), 0.01, -0.01);
+    l.in.v_W_mps = ref.v_W_mps;
+    l.in.euler_rad = Vec3(0.01 * std::sin(3 * t), 0.01, ref.yaw_rad);
+    l.in.gyro_B_radps = Vec3(0.02 * std::cos(5 * t), -0.01, 0.003);
+    Vec4 u = l.controller.update(l.in, ref);
+    benchmark::DoNotOptimize(u);
+    t += dt;
+  }
+}
+BENCHMARK(BM_ControllerStep);
+
+void BM_HelixTrajectoryEvaluate(benchmark::State& st) {
+  Loop l;
+  double t = 5.0;
+  for (auto _ : st) {
+    control::TrajectoryPoint p = l.traj->evaluate(t);
+    benchmark::DoNotOptimize(p);
+    t += 2e-3;
+  }
+}
+BENCHMARK(BM_HelixTrajectoryEvaluate);
+
+void BM_MetricsControlStep(benchmark::State& st) {
+  Loop l;
+  scenario::MetricsAccumulator m(l.controller, 10.0, 1000, 6250, 0.1, 0.0);
+  model::PlantState state = l.plant.hover_state(Vec3(0, 0, -2));
+  model::PlantInput input;
+  sensors::ImuSample imu;
+  double t = 11.0;
+  for (auto _ : st) {
+    m.on_step(sim::StepContext{0, t, state, input, imu, true});
+    t += 2e-3;
+  }
+  benchmark::DoNotOptimize(m.metrics());
+}
+BENCHMARK(BM_MetricsControlStep);
+
+// One closed-loop physics step: plant (RK4), Dryden turbulence, IMU, and every other step the
+// controller (INDI + MRAC + PID at 500 Hz) and the metrics; logging off. A 10 s helix flight of
+// the paper's scenario with 50% loss, divided by its 10000 physics steps.
+void BM_ClosedLoopStep(benchmark::State& st) {
+  const scenario::Scenario s = paper_scenario(10.0);
+  std::int64_t steps = 0;
+  for (auto _ : st) {
+    const scenario::RunOutput out = scenario::run_scenario(s);
+    steps += out.result.steps;
+    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
+  }
+  step_counters(st, steps);
+}
+BENCHMARK(BM_ClosedLoopStep)->Unit(benchmark::kMillisecond);
+
+// scenarios/paper/fault50.yaml as it is (40 s, calm air) through run_scenario, log.rate_hz = 0.
+void BM_PaperScenario40s(benchmark::State& st) {
+  const scenario::Scenario s = scenario::load_scenario(paper_file(), {"log.rate_hz=0"});
+  std::int64_t steps = 0;
+  for (auto _ : st) {
+    const scenario::RunOutput out = scenario::run_scenario(s);
+    steps += out.result.steps;
+    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
+  }
+  step_counters(st, steps);
+}
+BENCHMARK(BM_PaperScenario40s)->Unit(benchmark::kMillisecond);
+
+// Cost against flight length (s) and physics step (us): arguments {duration_s, dt_us}.
+void BM_FlightScaling(benchmark::State& st) {
+  const double dt_s = static_cast<double>(st.range(1)) * 1e-6;
+  const scenario::Scenario s = scenario::load_scenario(
+      paper_file(), {"log.rate_hz=0", "wind.dryden.enabled=true", "duration_s=" + std::to_string(st.range(0)),
+                     "sim.dt_s=" + std::to_string(dt_s)});
+  std::int64_t steps = 0;
+  for (auto _ : st) {
+    const scenario::RunOutput out = scenario::run_scenario(s);
+    steps += out.result.steps;
+    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
+  }
+  step_counters(st, steps);
+}
+BENCHMARK(BM_FlightScaling)
+    ->Args({10, 1000})->Args({20, 1000})->Args({40, 1000})->Args({80, 1000})
+    ->Args({40, 2000})->Args({40, 500})->Args({40, 250})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace rotorftc::bench
