@@ -348,6 +348,9 @@ std::vector<KeySpec> build_keys() {
   C.number("controller.position.min_vertical_accel_mps2", "m/s^2", 0, 100,
            "the thrust's vertical part never asks for less than this (g - zdd)",
            ACC(s.controller.position.min_vertical_accel_mps2));
+  C.number("controller.position.horizontal_priority_accel_mps2", "m/s^2", 0, 100,
+           "under the thrust limit, this much horizontal acceleration keeps priority over the vertical demand",
+           ACC(s.controller.position.horizontal_priority_accel_mps2));
   C.vec3("controller.attitude.gain_1ps", "1/s", 0, 1e3, "Euler-angle P gains (roll, pitch, yaw)",
          ACC(s.controller.attitude.gain_1ps));
   C.vec3("controller.attitude.rate_limit_radps", "rad/s", 0, 100, "body-rate command limits",
@@ -363,6 +366,9 @@ std::vector<KeySpec> build_keys() {
            ACC(s.controller.indi.filter.natural_freq_radps), true);
   C.number("controller.indi.filter.damping", "", 0, 10, "zeta of C(s) (Eq. 17)",
            ACC(s.controller.indi.filter.damping), true);
+  C.boolean("controller.indi.use_measured_rotor_speed",
+            "filtered_actuator: use measured rotor speeds when sensors.measured_rotor_speed is on",
+            ACC(s.controller.indi.use_measured_rotor_speed));
   C.boolean("controller.mrac.enabled", "robust MRAC on (false: INDI alone, v = A_m x + k_g R)",
             ACC(s.controller.mrac.enabled));
   C.enumeration<control::OmegaMode>("controller.mrac.omega_mode", "omega estimate: the paper's scalar or per axis",
@@ -399,6 +405,9 @@ std::vector<KeySpec> build_keys() {
   C.boolean("controller.thrust_limit_from_allocation",
             "the thrust that fits with the last moments limits the next step's thrust",
             ACC(s.controller.thrust_limit_from_allocation));
+  C.number("controller.thrust_available_filter_s", "s", 0, 10,
+           "low-pass time constant of the available-thrust estimate fed to the position loop",
+           ACC(s.controller.thrust_available_filter_s));
   return b.keys;
 }
 
