@@ -1,8 +1,13 @@
 // rotorftc campaign and rotorftc merge end to end: results independent of --jobs, resume after an
 // interruption, shards merged equal to the whole, kept logs, and bad input that writes nothing.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -10,6 +15,8 @@
 #include "cli_helpers.hpp"
 #include "rotorftc/campaign/runs_table.hpp"
 #include "test_campaigns.hpp"
+
+extern "C" char** environ;
 
 namespace rotorftc::testing {
 namespace {
@@ -110,6 +117,39 @@ TEST_F(CampaignCli, ResumedAfterAnInterruptionEqualsUninterrupted) {
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("flew 0 runs"), std::string::npos) << again.output;
   EXPECT_EQ(runs("cut"), reference);
+}
+
+TEST_F(CampaignCli, KilledMidwayThenResumedEqualsUninterrupted) {
+  // A longer campaign (36 runs), killed with SIGKILL once a few rows are in runs.csv.
+  write_text(dir_.path() / "long.yaml", campaign_head() + "seeds: 6\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n"
+                                                          "  wind.dryden.enabled: [false, true]\n");
+  const std::string long_file = dir_ / "long.yaml";
+  ASSERT_EQ(campaign_cli(long_file + " --out " + out("long_whole") + " --jobs 2").exit_code, 0);
+  const std::string reference = runs("long_whole");
+
+  const std::string exe = ROTORFTC_CLI, o = out("killed");
+  std::vector<std::string> args = {exe, "campaign", long_file, "--out", o, "--jobs", "2", "--quiet", "--no-plot"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::size_t rows_at_kill = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    rows_at_kill = lines(read_file(fs::path(o) / "runs.csv")).size();
+    if (rows_at_kill >= 4) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const bool killed = WIFSIGNALED(status);
+  RecordProperty("rows_at_kill", static_cast<int>(rows_at_kill));
+  RecordProperty("killed", killed ? 1 : 0);
+  const CliResult r = campaign_cli(long_file + " --out " + o + " --resume --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(runs("killed"), reference) << (killed ? "killed" : "finished before the kill");
 }
 
 TEST_F(CampaignCli, ResumeRefusesAnotherCampaignAndWritesNothing) {
