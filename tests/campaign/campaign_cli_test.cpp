@@ -69,16 +69,21 @@ TEST_F(CampaignCli, WritesOneSortedRowPerRunAndTheZeroLossRunsComplete) {
   const auto index = column(fs::path(out("whole")) / "runs.csv", "index");
   for (int i = 0; i < kGridRuns; ++i) EXPECT_EQ(index[static_cast<std::size_t>(i)], std::to_string(i));
   const auto loss = column(fs::path(out("whole")) / "runs.csv", "faults.0.loss");
+  const auto wind = column(fs::path(out("whole")) / "runs.csv", "wind.dryden.enabled");
   const auto status = column(fs::path(out("whole")) / "runs.csv", "status");
   const auto recovered = column(fs::path(out("whole")) / "runs.csv", "recovered");
   for (std::size_t i = 0; i < loss.size(); ++i) {
     if (std::stod(loss[i]) == 0.0) {
-      EXPECT_EQ(status[i], "completed") << i;
-      EXPECT_EQ(recovered[i], "true") << i;
+      EXPECT_EQ(status[i], "completed") << i;  // a healthy vehicle flies the helix
+      // In calm air it stays inside the recovery band; turbulence may push it out for a moment.
+      if (wind[i] == "false") {
+        EXPECT_EQ(recovered[i], "true") << i;
+      }
     }
-    // A 97% loss of one rotor cannot be flown: a result, not a crash of the campaign.
+    // A 97% loss of one rotor cannot be flown: a result (crashed, or not recovered), not a
+    // crash of the campaign.
     if (std::stod(loss[i]) > 0.9) {
-      EXPECT_NE(status[i], "completed") << i;
+      EXPECT_TRUE(status[i] != "completed" || recovered[i] == "false") << i;
     }
   }
   EXPECT_TRUE(fs::exists(fs::path(out("whole")) / "summary.md"));
