@@ -252,6 +252,28 @@ TEST_F(CampaignCli, SummaryListsWorstCasesWithACommandThatRerunsThem) {
   EXPECT_NE(metrics.find("\"position_rmse_m\": " + rmse[row]), std::string::npos) << metrics << rmse[row];
 }
 
+TEST_F(CampaignCli, ARunThatThrowsIsAnErrorRowNotACrashOfTheCampaign) {
+  // 300 Hz is a valid controller rate alone, but not a whole number of 1 ms physics steps: the
+  // sampled runs that draw it fail their scenario check when they are made.
+  write_text(dir_.path() / "err.yaml", campaign_head() + "sample:\n  samples: 8\n  keys:\n"
+                                                         "    controller.rate_hz: {choice: [500, 300]}\n");
+  const CliResult r = campaign_cli(dir_ / "err.yaml" + " --out " + out("err"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const auto rate = column(fs::path(out("err")) / "runs.csv", "controller.rate_hz");
+  const auto status = column(fs::path(out("err")) / "runs.csv", "status");
+  const auto message = column(fs::path(out("err")) / "runs.csv", "message");
+  ASSERT_EQ(rate.size(), 8u);
+  // The draws are fixed by the campaign seed; this one draws both values.
+  ASSERT_GT(std::count(rate.begin(), rate.end(), "300"), 0);
+  ASSERT_GT(std::count(rate.begin(), rate.end(), "500"), 0);
+  for (std::size_t i = 0; i < rate.size(); ++i) {
+    EXPECT_EQ(status[i] == "error", rate[i] == "300") << i;
+    if (rate[i] == "300") {
+      EXPECT_NE(message[i].find("controller.rate_hz"), std::string::npos) << message[i];
+    }
+  }
+}
+
 // Each bad input: non-zero exit, one message naming the file:line and the key, nothing written.
 TEST_F(CampaignCli, BadInputGivesOneClearErrorAndWritesNothing) {
   struct Case {
