@@ -38,7 +38,7 @@ TEST(Plant, HoverEquilibriumIsAt4408Rpm) {
   const StateVector dx = plant.derivative(pack(s), in);
   EXPECT_LT(dx.segment<3>(3).norm(), 1e-12);   // no acceleration
   EXPECT_LT(dx.segment<3>(10).norm(), 1e-12);  // no angular acceleration
-  EXPECT_LT(dx.segment<4>(13).norm(), 1e-9);   // rotors settled
+  EXPECT_LT(dx.segment<4>(kRotor).norm(), 1e-9);   // rotors settled
 }
 
 TEST(Plant, HoverWithHalfLossOnRotor1Needs6233RpmOnRotor1) {
@@ -164,8 +164,8 @@ TEST(Plant, RotorsFollowAFirstOrderLagToTheSaturatedCommand) {
   for (int k = 0; k < steps; ++k) x = rk4(plant, x, in, 1e-4);
   // After about one time constant: 1 - exp(-t / tau) of the way.
   const double frac = 1.0 - std::exp(-steps * 1e-4 / tau);
-  EXPECT_NEAR(x[13], 3000.0 * frac, 1e-6);
-  EXPECT_NEAR(x[14], p.rotor_speed_max_rpm * frac, 1e-6);
+  EXPECT_NEAR(x[kRotor], 3000.0 * frac, 1e-6);
+  EXPECT_NEAR(x[kRotor + 1], p.rotor_speed_max_rpm * frac, 1e-6);
 }
 
 TEST(VehicleParams, ValidateNamesTheOffendingKey) {

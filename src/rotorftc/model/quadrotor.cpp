@@ -16,7 +16,8 @@ StateVector pack(const PlantState& s) {
   x[8] = s.q_WB.y();
   x[9] = s.q_WB.z();
   x.segment<3>(10) = s.omega_B_radps;
-  x.segment<4>(13) = s.rotor_speed_rpm;
+  x[13] = 0.0;
+  x.segment<4>(kRotor) = s.rotor_speed_rpm;
   return x;
 }
 
@@ -26,7 +27,7 @@ PlantState unpack(const StateVector& x) {
   s.v_W_mps = x.segment<3>(3);
   s.q_WB = Quat(x[6], x[7], x[8], x[9]);
   s.omega_B_radps = x.segment<3>(10);
-  s.rotor_speed_rpm = x.segment<4>(13);
+  s.rotor_speed_rpm = x.segment<4>(kRotor);
   return s;
 }
 
@@ -40,12 +41,13 @@ StateVector QuadrotorPlant::derivative(const StateVector& x, const PlantInput& i
   const Quat q(x[6], x[7], x[8], x[9]);
   const Vec3 v = x.segment<3>(3);
   const Vec3 w = x.segment<3>(10);
-  const Vec4 rotor = x.segment<4>(13);
+  const Vec4 rotor = x.segment<4>(kRotor);
 
   const Wrench U = mixer_.wrench(rotor, in.effectiveness);  // Eq. 7 with Eq. 11
   const Mat3 R_WB = q.toRotationMatrix();                   // unit-norm q assumed
 
   StateVector dx;
+  dx[13] = 0.0;  // pad
   // Eq. 1: gravity, thrust along -z_B, drag on the air-relative velocity.
   const Vec3 drag_W = -P.drag_translational_Nspm.cwiseProduct(v - in.wind_W_mps);
   const Vec3 a_W = Vec3(0.0, 0.0, P.gravity_mps2) - (U[0] / P.mass_kg) * R_WB.col(2) +
@@ -74,7 +76,7 @@ StateVector QuadrotorPlant::derivative(const StateVector& x, const PlantInput& i
 
   // Eq. 5: first-order rotor lag towards the saturated command.
   const Vec4 u = mixer_.saturate(in.rotor_cmd_rpm);
-  dx.segment<4>(13) = P.motor_bandwidth_radps * (P.motor_gain * u - rotor);
+  dx.segment<4>(kRotor) = P.motor_bandwidth_radps * (P.motor_gain * u - rotor);
   return dx;
 }
 

@@ -21,8 +21,12 @@ struct PlantInput {
   Vec3 wind_rate_B_radps = Vec3::Zero();    // rotational turbulence (air rates), body
 };
 
-/// Flat state for the integrators: [p(3) v(3) q(w,x,y,z)(4) omega(3) rotor(4)].
-inline constexpr int kStateSize = 17;
+/// Flat state for the integrators: [p(3) v(3) q(w,x,y,z)(4) omega(3) pad(1) rotor(4)].
+/// The pad (always 0) puts the rotor block at an even index: the integrator writes the state
+/// two doubles at a time, and a rotor block straddling those pairs made every derivative's load
+/// of it miss store forwarding (about 20 ns a step; docs/performance.md).
+inline constexpr int kStateSize = 18;
+inline constexpr int kPosition = 0, kVelocity = 3, kQuaternion = 6, kRate = 10, kRotor = 14;
 using StateVector = Eigen::Matrix<double, kStateSize, 1>;
 
 StateVector pack(const PlantState& s);
