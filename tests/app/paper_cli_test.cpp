@@ -1,0 +1,167 @@
+// The run and paper commands end to end: figure files, summary tables against the metrics files,
+// and output directories that are never overwritten without --force.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "../report/report_test_util.hpp"
+#include "cli_helpers.hpp"
+
+namespace rotorftc::testing {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::uint32_t kWidthPx = 1200, kHeightPx = 800;  // report::PlotOptions defaults
+const char* kRunFigures[] = {"rates", "euler", "rotors", "moments", "path3d", "position_error", "adaptive"};
+
+bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+
+void expect_valid_figure(const fs::path& stem) {
+  const auto png = report::testing::read_png_size(stem.string() + ".png");
+  EXPECT_TRUE(png.valid) << stem;
+  EXPECT_EQ(png.width, kWidthPx) << stem;
+  EXPECT_EQ(png.height, kHeightPx) << stem;
+  EXPECT_EQ(report::testing::svg_problem(read_file(stem.string() + ".svg")), "") << stem;
+  EXPECT_TRUE(fs::exists(stem.string() + ".gp")) << stem;
+}
+
+const std::string kShortFault = " --set duration_s=3 --set faults.0.loss=0.3 --set faults.0.t_start_s=1 ";
+
+TEST(RunCli, WritesLogMetricsScenarioAndEveryFigure) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
+  TempDir d("run_figs");
+  const CliResult r = run_cli("run" + kShortFault + "--out " + d / "out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"log.csv", "metrics.json", "scenario.yaml"}) EXPECT_TRUE(fs::exists(d.path() / "out" / f)) << f;
+  for (const char* f : kRunFigures) expect_valid_figure(d.path() / "out" / "figures" / f);
+}
+
+TEST(RunCli, WithoutGnuplotKeepsTheDataAndSaysHowToInstallIt) {
+  TempDir d("run_nognuplot");
+  const std::string cmd = std::string("ROTORFTC_GNUPLOT=/nonexistent/gnuplot ") + ROTORFTC_CLI + " run" + kShortFault +
+                          "--out " + d / "out2" + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  pclose(p);
+  EXPECT_NE(out.find("gnuplot"), std::string::npos) << out;
+  EXPECT_NE(out.find("apt-get install"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(d.path() / "out2" / "log.csv"));
+  EXPECT_TRUE(fs::exists(d.path() / "out2" / "metrics.json"));
+  EXPECT_TRUE(fs::exists(d.path() / "out2" / "figures" / "rotors.gp"));  // scripts kept for later
+}
+
+TEST(RunCli, MetricsOnlyWhenTheLogIsOff) {
+  TempDir d("run_nolog");
+  const CliResult r = run_cli("run" + kShortFault + "--set log.rate_hz=0 --out " + d / "out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(d.path() / "out" / "metrics.json"));
+  EXPECT_FALSE(fs::exists(d.path() / "out" / "log.csv"));
+}
+
+TEST(RunCli, BadScenarioNamesFileLineAndKey) {
+  TempDir d("run_bad");
+  write_file(d / "bad.yaml", "name: x\nfaults:\n  - {rotor: 7, loss: 0.2}\n");
+  const CliResult r = run_cli("run " + d / "bad.yaml" + " --out " + d / "out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("faults[].rotor = '7'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d.path() / "out"));
+}
+
+// A small "paper" folder: one faulty scenario, flown in the 4 variants.
+void write_small_paper(const TempDir& d) {
+  fs::create_directories(d.path() / "paper");
+  write_file(d.path() / "paper" / "fault30.yaml",
+             "name: fault30\nduration_s: 3\nfaults:\n  - {rotor: 1, loss: 0.3, t_start_s: 1}\n");
+}
+
+double as_double(const std::string& s) { return std::stod(s); }
+
+TEST(PaperCli, WritesRunsComparisonsAndASummaryThatMatchesTheMetricsFiles) {
+  TempDir d("paper_ok");
+  write_small_paper(d);
+  const std::string args = "paper --scenarios " + d / "paper" + " --jobs 2 --out " + d / "out" +
+                           (have_gnuplot() ? "" : " --no-plot");
+  const CliResult r = run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("4/4] "), std::string::npos) << "progress lines: " << r.output;
+  const std::vector<std::string> names = {"fault30_calm_mrac", "fault30_calm_indi", "fault30_turbulent_mrac",
+                                          "fault30_turbulent_indi"};
+  // summary.csv: header + one row per run, values equal to each metrics.json.
+  std::istringstream csv(read_file(d.path() / "out" / "summary.csv"));
+  std::string header_line, line;
+  std::getline(csv, header_line);
+  std::vector<std::string> header;
+  for (std::string_view f : {std::string_view(header_line)}) {
+    std::size_t s = 0, e;
+    while ((e = f.find(',', s)) != std::string_view::npos) {
+      header.emplace_back(f.substr(s, e - s));
+      s = e + 1;
+    }
+    header.emplace_back(f.substr(s));
+  }
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::size_t s = 0, e;
+    while ((e = line.find(',', s)) != std::string::npos) {
+      cells.push_back(line.substr(s, e - s));
+      s = e + 1;
+    }
+    cells.push_back(line.substr(s));
+    ASSERT_EQ(cells.size(), header.size());
+    const std::string name = cells[0];
+    EXPECT_EQ(name, names[static_cast<std::size_t>(rows)]);
+    const auto metrics = nlohmann::json::parse(read_file(d.path() / "out" / "runs" / name / "metrics.json"));
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      if (header[c] == "position_rmse_m" || header[c] == "position_rmse_after_fault_m" ||
+          header[c] == "attitude_rmse_rad") {
+        EXPECT_EQ(as_double(cells[c]), metrics[header[c]].get<double>()) << name << " " << header[c];
+      }
+      if (header[c] == "rotor_speed_max_rpm_1") {
+        EXPECT_EQ(as_double(cells[c]), metrics["rotor_speed_max_rpm"][0].get<double>()) << name;
+      }
+      if (header[c] == "status") {
+        EXPECT_EQ(cells[c], metrics["status"].get<std::string>()) << name;
+      }
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_NE(read_file(d.path() / "out" / "summary.md").find("fault30_turbulent_indi"), std::string::npos);
+  if (have_gnuplot()) {
+    for (const char* g : {"calm_mrac", "calm_indi", "turbulent_mrac", "turbulent_indi"})
+      for (const char* f : {"compare_position_error", "compare_rotor1_speed", "compare_roll", "compare_yaw"})
+        expect_valid_figure(d.path() / "out" / "comparison" / g / f);
+    expect_valid_figure(d.path() / "out" / "runs" / "fault30_calm_mrac" / "figures" / "rotors");
+  }
+}
+
+TEST(PaperCli, RefusesAnExistingDirectoryWithoutForceAndLosesNothing) {
+  TempDir d("paper_force");
+  write_small_paper(d);
+  fs::create_directories(d.path() / "out");
+  write_file(d.path() / "out" / "summary.md", "my notes");
+  const CliResult r = run_cli("paper --no-plot --scenarios " + d / "paper" + " --out " + d / "out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+  EXPECT_EQ(read_file(d.path() / "out" / "summary.md"), "my notes");
+  EXPECT_FALSE(fs::exists(d.path() / "out" / "runs"));
+}
+
+TEST(PaperCli, RejectsABadScenarioBeforeAnyRun) {
+  TempDir d("paper_bad");
+  write_small_paper(d);
+  write_file(d.path() / "paper" / "broken.yaml", "duration_s: -4\n");
+  const CliResult r = run_cli("paper --no-plot --scenarios " + d / "paper" + " --out " + d / "out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("broken.yaml:1"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d.path() / "out"));
+}
+
+}  // namespace
+}  // namespace rotorftc::testing
