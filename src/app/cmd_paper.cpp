@@ -119,7 +119,7 @@ int run_paper(const PaperOptions& o) {
   io::prepare_output_dir(o.out, o.force);
   const fs::path out(o.out);
   const unsigned n_jobs = o.jobs > 0 ? o.jobs : default_jobs();
-  std::printf("paper: %zu runs (%zu scenarios x calm/turbulent x INDI+MRAC/INDI alone) on %u threads\n",
+  std::printf("paper: %zu runs (%zu scenario files x calm/turbulent x INDI+MRAC/INDI alone) on %u threads\n",
               jobs.size(), files.size(), n_jobs);
   std::fflush(stdout);
   std::vector<RunDirResult> results(jobs.size());

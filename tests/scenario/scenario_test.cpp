@@ -107,6 +107,17 @@ TEST(Scenario, PaperScenariosLoadWithTheirFaultOnRotor1) {
   }
 }
 
+TEST(Scenario, AblationScenariosAreThePaperScenariosWithMracOff) {
+  for (const char* f : {"healthy", "fault20", "fault40", "fault50", "fault60"}) {
+    const Scenario paper = load_scenario(kRoot + "/scenarios/paper/" + f + ".yaml");
+    Scenario ablation = load_scenario(kRoot + "/scenarios/ablation/" + f + "_indi_only.yaml");
+    EXPECT_FALSE(ablation.controller.mrac.enabled) << f;
+    ablation.controller.mrac.enabled = true;
+    ablation.name = paper.name;
+    EXPECT_EQ(to_yaml(ablation), to_yaml(paper)) << f;
+  }
+}
+
 TEST(Scenario, UnknownKeyNamesFileLineAndANearMiss) {
   TempFile f("typo.yaml", "name: x\ncontroller:\n  mrac:\n    gama_theta: 3\n");
   expect_input_error([&] { load_scenario(f.str()); },
