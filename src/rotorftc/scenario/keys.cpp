@@ -238,7 +238,10 @@ std::vector<KeySpec> build_keys() {
   b.number("log.rate_hz", "Hz", 0, 1e6, "log rows per second; 0 = no log (metrics only)",
            ACC(s.log_rate_hz));
   b.number("metrics.recovery_band_m", "m", 0, 1e3,
-           "recovered once the position error stays below this band", ACC(s.metrics.recovery_band_m), true);
+           "recovered once the windowed RMS position error stays below this band", ACC(s.metrics.recovery_band_m), true);
+  b.number("metrics.recovery_window_s", "s", 0, 100,
+           "recovery is judged on the RMS position error over this sliding window (0: instantaneous)",
+           ACC(s.metrics.recovery_window_s));
   b.number("metrics.settle_time_s", "s", 0, 1e6, "position_rmse_m ignores the first settle_time_s",
            ACC(s.metrics.settle_time_s));
 

@@ -11,13 +11,15 @@ namespace rotorftc::scenario {
 MetricsAccumulator::MetricsAccumulator(const control::CascadeController& controller,
                                        double fault_onset_s, double speed_min_rpm,
                                        double speed_max_rpm, double recovery_band_m,
-                                       double settle_time_s)
+                                       double settle_time_s, double recovery_window_s)
     : controller_(controller),
       speed_min_(speed_min_rpm),
       speed_max_(speed_max_rpm),
       band_(recovery_band_m),
       settle_(settle_time_s) {
   m_.fault_onset_s = fault_onset_s;
+  const long n = std::lround(recovery_window_s / controller.dt_s());
+  window_e2_.assign(static_cast<std::size_t>(std::max(1L, n)), 0.0);
 }
 
 void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
@@ -51,7 +53,19 @@ void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
     sum_e2_fault_ += e * e;
     ++n_fault_;
     m_.max_position_error_after_fault_m = std::max(m_.max_position_error_after_fault_m, e);
-    if (e > band_) last_outside_band_s_ = t;
+    // Sliding RMS over the recovery window, from the onset on: a running sum (outgoing value
+    // out, incoming in), recomputed exactly each time the ring wraps so rounding cannot drift.
+    const double e2 = e * e;
+    window_sum_ += e2 - window_e2_[window_head_];
+    window_e2_[window_head_] = e2;
+    window_head_ = (window_head_ + 1) % window_e2_.size();
+    window_fill_ = std::min(window_fill_ + 1, window_e2_.size());
+    if (window_head_ == 0) {
+      window_sum_ = 0.0;
+      for (double v : window_e2_) window_sum_ += v;
+    }
+    const double rms = std::sqrt(std::max(window_sum_, 0.0) / static_cast<double>(window_fill_));
+    if (rms > band_) last_outside_band_s_ = t;
   }
 }
 

@@ -2,6 +2,7 @@
 // Flight metrics of a closed-loop run (metrics.json), accumulated at every controller step.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "rotorftc/control/cascade_controller.hpp"
 #include "rotorftc/sim/simulation.hpp"
@@ -37,9 +38,11 @@ struct AttitudeSample {
 /// Accumulates Metrics from the plant state and the controller's status at control steps.
 class MetricsAccumulator final : public sim::Observer {
  public:
+  /// recovery_window_s: the recovery test uses the RMS position error over this sliding window
+  /// (0: the instantaneous error), so that turbulence's brief excursions are not "unrecovered".
   MetricsAccumulator(const control::CascadeController& controller, double fault_onset_s,
                      double speed_min_rpm, double speed_max_rpm, double recovery_band_m,
-                     double settle_time_s);
+                     double settle_time_s, double recovery_window_s = 0.0);
   void on_step(const sim::StepContext& ctx) override;
   void on_end(double t_s, sim::Status status) override;
   const Metrics& metrics() const { return m_; }
@@ -56,6 +59,9 @@ class MetricsAccumulator final : public sim::Observer {
   long n_settled_ = 0, n_fault_ = 0;
   std::array<double, 4> sum_speed_{}, n_sat_{};
   double last_outside_band_s_ = -1.0;
+  std::vector<double> window_e2_;  // ring buffer of squared errors, sized once at set-up
+  std::size_t window_head_ = 0, window_fill_ = 0;
+  double window_sum_ = 0.0;
   const AttitudeSample* shared_ = nullptr;
 };
 

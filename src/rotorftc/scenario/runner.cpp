@@ -124,7 +124,7 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
   ControllerSource source(controller, *traj, s.measured_rotor_speed);
   MetricsAccumulator metrics(controller, std::isfinite(faults.first_onset_s()) ? faults.first_onset_s() : -1.0,
                              truth.rotor_speed_min_rpm, truth.rotor_speed_max_rpm, s.metrics.recovery_band_m,
-                             s.metrics.settle_time_s);
+                             s.metrics.settle_time_s, s.metrics.recovery_window_s);
   metrics.share_attitude(&source.attitude());
   sim::ObserverList observers;
   observers.add(&metrics);

@@ -29,6 +29,7 @@ struct TrajectorySpec {
 struct MetricsSpec {
   double recovery_band_m = 0.1;   // recovered once the position error stays below this
   double settle_time_s = 0.0;     // position RMSE ignores the first settle_time_s
+  double recovery_window_s = 1.0; // recovery judged on the RMS error over this sliding window
 };
 
 /// Gyro 1e-3 rad/s/sqrt(Hz), accelerometer 2e-2 m/s^2/sqrt(Hz): MEMS datasheet noise (ICM-20602,
