@@ -5,6 +5,11 @@ name: paper_sweep
 base: ../scenarios/paper/fault50.yaml
 seed: 2024
 seeds: 20
+set:
+  # Recovered = the 1 s RMS position error ends within 0.2 m. The default band (0.1 m) is tight
+  # for the paper's strong turbulence (sigma_u = 2.9 m/s), where a healthy flight's error already
+  # reaches 0.13 m: at 0.1 m the envelope would measure the turbulence, not the fault.
+  metrics.recovery_band_m: 0.2
 grid:
   faults.0.loss: {from: 0.0, to: 0.70, step: 0.01}
   wind.dryden.enabled: [false, true]

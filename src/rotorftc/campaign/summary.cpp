@@ -327,8 +327,9 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
     md << "; finish them with `rotorftc campaign " << info.source << " --out " << dir.string() << " --resume"
        << (info.shard.count > 1 ? " --shard " + info.shard.text() : std::string()) << "`)";
   }
-  md << ".\n\nA run **succeeds** when the flight completed and, with a fault, recovered: the position error came "
-        "back inside `metrics.recovery_band_m` and stayed there to the end.\n\n";
+  md << ".\n\nA run **succeeds** when the flight completed and, with a fault, recovered: the RMS position error "
+        "over a sliding `metrics.recovery_window_s` came back inside `metrics.recovery_band_m` and stayed there to "
+        "the end.\n\n";
   md << "| status | runs | share |\n|---|---:|---:|\n";
   for (const auto& [s, n] : by_status)
     md << "| " << s << " | " << n << " | " << fmt(100.0 * static_cast<double>(n) / static_cast<double>(std::max<std::int64_t>(result.rows, 1)), Fmt::kF1) << "% |\n";
