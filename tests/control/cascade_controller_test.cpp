@@ -11,26 +11,9 @@
 
 #include "rotorftc/math/random.hpp"
 
-// Count heap allocations made by this test binary (operator new replaced for the whole program).
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
+#include "../support/allocation_counter.hpp"
 
-// The replacement pair is malloc/free by design; GCC's -Wmismatched-new-delete cannot see that
-// once it inlines them (seen at -O1 in the sanitizer build).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+using rotorftc::testing::g_allocations;
 
 namespace rotorftc::control {
 namespace {

@@ -13,23 +13,9 @@
 #include <string>
 #include <vector>
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
+#include "../support/allocation_counter.hpp"
 
-// Count every allocation of this test binary (STYLE.md: prove that the loop allocates nothing).
-// The replacement pair is malloc/free by design; GCC's -Wmismatched-new-delete cannot see that
-// once it inlines them (seen at -O1 in the sanitizer build).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+using rotorftc::testing::g_allocations;
 
 namespace rotorftc::sensors {
 namespace {

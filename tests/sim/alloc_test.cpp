@@ -11,39 +11,24 @@
 #include "rotorftc/io/csv_log.hpp"
 #include "rotorftc/sim/simulation.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-// GCC 12 at -O1 inlines these replacements and then flags malloc/free against new/delete
-// (-Wmismatched-new-delete, a known false positive for replaced global operators).
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "../support/allocation_counter.hpp"
 
 namespace rotorftc::sim {
 namespace {
 
-// Counts allocations while the wrapped observer and source run inside the step loop.
+// Counts allocations from step 1000 (after warm-up: first rows, lazy set-up) to the end.
 class CountingObserver final : public Observer {
  public:
   explicit CountingObserver(Observer* inner) : inner_(inner) {}
   void on_step(const StepContext& ctx) override {
-    if (ctx.step == 1000) g_counting = true;  // after warm-up (first rows, lazy set-up)
+    if (ctx.step == 1000) start = testing::allocations();
     inner_->on_step(ctx);
   }
   void on_end(double t, Status s) override {
-    g_counting = false;
+    end = testing::allocations();
     inner_->on_end(t, s);
   }
+  long start = -1, end = -1;
 
  private:
   Observer* inner_;
@@ -80,22 +65,21 @@ TEST(Simulation, StepsAllocateNothingOnTheHeap) {
   io::CsvLog log(path.string(), 100.0, plant);
   CountingObserver obs(&log);
   WobbleSource src;
-  g_allocations = 0;
   const RunResult r = sim.run(plant.hover_state(Vec3(0, 0, -2)), src, &obs);
   EXPECT_EQ(r.status, Status::kCompleted);
   EXPECT_GT(log.rows(), 900);
-  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations during 9000 steps";
+  ASSERT_GE(obs.start, 0);
+  EXPECT_EQ(obs.end - obs.start, 0) << "heap allocations during 9000 steps";
   std::filesystem::remove(path);
 }
 
 // The counter itself works (a test that cannot fail is a defect).
 TEST(Simulation, AllocationCounterSeesAnAllocation) {
-  g_allocations = 0;
-  g_counting = true;
+  const long before = testing::allocations();
   auto* v = new std::vector<int>(100);
-  g_counting = false;
+  const long after = testing::allocations();
   delete v;
-  EXPECT_GE(g_allocations.load(), 1);
+  EXPECT_GE(after - before, 1);
 }
 
 }  // namespace
