@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what rotorftc needs from Debian's packages, skipping what is already there.
 set -euo pipefail
-packages=(cmake ninja-build g++ libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+packages=(cmake ninja-build g++ fonts-dejavu-core libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
           libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
@@ -12,7 +12,7 @@ if ((${#missing[@]})); then
   SUDO=""
   if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
   $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
 else
   echo "setup: all packages present"
 fi
