@@ -26,9 +26,7 @@ RunDirResult run_into_dir(const scenario::Scenario& s, const std::string& dir, b
 }
 
 std::vector<std::string> plot_run_dir(const std::string& dir) {
-  const report::PlotResult p = report::plot_run(dir);
-  std::vector<std::string> msgs = p.errors;
-  return msgs;
+  return report::plot_run(dir).errors;
 }
 
 std::string describe_run(const std::string& name, const scenario::Metrics& m) {

@@ -7,6 +7,7 @@
 
 #include "../report/report_test_util.hpp"
 #include "cli_helpers.hpp"
+#include "rotorftc/io/text_file.hpp"
 
 namespace rotorftc::testing {
 namespace {
@@ -39,14 +40,9 @@ TEST(RunCli, WritesLogMetricsScenarioAndEveryFigure) {
 
 TEST(RunCli, WithoutGnuplotKeepsTheDataAndSaysHowToInstallIt) {
   TempDir d("run_nognuplot");
-  const std::string cmd = std::string("ROTORFTC_GNUPLOT=/nonexistent/gnuplot ") + ROTORFTC_CLI + " run" + kShortFault +
-                          "--out " + d / "out2" + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
-  pclose(p);
+  ::setenv("ROTORFTC_GNUPLOT", "/nonexistent/gnuplot", 1);  // inherited by the child process
+  const std::string out = run_cli("run" + kShortFault + "--out " + d / "out2").output;
+  ::unsetenv("ROTORFTC_GNUPLOT");
   EXPECT_NE(out.find("gnuplot"), std::string::npos) << out;
   EXPECT_NE(out.find("apt-get install"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(d.path() / "out2" / "log.csv"));
@@ -79,7 +75,7 @@ void write_small_paper(const TempDir& d) {
              "name: fault30\nduration_s: 3\nfaults:\n  - {rotor: 1, loss: 0.3, t_start_s: 1}\n");
 }
 
-double as_double(const std::string& s) { return std::stod(s); }
+double as_double(std::string_view s) { return std::stod(std::string(s)); }
 
 TEST(PaperCli, WritesRunsComparisonsAndASummaryThatMatchesTheMetricsFiles) {
   TempDir d("paper_ok");
@@ -95,32 +91,18 @@ TEST(PaperCli, WritesRunsComparisonsAndASummaryThatMatchesTheMetricsFiles) {
   std::istringstream csv(read_file(d.path() / "out" / "summary.csv"));
   std::string header_line, line;
   std::getline(csv, header_line);
-  std::vector<std::string> header;
-  for (std::string_view f : {std::string_view(header_line)}) {
-    std::size_t s = 0, e;
-    while ((e = f.find(',', s)) != std::string_view::npos) {
-      header.emplace_back(f.substr(s, e - s));
-      s = e + 1;
-    }
-    header.emplace_back(f.substr(s));
-  }
+  const std::vector<std::string_view> header = io::split(header_line, ',');
   int rows = 0;
   while (std::getline(csv, line)) {
-    std::vector<std::string> cells;
-    std::size_t s = 0, e;
-    while ((e = line.find(',', s)) != std::string::npos) {
-      cells.push_back(line.substr(s, e - s));
-      s = e + 1;
-    }
-    cells.push_back(line.substr(s));
+    const std::vector<std::string_view> cells = io::split(line, ',');
     ASSERT_EQ(cells.size(), header.size());
-    const std::string name = cells[0];
+    const std::string name(cells[0]);
     EXPECT_EQ(name, names[static_cast<std::size_t>(rows)]);
     const auto metrics = nlohmann::json::parse(read_file(d.path() / "out" / "runs" / name / "metrics.json"));
     for (std::size_t c = 0; c < header.size(); ++c) {
       if (header[c] == "position_rmse_m" || header[c] == "position_rmse_after_fault_m" ||
           header[c] == "attitude_rmse_rad") {
-        EXPECT_EQ(as_double(cells[c]), metrics[header[c]].get<double>()) << name << " " << header[c];
+        EXPECT_EQ(as_double(cells[c]), metrics[std::string(header[c])].get<double>()) << name << " " << header[c];
       }
       if (header[c] == "rotor_speed_max_rpm_1") {
         EXPECT_EQ(as_double(cells[c]), metrics["rotor_speed_max_rpm"][0].get<double>()) << name;

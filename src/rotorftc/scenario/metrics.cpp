@@ -27,6 +27,7 @@ void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
   const control::ControllerStatus& st = controller_.status();
   const model::PlantState& s = ctx.state;
   const double e = (s.p_W_m - st.p_ref_W_m).norm();
+  const double e2 = e * e;
   const Vec3 euler =
       shared_ != nullptr && shared_->t_s == ctx.t_s ? shared_->euler_rad : math::euler_from_quat(s.q_WB);
   Vec3 de = st.euler_cmd_rad - euler;
@@ -34,7 +35,7 @@ void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
   const double t = ctx.t_s;
   ++m_.control_steps;
   if (t >= settle_) {
-    sum_e2_ += e * e;
+    sum_e2_ += e2;
     ++n_settled_;
   }
   m_.max_position_error_m = std::max(m_.max_position_error_m, e);
@@ -50,12 +51,11 @@ void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
     if (c >= speed_max_ - 0.5 || c <= speed_min_ + 0.5) n_sat_[i] += 1;
   }
   if (m_.fault_onset_s >= 0 && t >= m_.fault_onset_s) {
-    sum_e2_fault_ += e * e;
+    sum_e2_fault_ += e2;
     ++n_fault_;
     m_.max_position_error_after_fault_m = std::max(m_.max_position_error_after_fault_m, e);
     // Sliding RMS over the recovery window, from the onset on: a running sum (outgoing value
     // out, incoming in), recomputed exactly each time the ring wraps so rounding cannot drift.
-    const double e2 = e * e;
     window_sum_ += e2 - window_e2_[window_head_];
     window_e2_[window_head_] = e2;
     window_head_ = (window_head_ + 1) % window_e2_.size();

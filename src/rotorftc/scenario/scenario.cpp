@@ -7,6 +7,7 @@
 #include <set>
 
 #include "rotorftc/io/error.hpp"
+#include "rotorftc/io/text_file.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 #include "rotorftc/io/yaml_util.hpp"
 #include "rotorftc/scenario/keys.hpp"
@@ -229,16 +230,10 @@ Scenario default_scenario(const std::vector<std::string>& overrides) {
 std::string to_yaml(const Scenario& s) {
   YAML::Node root(YAML::NodeType::Map);
   auto put = [](YAML::Node& r, const std::string& path, const YAML::Node& v) {
-    std::vector<std::string> parts;
-    std::size_t start = 0, dot;
-    while ((dot = path.find('.', start)) != std::string::npos) {
-      parts.push_back(path.substr(start, dot - start));
-      start = dot + 1;
-    }
-    parts.push_back(path.substr(start));
+    const std::vector<std::string_view> parts = io::split(path, '.');
     std::vector<YAML::Node> chain{r};
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i) chain.push_back(chain.back()[parts[i]]);
-    chain.back()[parts.back()] = v;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) chain.push_back(chain.back()[std::string(parts[i])]);
+    chain.back()[std::string(parts.back())] = v;
   };
   for (const auto& k : scenario_keys()) {
     if (k.is_list_item()) continue;
