@@ -22,7 +22,7 @@ void step_counters(benchmark::State& st, std::int64_t steps) {
 struct Loop {
   scenario::Scenario s = paper_scenario(40.0);
   std::unique_ptr<control::Trajectory> traj = scenario::make_trajectory(s);
-  model::QuadrotorPlant plant{s.vehicle};
+  model::MultirotorPlant plant{s.vehicle};
   control::CascadeController controller{s.vehicle, s.controller};
   control::ControllerInput in;
   Loop() {

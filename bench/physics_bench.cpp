@@ -13,7 +13,7 @@ namespace {
 
 struct Plant {
   scenario::Scenario s = paper_scenario(60.0);
-  model::QuadrotorPlant plant{s.vehicle};
+  model::MultirotorPlant plant{s.vehicle};
   model::PlantState state = plant.hover_state(Vec3(0, 0, -2));
   model::PlantInput input;
   Plant() {

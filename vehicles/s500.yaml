@@ -1,6 +1,7 @@
-# S500 quadrotor with EMAX 2212/820KV motors, "+" layout (rotor 1 right, 2 left, 3 front, 4 rear).
-# The paper's Table 1 is lost; values are reconstructed as in ../shared/MODEL.md section 3.
-# Each entry: value, unit (checked by the loader) and provenance.
+# S500 quadrotor with EMAX 2212/820KV motors, "+" layout (rotor 1 right, 2 left, 3 front, 4 rear),
+# the paper's vehicle. The paper's Table 1 is lost; the values are reconstructed from the numbers
+# the paper does give, or sourced estimates (docs/model.md, "Parameters").
+# Each entry: value, unit (checked by the loader) and provenance. Healthy hover: 4408 rpm.
 name: s500
 mass_kg:
   value: 1.6
@@ -13,11 +14,15 @@ gravity_mps2:
 inertia_kgm2:
   value: [0.0176, 0.0176, 0.0362]
   unit: kg m^2
-  provenance: "measured 460 mm, 1.5 kg quadrotor (trifilar pendulum), as MODEL.md"
-arm_length_m:
-  value: 0.243
+  provenance: "measured 460 mm, 1.5 kg quadrotor (trifilar pendulum); Izz exceeds Ixx + Iyy by 3%, kept (docs/model.md)"
+rotors:
+  value:
+    - {position_m: [0.0, 0.243, 0.0], spin: ccw}   # 1: right arm
+    - {position_m: [0.0, -0.243, 0.0], spin: ccw}  # 2: left arm
+    - {position_m: [0.243, 0.0, 0.0], spin: cw}    # 3: front arm
+    - {position_m: [-0.243, 0.0, 0.0], spin: cw}   # 4: rear arm
   unit: m
-  provenance: "paper's Mx bound 1.917 N m = b l Omega_max^2 = 7.89 N * l, so l = 1.917 / 7.89"
+  provenance: "the paper's mixer (Eq. 7): '+' layout, 1 and 2 counter-clockwise; arm l = 0.243 m from the paper's Mx bound 1.917 N m = b l Omega_max^2 = 7.89 N * l"
 thrust_coeff_N_per_rpm2:
   value: 2.019840e-7
   unit: N/rpm^2
@@ -41,7 +46,7 @@ motor_gain:
 rotor_speed_min_rpm:
   value: 0.0
   unit: rpm
-  provenance: "MODEL.md section 5: commands saturated to [0, 6250] rpm"
+  provenance: "commands saturated to [0, 6250] rpm (paper Sec. 2e)"
 rotor_speed_max_rpm:
   value: 6250.0
   unit: rpm
@@ -54,3 +59,7 @@ drag_rotational_Nms2:
   value: [1.0e-3, 1.0e-3, 1.0e-3]
   unit: N m s^2
   provenance: "estimate (k_phi, k_theta, k_psi)"
+rotor_reaction_torque:
+  value: false
+  unit: "1"
+  provenance: "the paper omits the spin-up reaction torque; off so that the paper's experiments stay the paper's"

@@ -33,18 +33,19 @@ struct ReplayOptions {
 };
 
 /// "ROTOR:LOSS@TIME", e.g. "1:0.5@10" = rotor 1 loses 50% at t = 10 s.
-model::FaultEvent parse_fault(const std::string& spec) {
+model::FaultEvent parse_fault(const std::string& spec, int n_rotors) {
   const auto colon = spec.find(':');
   const auto at = spec.find('@');
   auto bad = [&](const std::string& why) -> model::FaultEvent {
     throw io::InputError("--fault '" + spec + "': " + why +
-                         "; expected ROTOR:LOSS@TIME, e.g. 1:0.5@10 (rotor 1..4, loss 0..1, "
-                         "time in s)");
+                         "; expected ROTOR:LOSS@TIME, e.g. 1:0.5@10 (rotor 1.." +
+                         std::to_string(n_rotors) + ", loss 0..1, time in s)");
   };
   if (colon == std::string::npos || at == std::string::npos || at < colon) return bad("malformed");
   double rotor = 0, loss = 0, t = 0;
   if (!io::parse_finite_double(spec.substr(0, colon), &rotor) || rotor != std::floor(rotor))
     return bad("rotor is not an integer");
+  if (rotor < 1 || rotor > n_rotors) return bad("no rotor " + spec.substr(0, colon) + " on this vehicle");
   if (!io::parse_finite_double(spec.substr(colon + 1, at - colon - 1), &loss))
     return bad("loss is not a number");
   if (!io::parse_finite_double(spec.substr(at + 1), &t)) return bad("time is not a number");
@@ -62,9 +63,9 @@ model::FaultEvent parse_fault(const std::string& spec) {
 
 int run_replay(const ReplayOptions& o) {
   const model::VehicleParams vehicle = io::load_vehicle_file(o.vehicle);
-  const io::CommandTable table = io::load_command_table(o.commands);
-  model::FaultSchedule faults;
-  for (const auto& f : o.faults) faults.add(parse_fault(f));
+  const io::CommandTable table = io::load_command_table(o.commands, vehicle.n_rotors());
+  model::FaultSchedule faults(vehicle.n_rotors());
+  for (const auto& f : o.faults) faults.add(parse_fault(f, vehicle.n_rotors()));
 
   sim::SimConfig cfg;
   cfg.dt_s = o.dt_s;
@@ -94,14 +95,14 @@ int run_replay(const ReplayOptions& o) {
     throw io::InputError(std::string("--wind/--turbulence: ") + e.what());
   }
 
-  const model::QuadrotorPlant plant(vehicle);
+  const model::MultirotorPlant plant(vehicle);
   io::prepare_output_dir(o.out, o.force);
   const std::filesystem::path dir(o.out);
 
   environment::WindModel wind(wind_params,
                               math::derive_seed(o.seed, static_cast<std::uint64_t>(math::Stream::kTurbulence)));
   model::PlantState initial;
-  initial.rotor_speed_rpm = plant.mixer().saturate(table.rotor_cmd_rpm.front());
+  initial.rotor_speed_rpm = plant.airframe().saturate(table.rotor_cmd_rpm.front());
   io::TableCommandSource source(table);
   sim::Simulation sim(plant, cfg, faults, &wind, nullptr);
 
@@ -127,11 +128,14 @@ int run_replay(const ReplayOptions& o) {
   const auto& s = res.final_state;
   j["final"] = {{"position_m", {s.p_W_m.x(), s.p_W_m.y(), s.p_W_m.z()}},
                 {"velocity_mps", {s.v_W_mps.x(), s.v_W_mps.y(), s.v_W_mps.z()}},
-                {"rotor_speed_rpm", {s.rotor_speed_rpm[0], s.rotor_speed_rpm[1], s.rotor_speed_rpm[2], s.rotor_speed_rpm[3]}}};
-  j["limits"] = {{"rotor_speed_max_rpm", vehicle.rotor_speed_max_rpm},
-                 {"thrust_max_N", plant.mixer().thrust_max_N()},
-                 {"moment_xy_max_Nm", plant.mixer().moment_xy_max_Nm()},
-                 {"moment_z_max_Nm", plant.mixer().moment_z_max_Nm()}};
+                {"rotor_speed_rpm", std::vector<double>(s.rotor_speed_rpm.data(),
+                                                        s.rotor_speed_rpm.data() + s.rotor_speed_rpm.size())}};
+  const model::Airframe& af = plant.airframe();
+  j["n_rotors"] = af.n_rotors();
+  j["limits"] = {{"rotor_speed_max_rpm", af.speed_max_rpm().maxCoeff()},
+                 {"thrust_max_N", af.thrust_max_N()},
+                 {"moment_xy_max_Nm", std::min(af.moment_max_Nm()[0], af.moment_max_Nm()[1])},
+                 {"moment_z_max_Nm", af.moment_max_Nm()[2]}};
   j["wall_time_s"] = wall;
   io::write_text_file_atomic((dir / "summary.json").string(), j.dump(2) + "\n");
   std::printf("replay %s: %s at t = %.3f s (%lld steps, %.3f s wall); wrote %s\n",

@@ -1,26 +1,21 @@
 #include "run_dir.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/report/plot.hpp"
+#include "rotorftc/scenario/run_dir.hpp"
 
 namespace rotorftc::app {
 
 RunDirResult run_into_dir(const scenario::Scenario& s, const std::string& dir, bool plot) {
-  const std::filesystem::path d(dir);
-  io::write_text_file_atomic((d / "scenario.yaml").string(), scenario::to_yaml(s));
-  scenario::RunOptions ro;
-  if (s.log_rate_hz > 0) ro.log_path = (d / "log.csv").string();
   RunDirResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  r.output = scenario::run_scenario(s, ro);
+  r.output = scenario::fly_into_dir(s, dir);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const model::QuadrotorPlant plant(s.vehicle);
-  io::write_text_file_atomic((d / "metrics.json").string(),
-                             scenario::metrics_json(r.output.metrics, s.name, plant.mixer()));
   if (plot && s.log_rate_hz > 0) r.plot_messages = plot_run_dir(dir);
   return r;
 }
@@ -30,16 +25,21 @@ std::vector<std::string> plot_run_dir(const std::string& dir) {
 }
 
 std::string describe_run(const std::string& name, const scenario::Metrics& m) {
-  char buf[512];
-  int n = std::snprintf(buf, sizeof buf, "%s: %s at t = %.2f s; position RMSE %.4f m", name.c_str(),
-                        m.status.c_str(), m.status_time_s, m.position_rmse_m);
-  if (m.fault_onset_s >= 0)
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ", after fault %.4f m",
-                       m.position_rmse_after_fault_m);
-  std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), "; rotor max [%.0f %.0f %.0f %.0f] rpm",
-                m.rotor_speed_max_rpm[0], m.rotor_speed_max_rpm[1], m.rotor_speed_max_rpm[2],
-                m.rotor_speed_max_rpm[3]);
-  return buf;
+  auto fixed = [](double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return std::string(buf);
+  };
+  std::string out = name + ": " + m.status + " at t = " + fixed(m.status_time_s, 2) +
+                    " s; position RMSE " + fixed(m.position_rmse_m, 4) + " m";
+  if (m.has_fault())
+    out += std::isfinite(m.position_rmse_after_fault_m)
+               ? ", after fault " + fixed(m.position_rmse_after_fault_m, 4) + " m"
+               : ", fault after the end of the flight";
+  out += "; rotor max [";
+  for (std::size_t i = 0; i < m.rotor_speed_max_rpm.size(); ++i)
+    out.append(i ? " " : "").append(fixed(m.rotor_speed_max_rpm[i], 0));
+  return out + "] rpm";
 }
 
 }  // namespace rotorftc::app

@@ -12,7 +12,7 @@
 #include "rotorftc/math/random.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/model/fault.hpp"
-#include "rotorftc/model/quadrotor.hpp"
+#include "rotorftc/model/multirotor.hpp"
 
 namespace rotorftc::control::testing {
 
@@ -58,7 +58,7 @@ inline HarnessResult run_closed_loop(const model::VehicleParams& vehicle,
                                      const ControllerParams& ctrl_params, const Trajectory& traj,
                                      const HarnessConfig& cfg, const StepObserver& observer = {},
                                      const model::VehicleParams* ctrl_vehicle = nullptr) {
-  const model::QuadrotorPlant plant(vehicle);
+  const model::MultirotorPlant plant(vehicle);
   CascadeController ctrl(ctrl_vehicle ? *ctrl_vehicle : vehicle, ctrl_params);
   model::FaultSchedule faults;
   if (cfg.fault_loss > 0.0) {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "rotorftc/math/rotation.hpp"
-#include "rotorftc/model/quadrotor.hpp"
+#include "rotorftc/model/multirotor.hpp"
 
 namespace rotorftc::model {
 namespace {

@@ -43,7 +43,7 @@ class WobbleSource final : public CommandSource {
 };
 
 TEST(Simulation, StepsAllocateNothingOnTheHeap) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   cfg.duration_s = 10.0;
   cfg.control_decimation = 2;

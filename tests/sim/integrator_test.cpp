@@ -8,7 +8,7 @@ namespace rotorftc::sim {
 namespace {
 
 // A manoeuvre that exercises every term: asymmetric rotor commands, tumbling, drag, gyroscopics.
-model::StateVector fly(const model::QuadrotorPlant& plant, Integrator m, double h, double t_end) {
+model::StateVector fly(const model::MultirotorPlant& plant, Integrator m, double h, double t_end) {
   model::PlantState s = plant.hover_state(Vec3::Zero());
   s.omega_B_radps = Vec3(0.5, -0.3, 0.2);
   model::StateVector x = model::pack(s);
@@ -21,7 +21,7 @@ model::StateVector fly(const model::QuadrotorPlant& plant, Integrator m, double 
 }
 
 TEST(Integrator, Rk4ErrorFallsAbout16FoldWhenTheStepHalves) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   const double t_end = 2.0;
   const model::StateVector ref = fly(plant, Integrator::kRk4, 1.0 / 3200.0, t_end);
   const double e1 = (fly(plant, Integrator::kRk4, 0.02, t_end) - ref).norm();
@@ -32,7 +32,7 @@ TEST(Integrator, Rk4ErrorFallsAbout16FoldWhenTheStepHalves) {
 }
 
 TEST(Integrator, EulerErrorFallsAboutTwofoldWhenTheStepHalves) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   const double t_end = 2.0;
   const model::StateVector ref = fly(plant, Integrator::kRk4, 1.0 / 3200.0, t_end);
   const double e1 = (fly(plant, Integrator::kEuler, 0.002, t_end) - ref).norm();
@@ -41,7 +41,7 @@ TEST(Integrator, EulerErrorFallsAboutTwofoldWhenTheStepHalves) {
 }
 
 TEST(Integrator, KeepsTheQuaternionUnit) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   const model::StateVector x = fly(plant, Integrator::kEuler, 0.005, 3.0);
   EXPECT_NEAR(x.segment<4>(6).norm(), 1.0, 1e-12);
 }

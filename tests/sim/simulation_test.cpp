@@ -33,7 +33,7 @@ class Recorder final : public Observer {
 };
 
 TEST(Simulation, HoverStaysPutAndCompletes) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   cfg.duration_s = 5.0;
   model::FaultSchedule none;
@@ -47,7 +47,7 @@ TEST(Simulation, HoverStaysPutAndCompletes) {
 }
 
 TEST(Simulation, CommandSourceRunsEveryDecimationSteps) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   cfg.duration_s = 0.1;
   cfg.control_decimation = 4;
@@ -61,7 +61,7 @@ TEST(Simulation, CommandSourceRunsEveryDecimationSteps) {
 }
 
 TEST(Simulation, FaultOnsetIsSeenAtItsTime) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   cfg.duration_s = 0.02;
   model::FaultSchedule faults;
@@ -81,7 +81,7 @@ TEST(Simulation, FaultOnsetIsSeenAtItsTime) {
 }
 
 TEST(Simulation, StopsAsCrashedBelowTheAltitudeFloor) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   cfg.duration_s = 10.0;
   cfg.crash_altitude_m = 0.0;
@@ -99,7 +99,7 @@ TEST(Simulation, StopsAsCrashedBelowTheAltitudeFloor) {
 }
 
 TEST(Simulation, StopsAsDivergedWhenRatesExceedTheGuard) {
-  const model::QuadrotorPlant plant{model::VehicleParams{}};
+  const model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   cfg.duration_s = 100.0;
   cfg.max_rate_radps = 20.0;  // rotational drag alone would stop the spin-up near 44 rad/s

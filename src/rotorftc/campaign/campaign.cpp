@@ -46,8 +46,6 @@ std::string override_message(const std::string& what, const std::string& where) 
   return what.substr(i);
 }
 
-bool is_vehicle_key(const std::string& key) { return key == "vehicle"; }
-
 // Applies key=text to s; rethrows errors as "FILE:LINE: context: message".
 void apply(scenario::Scenario& s, const std::string& key, const std::string& text, const std::string& file,
            long line, const std::string& context) {
@@ -55,7 +53,6 @@ void apply(scenario::Scenario& s, const std::string& key, const std::string& tex
   const std::string origin = "campaign";
   try {
     scenario::apply_override(s, assignment, origin);
-    if (is_vehicle_key(key)) s.vehicle = io::load_vehicle_file(s.vehicle_file);
   } catch (const io::InputError& e) {
     std::string rest = override_message(e.what(), origin + " " + assignment);
     // The registry names list items generically ("faults[].loss"): name the concrete key.
@@ -78,10 +75,10 @@ void validate_at(const scenario::Scenario& s, const std::string& file, long line
 const scenario::KeySpec& require_key(const scenario::Scenario& base, const std::string& key,
                                      const std::string& probe, const std::string& file, long line,
                                      const std::string& section) {
-  for (const auto& l : scenario::scenario_lists())
+  for (const auto& l : scenario::scenario_keys().lists)
     if (l.path == key)
       fail(file, line, section + ": " + key + ": a whole list cannot be varied; vary its items' keys, e.g. " +
-                           key + ".0." + (key == "faults" ? "loss" : "yaw_rad"));
+                           key + ".0." + (key == "faults" ? "loss" : "<item key>"));
   int index = -1;
   const scenario::KeySpec* k = scenario::find_key(key, &index);
   if (k == nullptr) {
@@ -116,7 +113,7 @@ void flatten_sets(const YAML::Node& n, const std::string& prefix, const std::str
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     int index = -1;
     bool is_list = false;
-    for (const auto& l : scenario::scenario_lists()) is_list = is_list || l.path == path;
+    for (const auto& l : scenario::scenario_keys().lists) is_list = is_list || l.path == path;
     if (kv.second.IsMap() && scenario::find_key(path, &index) == nullptr && !is_list) {
       flatten_sets(kv.second, path, file, out_key_line, out);
       continue;
@@ -183,8 +180,8 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
              ": expected one of {uniform: [lo, hi]}, {normal: {mean: m, sd: s}}, {integer: [lo, hi]}, {choice: [a, b, ...]}");
   const std::string dist = n.begin()->first.as<std::string>();
   const YAML::Node arg = n.begin()->second;
-  const bool numeric = spec.type == scenario::KeyType::kNumber;
-  const bool integral = numeric || spec.type == scenario::KeyType::kInteger;
+  const bool numeric = spec.kind == param::Kind::kNumber;
+  const bool integral = numeric || spec.kind == param::Kind::kInteger;
   if (dist == "uniform" || dist == "integer") {
     k.dist = dist == "uniform" ? Distribution::kUniform : Distribution::kInteger;
     if (k.dist == Distribution::kUniform && !numeric)
@@ -210,13 +207,13 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
     k.mean = read_number(arg["mean"], file, what + ".normal.mean");
     k.sd = read_number(arg["sd"], file, what + ".normal.sd");
     // Clipped to lo/hi, by default the key's own range.
-    k.lo = arg["lo"] ? read_number(arg["lo"], file, what + ".normal.lo") : spec.lo;
-    k.hi = arg["hi"] ? read_number(arg["hi"], file, what + ".normal.hi") : spec.hi;
+    k.lo = arg["lo"] ? read_number(arg["lo"], file, what + ".normal.lo") : spec.range.lo;
+    k.hi = arg["hi"] ? read_number(arg["hi"], file, what + ".normal.hi") : spec.range.hi;
     if (!(k.sd > 0) || !std::isfinite(k.mean)) fail(file, k.line, what + ".normal: expected a finite mean and sd > 0");
     if (!(k.hi > k.lo)) fail(file, k.line, what + ".normal: empty clipping range [" + number_text(k.lo) + ", " + number_text(k.hi) + "]");
     // An open end of the key's range cannot be reached by clipping: stay just inside.
-    if (!arg["lo"] && spec.lo_open) k.lo = std::nextafter(k.lo, k.hi);
-    if (!arg["hi"] && spec.hi_open) k.hi = std::nextafter(k.hi, k.lo);
+    if (!arg["lo"] && spec.range.lo_open) k.lo = std::nextafter(k.lo, k.hi);
+    if (!arg["hi"] && spec.range.hi_open) k.hi = std::nextafter(k.hi, k.lo);
   } else if (dist == "choice") {
     k.dist = Distribution::kChoice;
     if (!arg.IsSequence()) fail(file, k.line, what + ".choice = " + io::describe(arg) + ": expected a list [a, b, ...]");

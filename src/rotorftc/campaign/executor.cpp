@@ -18,7 +18,7 @@
 #include "rotorftc/campaign/summary.hpp"
 #include "rotorftc/io/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
-#include "rotorftc/scenario/runner.hpp"
+#include "rotorftc/scenario/run_dir.hpp"
 
 namespace rotorftc::campaign {
 namespace {
@@ -64,14 +64,7 @@ scenario::Metrics fly_with_log(const CampaignSpec& c, scenario::Scenario s, cons
   fs::create_directories(dir);
   s.name = c.name + "_" + std::to_string(r.index);
   if (!(s.log_rate_hz > 0)) s.log_rate_hz = c.base.log_rate_hz > 0 ? c.base.log_rate_hz : kDefaultLogRateHz;
-  io::write_text_file_atomic((dir / "scenario.yaml").string(), scenario::to_yaml(s));
-  scenario::RunOptions ro;
-  ro.log_path = (dir / "log.csv").string();
-  const scenario::RunOutput out = scenario::run_scenario(s, ro);
-  const model::QuadrotorPlant plant(s.vehicle);
-  io::write_text_file_atomic((dir / "metrics.json").string(),
-                             scenario::metrics_json(out.metrics, s.name, plant.mixer()));
-  return out.metrics;
+  return scenario::fly_into_dir(s, dir.string()).metrics;
 }
 
 bool success(const scenario::Metrics& m) { return m.status == "completed" && m.recovered; }

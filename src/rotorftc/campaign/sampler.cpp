@@ -29,7 +29,7 @@ std::uint64_t max_scenario_seed() {
   static const std::uint64_t max = [] {
     int index = -1;
     const scenario::KeySpec* k = scenario::find_key("seed", &index);
-    return k != nullptr && k->hi >= 1.0 && k->hi < 1.8e19 ? static_cast<std::uint64_t>(k->hi) : std::uint64_t{1} << 53;
+    return k != nullptr && k->range.hi >= 1.0 && k->range.hi < 1.8e19 ? static_cast<std::uint64_t>(k->range.hi) : std::uint64_t{1} << 53;
   }();
   return max;
 }

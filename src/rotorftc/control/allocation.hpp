@@ -1,8 +1,10 @@
 #pragma once
-// Control allocation: thrust and moment limits (Eq. 9-10) before the mixer (Eq. 8), rotor speed
-// limits (Sec. 2e) after it. With Omega^2 = c 1 + r + alpha y (c the thrust share per rotor, r the
-// roll/pitch part, y the yaw part of Eq. 8, alpha the fraction of yaw kept), three ways to handle
-// a wrench the four rotors cannot give:
+// Control allocation for any rotor layout: thrust and moment limits (Eq. 9-10, generalised by
+// model::Airframe) before the mixer, rotor speed limits after it. With P = pinv(B diag(e)) (the
+// inverse for 4 rotors: Eq. 8), Omega^2 = c t + r + alpha y, where t = P e_T is the thrust
+// direction (Omega^2 per newton, no moment), c the thrust, r = P [0, Mx, My, 0] the roll/pitch
+// part, y = P [0, 0, 0, Mz] the yaw part and alpha the fraction of yaw kept. Three ways to
+// handle a wrench the rotors cannot give:
 //  - kClamp (the paper): clamp each Omega_i^2 to [min^2, max^2]; every axis is distorted.
 //  - kThrustLast: keep roll, pitch and yaw; shift thrust as far as needed; if no thrust fits,
 //    keep the largest yaw fraction that fits at some thrust.
@@ -10,9 +12,11 @@
 //    the yaw fraction kept is at least |yaw error| / yaw_error_budget_rad, so yaw lends thrust
 //    for short transients (a weakened rotor spinning up) and takes its authority back as its
 //    error grows (thrust is then shifted as in kThrustLast).
-// In every mode roll/pitch that do not fit at any thrust are scaled down and yaw dropped.
-#include "rotorftc/model/mixer.hpp"
-#include "rotorftc/model/vehicle_params.hpp"
+// In every mode roll/pitch that do not fit at any thrust are scaled down and yaw dropped. This is
+// PX4's sequential desaturation (pseudo-inverse, then thrust and yaw as the desaturation
+// directions), written for per-rotor speed limits; docs/controller.md has the derivation.
+#include "rotorftc/model/airframe.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
 
@@ -22,16 +26,26 @@ struct AllocationParams {
   AllocationMode mode = AllocationMode::kThrustLast;
   double yaw_error_budget_rad = 0.15;  // kYawLast: yaw error at which yaw takes full priority
 
-  void validate() const;
+  template <class V>
+  static void fields(V& v) {
+    v.enumeration("mode", &AllocationParams::mode,
+                  {{"clamp", AllocationMode::kClamp},
+                   {"thrust_last", AllocationMode::kThrustLast},
+                   {"yaw_last", AllocationMode::kYawLast}},
+                  "what gives way when the rotors saturate: clamp each rotor (the paper), thrust "
+                  "last, or yaw last");
+    v.number("yaw_error_budget_rad", &AllocationParams::yaw_error_budget_rad, "rad",
+             param::Range::open_closed(0, kPi), "yaw_last: yaw error at which yaw takes full priority again");
+  }
+  void validate() const { param::check_fields(*this); }
 };
 
 struct AllocationStatus {
-  model::Wrench wrench_limited = model::Wrench::Zero();    // [T, M] after the Eq. 9-10 limits
-  model::Wrench wrench_allocated = model::Wrench::Zero();  // K Omega_cmd^2 (healthy model)
-  Vec4 rotor_cmd_rpm = Vec4::Zero();
+  Wrench wrench_limited = Wrench::Zero();    // [T, M] after the Eq. 9-10 limits
+  Wrench wrench_allocated = Wrench::Zero();  // B diag(e) Omega_cmd^2 (the allocator's model)
+  RotorVector rotor_cmd_rpm;
   bool moment_limited = false;       // Eq. 9-10 limits were active
   bool rotor_saturated = false;      // the wrench did not fit: shifted, scaled or clamped
-  bool rotor_at_max = false;         // some rotor command at Omega_max
   double yaw_scale = 1.0;            // kThrustLast, kYawLast: fraction of the yaw moment kept
   double thrust_available_N = 0.0;   // largest thrust that fits with the moments to be kept
   double thrust_shift_N = 0.0;       // kThrustLast, kYawLast: allocated minus commanded thrust
@@ -39,21 +53,32 @@ struct AllocationStatus {
 
 class Allocator {
  public:
-  Allocator(const AllocationParams& params, const model::VehicleParams& vehicle);
+  /// `airframe` is the controller's model of the rotors (copied).
+  Allocator(const AllocationParams& params, const model::Airframe& airframe);
+
+  /// The effectiveness the allocation assumes (default: every rotor healthy); recomputes P.
+  /// Allocation-free; for an estimate that changes every step.
+  void set_effectiveness(const RotorVector& effectiveness);
 
   /// Thrust (N) and body moment (N m) -> rotor speed commands (rpm). `yaw_error_rad` (command
   /// minus measured heading) is used by kYawLast only. Never throws.
-  Vec4 allocate(double thrust_N, const Vec3& moment_Nm, double yaw_error_rad = 0.0);
+  RotorVector allocate(double thrust_N, const Vec3& moment_Nm, double yaw_error_rad = 0.0);
 
   const AllocationStatus& status() const { return status_; }
-  const model::Mixer& mixer() const { return mixer_; }
+  const model::Airframe& airframe() const { return airframe_; }
+  const EffectivenessMatrix& B_effective() const { return B_eff_; }
 
  private:
+  /// [max_i (lo_i - m_i) / t_i, min_i (hi_i - m_i) / t_i]: the thrusts at which m fits.
+  void thrust_interval(const RotorVector& m, double* c_lo, double* c_hi) const;
+
   AllocationParams params_;
-  model::Mixer mixer_;
-  double lo_ = 0.0, hi_ = 0.0;   // Omega^2 bounds (rpm^2)
+  model::Airframe airframe_;
+  int n_;
+  EffectivenessMatrix B_eff_;
+  Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::ColMajor, kMaxRotors, 4> P_;
+  RotorVector lo_, hi_;  // Omega^2 bounds (rpm^2) per rotor
   double inv_yaw_budget_ = 1.0;
-  double thrust_per_share_ = 0.0;
   AllocationStatus status_;
 };
 

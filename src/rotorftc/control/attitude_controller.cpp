@@ -2,17 +2,9 @@
 
 #include <cmath>
 
-#include "rotorftc/control/detail/require.hpp"
 #include "rotorftc/math/rotation.hpp"
 
 namespace rotorftc::control {
-
-void AttitudeParams::validate() const {
-  detail::require_each(gain_1ps, [](double k) { return k >= 0 && k < 1e3; }, "attitude.gain_1ps",
-                       "gains in [0, 1e3) 1/s");
-  detail::require_each(rate_limit_radps, [](double r) { return r > 0 && r < 100; },
-                       "attitude.rate_limit_radps", "limits in (0, 100) rad/s");
-}
 
 AttitudeController::AttitudeController(const AttitudeParams& params) : params_(params) {
   params_.validate();

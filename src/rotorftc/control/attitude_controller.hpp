@@ -3,6 +3,7 @@
 // Euler-rate commands (P gains plus the commanded Euler-rate feedforward) -> body-rate command R
 // through the inverse of Eq. 3 at the measured attitude -> rate limits.
 #include "rotorftc/math/types.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
 
@@ -11,7 +12,16 @@ struct AttitudeParams {
   Vec3 rate_limit_radps{3.0, 3.0, 1.5};        // |p|, |q|, |r| command limits
   bool euler_rate_feedforward = true;          // add the commanded Euler rates
 
-  void validate() const;
+  template <class V>
+  static void fields(V& v) {
+    v.vec3("gain_1ps", &AttitudeParams::gain_1ps, "1/s", param::Range::closed_open(0, 1e3),
+           "Euler-angle P gains (roll, pitch, yaw)");
+    v.vec3("rate_limit_radps", &AttitudeParams::rate_limit_radps, "rad/s",
+           param::Range::open(0, 100), "body-rate command limits");
+    v.boolean("euler_rate_feedforward", &AttitudeParams::euler_rate_feedforward,
+              "add the commanded Euler rates");
+  }
+  void validate() const { param::check_fields(*this); }
 };
 
 struct AttitudeStatus {

@@ -1,67 +1,55 @@
 #include "rotorftc/control/cascade_controller.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "rotorftc/control/detail/require.hpp"
 
 namespace rotorftc::control {
-namespace {
 
-bool finite(const Vec3& v) { return v.allFinite(); }
-
-}  // namespace
-
-void ControllerParams::validate() const {
-  detail::require(rate_hz >= 10 && rate_hz <= 1e5, "rate_hz", rate_hz,
-                  "a controller rate in [10, 1e5] Hz");
-  detail::require(thrust_available_filter_s >= 0 && thrust_available_filter_s < 100,
-                  "thrust_available_filter_s", thrust_available_filter_s,
-                  "a time constant in [0, 100) s");
-  position.validate();
-  attitude.validate();
-  indi.validate(dt_s());
-  mrac.validate(dt_s());
-  allocation.validate();
+void CascadeParams::validate() const {
+  param::check_fields(*this);
+  param::with_prefix("indi.", [&] { indi.validate(dt_s()); });
+  param::with_prefix("mrac.", [&] { mrac.validate(dt_s()); });
 }
 
 CascadeController::CascadeController(const model::VehicleParams& vehicle,
-                                     const ControllerParams& params)
+                                     const CascadeParams& params)
     : params_((params.validate(), params)),
       dt_s_(params.dt_s()),
-      hover_rpm_((vehicle.validate(), vehicle.hover_speed_rpm())),
       position_(params.position, vehicle, params.dt_s()),
       attitude_(params.attitude),
       mrac_(params.mrac, params.dt_s()),
       indi_(params.indi, vehicle, params.dt_s()),
-      allocator_(params.allocation, vehicle),
-      last_cmd_rpm_(Vec4::Constant(vehicle.hover_speed_rpm())),
-      thrust_available_N_(std::numeric_limits<double>::infinity()),
+      allocator_(params.allocation, model::Airframe(vehicle)),
+      hover_rpm_(allocator_.airframe().hover_speed_rpm(vehicle.mass_kg * vehicle.gravity_mps2)),
+      last_cmd_rpm_(hover_rpm_),
       thrust_filter_alpha_(1.0 - std::exp(-params.dt_s() /
                                           std::max(params.thrust_available_filter_s, 1e-9))) {
-  ControllerInput in;
-  reset(in);
+  ControllerObservation obs;
+  reset(obs);
 }
 
-void CascadeController::reset(const ControllerInput& in) {
-  const Vec4 rotor = in.has_rotor_speed ? in.rotor_speed_rpm : Vec4::Constant(hover_rpm_);
+void CascadeController::reset(const ControllerObservation& obs) {
+  const RotorVector rotor = obs.has_rotor_speed ? obs.rotor_speed_rpm : hover_rpm_;
   position_.reset();
-  mrac_.reset(in.gyro_B_radps);
-  indi_.reset(in.gyro_B_radps, rotor);
+  mrac_.reset(obs.gyro_B_radps);
+  indi_.reset(obs.gyro_B_radps, rotor);
   last_cmd_rpm_ = rotor;
   thrust_available_N_ = std::numeric_limits<double>::infinity();
-  status_ = ControllerStatus{};
-  status_.t_s = in.t_s;
-  status_.rotor_cmd_rpm = rotor;
+  input_valid_ = true;
+  p_ref_W_m_ = obs.ref.p_W_m;
+  euler_cmd_rad_ = obs.euler_rad;
+  rate_cmd_radps_ = Vec3::Zero();
 }
 
-Vec4 CascadeController::update(const ControllerInput& in, const TrajectoryPoint& ref) {
-  status_.t_s = in.t_s;
-  const bool ok = finite(in.p_W_m) && finite(in.v_W_mps) && finite(in.euler_rad) &&
-                  finite(in.gyro_B_radps) && (!in.has_rotor_speed || in.rotor_speed_rpm.allFinite()) &&
-                  finite(ref.p_W_m) && finite(ref.v_W_mps) && finite(ref.a_W_mps2) &&
+RotorVector CascadeController::update(const ControllerObservation& in) {
+  const TrajectoryPoint& ref = in.ref;
+  const bool ok = in.p_W_m.allFinite() && in.v_W_mps.allFinite() && in.euler_rad.allFinite() &&
+                  in.gyro_B_radps.allFinite() &&
+                  (!in.has_rotor_speed || in.rotor_speed_rpm.allFinite()) &&
+                  ref.p_W_m.allFinite() && ref.v_W_mps.allFinite() && ref.a_W_mps2.allFinite() &&
                   std::isfinite(ref.yaw_rad) && std::isfinite(ref.yaw_rate_radps);
-  status_.input_valid = ok;
+  input_valid_ = ok;
   if (!ok) return last_cmd_rpm_;  // hold the last command, state untouched
 
   // Position loop (Eq. 26-27) and inversion of Eq. 1.
@@ -72,10 +60,11 @@ Vec4 CascadeController::update(const ControllerInput& in, const TrajectoryPoint&
   const Vec3 v = mrac_.update(in.gyro_B_radps, R);
   const Vec3 M = indi_.update(in.gyro_B_radps, v, in.rotor_speed_rpm, in.has_rotor_speed);
   // Limits (Eq. 9-10), mixer (Eq. 8), speed limits.
-  const bool avail_limited = position_.status().thrust_limited &&
-                             position_.status().thrust_limit_N < position_.thrust_max_N();
+  const PositionStatus& ps = position_.status();
+  const bool avail_limited = ps.thrust_limited && ps.thrust_limit_N < position_.thrust_max_N();
   const double thrust_cmd = avail_limited ? position_.thrust_max_N() : sp.thrust_N;
-  const Vec4 cmd = allocator_.allocate(thrust_cmd, M, attitude_.status().euler_error_rad[2]);
+  const RotorVector cmd =
+      allocator_.allocate(thrust_cmd, M, attitude_.status().euler_error_rad[2]);
   const AllocationStatus& as = allocator_.status();
   indi_.commit(as.wrench_allocated.tail<3>(), cmd);
   last_cmd_rpm_ = cmd;
@@ -85,37 +74,45 @@ Vec4 CascadeController::update(const ControllerInput& in, const TrajectoryPoint&
     else
       thrust_available_N_ = as.thrust_available_N;
   }
-
-  const PositionStatus& ps = position_.status();
-  const AttitudeStatus& ats = attitude_.status();
-  const MracStatus& ms = mrac_.status();
-  const IndiStatus& is = indi_.status();
-  status_.p_ref_W_m = ref.p_W_m;
-  status_.v_ref_W_mps = ref.v_W_mps;
-  status_.a_ref_W_mps2 = ref.a_W_mps2;
-  status_.position_error_m = ps.error_m;
-  status_.position_integral_mps2 = ps.integral_mps2;
-  status_.accel_cmd_mps2 = ps.accel_achievable_mps2;
-  status_.euler_cmd_rad = sp.euler_cmd_rad;
-  status_.euler_rate_cmd_radps = ats.euler_rate_cmd_radps;
-  status_.rate_cmd_radps = R;
-  status_.xm_radps = ms.xm_radps;
-  status_.xhat_radps = ms.xhat_radps;
-  status_.xdot_f_radps2 = is.xdot_f_radps2;
-  status_.v_radps2 = v;
-  status_.u_ad_radps2 = ms.u_ad_radps2;
-  status_.theta_hat_1ps = ms.theta_hat_1ps;
-  status_.sigma_hat_radps2 = ms.sigma_hat_radps2;
-  status_.omega_hat = ms.omega_hat;
-  status_.moment_indi_Nm = M;
-  status_.thrust_cmd_N = as.wrench_limited[0];
-  status_.moment_cmd_Nm = as.wrench_limited.tail<3>();
-  status_.rotor_cmd_rpm = cmd;
-  status_.tilt_limited = ps.tilt_limited;
-  status_.thrust_limited = ps.thrust_limited;
-  status_.moment_limited = as.moment_limited;
-  status_.rotor_saturated = as.rotor_saturated;
+  p_ref_W_m_ = ref.p_W_m;
+  euler_cmd_rad_ = sp.euler_cmd_rad;
+  rate_cmd_radps_ = R;
   return cmd;
+}
+
+std::vector<std::string> CascadeController::telemetry_names() const {
+  return {"x_ref_m",         "y_ref_m",         "z_ref_m",         "phi_cmd_rad",
+          "theta_cmd_rad",   "psi_cmd_rad",     "p_cmd_radps",     "q_cmd_radps",
+          "r_cmd_radps",     "thrust_cmd_N",    "mx_cmd_Nm",       "my_cmd_Nm",
+          "mz_cmd_Nm",       "xm_p_radps",      "xm_q_radps",      "xm_r_radps",
+          "xhat_p_radps",    "xhat_q_radps",    "xhat_r_radps",    "xdot_f_p_radps2",
+          "xdot_f_q_radps2", "xdot_f_r_radps2", "v_p_radps2",      "v_q_radps2",
+          "v_r_radps2",      "u_ad_p_radps2",   "u_ad_q_radps2",   "u_ad_r_radps2",
+          "theta_hat_p_1ps", "theta_hat_q_1ps", "theta_hat_r_1ps", "sigma_hat_p_radps2",
+          "sigma_hat_q_radps2", "sigma_hat_r_radps2", "omega_hat_p", "omega_hat_q",
+          "omega_hat_r"};
+}
+
+void CascadeController::write_telemetry(double* o) const {
+  const MracStatus& ms = mrac_.status();
+  const Wrench& U = allocator_.status().wrench_limited;
+  int i = 0;
+  auto put3 = [&](const Vec3& v) {
+    for (int k = 0; k < 3; ++k) o[i++] = v[k];
+  };
+  put3(p_ref_W_m_);
+  put3(euler_cmd_rad_);
+  put3(rate_cmd_radps_);
+  o[i++] = U[0];
+  put3(U.tail<3>());
+  put3(ms.xm_radps);
+  put3(ms.xhat_radps);
+  put3(indi_.status().xdot_f_radps2);
+  put3(ms.v_radps2);
+  put3(ms.u_ad_radps2);
+  put3(ms.theta_hat_1ps);
+  put3(ms.sigma_hat_radps2);
+  put3(ms.omega_hat);
 }
 
 }  // namespace rotorftc::control

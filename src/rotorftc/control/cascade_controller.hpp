@@ -1,17 +1,20 @@
 #pragma once
-// The whole controller of Sec. 3 (Fig. 2): position PID -> attitude -> robust MRAC pseudo-control
-// on INDI -> moment limits -> mixer -> rotor speed limits. All loops run at one rate.
+// The paper's controller (Sec. 3, Fig. 2): position PID -> attitude -> robust MRAC pseudo-control
+// on INDI -> moment limits -> mixer -> rotor speed limits, all loops at one rate. Registered as
+// `indi_mrac` (the paper) and `indi` (the same cascade with MRAC off).
+#include <limits>
+
 #include "rotorftc/control/allocation.hpp"
 #include "rotorftc/control/attitude_controller.hpp"
+#include "rotorftc/control/controller.hpp"
 #include "rotorftc/control/indi.hpp"
 #include "rotorftc/control/mrac.hpp"
 #include "rotorftc/control/position_pid.hpp"
-#include "rotorftc/control/trajectory.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
 
 namespace rotorftc::control {
 
-struct ControllerParams {
+struct CascadeParams {
   double rate_hz = 500.0;  // every loop, position included, runs at this rate
   PositionPidParams position;
   AttitudeParams attitude;
@@ -27,82 +30,68 @@ struct ControllerParams {
   bool thrust_limit_from_allocation = true;
   double thrust_available_filter_s = 0.05;
 
+  template <class V>
+  static void fields(V& v) {
+    using P = CascadeParams;
+    v.number("rate_hz", &P::rate_hz, "Hz", param::Range::closed(10, 1e5),
+             "rate of every controller loop (1 / (rate dt) must be an integer)");
+    v.section("position", &P::position);
+    v.section("attitude", &P::attitude);
+    v.section("indi", &P::indi);
+    v.section("mrac", &P::mrac);
+    v.section("allocation", &P::allocation);
+    v.boolean("thrust_limit_from_allocation", &P::thrust_limit_from_allocation,
+              "the thrust that fits with the last moments limits the next step's thrust");
+    v.number("thrust_available_filter_s", &P::thrust_available_filter_s, "s",
+             param::Range::closed_open(0, 100),
+             "low-pass time constant of the available-thrust estimate fed to the position loop");
+  }
+
   double dt_s() const { return 1.0 / rate_hz; }
-  /// Throws std::invalid_argument "key = value: expected ...".
+  /// Throws std::invalid_argument "key = value: expected ..." with the key below `controller.`.
   void validate() const;
 };
 
-struct ControllerInput {
-  double t_s = 0.0;
-  Vec3 p_W_m = Vec3::Zero();          // position, NED
-  Vec3 v_W_mps = Vec3::Zero();        // velocity, NED
-  Vec3 euler_rad = Vec3::Zero();      // [phi, theta, psi] (true attitude)
-  Vec3 gyro_B_radps = Vec3::Zero();   // measured body rates (noisy)
-  Vec4 rotor_speed_rpm = Vec4::Zero();// measured rotor speeds, used only if has_rotor_speed
-  bool has_rotor_speed = false;
-};
-
-/// Everything a user may want to log, one controller step.
-struct ControllerStatus {
-  double t_s = 0.0;
-  bool input_valid = true;              // false: non-finite input, previous command held
-  Vec3 p_ref_W_m = Vec3::Zero();
-  Vec3 v_ref_W_mps = Vec3::Zero();
-  Vec3 a_ref_W_mps2 = Vec3::Zero();
-  Vec3 position_error_m = Vec3::Zero();
-  Vec3 position_integral_mps2 = Vec3::Zero();
-  Vec3 accel_cmd_mps2 = Vec3::Zero();   // a_d after tilt/thrust limits
-  Vec3 euler_cmd_rad = Vec3::Zero();
-  Vec3 euler_rate_cmd_radps = Vec3::Zero();
-  Vec3 rate_cmd_radps = Vec3::Zero();   // R
-  Vec3 xm_radps = Vec3::Zero();         // reference model
-  Vec3 xhat_radps = Vec3::Zero();       // predictor
-  Vec3 xdot_f_radps2 = Vec3::Zero();    // filtered angular acceleration
-  Vec3 v_radps2 = Vec3::Zero();         // pseudo-control
-  Vec3 u_ad_radps2 = Vec3::Zero();
-  Vec3 theta_hat_1ps = Vec3::Zero();
-  Vec3 sigma_hat_radps2 = Vec3::Zero();
-  Vec3 omega_hat = Vec3::Ones();        // scalar mode: one value repeated
-  Vec3 moment_indi_Nm = Vec3::Zero();   // Eq. 18 before limits
-  double thrust_cmd_N = 0.0;            // after limits
-  Vec3 moment_cmd_Nm = Vec3::Zero();    // after limits (Eq. 10)
-  Vec4 rotor_cmd_rpm = Vec4::Zero();
-  bool tilt_limited = false;
-  bool thrust_limited = false;
-  bool moment_limited = false;
-  bool rotor_saturated = false;
-};
-
-class CascadeController {
+class CascadeController final : public Controller {
  public:
   /// `vehicle` is the controller's model of the vehicle. Throws std::invalid_argument.
-  CascadeController(const model::VehicleParams& vehicle, const ControllerParams& params);
+  CascadeController(const model::VehicleParams& vehicle, const CascadeParams& params);
 
-  /// Start at rest-like conditions: integrators zero, filters steady at the input's rates,
-  /// actuator model at the given speeds (hover speed if the input has none).
-  void reset(const ControllerInput& in);
+  void reset(const ControllerObservation& obs) override;
+  /// One controller step. Never throws, allocates nothing; non-finite input holds the last
+  /// command and leaves the state untouched.
+  RotorVector update(const ControllerObservation& obs) override;
 
-  /// One controller step (call every dt_s). Returns rotor speed commands (rpm). Never throws,
-  /// allocates nothing.
-  Vec4 update(const ControllerInput& in, const TrajectoryPoint& ref);
+  double dt_s() const override { return dt_s_; }
+  int n_rotors() const override { return allocator_.airframe().n_rotors(); }
+  Vec3 attitude_cmd_rad() const override { return euler_cmd_rad_; }
+  std::vector<std::string> telemetry_names() const override;
+  void write_telemetry(double* out) const override;
 
-  const ControllerStatus& status() const { return status_; }
-  const ControllerParams& params() const { return params_; }
-  double dt_s() const { return dt_s_; }
+  const CascadeParams& params() const { return params_; }
+  bool input_valid() const { return input_valid_; }
+  const PositionPid& position() const { return position_; }
+  const AttitudeController& attitude() const { return attitude_; }
+  const RobustMrac& mrac() const { return mrac_; }
+  const IndiRateController& indi() const { return indi_; }
+  const Allocator& allocation() const { return allocator_; }
 
  private:
-  ControllerParams params_;
+  CascadeParams params_;
   double dt_s_;
-  double hover_rpm_;
   PositionPid position_;
   AttitudeController attitude_;
   RobustMrac mrac_;
   IndiRateController indi_;
   Allocator allocator_;
-  Vec4 last_cmd_rpm_;
-  double thrust_available_N_;
+  RotorVector hover_rpm_;
+  RotorVector last_cmd_rpm_;
+  double thrust_available_N_ = std::numeric_limits<double>::infinity();
   double thrust_filter_alpha_;
-  ControllerStatus status_;
+  bool input_valid_ = true;
+  Vec3 p_ref_W_m_ = Vec3::Zero();
+  Vec3 euler_cmd_rad_ = Vec3::Zero();
+  Vec3 rate_cmd_radps_ = Vec3::Zero();
 };
 
 }  // namespace rotorftc::control

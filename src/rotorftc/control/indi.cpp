@@ -4,21 +4,23 @@
 
 namespace rotorftc::control {
 
-void IndiParams::validate(double dt_s) const { filter.validate(dt_s); }
+void IndiParams::validate(double dt_s) const {
+  param::with_prefix("filter.", [&] { filter.validate(dt_s); });
+}
 
 IndiRateController::IndiRateController(const IndiParams& params,
                                        const model::VehicleParams& vehicle, double dt_s)
     : params_((params.validate(dt_s), params)),
       inertia_(vehicle.inertia_kgm2),
-      mixer_((vehicle.validate(), vehicle)),
+      airframe_(vehicle),
       motor_gain_(vehicle.motor_gain),
-      actuator_decay_(std::exp(-vehicle.motor_bandwidth_radps * dt_s)),
+      actuator_decay_((-dt_s * airframe_.motor_bandwidth_radps()).array().exp().matrix()),
       gyro_filter_(params.filter, dt_s),
       moment_filter_(params.filter, dt_s) {
-  reset(Vec3::Zero(), Vec4::Constant(vehicle.hover_speed_rpm()));
+  reset(Vec3::Zero(), airframe_.hover_speed_rpm(vehicle.mass_kg * vehicle.gravity_mps2));
 }
 
-void IndiRateController::reset(const Vec3& gyro_B_radps, const Vec4& rotor_rpm) {
+void IndiRateController::reset(const Vec3& gyro_B_radps, const RotorVector& rotor_rpm) {
   actuator_rpm_ = rotor_rpm;
   moment_applied_ = actuator_moment(rotor_rpm);
   gyro_filter_.reset(gyro_B_radps);
@@ -31,7 +33,7 @@ void IndiRateController::reset(const Vec3& gyro_B_radps, const Vec4& rotor_rpm) 
 }
 
 Vec3 IndiRateController::update(const Vec3& gyro_B_radps, const Vec3& v_radps2,
-                                const Vec4& rotor_speed_rpm, bool has_rotor_speed) {
+                                const RotorVector& rotor_speed_rpm, bool has_rotor_speed) {
   gyro_filter_.update(gyro_B_radps);  // Eq. 19
   Vec3 u_fb;
   if (params_.feedback == IndiFeedback::kFilteredActuator) {
@@ -50,11 +52,11 @@ Vec3 IndiRateController::update(const Vec3& gyro_B_radps, const Vec3& v_radps2,
   return u;
 }
 
-void IndiRateController::commit(const Vec3& moment_applied_Nm, const Vec4& rotor_cmd_rpm) {
+void IndiRateController::commit(const Vec3& moment_applied_Nm, const RotorVector& rotor_cmd_rpm) {
   moment_applied_ = moment_applied_Nm;
-  // Eq. 5 stepped exactly over one controller period with the (saturated) command held.
-  const Vec4 target = motor_gain_ * mixer_.saturate(rotor_cmd_rpm);
-  actuator_rpm_ = target + actuator_decay_ * (actuator_rpm_ - target);
+  // Eq. 5 stepped exactly over one controller period with the command held.
+  const RotorVector target = motor_gain_ * rotor_cmd_rpm;
+  actuator_rpm_ = target + actuator_decay_.cwiseProduct(actuator_rpm_ - target);
 }
 
 }  // namespace rotorftc::control

@@ -11,7 +11,7 @@
 //    from measured rotor speeds when given, mapped through Eq. 7 and passed through the same
 //    C(s) as the gyro rates, so that both sides of the increment carry the same delay.
 #include "rotorftc/control/second_order_filter.hpp"
-#include "rotorftc/model/mixer.hpp"
+#include "rotorftc/model/airframe.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
 
 namespace rotorftc::control {
@@ -26,6 +26,17 @@ struct IndiParams {
   SecondOrderFilterParams filter;        // C(s), Eq. 17
   bool use_measured_rotor_speed = true;  // kFilteredActuator: prefer measured speeds when given
 
+  template <class V>
+  static void fields(V& v) {
+    v.enumeration("feedback", &IndiParams::feedback,
+                  {{"commanded_moment", IndiFeedback::kCommandedMoment},
+                   {"filtered_actuator", IndiFeedback::kFilteredActuator}},
+                  "U_fb in Eq. 18: previous commanded moment (paper) or filtered actuator moment "
+                  "(Smeur et al.)");
+    v.section("filter", &IndiParams::filter);
+    v.boolean("use_measured_rotor_speed", &IndiParams::use_measured_rotor_speed,
+              "filtered_actuator: use measured rotor speeds when sensors.measured_rotor_speed is on");
+  }
   void validate(double dt_s) const;
 };
 
@@ -34,26 +45,27 @@ struct IndiStatus {
   Vec3 xdot_f_radps2 = Vec3::Zero();      // filtered angular acceleration (Eq. 19)
   Vec3 moment_fb_Nm = Vec3::Zero();       // U_fb used in Eq. 18
   Vec3 moment_cmd_Nm = Vec3::Zero();      // Eq. 18 output, before the limits
-  Vec4 actuator_model_rpm = Vec4::Zero(); // rotor speeds of the actuator model
+  RotorVector actuator_model_rpm;         // rotor speeds of the actuator model
 };
 
 class IndiRateController {
  public:
-  /// `vehicle` is the controller's model of the vehicle (inertia, mixer, omega_0).
+  /// `vehicle` is the controller's model of the vehicle (inertia, rotors, omega_0).
   IndiRateController(const IndiParams& params, const model::VehicleParams& vehicle, double dt_s);
 
   /// Steady start: filters at rest at the given rates and actuator moment, model at `rotor_rpm`.
-  void reset(const Vec3& gyro_B_radps, const Vec4& rotor_rpm);
+  void reset(const Vec3& gyro_B_radps, const RotorVector& rotor_rpm);
 
   /// Eq. 18 for one controller step. `v_radps2` is the pseudo-control (desired angular
   /// acceleration). When `has_rotor_speed` the measured speeds may replace the actuator model.
   /// Returns the moment command (N m, body) before the limits.
-  Vec3 update(const Vec3& gyro_B_radps, const Vec3& v_radps2, const Vec4& rotor_speed_rpm,
+  Vec3 update(const Vec3& gyro_B_radps, const Vec3& v_radps2, const RotorVector& rotor_speed_rpm,
               bool has_rotor_speed);
 
   /// Tells the controller what was sent after allocation: the moment after the limits (used as
   /// U_c(k-1) by kCommandedMoment) and the rotor commands (drive the actuator model).
-  void commit(const Vec3& moment_applied_Nm, const Vec4& rotor_cmd_rpm);
+  /// The commands are within the rotor limits (the allocator guarantees it).
+  void commit(const Vec3& moment_applied_Nm, const RotorVector& rotor_cmd_rpm);
 
   /// Eq. 18 on its own: U_fb + G^-1 (v - xdot) with G^-1 = diag(inertia).
   static Vec3 increment(const Vec3& moment_fb_Nm, const Vec3& v_radps2, const Vec3& xdot_radps2,
@@ -65,18 +77,18 @@ class IndiRateController {
   const IndiParams& params() const { return params_; }
 
  private:
-  Vec3 actuator_moment(const Vec4& rotor_rpm) const {
-    return mixer_.wrench(rotor_rpm).tail<3>();  // Eq. 7, healthy effectiveness
+  Vec3 actuator_moment(const RotorVector& rotor_rpm) const {
+    return airframe_.wrench(rotor_rpm).tail<3>();  // Eq. 7, healthy effectiveness
   }
 
   IndiParams params_;
   Vec3 inertia_;
-  model::Mixer mixer_;
+  model::Airframe airframe_;
   double motor_gain_;
-  double actuator_decay_;            // exp(-omega_0 dt): exact ZOH step of Eq. 5
+  RotorVector actuator_decay_;       // exp(-omega_0 dt) per rotor: exact ZOH step of Eq. 5
   SecondOrderFilter gyro_filter_;    // C(s) on the gyro rates
   SecondOrderFilter moment_filter_;  // the same C(s) on the actuator moment
-  Vec4 actuator_rpm_ = Vec4::Zero();
+  RotorVector actuator_rpm_;
   Vec3 moment_applied_ = Vec3::Zero();
   IndiStatus status_;
 };

@@ -19,30 +19,13 @@ Vec3 clamp_ball(const Vec3& v, double r) {
 
 void MracParams::validate(double dt_s) const {
   detail::require(dt_s > 0 && dt_s < 1.0, "dt_s", dt_s, "a controller step in (0, 1) s");
+  param::check_fields(*this);
   detail::require_each(
-      reference_poles_radps, [dt_s](double a) { return a > 0 && a * dt_s < 1.0; },
-      "mrac.reference_poles_radps", "poles a > 0 with a dt < 1 (A_m = -diag(a) Hurwitz)");
-  detail::require_each(lyapunov_q, [](double q) { return q > 0 && q < 1e6; }, "mrac.lyapunov_q",
-                       "positive diagonal entries of Q below 1e6");
-  detail::require(gamma_theta >= 0 && gamma_theta < 1e9, "mrac.gamma_theta", gamma_theta,
-                  "an adaptation gain in [0, 1e9)");
-  detail::require(gamma_sigma >= 0 && gamma_sigma < 1e9, "mrac.gamma_sigma", gamma_sigma,
-                  "an adaptation gain in [0, 1e9)");
-  detail::require(gamma_omega >= 0 && gamma_omega < 1e9, "mrac.gamma_omega", gamma_omega,
-                  "an adaptation gain in [0, 1e9)");
-  detail::require(theta_max_1ps > 0 && theta_max_1ps < 1e6, "mrac.theta_max_1ps", theta_max_1ps,
-                  "a bound in (0, 1e6)");
-  detail::require(sigma_max_radps2 > 0 && sigma_max_radps2 < 1e6, "mrac.sigma_max_radps2",
-                  sigma_max_radps2, "a bound in (0, 1e6) rad/s^2");
-  detail::require(omega_min > 0, "mrac.omega_min", omega_min,
-                  "omega_L > 0 (the sign of omega is known)");
-  detail::require(omega_max > omega_min && omega_max < 1e3, "mrac.omega_max", omega_max,
-                  "omega_U above omega_min and below 1e3");
-  detail::require(omega_init >= omega_min && omega_init <= omega_max, "mrac.omega_init",
-                  omega_init, "a value in [omega_min, omega_max]");
-  detail::require(projection_tolerance > 0 && projection_tolerance < 1e3,
-                  "mrac.projection_tolerance", projection_tolerance,
-                  "eps of Eq. 24 in (0, 1e3)");
+      reference_poles_radps, [dt_s](double a) { return a * dt_s < 1.0; }, "reference_poles_radps",
+      "poles a with a dt < 1 at the controller step");
+  detail::require(omega_max > omega_min, "omega_max", omega_max, "omega_U above omega_min");
+  detail::require(omega_init >= omega_min && omega_init <= omega_max, "omega_init", omega_init,
+                  "a value in [omega_min, omega_max]");
 }
 
 RobustMrac::RobustMrac(const MracParams& params, double dt_s) : params_(params), dt_s_(dt_s) {

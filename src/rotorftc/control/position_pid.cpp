@@ -4,33 +4,9 @@
 #include <cmath>
 
 #include "rotorftc/control/detail/require.hpp"
+#include "rotorftc/model/airframe.hpp"
 
 namespace rotorftc::control {
-
-void PositionPidParams::validate() const {
-  auto nonneg = [](double k) { return k >= 0 && k < 1e4; };
-  detail::require_each(kp_1ps2, nonneg, "position.kp_1ps2", "gains in [0, 1e4)");
-  detail::require_each(ki_1ps3, nonneg, "position.ki_1ps3", "gains in [0, 1e4)");
-  detail::require_each(kd_1ps, nonneg, "position.kd_1ps", "gains in [0, 1e4)");
-  detail::require_each(integral_limit_mps2, nonneg, "position.integral_limit_mps2",
-                       "limits in [0, 1e4) m/s^2");
-  detail::require(back_calculation_gain_1ps >= 0 && back_calculation_gain_1ps < 1e4,
-                  "position.back_calculation_gain_1ps", back_calculation_gain_1ps,
-                  "a gain in [0, 1e4) 1/s");
-  detail::require(tilt_max_rad > 0 && tilt_max_rad < 0.5 * kPi, "position.tilt_max_rad",
-                  tilt_max_rad, "an angle in (0, pi/2) rad");
-  detail::require(thrust_min_N > 0 && thrust_min_N < 1e5, "position.thrust_min_N", thrust_min_N,
-                  "a thrust in (0, 1e5) N");
-  detail::require(thrust_max_fraction > 0 && thrust_max_fraction <= 1.0,
-                  "position.thrust_max_fraction", thrust_max_fraction,
-                  "a fraction in (0, 1] of the Eq. 9 bound");
-  detail::require(horizontal_priority_accel_mps2 >= 0 && horizontal_priority_accel_mps2 < 100,
-                  "position.horizontal_priority_accel_mps2", horizontal_priority_accel_mps2,
-                  "an acceleration in [0, 100) m/s^2");
-  detail::require(min_vertical_accel_mps2 > 0 && min_vertical_accel_mps2 < 100,
-                  "position.min_vertical_accel_mps2", min_vertical_accel_mps2,
-                  "an acceleration in (0, 100) m/s^2");
-}
 
 ThrustAttitude invert_thrust_attitude(const Vec3& a, double spsi, double cpsi, double m,
                                       double g) {
@@ -54,10 +30,9 @@ PositionPid::PositionPid(const PositionPidParams& params, const model::VehiclePa
   detail::require(dt_s > 0 && dt_s < 1.0, "dt_s", dt_s, "a controller step in (0, 1) s");
   mass_kg_ = vehicle.mass_kg;
   g_ = vehicle.gravity_mps2;
-  const double w = vehicle.rotor_speed_max_rpm;
-  thrust_max_N_ = params_.thrust_max_fraction * 4.0 * vehicle.thrust_coeff_N_per_rpm2 * w * w;
-  detail::require(params_.thrust_min_N < thrust_max_N_, "position.thrust_min_N",
-                  params_.thrust_min_N, "a thrust below the maximum thrust (Eq. 9)");
+  thrust_max_N_ = params_.thrust_max_fraction * model::Airframe(vehicle).thrust_max_N();
+  detail::require(params_.thrust_min_N < thrust_max_N_, "thrust_min_N", params_.thrust_min_N,
+                  "a thrust below the maximum thrust (Eq. 9)");
   drag_per_mass_ = vehicle.drag_translational_Nspm / vehicle.mass_kg;
   tan_tilt_max_ = std::tan(params_.tilt_max_rad);
 }

@@ -7,11 +7,9 @@ namespace rotorftc::control {
 
 void SecondOrderFilterParams::validate(double dt_s) const {
   detail::require(dt_s > 0 && dt_s < 1.0, "dt_s", dt_s, "a controller step in (0, 1) s");
-  detail::require(natural_freq_radps > 0 && natural_freq_radps * dt_s < kPi,
-                  "filter.natural_freq_radps", natural_freq_radps,
-                  "a value > 0 below the Nyquist frequency pi / dt");
-  detail::require(damping > 0 && damping < 10, "filter.damping", damping,
-                  "a damping ratio in (0, 10)");
+  param::check_fields(*this);
+  detail::require(natural_freq_radps * dt_s < kPi, "natural_freq_radps", natural_freq_radps,
+                  "a value below the Nyquist frequency pi / dt of the controller step");
 }
 
 SecondOrderFilter::SecondOrderFilter(const SecondOrderFilterParams& params, double dt_s)

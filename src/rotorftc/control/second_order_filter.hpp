@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "rotorftc/math/types.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
 
@@ -17,7 +18,15 @@ struct SecondOrderFilterParams {
   double natural_freq_radps = 50.0;  // omega_n (Eq. 17)
   double damping = 0.55;             // zeta (Eq. 17)
 
-  /// Throws std::invalid_argument "key = value: expected ..." (dt_s is the discretisation step).
+  template <class V>
+  static void fields(V& v) {
+    v.number("natural_freq_radps", &SecondOrderFilterParams::natural_freq_radps, "rad/s",
+             param::Range::open(0, 1e4), "omega_n of C(s) (Eq. 17); below the Nyquist rate pi / dt");
+    v.number("damping", &SecondOrderFilterParams::damping, "", param::Range::open(0, 10),
+             "zeta of C(s) (Eq. 17)");
+  }
+  /// Field ranges plus omega_n dt < pi (dt_s is the discretisation step). Throws
+  /// std::invalid_argument "key = value: expected ...".
   void validate(double dt_s) const;
 };
 

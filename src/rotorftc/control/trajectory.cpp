@@ -40,24 +40,6 @@ RampedPhase ramped_phase(double t, double T) {
 
 }  // namespace
 
-void HelixParams::validate() const {
-  for (int i = 0; i < 3; ++i)
-    detail::require(std::abs(centre_W_m[i]) < 1e6, "helix.centre_W_m", centre_W_m[i],
-                    "finite coordinates below 1e6 m");
-  detail::require(radius_m >= 0 && radius_m < 1e5, "helix.radius_m", radius_m,
-                  "a radius in [0, 1e5) m");
-  detail::require(std::abs(angular_rate_radps) < 100, "helix.angular_rate_radps",
-                  angular_rate_radps, "a finite rate below 100 rad/s in magnitude");
-  detail::require(std::abs(climb_rate_mps) < 100, "helix.climb_rate_mps", climb_rate_mps,
-                  "a finite climb rate below 100 m/s in magnitude");
-  detail::require(std::abs(start_angle_rad) < 1e3, "helix.start_angle_rad", start_angle_rad,
-                  "a finite angle (rad)");
-  detail::require(t_start_s >= 0, "helix.t_start_s", t_start_s, "a finite time >= 0 s");
-  detail::require(ramp_s >= 0 && ramp_s < 1e4, "helix.ramp_s", ramp_s,
-                  "a finite duration in [0, 1e4) s");
-  detail::require(std::abs(yaw_rad) < 1e3, "helix.yaw_rad", yaw_rad, "a finite angle (rad)");
-}
-
 HelixTrajectory::HelixTrajectory(const HelixParams& params) : params_(params) {
   params_.validate();
   yaw_wrapped_rad_ = math::wrap_pi(params_.yaw_rad);
@@ -94,13 +76,6 @@ TrajectoryPoint HelixTrajectory::evaluate(double t_s) const {
   return out;
 }
 
-void HoverParams::validate() const {
-  for (int i = 0; i < 3; ++i)
-    detail::require(std::abs(p_W_m[i]) < 1e6, "hover.p_W_m", p_W_m[i],
-                    "finite coordinates below 1e6 m");
-  detail::require(std::abs(yaw_rad) < 1e3, "hover.yaw_rad", yaw_rad, "a finite angle (rad)");
-}
-
 HoverTrajectory::HoverTrajectory(const HoverParams& params) {
   params.validate();
   point_.p_W_m = params.p_W_m;
@@ -110,23 +85,8 @@ HoverTrajectory::HoverTrajectory(const HoverParams& params) {
 TrajectoryPoint HoverTrajectory::evaluate(double /*t_s*/) const { return point_; }
 
 void WaypointParams::validate() const {
-  detail::require(!waypoints.empty(), "waypoints.size", static_cast<double>(waypoints.size()),
-                  "at least one waypoint");
-  for (const Waypoint& w : waypoints) {
-    for (int i = 0; i < 3; ++i)
-      detail::require(std::abs(w.p_W_m[i]) < 1e6, "waypoints.p_W_m", w.p_W_m[i],
-                      "finite coordinates below 1e6 m");
-    detail::require(std::abs(w.yaw_rad) < 1e3, "waypoints.yaw_rad", w.yaw_rad,
-                    "a finite angle (rad)");
-  }
-  detail::require(cruise_speed_mps > 0 && cruise_speed_mps < 100, "waypoints.cruise_speed_mps",
-                  cruise_speed_mps, "a speed in (0, 100) m/s");
-  detail::require(yaw_rate_max_radps > 0 && yaw_rate_max_radps < 100,
-                  "waypoints.yaw_rate_max_radps", yaw_rate_max_radps,
-                  "a rate in (0, 100) rad/s");
-  detail::require(min_segment_s > 0 && min_segment_s < 1e4, "waypoints.min_segment_s",
-                  min_segment_s, "a duration in (0, 1e4) s");
-  detail::require(t_start_s >= 0, "waypoints.t_start_s", t_start_s, "a finite time >= 0 s");
+  param::check_fields(*this);
+  if (waypoints.empty()) param::fail("points", "[]", "at least one waypoint");
 }
 
 WaypointTrajectory::WaypointTrajectory(const WaypointParams& params)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "rotorftc/math/types.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
 
@@ -40,8 +41,31 @@ struct HelixParams {
   YawMode yaw_mode = YawMode::kConstant;
   double yaw_rad = 0.0;             // kConstant heading; kTangent adds it as an offset
 
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    using P = HelixParams;
+    v.vec3("centre_m", &P::centre_W_m, "m", Range::open(-1e6, 1e6),
+           "helix axis point at the start altitude (NED)");
+    v.number("radius_m", &P::radius_m, "m", Range::closed_open(0, 1e5), "helix radius");
+    v.number("angular_rate_radps", &P::angular_rate_radps, "rad/s", Range::open(-100, 100),
+             "angular rate about +z (down): positive is clockwise seen from above");
+    v.number("climb_rate_mps", &P::climb_rate_mps, "m/s", Range::open(-100, 100),
+             "climb rate, positive up");
+    v.number("start_angle_rad", &P::start_angle_rad, "rad", Range::open(-1e3, 1e3),
+             "angle of the start point on the circle");
+    v.number("t_start_s", &P::t_start_s, "s", Range::closed(0, 1e6),
+             "hold the start point at rest until this time");
+    v.number("ramp_s", &P::ramp_s, "s", Range::closed_open(0, 1e4),
+             "smooth ramp-up of the rates (quintic)");
+    v.enumeration("yaw_mode", &P::yaw_mode,
+                  {{"constant", YawMode::kConstant}, {"tangent", YawMode::kTangent}},
+                  "heading reference");
+    v.number("yaw_rad", &P::yaw_rad, "rad", Range::open(-1e3, 1e3),
+             "constant heading (tangent: offset)");
+  }
   /// Throws std::invalid_argument "key = value: expected ...".
-  void validate() const;
+  void validate() const { param::check_fields(*this); }
 };
 
 /// Helix with a smooth start: the angular and climb rates follow the quintic smoothstep
@@ -63,7 +87,14 @@ class HelixTrajectory final : public Trajectory {
 struct HoverParams {
   Vec3 p_W_m{0.0, 0.0, -2.0};
   double yaw_rad = 0.0;
-  void validate() const;
+
+  template <class V>
+  static void fields(V& v) {
+    v.vec3("position_m", &HoverParams::p_W_m, "m", param::Range::open(-1e6, 1e6),
+           "hover point (NED)");
+    v.number("yaw_rad", &HoverParams::yaw_rad, "rad", param::Range::open(-1e3, 1e3), "hover heading");
+  }
+  void validate() const { param::check_fields(*this); }
 };
 
 class HoverTrajectory final : public Trajectory {
@@ -78,6 +109,14 @@ class HoverTrajectory final : public Trajectory {
 struct Waypoint {
   Vec3 p_W_m = Vec3::Zero();
   double yaw_rad = 0.0;
+
+  template <class V>
+  static void fields(V& v) {
+    v.vec3("position_m", &Waypoint::p_W_m, "m", param::Range::open(-1e6, 1e6),
+           "waypoint position (NED)");
+    v.number("yaw_rad", &Waypoint::yaw_rad, "rad", param::Range::open(-1e3, 1e3),
+             "heading at the waypoint");
+  }
 };
 
 struct WaypointParams {
@@ -86,6 +125,22 @@ struct WaypointParams {
   double yaw_rate_max_radps = 0.5;   // peak yaw rate of each segment
   double min_segment_s = 0.5;        // shortest segment duration
   double t_start_s = 0.0;
+
+  static constexpr std::size_t kMaxWaypoints = 64;
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    using P = WaypointParams;
+    v.number("cruise_speed_mps", &P::cruise_speed_mps, "m/s", Range::open(0, 100),
+             "peak speed of each segment");
+    v.number("yaw_rate_max_radps", &P::yaw_rate_max_radps, "rad/s", Range::open(0, 100),
+             "peak yaw rate of each segment");
+    v.number("min_segment_s", &P::min_segment_s, "s", Range::open(0, 1e4), "shortest segment duration");
+    v.number("t_start_s", &P::t_start_s, "s", Range::closed(0, 1e6),
+             "hold the first waypoint until this time");
+    v.list("points", &P::waypoints, kMaxWaypoints, "m", "waypoints; each item takes the points[] keys");
+  }
+  /// Field ranges plus at least one waypoint.
   void validate() const;
 };
 

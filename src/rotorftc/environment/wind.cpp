@@ -91,26 +91,16 @@ double high_altitude_sigma_fps(const ExceedanceRow& row, double h_ft) {
 }  // namespace
 
 void DrydenParams::validate() const {
-  require(w20_mps >= 0 && w20_mps <= 100, "dryden.w20_mps", w20_mps,
-          "a finite value in [0, 100]");
-  require(find_row(prob_exceedance) != nullptr, "dryden.prob_exceedance", prob_exceedance,
+  param::check_fields(*this);
+  require(find_row(prob_exceedance) != nullptr, "prob_exceedance", prob_exceedance,
           "one of 2e-1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6 (MIL-F-8785C Fig. 7 rows)");
-  require(scale_length_high_m > 0, "dryden.scale_length_high_m", scale_length_high_m,
-          "a finite value > 0");
-  require(min_airspeed_mps > 0 && min_airspeed_mps <= 100, "dryden.min_airspeed_mps",
-          min_airspeed_mps, "a finite value in (0, 100]");
-  require(sample_rate_hz > 0 && sample_rate_hz <= 1e6, "dryden.sample_rate_hz", sample_rate_hz,
-          "a finite value in (0, 1e6]");
-  require(true, "dryden.ground_altitude_m", ground_altitude_m, "a finite value");
 }
 
 void WindParams::validate() const {
-  const char* keys[3] = {"mean_W_mps[0] (north)", "mean_W_mps[1] (east)",
-                         "mean_W_mps[2] (down)"};
-  for (int i = 0; i < 3; ++i) require(true, keys[i], mean_W_mps[i], "a finite value");
+  param::check_fields(*this);
   const double speed = mean_W_mps.norm();
-  require(speed <= 100, "|mean_W_mps|", speed, "a wind speed <= 100 m/s");
-  dryden.validate();
+  require(speed <= 100, "mean_mps", speed, "a wind speed |mean| <= 100 m/s");
+  param::with_prefix("dryden.", [&] { dryden.validate(); });
 }
 
 DrydenScales dryden_scales(const DrydenParams& p, double height_m) {

@@ -5,6 +5,7 @@
 
 #include "rotorftc/math/random.hpp"
 #include "rotorftc/math/types.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::environment {
 
@@ -17,7 +18,25 @@ struct DrydenParams {
   double sample_rate_hz = 100.0;       // turbulence update rate (held between updates)
   double ground_altitude_m = 0.0;      // height of the NED origin above ground (m)
 
-  /// Throws std::invalid_argument naming the field, value and expected range.
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    using P = DrydenParams;
+    v.boolean("enabled", &P::enabled, "Dryden turbulence on");
+    v.number("w20_mps", &P::w20_mps, "m/s", Range::closed(0, 100),
+             "wind speed at 20 ft (low-altitude intensity, sigma_w = 0.1 W20)");
+    v.number("prob_exceedance", &P::prob_exceedance, "", Range::open(0, 1),
+             "high-altitude intensity table row: one of 2e-1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6");
+    v.number("scale_length_high_m", &P::scale_length_high_m, "m", Range::open(0, 1e5),
+             "scale length above 2000 ft");
+    v.number("min_airspeed_mps", &P::min_airspeed_mps, "m/s", Range::open_closed(0, 100),
+             "floor on the airspeed V in the shaping filters");
+    v.number("sample_rate_hz", &P::sample_rate_hz, "Hz", Range::open_closed(0, 1e6),
+             "turbulence update rate (held in between)");
+    v.number("ground_altitude_m", &P::ground_altitude_m, "m", Range::closed(-1e4, 1e5),
+             "height of the NED origin above ground");
+  }
+  /// Field ranges plus a prob_exceedance that is a row of the table.
   void validate() const;
 };
 
@@ -25,6 +44,12 @@ struct WindParams {
   Vec3 mean_W_mps = Vec3::Zero();  // constant mean wind, NED (m/s): the air's velocity
   DrydenParams dryden;
 
+  template <class V>
+  static void fields(V& v) {
+    v.vec3("mean_mps", &WindParams::mean_W_mps, "m/s", param::Range::closed(-100, 100),
+           "constant mean wind, NED (the air's velocity); |mean| <= 100 m/s");
+    v.section("dryden", &WindParams::dryden);
+  }
   void validate() const;
 };
 

@@ -8,22 +8,24 @@
 
 namespace rotorftc::io {
 
-CommandTable load_command_table(const std::string& path) {
+CommandTable load_command_table(const std::string& path, int n_rotors) {
   const std::string text = read_text_file(path);
   const std::vector<std::string_view> lines = split(text, '\n');
-  static const std::array<const char*, 5> kColumns = {
-      "t_s", "omega1_cmd_rpm", "omega2_cmd_rpm", "omega3_cmd_rpm", "omega4_cmd_rpm"};
+  std::vector<std::string> kColumns = {"t_s"};
+  for (int i = 1; i <= n_rotors; ++i) kColumns.push_back("omega" + std::to_string(i) + "_cmd_rpm");
+  std::string expected_header;
+  for (const auto& c : kColumns) expected_header += (expected_header.empty() ? "" : ",") + c;
 
   // Header: first non-blank line.
   std::size_t li = 0;
   while (li < lines.size() && trim(lines[li]).empty()) ++li;
   if (li == lines.size())
     throw InputError(located(path, 0,
-                             "empty file, expected the header t_s,omega1_cmd_rpm,omega2_cmd_rpm,"
-                             "omega3_cmd_rpm,omega4_cmd_rpm and at least one row"));
+                             "empty file, expected the header " + expected_header +
+                                 " and at least one row"));
   const long header_line = static_cast<long>(li) + 1;
   const auto header = split(lines[li], ',');
-  std::array<int, 5> col{-1, -1, -1, -1, -1};
+  std::vector<int> col(kColumns.size(), -1);
   for (std::size_t c = 0; c < header.size(); ++c) {
     const std::string_view name = trim(header[c]);
     for (std::size_t k = 0; k < kColumns.size(); ++k) {
@@ -39,7 +41,7 @@ CommandTable load_command_table(const std::string& path) {
     if (col[k] < 0) {
       std::ostringstream os;
       os << "missing column '" << kColumns[k] << "' in the header '" << trim(lines[li])
-         << "', expected t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm";
+         << "', expected " << expected_header << " (the vehicle has " << n_rotors << " rotors)";
       throw InputError(located(path, header_line, os.str()));
     }
   }
@@ -56,7 +58,7 @@ CommandTable load_command_table(const std::string& path) {
          << " as in the header";
       throw InputError(located(path, lineno, os.str()));
     }
-    std::array<double, 5> v{};
+    std::array<double, kMaxRotors + 1> v{};
     for (std::size_t k = 0; k < kColumns.size(); ++k) {
       const std::string_view f = trim(fields[static_cast<std::size_t>(col[k])]);
       if (!parse_finite_double(f, &v[k])) {
@@ -76,7 +78,7 @@ CommandTable load_command_table(const std::string& path) {
          << " s): expected strictly increasing times";
       throw InputError(located(path, lineno, os.str()));
     }
-    for (std::size_t k = 1; k < 5; ++k) {
+    for (std::size_t k = 1; k < kColumns.size(); ++k) {
       if (v[k] < 0) {
         std::ostringstream os;
         os << "column '" << kColumns[k] << "' = " << v[k] << ": expected a speed >= 0 rpm";
@@ -84,7 +86,9 @@ CommandTable load_command_table(const std::string& path) {
       }
     }
     table.t_s.push_back(v[0]);
-    table.rotor_cmd_rpm.emplace_back(v[1], v[2], v[3], v[4]);
+    RotorVector cmd(n_rotors);
+    for (int i = 0; i < n_rotors; ++i) cmd[i] = v[static_cast<std::size_t>(i) + 1];
+    table.rotor_cmd_rpm.push_back(cmd);
   }
   if (table.t_s.empty())
     throw InputError(located(path, header_line, "header but no rows, expected at least one row"));

@@ -1,6 +1,6 @@
 #pragma once
 // Recorded rotor commands for open-loop replay: a CSV with the header
-// t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm (columns in any order; other
+// t_s,omega1_cmd_rpm,...,omegaN_cmd_rpm for an N-rotor vehicle (columns in any order; other
 // columns are ignored). Each row holds from its time until the next row (zero-order hold).
 #include <string>
 #include <vector>
@@ -11,17 +11,18 @@ namespace rotorftc::io {
 
 struct CommandTable {
   std::vector<double> t_s;          // strictly increasing, >= 0
-  std::vector<Vec4> rotor_cmd_rpm;  // finite, >= 0
+  std::vector<RotorVector> rotor_cmd_rpm;  // finite, >= 0, n_rotors entries each
 };
 
-/// Parses and validates a command file; throws InputError naming the file, line and column.
-CommandTable load_command_table(const std::string& path);
+/// Parses and validates a command file for a vehicle of `n_rotors` rotors; throws InputError
+/// naming the file, line and column.
+CommandTable load_command_table(const std::string& path, int n_rotors);
 
 /// Zero-order hold over a CommandTable: before the first row, the first row applies.
 class TableCommandSource final : public sim::CommandSource {
  public:
   explicit TableCommandSource(const CommandTable& table) : table_(table) {}
-  Vec4 command(const sim::Observation& obs) override {
+  RotorVector command(const sim::Observation& obs) override {
     const std::size_t n = table_.t_s.size();
     // Times only move forward in a run, so the cursor only advances (O(1) amortised).
     while (next_ < n && table_.t_s[next_] <= obs.t_s + 1e-12) ++next_;

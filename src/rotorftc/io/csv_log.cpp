@@ -8,43 +8,48 @@
 
 namespace rotorftc::io {
 
-const std::vector<std::string>& plant_columns() {
-  static const std::vector<std::string> cols = {
-      "t_s",          "x_m",          "y_m",          "z_m",          "vx_mps",
-      "vy_mps",       "vz_mps",       "phi_rad",      "theta_rad",    "psi_rad",
-      "p_radps",      "q_radps",      "r_radps",      "omega1_rpm",   "omega2_rpm",
-      "omega3_rpm",   "omega4_rpm",   "omega1_cmd_rpm", "omega2_cmd_rpm", "omega3_cmd_rpm",
-      "omega4_cmd_rpm", "thrust_N",   "mx_Nm",        "my_Nm",        "mz_Nm",
-      "fault1",       "fault2",       "fault3",       "fault4",       "wind_n_mps",
-      "wind_e_mps",   "wind_d_mps"};
-  return cols;
+std::vector<std::string> plant_columns(int n) {
+  std::vector<std::string> c = {"t_s",     "x_m",       "y_m",     "z_m",     "vx_mps",  "vy_mps",
+                                "vz_mps",  "phi_rad",   "theta_rad", "psi_rad", "qw",      "qx",
+                                "qy",      "qz",        "p_radps", "q_radps", "r_radps"};
+  for (int i = 1; i <= n; ++i) c.push_back("omega" + std::to_string(i) + "_rpm");
+  for (int i = 1; i <= n; ++i) c.push_back("omega" + std::to_string(i) + "_cmd_rpm");
+  for (const char* name : {"thrust_N", "mx_Nm", "my_Nm", "mz_Nm"}) c.emplace_back(name);
+  for (int i = 1; i <= n; ++i) c.push_back("fault" + std::to_string(i));
+  for (const char* name : {"wind_n_mps", "wind_e_mps", "wind_d_mps"}) c.emplace_back(name);
+  return c;
 }
 
-void fill_plant_columns(const model::QuadrotorPlant& plant, const sim::StepContext& ctx,
+void fill_plant_columns(const model::MultirotorPlant& plant, const sim::StepContext& ctx,
                         double* o) {
   const model::PlantState& s = ctx.state;
   const Vec3 e = math::euler_from_quat(s.q_WB);
-  const model::Wrench U = plant.rotor_wrench(s.rotor_speed_rpm, ctx.input.effectiveness);
+  const Wrench U = plant.rotor_wrench(s.rotor_speed_rpm, ctx.input.effectiveness);
+  const int n = plant.n_rotors();
   int i = 0;
   o[i++] = ctx.t_s;
   for (int k = 0; k < 3; ++k) o[i++] = s.p_W_m[k];
   for (int k = 0; k < 3; ++k) o[i++] = s.v_W_mps[k];
   for (int k = 0; k < 3; ++k) o[i++] = e[k];
+  o[i++] = s.q_WB.w();
+  o[i++] = s.q_WB.x();
+  o[i++] = s.q_WB.y();
+  o[i++] = s.q_WB.z();
   for (int k = 0; k < 3; ++k) o[i++] = s.omega_B_radps[k];
-  for (int k = 0; k < 4; ++k) o[i++] = s.rotor_speed_rpm[k];
-  for (int k = 0; k < 4; ++k) o[i++] = ctx.input.rotor_cmd_rpm[k];
+  for (int k = 0; k < n; ++k) o[i++] = s.rotor_speed_rpm[k];
+  for (int k = 0; k < n; ++k) o[i++] = ctx.input.rotor_cmd_rpm[k];
   for (int k = 0; k < 4; ++k) o[i++] = U[k];
-  for (int k = 0; k < 4; ++k) o[i++] = 1.0 - ctx.input.effectiveness[k];
+  for (int k = 0; k < n; ++k) o[i++] = 1.0 - ctx.input.effectiveness[k];
   for (int k = 0; k < 3; ++k) o[i++] = ctx.input.wind_W_mps[k];
 }
 
-CsvLog::CsvLog(const std::string& path, double rate_hz, const model::QuadrotorPlant& plant,
+CsvLog::CsvLog(const std::string& path, double rate_hz, const model::MultirotorPlant& plant,
                const ExtraColumns* extra)
     : path_(path), period_s_(1.0 / rate_hz), plant_(plant), extra_(extra) {
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) throw InputError(located(path, 0, "cannot be opened for writing"));
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
-  std::vector<std::string> names = plant_columns();
+  std::vector<std::string> names = plant_columns(plant.n_rotors());
   n_plant_ = names.size();
   if (extra_ != nullptr) {
     const auto more = extra_->names();

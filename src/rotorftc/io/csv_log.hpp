@@ -19,17 +19,18 @@ class ExtraColumns {
   virtual void fill(const sim::StepContext& ctx, double* out) const = 0;
 };
 
-/// The plant's columns, in order: t_s, x_m ... wind_d_mps (see docs/file-formats.md).
-const std::vector<std::string>& plant_columns();
+/// The plant's columns for n rotors, in order: t_s, x_m ... omega1..n_rpm ... wind_d_mps (see
+/// docs/file-formats.md).
+std::vector<std::string> plant_columns(int n_rotors);
 
-/// Fills the plant's columns for one step into out (plant_columns().size() values).
-void fill_plant_columns(const model::QuadrotorPlant& plant, const sim::StepContext& ctx,
+/// Fills the plant's columns for one step into out (plant_columns(n).size() values).
+void fill_plant_columns(const model::MultirotorPlant& plant, const sim::StepContext& ctx,
                         double* out);
 
 class CsvLog final : public sim::Observer {
  public:
   /// Opens `path` for writing (throws InputError if it cannot). rate_hz > 0.
-  CsvLog(const std::string& path, double rate_hz, const model::QuadrotorPlant& plant,
+  CsvLog(const std::string& path, double rate_hz, const model::MultirotorPlant& plant,
          const ExtraColumns* extra = nullptr);
   ~CsvLog() override;
   CsvLog(const CsvLog&) = delete;
@@ -47,7 +48,7 @@ class CsvLog final : public sim::Observer {
   double period_s_;
   double next_t_s_ = 0.0;
   long rows_ = 0;
-  const model::QuadrotorPlant& plant_;
+  const model::MultirotorPlant& plant_;
   const ExtraColumns* extra_;
   std::vector<double> values_;   // sized once
   std::vector<char> line_;       // sized once

@@ -1,117 +1,138 @@
 #include "rotorftc/io/vehicle_file.hpp"
 
-#include <functional>
-#include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "rotorftc/io/error.hpp"
 #include "rotorftc/io/yaml_util.hpp"
 
 namespace rotorftc::io {
-
-const std::vector<VehicleKey>& vehicle_keys() {
-  static const std::vector<VehicleKey> keys = {
-      {"name", "", "vehicle name"},
-      {"mass_kg", "kg", "mass m"},
-      {"gravity_mps2", "m/s^2", "gravitational acceleration g"},
-      {"inertia_kgm2", "kg m^2", "principal moments of inertia [Ixx, Iyy, Izz]"},
-      {"arm_length_m", "m", "distance l from the centre of mass to each rotor"},
-      {"thrust_coeff_N_per_rpm2", "N/rpm^2", "thrust coefficient b (Eq. 6)"},
-      {"torque_coeff_Nm_per_rpm2", "N m/rpm^2", "torque coefficient d = k b (Eq. 6)"},
-      {"rotor_inertia_kgm2", "kg m^2", "rotor inertia J_T (propeller and motor bell)"},
-      {"motor_bandwidth_radps", "rad/s", "motor bandwidth omega_0 (Eq. 5)"},
-      {"motor_gain", "1", "motor gain K (Eq. 5)"},
-      {"rotor_speed_min_rpm", "rpm", "lower rotor speed limit"},
-      {"rotor_speed_max_rpm", "rpm", "upper rotor speed limit Omega_max"},
-      {"drag_translational_Nspm", "N s/m", "translational drag [kx, ky, kz]"},
-      {"drag_rotational_Nms2", "N m s^2", "rotational drag [k_phi, k_theta, k_psi]"},
-  };
-  return keys;
-}
-
 namespace {
 
-std::string normalise_unit(std::string u) {
+const param::FieldTable<model::VehicleParams>& table() {
+  return param::field_table<model::VehicleParams>();
+}
+
+std::string normalise_unit(const std::string& u) {
   std::string out;
   for (char c : u)
     if (c != ' ' && c != '*' && c != '.') out += c;
-  return out;
+  return out == "1" ? "" : out;
+}
+
+/// The declared unit of a top-level vehicle key, or null when there is no such key.
+const std::string* declared_unit(const std::string& key) {
+  if (const auto* l = table().find_list(key)) return &l->unit;
+  int index = -1;
+  if (const auto* f = table().find(key, &index); f != nullptr && index < 0) return &f->unit;
+  return nullptr;
+}
+
+[[noreturn]] void reject_old_form(const YAML::Node& root, const std::string& file) {
+  double l = 0.0;
+  const YAML::Node a = root["arm_length_m"];
+  const YAML::Node v = a.IsMap() ? a["value"] : a;
+  std::ostringstream os;
+  os << "arm_length_m: the old vehicle form (one arm length, the \"+\" layout) is no longer read; "
+        "replace it with the rotor geometry, e.g. for the \"+\" layout:\n"
+        "rotors:\n  value:\n";
+  const std::string ls = yaml_number(v, &l) ? param::format_number(l) : "L";
+  os << "    - {position_m: [0.0, " << ls << ", 0.0], spin: ccw}   # 1 right\n"
+     << "    - {position_m: [0.0, -" << ls << ", 0.0], spin: ccw}  # 2 left\n"
+     << "    - {position_m: [" << ls << ", 0.0, 0.0], spin: cw}    # 3 front\n"
+     << "    - {position_m: [-" << ls << ", 0.0, 0.0], spin: cw}   # 4 rear\n"
+     << "  unit: m\n  provenance: \"...\"\n(docs/file-formats.md)";
+  throw InputError(located(file, line_of(a), os.str()));
 }
 
 }  // namespace
 
+void apply_vehicle_value(model::VehicleParams& p, const std::string& key, const YAML::Node& value,
+                         const Origin& origin) {
+  OriginMap unused;
+  SchemaApplier<model::VehicleParams>(table(), p, origin.file, nullptr,
+                                      "see docs/file-formats.md for the vehicle keys")
+      .value(key, value, YAML::Node());
+  (void)unused;
+}
+
+void validate_vehicle(const model::VehicleParams& p, const std::string& prefix,
+                      const OriginMap& origins, const std::string& fallback_origin) {
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    const std::string key = msg.substr(0, msg.find_first_of(" ["));
+    auto it = origins.find(prefix + key);
+    // A rotor's key: the list's origin when the item's own is unknown.
+    if (it == origins.end()) it = origins.find(prefix + key.substr(0, key.find('.')));
+    const std::string where = it != origins.end() ? it->second.where() : fallback_origin;
+    throw InputError(where + ": " + prefix + msg);
+  }
+}
+
 model::VehicleParams parse_vehicle(const YAML::Node& root, const std::string& file) {
+  if (root["arm_length_m"] && !root["rotors"]) reject_old_form(root, file);
   model::VehicleParams p;
-  std::map<std::string, YAML::Node> seen;
+  OriginMap origins;
+  SchemaApplier<model::VehicleParams> apply(table(), p, file, &origins,
+                                            "see docs/file-formats.md for the vehicle keys");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const VehicleKey* spec = nullptr;
-    for (const auto& k : vehicle_keys())
-      if (key == k.key) spec = &k;
-    if (spec == nullptr) {
-      std::string known;
-      for (const auto& k : vehicle_keys()) known += std::string(known.empty() ? "" : ", ") + k.key;
-      throw InputError(located(file, line_of(kv.first),
-                               "unknown key '" + key + "', expected one of: " + known));
+    const Origin at{file, line_of(kv.first)};
+    const std::string key = key_text(kv.first, at);
+    const std::string* unit = declared_unit(key);
+    if (unit == nullptr) {
+      apply.value(key, kv.second, kv.first);  // throws: unknown key, with a suggestion
+      continue;
     }
     YAML::Node value = kv.second;
     if (value.IsMap()) {
       for (const auto& f : value) {
-        const std::string fk = f.first.as<std::string>();
+        const std::string fk = key_text(f.first, at);
         if (fk != "value" && fk != "unit" && fk != "provenance")
           throw InputError(located(file, line_of(f.first),
                                    key + ": unknown field '" + fk +
                                        "', expected value, unit or provenance"));
       }
-      if (value["unit"] && normalise_unit(value["unit"].as<std::string>()) !=
-                               normalise_unit(spec->unit))
-        throw InputError(located(file, line_of(value["unit"]),
-                                 key + ".unit = '" + value["unit"].as<std::string>() +
-                                     "': expected '" + spec->unit + "'"));
+      if (const YAML::Node u = value["unit"]) {
+        if (!u.IsScalar() || normalise_unit(u.Scalar()) != normalise_unit(*unit))
+          throw InputError(located(file, line_of(u),
+                                   key + ".unit = " + describe(u) + ": expected '" +
+                                       (unit->empty() ? "1" : *unit) + "'"));
+      }
       if (!value["value"])
         throw InputError(located(file, line_of(value), key + ": missing field 'value'"));
       value = value["value"];
     }
-    seen[key] = value;
+    apply.value(key, value, kv.first);
   }
-
-  auto num = [&](const char* key, double& out) {
-    auto it = seen.find(key);
-    if (it != seen.end()) out = read_double(it->second, file, key);
-  };
-  auto vec = [&](const char* key, Vec3& out) {
-    auto it = seen.find(key);
-    if (it != seen.end()) out = read_vec3(it->second, file, key);
-  };
-  if (auto it = seen.find("name"); it != seen.end()) p.name = read_string(it->second, file, "name");
-  num("mass_kg", p.mass_kg);
-  num("gravity_mps2", p.gravity_mps2);
-  vec("inertia_kgm2", p.inertia_kgm2);
-  num("arm_length_m", p.arm_length_m);
-  num("thrust_coeff_N_per_rpm2", p.thrust_coeff_N_per_rpm2);
-  num("torque_coeff_Nm_per_rpm2", p.torque_coeff_Nm_per_rpm2);
-  num("rotor_inertia_kgm2", p.rotor_inertia_kgm2);
-  num("motor_bandwidth_radps", p.motor_bandwidth_radps);
-  num("motor_gain", p.motor_gain);
-  num("rotor_speed_min_rpm", p.rotor_speed_min_rpm);
-  num("rotor_speed_max_rpm", p.rotor_speed_max_rpm);
-  vec("drag_translational_Nspm", p.drag_translational_Nspm);
-  vec("drag_rotational_Nms2", p.drag_rotational_Nms2);
-
-  try {
-    p.validate();
-  } catch (const std::invalid_argument& e) {
-    // The message starts with the key; point at its line.
-    std::string msg = e.what();
-    std::string key = msg.substr(0, msg.find_first_of(" ["));
-    auto it = seen.find(key);
-    throw InputError(located(file, it != seen.end() ? line_of(it->second) : 0, msg));
-  }
+  validate_vehicle(p, "", origins, file);
   return p;
 }
 
 model::VehicleParams load_vehicle_file(const std::string& path) {
   return parse_vehicle(load_yaml_file(path), path);
+}
+
+std::string vehicle_yaml(const model::VehicleParams& p, const std::string& provenance) {
+  const YAML::Node tree = to_yaml_tree(table(), p);
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : tree) {
+    const std::string key = kv.first.Scalar();
+    if (key == "name") {
+      out[key] = kv.second;
+      continue;
+    }
+    YAML::Node entry(YAML::NodeType::Map);
+    entry["value"] = kv.second;
+    const std::string* unit = declared_unit(key);
+    entry["unit"] = unit == nullptr || unit->empty() ? std::string("1") : *unit;
+    entry["provenance"] = provenance;
+    out[key] = entry;
+  }
+  YAML::Emitter e;
+  e << out;
+  return std::string("# Vehicle written by rotorftc (resolved, by value).\n") + e.c_str() + "\n";
 }
 
 }  // namespace rotorftc::io

@@ -1,1 +1,2 @@
-rotorftc_module(NAME model SOURCES vehicle_params.cpp fault.cpp quadrotor.cpp DEPS rotorftc::math)
+rotorftc_module(NAME model SOURCES vehicle_params.cpp airframe.cpp fault.cpp multirotor.cpp
+  DEPS rotorftc::param)

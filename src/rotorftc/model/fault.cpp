@@ -1,5 +1,4 @@
 #include "rotorftc/model/fault.hpp"
-#include "rotorftc/math/require.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +6,6 @@
 #include <stdexcept>
 
 namespace rotorftc::model {
-namespace {
-
-
-}  // namespace
 
 double FaultEvent::loss_at(double t) const {
   if (t < t_start_s || t >= t_end_s) return 0.0;
@@ -31,21 +26,21 @@ double FaultEvent::loss_at(double t) const {
 }
 
 void FaultEvent::validate() const {
-  require_not_nan(rotor >= 0 && rotor < kNumRotors, "rotor", rotor + 1, "a rotor number from 1 to 4");
-  require_not_nan(std::isfinite(t_start_s) && t_start_s >= 0, "t_start_s", t_start_s,
-          "a finite time >= 0 s");
-  require_not_nan(t_end_s > t_start_s, "t_end_s", t_end_s, "a time after t_start_s (or infinity)");
-  require_not_nan(loss >= 0 && loss <= 1, "loss", loss, "a loss of effectiveness in [0, 1]");
-  require_not_nan(loss_start >= 0 && loss_start <= 1, "loss_start", loss_start,
-          "a loss of effectiveness in [0, 1]");
-  require_not_nan(std::isfinite(ramp_s) && ramp_s >= 0, "ramp_s", ramp_s, "a finite duration >= 0 s");
-  require_not_nan(std::isfinite(period_s) && period_s > 0, "period_s", period_s,
-          "a finite period > 0 s");
-  require_not_nan(duty > 0 && duty <= 1, "duty", duty, "a fraction in (0, 1]");
+  param::check_fields(*this);
+  if (!(t_end_s > t_start_s))
+    param::fail("t_end_s", param::format_number(t_end_s), "a time after t_start_s (or .inf)");
+}
+
+FaultSchedule::FaultSchedule(int n_rotors) : n_rotors_(n_rotors) {
+  if (n_rotors < 1 || n_rotors > kMaxRotors)
+    param::fail("n_rotors", std::to_string(n_rotors), "1 to " + std::to_string(kMaxRotors));
 }
 
 void FaultSchedule::add(const FaultEvent& e) {
   e.validate();
+  if (e.rotor >= n_rotors_)
+    param::fail("rotor", std::to_string(e.rotor + 1),
+                "a rotor number from 1 to " + std::to_string(n_rotors_) + " (the vehicle's rotors)");
   if (n_ >= kMaxEvents) {
     std::ostringstream os;
     os << "faults: at most " << kMaxEvents << " fault events are supported";
@@ -54,8 +49,8 @@ void FaultSchedule::add(const FaultEvent& e) {
   events_[n_++] = e;
 }
 
-Vec4 FaultSchedule::effectiveness(double t_s) const {
-  Vec4 e = Vec4::Ones();
+RotorVector FaultSchedule::effectiveness(double t_s) const {
+  RotorVector e = RotorVector::Ones(n_rotors_);
   for (int i = 0; i < n_; ++i) e[events_[i].rotor] *= 1.0 - events_[i].loss_at(t_s);
   return e;
 }

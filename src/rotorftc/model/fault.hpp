@@ -4,7 +4,8 @@
 #include <array>
 #include <limits>
 
-#include "rotorftc/model/vehicle_params.hpp"
+#include "rotorftc/math/types.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::model {
 
@@ -15,7 +16,7 @@ enum class FaultKind {
 };
 
 struct FaultEvent {
-  int rotor = 0;                  // rotor index 0..3 (rotor 1 of the paper is index 0)
+  int rotor = 0;                  // rotor index 0..n-1 (rotor 1 of the paper is index 0)
   FaultKind kind = FaultKind::kStep;
   double t_start_s = 0.0;         // onset time t_f
   double t_end_s = std::numeric_limits<double>::infinity();  // fault clears at this time
@@ -27,8 +28,31 @@ struct FaultEvent {
 
   /// Loss of this event alone at time t (0 when inactive).
   double loss_at(double t_s) const;
-  /// Throws std::invalid_argument naming the field, value and expected range.
+  /// Field ranges plus t_end_s > t_start_s; the rotor against the vehicle is checked by
+  /// FaultSchedule. Throws std::invalid_argument naming the field, value and expected range.
   void validate() const;
+
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    v.index1("rotor", &FaultEvent::rotor, Range::closed(1, kMaxRotors),
+             "rotor number, 1 to the vehicle's rotor count (s500: 1 right, 2 left, 3 front, 4 rear)");
+    v.enumeration("type", &FaultEvent::kind,
+                  {{"step", FaultKind::kStep}, {"ramp", FaultKind::kRamp},
+                   {"intermittent", FaultKind::kIntermittent}},
+                  "step (Eq. 12), linear ramp, or intermittent on/off");
+    v.number("loss", &FaultEvent::loss, "", Range::closed(0, 1),
+             "loss of effectiveness f (thrust and torque), 1 = rotor lost");
+    v.number("t_start_s", &FaultEvent::t_start_s, "s", Range::closed(0, 1e6), "onset time t_f");
+    v.number("t_end_s", &FaultEvent::t_end_s, "s", Range::open_closed(0, param::kInf),
+             "the fault clears at this time (.inf: never)");
+    v.number("loss_start", &FaultEvent::loss_start, "", Range::closed(0, 1), "ramp: loss at t_start_s");
+    v.number("ramp_s", &FaultEvent::ramp_s, "s", Range::closed(0, 1e6),
+             "ramp: duration from loss_start to loss");
+    v.number("period_s", &FaultEvent::period_s, "s", Range::open_closed(0, 1e6), "intermittent: period");
+    v.number("duty", &FaultEvent::duty, "", Range::open_closed(0, 1),
+             "intermittent: fraction of each period the fault is on");
+  }
 };
 
 /// Up to kMaxEvents fault events (several rotors, or several events on one rotor). Events on the
@@ -37,22 +61,28 @@ class FaultSchedule {
  public:
   static constexpr int kMaxEvents = 16;
 
-  /// Throws std::invalid_argument when full or when the event is invalid.
+  /// A schedule for a vehicle with n_rotors rotors (1..kMaxRotors).
+  explicit FaultSchedule(int n_rotors);
+
+  /// Throws std::invalid_argument when full, when the event is invalid or its rotor is not
+  /// one of this vehicle's.
   void add(const FaultEvent& e);
   int size() const { return n_; }
   const FaultEvent& operator[](int i) const { return events_[i]; }
   void clear() { n_ = 0; }
 
-  /// Per-rotor effectiveness 1 - f_i at time t (Eq. 12 generalised).
-  Vec4 effectiveness(double t_s) const;
+  /// Per-rotor effectiveness 1 - f_i at time t (Eq. 12 generalised), n_rotors entries.
+  RotorVector effectiveness(double t_s) const;
   /// Per-rotor loss f_i at time t.
-  Vec4 loss(double t_s) const { return Vec4::Ones() - effectiveness(t_s); }
+  RotorVector loss(double t_s) const { return RotorVector::Ones(n_rotors_) - effectiveness(t_s); }
+  int n_rotors() const { return n_rotors_; }
   /// Earliest onset among the events (infinity when there is none).
   double first_onset_s() const;
 
  private:
   std::array<FaultEvent, kMaxEvents> events_{};
   int n_ = 0;
+  int n_rotors_;
 };
 
 }  // namespace rotorftc::model

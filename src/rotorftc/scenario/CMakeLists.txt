@@ -1,2 +1,3 @@
 rotorftc_module(NAME scenario SOURCES scenario.cpp keys.cpp metrics.cpp runner.cpp reference.cpp
+  controllers.cpp run_dir.cpp
   DEPS rotorftc::io rotorftc::control)

@@ -8,52 +8,60 @@
 
 namespace rotorftc::scenario {
 
-MetricsAccumulator::MetricsAccumulator(const control::CascadeController& controller,
-                                       double fault_onset_s, double speed_min_rpm,
-                                       double speed_max_rpm, double recovery_band_m,
-                                       double settle_time_s, double recovery_window_s)
+MetricsAccumulator::MetricsAccumulator(const control::Controller& controller,
+                                       const control::ControllerObservation& obs,
+                                       const model::Airframe& airframe, const MetricsConfig& config)
     : controller_(controller),
-      speed_min_(speed_min_rpm),
-      speed_max_(speed_max_rpm),
-      band_(recovery_band_m),
-      settle_(settle_time_s) {
-  m_.fault_onset_s = fault_onset_s;
-  const long n = std::lround(recovery_window_s / controller.dt_s());
-  window_e2_.assign(static_cast<std::size_t>(std::max(1L, n)), 0.0);
+      obs_(obs),
+      cfg_(config),
+      n_(airframe.n_rotors()),
+      speed_min_(airframe.speed_min_rpm()),
+      speed_max_(airframe.speed_max_rpm()),
+      sum_speed_(RotorVector::Zero(airframe.n_rotors())),
+      n_sat_(RotorVector::Zero(airframe.n_rotors())) {
+  m_.fault_onset_s = cfg_.fault_onset_s;
+  m_.rotor_speed_max_rpm.assign(static_cast<std::size_t>(n_), 0.0);
+  m_.rotor_speed_mean_rpm.assign(static_cast<std::size_t>(n_), 0.0);
+  m_.rotor_saturation_fraction.assign(static_cast<std::size_t>(n_), 0.0);
+  const long w = std::lround(cfg_.recovery_window_s / controller.dt_s());
+  window_e2_.assign(static_cast<std::size_t>(std::max(1L, w)), 0.0);
 }
 
 void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
   if (!ctx.control_step) return;
-  const control::ControllerStatus& st = controller_.status();
   const model::PlantState& s = ctx.state;
-  const double e = (s.p_W_m - st.p_ref_W_m).norm();
-  const double e2 = e * e;
-  const Vec3 euler =
-      shared_ != nullptr && shared_->t_s == ctx.t_s ? shared_->euler_rad : math::euler_from_quat(s.q_WB);
-  Vec3 de = st.euler_cmd_rad - euler;
+  const double e2 = (s.p_W_m - obs_.ref.p_W_m).squaredNorm();
+  const double e = std::sqrt(e2);
+  const Vec3& euler = obs_.euler_rad;  // of this state: the runner computed it for the controller
+  Vec3 de = controller_.attitude_cmd_rad() - euler;
   de[2] = math::wrap_pi(de[2]);
+  for (int k = 0; k < 3; ++k)
+    if (std::isnan(de[k])) de[k] = 0.0;  // an axis the controller does not command
   const double t = ctx.t_s;
   ++m_.control_steps;
-  if (t >= settle_) {
+  if (t >= cfg_.settle_time_s) {
     sum_e2_ += e2;
     ++n_settled_;
   }
   m_.max_position_error_m = std::max(m_.max_position_error_m, e);
   sum_att2_ += de.squaredNorm();
   sum_yaw2_ += de[2] * de[2];
-  const double tilt = std::acos(std::clamp(std::cos(euler[0]) * std::cos(euler[1]), -1.0, 1.0));
-  m_.max_tilt_rad = std::max(m_.max_tilt_rad, tilt);
-  for (int i = 0; i < 4; ++i) {
+  // Tilt of the body z axis from the vertical, from R_WB(2, 2) = cos(phi) cos(theta).
+  const double c22 = 1.0 - 2.0 * (s.q_WB.x() * s.q_WB.x() + s.q_WB.y() * s.q_WB.y());
+  m_.max_tilt_rad = std::max(m_.max_tilt_rad, std::acos(std::clamp(c22, -1.0, 1.0)));
+  for (int i = 0; i < n_; ++i) {
     const double w = s.rotor_speed_rpm[i];
-    m_.rotor_speed_max_rpm[i] = std::max(m_.rotor_speed_max_rpm[i], w);
+    auto& mx = m_.rotor_speed_max_rpm[static_cast<std::size_t>(i)];
+    mx = std::max(mx, w);
     sum_speed_[i] += w;
     const double c = ctx.input.rotor_cmd_rpm[i];
-    if (c >= speed_max_ - 0.5 || c <= speed_min_ + 0.5) n_sat_[i] += 1;
+    if (c >= speed_max_[i] - 0.5 || c <= speed_min_[i] + 0.5) n_sat_[i] += 1;
   }
-  if (m_.fault_onset_s >= 0 && t >= m_.fault_onset_s) {
+  if (m_.has_fault() && t >= m_.fault_onset_s) {
     sum_e2_fault_ += e2;
     ++n_fault_;
-    m_.max_position_error_after_fault_m = std::max(m_.max_position_error_after_fault_m, e);
+    m_.max_position_error_after_fault_m =
+        n_fault_ == 1 ? e : std::max(m_.max_position_error_after_fault_m, e);
     // Sliding RMS over the recovery window, from the onset on: a running sum (outgoing value
     // out, incoming in), recomputed exactly each time the ring wraps so rounding cannot drift.
     window_sum_ += e2 - window_e2_[window_head_];
@@ -65,7 +73,7 @@ void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
       for (double v : window_e2_) window_sum_ += v;
     }
     const double rms = std::sqrt(std::max(window_sum_, 0.0) / static_cast<double>(window_fill_));
-    if (rms > band_) last_outside_band_s_ = t;
+    if (rms > cfg_.recovery_band_m) last_outside_band_s_ = t;
   }
 }
 
@@ -76,38 +84,43 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
   m_.position_rmse_m = std::sqrt(sum_e2_ / static_cast<double>(std::max<long>(n_settled_, 1)));
   m_.attitude_rmse_rad = std::sqrt(sum_att2_ / n);
   m_.yaw_rmse_rad = std::sqrt(sum_yaw2_ / n);
-  for (int i = 0; i < 4; ++i) {
-    m_.rotor_speed_mean_rpm[i] = sum_speed_[i] / n;
-    m_.rotor_saturation_fraction[i] = n_sat_[i] / n;
+  for (int i = 0; i < n_; ++i) {
+    m_.rotor_speed_mean_rpm[static_cast<std::size_t>(i)] = sum_speed_[i] / n;
+    m_.rotor_saturation_fraction[static_cast<std::size_t>(i)] = n_sat_[i] / n;
   }
-  if (m_.fault_onset_s >= 0 && n_fault_ > 0) {
+  if (m_.has_fault() && n_fault_ > 0) {
     m_.position_rmse_after_fault_m = std::sqrt(sum_e2_fault_ / static_cast<double>(n_fault_));
     // Recovered: inside the band from some time on, and the flight completed.
     const bool inside_at_end = last_outside_band_s_ < t_s - 1e-9 - 2.0 * controller_.dt_s();
     m_.recovered = status == sim::Status::kCompleted && inside_at_end;
-    m_.recovery_time_s = m_.recovered
-                             ? std::max(0.0, last_outside_band_s_ < 0 ? 0.0 : last_outside_band_s_ - m_.fault_onset_s)
-                             : std::nan("");
-  } else if (m_.fault_onset_s >= 0) {
+    m_.recovery_time_s =
+        m_.recovered ? std::max(0.0, last_outside_band_s_ < 0 ? 0.0 : last_outside_band_s_ - m_.fault_onset_s)
+                     : kNotApplicable;
+  } else if (m_.has_fault()) {
     m_.recovered = false;  // ended before the fault
-    m_.recovery_time_s = std::nan("");
   }
+  const control::FaultDiagnosis d = controller_.diagnosis();
+  m_.detected_rotor = d.detected_rotor;
+  if (d.detected_rotor >= 0 && m_.has_fault())
+    m_.detection_delay_s = d.detection_time_s - m_.fault_onset_s;
+  m_.effectiveness_estimate.assign(d.effectiveness_estimate.data(),
+                                   d.effectiveness_estimate.data() + d.effectiveness_estimate.size());
 }
 
-std::string metrics_json(const Metrics& m, const std::string& scenario_name, const model::Mixer& mixer) {
+std::string metrics_json(const Metrics& m, const std::string& scenario_name,
+                         const model::Airframe& airframe) {
   using nlohmann::json;
-  auto opt = [](double v, bool present) { return present && std::isfinite(v) ? json(v) : json(nullptr); };
-  const bool fault = m.fault_onset_s >= 0;
+  auto opt = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   json j;
   j["scenario"] = scenario_name;
   j["status"] = m.status;
   j["status_time_s"] = m.status_time_s;
   if (!m.status_reason.empty()) j["status_reason"] = m.status_reason;
-  j["fault_onset_s"] = opt(m.fault_onset_s, fault);
+  j["fault_onset_s"] = opt(m.fault_onset_s);
   j["position_rmse_m"] = m.position_rmse_m;
-  j["position_rmse_after_fault_m"] = opt(m.position_rmse_after_fault_m, fault);
+  j["position_rmse_after_fault_m"] = opt(m.position_rmse_after_fault_m);
   j["max_position_error_m"] = m.max_position_error_m;
-  j["max_position_error_after_fault_m"] = opt(m.max_position_error_after_fault_m, fault);
+  j["max_position_error_after_fault_m"] = opt(m.max_position_error_after_fault_m);
   j["attitude_rmse_rad"] = m.attitude_rmse_rad;
   j["yaw_rmse_rad"] = m.yaw_rmse_rad;
   j["max_tilt_rad"] = m.max_tilt_rad;
@@ -115,12 +128,19 @@ std::string metrics_json(const Metrics& m, const std::string& scenario_name, con
   j["rotor_speed_mean_rpm"] = m.rotor_speed_mean_rpm;
   j["rotor_saturation_fraction"] = m.rotor_saturation_fraction;
   j["recovered"] = m.recovered;
-  j["recovery_time_s"] = opt(m.recovery_time_s, fault);
+  j["recovery_time_s"] = opt(m.recovery_time_s);
   j["control_steps"] = m.control_steps;
-  j["limits"] = {{"rotor_speed_max_rpm", mixer.speed_max_rpm()},
-                 {"thrust_max_N", mixer.thrust_max_N()},
-                 {"moment_xy_max_Nm", mixer.moment_xy_max_Nm()},
-                 {"moment_z_max_Nm", mixer.moment_z_max_Nm()}};
+  j["detected_rotor"] = m.detected_rotor >= 0 ? json(m.detected_rotor + 1) : json(nullptr);
+  j["detection_delay_s"] = opt(m.detection_delay_s);
+  j["effectiveness_estimate"] = m.effectiveness_estimate.empty() ? json(nullptr) : json(m.effectiveness_estimate);
+  j["n_rotors"] = airframe.n_rotors();
+  const RotorVector& smax = airframe.speed_max_rpm();
+  j["limits"] = {{"rotor_speed_max_rpm", smax.maxCoeff()},
+                 {"thrust_max_N", airframe.thrust_max_N()},
+                 {"moment_xy_max_Nm", std::min(airframe.moment_max_Nm()[0], airframe.moment_max_Nm()[1])},
+                 {"moment_x_max_Nm", airframe.moment_max_Nm()[0]},
+                 {"moment_y_max_Nm", airframe.moment_max_Nm()[1]},
+                 {"moment_z_max_Nm", airframe.moment_max_Nm()[2]}};
   return j.dump(2) + "\n";
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// Runs one scenario: builds the plant (with model errors), the controller (nominal model), the
-// trajectory, faults, wind and sensors, flies it, and returns the metrics. Optional CSV log.
+// Runs one scenario: builds the plant (with model errors), the controller named by
+// controller.type (on the nominal model), the trajectory, faults, wind and sensors, flies it
+// through sim::Simulation, and returns the metrics. Optional CSV log and events.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "rotorftc/scenario/metrics.hpp"
 #include "rotorftc/scenario/scenario.hpp"
@@ -11,11 +13,15 @@ namespace rotorftc::scenario {
 
 struct RunOptions {
   std::string log_path;  // empty: no log (also when scenario.log_rate_hz is 0)
+  /// A controller to fly instead of the one controller.type names (e.g. a user's own, through
+  /// the library); null: the registry's.
+  control::Controller* controller = nullptr;
 };
 
 struct RunOutput {
   sim::RunResult result;
   Metrics metrics;
+  std::vector<control::ControllerEvent> events;  // mode switches, detections (events.csv)
 };
 
 /// Independent of every other run (no shared mutable state): safe to call from many threads.
@@ -24,7 +30,7 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options = {});
 /// The trajectory a scenario flies.
 std::unique_ptr<control::Trajectory> make_trajectory(const Scenario& s);
 
-/// The controller-side columns appended to the plant's in log.csv.
-std::vector<std::string> controller_columns();
+/// The true plant's parameters: the scenario's vehicle with the uncertainty scales applied.
+model::VehicleParams true_vehicle(const Scenario& s);
 
 }  // namespace rotorftc::scenario

@@ -1,6 +1,5 @@
 #include "rotorftc/scenario/scenario.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -10,6 +9,7 @@
 #include "rotorftc/io/text_file.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 #include "rotorftc/io/yaml_util.hpp"
+#include "rotorftc/scenario/controllers.hpp"
 #include "rotorftc/scenario/keys.hpp"
 
 namespace rotorftc::scenario {
@@ -17,126 +17,65 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
+constexpr const char* kOverrides = "vehicle_overrides.";
+constexpr const char* kDocsHint = "see docs/scenarios.md for every key";
+
+std::string flow_text(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
 }
 
-std::string suggestion(const std::string& path) {
-  std::string best;
-  std::size_t best_d = 1000;
-  auto consider = [&](const std::string& k) {
-    const std::size_t d = edit_distance(path, k);
-    if (d < best_d) {
-      best_d = d;
-      best = k;
+/// Loads the vehicle file (or the built-in S500) and applies the recorded overrides again.
+void reload_vehicle(Scenario& s) {
+  s.vehicle = s.vehicle_file.empty() ? model::VehicleParams{} : io::load_vehicle_file(s.vehicle_file);
+  const auto& table = scenario_keys();
+  for (const auto& [key, text] : s.vehicle_override_log) {
+    int index = -1;
+    const auto* f = table.find(key, &index);
+    const auto* l = table.find_list(key);
+    const YAML::Node n = io::load_yaml_string(text, key);
+    const io::Origin o = s.origins.count(key) ? s.origins.at(key) : io::Origin{"vehicle_overrides", 0};
+    if (l != nullptr) {
+      io::SchemaApplier<Scenario>(table, s, o.file).value(key, n, YAML::Node());
+    } else if (f != nullptr) {
+      if (index >= 0) {
+        const auto& list = table.lists[f->list];
+        if (static_cast<std::size_t>(index) >= list.size(s))
+          throw io::InputError(o.where() + ": " + key + ": item " + std::to_string(index) +
+                               " does not exist for vehicle '" + s.vehicle.name + "' (" +
+                               std::to_string(list.size(s)) + " items)");
+      }
+      io::set_field(*f, s, index, n, key, o);
+    }
+  }
+}
+
+/// Applies YAML to a scenario: vehicle files are loaded as soon as `vehicle` is set (relative
+/// to `base_dir`), and vehicle overrides are recorded so that a later vehicle file keeps them.
+void apply_yaml(Scenario& s, const std::string& file, const fs::path& base_dir,
+                const std::function<void(io::SchemaApplier<Scenario>&)>& body) {
+  auto on_set = [&s, base_dir](const std::string& key, const YAML::Node& n, const io::Origin&) {
+    if (key == "vehicle") {
+      if (!s.vehicle_file.empty() && fs::path(s.vehicle_file).is_relative())
+        s.vehicle_file = (base_dir / s.vehicle_file).lexically_normal().string();
+      reload_vehicle(s);
+    } else if (key.rfind(kOverrides, 0) == 0) {
+      // A list (rotors) replaces earlier entries of its items; a value replaces its own.
+      auto& log = s.vehicle_override_log;
+      for (auto it = log.begin(); it != log.end();)
+        it = it->first == key || it->first.rfind(key + ".", 0) == 0 ? log.erase(it) : it + 1;
+      log.emplace_back(key, flow_text(n));
     }
   };
-  for (const auto& k : scenario_keys()) consider(k.path);
-  for (const auto& l : scenario_lists()) consider(l.path);
-  if (best_d <= std::max<std::size_t>(3, path.size() / 4)) return "; did you mean '" + best + "'?";
-  return "; see docs/scenarios.md for every key";
+  io::SchemaApplier<Scenario> a(scenario_keys(), s, file, &s.origins, kDocsHint, on_set);
+  body(a);
 }
-
-const ListSpec* find_list(const std::string& path) {
-  for (const auto& l : scenario_lists())
-    if (l.path == path) return &l;
-  return nullptr;
-}
-
-void resize_list(Scenario& s, const std::string& list, std::size_t n) {
-  if (list == "faults") s.faults.resize(n);
-  else s.trajectory.waypoints.waypoints.resize(n);
-}
-
-std::size_t list_size(const Scenario& s, const std::string& list) {
-  return list == "faults" ? s.faults.size() : s.trajectory.waypoints.waypoints.size();
-}
-
-struct Applier {
-  Scenario& s;
-  std::string file;
-  fs::path base_dir;  // for relative vehicle paths
-
-  void set_key(const KeySpec& k, int index, const std::string& path, const YAML::Node& n) {
-    k.set(s, index, n, Origin{file, io::line_of(n)});
-    if (path == "vehicle" && !s.vehicle_file.empty() && fs::path(s.vehicle_file).is_relative())
-      s.vehicle_file = fs::absolute(base_dir / s.vehicle_file).lexically_normal().string();
-  }
-
-  void list(const std::string& path, const YAML::Node& n) {
-    if (!n.IsSequence())
-      throw io::InputError(Origin{file, io::line_of(n)}.where() + ": " + path + " = " + io::describe(n) +
-                           ": expected a list of items, e.g. - {rotor: 1, loss: 0.5, t_start_s: 10}");
-    if (n.size() > 64)
-      throw io::InputError(Origin{file, io::line_of(n)}.where() + ": " + path + ": at most 64 items");
-    resize_list(s, path, 0);
-    resize_list(s, path, n.size());
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const YAML::Node item = n[i];
-      if (!item.IsMap())
-        throw io::InputError(Origin{file, io::line_of(item)}.where() + ": " + path + "[" +
-                             std::to_string(i) + "] = " + io::describe(item) + ": expected a mapping of keys");
-      for (const auto& kv : item) {
-        const std::string key = kv.first.as<std::string>();
-        const std::string concrete = path + "." + std::to_string(i) + "." + key;
-        int index = -1;
-        const KeySpec* k = find_key(concrete, &index);
-        if (k == nullptr)
-          throw io::InputError(Origin{file, io::line_of(kv.first)}.where() + ": unknown key '" + path +
-                               "[]." + key + "'" + suggestion(path + "[]." + key));
-        set_key(*k, index, concrete, kv.second);
-      }
-    }
-  }
-
-  void map(const std::string& prefix, const YAML::Node& n) {
-    for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
-      if (prefix.empty() && key == "base") continue;  // handled by the loader
-      const std::string path = prefix.empty() ? key : prefix + "." + key;
-      value(path, kv.second, kv.first);
-    }
-  }
-
-  void value(const std::string& path, const YAML::Node& n, const YAML::Node& key_node) {
-    if (find_list(path) != nullptr) return list(path, n);
-    int index = -1;
-    if (const KeySpec* k = find_key(path, &index)) {
-      if (index >= 0) {
-        const std::string list_path = k->path.substr(0, k->path.find("[]"));
-        const std::size_t size = list_size(s, list_path);
-        if (static_cast<std::size_t>(index) > size)
-          throw io::InputError(Origin{file, io::line_of(n)}.where() + ": " + path + ": item " +
-                               std::to_string(index) + " does not exist (" + list_path + " has " +
-                               std::to_string(size) + " items; the next new one is " +
-                               std::to_string(size) + ")");
-        if (static_cast<std::size_t>(index) == size) resize_list(s, list_path, size + 1);
-      }
-      return set_key(*k, index, path, n);
-    }
-    if (n.IsMap()) {
-      // Only descend into sections that exist.
-      const std::string dotted = path + ".";
-      bool known = false;
-      for (const auto& k : scenario_keys()) known = known || k.path.rfind(dotted, 0) == 0;
-      if (known) return map(path, n);
-    }
-    throw io::InputError(Origin{file, io::line_of(key_node)}.where() + ": unknown key '" + path + "'" +
-                         suggestion(path));
-  }
-};
 
 void load_into(Scenario& s, const std::string& path, int depth, std::set<std::string>& chain) {
   if (depth > 8) throw io::InputError(path + ": base: more than 8 levels of inheritance");
-  const std::string canon = fs::weakly_canonical(path).string();
+  std::error_code ec;
+  const std::string canon = fs::weakly_canonical(path, ec).string();
   if (chain.count(canon)) throw io::InputError(path + ": base: inheritance loop");
   chain.insert(canon);
   const YAML::Node root = io::load_yaml_file(path);
@@ -146,12 +85,30 @@ void load_into(Scenario& s, const std::string& path, int depth, std::set<std::st
     const fs::path bp = fs::path(base).is_relative() ? dir / base : fs::path(base);
     load_into(s, bp.string(), depth + 1, chain);
   }
-  Applier{s, path, dir}.map("", root);
+  apply_yaml(s, path, dir, [&](io::SchemaApplier<Scenario>& a) { a.map("", root, {"base"}); });
 }
 
-void finish(Scenario& s, const std::string& origin) {
-  if (!s.vehicle_file.empty()) s.vehicle = io::load_vehicle_file(s.vehicle_file);
-  s.validate(origin);
+/// The origin of `key` (or of its nearest parent that has one), else `fallback`.
+std::string where(const Scenario& s, std::string key, const std::string& fallback) {
+  while (!key.empty()) {
+    if (auto it = s.origins.find(key); it != s.origins.end()) return it->second.where();
+    const auto dot = key.find_last_of('.');
+    if (dot == std::string::npos) break;
+    key.resize(dot);
+  }
+  return fallback;
+}
+
+/// Runs a validate() whose messages start with a key below `prefix`; rethrows as InputError
+/// "where the key was set: prefix + message".
+void checked(const Scenario& s, const std::string& prefix, const std::string& origin,
+             const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = prefix + e.what();
+    throw io::InputError(where(s, msg.substr(0, msg.find_first_of(" [")), origin) + ": " + msg);
+  }
 }
 
 }  // namespace
@@ -161,43 +118,34 @@ int Scenario::control_decimation() const {
 }
 
 void Scenario::validate(const std::string& origin) const {
-  auto check = [&](const std::string& prefix, const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const std::invalid_argument& e) {
-      throw io::InputError(origin + ": " + prefix + e.what());
-    }
-  };
-  check("vehicle: ", [&] { vehicle.validate(); });
+  checked(*this, "", origin, [&] { param::check_fields(*this); });
+  checked(*this, kOverrides, origin, [&] { vehicle.validate(); });
   const double ratio = 1.0 / (controller.rate_hz * dt_s);
   if (std::fabs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1)
-    throw io::InputError(origin + ": controller.rate_hz = " + std::to_string(controller.rate_hz) +
-                         " with sim.dt_s = " + std::to_string(dt_s) +
+    throw io::InputError(where(*this, "controller.rate_hz", origin) + ": controller.rate_hz = " +
+                         param::format_number(controller.rate_hz) + " with sim.dt_s = " +
+                         param::format_number(dt_s) +
                          ": expected a controller period that is a whole number of physics steps");
   sim::SimConfig cfg;
   cfg.dt_s = dt_s;
   cfg.duration_s = duration_s;
   cfg.control_decimation = control_decimation();
   cfg.crash_altitude_m = crash_altitude_m;
-  check("sim: ", [&] { cfg.validate(); });
-  check("controller.", [&] { controller.validate(); });
-  for (std::size_t i = 0; i < faults.size(); ++i)
-    check("faults." + std::to_string(i) + ".", [&] { faults[i].validate(); });
-  if (faults.size() > static_cast<std::size_t>(model::FaultSchedule::kMaxEvents))
-    throw io::InputError(origin + ": faults: at most " + std::to_string(model::FaultSchedule::kMaxEvents) +
-                         " fault events");
-  check("wind.", [&] { wind.validate(); });
-  check("sensors.", [&] { imu.validate(); });
-  switch (trajectory.type) {
-    case TrajectoryType::kHelix: check("trajectory.helix.", [&] { trajectory.helix.validate(); }); break;
-    case TrajectoryType::kHover: check("trajectory.hover.", [&] { trajectory.hover.validate(); }); break;
-    case TrajectoryType::kWaypoints:
-      if (trajectory.waypoints.waypoints.empty())
-        throw io::InputError(origin + ": trajectory.waypoints.points: expected at least one waypoint "
-                                      "for trajectory.type = waypoints");
-      check("trajectory.waypoints.", [&] { trajectory.waypoints.validate(); });
-      break;
+  checked(*this, "sim.", origin, [&] { cfg.validate(); });
+  checked(*this, "controller.", origin, [&] { controller.validate(); });
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const std::string prefix = "faults." + std::to_string(i) + ".";
+    checked(*this, prefix, origin, [&] { faults[i].validate(); });
+    if (faults[i].rotor >= vehicle.n_rotors())
+      throw io::InputError(where(*this, prefix + "rotor", origin) + ": " + prefix + "rotor = " +
+                           std::to_string(faults[i].rotor + 1) + ": expected a rotor number from 1 to " +
+                           std::to_string(vehicle.n_rotors()) + " (vehicle '" + vehicle.name +
+                           "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
   }
+  checked(*this, "wind.", origin, [&] { wind.validate(); });
+  checked(*this, "trajectory.waypoints.", origin, [&] {
+    if (trajectory.type == TrajectoryType::kWaypoints) trajectory.waypoints.validate();
+  });
 }
 
 void apply_override(Scenario& s, const std::string& assignment, const std::string& origin) {
@@ -206,9 +154,10 @@ void apply_override(Scenario& s, const std::string& assignment, const std::strin
     throw io::InputError(origin + " '" + assignment + "': expected key.path=value, e.g. duration_s=60");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  const std::string where = origin + " " + assignment;
-  YAML::Node n = io::load_yaml_string(text.empty() ? "''" : text, where);
-  Applier{s, where, fs::current_path()}.value(path, n, YAML::Node());
+  const std::string from = origin + " " + assignment;
+  const YAML::Node n = io::load_yaml_string(text.empty() ? "''" : text, from);
+  apply_yaml(s, from, fs::current_path(),
+             [&](io::SchemaApplier<Scenario>& a) { a.value(path, n, YAML::Node()); });
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
@@ -216,46 +165,29 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   std::set<std::string> chain;
   load_into(s, path, 0, chain);
   for (const auto& o : overrides) apply_override(s, o, "--set");
-  finish(s, path);
+  s.validate(path);
   return s;
 }
 
 Scenario default_scenario(const std::vector<std::string>& overrides) {
   Scenario s;
   for (const auto& o : overrides) apply_override(s, o, "--set");
-  finish(s, "(defaults)");
+  s.validate("(defaults)");
   return s;
 }
 
 std::string to_yaml(const Scenario& s) {
-  YAML::Node root(YAML::NodeType::Map);
-  auto put = [](YAML::Node& r, const std::string& path, const YAML::Node& v) {
-    const std::vector<std::string_view> parts = io::split(path, '.');
-    std::vector<YAML::Node> chain{r};
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i) chain.push_back(chain.back()[std::string(parts[i])]);
-    chain.back()[std::string(parts.back())] = v;
-  };
-  for (const auto& k : scenario_keys()) {
-    if (k.is_list_item()) continue;
-    put(root, k.path, k.get(s, -1));
-  }
-  for (const auto& l : scenario_lists()) {
-    YAML::Node seq(YAML::NodeType::Sequence);
-    const std::size_t n = list_size(s, l.path);
-    for (std::size_t i = 0; i < n; ++i) {
-      YAML::Node item(YAML::NodeType::Map);
-      const std::string prefix = l.path + "[].";
-      for (const auto& k : scenario_keys())
-        if (k.path.rfind(prefix, 0) == 0) item[k.path.substr(prefix.size())] = k.get(s, static_cast<int>(i));
-      seq.push_back(item);
-    }
-    put(root, l.path, seq);
-  }
+  Scenario out = s;
+  out.vehicle_file.clear();  // held by value under vehicle_overrides
+  const YAML::Node root = io::to_yaml_tree(scenario_keys(), out);
   YAML::Emitter e;
-  e.SetDoublePrecision(17);
   e << root;
-  return std::string("# Fully resolved scenario written by rotorftc: rerun with `rotorftc run scenario.yaml`.\n") +
-         e.c_str() + "\n";
+  std::string head =
+      "# Fully resolved scenario written by rotorftc: rerun with `rotorftc run scenario.yaml`.\n"
+      "# The vehicle is held by value under vehicle_overrides";
+  head += s.vehicle_file.empty() ? " (built-in S500).\n"
+                                 : " (read from " + fs::path(s.vehicle_file).filename().string() + ").\n";
+  return head + e.c_str() + "\n";
 }
 
 }  // namespace rotorftc::scenario

@@ -1,15 +1,17 @@
 #pragma once
 // A scenario: everything one closed-loop flight needs (vehicle, controller and gains, trajectory,
 // faults, wind, sensors, rates, duration, seed). Defaults on the fields; a scenario file holds
-// only what differs. Keys and their units, defaults and ranges: keys.hpp and docs/scenarios.md.
+// only what differs. Every key is declared once in Scenario::fields() (and the fields() of the
+// parameter structs it holds); docs/scenarios.md lists them all.
 #include <cstdint>
-#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotorftc/control/cascade_controller.hpp"
 #include "rotorftc/control/trajectory.hpp"
 #include "rotorftc/environment/wind.hpp"
+#include "rotorftc/io/schema_yaml.hpp"
 #include "rotorftc/model/fault.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
 #include "rotorftc/sensors/imu.hpp"
@@ -24,12 +26,34 @@ struct TrajectorySpec {
   control::HelixParams helix;
   control::HoverParams hover;
   control::WaypointParams waypoints;
+
+  template <class V>
+  static void fields(V& v) {
+    v.enumeration("type", &TrajectorySpec::type,
+                  {{"helix", TrajectoryType::kHelix}, {"hover", TrajectoryType::kHover},
+                   {"waypoints", TrajectoryType::kWaypoints}},
+                  "reference trajectory");
+    v.section("helix", &TrajectorySpec::helix);
+    v.section("hover", &TrajectorySpec::hover);
+    v.section("waypoints", &TrajectorySpec::waypoints);
+  }
 };
 
 struct MetricsSpec {
   double recovery_band_m = 0.1;   // recovered once the position error stays below this
   double settle_time_s = 0.0;     // position RMSE ignores the first settle_time_s
   double recovery_window_s = 1.0; // recovery judged on the RMS error over this sliding window
+
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    v.number("recovery_band_m", &MetricsSpec::recovery_band_m, "m", Range::open_closed(0, 1e3),
+             "recovered once the windowed RMS position error stays below this band");
+    v.number("recovery_window_s", &MetricsSpec::recovery_window_s, "s", Range::closed(0, 100),
+             "recovery is judged on the RMS position error over this sliding window (0: instantaneous)");
+    v.number("settle_time_s", &MetricsSpec::settle_time_s, "s", Range::closed(0, 1e6),
+             "position_rmse_m ignores the first settle_time_s");
+  }
 };
 
 /// Gyro 1e-3 rad/s/sqrt(Hz), accelerometer 2e-2 m/s^2/sqrt(Hz): MEMS datasheet noise (ICM-20602,
@@ -41,11 +65,14 @@ inline sensors::ImuParams default_imu() {
   return p;
 }
 
+/// Names of the controllers `controller.type` may select (the registry, controllers.hpp).
+std::vector<std::string> controller_type_names();
+
 struct Scenario {
   std::string name = "unnamed";
   std::string description;
   std::string vehicle_file;               // "" = built-in S500 (same as vehicles/s500.yaml)
-  model::VehicleParams vehicle;           // loaded from vehicle_file
+  model::VehicleParams vehicle;           // the file's vehicle with vehicle_overrides applied
   double mass_scale = 1.0;                // true plant mass / model mass (model error)
   double inertia_scale = 1.0;             // true plant inertia / model inertia
   std::uint64_t seed = 1;
@@ -53,7 +80,8 @@ struct Scenario {
   double dt_s = 1e-3;                     // physics step
   sim::Integrator integrator = sim::Integrator::kRk4;
   double crash_altitude_m = 0.0;          // crashed when -z drops below (the ground)
-  control::ControllerParams controller;
+  std::string controller_type = "indi_mrac";
+  control::CascadeParams controller;      // the cascade's gains (indi_mrac, indi)
   TrajectorySpec trajectory;
   Vec3 initial_offset_m = Vec3::Zero();   // initial position minus the trajectory's start
   std::vector<model::FaultEvent> faults;
@@ -63,8 +91,51 @@ struct Scenario {
   double log_rate_hz = 100.0;             // 0 = no log
   MetricsSpec metrics;
 
-  /// Cross-field checks (rates, dt, every block's validate()); throws io::InputError naming
-  /// `origin` and the key.
+  // Bookkeeping of the loaders (not keys): vehicle_overrides as given, in order, re-applied
+  // whenever the vehicle file changes; where each key's value came from, for messages.
+  std::vector<std::pair<std::string, std::string>> vehicle_override_log;  // key, YAML text
+  io::OriginMap origins;
+
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    using S = Scenario;
+    v.text("name", &S::name, "scenario name (titles, summaries)");
+    v.text("description", &S::description, "free text");
+    v.text("vehicle", &S::vehicle_file,
+           "vehicle file, relative to the scenario file; empty = built-in S500 (vehicles/s500.yaml)");
+    v.section("vehicle_overrides", &S::vehicle);
+    v.integer("seed", &S::seed, "", Range::closed(0, 1e15), "master seed of turbulence and sensor noise");
+    v.number("duration_s", &S::duration_s, "s", Range::open_closed(0, 1e6), "flight duration");
+    v.number("sim.dt_s", &S::dt_s, "s", Range::closed(1e-6, 0.1), "physics step");
+    v.enumeration("sim.integrator", &S::integrator,
+                  {{"rk4", sim::Integrator::kRk4}, {"euler", sim::Integrator::kEuler}},
+                  "fixed-step integrator");
+    v.number("sim.crash_altitude_m", &S::crash_altitude_m, "m", Range::closed_open(-param::kInf, 1e6),
+             "the run stops as crashed when the altitude -z drops below this (-inf: no ground)");
+    v.number("uncertainty.mass_scale", &S::mass_scale, "", Range::closed(0.1, 10),
+             "true mass / the controller's model mass");
+    v.number("uncertainty.inertia_scale", &S::inertia_scale, "", Range::closed(0.1, 10),
+             "true inertia / the controller's model inertia (all three axes)");
+    v.vec3("initial.offset_m", &S::initial_offset_m, "m", Range::closed(-1e3, 1e3),
+           "initial position minus the trajectory's start (NED)");
+    v.boolean("sensors.measured_rotor_speed", &S::measured_rotor_speed,
+              "the controller reads the true rotor speeds (ESC telemetry) instead of its actuator model");
+    v.section("sensors", &S::imu);
+    v.number("log.rate_hz", &S::log_rate_hz, "Hz", Range::closed(0, 1e6),
+             "log rows per second; 0 = no log (metrics only)");
+    v.section("metrics", &S::metrics);
+    v.section("wind", &S::wind);
+    v.section("trajectory", &S::trajectory);
+    v.list("faults", &S::faults, static_cast<std::size_t>(model::FaultSchedule::kMaxEvents), "",
+           "rotor faults; each item takes the faults[] keys; default: none");
+    v.choice("controller.type", &S::controller_type, controller_type_names(),
+             "the flight controller (docs/controller.md)");
+    v.section("controller", &S::controller);
+  }
+
+  /// Cross-field checks (rates, dt, rotor numbers, every block's validate()); throws
+  /// io::InputError naming where the offending key was set (or `origin`) and the key.
   void validate(const std::string& origin) const;
   /// Physics steps per controller step (controller.rate_hz must divide 1 / dt_s).
   int control_decimation() const;
@@ -77,10 +148,12 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 /// Defaults plus overrides only (no file).
 Scenario default_scenario(const std::vector<std::string>& overrides = {});
 
-/// Applies one "key.path=value" override (value parsed as YAML).
+/// Applies one "key.path=value" override (value parsed as YAML); `origin` names it in messages
+/// ("--set", "campaign"). Relative vehicle paths are taken from the working directory.
 void apply_override(Scenario& s, const std::string& assignment, const std::string& origin);
 
-/// The fully resolved scenario as YAML (every key), so a run can be repeated exactly.
+/// The fully resolved scenario as YAML: every key, the vehicle by value under
+/// vehicle_overrides (so the file stands alone: rerunning it gives the same numbers anywhere).
 std::string to_yaml(const Scenario& s);
 
 }  // namespace rotorftc::scenario

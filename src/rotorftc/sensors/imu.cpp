@@ -17,25 +17,6 @@ std::uint64_t stream_seed(std::uint64_t seed, math::Stream stream) {
 
 }  // namespace
 
-void ImuParams::validate() const {
-  require(gyro_noise_density_radps_rthz >= 0 && gyro_noise_density_radps_rthz < 10,
-          "gyro_noise_density_radps_rthz", gyro_noise_density_radps_rthz,
-          "a finite value in [0, 10)");
-  require(accel_noise_density_mps2_rthz >= 0 && accel_noise_density_mps2_rthz < 10,
-          "accel_noise_density_mps2_rthz", accel_noise_density_mps2_rthz,
-          "a finite value in [0, 10)");
-  const char* gyro_keys[3] = {"gyro_bias_radps[0] (x)", "gyro_bias_radps[1] (y)",
-                              "gyro_bias_radps[2] (z)"};
-  const char* accel_keys[3] = {"accel_bias_mps2[0] (x)", "accel_bias_mps2[1] (y)",
-                               "accel_bias_mps2[2] (z)"};
-  for (int i = 0; i < 3; ++i) {
-    require(std::abs(gyro_bias_radps[i]) < 10, gyro_keys[i], gyro_bias_radps[i],
-            "a finite value in (-10, 10)");
-    require(std::abs(accel_bias_mps2[i]) < 10, accel_keys[i], accel_bias_mps2[i],
-            "a finite value in (-10, 10)");
-  }
-}
-
 Imu::Imu(const ImuParams& params, std::uint64_t seed)
     : params_(params),
       gyro_rng_(stream_seed(seed, math::Stream::kGyro)),

@@ -4,6 +4,7 @@
 
 #include "rotorftc/math/random.hpp"
 #include "rotorftc/math/types.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::sensors {
 
@@ -14,7 +15,19 @@ struct ImuParams {
   double accel_noise_density_mps2_rthz = 0.0;  // m/s^2/sqrt(Hz)
   Vec3 accel_bias_mps2 = Vec3::Zero();
 
-  void validate() const;
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    using P = ImuParams;
+    v.number("gyro.noise_density_radps_rthz", &P::gyro_noise_density_radps_rthz, "rad/s/sqrt(Hz)",
+             Range::closed_open(0, 10), "gyro white noise density (sigma per sample = density / sqrt(dt))");
+    v.vec3("gyro.bias_radps", &P::gyro_bias_radps, "rad/s", Range::open(-10, 10), "constant gyro bias");
+    v.number("accel.noise_density_mps2_rthz", &P::accel_noise_density_mps2_rthz, "m/s^2/sqrt(Hz)",
+             Range::closed_open(0, 10), "accelerometer white noise density");
+    v.vec3("accel.bias_mps2", &P::accel_bias_mps2, "m/s^2", Range::open(-10, 10),
+           "constant accelerometer bias");
+  }
+  void validate() const { param::check_fields(*this); }
 };
 
 struct ImuSample {

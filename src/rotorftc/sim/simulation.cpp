@@ -17,9 +17,6 @@ const char* to_string(Status s) {
   return "unknown";
 }
 
-namespace {
-}  // namespace
-
 void SimConfig::validate() const {
   require_not_nan(std::isfinite(dt_s) && dt_s >= 1e-6 && dt_s <= 0.1, "dt_s", dt_s,
           "a physics step in [1e-6, 0.1] s");
@@ -39,7 +36,7 @@ std::int64_t SimConfig::num_steps() const {
   return static_cast<std::int64_t>(std::llround(duration_s / dt_s));
 }
 
-Simulation::Simulation(const model::QuadrotorPlant& plant, const SimConfig& config,
+Simulation::Simulation(const model::MultirotorPlant& plant, const SimConfig& config,
                        const model::FaultSchedule& faults, environment::WindModel* wind,
                        sensors::Imu* imu)
     : plant_(plant), config_(config), faults_(faults), wind_(wind), imu_(imu) {
@@ -51,7 +48,8 @@ Status Simulation::check(const model::StateVector& x, std::string* why) const {
     *why = "state is not finite";
     return Status::kDiverged;
   }
-  const Vec3 p = x.segment<3>(0), v = x.segment<3>(3), w = x.segment<3>(10);
+  const Vec3 p = x.segment<3>(model::kPosition), v = x.segment<3>(model::kVelocity),
+             w = x.segment<3>(model::kRate);
   // Fast path without square roots: well inside every limit the norms cannot exceed them
   // (sqrt is monotonic; the 1e-9 margin covers the rounding of the squared limits).
   constexpr double kInside = 1.0 - 1e-9;
@@ -85,14 +83,17 @@ RunResult Simulation::run(const model::PlantState& initial, CommandSource& sourc
   const std::int64_t n = config_.num_steps();
   const int decim = config_.control_decimation;
   const double dt_ctrl = dt * decim;
-  const model::Mixer& mixer = plant_.mixer();
+  const model::Airframe& airframe = plant_.airframe();
+  const int n_rotors = plant_.n_rotors();
 
   RunResult res;
   model::StateVector x = model::pack(initial);
   model::PlantState state = initial;
   model::PlantInput input;
   sensors::ImuSample imu{initial.omega_B_radps, Vec3(0.0, 0.0, -plant_.params().gravity_mps2)};
-  Vec4 cmd = Vec4::Zero();
+  input.rotor_cmd_rpm = airframe.saturate(RotorVector::Zero(n_rotors));
+  input.effectiveness = RotorVector::Ones(n_rotors);
+  model::MultirotorPlant::StepInput step_input;
   std::string why;
 
   std::int64_t k = 0;
@@ -107,13 +108,14 @@ RunResult Simulation::run(const model::PlantState& initial, CommandSource& sourc
         imu = imu_->sample(state.omega_B_radps, plant_.specific_force_B(state, input), dt_ctrl);
       else
         imu = {state.omega_B_radps, plant_.specific_force_B(state, input)};
-      cmd = source.command(Observation{t, state, imu});
+      // The one place a rotor command is saturated: the motors cannot do more.
+      input.rotor_cmd_rpm = airframe.saturate(source.command(Observation{t, state, imu}));
     }
-    input.rotor_cmd_rpm = mixer.saturate(cmd);
     if (observer != nullptr) observer->on_step(StepContext{k, t, state, input, imu, control_step});
 
-    x = integrate(plant_, config_.integrator, x, input, dt);
-    state = model::unpack(x);
+    step_input = plant_.prepare(input);
+    x = integrate(plant_, config_.integrator, x, step_input, dt);
+    state = model::unpack(x, n_rotors);
     res.status = check(x, &why);
     if (res.status != Status::kRunning) {
       ++k;

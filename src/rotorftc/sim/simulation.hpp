@@ -8,7 +8,7 @@
 
 #include "rotorftc/environment/wind.hpp"
 #include "rotorftc/model/fault.hpp"
-#include "rotorftc/model/quadrotor.hpp"
+#include "rotorftc/model/multirotor.hpp"
 #include "rotorftc/sensors/imu.hpp"
 #include "rotorftc/sim/integrator.hpp"
 
@@ -38,11 +38,12 @@ struct Observation {
   const sensors::ImuSample& imu;
 };
 
-/// Produces rotor speed commands (rpm), e.g. a recorded table or a flight controller.
+/// Produces rotor speed commands (rpm), one per rotor, e.g. a recorded table or a flight
+/// controller. The simulator saturates them to the rotor limits.
 class CommandSource {
  public:
   virtual ~CommandSource() = default;
-  virtual Vec4 command(const Observation& obs) = 0;
+  virtual RotorVector command(const Observation& obs) = 0;
 };
 
 /// Everything known at the start of physics step k (time t_k), before integration.
@@ -74,7 +75,7 @@ struct RunResult {
 class Simulation {
  public:
   /// wind and imu may be null (calm air, perfect sensors). Validates the configuration.
-  Simulation(const model::QuadrotorPlant& plant, const SimConfig& config,
+  Simulation(const model::MultirotorPlant& plant, const SimConfig& config,
              const model::FaultSchedule& faults, environment::WindModel* wind,
              sensors::Imu* imu);
 
@@ -82,12 +83,12 @@ class Simulation {
   RunResult run(const model::PlantState& initial, CommandSource& source, Observer* observer);
 
   const SimConfig& config() const { return config_; }
-  const model::QuadrotorPlant& plant() const { return plant_; }
+  const model::MultirotorPlant& plant() const { return plant_; }
 
  private:
   Status check(const model::StateVector& x, std::string* why) const;
 
-  const model::QuadrotorPlant& plant_;
+  const model::MultirotorPlant& plant_;
   SimConfig config_;
   const model::FaultSchedule& faults_;
   environment::WindModel* wind_;

@@ -1,0 +1,117 @@
+#include "rotorftc/model/multirotor.hpp"
+
+#include "rotorftc/math/rotation.hpp"
+
+namespace rotorftc::model {
+
+StateVector pack(const PlantState& s) {
+  StateVector x = StateVector::Zero();
+  x.segment<3>(kPosition) = s.p_W_m;
+  x.segment<3>(kVelocity) = s.v_W_mps;
+  x[kQuaternion] = s.q_WB.w();
+  x[kQuaternion + 1] = s.q_WB.x();
+  x[kQuaternion + 2] = s.q_WB.y();
+  x[kQuaternion + 3] = s.q_WB.z();
+  x.segment<3>(kRate) = s.omega_B_radps;
+  x.segment(kRotor, s.rotor_speed_rpm.size()) = s.rotor_speed_rpm;
+  return x;
+}
+
+PlantState unpack(const StateVector& x, int n_rotors) {
+  PlantState s;
+  s.p_W_m = x.segment<3>(kPosition);
+  s.v_W_mps = x.segment<3>(kVelocity);
+  s.q_WB = Quat(x[kQuaternion], x[kQuaternion + 1], x[kQuaternion + 2], x[kQuaternion + 3]);
+  s.omega_B_radps = x.segment<3>(kRate);
+  s.rotor_speed_rpm = x.segment(kRotor, n_rotors);
+  return s;
+}
+
+MultirotorPlant::MultirotorPlant(const VehicleParams& params)
+    : params_((params.validate(), params)), airframe_(params_) {
+  inv_inertia_ = params_.inertia_kgm2.cwiseInverse();
+  const double jt = params_.rotor_inertia_kgm2 * kRpmToRadps;
+  for (int i = 0; i < n_rotors(); ++i) {
+    omega0_[i] = airframe_.motor_bandwidth_radps()[i];
+    spin_gyro_[i] = airframe_.spin()[i] * jt;
+    spin_reaction_[i] = params_.rotor_reaction_torque ? spin_gyro_[i] : 0.0;
+  }
+}
+
+MultirotorPlant::StepInput MultirotorPlant::prepare(const PlantInput& in) const {
+  StepInput s;
+  const int n = n_rotors();
+  for (int i = 0; i < n; ++i) {
+    s.B_eff.col(i) = airframe_.B().col(i) * in.effectiveness[i];
+    s.target_rpm[i] = params_.motor_gain * in.rotor_cmd_rpm[i];
+  }
+  s.wind_W_mps = in.wind_W_mps;
+  return s;
+}
+
+StateVector MultirotorPlant::derivative(const StateVector& x, const StepInput& in) const {
+  const VehicleParams& P = params_;
+  const Quat q(x[kQuaternion], x[kQuaternion + 1], x[kQuaternion + 2], x[kQuaternion + 3]);
+  const Vec3 v = x.segment<3>(kVelocity);
+  const Vec3 w = x.segment<3>(kRate);
+  const RotorBlock rotor = x.segment<kMaxRotors>(kRotor);
+
+  const Wrench U = in.B_eff * rotor.cwiseProduct(rotor);  // Eq. 7 with Eq. 11, any layout
+  const Mat3 R_WB = q.toRotationMatrix();                  // unit-norm q assumed
+
+  StateVector dx;
+  dx[kPad] = 0.0;
+  // Eq. 1: gravity, thrust along -z_B, drag on the air-relative velocity.
+  const Vec3 drag_W = -P.drag_translational_Nspm.cwiseProduct(v - in.wind_W_mps);
+  const Vec3 a_W = Vec3(0.0, 0.0, P.gravity_mps2) - (U[0] / P.mass_kg) * R_WB.col(2) +
+                   drag_W / P.mass_kg;
+  dx.segment<3>(kPosition) = v;
+  dx.segment<3>(kVelocity) = a_W;
+
+  // Quaternion kinematics q_dot = 0.5 q (x) [0, omega_B] (equivalent to Eq. 3).
+  const double qw = x[kQuaternion], qx = x[kQuaternion + 1], qy = x[kQuaternion + 2],
+               qz = x[kQuaternion + 3];
+  const double p = w[0], qr = w[1], r = w[2];
+  dx[kQuaternion] = 0.5 * (-qx * p - qy * qr - qz * r);
+  dx[kQuaternion + 1] = 0.5 * (qw * p + qy * r - qz * qr);
+  dx[kQuaternion + 2] = 0.5 * (qw * qr - qx * r + qz * p);
+  dx[kQuaternion + 3] = 0.5 * (qw * r + qx * qr - qy * p);
+
+  // Eq. 5: first-order rotor lag towards the command (rotors past n stay at 0).
+  const RotorBlock rotor_dot = omega0_.cwiseProduct(in.target_rpm - rotor);
+  dx.segment<kMaxRotors>(kRotor) = rotor_dot;
+
+  // Eq. 2 (corrected): Euler's equations, p|p| drag, rotor gyroscopics J_T Omega_r with
+  // Omega_r = (2 pi / 60) sum s_i Omega_i, and the optional spin-up reaction s_i J_T dOmega_i/dt.
+  const Vec3& I = P.inertia_kgm2;
+  const double h_r = spin_gyro_.dot(rotor);  // J_T Omega_r (N m s)
+  const Vec3 drag_M = -P.drag_rotational_Nms2.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
+  const double reaction = spin_reaction_.dot(rotor_dot);
+  dx[kRate] = ((I[1] - I[2]) * qr * r + U[1] + drag_M[0] + qr * h_r) * inv_inertia_[0];
+  dx[kRate + 1] = ((I[2] - I[0]) * p * r + U[2] + drag_M[1] - p * h_r) * inv_inertia_[1];
+  dx[kRate + 2] = ((I[0] - I[1]) * p * qr + U[3] + drag_M[2] + reaction) * inv_inertia_[2];
+  return dx;
+}
+
+Vec3 MultirotorPlant::specific_force_B(const PlantState& s, const PlantInput& in) const {
+  const Wrench U = airframe_.wrench(s.rotor_speed_rpm, in.effectiveness);
+  const Vec3 drag_W = -params_.drag_translational_Nspm.cwiseProduct(s.v_W_mps - in.wind_W_mps);
+  const Vec3 drag_B = s.q_WB.conjugate() * drag_W;
+  return Vec3(0.0, 0.0, -U[0] / params_.mass_kg) + drag_B / params_.mass_kg;
+}
+
+PlantState MultirotorPlant::hover_state(const Vec3& p_W_m, double yaw_rad) const {
+  return hover_state(p_W_m, yaw_rad, RotorVector::Ones(n_rotors()));
+}
+
+PlantState MultirotorPlant::hover_state(const Vec3& p_W_m, double yaw_rad,
+                                        const RotorVector& effectiveness) const {
+  PlantState s;
+  s.p_W_m = p_W_m;
+  s.q_WB = math::quat_from_euler(Vec3(0.0, 0.0, yaw_rad));
+  s.rotor_speed_rpm =
+      airframe_.hover_speed_rpm(params_.mass_kg * params_.gravity_mps2, effectiveness);
+  return s;
+}
+
+}  // namespace rotorftc::model

@@ -1,0 +1,1 @@
+rotorftc_module(NAME param DEPS rotorftc::math)

@@ -1,0 +1,45 @@
+#include "rotorftc/scenario/controllers.hpp"
+
+#include <stdexcept>
+
+#include "rotorftc/control/cascade_controller.hpp"
+#include "rotorftc/scenario/scenario.hpp"
+
+namespace rotorftc::scenario {
+namespace {
+
+std::unique_ptr<control::Controller> make_indi_mrac(const Scenario& s, const model::VehicleParams& m) {
+  return std::make_unique<control::CascadeController>(m, s.controller);
+}
+
+std::unique_ptr<control::Controller> make_indi(const Scenario& s, const model::VehicleParams& m) {
+  control::CascadeParams p = s.controller;
+  p.mrac.enabled = false;  // INDI alone: v = A_m x + k_g R
+  return std::make_unique<control::CascadeController>(m, p);
+}
+
+}  // namespace
+
+const std::vector<ControllerEntry>& controller_registry() {
+  static const std::vector<ControllerEntry> registry = {
+      {"indi_mrac", "the paper: position PID, attitude P, robust MRAC on INDI (controller.*)",
+       &make_indi_mrac},
+      {"indi", "the same cascade with MRAC off (the paper's ablation)", &make_indi},
+  };
+  return registry;
+}
+
+std::vector<std::string> controller_type_names() {
+  std::vector<std::string> names;
+  for (const auto& e : controller_registry()) names.emplace_back(e.name);
+  return names;
+}
+
+std::unique_ptr<control::Controller> make_controller(const Scenario& s,
+                                                     const model::VehicleParams& model) {
+  for (const auto& e : controller_registry())
+    if (s.controller_type == e.name) return e.make(s, model);
+  throw std::invalid_argument("controller.type = " + s.controller_type + ": unknown controller");
+}
+
+}  // namespace rotorftc::scenario
