@@ -1,25 +1,41 @@
 #!/bin/bash
-# A rotorftc campaign as a SLURM job array: task K of N flies shard K/N into its own directory;
-# a last job merges the shards. Submit from the repository root:
+# A rotorftc campaign as a Slurm job array: task K of N flies shard K/N into OUT/shard-K-of-N;
+# a job that depends on the array merges the shards. Submit from the repository root:
 #
-#   sbatch --array=0-7 examples/slurm/campaign.sbatch campaigns/paper_sweep.yaml out/paper_sweep
-#   # when the array is done (or chained: --dependency=afterok:<array job id>):
-#   rotorftc merge out/paper_sweep/shard-* --out out/paper_sweep/merged
+#   A=$(sbatch --parsable --array=0-7 examples/slurm/campaign.sbatch campaigns/paper_sweep.yaml out/sweep)
+#   sbatch --dependency=afterok:$A --kill-on-invalid-dep=yes \
+#     --wrap 'rotorftc merge out/sweep/shard-*-of-8 --out out/sweep/merged'
 #
-# A task that was cut short (time limit, pre-emption) resumes where it stopped when resubmitted
-# with the same array index: `--resume` keeps every finished run of its runs.csv.
+# N is the number of array tasks when the array is 0..N-1 (as above). A task that was cut short
+# (time limit, pre-emption) resumes where it stopped when resubmitted alone; then give N as the
+# third argument, since a one-task array cannot know it:
+#
+#   sbatch --array=3 examples/slurm/campaign.sbatch campaigns/paper_sweep.yaml out/sweep 8
+#
+# `--resume` keeps every finished run of the shard's runs.csv. Options on the sbatch command
+# line override the #SBATCH lines below (e.g. --cpus-per-task=1 on a 2-core machine; a task
+# that asks for more CPUs than a node has is rejected at submission).
 #SBATCH --job-name=rotorftc-campaign
 #SBATCH --cpus-per-task=4
 #SBATCH --time=01:00:00
 #SBATCH --output=%x-%A_%a.out
 set -euo pipefail
 
-CAMPAIGN=${1:?usage: sbatch --array=0-(N-1) campaign.sbatch CAMPAIGN.yaml OUT_DIR}
-OUT=${2:?usage: sbatch --array=0-(N-1) campaign.sbatch CAMPAIGN.yaml OUT_DIR}
+usage="usage: sbatch --array=0-(N-1) campaign.sbatch CAMPAIGN.yaml OUT_DIR [N]"
+CAMPAIGN=${1:?$usage}
+OUT=${2:?$usage}
 ROTORFTC=${ROTORFTC:-rotorftc}                # or build/src/app/rotorftc
 
-K=${SLURM_ARRAY_TASK_ID:?run as a job array (sbatch --array=0-N)}
-N=${SLURM_ARRAY_TASK_COUNT:-$(( ${SLURM_ARRAY_TASK_MAX:?} - ${SLURM_ARRAY_TASK_MIN:-0} + 1 ))}
+K=${SLURM_ARRAY_TASK_ID:?run as a job array (sbatch --array=0-(N-1))}
+if [ -n "${3:-}" ]; then
+  N=$3
+elif [ "${SLURM_ARRAY_TASK_MIN:-}" = 0 ] &&
+     [ "${SLURM_ARRAY_TASK_COUNT:-}" = $(( ${SLURM_ARRAY_TASK_MAX:--1} + 1 )) ]; then
+  N=$SLURM_ARRAY_TASK_COUNT                    # the array is exactly 0..N-1
+else
+  echo "campaign.sbatch: array ${SLURM_ARRAY_TASK_MIN:-?}-${SLURM_ARRAY_TASK_MAX:-?} (${SLURM_ARRAY_TASK_COUNT:-?} tasks) is not 0..N-1: give N as the third argument" >&2
+  exit 2
+fi
 DIR="$OUT/shard-$K-of-$N"
 
 mkdir -p "$OUT"
