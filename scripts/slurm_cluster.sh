@@ -78,7 +78,7 @@ pid_from_file() {
 # Runs "$@" where the daemons are: inside the cluster's network namespace, if it has one.
 in_cluster() {
   local holder
-  if [ "$(cat "$DIR/mode" 2>/dev/null)" = netns ]; then
+  if [ "$(cat "$DIR/mode" 2>/dev/null)" = private ]; then
     holder=$(live_pid netns) || die "the cluster's network namespace is gone (stop, then start again)"
     SLURM_CONF=$CONF nsenter --net="/proc/$holder/ns/net" -- "$@"
   else
@@ -115,6 +115,7 @@ TaskPlugin=task/none
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 SchedulerType=sched/backfill
+SchedulerParameters=batch_sched_delay=0
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
@@ -158,7 +159,7 @@ start() {
     || die "munge does not answer on $DIR/munge/munge.socket; see $DIR/log/munged.log"
 
   # The network namespace: held open by a sleeping process whose name carries our directory.
-  local ctld_port slurmd_port mode=host holder
+  local ctld_port slurmd_port mode=machine holder
   if [ "${ROTORFTC_SLURM_NETNS:-1}" != 0 ] && unshare --net -- true 2>/dev/null; then
     unshare --net -- bash -c "exec -a 'rotorftc-slurm-netns $DIR' sleep infinity" \
       </dev/null >/dev/null 2>&1 &
@@ -171,7 +172,7 @@ start() {
     nsenter --net="/proc/$holder/ns/net" -- ip link set lo up \
       && nsenter --net="/proc/$holder/ns/net" -- ip addr add 127.0.0.2/8 dev lo \
       || die "could not set up lo in the namespace"
-    mode=netns
+    mode=private
     ctld_port=${ROTORFTC_SLURMCTLD_PORT:-6817}
     slurmd_port=$((ctld_port + 1))
   else
@@ -215,11 +216,12 @@ stop() {
   for name in slurmd slurmctld munged netns; do
     pid=$(live_pid "$name") || continue
     kill -TERM "$pid" 2>/dev/null || true
-    for ((i = 0; i < 40; i++)); do
-      kill -0 "$pid" 2>/dev/null || break
-      sleep 0.25
+    # Gone, or a zombie (empty command line) waiting for its parent to reap it.
+    for ((i = 0; i < 100; i++)); do
+      live_pid "$name" >/dev/null || break
+      sleep 0.1
     done
-    if kill -0 "$pid" 2>/dev/null; then
+    if live_pid "$name" >/dev/null; then
       log "$name ($pid) did not stop on SIGTERM; sending SIGKILL"
       kill -KILL "$pid" 2>/dev/null || true
     fi
