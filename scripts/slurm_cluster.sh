@@ -86,6 +86,32 @@ in_cluster() {
   fi
 }
 
+# Starts the process that holds the cluster's network namespace open and prints its PID once
+# it is inside a new namespace (creating one can block for seconds while the kernel tears down
+# older ones). Tries three times; unshare's messages go to $DIR/log/netns.log.
+hold_netns() {
+  local try i pid
+  for ((try = 0; try < 3; try++)); do
+    unshare --net -- bash -c "exec -a 'rotorftc-slurm-netns $DIR' sleep infinity" \
+      </dev/null >/dev/null 2>>"$DIR/log/netns.log" &
+    pid=$!
+    echo "$pid" >"$DIR/pids/netns"
+    for ((i = 0; i < 300; i++)); do
+      # Gone, or a zombie: unshare failed.
+      { [ -r "/proc/$pid/stat" ] && ! grep -q '^[0-9]* (.*) Z' "/proc/$pid/stat"; } || break
+      if live_pid netns >/dev/null &&
+         [ "$(readlink "/proc/$pid/ns/net")" != "$(readlink /proc/self/ns/net)" ]; then
+        echo "$pid"
+        return 0
+      fi
+      sleep 0.1
+    done
+    kill "$pid" 2>/dev/null || true
+    sleep 1
+  done
+  return 1
+}
+
 write_conf() {
   local ctld_port=$1 slurmd_port=$2 node
   # slurmd -C: "NodeName=<host> CPUs=2 Boards=1 SocketsPerBoard=1 ... RealMemory=24105"
@@ -161,12 +187,7 @@ start() {
   # The network namespace: held open by a sleeping process whose name carries our directory.
   local ctld_port slurmd_port mode=machine holder
   if [ "${ROTORFTC_SLURM_NETNS:-1}" != 0 ] && unshare --net -- true 2>/dev/null; then
-    unshare --net -- bash -c "exec -a 'rotorftc-slurm-netns $DIR' sleep infinity" \
-      </dev/null >/dev/null 2>&1 &
-    holder=$!
-    echo "$holder" >"$DIR/pids/netns"
-    for ((i = 0; i < 50; i++)); do live_pid netns >/dev/null && break; sleep 0.1; done
-    live_pid netns >/dev/null || die "could not hold a network namespace open"
+    holder=$(hold_netns) || die "could not make a network namespace; see $DIR/log/netns.log"
     # lo up, plus a second loopback address: glibc's getaddrinfo(AI_ADDRCONFIG), which Slurm uses
     # to bind, finds no IPv4 when 127.0.0.1 is the only address.
     nsenter --net="/proc/$holder/ns/net" -- ip link set lo up \
