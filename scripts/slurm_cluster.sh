@@ -190,9 +190,8 @@ start() {
     holder=$(hold_netns) || die "could not make a network namespace; see $DIR/log/netns.log"
     # lo up, plus a second loopback address: glibc's getaddrinfo(AI_ADDRCONFIG), which Slurm uses
     # to bind, finds no IPv4 when 127.0.0.1 is the only address.
-    nsenter --net="/proc/$holder/ns/net" -- ip link set lo up \
-      && nsenter --net="/proc/$holder/ns/net" -- ip addr add 127.0.0.2/8 dev lo \
-      || die "could not set up lo in the namespace"
+    nsenter --net="/proc/$holder/ns/net" -- ip link set lo up || die "could not bring up lo in the namespace"
+    nsenter --net="/proc/$holder/ns/net" -- ip addr add 127.0.0.2/8 dev lo || die "could not add 127.0.0.2 to lo"
     mode=private
     ctld_port=${ROTORFTC_SLURMCTLD_PORT:-6817}
     slurmd_port=$((ctld_port + 1))
