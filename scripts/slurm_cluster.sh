@@ -16,8 +16,8 @@
 #
 # Loopback only: slurmctld and slurmd listen on the wildcard address (0.0.0.0, whatever NodeAddr
 # says; seen with Slurm 22.05), so they run in a network namespace of their own whose only
-# interface is its loopback; `exec` runs a command in it with SLURM_CONF set. Jobs run there too (they only
-# need the file system). Where a namespace cannot be made (no CAP_SYS_ADMIN), or with
+# interface is its loopback; `exec` runs a command in it with SLURM_CONF set. Jobs run there
+# too (they only need the file system). Where a namespace cannot be made (no CAP_SYS_ADMIN), or with
 # ROTORFTC_SLURM_NETNS=0, the daemons run in the machine's namespace on the first free ports
 # from 6817 up, every configured address still 127.0.0.1. `stop` signals only the PIDs it
 # recorded, after checking that each is still the process it started.
