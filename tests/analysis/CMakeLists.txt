@@ -1,1 +1,4 @@
 rotorftc_test(NAME analysis_test SOURCES acai_test.cpp DEPS rotorftc::analysis LABELS unit)
+# Not a test: prints the ACAI tables of docs/vehicles.md.
+add_executable(acai_tables acai_tables.cpp)
+target_link_libraries(acai_tables PRIVATE rotorftc::analysis rotorftc_options)

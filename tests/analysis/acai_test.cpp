@@ -66,7 +66,7 @@ constexpr double kHexMass = 2.0;
 constexpr double kHexMg = kHexMass * kG;
 constexpr double kDeg = kPi / 180.0;
 
-HoverAirframe hexa_airframe() { return {kHexMass, Vec3(0.027, 0.027, 0.053), kG}; }
+HoverAirframe hexa_airframe() { return {kHexMass, Vec3(0.0279, 0.0279, 0.0548), kG}; }
 
 std::vector<RotorGeometry> hexa(const std::vector<int>& spins, double speed = kHexSpeed, double first_deg = 30.0) {
   std::vector<RotorGeometry> r;
