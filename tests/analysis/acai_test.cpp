@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/QR>
+
 #include "rotorftc/analysis/controllability.hpp"
 
 namespace rotorftc::analysis {
@@ -344,6 +346,62 @@ TEST(Hexa, TheSymmetryUsedAboveMapsPpnnpnOntoItsSpinSwap) {
   for (int i = 1; i <= 6; ++i) {
     const int j = (5 - i + 6) % 6 == 0 ? 6 : (5 - i + 6) % 6;
     EXPECT_EQ(kPPNNPN[static_cast<std::size_t>(j - 1)], -kPPNNPN[static_cast<std::size_t>(i - 1)]) << i;
+  }
+}
+
+// Distances of the facets that bind, derived by hand (the library must find these and no nearer
+// facet; the facet enumeration would return a smaller value if it produced a spurious normal and
+// a larger one if it missed this facet).
+//  PNPNPN healthy, with yaw: the three ccw columns [1, -y_i, x_i, k] (arms 120 degrees apart) are
+//   all orthogonal to xi = (k, 0, 0, -1) / sqrt(1 + k^2); each cw column gives xi . g = 2 k T_max
+//   / sqrt(1 + k^2), so h = 3 k T_max / sqrt(1 + k^2); the centre is (3 T_max, 0, 0, 0), hence
+//   d = (3 k T_max - k (3 T_max - m g)) / sqrt(1 + k^2) = k m g / sqrt(1 + k^2) = 0.333492.
+//  Healthy, without yaw (either spin pattern): two rotors 120 degrees apart, e.g. 1 and 3
+//   ([1, -R/2, +-R sqrt3/2]), have the normal xi = (R/2, 1, 0) / N, N = sqrt(1 + R^2/4); the
+//   other rotors project (R/2 - y_j)/N = -R/2, R, 3R/2, R (rotors 2, 4, 5, 6), so
+//   h = T_max (4R) / (2N) = 2 R T_max / N and xi . (G - c) = (R/2)(m g - 3 T_max) / N:
+//   d = R (T_max + m g) / (2N) = 3.76235.
+//  Rotor 1 lost, without yaw: the pair 3, 5 (120 degrees apart) whose third triangle rotor is
+//   the lost one; the others project R, R, R/2 (/N), h = 5 R T_max / (4N), the centre loses
+//   rotor 1's half generator, xi . (G - c) = (R/2)(m g - 1.5 T_max) / N, so
+//   d = R (2 T_max - m g / 2) / N = 1.68638.
+TEST(Hexa, BindingFacetsHaveTheHandDerivedDistances) {
+  const double N = std::sqrt(1.0 + kHexR * kHexR / 4.0);
+  const ControllabilityReport h = analyse(hexa(kPNPNPN), ones(6), hexa_airframe());
+  EXPECT_NEAR(h.acai_with_yaw, kHexK * kHexMg / std::sqrt(1.0 + kHexK * kHexK), 1e-12);
+  EXPECT_NEAR(h.acai_without_yaw, kHexR * (kHexTmax + kHexMg) / (2.0 * N), 1e-12);
+  EXPECT_NEAR(analyse(hexa(kPPNNPN), ones(6), hexa_airframe()).acai_without_yaw,
+              kHexR * (kHexTmax + kHexMg) / (2.0 * N), 1e-12);
+  for (const auto& spins : {kPNPNPN, kPPNNPN})
+    for (int i = 1; i <= 6; ++i)
+      EXPECT_NEAR(analyse(hexa(spins), lost(6, i), hexa_airframe()).acai_without_yaw,
+                  kHexR * (2.0 * kHexTmax - kHexMg / 2.0) / N, 1e-12) << i;
+}
+
+// docs/vehicles.md gives the minimum-norm hover thrusts after a loss of PPNNPN (what an allocator
+// with the pseudo-inverse converges to while holding yaw), from the hand families above:
+//  rotor 1 lost: T(T4) = (0, m g/4 + T4/2, m g/4 - T4, T4, m g/4 - T4/2, m g/4); d|T|^2/dT4 = 0
+//   at T4 = m g / 10: T = (0, 6, 3, 2, 4, 5) m g / 20;
+//  rotor 2 lost: T(T6) = (m g/2 - 2 T6, 0, 3 T6, m g/2 - 4 T6, 2 T6, T6), minimum at
+//   T6 = 3 m g / 34: T = (11, 0, 9, 5, 6, 3) m g / 34;
+//  rotors 4 and 3 lost: the mirror images (rotor j takes the thrust of rotor 5 - j mod 6):
+//   (2, 3, 6, 0, 5, 4) m g / 20 and (5, 9, 0, 11, 3, 6) m g / 34.
+TEST(Hexa, PpnnpnMinimumNormHoverAfterALossIsThePseudoInverseSolution) {
+  const ThrustMap map = thrust_map(hexa(kPPNNPN));
+  const Wrench G(kHexMg, 0, 0, 0);
+  struct Case { int lost; std::vector<double> hand; };
+  const std::vector<Case> cases{{1, {0, 6, 3, 2, 4, 5}}, {2, {11, 0, 9, 5, 6, 3}},
+                                {4, {2, 3, 6, 0, 5, 4}}, {3, {5, 9, 0, 11, 3, 6}}};
+  const std::vector<double> scale{kHexMg / 20.0, kHexMg / 34.0, kHexMg / 20.0, kHexMg / 34.0};
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    Eigen::MatrixXd B5(4, 5);
+    for (int i = 0, k = 0; i < 6; ++i)
+      if (i != cases[c].lost - 1) B5.col(k++) = map.per_thrust.col(i);
+    const Eigen::VectorXd t5 = B5.completeOrthogonalDecomposition().pseudoInverse() * G;
+    for (int i = 0, k = 0; i < 6; ++i) {
+      if (i == cases[c].lost - 1) continue;
+      EXPECT_NEAR(t5(k++), cases[c].hand[static_cast<std::size_t>(i)] * scale[c], 1e-12) << c << " " << i;
+    }
   }
 }
 
