@@ -11,7 +11,7 @@
 // positive inside (the radius of the largest ball about G inside Omega), <= 0 when G is on the
 // boundary or outside (the vehicle cannot hold hover with margin in every direction).
 //
-// Computed exactly by enumerating the facet normals of the zonotope (Du et al., Sec. III): in k
+// Computed exactly by enumerating the facet normals of the zonotope, as Du et al. do: in k
 // dimensions every k-1 generators spanning a (k-1)-dimensional subspace give a normal xi, and
 //     d(xi) = h(xi) - |xi . (G - c)|,   h(xi) = 1/2 sum_i |xi . g_i|,   c = 1/2 sum_i g_i,
 // is the distance from G to the pair of facets with normal +-xi; ACAI = min over the normals.
@@ -100,7 +100,7 @@ struct ControllabilityReport {
   Wrench hover_wrench{Wrench::Zero()};    // G = [m g, 0, 0, 0]
 };
 
-/// Both indices and both rank conditions. The linearised hover (Du et al., Eq. 19) is
+/// Both indices and both rank conditions. The linearised hover (as in Du et al.) is
 ///   x = [h, phi, theta, psi, h', p, q, r],  x' = A x + B_c (u - u_hover),
 ///   A = [[0, I], [0, 0]],  B_c = [[0], [J^-1 B]],  J = diag(m, Ixx, Iyy, Izz),
 /// with the columns of rotors at zero effectiveness (u_max_i = 0) removed; without yaw the psi and
