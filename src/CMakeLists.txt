@@ -1,5 +1,5 @@
 # Dependency arrows point one way: app -> io -> sim -> control/sensors/environment -> model -> math.
-foreach(module math model environment sensors control sim io report scenario campaign)
+foreach(module math model environment sensors control sim io viewer report scenario campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rotorftc/${module}/CMakeLists.txt AND NOT module IN_LIST ROTORFTC_EXCLUDE)
     add_subdirectory(rotorftc/${module})
   endif()

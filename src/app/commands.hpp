@@ -13,5 +13,6 @@ void add_run_command(CLI::App& app, Runner& run);
 void add_paper_command(CLI::App& app, Runner& run);
 void add_campaign_command(CLI::App& app, Runner& run);
 void add_merge_command(CLI::App& app, Runner& run);
+void add_view_command(CLI::App& app, Runner& run);
 
 }  // namespace rotorftc::app

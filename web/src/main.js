@@ -65,6 +65,7 @@ function main() {
   const t0ms = performance.now();
   const raw = JSON.parse(document.getElementById('flight-data').textContent);
   const flight = loadFlight(raw);
+  const timings = { parse_ms: performance.now() - t0ms };
   const meta = flight.meta;
   const opt = options();
   const events = (meta.events || []).map((e) => ({ ...e, color: EVENT_COLORS[e.kind] || '#9fb0c3' }));
@@ -72,10 +73,13 @@ function main() {
   document.getElementById('subtitle').textContent =
     `${meta.run_name || ''} (${meta.source_kind}), ${flight.rotorCount} rotors, ${flight.rows} rows, ` +
     `t = ${flight.t0.toFixed(2)}..${flight.t1.toFixed(2)} s` + (meta.status ? `, ${meta.status}` : '');
-  document.getElementById('notes').textContent = (meta.notes || []).join('; ');
+  const notesEl = document.getElementById('notes');
+  notesEl.textContent = (meta.notes || []).join('; ');
+  notesEl.title = notesEl.textContent;
 
   const canvas = document.getElementById('scene');
   const view = new Scene3D(canvas, flight);
+  timings.scene_ms = performance.now() - t0ms;
 
   // Rotor table and legend.
   const tbody = document.querySelector('#rotor-table tbody');
@@ -178,11 +182,14 @@ function main() {
   window.addEventListener('resize', resize);
 
   if (opt.speed) { state.speed = Number(opt.speed); speedSel.value = opt.speed; }
+  timings.dom_ms = performance.now() - t0ms;
   resize();
+  timings.plots_ms = performance.now() - t0ms;
   setTime(opt.t !== undefined ? Number(opt.t) : flight.t0);
   setCamera(camButtons[opt.cam] ? opt.cam : 'follow');
   setTime(state.time);
   view.render();
+  timings.first_render_ms = performance.now() - t0ms;
 
   function frame(now) {
     if (state.playing) {
@@ -201,6 +208,7 @@ function main() {
   window.__viewer = {
     ready: true,
     loadMs: performance.now() - t0ms,
+    timings,
     rows: flight.rows,
     t0: flight.t0,
     t1: flight.t1,

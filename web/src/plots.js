@@ -28,11 +28,12 @@ export class Plot {
     this.events = events;
     this.el = document.createElement('div');
     this.el.className = 'plot';
+    this.el.setAttribute('aria-label', `${spec.title} [${spec.unit}]`);
     this.base = document.createElement('canvas');
     this.over = document.createElement('canvas');
     this.el.append(this.base, this.over);
     container.append(this.el);
-    this.margin = { l: 52, r: 10, t: 18, b: 18 };
+    this.margin = { l: 52, r: 12, t: 18, b: 18 };
     this.time = flight.t0;
     const seek = (ev) => {
       const r = this.over.getBoundingClientRect();
@@ -89,7 +90,12 @@ export class Plot {
     }
     g.textAlign = 'center';
     g.textBaseline = 'top';
-    for (const v of niceTicks(flight.t0, flight.t1, 6)) g.fillText(`${fmt(v)}`, this.x(v), this.h - margin.b + 3);
+    const xt = niceTicks(flight.t0, flight.t1, 6);
+    const xd = xt.length > 1 && xt[1] - xt[0] < 1 ? 1 : 0;
+    xt.forEach((v, k) => {
+      g.textAlign = k === xt.length - 1 && this.x(v) > this.w - margin.r - 12 ? 'right' : 'center';
+      g.fillText(v.toFixed(xd) + (k === xt.length - 1 ? ' s' : ''), this.x(v), this.h - margin.b + 3);
+    });
     // Events: fault onset, detection, mode switches.
     for (const e of this.events) {
       const xx = Math.round(this.x(e.t_s)) + 0.5;

@@ -180,8 +180,8 @@ export class Scene3D {
       ring.visible = false;
       this.body.add(ring);
       const label = textSprite([`${k + 1}`], '#ffffff');
-      label.position.set(h.x, h.y + 0.09 + 0.2 * radius, h.z);
-      const ls = 0.22 * Math.max(armLen, 0.15);
+      label.position.set(h.x * 1.15, h.y + 0.06 + 0.3 * radius, h.z * 1.15);
+      const ls = 0.5 * Math.max(armLen, 0.15);
       label.scale.set(ls * 2, ls, 1);
       label.userData.text = '';
       this.body.add(label);
