@@ -186,9 +186,10 @@ Layout read_vehicle(const std::string& path, std::size_t rotors_in_log) {
   if (!rotors.IsSequence() || rotors.size() == 0)
     io::fail_at(rotors, path, "rotors", "a list of 1..8 rotors {position_m: [x, y, z], spin: ccw|cw}");
   if (rotors.size() != rotors_in_log)
-    io::fail_at(rotors, path, "rotors",
-                std::to_string(rotors_in_log) + " rotors, as log.csv has omega1_rpm..omega" +
-                    std::to_string(rotors_in_log) + "_rpm (found " + std::to_string(rotors.size()) + ")");
+    throw InputError(located(path, io::line_of(rotors),
+                             "rotors: " + std::to_string(rotors.size()) + " rotors, expected " +
+                                 std::to_string(rotors_in_log) + " as log.csv has omega1_rpm..omega" +
+                                 std::to_string(rotors_in_log) + "_rpm"));
   for (std::size_t k = 0; k < rotors.size(); ++k) {
     const YAML::Node r = rotors[k];
     const std::string key = "rotors[" + std::to_string(k) + "]";
