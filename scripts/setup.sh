@@ -2,7 +2,9 @@
 # Installs what rotorftc needs from Debian's packages, skipping what is already there.
 set -euo pipefail
 packages=(cmake ninja-build g++ fonts-dejavu-core libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-          libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
+          libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox chromium)
+# Node.js and npm build the viewer page (web/); a machine may already have a newer Node.js with its own npm.
+{ command -v node && command -v npm; } >/dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -16,3 +18,6 @@ if ((${#missing[@]})); then
 else
   echo "setup: all packages present"
 fi
+# The viewer's npm packages, from web/package-lock.json, when missing or older than the lockfile.
+web="$(dirname "$0")/../web"
+[ "$web/node_modules/.package-lock.json" -nt "$web/package-lock.json" ] || (cd "$web" && npm ci --no-audit --no-fund)
