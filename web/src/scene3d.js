@@ -3,6 +3,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { nedToThree, quatNedToThree } from './frames.js';
 
+const PATH_POINTS = 4000;
 const STOPS = [[0.267, 0.005, 0.329], [0.229, 0.322, 0.545], [0.128, 0.567, 0.551],
   [0.369, 0.789, 0.383], [0.993, 0.906, 0.144]];  // viridis, 5 stops
 
@@ -82,21 +83,28 @@ export class Scene3D {
 
   buildWorld() {
     const { cols, rows } = this.flight;
-    const flown = new Float32Array(rows * 3);
+    // The paths keep at most PATH_POINTS points (every stride-th row, and the last).
+    const stride = Math.max(1, Math.ceil(rows / PATH_POINTS));
+    const idx = [];
+    for (let i = 0; i < rows; i += stride) idx.push(i);
+    if (idx[idx.length - 1] !== rows - 1) idx.push(rows - 1);
+    this.pathStride = stride;
+    this.pathPoints = idx.length;
+    const flown = new Float32Array(idx.length * 3);
     const box = new THREE.Box3();
     const v = new THREE.Vector3();
-    for (let i = 0; i < rows; i++) {
+    idx.forEach((i, k) => {
       const p = nedToThree(cols.x_m[i], cols.y_m[i], cols.z_m[i]);
-      flown.set(p, i * 3);
+      flown.set(p, k * 3);
       if (p.every(Number.isFinite)) box.expandByPoint(v.set(p[0], p[1], p[2]));
-    }
+    });
     if (this.flight.hasReference) {
-      const ref = new Float32Array(rows * 3);
-      for (let i = 0; i < rows; i++) {
+      const ref = new Float32Array(idx.length * 3);
+      idx.forEach((i, k) => {
         const p = nedToThree(cols.x_ref_m[i], cols.y_ref_m[i], cols.z_ref_m[i]);
-        ref.set(p, i * 3);
+        ref.set(p, k * 3);
         if (p.every(Number.isFinite)) box.expandByPoint(v.set(p[0], p[1], p[2]));
-      }
+      });
       const refLine = makeLine(ref, new THREE.LineDashedMaterial({ color: 0x7fd4ff, dashSize: 0.15, gapSize: 0.1 }));
       refLine.computeLineDistances();
       this.scene.add(refLine);
@@ -240,8 +248,7 @@ export class Scene3D {
       this.thrustArrow.setLength(Math.max(1.6 * this.armLength * s.thrust / this.thrustRef, 1e-3),
         0.25 * this.armLength, 0.12 * this.armLength);
     }
-    const upto = s.index + 1;
-    this.flownPast.geometry.setDrawRange(0, upto);
+    this.flownPast.geometry.setDrawRange(0, Math.min(Math.floor(s.index / this.pathStride) + 1, this.pathPoints));
     if (this.mode === 'follow') {
       const d = this.vehicle.position.clone().sub(prev);
       if (this.followed) this.camera.position.add(d);

@@ -92,7 +92,11 @@ export class Browser {
       try { await this.send('Browser.close', {}, undefined, 5000); } catch { /* already gone */ }
       await new Promise((r) => { if (this.exited) r(); else { this.proc.once('exit', r); setTimeout(() => { this.proc.kill('SIGKILL'); r(); }, 5000); } });
     }
-    rmSync(this.profile, { recursive: true, force: true });
+    try {
+      rmSync(this.profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
+    } catch (e) {
+      console.error(`note: could not remove the browser profile ${this.profile}: ${e.message}`);
+    }
   }
 }
 
