@@ -1,5 +1,6 @@
 # write_view on synthetic run directories (GoogleTest).
 rotorftc_test(NAME viewer_test SOURCES viewer_test.cpp DEPS rotorftc::viewer LABELS viewer)
+add_dependencies(viewer_test rotorftc)
 
 # The page in headless Chromium: web/test/browser_test.mjs makes synthetic 4- and 6-rotor run
 # directories, writes their pages with the built `rotorftc view` and checks them in the browser.

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../app/cli_helpers.hpp"
 #include "rotorftc/io/error.hpp"
 #include "rotorftc/viewer/viewer.hpp"
 
@@ -362,4 +363,43 @@ TEST(WriteViewErrors, VehicleAndMetricsProblemsNameTheFile) {
   e = error_of(d.string());
   EXPECT_TRUE(contains(e, "metrics.json")) << e;
   EXPECT_TRUE(contains(e, "not valid JSON")) << e;
+}
+
+// The command line on real run and replay directories made by the built rotorftc.
+TEST(ViewCli, RunAndReplayDirectoriesGiveAPageAndBadInputExitsTwo) {
+  using rotorftc::testing::run_cli;
+  const fs::path root = fresh_dir("cli");
+  const std::string src = ROTORFTC_SOURCE_DIR;
+  // A run: the paper's 40% fault on rotor 1 at t = 10 s (scenarios/paper/fault40.yaml), cut to 12 s.
+  const fs::path run = root / "run";
+  auto r = run_cli("run " + src + "/scenarios/paper/fault40.yaml --set duration_s=12 --no-plot --out " + run.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_cli("view " + run.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, (run / "view.html").string())) << r.output;
+  const json jr = embedded((run / "view.html").string());
+  EXPECT_EQ(jr.at("meta").at("rotor_count"), 4);
+  EXPECT_EQ(jr.at("meta").at("source_kind"), "run");
+  ASSERT_FALSE(jr.at("meta").at("events").empty());
+  EXPECT_EQ(jr.at("meta").at("events")[0].at("kind"), "fault_onset");
+  EXPECT_NEAR(jr.at("meta").at("events")[0].at("t_s").get<double>(), 10.0, 1e-9);
+  EXPECT_TRUE(jr.at("columns").contains("x_ref_m"));
+
+  // A replay: two seconds of hover commands, no controller columns, no reference.
+  const fs::path replay = root / "replay";
+  write(root / "commands.csv", "t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm\n0,4400,4400,4400,4400\n2,4400,4400,4400,4400\n");
+  r = run_cli("replay " + (root / "commands.csv").string() + " --vehicle " + src + "/vehicles/s500.yaml --out " + replay.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path out = root / "replay.html";
+  r = run_cli("view " + replay.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json jp = embedded(out.string());
+  EXPECT_EQ(jp.at("meta").at("source_kind"), "replay");
+  EXPECT_FALSE(jp.at("columns").contains("x_ref_m"));
+  EXPECT_TRUE(jp.at("meta").at("events").empty());
+
+  r = run_cli("view " + (root / "nope").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "rotorftc: error:")) << r.output;
+  EXPECT_TRUE(contains(r.output, "no such directory")) << r.output;
 }

@@ -456,17 +456,14 @@ std::string render_page(const json& data) {
   const std::string& tpl = view_template();
   const auto at = tpl.find(kPlaceholder);
   if (at == std::string::npos) throw std::logic_error("viewer template without its data placeholder");
-  // ASCII-only JSON, and "</" escaped so the data cannot close its <script> element.
-  std::string text = data.dump(-1, ' ', true, json::error_handler_t::replace);
+  // ASCII-only JSON with every '<' (only ever inside strings) written \u003c, so no text from a
+  // file can close or re-open a <script> element.
+  const std::string text = data.dump(-1, ' ', true, json::error_handler_t::replace);
   std::string safe;
   safe.reserve(text.size() + 16);
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
-      safe += "<\\/";
-      ++i;
-    } else {
-      safe += text[i];
-    }
+  for (char c : text) {
+    if (c == '<') safe += "\\u003c";
+    else safe += c;
   }
   std::string page;
   page.reserve(tpl.size() + safe.size());
