@@ -193,7 +193,7 @@ function main() {
 
   function frame(now) {
     if (state.playing) {
-      const dt = Math.min((now - state.lastFrame) / 1000, 0.1);
+      const dt = Math.min((now - state.lastFrame) / 1000, 0.5);  // a stalled tab does not jump far
       const t = state.time + dt * state.speed;
       if (t >= flight.t1) { setTime(flight.t1); setPlaying(false); } else setTime(t);
     }

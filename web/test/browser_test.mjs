@@ -93,7 +93,7 @@ writeFileSync(join(hexa, 'vehicle.yaml'), vehicleYaml(hexPos, ['cw', 'ccw', 'cw'
 writeFileSync(join(hexa, 'summary.json'), JSON.stringify({ command: 'replay', status: 'completed', fault_onset_s: null }));
 
 const long = join(work, 'long_400s');
-writeRun(long, { rotors: 4, duration: 400, rate: 100, controller: true, fault: { t: 100, loss: 0.3 }, extra: 12 });
+writeRun(long, { rotors: 4, duration: 400, rate: 100, controller: true, fault: { t: 100, loss: 0.3 }, extra: 17 });
 
 for (const dir of [quad, hexa, long]) execFileSync(rotorftc, ['view', dir], { stdio: ['ignore', 'ignore', 'inherit'] });
 
