@@ -180,7 +180,20 @@ export class Scene3D {
       disc.position.set(h.x, h.y + 0.025, h.z);
       disc.name = `rotor${k + 1}`;
       this.body.add(disc);
-      // Spin direction: a short tick on the rim, drawn ahead of the hub in its sense of rotation.
+      // Spin direction: an arc with an arrowhead on the disc, turning as the rotor turns seen
+      // from above. The arc is built in the XY plane (counter-clockwise from +X); turning it by
+      // -90 deg about X lays it flat with +Y -> -Z (north), i.e. counter-clockwise from above.
+      const spinArc = new THREE.Group();
+      const arc = 0.6 * Math.PI, ar = 0.62 * radius;
+      const arrowMat = new THREE.MeshBasicMaterial({ color: 0xf4f6f8, transparent: true, opacity: 0.8 });
+      spinArc.add(new THREE.Mesh(new THREE.TorusGeometry(ar, 0.05 * radius, 6, 24, arc), arrowMat));
+      const head = new THREE.Mesh(new THREE.ConeGeometry(0.14 * radius, 0.3 * radius, 10), arrowMat);
+      head.position.set(ar * Math.cos(arc), ar * Math.sin(arc), 0);
+      head.rotation.z = arc;
+      spinArc.add(head);
+      spinArc.rotation.x = (rotors[k].spin === 'cw' ? 1 : -1) * Math.PI / 2;
+      spinArc.position.set(h.x, h.y + 0.033, h.z);
+      this.body.add(spinArc);
       const ring = new THREE.Mesh(new THREE.TorusGeometry(radius * 1.08, radius * 0.07, 8, 48),
         new THREE.MeshBasicMaterial({ color: 0xff3030 }));
       ring.rotation.x = Math.PI / 2;
