@@ -10,4 +10,4 @@ add_test(NAME viewer_browser
           --rotorftc $<TARGET_FILE:rotorftc>
           --work ${CMAKE_CURRENT_BINARY_DIR}/browser
           --screenshots ${CMAKE_CURRENT_BINARY_DIR}/browser/screenshots)
-set_tests_properties(viewer_browser PROPERTIES LABELS "browser" TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(viewer_browser PROPERTIES LABELS "browser" TIMEOUT 300 SKIP_RETURN_CODE 77)
