@@ -182,6 +182,17 @@ try {
     check('quad: top view puts rotor 1 NE, 2 SW, 3 NW, 4 SE (NED -> screen)',
       JSON.stringify(quadrant) === JSON.stringify([[1, 1], [-1, -1], [-1, 1], [1, -1]]), JSON.stringify(quadrant));
 
+    // Yaw: at t = 2 pi s the log has psi = 0.3 rad, which turns the vehicle clockwise seen from
+    // above, so rotor 1 moves from 45 deg east of north to 45 deg + 17.2 deg.
+    const tYaw = 2 * Math.PI;
+    await page.eval(`__viewer.setTime(${tYaw})`);
+    const c2 = await page.eval('__viewer.vehicleScreen()');
+    const r1 = (await page.eval('__viewer.rotorScreens()'))[0];
+    const bearing = (Math.atan2(r1.x - c2.x, c2.y - r1.y) * 180) / Math.PI;
+    const wantBearing = 45 + (truth(tYaw).psi * 180) / Math.PI;
+    check('quad: yaw turns the vehicle clockwise seen from above (rotor 1 bearing)', Math.abs(bearing - wantBearing) < 2.5,
+      `bearing ${bearing.toFixed(1)} deg, expected ${wantBearing.toFixed(1)} deg`);
+
     // Move the timeline as a user would: overview camera, then a click at 75% of the slider.
     await clickOn(page, '#cam-overview');
     await page.eval('__viewer.setTime(0)');
