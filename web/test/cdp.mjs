@@ -17,7 +17,7 @@ export class Browser {
     const profile = mkdtempSync(join(tmpdir(), 'rotorftc-chromium-'));
     const args = [
       '--headless=new', '--remote-debugging-pipe', `--user-data-dir=${profile}`, '--no-first-run',
-      '--no-default-browser-check', '--disable-extensions', '--disable-background-networking',
+      '--no-default-browser-check', '--disable-extensions', '--disable-dev-shm-usage', '--disable-background-networking',
       '--disable-component-update', '--disable-sync', '--mute-audio', '--hide-scrollbars',
       '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
       `--window-size=${width},${height}`, '--allow-file-access-from-files',
