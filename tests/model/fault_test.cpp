@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "../support/rotor_vector.hpp"
+
 #include <stdexcept>
 
 #include "rotorftc/model/fault.hpp"
@@ -8,13 +10,13 @@ namespace rotorftc::model {
 namespace {
 
 TEST(Fault, StepAppliesFromOnsetOn) {
-  FaultSchedule s;
+  FaultSchedule s(4);
   FaultEvent e;
   e.rotor = 0;
   e.loss = 0.4;
   e.t_start_s = 10.0;
   s.add(e);
-  EXPECT_EQ(s.effectiveness(9.999), Vec4::Ones());
+  EXPECT_EQ(s.effectiveness(9.999), RotorVector::Ones(4));
   EXPECT_DOUBLE_EQ(s.effectiveness(10.0)[0], 0.6);
   EXPECT_DOUBLE_EQ(s.loss(30.0)[0], 0.4);
   EXPECT_DOUBLE_EQ(s.effectiveness(30.0)[1], 1.0);
@@ -47,7 +49,7 @@ TEST(Fault, IntermittentFollowsPeriodAndDuty) {
 }
 
 TEST(Fault, EventsOnOneRotorCombineMultiplicativelyAndClear) {
-  FaultSchedule s;
+  FaultSchedule s(4);
   FaultEvent a;
   a.rotor = 2;
   a.loss = 0.5;
@@ -70,7 +72,20 @@ TEST(Fault, ValidateRejectsOutOfRangeValuesNamingTheKey) {
     EXPECT_NE(std::string(ex.what()).find("loss = 1.2"), std::string::npos) << ex.what();
   }
   e.loss = 0.5;
-  e.rotor = 4;  // rotor 5
+  e.rotor = 4;  // rotor 5: a valid event, but not on a quadrotor
+  EXPECT_NO_THROW(e.validate());
+  FaultSchedule quad(4), hexa(6);
+  try {
+    quad.add(e);
+    FAIL() << "rotor 5 accepted on a quadrotor";
+  } catch (const std::invalid_argument& ex) {
+    EXPECT_NE(std::string(ex.what()).find("rotor = 5: expected a rotor number from 1 to 4"),
+              std::string::npos)
+        << ex.what();
+  }
+  EXPECT_NO_THROW(hexa.add(e));
+  EXPECT_EQ(hexa.effectiveness(1e9).size(), 6);
+  e.rotor = kMaxRotors;  // rotor 9: beyond any vehicle
   EXPECT_THROW(e.validate(), std::invalid_argument);
   e.rotor = 0;
   e.t_start_s = -1;

@@ -41,8 +41,9 @@ MultirotorPlant::MultirotorPlant(const VehicleParams& params)
 MultirotorPlant::StepInput MultirotorPlant::prepare(const PlantInput& in) const {
   StepInput s;
   const int n = n_rotors();
+  const bool healthy = in.effectiveness.size() == 0;
   for (int i = 0; i < n; ++i) {
-    s.B_eff.col(i) = airframe_.B().col(i) * in.effectiveness[i];
+    s.B_eff.col(i) = airframe_.B().col(i) * (healthy ? 1.0 : in.effectiveness[i]);
     s.target_rpm[i] = params_.motor_gain * in.rotor_cmd_rpm[i];
   }
   s.wind_W_mps = in.wind_W_mps;
@@ -94,7 +95,8 @@ StateVector MultirotorPlant::derivative(const StateVector& x, const StepInput& i
 }
 
 Vec3 MultirotorPlant::specific_force_B(const PlantState& s, const PlantInput& in) const {
-  const Wrench U = airframe_.wrench(s.rotor_speed_rpm, in.effectiveness);
+  const Wrench U = in.effectiveness.size() == 0 ? airframe_.wrench(s.rotor_speed_rpm)
+                                                : airframe_.wrench(s.rotor_speed_rpm, in.effectiveness);
   const Vec3 drag_W = -params_.drag_translational_Nspm.cwiseProduct(s.v_W_mps - in.wind_W_mps);
   const Vec3 drag_B = s.q_WB.conjugate() * drag_W;
   return Vec3(0.0, 0.0, -U[0] / params_.mass_kg) + drag_B / params_.mass_kg;

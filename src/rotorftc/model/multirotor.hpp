@@ -17,7 +17,7 @@ struct PlantState {
 
 struct PlantInput {
   RotorVector rotor_cmd_rpm;    // u_i (rpm), within each rotor's limits (the simulator saturates)
-  RotorVector effectiveness;    // 1 - f_i (Eq. 12)
+  RotorVector effectiveness;    // 1 - f_i (Eq. 12); empty = every rotor healthy
   Vec3 wind_W_mps = Vec3::Zero();  // air velocity, NED (mean wind + turbulence)
 };
 
