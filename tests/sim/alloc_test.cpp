@@ -2,6 +2,8 @@
 // turbulence, noisy sensors, faults and the CSV log all on.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -34,20 +36,43 @@ class CountingObserver final : public Observer {
   Observer* inner_;
 };
 
+// Commands around each rotor's hover speed, wobbling.
 class WobbleSource final : public CommandSource {
  public:
-  Vec4 command(const Observation& obs) override {
-    const double a = 50.0 * std::sin(3.0 * obs.t_s);
-    return Vec4(4408 + a, 4408 - a, 4408 + 0.5 * a, 4408 - 0.5 * a) + 1e-3 * obs.imu.gyro_B_radps.norm() * Vec4::Ones();
+  explicit WobbleSource(const RotorVector& hover) : hover_(hover) {}
+  RotorVector command(const Observation& obs) override {
+    RotorVector u = hover_;
+    for (int i = 0; i < u.size(); ++i)
+      u[i] += 50.0 * std::sin(3.0 * obs.t_s + i) + 1e-3 * obs.imu.gyro_B_radps.norm();
+    return u;
   }
+
+ private:
+  RotorVector hover_;
 };
 
-TEST(Simulation, StepsAllocateNothingOnTheHeap) {
-  const model::MultirotorPlant plant{model::VehicleParams{}};
+/// n rotors evenly on a circle of 0.25 m, alternating spin (n = 4, 6, 8).
+model::VehicleParams ring(int n) {
+  model::VehicleParams p;
+  p.rotors.assign(static_cast<std::size_t>(n), model::RotorSpec{});
+  for (int i = 0; i < n; ++i) {
+    const double az = 2.0 * kPi * i / n;
+    p.rotors[i].position_m = Vec3(0.25 * std::cos(az), 0.25 * std::sin(az), 0.0);
+    p.rotors[i].spin = i % 2 == 0 ? model::Spin::kCcw : model::Spin::kCw;
+  }
+  p.rotor_reaction_torque = true;
+  return p;
+}
+
+class StepsAllocateNothing : public ::testing::TestWithParam<int> {};
+
+TEST_P(StepsAllocateNothing, WithTurbulenceNoiseFaultsAndTheLogOn) {
+  const model::MultirotorPlant plant{ring(GetParam())};
+  ASSERT_EQ(plant.n_rotors(), GetParam());
   SimConfig cfg;
   cfg.duration_s = 10.0;
   cfg.control_decimation = 2;
-  model::FaultSchedule faults;
+  model::FaultSchedule faults(plant.n_rotors());
   model::FaultEvent e;
   e.loss = 0.2;
   e.t_start_s = 3.0;
@@ -64,14 +89,17 @@ TEST(Simulation, StepsAllocateNothingOnTheHeap) {
   const auto path = std::filesystem::temp_directory_path() / "rotorftc_alloc_test_log.csv";
   io::CsvLog log(path.string(), 100.0, plant);
   CountingObserver obs(&log);
-  WobbleSource src;
-  const RunResult r = sim.run(plant.hover_state(Vec3(0, 0, -2)), src, &obs);
-  EXPECT_EQ(r.status, Status::kCompleted);
+  const model::PlantState start = plant.hover_state(Vec3(0, 0, -20));
+  WobbleSource src(start.rotor_speed_rpm);
+  const RunResult r = sim.run(start, src, &obs);
+  EXPECT_EQ(r.status, Status::kCompleted) << r.message;
   EXPECT_GT(log.rows(), 900);
   ASSERT_GE(obs.start, 0);
   EXPECT_EQ(obs.end - obs.start, 0) << "heap allocations during 9000 steps";
   std::filesystem::remove(path);
 }
+
+INSTANTIATE_TEST_SUITE_P(Rotors, StepsAllocateNothing, ::testing::Values(4, 6, 8));
 
 // The counter itself works (a test that cannot fail is a defect).
 TEST(Simulation, AllocationCounterSeesAnAllocation) {

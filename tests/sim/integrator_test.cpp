@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "../support/rotor_vector.hpp"
+
 #include <cmath>
 
 #include "rotorftc/sim/integrator.hpp"
@@ -13,10 +15,11 @@ model::StateVector fly(const model::MultirotorPlant& plant, Integrator m, double
   s.omega_B_radps = Vec3(0.5, -0.3, 0.2);
   model::StateVector x = model::pack(s);
   model::PlantInput in;
-  in.rotor_cmd_rpm = Vec4(4700, 4300, 4500, 4350);
+  in.rotor_cmd_rpm = rotorftc::testing::rv({4700, 4300, 4500, 4350});
   in.wind_W_mps = Vec3(1.0, -0.5, 0.2);
   const long n = std::lround(t_end / h);
-  for (long k = 0; k < n; ++k) x = integrate(plant, m, x, in, h);
+  const model::MultirotorPlant::StepInput step = plant.prepare(in);
+  for (long k = 0; k < n; ++k) x = integrate(plant, m, x, step, h);
   return x;
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "../support/rotor_vector.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -11,14 +13,14 @@ namespace {
 class ConstantSource final : public CommandSource {
  public:
   explicit ConstantSource(const Vec4& c) : c_(c) {}
-  Vec4 command(const Observation& obs) override {
+  RotorVector command(const Observation& obs) override {
     times.push_back(obs.t_s);
     return c_;
   }
   std::vector<double> times;
 
  private:
-  Vec4 c_;
+  RotorVector c_;
 };
 
 class Recorder final : public Observer {
@@ -36,7 +38,7 @@ TEST(Simulation, HoverStaysPutAndCompletes) {
   const model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   cfg.duration_s = 5.0;
-  model::FaultSchedule none;
+  model::FaultSchedule none(4);
   Simulation sim(plant, cfg, none, nullptr, nullptr);
   const model::PlantState s0 = plant.hover_state(Vec3(0, 0, -2));
   ConstantSource src(s0.rotor_speed_rpm);
@@ -51,7 +53,7 @@ TEST(Simulation, CommandSourceRunsEveryDecimationSteps) {
   SimConfig cfg;
   cfg.duration_s = 0.1;
   cfg.control_decimation = 4;
-  model::FaultSchedule none;
+  model::FaultSchedule none(4);
   Simulation sim(plant, cfg, none, nullptr, nullptr);
   const model::PlantState s0 = plant.hover_state(Vec3::Zero());
   ConstantSource src(s0.rotor_speed_rpm);
@@ -64,7 +66,7 @@ TEST(Simulation, FaultOnsetIsSeenAtItsTime) {
   const model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   cfg.duration_s = 0.02;
-  model::FaultSchedule faults;
+  model::FaultSchedule faults(4);
   model::FaultEvent e;
   e.loss = 0.3;
   e.t_start_s = 0.01;
@@ -85,11 +87,11 @@ TEST(Simulation, StopsAsCrashedBelowTheAltitudeFloor) {
   SimConfig cfg;
   cfg.duration_s = 10.0;
   cfg.crash_altitude_m = 0.0;
-  model::FaultSchedule none;
+  model::FaultSchedule none(4);
   Simulation sim(plant, cfg, none, nullptr, nullptr);
   model::PlantState s0;
   s0.p_W_m = Vec3(0, 0, -1.0);  // 1 m up, rotors off: falls
-  ConstantSource src(Vec4::Zero());
+  ConstantSource src(RotorVector::Zero(4));
   Recorder rec;
   const RunResult r = sim.run(s0, src, &rec);
   EXPECT_EQ(r.status, Status::kCrashed);
@@ -103,9 +105,9 @@ TEST(Simulation, StopsAsDivergedWhenRatesExceedTheGuard) {
   SimConfig cfg;
   cfg.duration_s = 100.0;
   cfg.max_rate_radps = 20.0;  // rotational drag alone would stop the spin-up near 44 rad/s
-  model::FaultSchedule none;
+  model::FaultSchedule none(4);
   Simulation sim(plant, cfg, none, nullptr, nullptr);
-  ConstantSource src(Vec4(6250, 0, 0, 0));  // one rotor flat out: rolls up fast
+  ConstantSource src(rotorftc::testing::rv({6250, 0, 0, 0}));  // one rotor flat out: rolls up fast
   const RunResult r = sim.run(plant.hover_state(Vec3::Zero()), src, nullptr);
   EXPECT_EQ(r.status, Status::kDiverged);
   EXPECT_FALSE(r.message.empty());
@@ -116,6 +118,37 @@ TEST(SimConfig, ValidateRejectsAZeroStep) {
   SimConfig cfg;
   cfg.dt_s = 0.0;
   EXPECT_THROW(cfg.validate(), std::invalid_argument);
+}
+
+// The one place a rotor command is saturated: commands beyond the limits reach the plant (and
+// the log, through the step context) clamped to each rotor's [min, max].
+class RecordingObserver final : public Observer {
+ public:
+  void on_step(const StepContext& ctx) override { last = ctx.input.rotor_cmd_rpm; }
+  RotorVector last;
+};
+
+class BeyondLimits final : public CommandSource {
+ public:
+  RotorVector command(const Observation&) override {
+    return rotorftc::testing::rv({9000, -50, 3000, 6250});
+  }
+};
+
+TEST(Simulation, SaturatesRotorCommandsToTheLimitsOnce) {
+  const model::MultirotorPlant plant{model::VehicleParams{}};
+  SimConfig cfg;
+  cfg.duration_s = 0.01;
+  model::FaultSchedule none(4);
+  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  BeyondLimits src;
+  RecordingObserver rec;
+  sim.run(plant.hover_state(Vec3(0, 0, -50)), src, &rec);
+  ASSERT_EQ(rec.last.size(), 4);
+  EXPECT_EQ(rec.last[0], 6250.0);
+  EXPECT_EQ(rec.last[1], 0.0);
+  EXPECT_EQ(rec.last[2], 3000.0);
+  EXPECT_EQ(rec.last[3], 6250.0);
 }
 
 }  // namespace
