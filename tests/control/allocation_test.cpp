@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rotor_vector.hpp"
+
 #include "rotorftc/math/random.hpp"
 
 namespace rotorftc::control {
@@ -15,20 +17,20 @@ constexpr AllocationMode kModes[] = {AllocationMode::kClamp, AllocationMode::kTh
 Allocator make(AllocationMode mode) {
   AllocationParams p;
   p.mode = mode;
-  return Allocator(p, model::VehicleParams{});
+  return Allocator(p, model::Airframe(model::VehicleParams{}));
 }
 
 TEST(Allocation, FeasibleWrenchIsReproducedExactlyByEveryMode) {
   const model::VehicleParams veh;
-  const model::Mixer mixer(veh);
+  const model::Airframe mixer{model::VehicleParams{}};
   math::Rng rng(8);
   for (AllocationMode mode : kModes) {
     Allocator a = make(mode);
     for (int n = 0; n < 1000; ++n) {
       const double T = rng.uniform(12.0, 20.0);
       const Vec3 M(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.05, 0.05));
-      const Vec4 cmd = a.allocate(T, M);
-      const model::Wrench U = mixer.wrench(cmd);  // Eq. 7
+      const RotorVector cmd = a.allocate(T, M);
+      const Wrench U = mixer.wrench(cmd);  // Eq. 7
       ASSERT_NEAR(U[0], T, 1e-9);
       ASSERT_NEAR((U.tail<3>() - M).norm(), 0.0, 1e-11);
       ASSERT_FALSE(a.status().rotor_saturated);
@@ -37,13 +39,13 @@ TEST(Allocation, FeasibleWrenchIsReproducedExactlyByEveryMode) {
 }
 
 TEST(Allocation, MomentsAreLimitedByEq10BeforeTheMixer) {
-  const model::Mixer mixer{model::VehicleParams{}};
+  const model::Airframe mixer{model::VehicleParams{}};
   Allocator a = make(AllocationMode::kClamp);
   a.allocate(15.0, Vec3(5.0, -5.0, 1.0));
-  const model::Wrench& U = a.status().wrench_limited;
-  EXPECT_DOUBLE_EQ(U[1], mixer.moment_xy_max_Nm());
-  EXPECT_DOUBLE_EQ(U[2], -mixer.moment_xy_max_Nm());
-  EXPECT_DOUBLE_EQ(U[3], mixer.moment_z_max_Nm());
+  const Wrench& U = a.status().wrench_limited;
+  EXPECT_DOUBLE_EQ(U[1], mixer.moment_max_Nm()[0]);
+  EXPECT_DOUBLE_EQ(U[2], -mixer.moment_max_Nm()[0]);
+  EXPECT_DOUBLE_EQ(U[3], mixer.moment_max_Nm()[2]);
   EXPECT_TRUE(a.status().moment_limited);
 }
 
@@ -53,7 +55,7 @@ TEST(Allocation, EveryModeKeepsRotorCommandsWithinTheSpeedLimits) {
   for (AllocationMode mode : kModes) {
     Allocator a = make(mode);
     for (int n = 0; n < 2000; ++n) {
-      const Vec4 cmd = a.allocate(rng.uniform(-5.0, 40.0),
+      const RotorVector cmd = a.allocate(rng.uniform(-5.0, 40.0),
                                   Vec3(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-1, 1)),
                                   rng.uniform(-0.5, 0.5));
       ASSERT_GE(cmd.minCoeff(), veh.rotor_speed_min_rpm);
@@ -69,13 +71,13 @@ const Vec3 kTrimMoment(-0.95, 0.02, 0.09);
 constexpr double kHighThrust = 20.0;
 
 TEST(Allocation, ThrustLastKeepsAllMomentsAndLowersThrust) {
-  const model::Mixer mixer{model::VehicleParams{}};
+  const model::Airframe mixer{model::VehicleParams{}};
   Allocator a = make(AllocationMode::kThrustLast);
-  const Vec4 cmd = a.allocate(kHighThrust, kTrimMoment);
-  const model::Wrench U = mixer.wrench(cmd);
+  const RotorVector cmd = a.allocate(kHighThrust, kTrimMoment);
+  const Wrench U = mixer.wrench(cmd);
   EXPECT_NEAR((U.tail<3>() - kTrimMoment).norm(), 0.0, 1e-9);
   EXPECT_LT(U[0], kHighThrust);
-  EXPECT_NEAR(cmd.maxCoeff(), mixer.speed_max_rpm(), 1e-6);  // the limiting rotor is pinned
+  EXPECT_NEAR(cmd.maxCoeff(), mixer.speed_max_rpm().maxCoeff(), 1e-6);  // the limiting rotor is pinned
   EXPECT_NEAR(a.status().thrust_available_N, U[0], 1e-9);
   EXPECT_NEAR(a.status().thrust_shift_N, U[0] - kHighThrust, 1e-9);
 }
@@ -89,10 +91,10 @@ TEST(Allocation, ThrustAvailableFitsWithoutShift) {
 }
 
 TEST(Allocation, YawLastKeepsThrustWhileTheYawErrorIsSmall) {
-  const model::Mixer mixer{model::VehicleParams{}};
+  const model::Airframe mixer{model::VehicleParams{}};
   Allocator a = make(AllocationMode::kYawLast);
-  const Vec4 cmd = a.allocate(kHighThrust, kTrimMoment, 0.0);
-  const model::Wrench U = mixer.wrench(cmd);
+  const RotorVector cmd = a.allocate(kHighThrust, kTrimMoment, 0.0);
+  const Wrench U = mixer.wrench(cmd);
   EXPECT_NEAR(U[0], kHighThrust, 1e-9);
   EXPECT_NEAR(U[1], kTrimMoment[0], 1e-9);  // roll and pitch kept
   EXPECT_NEAR(U[2], kTrimMoment[1], 1e-9);
@@ -101,21 +103,21 @@ TEST(Allocation, YawLastKeepsThrustWhileTheYawErrorIsSmall) {
 }
 
 TEST(Allocation, YawLastGivesYawItsAuthorityBackAtTheBudget) {
-  const model::Mixer mixer{model::VehicleParams{}};
+  const model::Airframe mixer{model::VehicleParams{}};
   AllocationParams p;
   p.mode = AllocationMode::kYawLast;
-  Allocator yl(p, model::VehicleParams{});
+  Allocator yl(p, model::Airframe(model::VehicleParams{}));
   Allocator tl = make(AllocationMode::kThrustLast);
-  const Vec4 a = yl.allocate(kHighThrust, kTrimMoment, -p.yaw_error_budget_rad);
-  const Vec4 b = tl.allocate(kHighThrust, kTrimMoment);
+  const RotorVector a = yl.allocate(kHighThrust, kTrimMoment, -p.yaw_error_budget_rad);
+  const RotorVector b = tl.allocate(kHighThrust, kTrimMoment);
   EXPECT_NEAR((a - b).norm(), 0.0, 1e-9);
 }
 
 TEST(Allocation, ClampDistortsEveryAxis) {
-  const model::Mixer mixer{model::VehicleParams{}};
+  const model::Airframe mixer{model::VehicleParams{}};
   Allocator a = make(AllocationMode::kClamp);
-  const Vec4 cmd = a.allocate(kHighThrust, kTrimMoment);
-  const model::Wrench U = mixer.wrench(cmd);
+  const RotorVector cmd = a.allocate(kHighThrust, kTrimMoment);
+  const Wrench U = mixer.wrench(cmd);
   EXPECT_TRUE(a.status().rotor_saturated);
   EXPECT_GT(std::abs(U[1] - kTrimMoment[0]), 0.01);  // roll no longer what was asked
 }
@@ -123,17 +125,85 @@ TEST(Allocation, ClampDistortsEveryAxis) {
 TEST(Allocation, FullRollAndPitchLeaveNoRoomForYaw) {
   // Mx, My at (nearly) the Eq. 10 bounds use the whole speed range of both rotor pairs: roll and
   // pitch are kept, the yaw fraction that fits is small.
-  const model::Mixer mixer{model::VehicleParams{}};
+  const model::Airframe mixer{model::VehicleParams{}};
   for (AllocationMode mode : {AllocationMode::kThrustLast, AllocationMode::kYawLast}) {
     Allocator a = make(mode);
     const Vec3 M(1.9, -1.9, 0.1);
-    const Vec4 cmd = a.allocate(15.0, M);
-    const model::Wrench U = mixer.wrench(cmd);
+    const RotorVector cmd = a.allocate(15.0, M);
+    const Wrench U = mixer.wrench(cmd);
     EXPECT_NEAR(U[1], M[0], 1e-9);
     EXPECT_NEAR(U[2], M[1], 1e-9);
     EXPECT_LT(std::abs(U[3]), 0.1 * M[2]);
     EXPECT_TRUE(a.status().rotor_saturated);
   }
+}
+
+// Six and eight rotors: the pseudo-inverse reproduces a feasible wrench exactly (B P = I), and
+// no command leaves the speed range whatever is asked.
+model::VehicleParams ring(int n, double radius_m) {
+  model::VehicleParams p;
+  p.rotors.assign(static_cast<std::size_t>(n), model::RotorSpec{});
+  for (int i = 0; i < n; ++i) {
+    const double az = 2.0 * kPi * (i + 0.5) / n;
+    p.rotors[i].position_m = Vec3(radius_m * std::cos(az), radius_m * std::sin(az), 0.0);
+    p.rotors[i].spin = i % 2 == 0 ? model::Spin::kCcw : model::Spin::kCw;
+  }
+  return p;
+}
+
+class ManyRotors : public ::testing::TestWithParam<int> {};
+
+TEST_P(ManyRotors, FeasibleWrenchIsReproducedAndCommandsStayInRange) {
+  const model::Airframe af(ring(GetParam(), 0.275));
+  math::Rng rng(21);
+  for (AllocationMode mode : kModes) {
+    AllocationParams p;
+    p.mode = mode;
+    Allocator a(p, af);
+    for (int k = 0; k < 500; ++k) {
+      const double T = rng.uniform(15.0, 25.0);
+      const Vec3 M(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.05, 0.05));
+      const RotorVector cmd = a.allocate(T, M);
+      ASSERT_EQ(cmd.size(), GetParam());
+      const Wrench U = af.wrench(cmd);
+      ASSERT_NEAR(U[0], T, 1e-8);
+      ASSERT_NEAR((U.tail<3>() - M).norm(), 0.0, 1e-10);
+      ASSERT_FALSE(a.status().rotor_saturated);
+      // Out of the envelope: still within every rotor's limits.
+      const RotorVector big = a.allocate(rng.uniform(0.0, 80.0), 5.0 * M, rng.uniform(-1, 1));
+      ASSERT_GE(big.minCoeff(), 0.0);
+      ASSERT_LE(big.maxCoeff(), 6250.0 * (1.0 + 1e-12));
+    }
+  }
+}
+
+TEST_P(ManyRotors, ThrustLastGivesUpThrustBeforeAnyMomentWhenARotorSaturates) {
+  const model::Airframe af(ring(GetParam(), 0.275));
+  Allocator a(AllocationParams{}, af);
+  const Vec3 M(0.8, -0.4, 0.05);
+  const RotorVector cmd = a.allocate(af.thrust_max_N(), M);  // cannot fit with full thrust
+  const Wrench U = af.wrench(cmd);
+  EXPECT_NEAR((U.tail<3>() - M).norm(), 0.0, 1e-9);
+  EXPECT_LT(U[0], af.thrust_max_N());
+  EXPECT_NEAR(cmd.maxCoeff(), 6250.0, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(SixAndEight, ManyRotors, ::testing::Values(6, 8));
+
+TEST(Allocation, AnEstimatedLostRotorIsNotCommandedAndTheRestGiveTheWrench) {
+  // Hexarotor PPNNPN-like ring with rotor 2 (index 1) estimated lost: the pseudo-inverse of
+  // B diag(e) has a zero row for it, and the five others reproduce any wrench they can.
+  const model::Airframe af(ring(6, 0.275));
+  Allocator a(AllocationParams{}, af);
+  RotorVector e = RotorVector::Ones(6);
+  e[1] = 0.0;
+  a.set_effectiveness(e);
+  const RotorVector cmd = a.allocate(12.0, Vec3(0.05, 0.02, 0.0));
+  EXPECT_NEAR(cmd[1], 0.0, 1e-9);
+  const Wrench U = af.wrench(cmd, e);
+  EXPECT_NEAR(U[0], 12.0, 1e-8);
+  EXPECT_NEAR(U[1], 0.05, 1e-9);
+  EXPECT_NEAR(U[2], 0.02, 1e-9);
 }
 
 }  // namespace

@@ -1,120 +1,159 @@
 #include "rotorftc/control/cascade_controller.hpp"
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
-#include "rotorftc/math/random.hpp"
-
 #include "../support/allocation_counter.hpp"
+#include "rotorftc/math/random.hpp"
+#include "rotorftc/model/airframe.hpp"
 
 using rotorftc::testing::g_allocations;
 
 namespace rotorftc::control {
 namespace {
 
-ControllerInput hover_input(const model::VehicleParams& veh, const Vec3& p) {
-  ControllerInput in;
+RotorVector hover_rpm(const model::VehicleParams& veh) {
+  return model::Airframe(veh).hover_speed_rpm(veh.mass_kg * veh.gravity_mps2);
+}
+
+ControllerObservation hover_obs(const model::VehicleParams& veh, const Vec3& p) {
+  ControllerObservation in;
   in.p_W_m = p;
-  in.rotor_speed_rpm = Vec4::Constant(veh.hover_speed_rpm());
+  in.rotor_speed_rpm = hover_rpm(veh);
   in.has_rotor_speed = true;
+  in.ref.p_W_m = p;
   return in;
 }
 
-TEST(CascadeController, HoldsHoverSpeedAtTheHoverEquilibrium) {
-  // At rest at the reference, level, no noise: the command is the hover speed of Eq. 7.
-  const model::VehicleParams veh;
-  CascadeController c(veh, ControllerParams{});
-  const Vec3 p(1.0, 2.0, -3.0);
-  ControllerInput in = hover_input(veh, p);
-  c.reset(in);
-  TrajectoryPoint ref;
-  ref.p_W_m = p;
-  for (int k = 0; k < 1000; ++k) {
-    const Vec4 cmd = c.update(in, ref);
-    ASSERT_NEAR((cmd - Vec4::Constant(veh.hover_speed_rpm())).norm(), 0.0, 1e-6) << "k " << k;
+model::VehicleParams ring(int n) {
+  model::VehicleParams p;
+  p.rotors.assign(static_cast<std::size_t>(n), model::RotorSpec{});
+  for (int i = 0; i < n; ++i) {
+    const double az = 2.0 * kPi * (i + 0.5) / n;
+    p.rotors[i].position_m = Vec3(0.25 * std::cos(az), 0.25 * std::sin(az), 0.0);
+    p.rotors[i].spin = i % 2 == 0 ? model::Spin::kCcw : model::Spin::kCw;
   }
-  EXPECT_NEAR(c.status().thrust_cmd_N, veh.mass_kg * veh.gravity_mps2, 1e-9);
-  EXPECT_NEAR(c.status().moment_cmd_Nm.norm(), 0.0, 1e-12);
+  return p;
 }
 
-TEST(CascadeController, UpdateAllocatesNothing) {
-  const model::VehicleParams veh;
-  for (IndiFeedback fb : {IndiFeedback::kFilteredActuator, IndiFeedback::kCommandedMoment}) {
-    ControllerParams cp;
-    cp.indi.feedback = fb;
-    CascadeController c(veh, cp);
-    const HelixTrajectory traj{HelixParams{}};
-    ControllerInput in = hover_input(veh, traj.start_point_W_m());
+TEST(CascadeController, HoldsHoverSpeedAtTheHoverEquilibrium) {
+  // At rest at the reference, level, no noise: the command is the hover speed of Eq. 7, for the
+  // paper's quadrotor and for 6 and 8 rotors alike.
+  for (const model::VehicleParams& veh : {model::VehicleParams{}, ring(6), ring(8)}) {
+    CascadeController c(veh, CascadeParams{});
+    ASSERT_EQ(c.n_rotors(), veh.n_rotors());
+    const ControllerObservation in = hover_obs(veh, Vec3(1.0, 2.0, -3.0));
     c.reset(in);
-    math::Rng rng(1);
-    const long before = g_allocations.load();
-    for (int k = 0; k < 5000; ++k) {
-      in.t_s = k * c.dt_s();
-      in.gyro_B_radps = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
-      in.euler_rad = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
-      c.update(in, traj.evaluate(in.t_s));
+    for (int k = 0; k < 1000; ++k) {
+      const RotorVector cmd = c.update(in);
+      ASSERT_NEAR((cmd - hover_rpm(veh)).norm(), 0.0, 1e-6) << "k " << k;
     }
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_NEAR(c.allocation().status().wrench_limited[0], veh.mass_kg * veh.gravity_mps2, 1e-9);
+    EXPECT_NEAR(c.allocation().status().wrench_limited.tail<3>().norm(), 0.0, 1e-12);
+  }
+}
+
+TEST(CascadeController, UpdateAllocatesNothingForFourSixAndEightRotors) {
+  for (const model::VehicleParams& veh : {model::VehicleParams{}, ring(6), ring(8)}) {
+    for (IndiFeedback fb : {IndiFeedback::kFilteredActuator, IndiFeedback::kCommandedMoment}) {
+      CascadeParams cp;
+      cp.indi.feedback = fb;
+      CascadeController c(veh, cp);
+      const HelixTrajectory traj{HelixParams{}};
+      ControllerObservation in = hover_obs(veh, traj.start_point_W_m());
+      c.reset(in);
+      std::vector<double> telemetry(c.telemetry_names().size());
+      math::Rng rng(1);
+      const long before = g_allocations.load();
+      for (int k = 0; k < 5000; ++k) {
+        in.t_s = k * c.dt_s();
+        in.gyro_B_radps = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
+        in.euler_rad = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
+        in.ref = traj.evaluate(in.t_s);
+        c.update(in);
+        c.write_telemetry(telemetry.data());
+      }
+      EXPECT_EQ(g_allocations.load() - before, 0) << veh.n_rotors() << " rotors";
+    }
   }
 }
 
 TEST(CascadeController, HoldsTheLastCommandOnNonFiniteInput) {
   const model::VehicleParams veh;
-  CascadeController c(veh, ControllerParams{});
-  ControllerInput in = hover_input(veh, Vec3(0.0, 0.0, -2.0));
+  CascadeController c(veh, CascadeParams{});
+  ControllerObservation in = hover_obs(veh, Vec3(0.0, 0.0, -2.0));
   c.reset(in);
-  TrajectoryPoint ref;
-  ref.p_W_m = Vec3(0.5, 0.0, -2.0);
-  const Vec4 good = c.update(in, ref);
-  ControllerInput bad = in;
+  in.ref.p_W_m = Vec3(0.5, 0.0, -2.0);
+  const RotorVector good = c.update(in);
+  ControllerObservation bad = in;
   bad.gyro_B_radps[1] = std::numeric_limits<double>::quiet_NaN();
-  const Vec4 held = c.update(bad, ref);
-  EXPECT_EQ(held, good);
-  EXPECT_FALSE(c.status().input_valid);
-  TrajectoryPoint bad_ref = ref;
-  bad_ref.a_W_mps2[0] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(c.update(in, bad_ref), good);
-  c.update(in, ref);
-  EXPECT_TRUE(c.status().input_valid);
+  EXPECT_EQ(c.update(bad), good);
+  EXPECT_FALSE(c.input_valid());
+  ControllerObservation bad_ref = in;
+  bad_ref.ref.a_W_mps2[0] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(c.update(bad_ref), good);
+  c.update(in);
+  EXPECT_TRUE(c.input_valid());
 }
 
-TEST(CascadeController, StatusRepeatsTheScalarOmegaOnEveryAxis) {
+TEST(CascadeController, TelemetryRepeatsTheScalarOmegaOnEveryAxis) {
   const model::VehicleParams veh;
-  ControllerParams cp;
+  CascadeParams cp;
   cp.mrac.omega_mode = OmegaMode::kScalar;
   cp.mrac.gamma_omega = 50.0;
   CascadeController c(veh, cp);
-  ControllerInput in = hover_input(veh, Vec3::Zero());
+  ControllerObservation in = hover_obs(veh, Vec3::Zero());
   c.reset(in);
-  TrajectoryPoint ref;
-  ref.p_W_m = Vec3(0.3, -0.2, 0.1);
+  in.ref.p_W_m = Vec3(0.3, -0.2, 0.1);
   for (int k = 0; k < 200; ++k) {
     in.gyro_B_radps = Vec3(0.1, -0.2, 0.05);
-    c.update(in, ref);
+    c.update(in);
   }
-  const Vec3& w = c.status().omega_hat;
-  EXPECT_EQ(w[0], w[1]);
-  EXPECT_EQ(w[1], w[2]);
+  const std::vector<std::string> names = c.telemetry_names();
+  std::vector<double> v(names.size());
+  c.write_telemetry(v.data());
+  auto at = [&](const std::string& n) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == n) return v[i];
+    ADD_FAILURE() << "no column " << n;
+    return 0.0;
+  };
+  EXPECT_EQ(at("omega_hat_p"), at("omega_hat_q"));
+  EXPECT_EQ(at("omega_hat_q"), at("omega_hat_r"));
+  EXPECT_NE(at("omega_hat_p"), 1.0);  // it did adapt: the check can fail
+  EXPECT_EQ(at("x_ref_m"), 0.3);
 }
 
 TEST(CascadeController, RejectsInvalidParametersWithTheKey) {
-  ControllerParams cp;
+  CascadeParams cp;
   cp.rate_hz = 0.0;
   try {
     CascadeController c(model::VehicleParams{}, cp);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("rate_hz = 0: expected"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rate_hz = 0: expected a number in [10, 100000] Hz"),
+              std::string::npos)
+        << e.what();
   }
-  cp = ControllerParams{};
+  cp = CascadeParams{};
   cp.mrac.reference_poles_radps[2] = 1e4;  // a dt >= 1
-  EXPECT_THROW(CascadeController(model::VehicleParams{}, cp), std::invalid_argument);
+  try {
+    CascadeController c(model::VehicleParams{}, cp);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("mrac.reference_poles_radps", 0), 0u) << e.what();
+  }
+  cp = CascadeParams{};
+  cp.indi.filter.natural_freq_radps = 2000.0;  // above pi / dt at 500 Hz
+  try {
+    CascadeController c(model::VehicleParams{}, cp);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("indi.filter.natural_freq_radps", 0), 0u) << e.what();
+  }
 }
 
 }  // namespace

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "rotorftc/model/mixer.hpp"
+#include "../support/rotor_vector.hpp"
+
+#include "rotorftc/control/allocation.hpp"
+#include "rotorftc/model/airframe.hpp"
 
 namespace rotorftc::control {
 namespace {
@@ -63,23 +66,22 @@ TEST(Indi, FilteredActuatorVariantRejectsAnUnknownConstantMoment) {
   // Closed loop with first-order rotors (Eq. 5) and the filter C(s), v a rate P loop: the vehicle
   // ends at rest, the rotor moment cancelling the unknown external moment INDI never sees.
   const model::VehicleParams veh;
-  const model::Mixer mixer(veh);
+  const model::Airframe mixer(veh);
+  Allocator alloc(AllocationParams{}, mixer);
   IndiParams p;
   p.feedback = IndiFeedback::kFilteredActuator;
   IndiRateController indi(p, veh, kDt);
   const Vec3& I = veh.inertia_kgm2;
   const Vec3 m_ext(0.2, -0.15, 0.03);
-  const double hover = veh.hover_speed_rpm();
-  indi.reset(Vec3::Zero(), Vec4::Constant(hover));
+  const double hover = mixer.hover_speed_rpm(veh.mass_kg * veh.gravity_mps2)[0];
+  indi.reset(Vec3::Zero(), RotorVector::Constant(4, hover));
   Vec3 w = Vec3::Zero();
-  Vec4 rotor = Vec4::Constant(hover);
+  RotorVector rotor = RotorVector::Constant(4, hover);
   const double a = std::exp(-veh.motor_bandwidth_radps * kDt);
   for (int k = 0; k < 2500; ++k) {  // 5 s
     constexpr double kRateGain = 20.0;  // 1/s
     const Vec3 M = indi.update(w, -kRateGain * w, rotor, false);
-    model::Wrench U;
-    U << veh.mass_kg * veh.gravity_mps2, M;
-    const Vec4 cmd = mixer.speed_command(U);
+    const RotorVector cmd = alloc.allocate(veh.mass_kg * veh.gravity_mps2, M);
     indi.commit(M, cmd);
     // Plant over one step: rotor lag exact, body with small Euler sub-steps.
     for (int j = 0; j < 20; ++j) {
@@ -99,11 +101,11 @@ TEST(Indi, CommandedMomentVariantFeedsBackTheCommittedMoment) {
   IndiParams p;
   p.feedback = IndiFeedback::kCommandedMoment;
   IndiRateController indi(p, veh, kDt);
-  indi.reset(Vec3::Zero(), Vec4::Constant(veh.hover_speed_rpm()));
+  indi.reset(Vec3::Zero(), RotorVector::Constant(4, model::Airframe(veh).hover_speed_rpm(veh.mass_kg * veh.gravity_mps2)[0]));
   const Vec3 applied(0.05, -0.02, 0.01);
-  indi.commit(applied, Vec4::Constant(veh.hover_speed_rpm()));
+  indi.commit(applied, RotorVector::Constant(4, model::Airframe(veh).hover_speed_rpm(veh.mass_kg * veh.gravity_mps2)[0]));
   // At rest (filter steady at zero rates) with v = 0 the command is the previous moment.
-  const Vec3 M = indi.update(Vec3::Zero(), Vec3::Zero(), Vec4::Zero(), false);
+  const Vec3 M = indi.update(Vec3::Zero(), Vec3::Zero(), RotorVector::Zero(4), false);
   EXPECT_NEAR((M - applied).norm(), 0.0, 1e-15);
   EXPECT_NEAR((indi.status().moment_fb_Nm - applied).norm(), 0.0, 1e-15);
 }
@@ -114,10 +116,10 @@ TEST(Indi, ActuatorModelFollowsTheRotorLag) {
   const model::VehicleParams veh;
   IndiRateController indi(IndiParams{}, veh, kDt);
   const double w0 = 4000.0, c = 5000.0;
-  indi.reset(Vec3::Zero(), Vec4::Constant(w0));
+  indi.reset(Vec3::Zero(), RotorVector::Constant(4, w0));
   constexpr int kSteps = 25;
-  for (int k = 0; k < kSteps; ++k) indi.commit(Vec3::Zero(), Vec4::Constant(c));
-  indi.update(Vec3::Zero(), Vec3::Zero(), Vec4::Zero(), false);
+  for (int k = 0; k < kSteps; ++k) indi.commit(Vec3::Zero(), RotorVector::Constant(4, c));
+  indi.update(Vec3::Zero(), Vec3::Zero(), RotorVector::Zero(4), false);
   const double expected = c + (w0 - c) * std::exp(-veh.motor_bandwidth_radps * kSteps * kDt);
   EXPECT_NEAR(indi.status().actuator_model_rpm[0], expected, 1e-9);
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rotor_vector.hpp"
+
 #include "rotorftc/control/projection.hpp"
 #include "rotorftc/math/random.hpp"
 
@@ -200,7 +202,7 @@ TEST(RobustMrac, RejectsInvalidParameters) {
     p.validate(kDt);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("mrac.gamma_sigma = -1: expected"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("gamma_sigma = -1: expected a number in [0, 1000000000)"), std::string::npos);
   }
 }
 

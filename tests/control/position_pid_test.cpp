@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/rotor_vector.hpp"
+
 #include "rotorftc/math/random.hpp"
 #include "rotorftc/math/rotation.hpp"
 

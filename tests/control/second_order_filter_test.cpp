@@ -127,7 +127,7 @@ TEST(SecondOrderFilter, RejectsInvalidParameters) {
     p.validate(kDt);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("filter.damping = nan: expected"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("damping = nan: expected a number in (0, 10)"), std::string::npos)
         << e.what();
   }
 }

@@ -1,2 +1,3 @@
 rotorftc_test(NAME scenario_test SOURCES scenario_test.cpp DEPS rotorftc::scenario LABELS unit)
+rotorftc_test(NAME closed_loop_test SOURCES closed_loop_test.cpp DEPS rotorftc::scenario LABELS integration)
 rotorftc_test(NAME paper_results_test SOURCES paper_results_test.cpp DEPS rotorftc::scenario LABELS slow)

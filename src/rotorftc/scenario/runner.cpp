@@ -124,6 +124,7 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
   MetricsAccumulator metrics(*controller, source.observation(), plant.airframe(), mc);
   sim::ObserverList observers;
   observers.add(&metrics);
+  observers.add(options.observer);
   TelemetryColumns columns(*controller);
   std::unique_ptr<io::CsvLog> log;
   if (!options.log_path.empty() && s.log_rate_hz > 0) {

@@ -16,6 +16,8 @@ struct RunOptions {
   /// A controller to fly instead of the one controller.type names (e.g. a user's own, through
   /// the library); null: the registry's.
   control::Controller* controller = nullptr;
+  /// Also sees every step (e.g. a test's or a user's own measurements); may be null.
+  sim::Observer* observer = nullptr;
 };
 
 struct RunOutput {
