@@ -3,5 +3,4 @@
 base: ../paper/fault20.yaml
 name: fault20_indi_only
 controller:
-  mrac:
-    enabled: false
+  type: indi     # the same cascade with MRAC off

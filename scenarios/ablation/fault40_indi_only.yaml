@@ -3,5 +3,4 @@
 base: ../paper/fault40.yaml
 name: fault40_indi_only
 controller:
-  mrac:
-    enabled: false
+  type: indi     # the same cascade with MRAC off

@@ -3,5 +3,4 @@
 base: ../paper/fault50.yaml
 name: fault50_indi_only
 controller:
-  mrac:
-    enabled: false
+  type: indi     # the same cascade with MRAC off

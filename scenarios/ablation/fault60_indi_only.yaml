@@ -3,5 +3,4 @@
 base: ../paper/fault60.yaml
 name: fault60_indi_only
 controller:
-  mrac:
-    enabled: false
+  type: indi     # the same cascade with MRAC off

@@ -3,5 +3,4 @@
 base: ../paper/healthy.yaml
 name: healthy_indi_only
 controller:
-  mrac:
-    enabled: false
+  type: indi     # the same cascade with MRAC off

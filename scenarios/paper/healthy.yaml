@@ -4,6 +4,8 @@
 name: healthy
 description: "Helix, no fault (paper Figs. 6-10)"
 vehicle: ../../vehicles/s500.yaml
+controller:
+  type: indi_mrac   # the paper's controller (INDI + robust MRAC)
 duration_s: 40
 seed: 1
 trajectory:

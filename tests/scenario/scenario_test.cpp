@@ -1,12 +1,14 @@
 // Scenario files, --set overrides, the key registry and its documentation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "rotorftc/io/error.hpp"
+#include "rotorftc/io/schema_yaml.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 #include "rotorftc/scenario/keys.hpp"
 #include "rotorftc/scenario/reference.hpp"
@@ -62,25 +64,97 @@ TEST(ScenarioDocs, KeyTableMatchesTheParser) {
 
 TEST(ScenarioKeys, EveryKeySetsAndReadsBackItsDefault) {
   // Applying each key's own default text must leave the scenario as it was.
-  for (const auto& k : scenario_keys()) {
+  for (const auto& k : scenario_keys().fields) {
+    if (k.optional) continue;  // unset by default: nothing to write back
     Scenario s;
-    s.faults.assign(1, model::FaultEvent{});
-    s.trajectory.waypoints.waypoints.assign(1, control::Waypoint{});
-    const int index = k.is_list_item() ? 0 : -1;
-    const YAML::Node before = k.get(s, index);
-    k.set(s, index, YAML::Load(k.default_text()), Origin{"test", 0});
+    if (k.in_list()) {
+      const auto& l = scenario_keys().lists[k.list];
+      if (l.size(s) == 0) l.resize(s, 1);
+    }
+    const int index = k.in_list() ? 0 : -1;
+    const YAML::Node before = io::get_field(k, s, index);
+    io::set_field(k, s, index, YAML::Load(default_text(k)), k.path, io::Origin{"test", 0});
     YAML::Emitter a, c;
     a << YAML::Flow << before;
-    c << YAML::Flow << k.get(s, index);
+    c << YAML::Flow << io::get_field(k, s, index);
     EXPECT_STREQ(a.c_str(), c.c_str()) << k.path;
   }
+}
+
+TEST(ScenarioKeys, EveryRangeEndIsAcceptedWhereClosedAndRejectedWhereOpen) {
+  // One declaration per key: the parser and the per-field validation agree on every bound (they
+  // drifted apart before the schema; this is the class of defect it removes).
+  int checked = 0;
+  for (const auto& k : scenario_keys().fields) {
+    if (k.kind != param::Kind::kNumber || k.in_list()) continue;
+    for (const bool upper : {false, true}) {
+      const double bound = upper ? k.range.hi : k.range.lo;
+      const bool open = upper ? k.range.hi_open : k.range.lo_open;
+      if (!std::isfinite(bound)) continue;
+      Scenario s;
+      const std::string text = param::format_number(bound);
+      bool parsed = true;
+      try {
+        apply_override(s, k.path + "=" + text, "--set");
+      } catch (const io::InputError&) {
+        parsed = false;
+      }
+      EXPECT_EQ(parsed, !open) << k.path << " = " << text;
+      if (parsed) {
+        EXPECT_NO_THROW(param::check_fields(s)) << k.path << " = " << text;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(ScenarioKeys, VehicleOverridesAreKeysThatCampaignsCanSweepAndScenarioYamlRecords) {
+  int index = -1;
+  ASSERT_NE(find_key("vehicle_overrides.mass_kg", &index), nullptr);
+  ASSERT_NE(find_key("vehicle_overrides.rotors.2.spin", &index), nullptr);
+  EXPECT_EQ(index, 2);
+  const Scenario s = load_scenario(kRoot + "/scenarios/paper/fault50.yaml",
+                                   {"vehicle_overrides.mass_kg=1.55"});
+  EXPECT_DOUBLE_EQ(s.vehicle.mass_kg, 1.55);
+  TempFile f("overrides.yaml", to_yaml(s));
+  EXPECT_DOUBLE_EQ(load_scenario(f.str()).vehicle.mass_kg, 1.55);
+  // A vehicle file named after an override keeps the override.
+  const Scenario t = default_scenario({"vehicle_overrides.mass_kg=1.2",
+                                       "vehicle=" + kRoot + "/vehicles/s500_x.yaml"});
+  EXPECT_DOUBLE_EQ(t.vehicle.mass_kg, 1.2);
+  EXPECT_TRUE(t.vehicle.rotor_reaction_torque);
+  // Validated like the file, named with the real key and where it came from.
+  expect_input_error([] { default_scenario({"vehicle_overrides.mass_kg=-1"}); },
+                     {"--set vehicle_overrides.mass_kg=-1", "vehicle_overrides.mass_kg = '-1'",
+                      "(0, 10000) kg"});
+  expect_input_error([] { default_scenario({"vehicle_overrides.rotors.1.speed_max_rpm=-5"}); },
+                     {"vehicle_overrides.rotors.1.speed_max_rpm"});
+}
+
+TEST(ScenarioKeys, ErrorsNameTheRealKeyWhereTheValueCameFromAndTheRange) {
+  expect_input_error([] { default_scenario({"controller.indi.filter.natural_freq_radps=2000"}); },
+                     {"--set controller.indi.filter.natural_freq_radps=2000",
+                      "controller.indi.filter.natural_freq_radps = 2000", "pi / dt"});
+  TempFile f("late.yaml", "name: x\nsensors:\n  gyro:\n    bias_radps: [0, 0, 20]\n");
+  expect_input_error([&] { load_scenario(f.str()); },
+                     {f.str() + ":4", "sensors.gyro.bias_radps[2] = '20'", "(-10, 10) rad/s"});
+  TempFile g("rate.yaml", "name: x\ncontroller:\n  rate_hz: 300\n");
+  expect_input_error([&] { load_scenario(g.str()); }, {g.str() + ":3", "controller.rate_hz = 300"});
+  expect_input_error([] { default_scenario({"controller.type=lqr"}); },
+                     {"controller.type = 'lqr'", "one of indi_mrac, indi"});
 }
 
 TEST(Scenario, BuiltInVehicleEqualsTheVehicleFile) {
   const model::VehicleParams file = io::load_vehicle_file(kRoot + "/vehicles/s500.yaml");
   const model::VehicleParams def;
   EXPECT_NEAR(file.mass_kg, def.mass_kg, 1e-12);
-  EXPECT_NEAR(file.arm_length_m, def.arm_length_m, 1e-12);
+  ASSERT_EQ(file.n_rotors(), def.n_rotors());
+  for (int i = 0; i < def.n_rotors(); ++i) {
+    EXPECT_LT((file.rotors[i].position_m - def.rotors[i].position_m).norm(), 1e-12);
+    EXPECT_EQ(file.rotors[i].spin, def.rotors[i].spin);
+  }
+  EXPECT_EQ(file.rotor_reaction_torque, def.rotor_reaction_torque);
   EXPECT_NEAR(file.thrust_coeff_N_per_rpm2 / def.thrust_coeff_N_per_rpm2, 1.0, 1e-6);
   EXPECT_NEAR(file.torque_coeff_Nm_per_rpm2 / def.torque_coeff_Nm_per_rpm2, 1.0, 1e-6);
   EXPECT_LT((file.inertia_kgm2 - def.inertia_kgm2).norm(), 1e-12);
@@ -107,15 +181,30 @@ TEST(Scenario, PaperScenariosLoadWithTheirFaultOnRotor1) {
   }
 }
 
-TEST(Scenario, AblationScenariosAreThePaperScenariosWithMracOff) {
+TEST(Scenario, AblationScenariosAreThePaperScenariosFlownByTheIndiController) {
   for (const char* f : {"healthy", "fault20", "fault40", "fault50", "fault60"}) {
     const Scenario paper = load_scenario(kRoot + "/scenarios/paper/" + f + ".yaml");
+    EXPECT_EQ(paper.controller_type, "indi_mrac") << f;
     Scenario ablation = load_scenario(kRoot + "/scenarios/ablation/" + f + "_indi_only.yaml");
-    EXPECT_FALSE(ablation.controller.mrac.enabled) << f;
-    ablation.controller.mrac.enabled = true;
+    EXPECT_EQ(ablation.controller_type, "indi") << f;
+    ablation.controller_type = "indi_mrac";
     ablation.name = paper.name;
     EXPECT_EQ(to_yaml(ablation), to_yaml(paper)) << f;
   }
+}
+
+TEST(VehicleFile, TheOldArmLengthFormIsRejectedWithTheRotorsBlockToPaste) {
+  TempFile v("old.yaml", "name: old\nmass_kg: 1.6\narm_length_m:\n  value: 0.3\n  unit: m\n");
+  expect_input_error([&] { io::load_vehicle_file(v.str()); },
+                     {v.str() + ":3", "arm_length_m", "rotors:", "{position_m: [0.0, 0.3, 0.0], spin: ccw}"});
+}
+
+TEST(VehicleFile, UnitsAreCheckedAgainstTheDeclaration) {
+  TempFile v("unit.yaml", "mass_kg:\n  value: 1.6\n  unit: g\n");
+  expect_input_error([&] { io::load_vehicle_file(v.str()); }, {v.str() + ":3", "mass_kg.unit", "'kg'"});
+  TempFile w("spin.yaml", "rotors:\n  value:\n    - {position_m: [0, 0.2, 0], spin: left}\n");
+  expect_input_error([&] { io::load_vehicle_file(w.str()); },
+                     {w.str() + ":3", "rotors.0.spin = 'left'", "one of ccw, cw"});
 }
 
 TEST(Scenario, UnknownKeyNamesFileLineAndANearMiss) {
@@ -131,9 +220,12 @@ TEST(Scenario, WrongTypesAndRangesNameKeyValueAndRange) {
   TempFile a("type.yaml", "duration_s: long\n");
   expect_input_error([&] { load_scenario(a.str()); }, {a.str() + ":1", "duration_s = 'long'", "(0, 1000000]"});
   TempFile b("range.yaml", "faults:\n  - rotor: 5\n");
-  expect_input_error([&] { load_scenario(b.str()); }, {b.str() + ":2", "faults[].rotor = '5'", "[1, 4]"});
+  expect_input_error([&] { load_scenario(b.str()); },
+                     {b.str() + ":2", "faults.0.rotor = 5", "from 1 to 4", "'s500' has 4 rotors"});
+  TempFile h("hexa.yaml", "vehicle: " + kRoot + "/vehicles/hexa_x.yaml\nfaults:\n  - rotor: 6\n");
+  EXPECT_EQ(load_scenario(h.str()).faults[0].rotor, 5);  // rotor 6 exists on a hexarotor
   TempFile c("loss.yaml", "faults:\n  - {rotor: 1, loss: 1.5}\n");
-  expect_input_error([&] { load_scenario(c.str()); }, {"faults[].loss = '1.5'", "[0, 1]"});
+  expect_input_error([&] { load_scenario(c.str()); }, {"faults.0.loss = '1.5'", "[0, 1]"});
   TempFile d("enum.yaml", "trajectory:\n  type: circle\n");
   expect_input_error([&] { load_scenario(d.str()); }, {d.str() + ":2", "'circle'", "helix, hover, waypoints"});
   TempFile e("vec.yaml", "wind:\n  mean_mps: [1, 2]\n");

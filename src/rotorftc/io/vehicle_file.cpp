@@ -42,7 +42,10 @@ const std::string* declared_unit(const std::string& key) {
      << "    - {position_m: [" << ls << ", 0.0, 0.0], spin: cw}    # 3 front\n"
      << "    - {position_m: [-" << ls << ", 0.0, 0.0], spin: cw}   # 4 rear\n"
      << "  unit: m\n  provenance: \"...\"\n(docs/file-formats.md)";
-  throw InputError(located(file, line_of(a), os.str()));
+  long line = 0;
+  for (const auto& kv : root)
+    if (kv.first.IsScalar() && kv.first.Scalar() == "arm_length_m") line = line_of(kv.first);
+  throw InputError(located(file, line, os.str()));
 }
 
 }  // namespace

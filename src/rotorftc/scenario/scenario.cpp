@@ -184,9 +184,7 @@ std::string to_yaml(const Scenario& s) {
   e << root;
   std::string head =
       "# Fully resolved scenario written by rotorftc: rerun with `rotorftc run scenario.yaml`.\n"
-      "# The vehicle is held by value under vehicle_overrides";
-  head += s.vehicle_file.empty() ? " (built-in S500).\n"
-                                 : " (read from " + fs::path(s.vehicle_file).filename().string() + ").\n";
+      "# The vehicle ('" + s.vehicle.name + "') is held by value under vehicle_overrides.\n";
   return head + e.c_str() + "\n";
 }
 
