@@ -24,7 +24,7 @@ struct Loop {
   std::unique_ptr<control::Trajectory> traj = scenario::make_trajectory(s);
   model::MultirotorPlant plant{s.vehicle};
   control::CascadeController controller{s.vehicle, s.controller};
-  control::ControllerInput in;
+  control::ControllerObservation in;
   Loop() {
     const model::PlantState h = plant.hover_state(traj->evaluate(0).p_W_m);
     in.p_W_m = h.p_W_m;
@@ -48,7 +48,8 @@ void BM_ControllerStep(benchmark::State& st) {
     l.in.v_W_mps = ref.v_W_mps;
     l.in.euler_rad = Vec3(0.01 * std::sin(3 * t), 0.01, ref.yaw_rad);
     l.in.gyro_B_radps = Vec3(0.02 * std::cos(5 * t), -0.01, 0.003);
-    Vec4 u = l.controller.update(l.in, ref);
+    l.in.ref = ref;
+    RotorVector u = l.controller.update(l.in);
     benchmark::DoNotOptimize(u);
     t += dt;
   }
@@ -68,9 +69,13 @@ BENCHMARK(BM_HelixTrajectoryEvaluate);
 
 void BM_MetricsControlStep(benchmark::State& st) {
   Loop l;
-  scenario::MetricsAccumulator m(l.controller, 10.0, 1000, 6250, 0.1, 0.0);
+  scenario::MetricsConfig mc;
+  mc.fault_onset_s = 10.0;
+  mc.recovery_window_s = 1.0;
+  scenario::MetricsAccumulator m(l.controller, l.in, l.plant.airframe(), mc);
   model::PlantState state = l.plant.hover_state(Vec3(0, 0, -2));
   model::PlantInput input;
+  input.rotor_cmd_rpm = state.rotor_speed_rpm;
   sensors::ImuSample imu;
   double t = 11.0;
   for (auto _ : st) {
@@ -84,8 +89,8 @@ BENCHMARK(BM_MetricsControlStep);
 // One closed-loop physics step: plant (RK4), Dryden turbulence, IMU, and every other step the
 // controller (INDI + MRAC + PID at 500 Hz) and the metrics; logging off. A 10 s helix flight of
 // the paper's scenario with 50% loss, divided by its 10000 physics steps.
-void BM_ClosedLoopStep(benchmark::State& st) {
-  const scenario::Scenario s = paper_scenario(10.0);
+void closed_loop(benchmark::State& st, const std::string& vehicle) {
+  const scenario::Scenario s = paper_scenario(10.0, true, vehicle);
   std::int64_t steps = 0;
   for (auto _ : st) {
     const scenario::RunOutput out = scenario::run_scenario(s);
@@ -94,7 +99,11 @@ void BM_ClosedLoopStep(benchmark::State& st) {
   }
   step_counters(st, steps);
 }
+void BM_ClosedLoopStep(benchmark::State& st) { closed_loop(st, ""); }
 BENCHMARK(BM_ClosedLoopStep)->Unit(benchmark::kMillisecond);
+// The same flight on the hexarotor (vehicles/hexa_x.yaml, 50% loss on rotor 1).
+void BM_ClosedLoopStepHexa(benchmark::State& st) { closed_loop(st, "hexa_x"); }
+BENCHMARK(BM_ClosedLoopStepHexa)->Unit(benchmark::kMillisecond);
 
 // scenarios/paper/fault50.yaml as it is (40 s, calm air) through run_scenario, log.rate_hz = 0.
 void BM_PaperScenario40s(benchmark::State& st) {

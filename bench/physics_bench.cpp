@@ -12,31 +12,36 @@ namespace rotorftc::bench {
 namespace {
 
 struct Plant {
-  scenario::Scenario s = paper_scenario(60.0);
-  model::MultirotorPlant plant{s.vehicle};
-  model::PlantState state = plant.hover_state(Vec3(0, 0, -2));
-  model::PlantInput input;
-  Plant() {
+  explicit Plant(const std::string& vehicle = "") : s(paper_scenario(60.0, true, vehicle)) {
     input.rotor_cmd_rpm = state.rotor_speed_rpm * 1.01;
+    input.effectiveness = RotorVector::Ones(plant.n_rotors());
     state.v_W_mps = Vec3(1.0, 0.2, -0.1);
     state.omega_B_radps = Vec3(0.1, -0.05, 0.02);
   }
+  scenario::Scenario s;
+  model::MultirotorPlant plant{s.vehicle};
+  model::PlantState state = plant.hover_state(Vec3(0, 0, -2));
+  model::PlantInput input;
 };
 
 // One physics step as the engine does it: wind at the vehicle, then RK4 with the quaternion
 // renormalised.
-void BM_PhysicsStepRk4Turbulence(benchmark::State& st) {
-  Plant p;
+void physics_step(benchmark::State& st, const std::string& vehicle) {
+  Plant p(vehicle);
   environment::WindModel wind(p.s.wind, 1);
   model::StateVector x = model::pack(p.state);
   const double dt = p.s.dt_s;
   for (auto _ : st) {
     p.input.wind_W_mps = wind.step(dt, x.segment<3>(0), x.segment<3>(3));
-    x = sim::integrate(p.plant, sim::Integrator::kRk4, x, p.input, dt);
+    x = sim::integrate(p.plant, sim::Integrator::kRk4, x, p.plant.prepare(p.input), dt);
     benchmark::DoNotOptimize(x);
   }
 }
+void BM_PhysicsStepRk4Turbulence(benchmark::State& st) { physics_step(st, ""); }
 BENCHMARK(BM_PhysicsStepRk4Turbulence);
+// The same for the hexarotor (vehicles/hexa_x.yaml: 6 rotors, spin-up reaction torque on).
+void BM_PhysicsStepRk4TurbulenceHexa(benchmark::State& st) { physics_step(st, "hexa_x"); }
+BENCHMARK(BM_PhysicsStepRk4TurbulenceHexa);
 
 void BM_PlantDerivative(benchmark::State& st) {
   Plant p;
@@ -84,11 +89,11 @@ BENCHMARK(BM_EulerFromQuat);
 // Hover commands as a command source (what `rotorftc replay` does with a table).
 class Hold final : public sim::CommandSource {
  public:
-  explicit Hold(const Vec4& u) : u_(u) {}
-  Vec4 command(const sim::Observation&) override { return u_; }
+  explicit Hold(const RotorVector& u) : u_(u) {}
+  RotorVector command(const sim::Observation&) override { return u_; }
 
  private:
-  Vec4 u_;
+  RotorVector u_;
 };
 
 // 60 s open loop at 1 kHz: engine, plant, turbulence, IMU, no observer.
@@ -99,7 +104,7 @@ void BM_OpenLoopReplay60s(benchmark::State& st) {
   cfg.dt_s = p.s.dt_s;
   cfg.duration_s = 60.0;
   cfg.control_decimation = 2;
-  const model::FaultSchedule faults;
+  const model::FaultSchedule faults(p.plant.n_rotors());
   std::int64_t steps = 0;
   for (auto _ : st) {
     environment::WindModel wind(p.s.wind, 1);

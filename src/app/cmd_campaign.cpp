@@ -8,7 +8,7 @@
 #include "rotorftc/campaign/executor.hpp"
 #include "rotorftc/campaign/merge.hpp"
 #include "rotorftc/campaign/progress.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 
 namespace rotorftc::app {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "commands.hpp"
 #include "parallel.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/report/plot.hpp"
 #include "rotorftc/report/summary.hpp"

@@ -9,9 +9,9 @@
 #include "commands.hpp"
 #include "rotorftc/io/command_table.hpp"
 #include "rotorftc/io/csv_log.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
-#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/text/text_file.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 #include "rotorftc/math/random.hpp"
 

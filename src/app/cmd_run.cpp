@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/scenario/reference.hpp"
 #include "run_dir.hpp"

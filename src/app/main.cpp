@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"rotorftc: fault-tolerant flight control of multirotors (INDI + robust MRAC)"};

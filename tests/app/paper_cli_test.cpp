@@ -7,7 +7,7 @@
 
 #include "../report/report_test_util.hpp"
 #include "cli_helpers.hpp"
-#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/text/text_file.hpp"
 
 namespace rotorftc::testing {
 namespace {

@@ -8,7 +8,7 @@
 #include "cli_helpers.hpp"
 #include "rotorftc/campaign/campaign.hpp"
 #include "rotorftc/campaign/campaign_dir.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "test_campaigns.hpp"
 
 namespace rotorftc::testing {

@@ -2,18 +2,19 @@
 #include <gtest/gtest.h>
 
 #include "cli_helpers.hpp"
+#include "rotorftc/text/csv.hpp"
 #include "rotorftc/campaign/runs_table.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 
 namespace rotorftc::testing {
 namespace {
 
 TEST(RunsTable, CsvFieldsWithCommasAndQuotesRoundTrip) {
   const std::vector<std::string> fields = {"1", "[0, 0, -2]", "say \"hi\"", "", "plain"};
-  std::string line = campaign::join_csv(fields);
+  std::string line = io::join_csv(fields);
   ASSERT_EQ(line.back(), '\n');
   line.pop_back();
-  EXPECT_EQ(campaign::split_csv(line), fields);
+  EXPECT_EQ(io::split_csv(line), fields);
 }
 
 TEST(RunsTable, HeaderHasTheVariedKeysBetweenSeedAndTheMetrics) {
@@ -32,7 +33,7 @@ TEST(RunsTable, ErrorRowsHaveEveryColumn) {
   r.values = {"0.5", "true"};
   std::string row = campaign::error_row(r, 2, "boom, \"bad\"\nsecond line");
   row.pop_back();
-  const auto f = campaign::split_csv(row);
+  const auto f = io::split_csv(row);
   const auto h = campaign::runs_header({"a", "b"});
   ASSERT_EQ(f.size(), h.size());
   EXPECT_EQ(f[static_cast<std::size_t>(std::find(h.begin(), h.end(), "status") - h.begin())], "error");

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/schema_yaml.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 #include "rotorftc/scenario/keys.hpp"

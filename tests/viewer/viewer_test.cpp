@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../app/cli_helpers.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/viewer/viewer.hpp"
 
 namespace fs = std::filesystem;

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/yaml_util.hpp"
 
 namespace rotorftc::campaign {

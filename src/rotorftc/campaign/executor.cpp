@@ -1,3 +1,4 @@
+#include "rotorftc/text/csv.hpp"
 #include "rotorftc/campaign/executor.hpp"
 
 #include <fcntl.h>
@@ -16,7 +17,7 @@
 #include "rotorftc/campaign/progress.hpp"
 #include "rotorftc/campaign/runs_table.hpp"
 #include "rotorftc/campaign/summary.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/scenario/run_dir.hpp"
 
@@ -134,7 +135,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
     const fs::path tmp = runs_csv.string() + ".tmp";
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      out << join_csv(header);
+      out << io::join_csv(header);
       std::size_t dropped = 0;
       scan_runs_file(runs_csv, header, runs, &done, &dropped, nullptr,
                      [&](std::int64_t index, const std::string& line) {
@@ -148,7 +149,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
     fs::rename(tmp, runs_csv);
   } else {
     io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
-    io::write_text_file_atomic(runs_csv.string(), join_csv(header));
+    io::write_text_file_atomic(runs_csv.string(), io::join_csv(header));
   }
   if (resuming) io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
 

@@ -1,3 +1,4 @@
+#include "rotorftc/text/csv.hpp"
 #include "rotorftc/campaign/merge.hpp"
 
 #include <filesystem>
@@ -6,9 +7,9 @@
 #include "rotorftc/campaign/campaign_dir.hpp"
 #include "rotorftc/campaign/runs_table.hpp"
 #include "rotorftc/campaign/summary.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
-#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/text/text_file.hpp"
 
 namespace rotorftc::campaign {
 namespace {
@@ -67,7 +68,7 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
   r.runs = runs;
   {
     std::ofstream o(out / kRunsFile, std::ios::binary | std::ios::trunc);
-    o << join_csv(header);
+    o << io::join_csv(header);
     for (const auto& in : inputs) {
       std::size_t dropped = 0;
       r.merged += scan_runs_file(fs::path(in) / kRunsFile, header, runs, &done, &dropped, nullptr,

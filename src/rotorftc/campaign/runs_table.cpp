@@ -1,13 +1,16 @@
 #include "rotorftc/campaign/runs_table.hpp"
 
+#include "rotorftc/text/csv.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include "rotorftc/campaign/sampler.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 
 namespace rotorftc::campaign {
+
 namespace {
 
 // Columns before the varied keys, and the derived columns right after them.
@@ -85,7 +88,7 @@ std::string format_row(const RunSpec& r, const scenario::Scenario& s, const scen
   f.push_back(opt(m.recovery_time_s, fault));
   f.push_back(std::to_string(m.control_steps));
   f.push_back(one_line(m.status_reason));
-  return join_csv(f);
+  return io::join_csv(f);
 }
 
 std::string error_row(const RunSpec& r, std::size_t n_varied, const std::string& message) {
@@ -96,61 +99,14 @@ std::string error_row(const RunSpec& r, std::size_t n_varied, const std::string&
   f.push_back("error");
   f.resize(f.size() + metric_columns().size() - 2);
   f.push_back(one_line(message));
-  return join_csv(f);
-}
-
-std::vector<std::string> split_csv(std::string_view line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch == '"') {
-        if (i + 1 < line.size() && line[i + 1] == '"') {
-          cur += '"';
-          ++i;
-        } else {
-          quoted = false;
-        }
-      } else {
-        cur += ch;
-      }
-    } else if (ch == '"') {
-      quoted = true;
-    } else if (ch == ',') {
-      out.push_back(std::move(cur));
-      cur.clear();
-    } else if (ch != '\r') {
-      cur += ch;
-    }
-  }
-  out.push_back(std::move(cur));
-  return out;
-}
-
-std::string join_csv(const std::vector<std::string>& fields) {
-  std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (i) line += ',';
-    const std::string& v = fields[i];
-    if (v.find_first_of(",\"") != std::string::npos) {
-      line += '"';
-      for (const char ch : v) line += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-      line += '"';
-    } else {
-      line += v;
-    }
-  }
-  line += '\n';
-  return line;
+  return io::join_csv(f);
 }
 
 std::vector<std::string> read_header(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   if (!in || !std::getline(in, line) || in.eof()) return {};
-  return split_csv(line);
+  return io::split_csv(line);
 }
 
 std::int64_t row_index(std::string_view line) {
@@ -165,7 +121,7 @@ std::int64_t row_index(std::string_view line) {
 }
 
 std::string row_field(std::string_view line, std::size_t field) {
-  const auto f = split_csv(line);
+  const auto f = io::split_csv(line);
   return field < f.size() ? f[field] : std::string();
 }
 
@@ -180,7 +136,7 @@ std::int64_t scan_runs_file(const std::filesystem::path& path, const std::vector
     if (!line.empty()) ++*dropped;
     return 0;  // empty, or the header itself cut short
   }
-  if (split_csv(line) != expected_header)
+  if (io::split_csv(line) != expected_header)
     throw io::InputError(io::located(path.string(), 1,
                                      "the header differs from this campaign's runs.csv columns (another campaign?)"));
   std::int64_t kept = 0;
@@ -191,7 +147,7 @@ std::int64_t scan_runs_file(const std::filesystem::path& path, const std::vector
       break;
     }
     const std::int64_t index = row_index(line);
-    if (index < 0 || index >= runs || split_csv(line).size() != fields) {
+    if (index < 0 || index >= runs || io::split_csv(line).size() != fields) {
       ++*dropped;
       continue;
     }

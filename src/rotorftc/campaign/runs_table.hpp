@@ -27,11 +27,6 @@ std::string format_row(const RunSpec& r, const scenario::Scenario& s, const scen
 /// A row for a run that threw before or while flying (status "error").
 std::string error_row(const RunSpec& r, std::size_t n_varied, const std::string& message);
 
-/// Splits one CSV line (no trailing newline) into fields, RFC 4180 quotes removed.
-std::vector<std::string> split_csv(std::string_view line);
-/// Joins fields into a line (quoting where needed), with a trailing newline.
-std::string join_csv(const std::vector<std::string>& fields);
-
 /// Reads the header line of a runs.csv (empty when the file is missing or empty).
 std::vector<std::string> read_header(const std::filesystem::path& path);
 

@@ -1,3 +1,4 @@
+#include "rotorftc/text/csv.hpp"
 #include "rotorftc/campaign/summary.hpp"
 
 #include <algorithm>
@@ -13,9 +14,9 @@
 #include "rotorftc/campaign/runs_table.hpp"
 #include "rotorftc/campaign/sampler.hpp"
 #include "rotorftc/campaign/xy_plot.hpp"
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
-#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/text/text_file.hpp"
 
 namespace rotorftc::campaign {
 namespace {
@@ -125,7 +126,7 @@ void for_each_row(const fs::path& file, const Columns& cols, std::size_t n_field
   std::getline(in, line);
   while (std::getline(in, line)) {
     if (in.eof() && line.empty()) break;
-    Row r{split_csv(line), cols};
+    Row r{io::split_csv(line), cols};
     if (r.f.size() != n_fields) continue;
     fn(r);
   }

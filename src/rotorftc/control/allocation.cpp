@@ -126,7 +126,9 @@ RotorVector Allocator::allocate(double thrust_N, const Vec3& moment_Nm, double y
   clamped = clamped || ((wc - w2).cwiseAbs() - 1e-9 * hi_).maxCoeff() > 0.0;
   status_.rotor_cmd_rpm = wc.cwiseSqrt();
   status_.rotor_saturated = clamped;
-  status_.wrench_allocated = B_eff_ * wc;  // Eq. 7
+  Wrench U_alloc = Wrench::Zero();  // Eq. 7, column by column (fixed-size products)
+  for (int i = 0; i < n_; ++i) U_alloc.noalias() += B_eff_.col(i) * wc[i];
+  status_.wrench_allocated = U_alloc;
   return status_.rotor_cmd_rpm;
 }
 

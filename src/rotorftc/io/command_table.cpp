@@ -3,8 +3,8 @@
 #include <array>
 #include <sstream>
 
-#include "rotorftc/io/error.hpp"
-#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/text/error.hpp"
+#include "rotorftc/text/text_file.hpp"
 
 namespace rotorftc::io {
 

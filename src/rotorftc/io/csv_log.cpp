@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/math/rotation.hpp"
 
 namespace rotorftc::io {

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 
 namespace rotorftc::io {
 

@@ -13,8 +13,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "rotorftc/io/error.hpp"
-#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/text/error.hpp"
+#include "rotorftc/text/text_file.hpp"
 #include "rotorftc/io/yaml_util.hpp"
 #include "rotorftc/param/schema.hpp"
 

@@ -3,7 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/yaml_util.hpp"
 
 namespace rotorftc::io {

@@ -22,10 +22,15 @@ class Airframe {
   const EffectivenessMatrix& B() const { return B_; }
   /// U = B diag(e) Omega^2: wrench of rotors at `speed_rpm` with effectiveness `e`.
   Wrench wrench(const RotorVector& speed_rpm, const RotorVector& effectiveness) const {
-    return B_ * speed_rpm.cwiseProduct(speed_rpm).cwiseProduct(effectiveness);
+    Wrench U = Wrench::Zero();  // column by column: a fixed-size product per rotor
+    for (int i = 0; i < n_; ++i)
+      U.noalias() += B_.col(i) * (speed_rpm[i] * speed_rpm[i] * effectiveness[i]);
+    return U;
   }
   Wrench wrench(const RotorVector& speed_rpm) const {
-    return B_ * speed_rpm.cwiseProduct(speed_rpm);
+    Wrench U = Wrench::Zero();
+    for (int i = 0; i < n_; ++i) U.noalias() += B_.col(i) * (speed_rpm[i] * speed_rpm[i]);
+    return U;
   }
   /// Saturates rotor commands to each rotor's [min, max] (rpm).
   RotorVector saturate(const RotorVector& cmd_rpm) const {

@@ -1,5 +1,7 @@
 #include "rotorftc/report/log_table.hpp"
 
+#include "rotorftc/text/text_file.hpp"
+
 #include <charconv>
 #include <fstream>
 #include <stdexcept>
@@ -8,31 +10,7 @@
 namespace rotorftc::report {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-std::vector<std::string_view> split_commas(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  for (;;) {
-    const auto comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
-
-bool parse_number(std::string_view s, double* out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
-  return ec == std::errc() && end == s.data() + s.size();
-}
+using io::trim;
 
 [[noreturn]] void fail(const std::filesystem::path& file, std::size_t line, const std::string& what) {
   throw std::runtime_error(file.string() + " line " + std::to_string(line) + ": " + what);
@@ -55,7 +33,8 @@ LogTable LogTable::read_csv(const std::filesystem::path& file) {
     ++line_no;
     const std::string_view text = trim(line);
     if (text.empty()) continue;
-    const auto fields = split_commas(text);
+    std::vector<std::string_view> fields = io::split(text, ',');
+    for (auto& f : fields) f = trim(f);
     if (!have_header) {
       for (const auto field : fields) {
         std::string_view name = field;
@@ -79,7 +58,7 @@ LogTable LogTable::read_csv(const std::filesystem::path& file) {
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       double value = 0.0;
-      if (!parse_number(fields[c], &value)) {
+      if (!io::parse_double(fields[c], &value)) {
         fail(file, line_no,
              "column " + std::to_string(c + 1) + " (" + table.names_[c] + "): expected a number, got '" +
                  std::string(fields[c]) + "'");

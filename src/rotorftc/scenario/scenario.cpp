@@ -5,8 +5,8 @@
 #include <functional>
 #include <set>
 
-#include "rotorftc/io/error.hpp"
-#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/text/error.hpp"
+#include "rotorftc/text/text_file.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 #include "rotorftc/io/yaml_util.hpp"
 #include "rotorftc/scenario/controllers.hpp"

@@ -17,6 +17,9 @@ std::string_view trim(std::string_view s);
 /// Split on a delimiter (no quoting: rotorftc's CSV files hold numbers and names only).
 std::vector<std::string_view> split(std::string_view s, char delim);
 
+/// Parse a whole field (blanks trimmed, a leading '+' allowed) as a double; "inf" and "nan" are
+/// accepted, trailing junk is not.
+bool parse_double(std::string_view s, double* out);
 /// Parse a whole field as a finite double ("nan", "inf" and trailing junk are rejected).
 bool parse_finite_double(std::string_view s, double* out);
 

@@ -1,4 +1,4 @@
-#include "rotorftc/io/text_file.hpp"
+#include "rotorftc/text/text_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -6,7 +6,7 @@
 #include <system_error>
 #include <filesystem>
 
-#include "rotorftc/io/error.hpp"
+#include "rotorftc/text/error.hpp"
 
 namespace rotorftc::io {
 
@@ -64,13 +64,20 @@ std::vector<std::string_view> split(std::string_view s, char delim) {
   }
 }
 
-bool parse_finite_double(std::string_view s, double* out) {
+bool parse_double(std::string_view s, double* out) {
   s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) return false;
+  if (ec != std::errc() || ptr != s.data() + s.size()) return false;
+  *out = v;
+  return true;
+}
+
+bool parse_finite_double(std::string_view s, double* out) {
+  double v = 0.0;
+  if (!parse_double(s, &v) || !std::isfinite(v)) return false;
   *out = v;
   return true;
 }
