@@ -45,7 +45,9 @@ model::FaultEvent parse_fault(const std::string& spec, int n_rotors) {
   double rotor = 0, loss = 0, t = 0;
   if (!io::parse_finite_double(spec.substr(0, colon), &rotor) || rotor != std::floor(rotor))
     return bad("rotor is not an integer");
-  if (rotor < 1 || rotor > n_rotors) return bad("no rotor " + spec.substr(0, colon) + " on this vehicle");
+  if (rotor < 1 || rotor > n_rotors)
+    return bad("rotor = " + spec.substr(0, colon) + ": expected a rotor number from 1 to " +
+               std::to_string(n_rotors) + " (the vehicle's rotors)");
   if (!io::parse_finite_double(spec.substr(colon + 1, at - colon - 1), &loss))
     return bad("loss is not a number");
   if (!io::parse_finite_double(spec.substr(at + 1), &t)) return bad("time is not a number");

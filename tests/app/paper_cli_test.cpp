@@ -64,7 +64,7 @@ TEST(RunCli, BadScenarioNamesFileLineAndKey) {
   const CliResult r = run_cli("run " + d / "bad.yaml" + " --out " + d / "out");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("bad.yaml:3"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("faults[].rotor = '7'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("faults.0.rotor = 7"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d.path() / "out"));
 }
 

@@ -1,6 +1,8 @@
 // The replay command end to end: outputs, reproducibility, and every kind of bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include "cli_helpers.hpp"
@@ -83,8 +85,17 @@ TEST(ReplayCli, FaultFlagReducesThrustOfThatRotor) {
   std::string f;
   std::vector<double> v;
   while (std::getline(ls, f, ',')) v.push_back(std::stod(f));
-  EXPECT_DOUBLE_EQ(v[25], 0.5);  // fault1 is the 26th column
-  EXPECT_GT(v[7], 0.0);          // rotor 1 (right arm) weakened: the vehicle rolls right, phi > 0
+  const std::string header = log.substr(0, log.find('\n'));
+  auto column = [&](const std::string& name) {
+    std::istringstream hs(header);
+    std::string h;
+    for (std::size_t i = 0; std::getline(hs, h, ','); ++i)
+      if (h == name) return i;
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  EXPECT_DOUBLE_EQ(v[column("fault1")], 0.5);
+  EXPECT_GT(v[column("phi_rad")], 0.0);  // rotor 1 (right arm) weakened: rolls right, phi > 0
 }
 
 TEST(ReplayCli, RejectsBadCommandFiles) {
@@ -119,20 +130,27 @@ TEST(ReplayCli, RejectsBadVehicleFilesNamingKeyAndLine) {
   write_file(d / "cmd.csv", hover_commands());
   const std::string good = read_file(vehicle_path());
   const std::string args = d / "cmd.csv --out " + d / "out --vehicle ";
+  // 1-based line of the first occurrence of `text` in the vehicle file.
+  auto line_of = [&](const std::string& text) {
+    const std::string head = good.substr(0, good.find(text));
+    return std::to_string(1 + std::count(head.begin(), head.end(), '\n'));
+  };
   write_file(d / "unknown.yaml", good + "colour: red\n");
   expect_error(args + d / "unknown.yaml", {"unknown.yaml:", "unknown key 'colour'", "mass_kg"});
   std::string typo = good;
   typo.replace(typo.find("mass_kg:"), 8, "mas_kg:");
   write_file(d / "typo.yaml", typo);
-  expect_error(args + d / "typo.yaml", {"typo.yaml:5", "unknown key 'mas_kg'"});
+  expect_error(args + d / "typo.yaml", {"typo.yaml:" + line_of("mass_kg:"), "unknown key 'mas_kg'",
+                                        "did you mean 'mass_kg'"});
   std::string neg = good;
   neg.replace(neg.find("value: 1.6"), 10, "value: -1.6");
   write_file(d / "neg.yaml", neg);
-  expect_error(args + d / "neg.yaml", {"neg.yaml:6", "mass_kg = -1.6", "expected"});
+  expect_error(args + d / "neg.yaml", {"neg.yaml:" + line_of("value: 1.6"), "mass_kg = '-1.6'",
+                                       "expected a number in (0, 10000) kg"});
   std::string unit = good;
   unit.replace(unit.find("unit: kg\n"), 9, "unit: g\n");
   write_file(d / "unit.yaml", unit);
-  expect_error(args + d / "unit.yaml", {"unit.yaml:7", "mass_kg.unit = 'g'", "'kg'"});
+  expect_error(args + d / "unit.yaml", {"unit.yaml:" + line_of("unit: kg\n"), "mass_kg.unit = 'g'", "'kg'"});
   write_file(d / "bad.yaml", "mass_kg: [1, 2\n");
   expect_error(args + d / "bad.yaml", {"bad.yaml", "YAML syntax error"});
   expect_error(args + d / "none.yaml", {"none.yaml", "no such file"});

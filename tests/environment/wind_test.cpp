@@ -634,7 +634,7 @@ TEST(WindParams, DefaultsAreValid) {
 TEST(WindParams, ValidateNamesTheOffendingField) {
   WindParams wp;
   wp.dryden.w20_mps = -1;
-  expect_rejected(wp, "dryden.w20_mps = -1: expected a finite value in [0, 100]");
+  expect_rejected(wp, "dryden.w20_mps = -1: expected a number in [0, 100] m/s");
   wp = WindParams();
   wp.dryden.w20_mps = 101;
   expect_rejected(wp, "dryden.w20_mps = 101: expected");
@@ -649,16 +649,16 @@ TEST(WindParams, ValidateNamesTheOffendingField) {
   expect_rejected(wp, "dryden.min_airspeed_mps = 0: expected");
   wp = WindParams();
   wp.dryden.sample_rate_hz = 2e6;
-  expect_rejected(wp, "dryden.sample_rate_hz = 2e+06: expected");
+  expect_rejected(wp, "dryden.sample_rate_hz = 2000000: expected");
   wp = WindParams();
   wp.dryden.ground_altitude_m = std::nan("");
-  expect_rejected(wp, "dryden.ground_altitude_m = nan: expected a finite value");
+  expect_rejected(wp, "dryden.ground_altitude_m = nan: expected a number in [-10000, 100000] m");
   wp = WindParams();
   wp.mean_W_mps = Vec3(0.0, std::nan(""), 0.0);
-  expect_rejected(wp, "mean_W_mps[1] (east) = nan: expected a finite value");
+  expect_rejected(wp, "mean_mps[1] = nan: expected a list of 3 numbers [a, b, c], each in [-100, 100] m/s");
   wp = WindParams();
   wp.mean_W_mps = Vec3(80.0, 80.0, 0.0);
-  expect_rejected(wp, "|mean_W_mps| = ");
+  expect_rejected(wp, "mean_mps = ");
 }
 
 TEST(WindParams, ConstructorRejectsInvalidParams) {

@@ -181,7 +181,7 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
   const std::string dist = n.begin()->first.as<std::string>();
   const YAML::Node arg = n.begin()->second;
   const bool numeric = spec.kind == param::Kind::kNumber;
-  const bool integral = numeric || spec.kind == param::Kind::kInteger;
+  const bool integral = numeric || spec.kind == param::Kind::kInteger || spec.kind == param::Kind::kIndex;
   if (dist == "uniform" || dist == "integer") {
     k.dist = dist == "uniform" ? Distribution::kUniform : Distribution::kInteger;
     if (k.dist == Distribution::kUniform && !numeric)

@@ -78,8 +78,12 @@ model::VehicleParams parse_vehicle(const YAML::Node& root, const std::string& fi
   if (root["arm_length_m"] && !root["rotors"]) reject_old_form(root, file);
   model::VehicleParams p;
   OriginMap origins;
+  std::string keys;
+  for (const auto& f : table().fields)
+    if (!f.in_list()) keys += (keys.empty() ? "" : ", ") + f.path;
+  for (const auto& l : table().lists) keys += ", " + l.path;
   SchemaApplier<model::VehicleParams> apply(table(), p, file, &origins,
-                                            "see docs/file-formats.md for the vehicle keys");
+                                            "expected one of: " + keys + " (docs/file-formats.md)");
   for (const auto& kv : root) {
     const Origin at{file, line_of(kv.first)};
     const std::string key = key_text(kv.first, at);
