@@ -31,9 +31,12 @@ void physics_step(benchmark::State& st, const std::string& vehicle) {
   environment::WindModel wind(p.s.wind, 1);
   model::StateVector x = model::pack(p.state);
   const double dt = p.s.dt_s;
+  // As the engine steps between control steps: the command and the effectiveness are held,
+  // the wind moves (sim::Simulation::run).
+  model::MultirotorPlant::StepInput in = p.plant.prepare(p.input);
   for (auto _ : st) {
-    p.input.wind_W_mps = wind.step(dt, x.segment<3>(0), x.segment<3>(3));
-    x = sim::integrate(p.plant, sim::Integrator::kRk4, x, p.plant.prepare(p.input), dt);
+    in.wind_W_mps = wind.step(dt, x.segment<3>(0), x.segment<3>(3));
+    x = sim::integrate(p.plant, sim::Integrator::kRk4, x, in, dt);
     benchmark::DoNotOptimize(x);
   }
 }

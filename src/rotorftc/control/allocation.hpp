@@ -15,6 +15,8 @@
 // In every mode roll/pitch that do not fit at any thrust are scaled down and yaw dropped. This is
 // PX4's sequential desaturation (pseudo-inverse, then thrust and yaw as the desaturation
 // directions), written for per-rotor speed limits; docs/controller.md has the derivation.
+#include <array>
+
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/param/schema.hpp"
 
@@ -69,15 +71,22 @@ class Allocator {
   const EffectivenessMatrix& B_effective() const { return B_eff_; }
 
  private:
+  using Row = std::array<double, kMaxRotors>;
   /// [max_i (lo_i - m_i) / t_i, min_i (hi_i - m_i) / t_i]: the thrusts at which m fits.
-  void thrust_interval(const RotorVector& m, double* c_lo, double* c_hi) const;
+  template <int N>
+  void thrust_interval(const Row& m, double* c_lo, double* c_hi) const;
+  /// allocate() for N rotors known at compile time (loops unrolled; 0: n_ at run time).
+  template <int N>
+  const RotorVector& allocate_n(double thrust_N, const Vec3& moment_Nm, double yaw_error_rad);
 
   AllocationParams params_;
   model::Airframe airframe_;
   int n_;
   EffectivenessMatrix B_eff_;
   Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::ColMajor, kMaxRotors, 4> P_;
-  RotorVector lo_, hi_;  // Omega^2 bounds (rpm^2) per rotor
+  Row lo_{}, hi_{};      // Omega^2 bounds (rpm^2) per rotor
+  Row t_{}, inv_t_{};    // thrust direction P e_T and its inverse (0 where t_i <= 0)
+  Row pr_{}, pp_{}, py_{};  // P's roll, pitch and yaw columns
   double inv_yaw_budget_ = 1.0;
   AllocationStatus status_;
 };

@@ -22,12 +22,20 @@ class Airframe {
   const EffectivenessMatrix& B() const { return B_; }
   /// U = B diag(e) Omega^2: wrench of rotors at `speed_rpm` with effectiveness `e`.
   Wrench wrench(const RotorVector& speed_rpm, const RotorVector& effectiveness) const {
+    if (n_ == 4) {  // the quadrotor with fixed-size (SIMD) products; same numbers as the loop
+      const Eigen::Vector4d w = speed_rpm.head<4>();
+      return B_.leftCols<4>() * w.cwiseProduct(w).cwiseProduct(effectiveness.head<4>());
+    }
     Wrench U = Wrench::Zero();  // column by column: a fixed-size product per rotor
     for (int i = 0; i < n_; ++i)
       U.noalias() += B_.col(i) * (speed_rpm[i] * speed_rpm[i] * effectiveness[i]);
     return U;
   }
   Wrench wrench(const RotorVector& speed_rpm) const {
+    if (n_ == 4) {
+      const Eigen::Vector4d w = speed_rpm.head<4>();
+      return B_.leftCols<4>() * w.cwiseProduct(w);
+    }
     Wrench U = Wrench::Zero();
     for (int i = 0; i < n_; ++i) U.noalias() += B_.col(i) * (speed_rpm[i] * speed_rpm[i]);
     return U;

@@ -55,6 +55,22 @@ RotorVector FaultSchedule::effectiveness(double t_s) const {
   return e;
 }
 
+bool FaultSchedule::update_effectiveness(double t_s, RotorVector* e) const {
+  if (e->size() != n_rotors_) {
+    *e = effectiveness(t_s);
+    return true;
+  }
+  double next[kMaxRotors];
+  for (int i = 0; i < n_rotors_; ++i) next[i] = 1.0;
+  for (int i = 0; i < n_; ++i) next[events_[i].rotor] *= 1.0 - events_[i].loss_at(t_s);
+  bool changed = false;
+  for (int i = 0; i < n_rotors_; ++i) {
+    changed = changed || next[i] != (*e)[i];
+    (*e)[i] = next[i];
+  }
+  return changed;
+}
+
 double FaultSchedule::first_onset_s() const {
   double t = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n_; ++i) t = std::min(t, events_[i].t_start_s);

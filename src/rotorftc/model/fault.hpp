@@ -73,6 +73,9 @@ class FaultSchedule {
 
   /// Per-rotor effectiveness 1 - f_i at time t (Eq. 12 generalised), n_rotors entries.
   RotorVector effectiveness(double t_s) const;
+  /// Writes the effectiveness at time t into *e (sized n_rotors; no copy, no allocation) and
+  /// says whether it changed.
+  bool update_effectiveness(double t_s, RotorVector* e) const;
   /// Per-rotor loss f_i at time t.
   RotorVector loss(double t_s) const { return RotorVector::Ones(n_rotors_) - effectiveness(t_s); }
   int n_rotors() const { return n_rotors_; }

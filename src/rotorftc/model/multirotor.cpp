@@ -51,13 +51,23 @@ MultirotorPlant::StepInput MultirotorPlant::prepare(const PlantInput& in) const 
 }
 
 StateVector MultirotorPlant::derivative(const StateVector& x, const StepInput& in) const {
+  switch (n_rotors()) {  // the rotor block at its real size for the common counts
+    case 4: return derivative_n<4>(x, in);
+    case 6: return derivative_n<6>(x, in);
+    default: return derivative_n<kMaxRotors>(x, in);  // padded: rotors past n stay at 0
+  }
+}
+
+template <int N>
+StateVector MultirotorPlant::derivative_n(const StateVector& x, const StepInput& in) const {
   const VehicleParams& P = params_;
   const Quat q(x[kQuaternion], x[kQuaternion + 1], x[kQuaternion + 2], x[kQuaternion + 3]);
   const Vec3 v = x.segment<3>(kVelocity);
   const Vec3 w = x.segment<3>(kRate);
-  const RotorBlock rotor = x.segment<kMaxRotors>(kRotor);
+  using Block = Eigen::Matrix<double, N, 1>;
+  const Block rotor = x.segment<N>(kRotor);
 
-  const Wrench U = in.B_eff * rotor.cwiseProduct(rotor);  // Eq. 7 with Eq. 11, any layout
+  const Wrench U = in.B_eff.leftCols<N>() * rotor.cwiseProduct(rotor);  // Eq. 7 with Eq. 11
   const Mat3 R_WB = q.toRotationMatrix();                  // unit-norm q assumed
 
   StateVector dx;
@@ -79,15 +89,17 @@ StateVector MultirotorPlant::derivative(const StateVector& x, const StepInput& i
   dx[kQuaternion + 3] = 0.5 * (qw * r + qx * qr - qy * p);
 
   // Eq. 5: first-order rotor lag towards the command (rotors past n stay at 0).
-  const RotorBlock rotor_dot = omega0_.cwiseProduct(in.target_rpm - rotor);
-  dx.segment<kMaxRotors>(kRotor) = rotor_dot;
+  const Block rotor_dot = omega0_.head<N>().cwiseProduct(in.target_rpm.head<N>() - rotor);
+  dx.segment<N>(kRotor) = rotor_dot;
+  if constexpr (N < kMaxRotors) dx.segment<kMaxRotors - N>(kRotor + N).setZero();
 
   // Eq. 2 (corrected): Euler's equations, p|p| drag, rotor gyroscopics J_T Omega_r with
   // Omega_r = (2 pi / 60) sum s_i Omega_i, and the optional spin-up reaction s_i J_T dOmega_i/dt.
   const Vec3& I = P.inertia_kgm2;
-  const double h_r = spin_gyro_.dot(rotor);  // J_T Omega_r (N m s)
+  const double h_r = spin_gyro_.head<N>().dot(rotor);  // J_T Omega_r (N m s)
   const Vec3 drag_M = -P.drag_rotational_Nms2.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
-  const double reaction = spin_reaction_.dot(rotor_dot);
+  const double reaction =
+      params_.rotor_reaction_torque ? spin_reaction_.head<N>().dot(rotor_dot) : 0.0;
   dx[kRate] = ((I[1] - I[2]) * qr * r + U[1] + drag_M[0] + qr * h_r) * inv_inertia_[0];
   dx[kRate + 1] = ((I[2] - I[0]) * p * r + U[2] + drag_M[1] - p * h_r) * inv_inertia_[1];
   dx[kRate + 2] = ((I[0] - I[1]) * p * qr + U[3] + drag_M[2] + reaction) * inv_inertia_[2];

@@ -73,6 +73,9 @@ class MultirotorPlant {
   int n_rotors() const { return airframe_.n_rotors(); }
 
  private:
+  template <int N>
+  StateVector derivative_n(const StateVector& x, const StepInput& in) const;
+
   VehicleParams params_;
   Airframe airframe_;
   Vec3 inv_inertia_;

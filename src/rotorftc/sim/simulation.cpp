@@ -100,7 +100,7 @@ RunResult Simulation::run(const model::PlantState& initial, CommandSource& sourc
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
     const bool control_step = (k % decim) == 0;
-    input.effectiveness = faults_.effectiveness(t);
+    const bool effectiveness_changed = faults_.update_effectiveness(t, &input.effectiveness);
     input.wind_W_mps =
         wind_ != nullptr ? wind_->step(dt, state.p_W_m, state.v_W_mps) : Vec3::Zero();
     if (control_step) {
@@ -113,7 +113,13 @@ RunResult Simulation::run(const model::PlantState& initial, CommandSource& sourc
     }
     if (observer != nullptr) observer->on_step(StepContext{k, t, state, input, imu, control_step});
 
-    step_input = plant_.prepare(input);
+    // The derivative's form of the input changes with the command (control steps) and the
+    // fault's effectiveness; in between only the wind moves.
+    if (control_step || k == 0 || effectiveness_changed) {
+      step_input = plant_.prepare(input);
+    } else {
+      step_input.wind_W_mps = input.wind_W_mps;
+    }
     x = integrate(plant_, config_.integrator, x, step_input, dt);
     state = model::unpack(x, n_rotors);
     res.status = check(x, &why);
