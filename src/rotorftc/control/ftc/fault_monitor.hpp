@@ -1,0 +1,91 @@
+#pragma once
+// Fault detection, isolation and effectiveness estimation from a bank of moment residuals.
+//
+// Everything measured goes through the same C(s) (second-order low-pass, Eq. 17): the gyro rates
+// (giving the filtered angular acceleration wdot_f from the filter state), the accelerometer's
+// specific force, each rotor's squared speed w_i = Omega_i^2 (rpm^2) and the modelled non-rotor
+// moment d = Euler terms + rotor gyroscopics - rotational drag. The residual (accelerations)
+//
+//   r_M = wdot_f - I^-1 (d_f + B_M diag(e_hat) w_f)      (rad/s^2)
+//   r_T = -a_z,f - B_T diag(e_hat) w_f / m               (m/s^2, weighted by sqrt(thrust_weight))
+//
+// is zero for a correct model whatever the controller does. A loss on rotor j alone makes it
+// r = h_j (e_j - e_hat_j), h_j = [sqrt(w_T) B_T,j; I^-1 B_M,j] w_f,j: the single-rotor hypothesis
+// j is fitted by least squares, de_j = h_j.r / h_j.h_j, and explains the fraction
+// chi_j = (h_j.r)^2 / (|h_j|^2 |r|^2) of the residual. Detection: the best-explaining rotor has
+// de_j <= -detection_threshold and chi_j >= explained_min and |r| above the floor for
+// `persistence` samples in a row. Estimation afterwards: e_hat_j += (dt/tau) de_j for every
+// isolated rotor while it spins fast enough to be observable.
+#include "rotorftc/control/ftc/airframe.hpp"
+#include "rotorftc/control/second_order_filter.hpp"
+
+namespace rotorftc::control::ftc {
+
+struct FaultMonitorParams {
+  SecondOrderFilterParams filter;         // C(s): 50 rad/s, 0.55 (the INDI filter)
+  double detection_threshold = 0.15;      // apparent loss (of effectiveness) that raises a fault
+  double explained_min = 0.8;             // fraction of |r|^2 the isolated rotor must explain
+  double residual_floor_radps2 = 3.0;     // |r| below this never raises a fault
+  int persistence = 3;                    // consecutive samples with the same rotor
+  double min_speed_fraction = 0.2;        // rotor observable above this fraction of max speed
+  double estimation_time_constant_s = 0.05;
+  double thrust_weight = 0.1;             // weight of the accelerometer residual (vs rad/s^2)
+  double lost_threshold = 0.05;           // e_hat below this: rotor lost
+  int max_faults = 2;                     // rotors that can be isolated (one after the other)
+  void validate(double dt_s) const;
+};
+
+struct FaultMonitorStatus {
+  Vec3 wdot_f_radps2 = Vec3::Zero();
+  Vec3 residual_moment_radps2 = Vec3::Zero();
+  double residual_thrust_mps2 = 0.0;
+  double residual_norm = 0.0;
+  int candidate = -1;           // best-explaining rotor this step (0-based), -1 none
+  double candidate_de = 0.0;    // its fitted effectiveness change
+  double candidate_explained = 0.0;
+  int n_isolated = 0;
+  int isolated[kMaxRotors] = {};
+  int new_fault = -1;           // rotor isolated at this step, -1 none
+  double first_detection_s = -1.0;
+};
+
+class FaultMonitor {
+ public:
+  FaultMonitor(const Airframe& airframe, const FaultMonitorParams& params, double dt_s);
+
+  /// Filters at rest at the given rates and rotor speeds; effectiveness 1; no fault.
+  void reset(const Vec3& gyro_B_radps, const RotorVector& rotor_rpm, double gravity_accel_z);
+
+  /// One step with the gyro, accelerometer and rotor speeds (measured or modelled). Never throws.
+  void update(double t_s, const Vec3& gyro_B_radps, const Vec3& accel_B_mps2,
+              const RotorVector& rotor_rpm);
+
+  const RotorVector& effectiveness() const { return e_hat_; }
+  const FaultMonitorStatus& status() const { return status_; }
+  /// Filtered gyro rates and angular acceleration, filtered squared rotor speeds (rpm^2).
+  const Vec3& rates_f() const { return gyro_.y(); }
+  const Vec3& wdot_f() const { return gyro_.ydot(); }
+  const RotorVector& w2_f() const { return w2_y_; }
+  bool is_isolated(int i) const;
+  const FaultMonitorParams& params() const { return params_; }
+  /// Modelled non-rotor moment (N m): Euler terms, rotor gyroscopics, rotational drag.
+  Vec3 nonrotor_moment(const Vec3& w, const RotorVector& rpm) const;
+
+ private:
+
+  Airframe a_;
+  FaultMonitorParams params_;
+  double dt_s_;
+  SecondOrderFilter gyro_, accel_, dist_;
+  Eigen::Matrix2d ad_;
+  Eigen::Vector2d bd_;
+  RotorVector w2_y_, w2_yd_;   // per-rotor C(s) state on Omega_i^2
+  RotorVector e_hat_;
+  Vec3 inv_I_;
+  double sqrt_wT_;
+  double gain_;
+  int streak_rotor_ = -1, streak_ = 0;
+  FaultMonitorStatus status_;
+};
+
+}  // namespace rotorftc::control::ftc

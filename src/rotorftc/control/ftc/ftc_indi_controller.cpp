@@ -1,0 +1,345 @@
+#include "rotorftc/control/ftc/ftc_indi_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include "rotorftc/control/detail/require.hpp"
+#include "rotorftc/math/rotation.hpp"
+
+namespace rotorftc::control::ftc {
+namespace {
+
+// The position loop needs a VehicleParams: mass, gravity and a thrust bound equal to the
+// airframe's total (4 b Omega_max^2 with b chosen so).
+model::VehicleParams position_vehicle(const Airframe& a) {
+  a.validate();
+  model::VehicleParams v;
+  v.mass_kg = a.mass_kg;
+  v.gravity_mps2 = a.gravity_mps2;
+  const double wmax = a.speed_max_rpm.maxCoeff();
+  double tmax = 0.0;
+  for (int i = 0; i < a.n_rotors; ++i) tmax += a.B(0, i) * a.speed_max_rpm[i] * a.speed_max_rpm[i];
+  v.rotor_speed_max_rpm = wmax;
+  v.thrust_coeff_N_per_rpm2 = tmax / (4.0 * wmax * wmax);
+  v.inertia_kgm2 = a.inertia_kgm2;
+  return v;
+}
+
+}  // namespace
+
+const char* to_string(FtcMode m) {
+  switch (m) {
+    case FtcMode::kNominal: return "nominal";
+    case FtcMode::kFaultHoldYaw: return "fault_hold_yaw";
+    case FtcMode::kReducedAttitude: return "reduced_attitude";
+  }
+  return "unknown";
+}
+
+void FtcIndiParams::validate() const {
+  detail::require(rate_hz >= 50 && rate_hz <= 1e4, "ftc.rate_hz", rate_hz, "a rate in [50, 1e4] Hz");
+  position.validate();
+  detail::require(tilt_gain_1ps > 0 && tilt_gain_1ps < 100, "ftc.tilt_gain_1ps", tilt_gain_1ps,
+                  "a gain in (0, 100)");
+  detail::require(yaw_gain_1ps >= 0 && yaw_gain_1ps < 100, "ftc.yaw_gain_1ps", yaw_gain_1ps,
+                  "a gain in [0, 100)");
+  detail::require(tilt_rate_limit_radps > 0, "ftc.tilt_rate_limit_radps", tilt_rate_limit_radps,
+                  "a positive rate");
+  detail::require(yaw_rate_limit_radps > 0, "ftc.yaw_rate_limit_radps", yaw_rate_limit_radps,
+                  "a positive rate");
+  detail::require_each(rate_gain_1ps, [](double k) { return k > 0 && k < 1e3; },
+                       "ftc.rate_gain_1ps", "gains in (0, 1e3)");
+  fdi.validate(dt_s());
+  allocation.validate();
+  detail::require(reduced_yaw_weight >= 0 && reduced_yaw_weight < 1e3, "ftc.reduced_yaw_weight",
+                  reduced_yaw_weight, "a weight in [0, 1e3)");
+  spin.validate();
+  detail::require(hold_yaw_min_ratio > 0 && hold_yaw_min_ratio < hold_yaw_return_ratio,
+                  "ftc.hold_yaw_min_ratio", hold_yaw_min_ratio,
+                  "a ratio in (0, hold_yaw_return_ratio)");
+  detail::require(thrust_margin >= 0 && thrust_margin < 0.5, "ftc.thrust_margin", thrust_margin,
+                  "a fraction in [0, 0.5)");
+}
+
+FtcIndiController::FtcIndiController(const Airframe& airframe, const FtcIndiParams& params)
+    : a_((airframe.validate(), airframe)),
+      params_((params.validate(), params)),
+      dt_s_(params.dt_s()),
+      position_(params.position, position_vehicle(airframe), params.dt_s()),
+      monitor_(airframe, params.fdi, params.dt_s()),
+      alloc_(airframe, params.allocation),
+      probe_(airframe, params.allocation) {
+  w2max_ = a_.speed_max_rpm.cwiseProduct(a_.speed_max_rpm);
+  actuator_decay_ = std::exp(-a_.motor_bandwidth_radps * dt_s_);
+  ControllerObservation obs;
+  reset(obs);
+}
+
+void FtcIndiController::reset(const ControllerObservation& obs) {
+  const int n = a_.n_rotors;
+  // Hover squares for the healthy airframe when no speeds are given.
+  RotorVector rpm(n);
+  if (obs.has_rotor_speed && obs.rotor_speed_rpm.size() == n) {
+    rpm = obs.rotor_speed_rpm;
+  } else {
+    const double tmax = (a_.B.row(0).transpose().cwiseProduct(w2max_)).sum();
+    const double u = std::clamp(a_.mass_kg * a_.gravity_mps2 / tmax, 0.0, 1.0);
+    rpm = (w2max_ * u).cwiseSqrt();
+  }
+  position_.reset();
+  monitor_.reset(obs.gyro_B_radps, rpm,
+                 obs.accel_B_mps2.allFinite() && obs.accel_B_mps2.norm() > 0 ? obs.accel_B_mps2.z()
+                                                                            : -a_.gravity_mps2);
+  e_used_ = RotorVector::Ones(n);
+  alloc_.set_effectiveness(e_used_);
+  last_cmd_ = rpm;
+  actuator_rpm_ = rpm;
+  e_solved_ = -1.0;
+  status_ = FtcIndiStatus{};
+  status_.equilibrium.rotor_rpm = RotorVector::Zero(n);
+  ev_head_ = ev_count_ = 0;
+  announced_faults_ = 0;
+  refresh_availability();
+}
+
+void FtcIndiController::refresh_availability() {
+  const int n = a_.n_rotors;
+  probe_.set_effectiveness(e_used_);
+  const double tmax = (a_.B.row(0).transpose().cwiseProduct(w2max_)).sum();
+  const RotorVector ones = RotorVector::Ones(n);
+  const Wrench big(2.0 * tmax, 0.0, 0.0, 0.0);
+  status_.thrust_held_N = probe_.allocate(big, Wrench(1.0, 300.0, 300.0, 300.0), ones).wrench[0];
+  status_.thrust_free_N = probe_.allocate(big, Wrench(1.0, 300.0, 300.0, 0.0), ones).wrench[0];
+}
+
+void FtcIndiController::push_event(double t_s, const char* kind, const char* detail) {
+  ControllerEvent& e = events_[static_cast<std::size_t>((ev_head_ + ev_count_) % 16)];
+  e.t_s = t_s;
+  std::snprintf(e.kind, sizeof(e.kind), "%s", kind);
+  std::snprintf(e.detail, sizeof(e.detail), "%s", detail);
+  if (ev_count_ < 16) ++ev_count_;
+  else ev_head_ = (ev_head_ + 1) % 16;  // full: drop the oldest
+}
+
+bool FtcIndiController::pop_event(ControllerEvent* event) {
+  if (ev_count_ == 0 || event == nullptr) return false;
+  *event = events_[static_cast<std::size_t>(ev_head_)];
+  ev_head_ = (ev_head_ + 1) % 16;
+  --ev_count_;
+  return true;
+}
+
+void FtcIndiController::set_mode(double t_s, FtcMode m, const char* reason) {
+  if (m == status_.mode) return;
+  char buf[104];
+  std::snprintf(buf, sizeof(buf), "%s -> %s: %s", to_string(status_.mode), to_string(m), reason);
+  status_.mode = m;
+  push_event(t_s, "mode_switch", buf);
+}
+
+RotorVector FtcIndiController::update(const ControllerObservation& obs) {
+  const int n = a_.n_rotors;
+  const TrajectoryPoint& ref = obs.ref;
+  const bool ok = obs.p_W_m.allFinite() && obs.v_W_mps.allFinite() &&
+                  obs.q_WB.coeffs().allFinite() && obs.gyro_B_radps.allFinite() &&
+                  obs.accel_B_mps2.allFinite() && obs.euler_rad.allFinite() &&
+                  (!obs.has_rotor_speed ||
+                   (obs.rotor_speed_rpm.size() == n && obs.rotor_speed_rpm.allFinite())) &&
+                  ref.p_W_m.allFinite() && ref.v_W_mps.allFinite() && ref.a_W_mps2.allFinite() &&
+                  std::isfinite(ref.yaw_rad) && std::isfinite(ref.yaw_rate_radps);
+  status_.input_valid = ok;
+  if (!ok) return last_cmd_;
+
+  // 1. Rotor speeds (measured, or the first-order actuator model of Eq. 5), then FDI.
+  const RotorVector& rpm = obs.has_rotor_speed ? obs.rotor_speed_rpm : actuator_rpm_;
+  monitor_.update(obs.t_s, obs.gyro_B_radps, obs.accel_B_mps2, rpm);
+  const FaultMonitorStatus& fs = monitor_.status();
+  if (fs.new_fault >= 0) {
+    char buf[104];
+    std::snprintf(buf, sizeof(buf), "rotor %d: apparent loss %.2f, explains %.0f%% of |r| = %.1f",
+                  fs.new_fault + 1, -fs.candidate_de, 100.0 * fs.candidate_explained,
+                  fs.residual_norm);
+    push_event(obs.t_s, "fault_detected", buf);
+  }
+  const RotorVector& e_hat = monitor_.effectiveness();
+  if ((e_hat - e_used_).cwiseAbs().maxCoeff() > 2e-3) {
+    e_used_ = e_hat;
+    alloc_.set_effectiveness(e_used_);
+    refresh_availability();
+  } else if ((e_hat - alloc_.effectiveness()).cwiseAbs().maxCoeff() > 0.0) {
+    alloc_.set_effectiveness(e_hat);
+  }
+
+  // 2. Mode.
+  const double mg = a_.mass_kg * a_.gravity_mps2;
+  if (fs.n_isolated > 0) {
+    if (status_.mode != FtcMode::kReducedAttitude &&
+        status_.thrust_held_N < params_.hold_yaw_min_ratio * mg) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "yaw-balanced thrust %.2f N < %.2f m g", status_.thrust_held_N,
+                    params_.hold_yaw_min_ratio);
+      set_mode(obs.t_s, FtcMode::kReducedAttitude, buf);
+    } else if (status_.mode == FtcMode::kReducedAttitude &&
+               status_.thrust_held_N > params_.hold_yaw_return_ratio * mg) {
+      set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "yaw-balanced thrust recovered");
+    } else if (status_.mode == FtcMode::kNominal) {
+      set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "fault isolated, yaw-balanced thrust suffices");
+    }
+  }
+  const bool reduced = status_.mode == FtcMode::kReducedAttitude;
+
+  // 3. Primary axis n_B (reduced attitude: the spinning equilibrium of the failed rotor).
+  Vec3 n_B = Vec3::UnitZ();
+  double thrust_avail = status_.mode == FtcMode::kNominal ? status_.thrust_held_N
+                                                          : status_.thrust_free_N;
+  const Vec3& w = obs.gyro_B_radps;
+  if (reduced) {
+    int failed = fs.isolated[0];
+    for (int k = 1; k < fs.n_isolated; ++k)
+      if (e_hat[fs.isolated[k]] < e_hat[failed]) failed = fs.isolated[k];
+    if (e_solved_ < 0 || std::abs(e_hat[failed] - e_solved_) > 0.02) {
+      status_.equilibrium = solve_spin_equilibrium(a_, e_hat, failed, params_.spin);
+      e_solved_ = e_hat[failed];
+      thrust_eq_max_N_ = 0.0;
+      if (status_.equilibrium.ok) {
+        double scale = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < n; ++i) {
+          const double r = status_.equilibrium.rotor_rpm[i];
+          if (r > 1.0) scale = std::min(scale, w2max_[i] / (r * r));
+        }
+        thrust_eq_max_N_ = status_.equilibrium.thrust_N * scale;
+      }
+    }
+    const SpinEquilibrium& eq = status_.equilibrium;
+    if (eq.ok) {
+      const double spin_eq = eq.omega_B_radps.dot(eq.n_B);  // signed
+      double lambda = 1.0;
+      if (params_.spin_schedule && std::abs(spin_eq) > 1e-6) {
+        const double x = std::clamp(w.dot(eq.n_B) / spin_eq, 0.0, 1.0);
+        lambda = x * x;
+      }
+      n_B = (Vec3::UnitZ() * (1.0 - lambda) + eq.n_B * lambda).normalized();
+      thrust_avail = (1.0 - lambda) * status_.thrust_free_N + lambda * thrust_eq_max_N_;
+    }
+  }
+  status_.n_B = n_B;
+  status_.spin_radps = w.dot(n_B);
+
+  // 4. Position loop -> specific force f (NED), thrust along n_B.
+  const double nz = std::max(n_B.z(), 0.2);
+  status_.thrust_limit_N = thrust_avail * nz * (1.0 - params_.thrust_margin);
+  position_.update(obs.p_W_m, obs.v_W_mps, ref, status_.thrust_limit_N);
+  const Vec3 a_ach = position_.status().accel_achievable_mps2;
+  const Vec3 f(-a_ach.x(), -a_ach.y(), a_.gravity_mps2 - a_ach.z());
+  const double fn = std::max(f.norm(), 1e-6);
+  const double thrust_cmd = a_.mass_kg * fn / nz;
+  status_.thrust_cmd_N = thrust_cmd;
+  status_.p_ref_W_m = ref.p_W_m;
+
+  // 5. Reduced attitude: h = R^T f/|f| onto n_B; omega_cmd = (omega . n) n + k theta axis.
+  const Mat3 R = obs.q_WB.toRotationMatrix();
+  const Vec3 h = R.transpose() * (f / fn);
+  Vec3 e = n_B.cross(h);
+  const double en = e.norm(), c = n_B.dot(h);
+  const double theta = std::atan2(en, c);
+  Vec3 axis = Vec3::Zero();
+  if (en > 1e-9) axis = e / en;
+  else if (c < 0) axis = (Vec3::UnitX() - n_B * n_B.x()).normalized();  // upside down: any axis
+  Vec3 w_perp = params_.tilt_gain_1ps * theta * axis;
+  const double wp = w_perp.norm();
+  if (wp > params_.tilt_rate_limit_radps) w_perp *= params_.tilt_rate_limit_radps / wp;
+  Vec3 w_cmd = w.dot(n_B) * n_B + w_perp;
+  if (!reduced) {
+    const double yaw_err = math::wrap_pi(ref.yaw_rad - obs.euler_rad.z());
+    w_cmd.z() = std::clamp(params_.yaw_gain_1ps * yaw_err + ref.yaw_rate_radps,
+                           -params_.yaw_rate_limit_radps, params_.yaw_rate_limit_radps);
+  }
+  status_.rate_cmd_radps = w_cmd;
+
+  // 6. Rate loop and INDI with the estimated effectiveness.
+  const Vec3 nu = params_.rate_gain_1ps.cwiseProduct(w_cmd - w);
+  Wrench act = Wrench::Zero();
+  const RotorVector& w2f = monitor_.w2_f();
+  for (int i = 0; i < n; ++i) act += a_.B.col(i) * (e_hat[i] * w2f[i]);
+  const Vec3 M =
+      params_.indi_model_terms
+          ? Vec3(a_.inertia_kgm2.cwiseProduct(nu - fs.residual_moment_radps2) -
+                 monitor_.nonrotor_moment(w, rpm))
+          : Vec3(act.tail<3>() + a_.inertia_kgm2.cwiseProduct(nu - monitor_.wdot_f()));
+  status_.moment_cmd_Nm = M;
+
+  // 7. Allocation: roll/pitch > thrust > yaw; lost rotors preferred off.
+  Wrench weights = params_.allocation.weights;
+  if (reduced) weights[3] = params_.reduced_yaw_weight;
+  double tsum = 0.0;
+  for (int i = 0; i < n; ++i) tsum += e_hat[i] * a_.B(0, i) * w2max_[i];
+  const double u_share = tsum > 0 ? std::clamp(thrust_cmd / tsum, 0.0, 1.0) : 0.0;
+  RotorVector u_pref(n);
+  for (int i = 0; i < n; ++i)
+    u_pref[i] = e_hat[i] < params_.fdi.lost_threshold ? alloc_.u_min()[i] : u_share;
+  const WlsResult& res = alloc_.allocate(Wrench(thrust_cmd, M.x(), M.y(), M.z()), weights, u_pref);
+  RotorVector cmd = res.omega_cmd_rpm;
+  for (int i = 0; i < n; ++i)
+    if (e_hat[i] < params_.fdi.lost_threshold) cmd[i] = a_.speed_min_rpm[i];
+  last_cmd_ = cmd;
+  for (int i = 0; i < n; ++i)  // Eq. 5 exact for the held command
+    actuator_rpm_[i] = cmd[i] + (actuator_rpm_[i] - cmd[i]) * actuator_decay_;
+
+  // 8. Commanded Euler angles for the metrics (NaN yaw once yaw is given up).
+  const double yaw = reduced ? obs.euler_rad.z() : ref.yaw_rad;
+  const ThrustAttitude ta =
+      invert_thrust_attitude(a_ach, std::sin(yaw), std::cos(yaw), a_.mass_kg, a_.gravity_mps2);
+  status_.euler_cmd_rad =
+      Vec3(ta.roll_rad, ta.pitch_rad, reduced ? std::numeric_limits<double>::quiet_NaN() : yaw);
+  return cmd;
+}
+
+std::vector<std::string> FtcIndiController::telemetry_names() const {
+  std::vector<std::string> names = {"ftc_mode"};
+  for (int i = 0; i < a_.n_rotors; ++i) names.push_back("eff_hat" + std::to_string(i + 1));
+  const char* rest[] = {"x_ref_m",        "y_ref_m",          "z_ref_m",
+                        "fdi_candidate",  "fdi_de",           "fdi_explained",
+                        "fdi_residual",   "res_p_radps2",     "res_q_radps2",
+                        "res_r_radps2",   "res_thrust_mps2",  "n_tilt_rad",
+                        "spin_radps",     "thrust_cmd_N",     "thrust_limit_N",
+                        "p_cmd_radps",    "q_cmd_radps",      "r_cmd_radps",
+                        "mx_cmd_Nm",      "my_cmd_Nm",        "mz_cmd_Nm"};
+  for (const char* r : rest) names.emplace_back(r);
+  return names;
+}
+
+void FtcIndiController::write_telemetry(double* o) const {
+  const FaultMonitorStatus& fs = monitor_.status();
+  int k = 0;
+  o[k++] = static_cast<double>(static_cast<int>(status_.mode));
+  for (int i = 0; i < a_.n_rotors; ++i) o[k++] = monitor_.effectiveness()[i];
+  for (int i = 0; i < 3; ++i) o[k++] = status_.p_ref_W_m[i];
+  o[k++] = fs.candidate + 1;
+  o[k++] = fs.candidate_de;
+  o[k++] = fs.candidate_explained;
+  o[k++] = fs.residual_norm;
+  for (int i = 0; i < 3; ++i) o[k++] = fs.residual_moment_radps2[i];
+  o[k++] = fs.residual_thrust_mps2;
+  o[k++] = std::acos(std::clamp(status_.n_B.z(), -1.0, 1.0));
+  o[k++] = status_.spin_radps;
+  o[k++] = status_.thrust_cmd_N;
+  o[k++] = status_.thrust_limit_N;
+  for (int i = 0; i < 3; ++i) o[k++] = status_.rate_cmd_radps[i];
+  for (int i = 0; i < 3; ++i) o[k++] = status_.moment_cmd_Nm[i];
+}
+
+FaultDiagnosis FtcIndiController::diagnosis() const {
+  FaultDiagnosis d;
+  const FaultMonitorStatus& fs = monitor_.status();
+  if (fs.n_isolated > 0) {
+    d.detected_rotor = fs.isolated[0];
+    d.detection_time_s = fs.first_detection_s;
+  }
+  d.effectiveness_estimate = monitor_.effectiveness();
+  return d;
+}
+
+}  // namespace rotorftc::control::ftc

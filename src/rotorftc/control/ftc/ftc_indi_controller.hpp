@@ -1,0 +1,111 @@
+#pragma once
+// ftc_indi: a fault-tolerant INDI controller for multirotors (docs/ftc.md).
+//
+//   trajectory -> PositionPid -> specific force f (NED) -> reduced attitude: primary axis n_B onto
+//   f/|f| -> body-rate command (p, q; r from the heading only in the yaw-holding modes) -> rate P
+//   loop -> INDI with the estimated effectiveness -> WLS allocation (roll/pitch > thrust > yaw)
+//   -> rotor speeds.  A FaultMonitor (bank of single-rotor residuals) detects, isolates and
+//   estimates a rotor's loss; the estimate goes into the allocation, the INDI actuator moment and
+//   the thrust limit of the position loop. When the estimate leaves no thrust for hover with the
+//   yaw moment balanced, the controller gives yaw up: the vehicle spins about n_B, the spinning
+//   equilibrium of the failed rotor (SpinEquilibrium) sets n_B.
+#include <array>
+
+#include "rotorftc/control/controller.hpp"
+#include "rotorftc/control/ftc/airframe.hpp"
+#include "rotorftc/control/ftc/fault_monitor.hpp"
+#include "rotorftc/control/ftc/spin_equilibrium.hpp"
+#include "rotorftc/control/ftc/wls_allocator.hpp"
+#include "rotorftc/control/position_pid.hpp"
+
+namespace rotorftc::control::ftc {
+
+enum class FtcMode : int {
+  kNominal = 0,          // no fault known: full attitude, yaw last in the allocation
+  kFaultHoldYaw = 1,     // a fault isolated, effectiveness estimated, yaw still held (yaw last)
+  kReducedAttitude = 2,  // yaw given up: thrust direction controlled, the vehicle spins
+};
+const char* to_string(FtcMode m);
+
+struct FtcIndiParams {
+  double rate_hz = 500.0;
+  PositionPidParams position;
+  double tilt_gain_1ps = 7.0;           // reduced-attitude P gain (rad/s per rad)
+  double yaw_gain_1ps = 3.0;
+  double tilt_rate_limit_radps = 4.0;   // |omega_cmd| perpendicular to n_B
+  double yaw_rate_limit_radps = 1.5;
+  Vec3 rate_gain_1ps{30.0, 30.0, 8.0};  // nu = K (omega_cmd - omega)
+  // INDI form: true, M = I nu - D(omega, Omega) - I r_M: the modelled Euler and gyroscopic terms
+  // D inverted at the current state, only the filtered residual r_M incremented (no filter delay
+  // on the spin coupling); false, M = M_f + I (nu - wdot_f) (Smeur et al.).
+  bool indi_model_terms = true;
+  FaultMonitorParams fdi;
+  WlsParams allocation;
+  double reduced_yaw_weight = 0.0;      // allocation yaw weight in kReducedAttitude
+  SpinDesign spin;
+  bool spin_schedule = true;            // tilt n_B as the spin builds up (else at once)
+  double hold_yaw_min_ratio = 0.98;     // yaw-balanced thrust / m g below this: reduced attitude
+  double hold_yaw_return_ratio = 1.15;  // ... above this again: back to holding yaw
+  double thrust_margin = 0.05;          // fraction of available thrust kept for attitude
+
+  void validate() const;  // throws std::invalid_argument "ftc.key = value: expected ..."
+  double dt_s() const { return 1.0 / rate_hz; }
+};
+
+struct FtcIndiStatus {
+  FtcMode mode = FtcMode::kNominal;
+  Vec3 n_B = Vec3::UnitZ();             // primary axis in use
+  double spin_radps = 0.0;              // omega . n_B
+  double thrust_cmd_N = 0.0;
+  double thrust_limit_N = 0.0;          // vertical limit given to the position loop
+  double thrust_held_N = 0.0;           // largest thrust with all moments zero (estimate)
+  double thrust_free_N = 0.0;           // largest thrust with roll/pitch zero, yaw free
+  Vec3 rate_cmd_radps = Vec3::Zero();
+  Vec3 moment_cmd_Nm = Vec3::Zero();
+  Vec3 euler_cmd_rad = Vec3::Zero();
+  Vec3 p_ref_W_m = Vec3::Zero();
+  SpinEquilibrium equilibrium;          // of the failed rotor (reduced attitude)
+  bool input_valid = true;
+};
+
+class FtcIndiController final : public Controller {
+ public:
+  FtcIndiController(const Airframe& airframe, const FtcIndiParams& params);
+
+  void reset(const ControllerObservation& obs) override;
+  RotorVector update(const ControllerObservation& obs) override;
+  double dt_s() const override { return dt_s_; }
+  int n_rotors() const override { return a_.n_rotors; }
+  Vec3 attitude_cmd_rad() const override { return status_.euler_cmd_rad; }
+  std::vector<std::string> telemetry_names() const override;
+  void write_telemetry(double* out) const override;
+  FaultDiagnosis diagnosis() const override;
+  bool pop_event(ControllerEvent* event) override;
+
+  const FtcIndiStatus& status() const { return status_; }
+  const FaultMonitor& monitor() const { return monitor_; }
+  const WlsAllocator& allocator() const { return alloc_; }
+  const FtcIndiParams& params() const { return params_; }
+
+ private:
+  void push_event(double t_s, const char* kind, const char* detail);
+  void refresh_availability();
+  void set_mode(double t_s, FtcMode m, const char* reason);
+
+  Airframe a_;
+  FtcIndiParams params_;
+  double dt_s_;
+  PositionPid position_;
+  FaultMonitor monitor_;
+  WlsAllocator alloc_, probe_;
+  RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_;
+  double actuator_decay_;
+  double e_solved_ = -1.0;
+  double thrust_eq_max_N_ = 0.0;
+  FtcIndiStatus status_;
+  std::array<ControllerEvent, 16> events_{};
+  int ev_head_ = 0, ev_count_ = 0;
+  int announced_faults_ = 0;
+};
+
+}  // namespace rotorftc::control::ftc

@@ -1,0 +1,64 @@
+#pragma once
+// Weighted least-squares control allocation with box constraints, solved by an active-set method
+// (Harkegard 2002, the allocation of Smeur et al.'s INDI in Paparazzi; written here from the
+// method, not from that code):
+//
+//   min_u  || W_v (B_n u - nu_n) ||^2 + eps || u - u_pref ||^2,   u_min <= u <= 1
+//
+// u_i = Omega_i^2 / Omega_max,i^2 (normalised squared speed), B_n = diag(1/m, 1/I) B diag(e_hat)
+// diag(Omega_max^2): wrench rows in accelerations (m/s^2, rad/s^2), so the weights compare like
+// with like. Large weight ratios give priorities: roll/pitch > thrust > yaw by default, so yaw is
+// the first thing given up when the wrench does not fit. Fixed-size storage, allocation-free.
+#include "rotorftc/control/ftc/airframe.hpp"
+
+namespace rotorftc::control::ftc {
+
+using RotorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRotors, kMaxRotors>;
+
+struct WlsParams {
+  Wrench weights{10.0, 30.0, 30.0, 0.3};  // W_v for [T/m, p', q', r'] (per m/s^2, per rad/s^2)
+  double regularisation = 1e-4;            // eps on (u - u_pref), normalised units
+  int max_iterations = 40;                 // active-set iterations (each adds or frees a bound)
+  void validate() const;
+};
+
+struct WlsResult {
+  RotorVector u;               // normalised squared speeds
+  RotorVector omega_cmd_rpm;   // sqrt(u) Omega_max
+  Wrench wrench;               // B diag(e_hat) Omega^2 (N, N m): what the estimate says it gives
+  int iterations = 0;
+  bool converged = false;
+};
+
+class WlsAllocator {
+ public:
+  WlsAllocator(const Airframe& airframe, const WlsParams& params);
+
+  /// Effectiveness estimate used in B_n (1 healthy, 0 lost).
+  void set_effectiveness(const RotorVector& e_hat);
+  const RotorVector& effectiveness() const { return e_hat_; }
+
+  /// Solve for the wrench (N, N m) with the given per-row weights (a zero weight drops the row).
+  /// u_pref: preferred normalised squares (regularisation target); warm start from the last
+  /// solution. Never throws.
+  const WlsResult& allocate(const Wrench& wrench, const Wrench& weights, const RotorVector& u_pref);
+
+  /// The wrench the airframe gives at normalised squared speeds u (with e_hat).
+  Wrench wrench_of(const RotorVector& u) const;
+  const WlsResult& result() const { return res_; }
+  const WlsParams& params() const { return params_; }
+  int n() const { return n_; }
+  const RotorVector& u_min() const { return u_min_; }
+
+ private:
+  int n_;
+  WlsParams params_;
+  Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxRotors> Bn_;  // healthy, normalised
+  Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxRotors> Be_;  // with e_hat
+  Wrench row_scale_;            // 1/m, 1/Ixx, 1/Iyy, 1/Izz
+  RotorVector w2max_, u_min_, e_hat_;
+  RotorVector u_;               // warm start
+  WlsResult res_;
+};
+
+}  // namespace rotorftc::control::ftc
