@@ -39,6 +39,10 @@ int main(int argc, char** argv) {
   if (kv.count("alt")) { c.hover_point_W_m.z() = -num("alt", 10); }
   auto& P = c.params;
   P.indi_model_terms = num("model_terms", 1) != 0;
+  P.coupling_assist = num("assist", 1) != 0;
+  P.coupling_time_constant_s = num("assist_tau", P.coupling_time_constant_s);
+  P.coupling_rate_limit_radps = num("assist_lim", P.coupling_rate_limit_radps);
+  P.reduced_speed_headroom = num("headroom", P.reduced_speed_headroom);
   P.tilt_gain_1ps = num("ktilt", P.tilt_gain_1ps);
   P.rate_gain_1ps.x() = P.rate_gain_1ps.y() = num("krate", P.rate_gain_1ps.x());
   P.rate_gain_1ps.z() = num("krate_z", P.rate_gain_1ps.z());
@@ -53,8 +57,25 @@ int main(int argc, char** argv) {
   P.fdi.detection_threshold = num("det_thr", P.fdi.detection_threshold);
   P.fdi.persistence = static_cast<int>(num("persist", P.fdi.persistence));
   P.position.tilt_max_rad = num("tilt_max", P.position.tilt_max_rad);
+  if (num("known", 0) != 0) {
+    c.known_fault_rotor = rotor;
+    c.known_fault_effectiveness = 1.0 - loss;
+    c.faults.clear();
+    c.faults.push_back(step_fault(rotor, loss, 0.0));
+  }
+  c.start_spinning = num("start_eq", 0) != 0;
   c.sample_hz = num("series", 0) != 0 ? 20.0 : 0.0;
 
+  if (num("eq", 0) != 0) {
+    RotorVector e = RotorVector::Ones(4);
+    e[rotor] = 1.0 - loss;
+    const auto q = control::ftc::solve_spin_equilibrium(s500_airframe(), e, rotor, P.spin);
+    std::printf("ok=%d it=%d res=%.2e omega=(%.3f %.3f %.3f) |w|=%.3f rpm=(%.0f %.0f %.0f %.0f) T=%.3f tilt=%.2f deg\n",
+                q.ok, q.iterations, q.residual, q.omega_B_radps.x(), q.omega_B_radps.y(), q.omega_B_radps.z(),
+                q.omega_B_radps.norm(), q.rotor_rpm[0], q.rotor_rpm[1], q.rotor_rpm[2], q.rotor_rpm[3],
+                q.thrust_N, q.tilt_rad * 180 / kPi);
+    return 0;
+  }
   const FlightResult r = fly(c);
   std::printf("status=%s t_end=%.2f rmse_total=%.4f rmse_onset=%.4f rmse_onset5=%.4f max_err=%.3f "
               "max_sink=%.3f inverted=%.2f det_rotor=%d det_delay=%.4f mode=%d e_hat=[",

@@ -40,6 +40,9 @@ struct FlightConfig {
   double crash_altitude_m = 0.0;             // ground
   control::ftc::FtcIndiParams params;
   double sample_hz = 0.0;                    // > 0: keep a time series at this rate
+  int known_fault_rotor = -1;                // >= 0: declared to the controller at the start
+  double known_fault_effectiveness = 0.0;
+  bool start_spinning = false;               // start at the spinning equilibrium of that fault
 };
 
 struct Sample {
@@ -219,6 +222,16 @@ inline FlightResult fly(const FlightConfig& cfg) {
   model::PlantState initial = plant.hover_state(start.p_W_m, start.yaw_rad);
   if (cfg.initial_euler_rad.squaredNorm() > 0) initial.q_WB = math::quat_from_euler(cfg.initial_euler_rad);
   initial.omega_B_radps = cfg.initial_rates_radps;
+  if (cfg.start_spinning && cfg.known_fault_rotor >= 0) {
+    RotorVector e = RotorVector::Ones(4);
+    e[cfg.known_fault_rotor] = cfg.known_fault_effectiveness;
+    const auto eq = control::ftc::solve_spin_equilibrium(s500_airframe(), e, cfg.known_fault_rotor,
+                                                         cfg.params.spin);
+    const Vec3 n = eq.n_B;
+    initial.q_WB = math::quat_from_euler(Vec3(std::atan2(n.y(), n.z()), -std::asin(n.x()), 0.0));
+    initial.omega_B_radps = eq.omega_B_radps;
+    for (int i = 0; i < 4; ++i) initial.rotor_speed_rpm[i] = eq.rotor_rpm[i];
+  }
 
   control::ftc::FtcIndiController ctrl(s500_airframe(), cfg.params);
   control::ControllerObservation o0;
@@ -233,6 +246,8 @@ inline FlightResult fly(const FlightConfig& cfg) {
   o0.has_rotor_speed = true;
   o0.ref = start;
   ctrl.reset(o0);
+  if (cfg.known_fault_rotor >= 0)
+    ctrl.declare_fault(0.0, cfg.known_fault_rotor, cfg.known_fault_effectiveness);
 
   FlightResult r;
   const double onset = std::isfinite(faults.first_onset_s()) ? faults.first_onset_s() : -1.0;

@@ -66,6 +66,13 @@ bool FaultMonitor::is_isolated(int i) const {
   return false;
 }
 
+void FaultMonitor::declare(double t_s, int i, double e) {
+  if (i < 0 || i >= a_.n_rotors || is_isolated(i) || status_.n_isolated >= kMaxRotors) return;
+  status_.isolated[status_.n_isolated++] = i;
+  if (status_.first_detection_s < 0) status_.first_detection_s = t_s;
+  e_hat_[i] = std::clamp(e, 0.0, 1.0);
+}
+
 Vec3 FaultMonitor::nonrotor_moment(const Vec3& w, const RotorVector& rpm) const {
   const Vec3& I = a_.inertia_kgm2;
   double omega_r = 0.0;

@@ -67,6 +67,9 @@ class FaultMonitor {
   const Vec3& wdot_f() const { return gyro_.ydot(); }
   const RotorVector& w2_f() const { return w2_y_; }
   bool is_isolated(int i) const;
+  /// Declares rotor i isolated with effectiveness e (prior knowledge, for tests and for a
+  /// supervisor that knows the fault). Never throws; ignored when i is out of range or full.
+  void declare(double t_s, int i, double e);
   const FaultMonitorParams& params() const { return params_; }
   /// Modelled non-rotor moment (N m): Euler terms, rotor gyroscopics, rotational drag.
   Vec3 nonrotor_moment(const Vec3& w, const RotorVector& rpm) const;

@@ -60,6 +60,13 @@ void FtcIndiParams::validate() const {
   detail::require(hold_yaw_min_ratio > 0 && hold_yaw_min_ratio < hold_yaw_return_ratio,
                   "ftc.hold_yaw_min_ratio", hold_yaw_min_ratio,
                   "a ratio in (0, hold_yaw_return_ratio)");
+  detail::require(reduced_speed_headroom > 0.5 && reduced_speed_headroom <= 1.0,
+                  "ftc.reduced_speed_headroom", reduced_speed_headroom, "a fraction in (0.5, 1]");
+  detail::require(coupling_min_1ps > 0, "ftc.coupling_min_1ps", coupling_min_1ps, "a positive gain");
+  detail::require(coupling_rate_limit_radps >= 0, "ftc.coupling_rate_limit_radps",
+                  coupling_rate_limit_radps, "a rate >= 0");
+  detail::require(coupling_time_constant_s > 0, "ftc.coupling_time_constant_s",
+                  coupling_time_constant_s, "a positive time constant");
   detail::require(thrust_margin >= 0 && thrust_margin < 0.5, "ftc.thrust_margin", thrust_margin,
                   "a fraction in [0, 0.5)");
 }
@@ -208,7 +215,8 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
         double scale = std::numeric_limits<double>::infinity();
         for (int i = 0; i < n; ++i) {
           const double r = status_.equilibrium.rotor_rpm[i];
-          if (r > 1.0) scale = std::min(scale, w2max_[i] / (r * r));
+          const double hr = params_.reduced_speed_headroom;
+          if (r > 1.0) scale = std::min(scale, hr * hr * w2max_[i] / (r * r));
         }
         thrust_eq_max_N_ = status_.equilibrium.thrust_N * scale;
       }
@@ -257,6 +265,7 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
     w_cmd.z() = std::clamp(params_.yaw_gain_1ps * yaw_err + ref.yaw_rate_radps,
                            -params_.yaw_rate_limit_radps, params_.yaw_rate_limit_radps);
   }
+  if (reduced && params_.coupling_assist) w_cmd += assist_radps_;
   status_.rate_cmd_radps = w_cmd;
 
   // 6. Rate loop and INDI with the estimated effectiveness.
@@ -285,6 +294,31 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   for (int i = 0; i < n; ++i)
     if (e_hat[i] < params_.fdi.lost_threshold) cmd[i] = a_.speed_min_rpm[i];
   last_cmd_ = cmd;
+  if (reduced && params_.coupling_assist) {
+    // Deficit of the allocated roll/pitch acceleration, asked of the other axis next step.
+    const Vec3 Mach = res.wrench.tail<3>();
+    const Vec3 Mnr = monitor_.nonrotor_moment(w, rpm);
+    const Vec3 ach = (Mach + Mnr).cwiseQuotient(a_.inertia_kgm2) + fs.residual_moment_radps2;
+    const Vec3 want = nu + (Mnr.cwiseQuotient(a_.inertia_kgm2));
+    (void)want;
+    const Vec3 deficit = nu - (Mach - (M - a_.inertia_kgm2.cwiseProduct(nu))).cwiseQuotient(a_.inertia_kgm2);
+    (void)ach;
+    double omega_r = 0.0;
+    for (int i = 0; i < n; ++i) omega_r += a_.spin[i] * rpm[i];
+    omega_r *= kRpmToRadps;
+    const Vec3& I = a_.inertia_kgm2;
+    const double JT = a_.rotor_inertia_kgm2;
+    const double cp = ((I[1] - I[2]) * w.z() + JT * omega_r) / I[0];  // p' per q
+    const double cq = ((I[2] - I[0]) * w.z() - JT * omega_r) / I[1];  // q' per p
+    Vec3 target = Vec3::Zero();
+    const double lim = params_.coupling_rate_limit_radps, cmin = params_.coupling_min_1ps;
+    if (std::abs(cp) > cmin) target.y() = std::clamp(deficit.x() / cp, -lim, lim);
+    if (std::abs(cq) > cmin) target.x() = std::clamp(deficit.y() / cq, -lim, lim);
+    const double a = std::min(1.0, dt_s_ / params_.coupling_time_constant_s);
+    assist_radps_ += a * (target - assist_radps_);
+  } else {
+    assist_radps_.setZero();
+  }
   for (int i = 0; i < n; ++i)  // Eq. 5 exact for the held command
     actuator_rpm_[i] = cmd[i] + (actuator_rpm_[i] - cmd[i]) * actuator_decay_;
 

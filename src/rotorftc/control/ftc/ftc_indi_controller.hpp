@@ -34,11 +34,18 @@ struct FtcIndiParams {
   double yaw_gain_1ps = 3.0;
   double tilt_rate_limit_radps = 4.0;   // |omega_cmd| perpendicular to n_B
   double yaw_rate_limit_radps = 1.5;
-  Vec3 rate_gain_1ps{30.0, 30.0, 8.0};  // nu = K (omega_cmd - omega)
+  Vec3 rate_gain_1ps{60.0, 60.0, 8.0};  // nu = K (omega_cmd - omega)
   // INDI form: true, M = I nu - D(omega, Omega) - I r_M: the modelled Euler and gyroscopic terms
   // D inverted at the current state, only the filtered residual r_M incremented (no filter delay
   // on the spin coupling); false, M = M_f + I (nu - wdot_f) (Smeur et al.).
   bool indi_model_terms = true;
+  // Roll through pitch (and pitch through roll) when the moment saturates: with the spin, the
+  // Euler and gyroscopic terms give p' = c_p q, q' = c_q p; the deficit of the allocated p' is
+  // asked of q as (nu_p - p'_allocated) / c_p (|c| > coupling_min), low-passed and limited.
+  bool coupling_assist = true;
+  double coupling_min_1ps = 1.0;
+  double coupling_rate_limit_radps = 3.0;
+  double coupling_time_constant_s = 0.05;
   FaultMonitorParams fdi;
   WlsParams allocation;
   double reduced_yaw_weight = 0.0;      // allocation yaw weight in kReducedAttitude
@@ -47,6 +54,9 @@ struct FtcIndiParams {
   double hold_yaw_min_ratio = 0.98;     // yaw-balanced thrust / m g below this: reduced attitude
   double hold_yaw_return_ratio = 1.15;  // ... above this again: back to holding yaw
   double thrust_margin = 0.05;          // fraction of available thrust kept for attitude
+  // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
+  // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
+  double reduced_speed_headroom = 1.0;
 
   void validate() const;  // throws std::invalid_argument "ftc.key = value: expected ..."
   double dt_s() const { return 1.0 / rate_hz; }
@@ -82,6 +92,9 @@ class FtcIndiController final : public Controller {
   FaultDiagnosis diagnosis() const override;
   bool pop_event(ControllerEvent* event) override;
 
+  /// Prior knowledge of a fault (tests, or a supervisor): rotor i isolated with effectiveness e.
+  void declare_fault(double t_s, int i, double e) { monitor_.declare(t_s, i, e); }
+
   const FtcIndiStatus& status() const { return status_; }
   const FaultMonitor& monitor() const { return monitor_; }
   const WlsAllocator& allocator() const { return alloc_; }
@@ -101,6 +114,7 @@ class FtcIndiController final : public Controller {
   RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_;
   double actuator_decay_;
   double e_solved_ = -1.0;
+  Vec3 assist_radps_ = Vec3::Zero();
   double thrust_eq_max_N_ = 0.0;
   FtcIndiStatus status_;
   std::array<ControllerEvent, 16> events_{};
