@@ -238,7 +238,8 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
 
   // 4. Position loop -> specific force f (NED), thrust along n_B.
   const double nz = std::max(n_B.z(), 0.2);
-  status_.thrust_limit_N = thrust_avail * nz * (1.0 - params_.thrust_margin);
+  // (In reduced attitude the headroom is in the equilibrium scaling instead of thrust_margin.)
+  status_.thrust_limit_N = thrust_avail * nz * (reduced ? 1.0 : 1.0 - params_.thrust_margin);
   position_.update(obs.p_W_m, obs.v_W_mps, ref, status_.thrust_limit_N);
   const Vec3 a_ach = position_.status().accel_achievable_mps2;
   const Vec3 f(-a_ach.x(), -a_ach.y(), a_.gravity_mps2 - a_ach.z());

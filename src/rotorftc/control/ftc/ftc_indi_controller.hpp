@@ -56,7 +56,7 @@ struct FtcIndiParams {
   double thrust_margin = 0.05;          // fraction of available thrust kept for attitude
   // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
   // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
-  double reduced_speed_headroom = 1.0;
+  double reduced_speed_headroom = 0.95;
 
   void validate() const;  // throws std::invalid_argument "ftc.key = value: expected ..."
   double dt_s() const { return 1.0 / rate_hz; }
