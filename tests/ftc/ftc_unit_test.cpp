@@ -1,2 +1,338 @@
+// Unit tests of the ftc_indi blocks: WLS allocation, the residual-bank FDI and estimator on a
+// synthetic plant, the spinning equilibrium against a hand computation, the controller's
+// interface contract (no allocation per step, events, telemetry).
 #include <gtest/gtest.h>
-TEST(Ftc, Placeholder) {}
+
+#include <cmath>
+#include <random>
+
+#include "../support/allocation_counter.hpp"
+#include "rotorftc/control/ftc/ftc_indi_controller.hpp"
+#include "rotorftc/math/rotation.hpp"
+#include "rotorftc/model/quadrotor.hpp"
+
+namespace rotorftc::control::ftc {
+namespace {
+
+const model::VehicleParams kVehicle;  // the S500
+constexpr double kB = 7.89 / (6250.0 * 6250.0);  // b (N/rpm^2), paper Sec. 2e
+constexpr double kL = 0.243;                     // arm (m)
+constexpr double kW2max = 6250.0 * 6250.0;
+
+TEST(FtcAirframe, PlusGeometryGivesThePaperEq7) {
+  const Airframe a = plus_quad_airframe(kVehicle);
+  ASSERT_EQ(a.n_rotors, 4);
+  const model::Mixer mixer(kVehicle);
+  for (int i = 0; i < 4; ++i)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(a.B(r, i), mixer.K()(r, i), 1e-20) << r << "," << i;
+  EXPECT_NEAR(a.rotor_position_m(0).y(), kL, 1e-12);
+  EXPECT_NEAR(a.rotor_position_m(2).x(), kL, 1e-12);
+  EXPECT_EQ(opposite_rotor(a, 0), 1);
+  EXPECT_EQ(opposite_rotor(a, 3), 2);
+}
+
+TEST(FtcWls, FeasibleWrenchIsReproduced) {
+  const Airframe a = plus_quad_airframe(kVehicle);
+  WlsAllocator w(a, WlsParams{});
+  const Wrench U(16.0, 0.2, -0.3, 0.05);
+  const WlsResult& r = w.allocate(U, WlsParams{}.weights, RotorVector::Constant(4, 0.5));
+  EXPECT_TRUE(r.converged);
+  // Exact up to the small regularisation.
+  EXPECT_NEAR(r.wrench[0], U[0], 1e-3);
+  for (int k = 1; k < 4; ++k) EXPECT_NEAR(r.wrench[k], U[k], 2e-4) << k;
+}
+
+TEST(FtcWls, BoundsHoldForRandomWrenches) {
+  const Airframe a = plus_quad_airframe(kVehicle);
+  WlsAllocator w(a, WlsParams{});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> T(0, 40), M(-3, 3), Z(-0.6, 0.6), E(0, 1);
+  for (int k = 0; k < 2000; ++k) {
+    RotorVector e(4);
+    for (int i = 0; i < 4; ++i) e[i] = E(rng);
+    w.set_effectiveness(e);
+    const WlsResult& r =
+        w.allocate(Wrench(T(rng), M(rng), M(rng), Z(rng)), WlsParams{}.weights, RotorVector::Constant(4, 0.5));
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_GE(r.u[i], 0.0);
+      EXPECT_LE(r.u[i], 1.0);
+      EXPECT_LE(r.omega_cmd_rpm[i], 6250.0 + 1e-9);
+    }
+  }
+}
+
+// 50% loss on rotor 1: with every moment zero the thrust is at most 4 b e Omega_max^2 = 15.78 N
+// (Mx = 0 forces e1 w1 = w2, Mz = 0 then w3 + w4 = 2 e1 w1). Asked for 20 N, the allocation must
+// keep roll and pitch, exceed that ceiling and give up yaw instead.
+TEST(FtcWls, FiftyPercentGivesUpYawBeforeThrustAndRollPitch) {
+  const Airframe a = plus_quad_airframe(kVehicle);
+  WlsAllocator w(a, WlsParams{});
+  RotorVector e = RotorVector::Ones(4);
+  e[0] = 0.5;
+  w.set_effectiveness(e);
+  const double ceiling_yaw_held = 4.0 * kB * 0.5 * kW2max;
+  EXPECT_NEAR(ceiling_yaw_held, 15.78, 0.005);
+  const WlsResult& r = w.allocate(Wrench(20.0, 0, 0, 0), WlsParams{}.weights, RotorVector::Constant(4, 0.5));
+  EXPECT_GT(r.wrench[0], 19.9);                    // thrust kept
+  EXPECT_NEAR(r.wrench[1], 0.0, 2e-3);             // roll kept
+  EXPECT_NEAR(r.wrench[2], 0.0, 2e-3);             // pitch kept
+  EXPECT_LT(r.wrench[3], -0.02);                   // yaw given up (the cw pair works harder)
+  // Yaw weight zero: the largest thrust with roll and pitch balanced is rotors 3, 4 at max and
+  // e1 w1 = w2 = 0.5 w_max: b (0.5 + 0.5 + 1 + 1) w_max = 23.67 N.
+  const WlsResult& r2 = w.allocate(Wrench(40.0, 0, 0, 0), Wrench(1, 300, 300, 0), RotorVector::Ones(4));
+  EXPECT_NEAR(r2.wrench[0], 3.0 * kB * kW2max, 0.02);
+}
+
+// ---------------------------------------------------------------------------------------------
+// FDI and estimation on a synthetic plant: the true rigid body (QuadrotorPlant) hovering with
+// rotor speeds that wander (so the controller's commands are not needed), a step loss on one
+// rotor, the gyro and accelerometer it would measure with the paper scenario's noise.
+struct Synthetic {
+  double detect_t = -1.0;
+  int rotor = -1;
+  RotorVector e_hat;
+  bool false_alarm_before = false;
+};
+
+Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double duration,
+                        std::uint64_t seed) {
+  const model::QuadrotorPlant plant(kVehicle);
+  const Airframe a = plus_quad_airframe(kVehicle);
+  const double dt = 2e-3;
+  FaultMonitor mon(a, FaultMonitorParams{}, dt);
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  std::normal_distribution<double> N(0.0, 1.0);
+  const double gs = 1e-3 / std::sqrt(dt), as = 2e-2 / std::sqrt(dt);
+  model::PlantState s = plant.hover_state(Vec3(0, 0, -10));
+  mon.reset(Vec3::Zero(), RotorVector(s.rotor_speed_rpm), -9.81);
+  Synthetic out;
+  model::PlantInput in;
+  const model::Mixer mixer(kVehicle);
+  for (int k = 0; k * dt < duration; ++k) {
+    const double t = k * dt;
+    // A naive "pilot" that knows nothing of the fault: healthy mixer, attitude PD and a
+    // wandering thrust and yaw (excitation). It is not the controller under test.
+    const Vec3 att = 2.0 * s.q_WB.vec() * (s.q_WB.w() >= 0 ? 1.0 : -1.0);
+    const Vec3 M = -kVehicle.inertia_kgm2.cwiseProduct(40.0 * att + 12.0 * s.omega_B_radps) +
+                   Vec3(0.02 * std::sin(5 * t), 0.02 * std::sin(3 * t + 1), 0.03 * std::sin(2 * t));
+    const double T = 15.7 * (1.0 + 0.1 * std::sin(1.3 * t));
+    in.rotor_cmd_rpm = mixer.speed_command(Wrench(T, M.x(), M.y(), M.z()));
+    in.effectiveness = Vec4::Ones();
+    if (t >= t_fault) in.effectiveness[fault_rotor] = 1.0 - loss;
+    model::StateVector x = model::pack(s);
+    for (int j = 0; j < 2; ++j) {  // RK4 at 1 ms
+      const double h = dt / 2;
+      const auto k1 = plant.derivative(x, in);
+      const auto k2 = plant.derivative(x + 0.5 * h * k1, in);
+      const auto k3 = plant.derivative(x + 0.5 * h * k2, in);
+      const auto k4 = plant.derivative(x + h * k3, in);
+      x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      x.segment<4>(6).normalize();
+    }
+    s = model::unpack(x);
+    const Vec3 gyro = s.omega_B_radps + gs * Vec3(N(rng), N(rng), N(rng));
+    const Vec3 acc = plant.specific_force_B(s, in) + as * Vec3(N(rng), N(rng), N(rng));
+    mon.update(t + dt, gyro, acc, RotorVector(s.rotor_speed_rpm));
+    if (mon.status().new_fault >= 0 && out.rotor < 0) {
+      out.rotor = mon.status().new_fault;
+      out.detect_t = t + dt;
+      if (t < t_fault) out.false_alarm_before = true;
+    }
+  }
+  out.e_hat = mon.effectiveness();
+  return out;
+}
+
+TEST(FtcFdi, SyntheticPlantRightRotorAndEstimate) {
+  for (int rotor = 0; rotor < 4; ++rotor) {
+    for (double loss : {0.3, 0.6, 1.0}) {
+      const Synthetic r = run_synthetic(rotor, loss, 1.0, 1.6, 7 + rotor);
+      EXPECT_FALSE(r.false_alarm_before);
+      EXPECT_EQ(r.rotor, rotor) << "loss " << loss;
+      EXPECT_LT(r.detect_t - 1.0, loss >= 0.99 ? 0.05 : 0.25) << "rotor " << rotor << " loss " << loss;
+      for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(r.e_hat[i], i == rotor ? 1.0 - loss : 1.0, 0.03) << rotor << " " << loss << " " << i;
+    }
+  }
+}
+
+TEST(FtcFdi, SyntheticPlantNoFaultNoAlarm) {
+  const Synthetic r = run_synthetic(0, 0.0, 1e9, 20.0, 11);
+  EXPECT_EQ(r.rotor, -1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The spinning equilibrium of rotor 1 lost, by hand. Rotor 1 (+y, ccw) gives nothing and is
+// stopped; the cross rotors 3, 4 (front/rear, cw) carry w each, rotor 2 (-y, ccw) rho w (rpm^2).
+//  yaw:    d (rho w - 2 w) = k_psi r|r|          -> r = -sqrt(d (2 - rho) w / k_psi)  (spin < 0)
+//  pitch:  My = b l (w3 - w4) = 0, so (Izz - Ixx) p r - k q|q| - J_T p Omega_r = 0
+//  roll:   Mx = b l rho w:  (Iyy - Izz) q r + b l rho w - k p|p| + J_T q Omega_r = 0
+//  force along the spin axis: b (2 + rho) w |r| / |omega| = m g
+// with Omega_r = (2 pi / 60)(sqrt(rho w) - 2 sqrt(w)). For a given w, p and q follow from the two
+// moment equations (linear but for the small drag terms: a fixed-point iteration); w is found by
+// bisection on the force equation.
+struct Hand {
+  double p, q, r, w;
+};
+Hand hand_equilibrium(double rho) {
+  const double b = kB, d = 2.07e-2 * kB, l = kL, k = 1e-3, JT = 6.5e-5;
+  const double Ix = 0.0176, Iy = 0.0176, Iz = 0.0362, mg = 1.6 * 9.81;
+  auto at = [&](double w, double* pp, double* qq, double* rr) {
+    const double r = -std::sqrt(d * (2.0 - rho) * w / k);
+    const double Or = 2.0 * kPi / 60.0 * (std::sqrt(rho * w) - 2.0 * std::sqrt(w));
+    double p = 0, q = 0;
+    for (int it = 0; it < 200; ++it) {
+      q = -(b * l * rho * w - k * p * std::abs(p)) / ((Iy - Iz) * r + JT * Or);
+      p = k * q * std::abs(q) / ((Iz - Ix) * r - JT * Or);
+    }
+    *pp = p;
+    *qq = q;
+    *rr = r;
+    const double wn = std::sqrt(p * p + q * q + r * r);
+    return b * (2.0 + rho) * w * std::abs(r) / wn - mg;
+  };
+  double lo = 1e6, hi = kW2max, p, q, r;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (at(mid, &p, &q, &r) > 0 ? hi : lo) = mid;
+  }
+  at(lo, &p, &q, &r);
+  return {p, q, r, lo};
+}
+
+TEST(FtcSpin, SolverMatchesTheHandComputation) {
+  const Airframe a = plus_quad_airframe(kVehicle);
+  for (double rho : {0.743, 0.5, 0.3}) {
+    const Hand h = hand_equilibrium(rho);
+    RotorVector e = RotorVector::Ones(4);
+    e[0] = 0.0;
+    SpinDesign d;
+    d.opposite_ratio = rho;
+    const SpinEquilibrium s = solve_spin_equilibrium(a, e, 0, d);
+    ASSERT_TRUE(s.ok) << rho;
+    EXPECT_NEAR(s.omega_B_radps.x(), h.p, 1e-6);
+    EXPECT_NEAR(s.omega_B_radps.y(), h.q, 1e-6);
+    EXPECT_NEAR(s.omega_B_radps.z(), h.r, 1e-6);
+    EXPECT_NEAR(s.rotor_rpm[2], std::sqrt(h.w), 1e-3);
+    EXPECT_NEAR(s.rotor_rpm[1], std::sqrt(rho * h.w), 1e-3);
+    EXPECT_EQ(s.rotor_rpm[0], 0.0);
+  }
+  // The feasibility study's numbers (rho = 0.743): 0 / 4809 / 5580 / 5580 rpm, 14 rad/s, 24.5 deg.
+  const Hand h = hand_equilibrium(0.743);
+  EXPECT_NEAR(std::sqrt(h.w), 5580, 5);
+  EXPECT_NEAR(std::sqrt(0.743 * h.w), 4809, 5);
+  const double spin = std::sqrt(h.p * h.p + h.q * h.q + h.r * h.r);
+  EXPECT_NEAR(spin, 14.06, 0.05);
+  EXPECT_NEAR(std::acos(std::abs(h.r) / spin) * 180 / kPi, 24.5, 0.1);
+}
+
+TEST(FtcSpin, MirrorRotorsGiveMirrorEquilibria) {
+  const Airframe a = plus_quad_airframe(kVehicle);
+  SpinEquilibrium s[4];
+  for (int i = 0; i < 4; ++i) {
+    RotorVector e = RotorVector::Ones(4);
+    e[i] = 0.0;
+    s[i] = solve_spin_equilibrium(a, e, i, SpinDesign{});
+    ASSERT_TRUE(s[i].ok);
+  }
+  for (int i = 1; i < 4; ++i) {
+    EXPECT_NEAR(s[i].omega_B_radps.norm(), s[0].omega_B_radps.norm(), 1e-6);
+    EXPECT_NEAR(s[i].tilt_rad, s[0].tilt_rad, 1e-6);
+  }
+  // The cw rotors' loss spins the other way.
+  EXPECT_LT(s[0].omega_B_radps.z(), 0);
+  EXPECT_GT(s[2].omega_B_radps.z(), 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+ControllerObservation hover_obs(double t) {
+  ControllerObservation o;
+  o.t_s = t;
+  o.p_W_m = Vec3(0, 0, -2);
+  o.accel_B_mps2 = Vec3(0, 0, -9.81);
+  o.rotor_speed_rpm = RotorVector::Constant(4, kVehicle.hover_speed_rpm());
+  o.has_rotor_speed = true;
+  o.ref.p_W_m = Vec3(0, 0, -2);
+  return o;
+}
+
+TEST(FtcController, HoverEquilibriumHoldsHoverSpeed) {
+  FtcIndiController c(plus_quad_airframe(kVehicle), FtcIndiParams{});
+  c.reset(hover_obs(0));
+  RotorVector cmd;
+  for (int k = 0; k < 100; ++k) cmd = c.update(hover_obs(k * c.dt_s()));
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(cmd[i], 4408.0, 2.0);
+  EXPECT_EQ(c.status().mode, FtcMode::kNominal);
+  EXPECT_EQ(c.diagnosis().detected_rotor, -1);
+}
+
+TEST(FtcController, UpdateAllocatesNothing) {
+  FtcIndiController c(plus_quad_airframe(kVehicle), FtcIndiParams{});
+  c.reset(hover_obs(0));
+  c.declare_fault(0.0, 0, 0.0);  // exercise the reduced-attitude path too
+  std::vector<double> tel(c.telemetry_names().size());
+  ControllerObservation o = hover_obs(0);
+  const long before = rotorftc::testing::allocations();
+  for (int k = 0; k < 5000; ++k) {
+    o.t_s = k * c.dt_s();
+    o.gyro_B_radps = Vec3(0.01 * std::sin(0.01 * k), 0.0, -0.002 * k);
+    (void)c.update(o);
+    c.write_telemetry(tel.data());
+    ControllerEvent e;
+    while (c.pop_event(&e)) {}
+  }
+  EXPECT_EQ(rotorftc::testing::allocations() - before, 0);
+  EXPECT_EQ(c.status().mode, FtcMode::kReducedAttitude);
+}
+
+TEST(FtcController, ModeSwitchIsAnEventWithAReason) {
+  FtcIndiController c(plus_quad_airframe(kVehicle), FtcIndiParams{});
+  c.reset(hover_obs(0));
+  c.declare_fault(0.0, 2, 0.0);
+  (void)c.update(hover_obs(0.002));
+  ControllerEvent e;
+  ASSERT_TRUE(c.pop_event(&e));
+  EXPECT_STREQ(e.kind, "mode_switch");
+  EXPECT_NE(std::string(e.detail).find("reduced_attitude"), std::string::npos);
+  EXPECT_NE(std::string(e.detail).find("N <"), std::string::npos);  // the thrust that decided
+  EXPECT_FALSE(c.pop_event(&e));
+  EXPECT_TRUE(std::isnan(c.attitude_cmd_rad().z()));  // yaw given up
+  const auto names = c.telemetry_names();
+  EXPECT_EQ(names[0], "ftc_mode");
+  EXPECT_EQ(names[1], "eff_hat1");
+  std::vector<double> tel(names.size(), -99.0);
+  c.write_telemetry(tel.data());
+  EXPECT_EQ(tel[0], 2.0);
+  EXPECT_EQ(tel[3], c.monitor().effectiveness()[2]);  // eff_hat3
+}
+
+TEST(FtcController, NonFiniteInputHoldsTheLastCommand) {
+  FtcIndiController c(plus_quad_airframe(kVehicle), FtcIndiParams{});
+  c.reset(hover_obs(0));
+  const RotorVector a = c.update(hover_obs(0.002));
+  ControllerObservation bad = hover_obs(0.004);
+  bad.gyro_B_radps.x() = std::nan("");
+  const RotorVector b = c.update(bad);
+  EXPECT_EQ(a, b);
+  EXPECT_FALSE(c.status().input_valid);
+}
+
+TEST(FtcParams, ErrorsNameTheKey) {
+  FtcIndiParams p;
+  p.hold_yaw_min_ratio = 2.0;
+  try {
+    p.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ftc.hold_yaw_min_ratio"), std::string::npos);
+  }
+  FtcIndiParams q;
+  q.fdi.detection_threshold = 0.0;
+  EXPECT_THROW(q.validate(), std::invalid_argument);
+  FtcIndiParams r;
+  r.allocation.weights[1] = -1;
+  EXPECT_THROW(r.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rotorftc::control::ftc
