@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   P.coupling_time_constant_s = num("assist_tau", P.coupling_time_constant_s);
   P.coupling_rate_limit_radps = num("assist_lim", P.coupling_rate_limit_radps);
   P.reduced_speed_headroom = num("headroom", P.reduced_speed_headroom);
+  P.remove_coning = num("coning", 1) != 0;
   P.tilt_gain_1ps = num("ktilt", P.tilt_gain_1ps);
   P.rate_gain_1ps.x() = P.rate_gain_1ps.y() = num("krate", P.rate_gain_1ps.x());
   P.rate_gain_1ps.z() = num("krate_z", P.rate_gain_1ps.z());

@@ -240,7 +240,20 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   const double nz = std::max(n_B.z(), 0.2);
   // (In reduced attitude the headroom is in the equilibrium scaling instead of thrust_margin.)
   status_.thrust_limit_N = thrust_avail * nz * (reduced ? 1.0 : 1.0 - params_.thrust_margin);
-  position_.update(obs.p_W_m, obs.v_W_mps, ref, status_.thrust_limit_N);
+  Vec3 p_pos = obs.p_W_m, v_pos = obs.v_W_mps;
+  const Mat3 R = obs.q_WB.toRotationMatrix();
+  const double spin = w.dot(n_B);
+  if (reduced && params_.remove_coning && std::abs(spin) > params_.coning_min_spin_radps) {
+    // Horizontal specific force of the thrust off the spin axis (last thrust command).
+    const Vec3 off = R * (Vec3::UnitZ() - n_B * n_B.z());
+    Vec3 a_c = -(status_.thrust_cmd_N / a_.mass_kg) * off;
+    a_c.z() = 0.0;
+    // The body spins about n_B; in the world that is about the vertical at rate spin * sign.
+    const double Om = spin * (R * n_B).z();
+    p_pos -= -a_c / (Om * Om);
+    v_pos -= -Vec3::UnitZ().cross(a_c) / Om;
+  }
+  position_.update(p_pos, v_pos, ref, status_.thrust_limit_N);
   const Vec3 a_ach = position_.status().accel_achievable_mps2;
   const Vec3 f(-a_ach.x(), -a_ach.y(), a_.gravity_mps2 - a_ach.z());
   const double fn = std::max(f.norm(), 1e-6);
@@ -249,7 +262,6 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   status_.p_ref_W_m = ref.p_W_m;
 
   // 5. Reduced attitude: h = R^T f/|f| onto n_B; omega_cmd = (omega . n) n + k theta axis.
-  const Mat3 R = obs.q_WB.toRotationMatrix();
   const Vec3 h = R.transpose() * (f / fn);
   Vec3 e = n_B.cross(h);
   const double en = e.norm(), c = n_B.dot(h);

@@ -57,6 +57,12 @@ struct FtcIndiParams {
   // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
   // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
   double reduced_speed_headroom = 0.95;
+  // Reduced attitude: remove the coning (the thrust axis circles the spin axis once per turn, so
+  // the vehicle circles with p_c = -a_c / Omega^2, v_c = -(e_z x a_c) / Omega, a_c the horizontal
+  // thrust component off the spin axis) from the position and velocity the position loop sees,
+  // above this spin rate, so that it does not answer at the spin frequency.
+  bool remove_coning = true;
+  double coning_min_spin_radps = 5.0;
 
   void validate() const;  // throws std::invalid_argument "ftc.key = value: expected ..."
   double dt_s() const { return 1.0 / rate_hz; }
