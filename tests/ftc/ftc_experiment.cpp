@@ -44,6 +44,10 @@ int main(int argc, char** argv) {
   P.coupling_rate_limit_radps = num("assist_lim", P.coupling_rate_limit_radps);
   P.reduced_speed_headroom = num("headroom", P.reduced_speed_headroom);
   P.remove_coning = num("coning", 1) != 0;
+  P.position_reduced.kp_1ps2.x() = P.position_reduced.kp_1ps2.y() = num("rkp", P.position_reduced.kp_1ps2.x());
+  P.position_reduced.kd_1ps.x() = P.position_reduced.kd_1ps.y() = num("rkd", P.position_reduced.kd_1ps.x());
+  P.position_reduced.ki_1ps3.x() = P.position_reduced.ki_1ps3.y() = num("rki", P.position_reduced.ki_1ps3.x());
+  P.spin_schedule_exponent = num("sched_exp", P.spin_schedule_exponent);
   P.tilt_gain_1ps = num("ktilt", P.tilt_gain_1ps);
   P.rate_gain_1ps.x() = P.rate_gain_1ps.y() = num("krate", P.rate_gain_1ps.x());
   P.rate_gain_1ps.z() = num("krate_z", P.rate_gain_1ps.z());

@@ -42,6 +42,7 @@ const char* to_string(FtcMode m) {
 void FtcIndiParams::validate() const {
   detail::require(rate_hz >= 50 && rate_hz <= 1e4, "ftc.rate_hz", rate_hz, "a rate in [50, 1e4] Hz");
   position.validate();
+  position_reduced.validate();
   detail::require(tilt_gain_1ps > 0 && tilt_gain_1ps < 100, "ftc.tilt_gain_1ps", tilt_gain_1ps,
                   "a gain in (0, 100)");
   detail::require(yaw_gain_1ps >= 0 && yaw_gain_1ps < 100, "ftc.yaw_gain_1ps", yaw_gain_1ps,
@@ -57,6 +58,8 @@ void FtcIndiParams::validate() const {
   detail::require(reduced_yaw_weight >= 0 && reduced_yaw_weight < 1e3, "ftc.reduced_yaw_weight",
                   reduced_yaw_weight, "a weight in [0, 1e3)");
   spin.validate();
+  detail::require(spin_schedule_exponent > 0 && spin_schedule_exponent < 20,
+                  "ftc.spin_schedule_exponent", spin_schedule_exponent, "an exponent in (0, 20)");
   detail::require(hold_yaw_min_ratio > 0 && hold_yaw_min_ratio < hold_yaw_return_ratio,
                   "ftc.hold_yaw_min_ratio", hold_yaw_min_ratio,
                   "a ratio in (0, hold_yaw_return_ratio)");
@@ -76,6 +79,7 @@ FtcIndiController::FtcIndiController(const Airframe& airframe, const FtcIndiPara
       params_((params.validate(), params)),
       dt_s_(params.dt_s()),
       position_(params.position, position_vehicle(airframe), params.dt_s()),
+      position_reduced_(params.position_reduced, position_vehicle(airframe), params.dt_s()),
       monitor_(airframe, params.fdi, params.dt_s()),
       alloc_(airframe, params.allocation),
       probe_(airframe, params.allocation) {
@@ -97,6 +101,7 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
     rpm = (w2max_ * u).cwiseSqrt();
   }
   position_.reset();
+  position_reduced_.reset();
   monitor_.reset(obs.gyro_B_radps, rpm,
                  obs.accel_B_mps2.allFinite() && obs.accel_B_mps2.norm() > 0 ? obs.accel_B_mps2.z()
                                                                             : -a_.gravity_mps2);
@@ -143,6 +148,9 @@ void FtcIndiController::set_mode(double t_s, FtcMode m, const char* reason) {
   if (m == status_.mode) return;
   char buf[104];
   std::snprintf(buf, sizeof(buf), "%s -> %s: %s", to_string(status_.mode), to_string(m), reason);
+  // Bumpless: the loop taking over starts from the other's integral.
+  if (m == FtcMode::kReducedAttitude) position_reduced_.reset(position_.status().integral_mps2);
+  else if (status_.mode == FtcMode::kReducedAttitude) position_.reset(position_reduced_.status().integral_mps2);
   status_.mode = m;
   push_event(t_s, "mode_switch", buf);
 }
@@ -227,7 +235,7 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
       double lambda = 1.0;
       if (params_.spin_schedule && std::abs(spin_eq) > 1e-6) {
         const double x = std::clamp(w.dot(eq.n_B) / spin_eq, 0.0, 1.0);
-        lambda = x * x;
+        lambda = std::pow(x, params_.spin_schedule_exponent);
       }
       n_B = (Vec3::UnitZ() * (1.0 - lambda) + eq.n_B * lambda).normalized();
       thrust_avail = (1.0 - lambda) * status_.thrust_free_N + lambda * thrust_eq_max_N_;
@@ -253,8 +261,9 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
     p_pos -= -a_c / (Om * Om);
     v_pos -= -Vec3::UnitZ().cross(a_c) / Om;
   }
-  position_.update(p_pos, v_pos, ref, status_.thrust_limit_N);
-  const Vec3 a_ach = position_.status().accel_achievable_mps2;
+  PositionPid& pos = reduced ? position_reduced_ : position_;
+  pos.update(p_pos, v_pos, ref, status_.thrust_limit_N);
+  const Vec3 a_ach = pos.status().accel_achievable_mps2;
   const Vec3 f(-a_ach.x(), -a_ach.y(), a_.gravity_mps2 - a_ach.z());
   const double fn = std::max(f.norm(), 1e-6);
   const double thrust_cmd = a_.mass_kg * fn / nz;

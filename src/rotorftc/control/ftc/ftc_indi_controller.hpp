@@ -27,9 +27,16 @@ enum class FtcMode : int {
 };
 const char* to_string(FtcMode m);
 
+/// Position gains while spinning (a separate loop so they can differ; the same by default).
+inline PositionPidParams reduced_position_defaults() {
+  PositionPidParams p;
+  return p;  // measured: softer horizontal gains changed the complete-loss recovery by < 10 %
+}
+
 struct FtcIndiParams {
   double rate_hz = 500.0;
   PositionPidParams position;
+  PositionPidParams position_reduced = reduced_position_defaults();  // gains while spinning
   double tilt_gain_1ps = 7.0;           // reduced-attitude P gain (rad/s per rad)
   double yaw_gain_1ps = 3.0;
   double tilt_rate_limit_radps = 4.0;   // |omega_cmd| perpendicular to n_B
@@ -44,13 +51,14 @@ struct FtcIndiParams {
   // asked of q as (nu_p - p'_allocated) / c_p (|c| > coupling_min), low-passed and limited.
   bool coupling_assist = true;
   double coupling_min_1ps = 1.0;
-  double coupling_rate_limit_radps = 3.0;
+  double coupling_rate_limit_radps = 2.0;
   double coupling_time_constant_s = 0.05;
   FaultMonitorParams fdi;
   WlsParams allocation;
   double reduced_yaw_weight = 0.0;      // allocation yaw weight in kReducedAttitude
   SpinDesign spin;
   bool spin_schedule = true;            // tilt n_B as the spin builds up (else at once)
+  double spin_schedule_exponent = 2.0;  // n_B blend lambda = (spin / spin_eq)^exponent
   double hold_yaw_min_ratio = 0.98;     // yaw-balanced thrust / m g below this: reduced attitude
   double hold_yaw_return_ratio = 1.15;  // ... above this again: back to holding yaw
   double thrust_margin = 0.05;          // fraction of available thrust kept for attitude
@@ -114,7 +122,7 @@ class FtcIndiController final : public Controller {
   Airframe a_;
   FtcIndiParams params_;
   double dt_s_;
-  PositionPid position_;
+  PositionPid position_, position_reduced_;
   FaultMonitor monitor_;
   WlsAllocator alloc_, probe_;
   RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_;
