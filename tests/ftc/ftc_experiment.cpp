@@ -1,6 +1,6 @@
 // Experiment driver for the tables of docs/ftc.md (not a test). Usage:
 //   ftc_experiment case=<name> [rotor=1..4] [loss=0.5] [seed=1] [turb=0] [raised=0] [hover=0]
-//                  [duration=40] [mass=1] [series=0] [key=value ...]
+//                  [duration=40] [mass=1.6] [series=0] [key=value ...]
 // Prints one line of metrics (and the events); series=1 prints a 20 Hz time series.
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
   c.seed = static_cast<std::uint64_t>(num("seed", 1));
   c.turbulence = num("turb", 0) != 0;
   c.imu_noise = num("noise", 1) != 0;
-  c.mass_scale = num("mass", 1.0);
+  c.mass_kg = num("mass", 1.6);
+  c.mass_scale = num("mass_scale", 1.0);
+  c.crash_altitude_m = num("crash", 0.0);
   c.hover = num("hover", 0) != 0;
   const double loss = num("loss", 0.0);
   const int rotor = static_cast<int>(num("rotor", 1)) - 1;
@@ -91,9 +93,9 @@ int main(int argc, char** argv) {
   for (int i = 0; i < r.e_hat_final.size(); ++i) std::printf("%s%.3f", i ? " " : "", r.e_hat_final[i]);
   std::printf("] e_hat2=[");
   for (int i = 0; i < r.e_hat_at_onset2.size(); ++i) std::printf("%s%.3f", i ? " " : "", r.e_hat_at_onset2[i]);
-  std::printf("] rpm_late=[%.0f %.0f %.0f %.0f] spin_late=%.2f tilt_late=%.3f maxtilt_late=%.3f %s\n",
+  std::printf("] rpm_late=[%.0f %.0f %.0f %.0f] spin_late=%.2f tilt_late=%.3f maxtilt_late=%.3f max_res=%.2f rms_resT=%.3f max_cand_loss=%.4f final_err=%.3f max_yaw_err=%.3f %s\n",
               r.mean_rpm_late[0], r.mean_rpm_late[1], r.mean_rpm_late[2], r.mean_rpm_late[3],
-              r.mean_spin_late, r.mean_tilt_late, r.max_tilt_late_rad, r.message.c_str());
+              r.mean_spin_late, r.mean_tilt_late, r.max_tilt_late_rad, r.max_residual_radps2, r.rms_residual_thrust_mps2, r.max_candidate_loss, r.final_error_m, r.max_yaw_error_from_onset_rad, r.message.c_str());
   for (const auto& e : r.events) std::printf("  event t=%.4f %s: %s\n", e.t_s, e.kind, e.detail);
   for (const auto& s : r.samples)
     std::printf("  %.2f err=(%.3f %.3f %.3f) tilt=%.3f spin=%.2f mode=%.0f e=(%.2f %.2f %.2f %.2f) rpm=(%.0f %.0f %.0f %.0f)\n",

@@ -36,7 +36,8 @@ struct FlightConfig {
   std::uint64_t seed = 1;
   Vec3 initial_euler_rad = Vec3::Zero();
   Vec3 initial_rates_radps = Vec3::Zero();
-  double mass_scale = 1.0;                   // true mass / model mass
+  double mass_kg = 1.6;                      // the vehicle's mass (plant and controller model)
+  double mass_scale = 1.0;                   // true mass / model mass (model error)
   double crash_altitude_m = 0.0;             // ground
   control::ftc::FtcIndiParams params;
   double sample_hz = 0.0;                    // > 0: keep a time series at this rate
@@ -69,6 +70,11 @@ struct FlightResult {
   RotorVector e_hat_final;
   RotorVector e_hat_at_onset2;         // 2 s after the onset
   int final_mode = 0;
+  double final_error_m = 0.0;          // |p - p_ref| at the end
+  double max_yaw_error_from_onset_rad = 0.0;  // |psi - psi_ref| after the onset
+  double max_residual_radps2 = 0.0;    // max |r| of the FDI (moments, weighted thrust)
+  double rms_residual_thrust_mps2 = 0.0;  // RMS of the accelerometer residual
+  double max_candidate_loss = 0.0;     // max apparent loss of the best-explaining rotor
   Vec4 mean_rpm_late = Vec4::Zero();   // from onset + 5 s
   double mean_spin_late = 0.0;
   double mean_tilt_late = 0.0;
@@ -119,6 +125,13 @@ class FlightObserver final : public sim::Observer {
     const double t = ctx.t_s;
     const Vec3 e = ctx.state.p_W_m - traj_.evaluate(t).p_W_m;
     const double e2 = e.squaredNorm();
+    {
+      const auto& fs = c_.monitor().status();
+      r_->max_residual_radps2 = std::max(r_->max_residual_radps2, fs.residual_norm);
+      res_T2_ += fs.residual_thrust_mps2 * fs.residual_thrust_mps2;
+      if (fs.candidate >= 0 && (onset_ < 0 || t < onset_))
+        r_->max_candidate_loss = std::max(r_->max_candidate_loss, -fs.candidate_de);
+    }
     const Vec3 zb = ctx.state.q_WB * Vec3::UnitZ();
     const double tilt = std::acos(std::clamp(zb.z(), -1.0, 1.0));
     s_all_ += e2;
@@ -128,6 +141,10 @@ class FlightObserver final : public sim::Observer {
       ++n_on_;
       r_->max_err_from_onset_m = std::max(r_->max_err_from_onset_m, std::sqrt(e2));
       r_->max_sink_m = std::max(r_->max_sink_m, e.z());
+      const double yaw_err = math::wrap_pi(math::euler_from_quat(ctx.state.q_WB).z() -
+                                           traj_.evaluate(t).yaw_rad);
+      r_->max_yaw_error_from_onset_rad =
+          std::max(r_->max_yaw_error_from_onset_rad, std::abs(yaw_err));
       if (t >= onset_ + 5.0) {
         s_on5_ += e2;
         ++n_on5_;
@@ -139,6 +156,7 @@ class FlightObserver final : public sim::Observer {
       if (r_->e_hat_at_onset2.size() == 0 && t >= onset_ + 2.0)
         r_->e_hat_at_onset2 = c_.monitor().effectiveness();
     }
+    r_->final_error_m = std::sqrt(e2);
     if (tilt > 0.5 * kPi) {
       inverted_ += 1.0;
       r_->longest_inverted_s = std::max(r_->longest_inverted_s, inverted_ * dt_);
@@ -164,6 +182,7 @@ class FlightObserver final : public sim::Observer {
   }
   void finish() {
     r_->rmse_total_m = n_all_ ? std::sqrt(s_all_ / n_all_) : 0.0;
+    r_->rms_residual_thrust_mps2 = n_all_ ? std::sqrt(res_T2_ / n_all_) : 0.0;
     r_->rmse_from_onset_m = n_on_ ? std::sqrt(s_on_ / n_on_) : 0.0;
     r_->rmse_from_onset5_m = n_on5_ ? std::sqrt(s_on5_ / n_on5_) : 0.0;
     if (n_on5_) {
@@ -182,13 +201,16 @@ class FlightObserver final : public sim::Observer {
   double s_all_ = 0, s_on_ = 0, s_on5_ = 0;
   double n_all_ = 0, n_on_ = 0, n_on5_ = 0;
   double inverted_ = 0.0;
+  double res_T2_ = 0.0;
   Vec4 rpm_late_ = Vec4::Zero();
   double spin_late_ = 0.0, tilt_late_ = 0.0;
 };
 
 inline FlightResult fly(const FlightConfig& cfg) {
   model::VehicleParams truth;
-  truth.mass_kg *= cfg.mass_scale;
+  truth.mass_kg = cfg.mass_kg * cfg.mass_scale;
+  model::VehicleParams model_vehicle;
+  model_vehicle.mass_kg = cfg.mass_kg;
   const model::QuadrotorPlant plant(truth);
   model::FaultSchedule faults;
   for (const auto& f : cfg.faults) faults.add(f);
@@ -233,7 +255,7 @@ inline FlightResult fly(const FlightConfig& cfg) {
     for (int i = 0; i < 4; ++i) initial.rotor_speed_rpm[i] = eq.rotor_rpm[i];
   }
 
-  control::ftc::FtcIndiController ctrl(s500_airframe(), cfg.params);
+  control::ftc::FtcIndiController ctrl(control::ftc::plus_quad_airframe(model_vehicle), cfg.params);
   control::ControllerObservation o0;
   o0.t_s = 0.0;
   o0.p_W_m = initial.p_W_m;

@@ -110,6 +110,25 @@ TEST(FtcFlight, NoFalseAlarmInTurbulence) {
   }
 }
 
+// Upset recovery: a rotor lost from the start (not known: detected in flight), the vehicle thrown
+// into a large attitude, upside down included, at 60 m: it must come back to the hover point.
+// (44 cases in docs/ftc.md: 43 recover.)
+TEST(FtcFlight, UpsetRecoveryWithALostRotor) {
+  struct Upset { double roll, pitch; int rotor; };
+  for (const Upset u : {Upset{3.1, 0.0, 0}, Upset{0.0, 3.1, 2}, Upset{-1.5, 0.0, 0}, Upset{2.0, -2.0, 0}}) {
+    FlightConfig cfg;
+    cfg.hover = true;
+    cfg.hover_point_W_m = Vec3(0, 0, -60);
+    cfg.duration_s = 30.0;
+    cfg.faults.push_back(step_fault(u.rotor, 1.0, 0.0));
+    cfg.initial_euler_rad = Vec3(u.roll, u.pitch, 0.0);
+    const FlightResult r = fly(cfg);
+    EXPECT_EQ(r.status, sim::Status::kCompleted) << u.roll << " " << u.pitch;
+    EXPECT_EQ(r.detected_rotor, u.rotor);
+    EXPECT_LT(r.final_error_m, 0.5) << u.roll << " " << u.pitch;
+  }
+}
+
 // A known complete loss at the spinning equilibrium, hovering at 10 m: the closed loop stays at
 // the equilibrium solved by hand in ftc_unit_test (rho = 0.75: 0 / 4833 / 5580 / 5580 rpm,
 // 14.06 rad/s, 24.8 deg) to within 3 % in rotor speed (measured 4721 / 5562 / 5571 rpm, 24.4 deg:
