@@ -50,6 +50,13 @@ int main(int argc, char** argv) {
   P.position_reduced.kd_1ps.x() = P.position_reduced.kd_1ps.y() = num("rkd", P.position_reduced.kd_1ps.x());
   P.position_reduced.ki_1ps3.x() = P.position_reduced.ki_1ps3.y() = num("rki", P.position_reduced.ki_1ps3.x());
   P.spin_schedule_exponent = num("sched_exp", P.spin_schedule_exponent);
+  P.position_reduced.horizontal_priority_accel_mps2 = num("rhp", P.position_reduced.horizontal_priority_accel_mps2);
+  P.position_reduced.tilt_max_rad = num("rtilt", P.position_reduced.tilt_max_rad);
+  P.position_reduced.kp_1ps2.z() = num("rkpz", P.position_reduced.kp_1ps2.z());
+  P.position_reduced.kd_1ps.z() = num("rkdz", P.position_reduced.kd_1ps.z());
+  P.position_reduced.ki_1ps3.z() = num("rkiz", P.position_reduced.ki_1ps3.z());
+  P.fdi.estimation_time_constant_s = num("est_tau", P.fdi.estimation_time_constant_s);
+  P.hold_yaw_min_ratio = num("hold_ratio", P.hold_yaw_min_ratio);
   P.tilt_gain_1ps = num("ktilt", P.tilt_gain_1ps);
   P.rate_gain_1ps.x() = P.rate_gain_1ps.y() = num("krate", P.rate_gain_1ps.x());
   P.rate_gain_1ps.z() = num("krate_z", P.rate_gain_1ps.z());

@@ -28,7 +28,7 @@ struct FaultMonitorParams {
   double residual_floor_radps2 = 3.0;     // |r| below this never raises a fault
   int persistence = 3;                    // consecutive samples with the same rotor
   double min_speed_fraction = 0.2;        // rotor observable above this fraction of max speed
-  double estimation_time_constant_s = 0.05;
+  double estimation_time_constant_s = 0.02;
   double thrust_weight = 0.1;             // weight of the accelerometer residual (vs rad/s^2)
   double lost_threshold = 0.05;           // e_hat below this: rotor lost
   int max_faults = 2;                     // rotors that can be isolated (one after the other)

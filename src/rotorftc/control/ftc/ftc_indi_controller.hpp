@@ -64,7 +64,7 @@ struct FtcIndiParams {
   double thrust_margin = 0.05;          // fraction of available thrust kept for attitude
   // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
   // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
-  double reduced_speed_headroom = 0.95;
+  double reduced_speed_headroom = 0.97;
   // Reduced attitude: remove the coning (the thrust axis circles the spin axis once per turn, so
   // the vehicle circles with p_c = -a_c / Omega^2, v_c = -(e_z x a_c) / Omega, a_c the horizontal
   // thrust component off the spin axis) from the position and velocity the position loop sees,
