@@ -2,7 +2,7 @@
 # The measurements behind the tables of docs/ftc.md. Usage: tests/ftc/ftc_campaign.sh <build dir> <out dir>
 # (about 2 minutes on one core; run it with nice). Every line is one ftc_experiment flight.
 set -e
-E="$1/tests/ftc/ftc_experiment"
+E="$(cd "$1" && pwd)/tests/ftc/ftc_experiment"
 OUT="$2"
 mkdir -p "$OUT"
 cd "$OUT"

@@ -162,6 +162,78 @@ TEST(FtcFdi, SyntheticPlantNoFaultNoAlarm) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Any layout: a hexarotor built from geometry (hubs at 60 deg steps, alternating spin).
+Airframe hexa() {
+  Vec3 pos[6];
+  double spin[6];
+  for (int i = 0; i < 6; ++i) {
+    const double a = kPi / 3.0 * i;
+    pos[i] = Vec3(0.3 * std::cos(a), 0.3 * std::sin(a), 0.0);
+    spin[i] = (i % 2 == 0) ? 1.0 : -1.0;
+  }
+  return airframe_from_geometry(kVehicle, pos, spin, 6);
+}
+
+TEST(FtcHexa, FdiIsolatesTheRightRotorOfSix) {
+  const Airframe a = hexa();
+  const double dt = 2e-3;
+  for (int j = 0; j < 6; ++j) {
+    FaultMonitor mon(a, FaultMonitorParams{}, dt);
+    // Hover squares: m g / (6 b) each; at rest the measured angular acceleration is what the
+    // true rotors give, I^-1 B_M diag(e) w (rates zero, so no Euler or gyroscopic terms).
+    const double w = 1.6 * 9.81 / (6.0 * kB);
+    RotorVector rpm = RotorVector::Constant(6, std::sqrt(w));
+    mon.reset(Vec3::Zero(), rpm, -9.81);
+    RotorVector e = RotorVector::Ones(6);
+    e[j] = 0.4;  // 60 % loss
+    // Integrate the body rates from the true moments (small: 0.2 s).
+    Vec3 omega = Vec3::Zero();
+    int detected = -1;
+    for (int k = 0; k < 100; ++k) {
+      Wrench U = Wrench::Zero();
+      for (int i = 0; i < 6; ++i) U += a.B.col(i) * (e[i] * w);
+      const Vec3 wdot = U.tail<3>().cwiseQuotient(a.inertia_kgm2);
+      omega += dt * wdot;
+      mon.update(k * dt, omega, Vec3(0, 0, -U[0] / 1.6), rpm);
+      if (mon.status().new_fault >= 0 && detected < 0) detected = mon.status().new_fault;
+    }
+    EXPECT_EQ(detected, j);
+    EXPECT_NEAR(mon.effectiveness()[j], 0.4, 0.05) << j;
+  }
+}
+
+TEST(FtcHexa, ControllerHoversAndReconfiguresWithoutSpinning) {
+  const Airframe a = hexa();
+  FtcIndiParams params;
+  params.fdi.estimation_time_constant_s = 50.0;  // the static observation below says "no fault"
+  FtcIndiController c(a, params);
+  ControllerObservation o;
+  o.p_W_m = Vec3(0, 0, -2);
+  o.ref.p_W_m = o.p_W_m;
+  o.accel_B_mps2 = Vec3(0, 0, -9.81);
+  o.rotor_speed_rpm = RotorVector::Constant(6, std::sqrt(1.6 * 9.81 / (6.0 * kB)));
+  o.has_rotor_speed = true;
+  c.reset(o);
+  RotorVector cmd;
+  for (int k = 0; k < 50; ++k) cmd = c.update(o);
+  ASSERT_EQ(cmd.size(), 6);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(cmd[i], o.rotor_speed_rpm[i], 3.0);
+  // A lost rotor: the hexarotor keeps hover with yaw balanced (thrust_held above m g), so the
+  // controller stays in fault_hold_yaw and stops the lost rotor.
+  c.declare_fault(0.1, 2, 0.0);
+  for (int k = 0; k < 5; ++k) cmd = c.update(o);
+  EXPECT_EQ(c.status().mode, FtcMode::kFaultHoldYaw);
+  EXPECT_GT(c.status().thrust_held_N, 1.6 * 9.81);
+  EXPECT_EQ(cmd[2], 0.0);
+  // What is asked of the others still gives m g with the moments balanced.
+  Wrench U = Wrench::Zero();
+  for (int i = 0; i < 6; ++i) U += a.B.col(i) * ((i == 2 ? 0.0 : 1.0) * cmd[i] * cmd[i]);
+  EXPECT_NEAR(U[0], c.status().thrust_cmd_N, 0.05);
+  EXPECT_NEAR(U[1], c.status().moment_cmd_Nm.x(), 0.01);
+  EXPECT_NEAR(U[2], c.status().moment_cmd_Nm.y(), 0.01);
+}
+
+// ---------------------------------------------------------------------------------------------
 // The spinning equilibrium of rotor 1 lost, by hand. Rotor 1 (+y, ccw) gives nothing and is
 // stopped; the cross rotors 3, 4 (front/rear, cw) carry w each, rotor 2 (-y, ccw) rho w (rpm^2).
 //  yaw:    d (rho w - 2 w) = k_psi r|r|          -> r = -sqrt(d (2 - rho) w / k_psi)  (spin < 0)
