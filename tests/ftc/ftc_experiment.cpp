@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   P.position_reduced.ki_1ps3.z() = num("rkiz", P.position_reduced.ki_1ps3.z());
   P.fdi.estimation_time_constant_s = num("est_tau", P.fdi.estimation_time_constant_s);
   P.hold_yaw_min_ratio = num("hold_ratio", P.hold_yaw_min_ratio);
+  P.mode_persistence_s = num("mode_persist", P.mode_persistence_s);
   P.tilt_gain_1ps = num("ktilt", P.tilt_gain_1ps);
   P.rate_gain_1ps.x() = P.rate_gain_1ps.y() = num("krate", P.rate_gain_1ps.x());
   P.rate_gain_1ps.z() = num("krate_z", P.rate_gain_1ps.z());

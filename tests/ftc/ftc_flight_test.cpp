@@ -41,6 +41,9 @@ TEST_P(FtcPartial, DetectIsolateEstimateAndTrack) {
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(r.e_hat_at_onset2[i], i == c.rotor ? 1.0 - c.loss : 1.0, 0.05) << i;
   EXPECT_LT(r.rmse_from_onset_m, c.loss <= 0.5 ? 0.10 : 0.15);
+  // Up to 50 % the yaw-balanced thrust (4 b e Omega_max^2 >= 15.78 N) carries the weight: yaw is
+  // held (lent only in the transient); at 70 % (9.5 N) the vehicle must spin.
+  EXPECT_EQ(r.final_mode, c.loss <= 0.5 ? 1 : 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rotors, FtcPartial,

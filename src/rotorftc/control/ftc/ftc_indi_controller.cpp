@@ -70,6 +70,8 @@ void FtcIndiParams::validate() const {
                   coupling_rate_limit_radps, "a rate >= 0");
   detail::require(coupling_time_constant_s > 0, "ftc.coupling_time_constant_s",
                   coupling_time_constant_s, "a positive time constant");
+  detail::require(mode_persistence_s >= 0 && mode_persistence_s < 10, "ftc.mode_persistence_s",
+                  mode_persistence_s, "a time in [0, 10) s");
   detail::require(thrust_margin >= 0 && thrust_margin < 0.5, "ftc.thrust_margin", thrust_margin,
                   "a fraction in [0, 0.5)");
 }
@@ -110,6 +112,7 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
   last_cmd_ = rpm;
   actuator_rpm_ = rpm;
   e_solved_ = -1.0;
+  reduce_count_ = return_count_ = 0;
   status_ = FtcIndiStatus{};
   status_.equilibrium.rotor_rpm = RotorVector::Zero(n);
   ev_head_ = ev_count_ = 0;
@@ -191,17 +194,20 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   // 2. Mode.
   const double mg = a_.mass_kg * a_.gravity_mps2;
   if (fs.n_isolated > 0) {
-    if (status_.mode != FtcMode::kReducedAttitude &&
-        status_.thrust_held_N < params_.hold_yaw_min_ratio * mg) {
+    const int need = std::max(1, static_cast<int>(std::lround(params_.mode_persistence_s / dt_s_)));
+    const bool want_reduced = status_.thrust_held_N < params_.hold_yaw_min_ratio * mg;
+    const bool want_return = status_.thrust_held_N > params_.hold_yaw_return_ratio * mg;
+    reduce_count_ = want_reduced ? reduce_count_ + 1 : 0;
+    return_count_ = want_return ? return_count_ + 1 : 0;
+    if (status_.mode == FtcMode::kNominal)
+      set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "fault isolated, yaw-balanced thrust suffices");
+    if (status_.mode != FtcMode::kReducedAttitude && reduce_count_ >= need) {
       char buf[96];
       std::snprintf(buf, sizeof(buf), "yaw-balanced thrust %.2f N < %.2f m g", status_.thrust_held_N,
                     params_.hold_yaw_min_ratio);
       set_mode(obs.t_s, FtcMode::kReducedAttitude, buf);
-    } else if (status_.mode == FtcMode::kReducedAttitude &&
-               status_.thrust_held_N > params_.hold_yaw_return_ratio * mg) {
+    } else if (status_.mode == FtcMode::kReducedAttitude && return_count_ >= need) {
       set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "yaw-balanced thrust recovered");
-    } else if (status_.mode == FtcMode::kNominal) {
-      set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "fault isolated, yaw-balanced thrust suffices");
     }
   }
   const bool reduced = status_.mode == FtcMode::kReducedAttitude;

@@ -61,6 +61,7 @@ struct FtcIndiParams {
   double spin_schedule_exponent = 2.0;  // n_B blend lambda = (spin / spin_eq)^exponent
   double hold_yaw_min_ratio = 0.98;     // yaw-balanced thrust / m g below this: reduced attitude
   double hold_yaw_return_ratio = 1.15;  // ... above this again: back to holding yaw
+  double mode_persistence_s = 0.04;     // a switch condition must hold this long (estimator transient)
   double thrust_margin = 0.05;          // fraction of available thrust kept for attitude
   // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
   // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
@@ -128,6 +129,7 @@ class FtcIndiController final : public Controller {
   RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_;
   double actuator_decay_;
   double e_solved_ = -1.0;
+  int reduce_count_ = 0, return_count_ = 0;
   Vec3 assist_radps_ = Vec3::Zero();
   double thrust_eq_max_N_ = 0.0;
   FtcIndiStatus status_;
