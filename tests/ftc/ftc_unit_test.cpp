@@ -358,12 +358,21 @@ TEST(FtcController, UpdateAllocatesNothing) {
 }
 
 TEST(FtcController, ModeSwitchIsAnEventWithAReason) {
-  FtcIndiController c(plus_quad_airframe(kVehicle), FtcIndiParams{});
+  FtcIndiParams p;
+  p.fdi.estimation_time_constant_s = 50.0;  // the static observation says "no fault"
+  p.fdi.max_faults = 1;                     // ... and would look like a second one
+  FtcIndiController c(plus_quad_airframe(kVehicle), p);
   c.reset(hover_obs(0));
   c.declare_fault(0.0, 2, 0.0);
-  (void)c.update(hover_obs(0.002));
   ControllerEvent e;
+  (void)c.update(hover_obs(0.002));
   ASSERT_TRUE(c.pop_event(&e));
+  EXPECT_STREQ(e.kind, "mode_switch");
+  EXPECT_NE(std::string(e.detail).find("-> fault_hold_yaw"), std::string::npos);
+  // The reduced-attitude condition (yaw-balanced thrust 0 N < 0.98 m g) must hold for 40 ms.
+  int k = 1;
+  for (; k < 100 && !c.pop_event(&e); ++k) (void)c.update(hover_obs(0.002 * (k + 1)));
+  EXPECT_EQ(k, 20);
   EXPECT_STREQ(e.kind, "mode_switch");
   EXPECT_NE(std::string(e.detail).find("reduced_attitude"), std::string::npos);
   EXPECT_NE(std::string(e.detail).find("N <"), std::string::npos);  // the thrust that decided
