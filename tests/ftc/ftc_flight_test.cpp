@@ -81,9 +81,9 @@ TEST_P(FtcSevere, NinetyPercentRaised) {
   EXPECT_LT(r.max_sink_m, 1.5);
 }
 
-// Complete loss at 10 m: detected within 0.05 s; the flight completes. Reached (docs/ftc.md):
-// altitude loss 2.8-3.3 m (target 3 m) and RMSE from onset + 5 s 0.17-0.62 m (target 0.15 m):
-// pinned here at what is reached, not at the targets.
+// Complete loss at 10 m: detected within 0.05 s; the flight completes; altitude loss <= 3 m (the
+// target; reached 2.4-2.8 m). RMSE from onset + 5 s: reached 0.06 / 0.22 / 0.21 / 0.15 m for
+// rotors 1-4 against a 0.15 m target, so pinned at 0.3 m (what is reached, not the target).
 TEST_P(FtcSevere, CompleteLossRaised) {
   FlightConfig cfg = raised(paper());
   cfg.faults.push_back(step_fault(GetParam(), 1.0));
@@ -91,8 +91,8 @@ TEST_P(FtcSevere, CompleteLossRaised) {
   ASSERT_TRUE(r.completed()) << r.message;
   EXPECT_EQ(r.detected_rotor, GetParam());
   EXPECT_LT(r.detection_time_s - 10.0, 0.05);
-  EXPECT_LT(r.max_sink_m, 3.5);
-  EXPECT_LT(r.rmse_from_onset5_m, 0.8);
+  EXPECT_LT(r.max_sink_m, 3.0);
+  EXPECT_LT(r.rmse_from_onset5_m, 0.3);
   EXPECT_NEAR(r.e_hat_at_onset2[GetParam()], 0.0, 0.05);
   EXPECT_EQ(r.final_mode, 2);
 }
@@ -115,7 +115,7 @@ TEST(FtcFlight, NoFalseAlarmInTurbulence) {
 
 // Upset recovery: a rotor lost from the start (not known: detected in flight), the vehicle thrown
 // into a large attitude, upside down included, at 60 m: it must come back to the hover point.
-// (44 cases in docs/ftc.md: 43 recover.)
+// (44 cases in docs/ftc.md: all recover.)
 TEST(FtcFlight, UpsetRecoveryWithALostRotor) {
   struct Upset { double roll, pitch; int rotor; };
   for (const Upset u : {Upset{3.1, 0.0, 0}, Upset{0.0, 3.1, 2}, Upset{-1.5, 0.0, 0}, Upset{2.0, -2.0, 0}}) {
