@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   P.hold_yaw_min_ratio = num("hold_ratio", P.hold_yaw_min_ratio);
   P.mode_persistence_s = num("mode_persist", P.mode_persistence_s);
   P.tilt_gain_1ps = num("ktilt", P.tilt_gain_1ps);
+  P.reduced_tilt_gain_1ps = num("rktilt", P.reduced_tilt_gain_1ps);
+  P.dual_loss_tilt_gain_1ps = num("dktilt", P.dual_loss_tilt_gain_1ps);
   P.rate_gain_1ps.x() = P.rate_gain_1ps.y() = num("krate", P.rate_gain_1ps.x());
   P.rate_gain_1ps.z() = num("krate_z", P.rate_gain_1ps.z());
   P.allocation.weights[0] = num("wT", P.allocation.weights[0]);

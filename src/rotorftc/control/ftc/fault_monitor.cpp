@@ -26,8 +26,8 @@ void FaultMonitorParams::validate(double dt_s) const {
                   thrust_weight, "a weight in [0, 1e3)");
   detail::require(lost_threshold >= 0 && lost_threshold < 0.5, "ftc.fdi.lost_threshold",
                   lost_threshold, "an effectiveness in [0, 0.5)");
-  detail::require(max_faults >= 1 && max_faults <= kMaxRotors, "ftc.fdi.max_faults", max_faults,
-                  "a count in [1, 8]");
+  detail::require(max_faults >= 1 && max_faults <= 2, "ftc.fdi.max_faults", max_faults,
+                  "a count in [1, 2]");
 }
 
 FaultMonitor::FaultMonitor(const Airframe& airframe, const FaultMonitorParams& params, double dt_s)
@@ -88,6 +88,7 @@ Vec3 FaultMonitor::nonrotor_moment(const Vec3& w, const RotorVector& rpm) const 
 void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const RotorVector& rpm) {
   const int n = a_.n_rotors;
   status_.new_fault = -1;
+  status_.new_fault2 = -1;
   // C(s) on every signal (state is [y, ydot]; the new input held over the step).
   dist_.update(nonrotor_moment(gyro, rpm));
   gyro_.update(gyro);
@@ -110,24 +111,44 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   status_.residual_thrust_mps2 = sqrt_wT_ > 0 ? r[0] / sqrt_wT_ : 0.0;
   status_.residual_norm = std::sqrt(rr);
 
-  // Signatures of the single-rotor hypotheses.
+  // Signatures h_j of every observable rotor.
   const double w2min_frac = params_.min_speed_fraction * params_.min_speed_fraction;
+  Eigen::Vector4d h[kMaxRotors];
+  bool ok[kMaxRotors];
+  for (int j = 0; j < n; ++j) {
+    const double w2max = a_.speed_max_rpm[j] * a_.speed_max_rpm[j];
+    ok[j] = w2_y_[j] >= w2min_frac * w2max;  // a slow rotor tells nothing
+    h[j][0] = sqrt_wT_ * a_.B(0, j) * w2_y_[j] / a_.mass_kg;
+    h[j].tail<3>() = inv_I_.cwiseProduct(a_.B.col(j).tail<3>()) * w2_y_[j];
+    ok[j] = ok[j] && h[j].squaredNorm() > 0.0;
+  }
+  // Estimation of the isolated rotors: joint least squares on the observable ones (1 or 2).
+  {
+    int I[2], ni = 0;
+    for (int k = 0; k < status_.n_isolated && ni < 2; ++k)
+      if (ok[status_.isolated[k]]) I[ni++] = status_.isolated[k];
+    if (ni == 1) {
+      const double de = h[I[0]].dot(r) / h[I[0]].squaredNorm();
+      e_hat_[I[0]] = std::clamp(e_hat_[I[0]] + gain_ * de, 0.0, 1.0);
+    } else if (ni == 2) {
+      const double g11 = h[I[0]].squaredNorm(), g22 = h[I[1]].squaredNorm();
+      const double g12 = h[I[0]].dot(h[I[1]]);
+      const double b1 = h[I[0]].dot(r), b2 = h[I[1]].dot(r);
+      const double det = g11 * g22 - g12 * g12;
+      if (det > 1e-9 * g11 * g22) {
+        e_hat_[I[0]] = std::clamp(e_hat_[I[0]] + gain_ * (g22 * b1 - g12 * b2) / det, 0.0, 1.0);
+        e_hat_[I[1]] = std::clamp(e_hat_[I[1]] + gain_ * (g11 * b2 - g12 * b1) / det, 0.0, 1.0);
+      }
+    }
+  }
+  // Single-rotor hypotheses.
   int best = -1;
   double best_chi = 0.0, best_de = 0.0;
   for (int j = 0; j < n; ++j) {
-    const double w2max = a_.speed_max_rpm[j] * a_.speed_max_rpm[j];
-    if (w2_y_[j] < w2min_frac * w2max) continue;  // too slow to tell
-    Eigen::Vector4d h;
-    h[0] = sqrt_wT_ * a_.B(0, j) * w2_y_[j] / a_.mass_kg;
-    h.tail<3>() = inv_I_.cwiseProduct(a_.B.col(j).tail<3>()) * w2_y_[j];
-    const double hh = h.squaredNorm();
-    if (!(hh > 0.0)) continue;
-    const double hr = h.dot(r);
+    if (!ok[j] || is_isolated(j)) continue;
+    const double hh = h[j].squaredNorm();
+    const double hr = h[j].dot(r);
     const double de = hr / hh;
-    if (is_isolated(j)) {  // estimation of an isolated rotor
-      e_hat_[j] = std::clamp(e_hat_[j] + gain_ * de, 0.0, 1.0);
-      continue;
-    }
     const double chi = rr > 0.0 ? hr * hr / (hh * rr) : 0.0;
     if (de < 0.0 && chi > best_chi) {
       best = j;
@@ -138,22 +159,63 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   status_.candidate = best;
   status_.candidate_de = best_de;
   status_.candidate_explained = best_chi;
-  const bool raise = best >= 0 && best_de <= -params_.detection_threshold &&
-                     best_chi >= params_.explained_min &&
-                     status_.residual_norm >= params_.residual_floor_radps2 &&
-                     status_.n_isolated < params_.max_faults;
-  if (raise) {
-    streak_ = (best == streak_rotor_) ? streak_ + 1 : 1;
-    streak_rotor_ = best;
+  status_.candidate2 = -1;
+  const bool big = status_.residual_norm >= params_.residual_floor_radps2;
+  int raise_a = -1, raise_b = -1;
+  double de_a = 0.0, de_b = 0.0;
+  if (best >= 0 && best_de <= -params_.detection_threshold && best_chi >= params_.explained_min &&
+      big && status_.n_isolated < params_.max_faults) {
+    raise_a = best;
+    de_a = best_de;
+  } else if (params_.pair_hypotheses && big && best_chi < params_.explained_min &&
+             status_.n_isolated + 2 <= params_.max_faults) {
+    // Pairs (two rotors at once, e.g. two opposing ones): 2-parameter least squares.
+    double best_pair_chi = 0.0;
+    for (int j = 0; j < n; ++j) {
+      if (!ok[j] || is_isolated(j)) continue;
+      for (int k = j + 1; k < n; ++k) {
+        if (!ok[k] || is_isolated(k)) continue;
+        const double g11 = h[j].squaredNorm(), g22 = h[k].squaredNorm(), g12 = h[j].dot(h[k]);
+        const double det = g11 * g22 - g12 * g12;
+        if (!(det > 1e-6 * g11 * g22)) continue;
+        const double b1 = h[j].dot(r), b2 = h[k].dot(r);
+        const double d1 = (g22 * b1 - g12 * b2) / det, d2 = (g11 * b2 - g12 * b1) / det;
+        const double chi = rr > 0.0 ? (d1 * b1 + d2 * b2) / rr : 0.0;
+        if (d1 <= -params_.detection_threshold && d2 <= -params_.detection_threshold &&
+            chi >= params_.explained_min && chi > best_pair_chi) {
+          best_pair_chi = chi;
+          raise_a = j;
+          raise_b = k;
+          de_a = d1;
+          de_b = d2;
+        }
+      }
+    }
+    if (raise_a >= 0) {
+      status_.candidate = raise_a;
+      status_.candidate2 = raise_b;
+      status_.candidate_de = de_a;
+      status_.candidate_explained = best_pair_chi;
+    }
+  }
+  const int key = raise_a < 0 ? -1 : raise_a * kMaxRotors + (raise_b < 0 ? kMaxRotors - 1 : raise_b);
+  if (raise_a >= 0) {
+    streak_ = (key == streak_rotor_) ? streak_ + 1 : 1;
+    streak_rotor_ = key;
   } else {
     streak_ = 0;
     streak_rotor_ = -1;
   }
   if (streak_ >= params_.persistence) {
-    status_.isolated[status_.n_isolated++] = best;
-    status_.new_fault = best;
+    status_.isolated[status_.n_isolated++] = raise_a;
+    status_.new_fault = raise_a;
+    e_hat_[raise_a] = std::clamp(e_hat_[raise_a] + de_a, 0.0, 1.0);
+    if (raise_b >= 0) {
+      status_.isolated[status_.n_isolated++] = raise_b;
+      status_.new_fault2 = raise_b;
+      e_hat_[raise_b] = std::clamp(e_hat_[raise_b] + de_b, 0.0, 1.0);
+    }
     if (status_.first_detection_s < 0) status_.first_detection_s = t_s;
-    e_hat_[best] = std::clamp(e_hat_[best] + best_de, 0.0, 1.0);
     streak_ = 0;
     streak_rotor_ = -1;
   }

@@ -15,7 +15,8 @@
 // chi_j = (h_j.r)^2 / (|h_j|^2 |r|^2) of the residual. Detection: the best-explaining rotor has
 // de_j <= -detection_threshold and chi_j >= explained_min and |r| above the floor for
 // `persistence` samples in a row. Estimation afterwards: e_hat_j += (dt/tau) de_j for every
-// isolated rotor while it spins fast enough to be observable.
+// isolated rotor while it spins fast enough to be observable (joint least squares when two are).
+// When no single rotor explains r, pairs (j, k) are fitted the same way with two parameters.
 #include "rotorftc/control/ftc/airframe.hpp"
 #include "rotorftc/control/second_order_filter.hpp"
 
@@ -31,7 +32,8 @@ struct FaultMonitorParams {
   double estimation_time_constant_s = 0.02;
   double thrust_weight = 0.1;             // weight of the accelerometer residual (vs rad/s^2)
   double lost_threshold = 0.05;           // e_hat below this: rotor lost
-  int max_faults = 2;                     // rotors that can be isolated (one after the other)
+  int max_faults = 2;                     // rotors that can be isolated (1 or 2)
+  bool pair_hypotheses = true;            // also fit pairs when no single rotor explains r
   void validate(double dt_s) const;
 };
 
@@ -46,6 +48,8 @@ struct FaultMonitorStatus {
   int n_isolated = 0;
   int isolated[kMaxRotors] = {};
   int new_fault = -1;           // rotor isolated at this step, -1 none
+  int new_fault2 = -1;          // second rotor of a pair isolated at this step, -1 none
+  int candidate2 = -1;          // second rotor of the best pair hypothesis, -1 none
   double first_detection_s = -1.0;
 };
 

@@ -43,8 +43,13 @@ void FtcIndiParams::validate() const {
   detail::require(rate_hz >= 50 && rate_hz <= 1e4, "ftc.rate_hz", rate_hz, "a rate in [50, 1e4] Hz");
   position.validate();
   position_reduced.validate();
+  position_dual.validate();
+  detail::require(dual_loss_tilt_gain_1ps > 0 && dual_loss_tilt_gain_1ps < 100,
+                  "ftc.dual_loss_tilt_gain_1ps", dual_loss_tilt_gain_1ps, "a gain in (0, 100)");
   detail::require(tilt_gain_1ps > 0 && tilt_gain_1ps < 100, "ftc.tilt_gain_1ps", tilt_gain_1ps,
                   "a gain in (0, 100)");
+  detail::require(reduced_tilt_gain_1ps > 0 && reduced_tilt_gain_1ps < 100,
+                  "ftc.reduced_tilt_gain_1ps", reduced_tilt_gain_1ps, "a gain in (0, 100)");
   detail::require(yaw_gain_1ps >= 0 && yaw_gain_1ps < 100, "ftc.yaw_gain_1ps", yaw_gain_1ps,
                   "a gain in [0, 100)");
   detail::require(tilt_rate_limit_radps > 0, "ftc.tilt_rate_limit_radps", tilt_rate_limit_radps,
@@ -82,6 +87,7 @@ FtcIndiController::FtcIndiController(const Airframe& airframe, const FtcIndiPara
       dt_s_(params.dt_s()),
       position_(params.position, position_vehicle(airframe), params.dt_s()),
       position_reduced_(params.position_reduced, position_vehicle(airframe), params.dt_s()),
+      position_dual_(params.position_dual, position_vehicle(airframe), params.dt_s()),
       monitor_(airframe, params.fdi, params.dt_s()),
       alloc_(airframe, params.allocation),
       probe_(airframe, params.allocation) {
@@ -104,6 +110,8 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
   }
   position_.reset();
   position_reduced_.reset();
+  position_dual_.reset();
+  dual_ = false;
   monitor_.reset(obs.gyro_B_radps, rpm,
                  obs.accel_B_mps2.allFinite() && obs.accel_B_mps2.norm() > 0 ? obs.accel_B_mps2.z()
                                                                             : -a_.gravity_mps2);
@@ -181,6 +189,11 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
                   fs.new_fault + 1, -fs.candidate_de, 100.0 * fs.candidate_explained,
                   fs.residual_norm);
     push_event(obs.t_s, "fault_detected", buf);
+    if (fs.new_fault2 >= 0) {
+      std::snprintf(buf, sizeof(buf), "rotor %d with rotor %d (pair hypothesis)", fs.new_fault2 + 1,
+                    fs.new_fault + 1);
+      push_event(obs.t_s, "fault_detected", buf);
+    }
   }
   const RotorVector& e_hat = monitor_.effectiveness();
   if ((e_hat - e_used_).cwiseAbs().maxCoeff() > 2e-3) {
@@ -267,7 +280,12 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
     p_pos -= -a_c / (Om * Om);
     v_pos -= -Vec3::UnitZ().cross(a_c) / Om;
   }
-  PositionPid& pos = reduced ? position_reduced_ : position_;
+  int lost = 0;
+  for (int i = 0; i < n; ++i) lost += e_hat[i] < params_.fdi.lost_threshold ? 1 : 0;
+  const bool dual = reduced && lost >= 2;
+  if (dual && !dual_) position_dual_.reset(position_reduced_.status().integral_mps2);
+  dual_ = dual;
+  PositionPid& pos = dual ? position_dual_ : (reduced ? position_reduced_ : position_);
   pos.update(p_pos, v_pos, ref, status_.thrust_limit_N);
   const Vec3 a_ach = pos.status().accel_achievable_mps2;
   const Vec3 f(-a_ach.x(), -a_ach.y(), a_.gravity_mps2 - a_ach.z());
@@ -284,7 +302,9 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   Vec3 axis = Vec3::Zero();
   if (en > 1e-9) axis = e / en;
   else if (c < 0) axis = (Vec3::UnitX() - n_B * n_B.x()).normalized();  // upside down: any axis
-  Vec3 w_perp = params_.tilt_gain_1ps * theta * axis;
+  const double k_tilt = dual ? params_.dual_loss_tilt_gain_1ps
+                             : (reduced ? params_.reduced_tilt_gain_1ps : params_.tilt_gain_1ps);
+  Vec3 w_perp = k_tilt * theta * axis;
   const double wp = w_perp.norm();
   if (wp > params_.tilt_rate_limit_radps) w_perp *= params_.tilt_rate_limit_radps / wp;
   Vec3 w_cmd = w.dot(n_B) * n_B + w_perp;

@@ -33,11 +33,23 @@ inline PositionPidParams reduced_position_defaults() {
   return p;  // measured: softer horizontal gains changed the complete-loss recovery by < 10 %
 }
 
+/// Position gains with two rotors lost: more damping in the horizontal.
+inline PositionPidParams dual_position_defaults() {
+  PositionPidParams p;
+  p.kd_1ps = Vec3(5.0, 5.0, 7.0);
+  return p;
+}
+
 struct FtcIndiParams {
   double rate_hz = 500.0;
   PositionPidParams position;
   PositionPidParams position_reduced = reduced_position_defaults();  // gains while spinning
   double tilt_gain_1ps = 7.0;           // reduced-attitude P gain (rad/s per rad)
+  double reduced_tilt_gain_1ps = 7.0;   // ... while spinning (kReducedAttitude)
+  // Two rotors lost (e.g. two opposing ones: one moment axis left, the other reached only through
+  // the spin coupling): a faster tilt loop and more position damping (measured, docs/ftc.md).
+  double dual_loss_tilt_gain_1ps = 12.0;
+  PositionPidParams position_dual = dual_position_defaults();
   double yaw_gain_1ps = 3.0;
   double tilt_rate_limit_radps = 4.0;   // |omega_cmd| perpendicular to n_B
   double yaw_rate_limit_radps = 1.5;
@@ -123,7 +135,8 @@ class FtcIndiController final : public Controller {
   Airframe a_;
   FtcIndiParams params_;
   double dt_s_;
-  PositionPid position_, position_reduced_;
+  PositionPid position_, position_reduced_, position_dual_;
+  bool dual_ = false;
   FaultMonitor monitor_;
   WlsAllocator alloc_, probe_;
   RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_;

@@ -41,7 +41,7 @@ void squares(const Ctx& c, double s, RotorVector* w) {
   w->setZero(c.a->n_rotors);
   (*w)[c.c0] = s;
   (*w)[c.c1] = s;
-  (*w)[c.o] = c.rho * s;
+  (*w)[c.o] = (*c.e)[c.o] > 1e-6 ? c.rho * s : 0.0;  // a lost opposite rotor is stopped
   const double ef = (*c.e)[c.f];
   (*w)[c.f] = ef > 1e-6 ? std::min(c.rho * s / ef, c.w_usable) : 0.0;
 }
