@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
     c.faults.push_back(step_fault(rotor, loss, 0.0));
   }
   c.start_spinning = num("start_eq", 0) != 0;
+  c.measured_rotor_speed = num("rs", 1) != 0;
   c.sample_hz = num("series", 0) != 0 ? 20.0 : 0.0;
 
   if (num("eq", 0) != 0) {

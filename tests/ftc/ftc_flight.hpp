@@ -41,6 +41,7 @@ struct FlightConfig {
   double crash_altitude_m = 0.0;             // ground
   control::ftc::FtcIndiParams params;
   double sample_hz = 0.0;                    // > 0: keep a time series at this rate
+  bool measured_rotor_speed = true;          // false: the controller's actuator model instead
   int known_fault_rotor = -1;                // >= 0: declared to the controller at the start
   double known_fault_effectiveness = 0.0;
   bool start_spinning = false;               // start at the spinning equilibrium of that fault
@@ -91,7 +92,8 @@ inline control::ftc::Airframe s500_airframe() {
 
 class FtcSource final : public sim::CommandSource {
  public:
-  FtcSource(control::ftc::FtcIndiController& c, const control::Trajectory& t) : c_(c), traj_(t) {}
+  FtcSource(control::ftc::FtcIndiController& c, const control::Trajectory& t, bool rotor_speed)
+      : c_(c), traj_(t), rotor_speed_(rotor_speed) {}
   Vec4 command(const sim::Observation& obs) override {
     control::ControllerObservation o;
     o.t_s = obs.t_s;
@@ -102,7 +104,7 @@ class FtcSource final : public sim::CommandSource {
     o.gyro_B_radps = obs.imu.gyro_B_radps;
     o.accel_B_mps2 = obs.imu.accel_B_mps2;
     o.rotor_speed_rpm = obs.truth.rotor_speed_rpm;
-    o.has_rotor_speed = true;
+    o.has_rotor_speed = rotor_speed_;
     o.ref = traj_.evaluate(obs.t_s);
     const RotorVector cmd = c_.update(o);
     control::ControllerEvent e;
@@ -114,6 +116,7 @@ class FtcSource final : public sim::CommandSource {
  private:
   control::ftc::FtcIndiController& c_;
   const control::Trajectory& traj_;
+  bool rotor_speed_;
 };
 
 class FlightObserver final : public sim::Observer {
@@ -274,7 +277,7 @@ inline FlightResult fly(const FlightConfig& cfg) {
   FlightResult r;
   const double onset = std::isfinite(faults.first_onset_s()) ? faults.first_onset_s() : -1.0;
   r.onset_s = onset;
-  FtcSource src(ctrl, traj);
+  FtcSource src(ctrl, traj, cfg.measured_rotor_speed);
   FlightObserver obs(traj, ctrl, onset, cfg.sample_hz, &r);
   obs.dt_ = cfg.dt_s;
   sim::Simulation simulation(plant, sc, faults, &wind, &imu);
