@@ -27,10 +27,14 @@ enum class FtcMode : int {
 };
 const char* to_string(FtcMode m);
 
-/// Position gains while spinning (a separate loop so they can differ; the same by default).
+/// Position loop while spinning: the gains of the nominal loop (softer horizontal gains changed
+/// the complete-loss recovery by < 10 %), but 1.3 m/s^2 of horizontal acceleration keeps priority
+/// over the vertical under the thrust limit (1.0 nominal): after a complete loss the drift of the
+/// spin-up is then corrected while the vehicle climbs back (measured, docs/ftc.md).
 inline PositionPidParams reduced_position_defaults() {
   PositionPidParams p;
-  return p;  // measured: softer horizontal gains changed the complete-loss recovery by < 10 %
+  p.horizontal_priority_accel_mps2 = 1.3;
+  return p;
 }
 
 /// Position gains with two rotors lost: more damping in the horizontal.
