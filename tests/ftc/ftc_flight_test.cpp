@@ -81,9 +81,8 @@ TEST_P(FtcSevere, NinetyPercentRaised) {
   EXPECT_LT(r.max_sink_m, 1.5);
 }
 
-// Complete loss at 10 m: detected within 0.05 s; the flight completes; altitude loss <= 3 m (the
-// target; reached 2.4-2.8 m). RMSE from onset + 5 s: reached 0.06 / 0.22 / 0.21 / 0.15 m for
-// rotors 1-4 against a 0.15 m target, so pinned at 0.3 m (what is reached, not the target).
+// Complete loss at 10 m: detected within 0.05 s; the flight completes; RMSE from onset + 5 s
+// <= 15 cm and altitude loss <= 3 m (the targets; reached 0.06-0.10 m and 2.5-2.9 m).
 TEST_P(FtcSevere, CompleteLossRaised) {
   FlightConfig cfg = raised(paper());
   cfg.faults.push_back(step_fault(GetParam(), 1.0));
@@ -92,7 +91,7 @@ TEST_P(FtcSevere, CompleteLossRaised) {
   EXPECT_EQ(r.detected_rotor, GetParam());
   EXPECT_LT(r.detection_time_s - 10.0, 0.05);
   EXPECT_LT(r.max_sink_m, 3.0);
-  EXPECT_LT(r.rmse_from_onset5_m, 0.3);
+  EXPECT_LT(r.rmse_from_onset5_m, 0.15);
   EXPECT_NEAR(r.e_hat_at_onset2[GetParam()], 0.0, 0.05);
   EXPECT_EQ(r.final_mode, 2);
 }
