@@ -61,6 +61,10 @@ int main(int argc, char** argv) {
   P.tilt_gain_1ps = num("ktilt", P.tilt_gain_1ps);
   P.reduced_tilt_gain_1ps = num("rktilt", P.reduced_tilt_gain_1ps);
   P.dual_loss_tilt_gain_1ps = num("dktilt", P.dual_loss_tilt_gain_1ps);
+  P.position_dual.kp_1ps2.x() = P.position_dual.kp_1ps2.y() = num("dkp", P.position_dual.kp_1ps2.x());
+  P.position_dual.kd_1ps.x() = P.position_dual.kd_1ps.y() = num("dkd", P.position_dual.kd_1ps.x());
+  P.position_dual.ki_1ps3.x() = P.position_dual.ki_1ps3.y() = num("dki", P.position_dual.ki_1ps3.x());
+  P.position_dual.horizontal_priority_accel_mps2 = num("dhp", P.position_dual.horizontal_priority_accel_mps2);
   P.rate_gain_1ps.x() = P.rate_gain_1ps.y() = num("krate", P.rate_gain_1ps.x());
   P.rate_gain_1ps.z() = num("krate_z", P.rate_gain_1ps.z());
   P.allocation.weights[0] = num("wT", P.allocation.weights[0]);

@@ -133,8 +133,8 @@ TEST(FtcFlight, UpsetRecoveryWithALostRotor) {
 
 // Two opposing rotors (1 and 2) lost at once while hovering at 10 m, mass 1.2 kg: the pair
 // hypothesis isolates both (no single rotor explains a pure yaw-and-thrust residual), the vehicle
-// spins on rotors 3 and 4 and completes. Settled RMSE reached 0.89-0.96 m against a 0.5 m
-// target: pinned at what is reached.
+// spins on rotors 3 and 4 and completes; settled RMSE (from onset + 5 s) <= 0.5 m (reached
+// 0.17-0.19 m).
 TEST(FtcFlight, TwoOpposingRotorsLost) {
   FlightConfig cfg;
   cfg.hover = true;
@@ -149,8 +149,8 @@ TEST(FtcFlight, TwoOpposingRotorsLost) {
   EXPECT_LT(r.e_hat_final[0], 0.05);
   EXPECT_LT(r.e_hat_final[1], 0.05);
   EXPECT_GT(r.e_hat_final[2], 0.95);
-  EXPECT_LT(r.max_sink_m, 1.5);
-  EXPECT_LT(r.rmse_from_onset5_m, 1.2);
+  EXPECT_LT(r.max_sink_m, 1.0);
+  EXPECT_LT(r.rmse_from_onset5_m, 0.5);
   EXPECT_EQ(r.final_mode, 2);
 }
 

@@ -37,10 +37,11 @@ inline PositionPidParams reduced_position_defaults() {
   return p;
 }
 
-/// Position gains with two rotors lost: more damping in the horizontal.
+/// Position gains with two rotors lost: much more horizontal damping (Kd 12 instead of 4 1/s;
+/// settled RMSE 0.9 m at 5, 0.48 at 7, 0.23 at 10, 0.17-0.19 at 12, 0.12-0.13 at 15; docs/ftc.md).
 inline PositionPidParams dual_position_defaults() {
   PositionPidParams p;
-  p.kd_1ps = Vec3(5.0, 5.0, 7.0);
+  p.kd_1ps = Vec3(12.0, 12.0, 7.0);
   return p;
 }
 
