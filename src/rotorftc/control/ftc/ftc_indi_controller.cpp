@@ -124,7 +124,6 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
   status_ = FtcIndiStatus{};
   status_.equilibrium.rotor_rpm = RotorVector::Zero(n);
   ev_head_ = ev_count_ = 0;
-  announced_faults_ = 0;
   refresh_availability();
 }
 
@@ -343,14 +342,11 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
     if (e_hat[i] < params_.fdi.lost_threshold) cmd[i] = a_.speed_min_rpm[i];
   last_cmd_ = cmd;
   if (reduced && params_.coupling_assist) {
-    // Deficit of the allocated roll/pitch acceleration, asked of the other axis next step.
+    // Deficit of the allocated roll/pitch acceleration, asked of the other axis next step:
+    // nu minus what the allocated moment gives, (M_alloc + D)/I + r_M = nu - (M - M_alloc)/I.
     const Vec3 Mach = res.wrench.tail<3>();
-    const Vec3 Mnr = monitor_.nonrotor_moment(w, rpm);
-    const Vec3 ach = (Mach + Mnr).cwiseQuotient(a_.inertia_kgm2) + fs.residual_moment_radps2;
-    const Vec3 want = nu + (Mnr.cwiseQuotient(a_.inertia_kgm2));
-    (void)want;
-    const Vec3 deficit = nu - (Mach - (M - a_.inertia_kgm2.cwiseProduct(nu))).cwiseQuotient(a_.inertia_kgm2);
-    (void)ach;
+    const Vec3 deficit =
+        nu - (Mach - (M - a_.inertia_kgm2.cwiseProduct(nu))).cwiseQuotient(a_.inertia_kgm2);
     double omega_r = 0.0;
     for (int i = 0; i < n; ++i) omega_r += a_.spin[i] * rpm[i];
     omega_r *= kRpmToRadps;

@@ -153,7 +153,6 @@ class FtcIndiController final : public Controller {
   FtcIndiStatus status_;
   std::array<ControllerEvent, 16> events_{};
   int ev_head_ = 0, ev_count_ = 0;
-  int announced_faults_ = 0;
 };
 
 }  // namespace rotorftc::control::ftc
