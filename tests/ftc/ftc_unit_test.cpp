@@ -3,13 +3,15 @@
 // interface contract (no allocation per step, events, telemetry).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "../support/allocation_counter.hpp"
 #include "rotorftc/control/ftc/ftc_indi_controller.hpp"
 #include "rotorftc/math/rotation.hpp"
-#include "rotorftc/model/quadrotor.hpp"
+#include "rotorftc/model/airframe.hpp"
+#include "rotorftc/model/multirotor.hpp"
 
 namespace rotorftc::control::ftc {
 namespace {
@@ -20,11 +22,15 @@ constexpr double kL = 0.243;                     // arm (m)
 constexpr double kW2max = 6250.0 * 6250.0;
 
 TEST(FtcAirframe, PlusGeometryGivesThePaperEq7) {
-  const Airframe a = plus_quad_airframe(kVehicle);
+  const FtcAirframe a = ftc_airframe(kVehicle);
   ASSERT_EQ(a.n_rotors, 4);
-  const model::Mixer mixer(kVehicle);
+  // Eq. 7 by hand: column i is [b, -y_i b, x_i b, s_i d] for rotor 1 right (+y, ccw), 2 left
+  // (ccw), 3 front (+x, cw), 4 rear (cw).
+  const double d = kVehicle.torque_coeff_Nm_per_rpm2;
+  const double K[4][4] = {{kB, kB, kB, kB}, {-kL * kB, kL * kB, 0, 0}, {0, 0, kL * kB, -kL * kB},
+                          {d, d, -d, -d}};
   for (int i = 0; i < 4; ++i)
-    for (int r = 0; r < 4; ++r) EXPECT_NEAR(a.B(r, i), mixer.K()(r, i), 1e-20) << r << "," << i;
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(a.B(r, i), K[r][i], 1e-20) << r << "," << i;
   EXPECT_NEAR(a.rotor_position_m(0).y(), kL, 1e-12);
   EXPECT_NEAR(a.rotor_position_m(2).x(), kL, 1e-12);
   EXPECT_EQ(opposite_rotor(a, 0), 1);
@@ -32,10 +38,10 @@ TEST(FtcAirframe, PlusGeometryGivesThePaperEq7) {
 }
 
 TEST(FtcWls, FeasibleWrenchIsReproduced) {
-  const Airframe a = plus_quad_airframe(kVehicle);
+  const FtcAirframe a = ftc_airframe(kVehicle);
   WlsAllocator w(a, WlsParams{});
   const Wrench U(16.0, 0.2, -0.3, 0.05);
-  const WlsResult& r = w.allocate(U, WlsParams{}.weights, RotorVector::Constant(4, 0.5));
+  const WlsResult& r = w.allocate(U, WlsParams{}.weights(), RotorVector::Constant(4, 0.5));
   EXPECT_TRUE(r.converged);
   // Exact up to the small regularisation.
   EXPECT_NEAR(r.wrench[0], U[0], 1e-3);
@@ -43,7 +49,7 @@ TEST(FtcWls, FeasibleWrenchIsReproduced) {
 }
 
 TEST(FtcWls, BoundsHoldForRandomWrenches) {
-  const Airframe a = plus_quad_airframe(kVehicle);
+  const FtcAirframe a = ftc_airframe(kVehicle);
   WlsAllocator w(a, WlsParams{});
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> T(0, 40), M(-3, 3), Z(-0.6, 0.6), E(0, 1);
@@ -52,7 +58,7 @@ TEST(FtcWls, BoundsHoldForRandomWrenches) {
     for (int i = 0; i < 4; ++i) e[i] = E(rng);
     w.set_effectiveness(e);
     const WlsResult& r =
-        w.allocate(Wrench(T(rng), M(rng), M(rng), Z(rng)), WlsParams{}.weights, RotorVector::Constant(4, 0.5));
+        w.allocate(Wrench(T(rng), M(rng), M(rng), Z(rng)), WlsParams{}.weights(), RotorVector::Constant(4, 0.5));
     for (int i = 0; i < 4; ++i) {
       EXPECT_GE(r.u[i], 0.0);
       EXPECT_LE(r.u[i], 1.0);
@@ -65,14 +71,14 @@ TEST(FtcWls, BoundsHoldForRandomWrenches) {
 // (Mx = 0 forces e1 w1 = w2, Mz = 0 then w3 + w4 = 2 e1 w1). Asked for 20 N, the allocation must
 // keep roll and pitch, exceed that ceiling and give up yaw instead.
 TEST(FtcWls, FiftyPercentGivesUpYawBeforeThrustAndRollPitch) {
-  const Airframe a = plus_quad_airframe(kVehicle);
+  const FtcAirframe a = ftc_airframe(kVehicle);
   WlsAllocator w(a, WlsParams{});
   RotorVector e = RotorVector::Ones(4);
   e[0] = 0.5;
   w.set_effectiveness(e);
   const double ceiling_yaw_held = 4.0 * kB * 0.5 * kW2max;
   EXPECT_NEAR(ceiling_yaw_held, 15.78, 0.005);
-  const WlsResult& r = w.allocate(Wrench(20.0, 0, 0, 0), WlsParams{}.weights, RotorVector::Constant(4, 0.5));
+  const WlsResult& r = w.allocate(Wrench(20.0, 0, 0, 0), WlsParams{}.weights(), RotorVector::Constant(4, 0.5));
   EXPECT_GT(r.wrench[0], 19.9);                    // thrust kept
   EXPECT_NEAR(r.wrench[1], 0.0, 2e-3);             // roll kept
   EXPECT_NEAR(r.wrench[2], 0.0, 2e-3);             // pitch kept
@@ -96,8 +102,8 @@ struct Synthetic {
 
 Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double duration,
                         std::uint64_t seed) {
-  const model::QuadrotorPlant plant(kVehicle);
-  const Airframe a = plus_quad_airframe(kVehicle);
+  const model::MultirotorPlant plant(kVehicle);
+  const FtcAirframe a = ftc_airframe(kVehicle);
   const double dt = 2e-3;
   FaultMonitor mon(a, FaultMonitorParams{}, dt);
   std::mt19937 rng(static_cast<unsigned>(seed));
@@ -107,7 +113,7 @@ Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double dur
   mon.reset(Vec3::Zero(), RotorVector(s.rotor_speed_rpm), -9.81);
   Synthetic out;
   model::PlantInput in;
-  const model::Mixer mixer(kVehicle);
+  const Eigen::Matrix4d B_inv = Eigen::Matrix4d(a.B).inverse();  // healthy, square
   for (int k = 0; k * dt < duration; ++k) {
     const double t = k * dt;
     // A naive "pilot" that knows nothing of the fault: healthy mixer, attitude PD and a
@@ -116,8 +122,10 @@ Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double dur
     const Vec3 M = -kVehicle.inertia_kgm2.cwiseProduct(40.0 * att + 12.0 * s.omega_B_radps) +
                    Vec3(0.02 * std::sin(5 * t), 0.02 * std::sin(3 * t + 1), 0.03 * std::sin(2 * t));
     const double T = 15.7 * (1.0 + 0.1 * std::sin(1.3 * t));
-    in.rotor_cmd_rpm = mixer.speed_command(Wrench(T, M.x(), M.y(), M.z()));
-    in.effectiveness = Vec4::Ones();
+    const Eigen::Vector4d w2 = B_inv * Wrench(T, M.x(), M.y(), M.z());
+    in.rotor_cmd_rpm = RotorVector(4);
+    for (int i = 0; i < 4; ++i) in.rotor_cmd_rpm[i] = std::sqrt(std::clamp(w2[i], 0.0, kW2max));
+    in.effectiveness = RotorVector::Ones(4);
     if (t >= t_fault) in.effectiveness[fault_rotor] = 1.0 - loss;
     model::StateVector x = model::pack(s);
     for (int j = 0; j < 2; ++j) {  // RK4 at 1 ms
@@ -129,7 +137,7 @@ Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double dur
       x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
       x.segment<4>(6).normalize();
     }
-    s = model::unpack(x);
+    s = model::unpack(x, 4);
     const Vec3 gyro = s.omega_B_radps + gs * Vec3(N(rng), N(rng), N(rng));
     const Vec3 acc = plant.specific_force_B(s, in) + as * Vec3(N(rng), N(rng), N(rng));
     mon.update(t + dt, gyro, acc, RotorVector(s.rotor_speed_rpm));
@@ -163,7 +171,7 @@ TEST(FtcFdi, SyntheticPlantNoFaultNoAlarm) {
 
 // ---------------------------------------------------------------------------------------------
 // Any layout: a hexarotor built from geometry (hubs at 60 deg steps, alternating spin).
-Airframe hexa() {
+FtcAirframe hexa() {
   Vec3 pos[6];
   double spin[6];
   for (int i = 0; i < 6; ++i) {
@@ -175,7 +183,7 @@ Airframe hexa() {
 }
 
 TEST(FtcHexa, FdiIsolatesTheRightRotorOfSix) {
-  const Airframe a = hexa();
+  const FtcAirframe a = hexa();
   const double dt = 2e-3;
   for (int j = 0; j < 6; ++j) {
     FaultMonitor mon(a, FaultMonitorParams{}, dt);
@@ -203,7 +211,7 @@ TEST(FtcHexa, FdiIsolatesTheRightRotorOfSix) {
 }
 
 TEST(FtcHexa, ControllerHoversAndReconfiguresWithoutSpinning) {
-  const Airframe a = hexa();
+  const FtcAirframe a = hexa();
   FtcIndiParams params;
   params.fdi.estimation_time_constant_s = 50.0;  // the static observation below says "no fault"
   FtcIndiController c(a, params);
@@ -273,7 +281,7 @@ Hand hand_equilibrium(double rho) {
 }
 
 TEST(FtcSpin, SolverMatchesTheHandComputation) {
-  const Airframe a = plus_quad_airframe(kVehicle);
+  const FtcAirframe a = ftc_airframe(kVehicle);
   for (double rho : {0.743, 0.5, 0.3}) {
     const Hand h = hand_equilibrium(rho);
     RotorVector e = RotorVector::Ones(4);
@@ -299,7 +307,7 @@ TEST(FtcSpin, SolverMatchesTheHandComputation) {
 }
 
 TEST(FtcSpin, MirrorRotorsGiveMirrorEquilibria) {
-  const Airframe a = plus_quad_airframe(kVehicle);
+  const FtcAirframe a = ftc_airframe(kVehicle);
   SpinEquilibrium s[4];
   for (int i = 0; i < 4; ++i) {
     RotorVector e = RotorVector::Ones(4);
@@ -322,14 +330,14 @@ ControllerObservation hover_obs(double t) {
   o.t_s = t;
   o.p_W_m = Vec3(0, 0, -2);
   o.accel_B_mps2 = Vec3(0, 0, -9.81);
-  o.rotor_speed_rpm = RotorVector::Constant(4, kVehicle.hover_speed_rpm());
+  o.rotor_speed_rpm = RotorVector::Constant(4, 4408.0);
   o.has_rotor_speed = true;
   o.ref.p_W_m = Vec3(0, 0, -2);
   return o;
 }
 
 TEST(FtcController, HoverEquilibriumHoldsHoverSpeed) {
-  FtcIndiController c(plus_quad_airframe(kVehicle), FtcIndiParams{});
+  FtcIndiController c(ftc_airframe(kVehicle), FtcIndiParams{});
   c.reset(hover_obs(0));
   RotorVector cmd;
   for (int k = 0; k < 100; ++k) cmd = c.update(hover_obs(k * c.dt_s()));
@@ -339,7 +347,7 @@ TEST(FtcController, HoverEquilibriumHoldsHoverSpeed) {
 }
 
 TEST(FtcController, UpdateAllocatesNothing) {
-  FtcIndiController c(plus_quad_airframe(kVehicle), FtcIndiParams{});
+  FtcIndiController c(ftc_airframe(kVehicle), FtcIndiParams{});
   c.reset(hover_obs(0));
   c.declare_fault(0.0, 0, 0.0);  // exercise the reduced-attitude path too
   std::vector<double> tel(c.telemetry_names().size());
@@ -361,7 +369,7 @@ TEST(FtcController, ModeSwitchIsAnEventWithAReason) {
   FtcIndiParams p;
   p.fdi.estimation_time_constant_s = 50.0;  // the static observation says "no fault"
   p.fdi.max_faults = 1;                     // ... and would look like a second one
-  FtcIndiController c(plus_quad_airframe(kVehicle), p);
+  FtcIndiController c(ftc_airframe(kVehicle), p);
   c.reset(hover_obs(0));
   c.declare_fault(0.0, 2, 0.0);
   ControllerEvent e;
@@ -388,7 +396,7 @@ TEST(FtcController, ModeSwitchIsAnEventWithAReason) {
 }
 
 TEST(FtcController, NonFiniteInputHoldsTheLastCommand) {
-  FtcIndiController c(plus_quad_airframe(kVehicle), FtcIndiParams{});
+  FtcIndiController c(ftc_airframe(kVehicle), FtcIndiParams{});
   c.reset(hover_obs(0));
   const RotorVector a = c.update(hover_obs(0.002));
   ControllerObservation bad = hover_obs(0.004);
@@ -405,13 +413,19 @@ TEST(FtcParams, ErrorsNameTheKey) {
     p.validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ftc.hold_yaw_min_ratio"), std::string::npos);
+    // Keys relative to controller.ftc. (the scenario loader prefixes them).
+    EXPECT_EQ(std::string(e.what()).rfind("hold_yaw_min_ratio = 2", 0), 0u) << e.what();
   }
   FtcIndiParams q;
-  q.fdi.detection_threshold = 0.0;
-  EXPECT_THROW(q.validate(), std::invalid_argument);
+  q.fdi.detection_threshold = 0.0;  // the range (0, 1) is open at 0
+  try {
+    q.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("fdi.detection_threshold = 0", 0), 0u) << e.what();
+  }
   FtcIndiParams r;
-  r.allocation.weights[1] = -1;
+  r.allocation.moment_weights[0] = -1;
   EXPECT_THROW(r.validate(), std::invalid_argument);
 }
 

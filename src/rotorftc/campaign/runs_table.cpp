@@ -44,6 +44,8 @@ const std::vector<std::string>& metric_columns() {
                                   "position_rmse_after_fault_m",
                                   "max_position_error_m",
                                   "max_position_error_after_fault_m",
+                                  "max_altitude_loss_m",
+                                  "position_rmse_settled_m",
                                   "attitude_rmse_rad",
                                   "yaw_rmse_rad",
                                   "max_tilt_rad"};
@@ -79,6 +81,8 @@ std::string format_row(const RunSpec& r, const scenario::Scenario& s, const scen
   f.push_back(opt(m.position_rmse_after_fault_m, fault));
   f.push_back(number_text(m.max_position_error_m));
   f.push_back(opt(m.max_position_error_after_fault_m, fault));
+  f.push_back(opt(m.max_altitude_loss_m, fault));
+  f.push_back(opt(m.position_rmse_settled_m, fault));
   f.push_back(number_text(m.attitude_rmse_rad));
   f.push_back(number_text(m.yaw_rmse_rad));
   f.push_back(number_text(m.max_tilt_rad));

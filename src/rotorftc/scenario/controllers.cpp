@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "rotorftc/control/cascade_controller.hpp"
+#include "rotorftc/control/ftc/ftc_indi_controller.hpp"
 #include "rotorftc/scenario/scenario.hpp"
 
 namespace rotorftc::scenario {
@@ -18,6 +19,14 @@ std::unique_ptr<control::Controller> make_indi(const Scenario& s, const model::V
   return std::make_unique<control::CascadeController>(m, p);
 }
 
+// The controller's model from the vehicle model (any rotor count and layout); one rate key for
+// every controller (controller.rate_hz).
+std::unique_ptr<control::Controller> make_ftc_indi(const Scenario& s, const model::VehicleParams& m) {
+  control::ftc::FtcIndiParams p = s.ftc;
+  p.rate_hz = s.controller.rate_hz;
+  return std::make_unique<control::ftc::FtcIndiController>(control::ftc::ftc_airframe(m), p);
+}
+
 }  // namespace
 
 const std::vector<ControllerEntry>& controller_registry() {
@@ -25,6 +34,8 @@ const std::vector<ControllerEntry>& controller_registry() {
       {"indi_mrac", "the paper: position PID, attitude P, robust MRAC on INDI (controller.*)",
        &make_indi_mrac},
       {"indi", "the same cascade with MRAC off (the paper's ablation)", &make_indi},
+      {"ftc_indi", "fault-tolerant INDI: fault detection, WLS allocation, spinning hover after a "
+                   "complete rotor loss (controller.ftc.*, docs/ftc.md)", &make_ftc_indi},
   };
   return registry;
 }

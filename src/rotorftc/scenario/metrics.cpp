@@ -62,6 +62,13 @@ void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
     ++n_fault_;
     m_.max_position_error_after_fault_m =
         n_fault_ == 1 ? e : std::max(m_.max_position_error_after_fault_m, e);
+    // NED: below the reference altitude is z greater than the reference's.
+    const double below = std::max(0.0, s.p_W_m.z() - obs_.ref.p_W_m.z());
+    m_.max_altitude_loss_m = n_fault_ == 1 ? below : std::max(m_.max_altitude_loss_m, below);
+    if (t >= m_.fault_onset_s + cfg_.settle_after_fault_s) {
+      sum_e2_settled_fault_ += e2;
+      ++n_settled_fault_;
+    }
     // Sliding RMS over the recovery window, from the onset on: a running sum (outgoing value
     // out, incoming in), recomputed exactly each time the ring wraps so rounding cannot drift.
     window_sum_ += e2 - window_e2_[window_head_];
@@ -90,6 +97,9 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
   }
   if (m_.has_fault() && n_fault_ > 0) {
     m_.position_rmse_after_fault_m = std::sqrt(sum_e2_fault_ / static_cast<double>(n_fault_));
+    if (n_settled_fault_ > 0)
+      m_.position_rmse_settled_m =
+          std::sqrt(sum_e2_settled_fault_ / static_cast<double>(n_settled_fault_));
     // Recovered: inside the band from some time on, and the flight completed.
     const bool inside_at_end = last_outside_band_s_ < t_s - 1e-9 - 2.0 * controller_.dt_s();
     m_.recovered = status == sim::Status::kCompleted && inside_at_end;
@@ -121,6 +131,8 @@ std::string metrics_json(const Metrics& m, const std::string& scenario_name,
   j["position_rmse_after_fault_m"] = opt(m.position_rmse_after_fault_m);
   j["max_position_error_m"] = m.max_position_error_m;
   j["max_position_error_after_fault_m"] = opt(m.max_position_error_after_fault_m);
+  j["max_altitude_loss_m"] = opt(m.max_altitude_loss_m);
+  j["position_rmse_settled_m"] = opt(m.position_rmse_settled_m);
   j["attitude_rmse_rad"] = m.attitude_rmse_rad;
   j["yaw_rmse_rad"] = m.yaw_rmse_rad;
   j["max_tilt_rad"] = m.max_tilt_rad;

@@ -24,6 +24,11 @@ struct Metrics {
   double position_rmse_after_fault_m = kNotApplicable;
   double max_position_error_m = 0.0;
   double max_position_error_after_fault_m = kNotApplicable;
+  // Largest distance below the reference altitude from the onset on (>= 0; NaN: no fault).
+  double max_altitude_loss_m = kNotApplicable;
+  // Position RMSE from settle_after_fault_s after the onset to the end (NaN: no fault, or the
+  // run ended before that).
+  double position_rmse_settled_m = kNotApplicable;
   double attitude_rmse_rad = 0.0;       // |euler_cmd - euler| (yaw wrapped) over commanded axes
   double yaw_rmse_rad = 0.0;
   double max_tilt_rad = 0.0;
@@ -45,6 +50,7 @@ struct MetricsConfig {
   double fault_onset_s = kNotApplicable;  // NaN: no fault
   double recovery_band_m = 0.1;
   double settle_time_s = 0.0;
+  double settle_after_fault_s = 5.0;  // position_rmse_settled_m from onset + this to the end
   /// The recovery test uses the RMS position error over this sliding window (0: the
   /// instantaneous error), so that turbulence's brief excursions are not "unrecovered".
   double recovery_window_s = 0.0;
@@ -68,8 +74,8 @@ class MetricsAccumulator final : public sim::Observer {
   Metrics m_;
   int n_;
   RotorVector speed_min_, speed_max_;
-  double sum_e2_ = 0, sum_e2_fault_ = 0, sum_att2_ = 0, sum_yaw2_ = 0;
-  long n_settled_ = 0, n_fault_ = 0;
+  double sum_e2_ = 0, sum_e2_fault_ = 0, sum_e2_settled_fault_ = 0, sum_att2_ = 0, sum_yaw2_ = 0;
+  long n_settled_ = 0, n_fault_ = 0, n_settled_fault_ = 0;
   RotorVector sum_speed_, n_sat_;
   double last_outside_band_s_ = -1.0;
   std::vector<double> window_e2_;  // ring buffer of squared errors, sized once at set-up

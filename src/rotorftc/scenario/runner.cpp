@@ -120,6 +120,7 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
   mc.fault_onset_s = std::isfinite(faults.first_onset_s()) ? faults.first_onset_s() : kNotApplicable;
   mc.recovery_band_m = s.metrics.recovery_band_m;
   mc.settle_time_s = s.metrics.settle_time_s;
+  mc.settle_after_fault_s = s.metrics.settle_after_fault_s;
   mc.recovery_window_s = s.metrics.recovery_window_s;
   MetricsAccumulator metrics(*controller, source.observation(), plant.airframe(), mc);
   sim::ObserverList observers;

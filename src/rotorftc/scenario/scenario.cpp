@@ -133,6 +133,12 @@ void Scenario::validate(const std::string& origin) const {
   cfg.crash_altitude_m = crash_altitude_m;
   checked(*this, "sim.", origin, [&] { cfg.validate(); });
   checked(*this, "controller.", origin, [&] { controller.validate(); });
+  if (controller_type == "ftc_indi")
+    checked(*this, "controller.ftc.", origin, [&] {
+      control::ftc::FtcIndiParams p = ftc;
+      p.rate_hz = controller.rate_hz;
+      p.validate();
+    });
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const std::string prefix = "faults." + std::to_string(i) + ".";
     checked(*this, prefix, origin, [&] { faults[i].validate(); });

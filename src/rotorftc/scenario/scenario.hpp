@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rotorftc/control/cascade_controller.hpp"
+#include "rotorftc/control/ftc/ftc_indi_controller.hpp"
 #include "rotorftc/control/trajectory.hpp"
 #include "rotorftc/environment/wind.hpp"
 #include "rotorftc/io/schema_yaml.hpp"
@@ -42,6 +43,7 @@ struct TrajectorySpec {
 struct MetricsSpec {
   double recovery_band_m = 0.1;   // recovered once the position error stays below this
   double settle_time_s = 0.0;     // position RMSE ignores the first settle_time_s
+  double settle_after_fault_s = 5.0; // position_rmse_settled_m starts this long after the onset
   double recovery_window_s = 1.0; // recovery judged on the RMS error over this sliding window
 
   template <class V>
@@ -53,6 +55,8 @@ struct MetricsSpec {
              "recovery is judged on the RMS position error over this sliding window (0: instantaneous)");
     v.number("settle_time_s", &MetricsSpec::settle_time_s, "s", Range::closed(0, 1e6),
              "position_rmse_m ignores the first settle_time_s");
+    v.number("settle_after_fault_s", &MetricsSpec::settle_after_fault_s, "s", Range::closed(0, 1e6),
+             "position_rmse_settled_m is taken from this long after the fault onset to the end");
   }
 };
 
@@ -82,6 +86,7 @@ struct Scenario {
   double crash_altitude_m = 0.0;          // crashed when -z drops below (the ground)
   std::string controller_type = "indi_mrac";
   control::CascadeParams controller;      // the cascade's gains (indi_mrac, indi)
+  control::ftc::FtcIndiParams ftc;        // ftc_indi's gains (controller.ftc.*)
   TrajectorySpec trajectory;
   Vec3 initial_offset_m = Vec3::Zero();   // initial position minus the trajectory's start
   std::vector<model::FaultEvent> faults;
@@ -132,6 +137,7 @@ struct Scenario {
     v.choice("controller.type", &S::controller_type, controller_type_names(),
              "the flight controller (docs/controller.md)");
     v.section("controller", &S::controller);
+    v.section("controller.ftc", &S::ftc);
   }
 
   /// Cross-field checks (rates, dt, rotor numbers, every block's validate()); throws

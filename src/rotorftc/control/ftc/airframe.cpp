@@ -3,10 +3,11 @@
 #include <cmath>
 
 #include "rotorftc/control/detail/require.hpp"
+#include "rotorftc/model/airframe.hpp"
 
 namespace rotorftc::control::ftc {
 
-void Airframe::validate() const {
+void FtcAirframe::validate() const {
   detail::require(n_rotors >= 1 && n_rotors <= kMaxRotors, "airframe.n_rotors", n_rotors,
                   "a rotor count in [1, 8]");
   detail::require(B.cols() == n_rotors, "airframe.B.cols", static_cast<double>(B.cols()),
@@ -33,44 +34,39 @@ void Airframe::validate() const {
                        "airframe.drag_rotational_Nms2", "drag coefficients >= 0");
 }
 
-Vec3 Airframe::rotor_position_m(int i) const {
+Vec3 FtcAirframe::rotor_position_m(int i) const {
   const double t = B(0, i);
   return Vec3(B(2, i) / t, -B(1, i) / t, 0.0);
 }
 
-Airframe airframe_from_geometry(const model::VehicleParams& v, const Vec3* pos, const double* spins,
-                                int n) {
-  Airframe a;
-  a.n_rotors = n;
-  a.B.resize(4, n);
-  a.speed_min_rpm.resize(n);
-  a.speed_max_rpm.resize(n);
-  a.spin.resize(n);
-  const double b = v.thrust_coeff_N_per_rpm2, d = v.torque_coeff_Nm_per_rpm2;
-  for (int i = 0; i < n; ++i) {
-    a.B(0, i) = b;
-    a.B(1, i) = -pos[i].y() * b;
-    a.B(2, i) = pos[i].x() * b;
-    a.B(3, i) = spins[i] * d;
-    a.speed_min_rpm[i] = v.rotor_speed_min_rpm;
-    a.speed_max_rpm[i] = v.rotor_speed_max_rpm;
-    a.spin[i] = spins[i];
-  }
+FtcAirframe ftc_airframe(const model::VehicleParams& v) {
+  const model::Airframe m(v);
+  FtcAirframe a;
+  a.n_rotors = m.n_rotors();
+  a.B = m.B();
+  a.speed_min_rpm = m.speed_min_rpm();
+  a.speed_max_rpm = m.speed_max_rpm();
+  a.spin = m.spin();
   a.mass_kg = v.mass_kg;
   a.gravity_mps2 = v.gravity_mps2;
   a.inertia_kgm2 = v.inertia_kgm2;
   a.rotor_inertia_kgm2 = v.rotor_inertia_kgm2;
-  a.motor_bandwidth_radps = v.motor_bandwidth_radps;
+  a.motor_bandwidth_radps = m.motor_bandwidth_radps().minCoeff();
   a.drag_rotational_Nms2 = v.drag_rotational_Nms2;
   a.validate();
   return a;
 }
 
-Airframe plus_quad_airframe(const model::VehicleParams& v) {
-  const double l = v.arm_length_m;
-  const Vec3 pos[4] = {Vec3(0, l, 0), Vec3(0, -l, 0), Vec3(l, 0, 0), Vec3(-l, 0, 0)};
-  const double spins[4] = {1.0, 1.0, -1.0, -1.0};
-  return airframe_from_geometry(v, pos, spins, 4);
+FtcAirframe airframe_from_geometry(const model::VehicleParams& v, const Vec3* pos, const double* spins,
+                                   int n) {
+  model::VehicleParams g = v;
+  g.rotors.assign(static_cast<std::size_t>(n), model::RotorSpec{});
+  for (int i = 0; i < n; ++i) {
+    model::RotorSpec& r = g.rotors[static_cast<std::size_t>(i)];
+    r.position_m = pos[i];
+    r.spin = spins[i] > 0 ? model::Spin::kCcw : model::Spin::kCw;
+  }
+  return ftc_airframe(g);
 }
 
 }  // namespace rotorftc::control::ftc

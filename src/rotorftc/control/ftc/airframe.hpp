@@ -1,13 +1,15 @@
 #pragma once
-// The fault-tolerant controller's model of the airframe: N rotors as data. B (4 x n) maps the
-// squared rotor speeds Omega_i^2 (rpm^2) to the wrench [T, Mx, My, Mz] (body FRD, T along -z_B),
-// for healthy rotors; the controller multiplies column i by its estimated effectiveness.
+// The fault-tolerant controller's model of the vehicle: the rotors of a model::Airframe (B,
+// limits, spins) plus the rigid-body and rotor terms ftc_indi inverts (mass, inertia, J_T, motor
+// bandwidth, rotational drag). B (4 x n) maps the squared rotor speeds Omega_i^2 (rpm^2) to the
+// wrench [T, Mx, My, Mz] (body FRD, T along -z_B) for healthy rotors; the controller multiplies
+// column i by its estimated effectiveness.
 #include "rotorftc/math/types.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
 
 namespace rotorftc::control::ftc {
 
-struct Airframe {
+struct FtcAirframe {
   int n_rotors = 0;
   EffectivenessMatrix B;             // 4 x n, per rpm^2
   RotorVector speed_min_rpm;         // per rotor
@@ -27,13 +29,15 @@ struct Airframe {
   Vec3 rotor_position_m(int i) const;
 };
 
-/// B and limits built from geometry: T_i = b Omega^2 along -z_B at hub (x_i, y_i), yaw reaction
-/// s_i d Omega^2 (vehicle_format.md). For now the "+" S500 of model::VehicleParams: rotor 1 right
-/// (+y) ccw, 2 left ccw, 3 front (+x) cw, 4 rear cw.
-Airframe plus_quad_airframe(const model::VehicleParams& vehicle);
+/// The controller's model of `vehicle`: B, speed limits and spins from model::Airframe(vehicle)
+/// (any rotor count and layout the vehicle format allows), mass, g, inertia, J_T and rotational
+/// drag from the parameters; the motor bandwidth is the slowest rotor's omega_0 (one actuator
+/// model for all rotors). Throws std::invalid_argument.
+FtcAirframe ftc_airframe(const model::VehicleParams& vehicle);
 
-/// Airframe from hub positions (body FRD, m) and spins, with the vehicle's b, d and limits.
-Airframe airframe_from_geometry(const model::VehicleParams& vehicle, const Vec3* positions_m,
-                                const double* spins, int n_rotors);
+/// The same with the rotors replaced: hubs at `positions_m` (body FRD, m) with `spins` (+1 ccw,
+/// -1 cw), the vehicle's b, d and limits on every rotor.
+FtcAirframe airframe_from_geometry(const model::VehicleParams& vehicle, const Vec3* positions_m,
+                                   const double* spins, int n_rotors);
 
 }  // namespace rotorftc::control::ftc

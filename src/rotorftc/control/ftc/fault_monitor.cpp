@@ -8,29 +8,13 @@
 namespace rotorftc::control::ftc {
 
 void FaultMonitorParams::validate(double dt_s) const {
-  filter.validate(dt_s);
-  detail::require(detection_threshold > 0 && detection_threshold < 1,
-                  "ftc.fdi.detection_threshold", detection_threshold, "a loss in (0, 1)");
-  detail::require(explained_min > 0 && explained_min <= 1, "ftc.fdi.explained_min",
-                  explained_min, "a fraction in (0, 1]");
-  detail::require(residual_floor_radps2 >= 0, "ftc.fdi.residual_floor_radps2",
-                  residual_floor_radps2, "an acceleration >= 0");
-  detail::require(persistence >= 1 && persistence <= 1000, "ftc.fdi.persistence", persistence,
-                  "a sample count in [1, 1000]");
-  detail::require(min_speed_fraction >= 0 && min_speed_fraction < 1, "ftc.fdi.min_speed_fraction",
-                  min_speed_fraction, "a fraction in [0, 1)");
-  detail::require(estimation_time_constant_s >= dt_s && estimation_time_constant_s < 100,
-                  "ftc.fdi.estimation_time_constant_s", estimation_time_constant_s,
-                  "a time constant of at least one step, below 100 s");
-  detail::require(thrust_weight >= 0 && thrust_weight < 1e3, "ftc.fdi.thrust_weight",
-                  thrust_weight, "a weight in [0, 1e3)");
-  detail::require(lost_threshold >= 0 && lost_threshold < 0.5, "ftc.fdi.lost_threshold",
-                  lost_threshold, "an effectiveness in [0, 0.5)");
-  detail::require(max_faults >= 1 && max_faults <= 2, "ftc.fdi.max_faults", max_faults,
-                  "a count in [1, 2]");
+  param::check_fields(*this);
+  param::with_prefix("filter.", [&] { filter.validate(dt_s); });
+  detail::require(estimation_time_constant_s >= dt_s, "estimation_time_constant_s",
+                  estimation_time_constant_s, "a time constant of at least one control step");
 }
 
-FaultMonitor::FaultMonitor(const Airframe& airframe, const FaultMonitorParams& params, double dt_s)
+FaultMonitor::FaultMonitor(const FtcAirframe& airframe, const FaultMonitorParams& params, double dt_s)
     : a_((airframe.validate(), airframe)),
       params_((params.validate(dt_s), params)),
       dt_s_(dt_s),

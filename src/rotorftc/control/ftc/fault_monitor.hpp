@@ -19,6 +19,7 @@
 // When no single rotor explains r, pairs (j, k) are fitted the same way with two parameters.
 #include "rotorftc/control/ftc/airframe.hpp"
 #include "rotorftc/control/second_order_filter.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control::ftc {
 
@@ -34,6 +35,34 @@ struct FaultMonitorParams {
   double lost_threshold = 0.05;           // e_hat below this: rotor lost
   int max_faults = 2;                     // rotors that can be isolated (1 or 2)
   bool pair_hypotheses = true;            // also fit pairs when no single rotor explains r
+
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    using P = FaultMonitorParams;
+    v.section("filter", &P::filter);
+    v.number("detection_threshold", &P::detection_threshold, "", Range::open(0, 1),
+             "apparent loss of effectiveness that raises a fault");
+    v.number("explained_min", &P::explained_min, "", Range::open_closed(0, 1),
+             "fraction of the squared residual the isolated rotor must explain");
+    v.number("residual_floor_radps2", &P::residual_floor_radps2, "rad/s^2",
+             Range::closed_open(0, param::kInf), "a residual below this never raises a fault");
+    v.integer("persistence", &P::persistence, "samples", Range::closed(1, 1000),
+              "consecutive samples that must blame the same rotor");
+    v.number("min_speed_fraction", &P::min_speed_fraction, "", Range::closed_open(0, 1),
+             "a rotor's loss is estimated only above this fraction of its maximum speed");
+    v.number("estimation_time_constant_s", &P::estimation_time_constant_s, "s", Range::open(0, 100),
+             "time constant of the effectiveness estimate (at least one control step)");
+    v.number("thrust_weight", &P::thrust_weight, "", Range::closed_open(0, 1e3),
+             "weight of the accelerometer (thrust) residual against the moment residual");
+    v.number("lost_threshold", &P::lost_threshold, "", Range::closed_open(0, 0.5),
+             "an estimated effectiveness below this counts as a lost rotor");
+    v.integer("max_faults", &P::max_faults, "", Range::closed(1, 2),
+              "rotors that can be isolated (1 or 2)");
+    v.boolean("pair_hypotheses", &P::pair_hypotheses,
+              "fit pairs of rotors when no single rotor explains the residual");
+  }
+  /// Field ranges, the filter's omega_n dt < pi and a time constant of at least dt_s.
   void validate(double dt_s) const;
 };
 
@@ -55,7 +84,7 @@ struct FaultMonitorStatus {
 
 class FaultMonitor {
  public:
-  FaultMonitor(const Airframe& airframe, const FaultMonitorParams& params, double dt_s);
+  FaultMonitor(const FtcAirframe& airframe, const FaultMonitorParams& params, double dt_s);
 
   /// Filters at rest at the given rates and rotor speeds; effectiveness 1; no fault.
   void reset(const Vec3& gyro_B_radps, const RotorVector& rotor_rpm, double gravity_accel_z);
@@ -80,7 +109,7 @@ class FaultMonitor {
 
  private:
 
-  Airframe a_;
+  FtcAirframe a_;
   FaultMonitorParams params_;
   double dt_s_;
   SecondOrderFilter gyro_, accel_, dist_;

@@ -14,7 +14,7 @@ namespace {
 
 // The position loop needs a VehicleParams: mass, gravity and a thrust bound equal to the
 // airframe's total (4 b Omega_max^2 with b chosen so).
-model::VehicleParams position_vehicle(const Airframe& a) {
+model::VehicleParams position_vehicle(const FtcAirframe& a) {
   a.validate();
   model::VehicleParams v;
   v.mass_kg = a.mass_kg;
@@ -40,48 +40,15 @@ const char* to_string(FtcMode m) {
 }
 
 void FtcIndiParams::validate() const {
-  detail::require(rate_hz >= 50 && rate_hz <= 1e4, "ftc.rate_hz", rate_hz, "a rate in [50, 1e4] Hz");
-  position.validate();
-  position_reduced.validate();
-  position_dual.validate();
-  detail::require(dual_loss_tilt_gain_1ps > 0 && dual_loss_tilt_gain_1ps < 100,
-                  "ftc.dual_loss_tilt_gain_1ps", dual_loss_tilt_gain_1ps, "a gain in (0, 100)");
-  detail::require(tilt_gain_1ps > 0 && tilt_gain_1ps < 100, "ftc.tilt_gain_1ps", tilt_gain_1ps,
-                  "a gain in (0, 100)");
-  detail::require(reduced_tilt_gain_1ps > 0 && reduced_tilt_gain_1ps < 100,
-                  "ftc.reduced_tilt_gain_1ps", reduced_tilt_gain_1ps, "a gain in (0, 100)");
-  detail::require(yaw_gain_1ps >= 0 && yaw_gain_1ps < 100, "ftc.yaw_gain_1ps", yaw_gain_1ps,
-                  "a gain in [0, 100)");
-  detail::require(tilt_rate_limit_radps > 0, "ftc.tilt_rate_limit_radps", tilt_rate_limit_radps,
-                  "a positive rate");
-  detail::require(yaw_rate_limit_radps > 0, "ftc.yaw_rate_limit_radps", yaw_rate_limit_radps,
-                  "a positive rate");
-  detail::require_each(rate_gain_1ps, [](double k) { return k > 0 && k < 1e3; },
-                       "ftc.rate_gain_1ps", "gains in (0, 1e3)");
-  fdi.validate(dt_s());
-  allocation.validate();
-  detail::require(reduced_yaw_weight >= 0 && reduced_yaw_weight < 1e3, "ftc.reduced_yaw_weight",
-                  reduced_yaw_weight, "a weight in [0, 1e3)");
-  spin.validate();
-  detail::require(spin_schedule_exponent > 0 && spin_schedule_exponent < 20,
-                  "ftc.spin_schedule_exponent", spin_schedule_exponent, "an exponent in (0, 20)");
-  detail::require(hold_yaw_min_ratio > 0 && hold_yaw_min_ratio < hold_yaw_return_ratio,
-                  "ftc.hold_yaw_min_ratio", hold_yaw_min_ratio,
-                  "a ratio in (0, hold_yaw_return_ratio)");
-  detail::require(reduced_speed_headroom > 0.5 && reduced_speed_headroom <= 1.0,
-                  "ftc.reduced_speed_headroom", reduced_speed_headroom, "a fraction in (0.5, 1]");
-  detail::require(coupling_min_1ps > 0, "ftc.coupling_min_1ps", coupling_min_1ps, "a positive gain");
-  detail::require(coupling_rate_limit_radps >= 0, "ftc.coupling_rate_limit_radps",
-                  coupling_rate_limit_radps, "a rate >= 0");
-  detail::require(coupling_time_constant_s > 0, "ftc.coupling_time_constant_s",
-                  coupling_time_constant_s, "a positive time constant");
-  detail::require(mode_persistence_s >= 0 && mode_persistence_s < 10, "ftc.mode_persistence_s",
-                  mode_persistence_s, "a time in [0, 10) s");
-  detail::require(thrust_margin >= 0 && thrust_margin < 0.5, "ftc.thrust_margin", thrust_margin,
-                  "a fraction in [0, 0.5)");
+  param::check_fields(*this);
+  detail::require(rate_hz > 0 && std::isfinite(rate_hz), "rate_hz", rate_hz,
+                  "a positive rate (controller.rate_hz)");
+  detail::require(hold_yaw_min_ratio < hold_yaw_return_ratio, "hold_yaw_min_ratio",
+                  hold_yaw_min_ratio, "below hold_yaw_return_ratio");
+  param::with_prefix("fdi.", [&] { fdi.validate(dt_s()); });
 }
 
-FtcIndiController::FtcIndiController(const Airframe& airframe, const FtcIndiParams& params)
+FtcIndiController::FtcIndiController(const FtcAirframe& airframe, const FtcIndiParams& params)
     : a_((airframe.validate(), airframe)),
       params_((params.validate(), params)),
       dt_s_(params.dt_s()),
@@ -328,7 +295,7 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   status_.moment_cmd_Nm = M;
 
   // 7. Allocation: roll/pitch > thrust > yaw; lost rotors preferred off.
-  Wrench weights = params_.allocation.weights;
+  Wrench weights = params_.allocation.weights();
   if (reduced) weights[3] = params_.reduced_yaw_weight;
   double tsum = 0.0;
   for (int i = 0; i < n; ++i) tsum += e_hat[i] * a_.B(0, i) * w2max_[i];

@@ -46,6 +46,8 @@ inline PositionPidParams dual_position_defaults() {
 }
 
 struct FtcIndiParams {
+  // Not a key: the scenario's controller.rate_hz (the registry copies it), one rate for every
+  // controller so that the simulator's decimation stays one setting.
   double rate_hz = 500.0;
   PositionPidParams position;
   PositionPidParams position_reduced = reduced_position_defaults();  // gains while spinning
@@ -90,7 +92,67 @@ struct FtcIndiParams {
   bool remove_coning = true;
   double coning_min_spin_radps = 5.0;
 
-  void validate() const;  // throws std::invalid_argument "ftc.key = value: expected ..."
+  template <class V>
+  static void fields(V& v) {
+    using param::kInf;
+    using param::Range;
+    using P = FtcIndiParams;
+    v.section("position", &P::position);
+    v.section("position_reduced", &P::position_reduced);
+    v.section("position_dual", &P::position_dual);
+    v.number("tilt_gain_1ps", &P::tilt_gain_1ps, "1/s", Range::open(0, 100),
+             "reduced-attitude P gain: body-rate command per rad of thrust-axis error");
+    v.number("reduced_tilt_gain_1ps", &P::reduced_tilt_gain_1ps, "1/s", Range::open(0, 100),
+             "the same gain while spinning (yaw given up)");
+    v.number("dual_loss_tilt_gain_1ps", &P::dual_loss_tilt_gain_1ps, "1/s", Range::open(0, 100),
+             "the same gain with two rotors lost");
+    v.number("yaw_gain_1ps", &P::yaw_gain_1ps, "1/s", Range::closed_open(0, 100),
+             "heading P gain while yaw is held");
+    v.number("tilt_rate_limit_radps", &P::tilt_rate_limit_radps, "rad/s", Range::open(0, kInf),
+             "limit of the body-rate command perpendicular to the thrust axis");
+    v.number("yaw_rate_limit_radps", &P::yaw_rate_limit_radps, "rad/s", Range::open(0, kInf),
+             "limit of the yaw-rate command");
+    v.vec3("rate_gain_1ps", &P::rate_gain_1ps, "1/s", Range::open(0, 1e3),
+           "rate loop P gains: angular acceleration command per rad/s of rate error");
+    v.boolean("indi_model_terms", &P::indi_model_terms,
+              "INDI inverts the modelled Euler and gyroscopic terms at the current state (else "
+              "the incremental form M_f + I (nu - wdot_f))");
+    v.boolean("coupling_assist", &P::coupling_assist,
+              "while spinning, ask a saturated roll (pitch) moment's deficit of the pitch (roll) rate");
+    v.number("coupling_min_1ps", &P::coupling_min_1ps, "1/s", Range::open(0, kInf),
+             "coupling assist only where the spin coupling exceeds this");
+    v.number("coupling_rate_limit_radps", &P::coupling_rate_limit_radps, "rad/s",
+             Range::closed_open(0, kInf), "limit of the coupling-assist rate");
+    v.number("coupling_time_constant_s", &P::coupling_time_constant_s, "s", Range::open(0, kInf),
+             "low-pass time constant of the coupling assist");
+    v.section("fdi", &P::fdi);
+    v.section("allocation", &P::allocation);
+    v.number("reduced_yaw_weight", &P::reduced_yaw_weight, "s^2/rad", Range::closed_open(0, 1e3),
+             "allocation yaw weight while spinning");
+    v.section("spin", &P::spin);
+    v.boolean("spin_schedule", &P::spin_schedule,
+              "tilt the thrust axis towards the spinning equilibrium as the spin builds up");
+    v.number("spin_schedule_exponent", &P::spin_schedule_exponent, "", Range::open(0, 20),
+             "blend (spin / equilibrium spin)^exponent of the thrust axis");
+    v.number("hold_yaw_min_ratio", &P::hold_yaw_min_ratio, "", Range::open(0, kInf),
+             "yaw-balanced thrust / m g below this: give yaw up (below hold_yaw_return_ratio)");
+    v.number("hold_yaw_return_ratio", &P::hold_yaw_return_ratio, "", Range::open(0, kInf),
+             "yaw-balanced thrust / m g above this: hold yaw again");
+    v.number("mode_persistence_s", &P::mode_persistence_s, "s", Range::closed_open(0, 10),
+             "a mode-switch condition must hold this long");
+    v.number("thrust_margin", &P::thrust_margin, "", Range::closed_open(0, 0.5),
+             "fraction of the available thrust kept for attitude");
+    v.number("reduced_speed_headroom", &P::reduced_speed_headroom, "", Range::open_closed(0.5, 1),
+             "while spinning, the busiest rotor's speed limit as a fraction of its maximum");
+    v.boolean("remove_coning", &P::remove_coning,
+              "remove the once-per-turn coning from what the spinning position loop sees");
+    v.number("coning_min_spin_radps", &P::coning_min_spin_radps, "rad/s",
+             Range::closed_open(0, kInf), "coning removal above this spin rate");
+  }
+
+  /// Field ranges plus the cross-field checks; throws std::invalid_argument "key = value:
+  /// expected ..." with the key below `controller.ftc.`.
+  void validate() const;
   double dt_s() const { return 1.0 / rate_hz; }
 };
 
@@ -112,7 +174,7 @@ struct FtcIndiStatus {
 
 class FtcIndiController final : public Controller {
  public:
-  FtcIndiController(const Airframe& airframe, const FtcIndiParams& params);
+  FtcIndiController(const FtcAirframe& airframe, const FtcIndiParams& params);
 
   void reset(const ControllerObservation& obs) override;
   RotorVector update(const ControllerObservation& obs) override;
@@ -137,7 +199,7 @@ class FtcIndiController final : public Controller {
   void refresh_availability();
   void set_mode(double t_s, FtcMode m, const char* reason);
 
-  Airframe a_;
+  FtcAirframe a_;
   FtcIndiParams params_;
   double dt_s_;
   PositionPid position_, position_reduced_, position_dual_;

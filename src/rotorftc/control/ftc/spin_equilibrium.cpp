@@ -7,14 +7,7 @@
 
 namespace rotorftc::control::ftc {
 
-void SpinDesign::validate() const {
-  detail::require(opposite_ratio >= 0 && opposite_ratio <= 1, "ftc.spin.opposite_ratio",
-                  opposite_ratio, "a ratio in [0, 1]");
-  detail::require(failed_usable_fraction > 0 && failed_usable_fraction <= 1,
-                  "ftc.spin.failed_usable_fraction", failed_usable_fraction, "a fraction in (0, 1]");
-}
-
-int opposite_rotor(const Airframe& a, int i) {
+int opposite_rotor(const FtcAirframe& a, int i) {
   const Vec3 pi = a.rotor_position_m(i);
   int best = -1;
   double best_c = 0.0;
@@ -30,7 +23,7 @@ int opposite_rotor(const Airframe& a, int i) {
 namespace {
 
 struct Ctx {
-  const Airframe* a;
+  const FtcAirframe* a;
   const RotorVector* e;
   int f, o, c0, c1;
   double rho, w_usable;
@@ -47,7 +40,7 @@ void squares(const Ctx& c, double s, RotorVector* w) {
 }
 
 Eigen::Vector4d equations(const Ctx& c, const Eigen::Vector4d& x, double s_scale) {
-  const Airframe& a = *c.a;
+  const FtcAirframe& a = *c.a;
   const Vec3 w(x[0], x[1], x[2]);
   RotorVector sq;
   squares(c, x[3] * s_scale, &sq);
@@ -72,7 +65,7 @@ Eigen::Vector4d equations(const Ctx& c, const Eigen::Vector4d& x, double s_scale
 
 }  // namespace
 
-SpinEquilibrium solve_spin_equilibrium(const Airframe& a, const RotorVector& e, int failed,
+SpinEquilibrium solve_spin_equilibrium(const FtcAirframe& a, const RotorVector& e, int failed,
                                        const SpinDesign& d) {
   SpinEquilibrium out;
   out.rotor_rpm = RotorVector::Zero(a.n_rotors);

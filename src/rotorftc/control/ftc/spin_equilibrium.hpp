@@ -12,13 +12,23 @@
 // (f) gives what it can up to the same effective thrust, e_f w_f = min(rho s, e_f w_usable).
 // Unknowns p, q, r, s; Newton's method with a central-difference Jacobian. Quad layouts only.
 #include "rotorftc/control/ftc/airframe.hpp"
+#include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control::ftc {
 
 struct SpinDesign {
   double opposite_ratio = 0.75;        // rho: opposite rotor square / cross rotor square
   double failed_usable_fraction = 0.9; // of the failed rotor's max speed (control margin)
-  void validate() const;
+
+  template <class V>
+  static void fields(V& v) {
+    v.number("opposite_ratio", &SpinDesign::opposite_ratio, "", param::Range::closed(0, 1),
+             "spinning hover: opposite rotor's square / the cross rotors' square");
+    v.number("failed_usable_fraction", &SpinDesign::failed_usable_fraction, "",
+             param::Range::open_closed(0, 1),
+             "spinning hover: usable fraction of the failed rotor's maximum speed");
+  }
+  void validate() const { param::check_fields(*this); }
 };
 
 struct SpinEquilibrium {
@@ -34,11 +44,11 @@ struct SpinEquilibrium {
 };
 
 /// Rotor opposite rotor i (the one whose hub is most nearly at -position_i), -1 if none.
-int opposite_rotor(const Airframe& a, int i);
+int opposite_rotor(const FtcAirframe& a, int i);
 
 /// Solves the equilibrium for rotor `failed` with effectiveness e (vertical force m g).
 /// Allocation-free; never throws (ok = false when Newton fails or the layout is not a quad).
-SpinEquilibrium solve_spin_equilibrium(const Airframe& a, const RotorVector& e, int failed,
+SpinEquilibrium solve_spin_equilibrium(const FtcAirframe& a, const RotorVector& e, int failed,
                                        const SpinDesign& design);
 
 }  // namespace rotorftc::control::ftc

@@ -37,17 +37,7 @@ bool cholesky_solve(RotorMatrix& H, int k, double* x) {
 
 }  // namespace
 
-void WlsParams::validate() const {
-  for (int i = 0; i < 4; ++i)
-    detail::require(weights[i] >= 0 && weights[i] < 1e6, "ftc.allocation.weights", weights[i],
-                    "weights in [0, 1e6)");
-  detail::require(regularisation > 0 && regularisation < 1, "ftc.allocation.regularisation",
-                  regularisation, "a value in (0, 1)");
-  detail::require(max_iterations >= 1 && max_iterations <= 1000, "ftc.allocation.max_iterations",
-                  max_iterations, "an integer in [1, 1000]");
-}
-
-WlsAllocator::WlsAllocator(const Airframe& a, const WlsParams& params)
+WlsAllocator::WlsAllocator(const FtcAirframe& a, const WlsParams& params)
     : n_(a.n_rotors), params_(params) {
   a.validate();
   params_.validate();

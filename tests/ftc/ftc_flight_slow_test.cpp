@@ -1,0 +1,139 @@
+// ftc_indi flown through load_scenario + run_scenario over rotors and losses (label slow: the
+// Release pass only). Thresholds: the targets of docs/ftc.md where they are met, what is reached
+// where they are not; the physics behind each is stated at the test.
+#include <gtest/gtest.h>
+
+#include "flight_probe.hpp"
+
+namespace rotorftc::ftc_testing {
+namespace {
+
+using control::ftc::FtcMode;
+
+std::string rotor_key(int rotor) { return "faults.0.rotor=" + std::to_string(rotor + 1); }
+std::string loss_key(double loss) { return "faults.0.loss=" + std::to_string(loss); }
+
+struct LossCase {
+  int rotor;
+  double loss;
+};
+
+class FtcPartial : public ::testing::TestWithParam<LossCase> {};
+
+// 30, 50 and 70 %: detected and isolated within 0.25 s, estimated within 0.05, tracked within
+// 10 cm (15 cm at 70 %) from the onset. Up to 50 % the yaw-balanced thrust (4 b e Omega_max^2 >=
+// 15.78 N) carries the 15.7 N weight and yaw is held; at 70 % (9.5 N) the vehicle must spin.
+TEST_P(FtcPartial, DetectIsolateEstimateAndTrack) {
+  const LossCase c = GetParam();
+  const Flight f = fly("paper/fault50.yaml", {rotor_key(c.rotor), loss_key(c.loss)});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, c.rotor);
+  EXPECT_GE(m.detection_delay_s, 0.0);
+  EXPECT_LT(m.detection_delay_s, 0.25);
+  ASSERT_EQ(m.effectiveness_estimate.size(), 4u);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)], i == c.rotor ? 1.0 - c.loss : 1.0,
+                0.05)
+        << i;
+  EXPECT_LT(m.position_rmse_after_fault_m, c.loss <= 0.5 ? 0.10 : 0.15);
+  EXPECT_EQ(f.final_mode, c.loss <= 0.5 ? FtcMode::kFaultHoldYaw : FtcMode::kReducedAttitude);
+  if (c.loss > 0.5) EXPECT_TRUE(f.has_event("mode_switch", "reduced"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Rotors, FtcPartial,
+                         ::testing::Values(LossCase{0, 0.3}, LossCase{3, 0.3}, LossCase{1, 0.5},
+                                           LossCase{2, 0.5}, LossCase{3, 0.5}, LossCase{0, 0.7},
+                                           LossCase{2, 0.7}));
+
+class FtcSevere : public ::testing::TestWithParam<int> {};
+
+// 90 % at 10 m: settled RMSE (onset + 5 s to the end) <= 15 cm, altitude loss <= 1.5 m.
+TEST_P(FtcSevere, NinetyPercentRaised) {
+  const Flight f = fly("ftc/complete_loss.yaml", {rotor_key(GetParam()), "faults.0.loss=0.9"});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, GetParam());
+  EXPECT_LT(m.position_rmse_settled_m, 0.15);
+  EXPECT_LT(m.max_altitude_loss_m, 1.5);
+}
+
+// Complete loss at 10 m: detected within 0.05 s, estimated lost, the flight completes spinning;
+// altitude loss <= 3 m and settled RMSE <= 15 cm (the targets).
+TEST_P(FtcSevere, CompleteLossRaised) {
+  const Flight f = fly("ftc/complete_loss.yaml", {rotor_key(GetParam())});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, GetParam());
+  EXPECT_LT(m.detection_delay_s, 0.05);
+  EXPECT_LT(m.max_altitude_loss_m, 3.0);
+  EXPECT_LT(m.position_rmse_settled_m, 0.15);
+  EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(GetParam())], 0.0, 0.05);
+  EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rotors, FtcSevere, ::testing::Values(0, 1, 2, 3));
+
+// No false alarm in Dryden turbulence (W20 = 15 m/s) with the IMU noise on, healthy helix, 60 s.
+TEST(FtcFlightSlow, NoFalseAlarmInTurbulence) {
+  for (const char* seed : {"seed=1", "seed=2"}) {
+    const Flight f = fly("paper/healthy.yaml", {"wind.dryden.enabled=true", "duration_s=60", seed});
+    EXPECT_TRUE(f.completed()) << f.out.metrics.status_reason;
+    EXPECT_EQ(f.out.metrics.detected_rotor, -1) << seed;
+  }
+}
+
+// Two opposing rotors lost at 10 m, 1.2 kg (scenarios/ftc/two_opposing.yaml): both isolated
+// within 0.1 s, the vehicle spins on rotors 3 and 4 and completes; altitude loss <= 1 m, settled
+// RMSE <= 0.5 m (the target).
+TEST(FtcFlightSlow, TwoOpposingRotorsLost) {
+  const Flight f = fly("ftc/two_opposing.yaml", {});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_GE(m.detected_rotor, 0);
+  EXPECT_LE(m.detected_rotor, 1);
+  EXPECT_LT(m.detection_delay_s, 0.1);
+  ASSERT_EQ(m.effectiveness_estimate.size(), 4u);
+  EXPECT_LT(m.effectiveness_estimate[0], 0.05);
+  EXPECT_LT(m.effectiveness_estimate[1], 0.05);
+  EXPECT_GT(m.effectiveness_estimate[2], 0.95);
+  EXPECT_GT(m.effectiveness_estimate[3], 0.95);
+  EXPECT_LT(m.max_altitude_loss_m, 1.0);
+  EXPECT_LT(m.position_rmse_settled_m, 0.5);
+  EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);
+}
+
+// Rotor 1 lost at t = 1 s while hovering at 10 m: after the spin-up the closed loop sits at the
+// spinning equilibrium solved by hand in ftc_unit_test (rho = 0.75: 0 / 4833 / 5580 / 5580 rpm,
+// 14.06 rad/s, spin axis 24.8 deg from z_B) to within 3 % in rotor speed.
+TEST(FtcFlightSlow, SpinningHoverReachesTheEquilibrium) {
+  const Flight f = fly("ftc/complete_loss.yaml",
+                       {"trajectory.type=hover", "trajectory.hover.position_m=[0,0,-10]",
+                        "faults.0.t_start_s=1", "duration_s=16"},
+                       /*late_from_s=*/11.0);
+  ASSERT_TRUE(f.completed()) << f.out.metrics.status_reason;
+  const Probe& p = *f.probe;
+  EXPECT_LT(f.out.metrics.position_rmse_settled_m, 0.10);
+  EXPECT_NEAR(p.late_spin_radps(), 14.06, 0.5);
+  EXPECT_LT(p.late_rpm_mean(0), 50.0);  // the lost rotor is stopped
+  EXPECT_NEAR(p.late_rpm_mean(1), 4833, 0.03 * 4833);
+  EXPECT_NEAR(p.late_rpm_mean(2), 5580, 0.03 * 5580);
+  EXPECT_NEAR(p.late_rpm_mean(3), 5580, 0.03 * 5580);
+  EXPECT_NEAR(p.late_tilt_rad() * 180 / kPi, 24.8, 1.5);
+}
+
+// Six rotors (vehicles/hexa_x.yaml): the controller is built from the vehicle's own layout; one
+// rotor lost on the helix at 10 m is detected, isolated and flown out.
+TEST(FtcFlightSlow, HexarotorLosesOneRotor) {
+  const Flight f = fly("ftc/complete_loss.yaml", {"vehicle=" + std::string(ROTORFTC_SOURCE_DIR) +
+                                                  "/vehicles/hexa_x.yaml"});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  ASSERT_EQ(m.effectiveness_estimate.size(), 6u);
+  EXPECT_EQ(m.detected_rotor, 0);
+  EXPECT_NEAR(m.effectiveness_estimate[0], 0.0, 0.05);
+  EXPECT_LT(m.position_rmse_settled_m, 0.15);
+}
+
+}  // namespace
+}  // namespace rotorftc::ftc_testing
