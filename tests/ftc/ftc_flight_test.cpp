@@ -73,8 +73,9 @@ TEST(FtcFlight, BadKeyNamesTheFullKey) {
                                   {"controller.ftc.fdi.persistence=0"});
     FAIL() << "accepted persistence 0";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.ftc.fdi.persistence = 0"), std::string::npos)
-        << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("controller.ftc.fdi.persistence"), std::string::npos) << what;
+    EXPECT_NE(what.find("[1, 1000]"), std::string::npos) << what;
   }
   try {
     (void)scenario::load_scenario(kScenarios + "ftc/complete_loss.yaml",
