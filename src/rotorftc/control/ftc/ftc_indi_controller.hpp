@@ -1,0 +1,220 @@
+#pragma once
+// ftc_indi: a fault-tolerant INDI controller for multirotors (docs/ftc.md).
+//
+//   trajectory -> PositionPid -> specific force f (NED) -> reduced attitude: primary axis n_B onto
+//   f/|f| -> body-rate command (p, q; r from the heading only in the yaw-holding modes) -> rate P
+//   loop -> INDI with the estimated effectiveness -> WLS allocation (roll/pitch > thrust > yaw)
+//   -> rotor speeds.  A FaultMonitor (bank of single-rotor residuals) detects, isolates and
+//   estimates a rotor's loss; the estimate goes into the allocation, the INDI actuator moment and
+//   the thrust limit of the position loop. When the estimate leaves no thrust for hover with the
+//   yaw moment balanced, the controller gives yaw up: the vehicle spins about n_B, the spinning
+//   equilibrium of the failed rotor (SpinEquilibrium) sets n_B.
+#include <array>
+
+#include "rotorftc/control/controller.hpp"
+#include "rotorftc/control/ftc/airframe.hpp"
+#include "rotorftc/control/ftc/fault_monitor.hpp"
+#include "rotorftc/control/ftc/spin_equilibrium.hpp"
+#include "rotorftc/control/ftc/wls_allocator.hpp"
+#include "rotorftc/control/position_pid.hpp"
+
+namespace rotorftc::control::ftc {
+
+enum class FtcMode : int {
+  kNominal = 0,          // no fault known: full attitude, yaw last in the allocation
+  kFaultHoldYaw = 1,     // a fault isolated, effectiveness estimated, yaw still held (yaw last)
+  kReducedAttitude = 2,  // yaw given up: thrust direction controlled, the vehicle spins
+};
+const char* to_string(FtcMode m);
+
+/// Position loop while spinning: the gains of the nominal loop (softer horizontal gains changed
+/// the complete-loss recovery by < 10 %), but 1.3 m/s^2 of horizontal acceleration keeps priority
+/// over the vertical under the thrust limit (1.0 nominal): after a complete loss the drift of the
+/// spin-up is then corrected while the vehicle climbs back (measured, docs/ftc.md).
+inline PositionPidParams reduced_position_defaults() {
+  PositionPidParams p;
+  p.horizontal_priority_accel_mps2 = 1.3;
+  return p;
+}
+
+/// Position gains with two rotors lost: much more horizontal damping (Kd 12 instead of 4 1/s;
+/// settled RMSE 0.9 m at 5, 0.48 at 7, 0.23 at 10, 0.17-0.19 at 12, 0.12-0.13 at 15; docs/ftc.md).
+inline PositionPidParams dual_position_defaults() {
+  PositionPidParams p;
+  p.kd_1ps = Vec3(12.0, 12.0, 7.0);
+  return p;
+}
+
+struct FtcIndiParams {
+  // Not a key: the scenario's controller.rate_hz (the registry copies it), one rate for every
+  // controller so that the simulator's decimation stays one setting.
+  double rate_hz = 500.0;
+  PositionPidParams position;
+  PositionPidParams position_reduced = reduced_position_defaults();  // gains while spinning
+  double tilt_gain_1ps = 7.0;           // reduced-attitude P gain (rad/s per rad)
+  double reduced_tilt_gain_1ps = 7.0;   // ... while spinning (kReducedAttitude)
+  // Two rotors lost (e.g. two opposing ones: one moment axis left, the other reached only through
+  // the spin coupling): a faster tilt loop and more position damping (measured, docs/ftc.md).
+  double dual_loss_tilt_gain_1ps = 12.0;
+  PositionPidParams position_dual = dual_position_defaults();
+  double yaw_gain_1ps = 3.0;
+  double tilt_rate_limit_radps = 4.0;   // |omega_cmd| perpendicular to n_B
+  double yaw_rate_limit_radps = 1.5;
+  Vec3 rate_gain_1ps{60.0, 60.0, 8.0};  // nu = K (omega_cmd - omega)
+  // INDI form: true, M = I nu - D(omega, Omega) - I r_M: the modelled Euler and gyroscopic terms
+  // D inverted at the current state, only the filtered residual r_M incremented (no filter delay
+  // on the spin coupling); false, M = M_f + I (nu - wdot_f) (Smeur et al.).
+  bool indi_model_terms = true;
+  // Roll through pitch (and pitch through roll) when the moment saturates: with the spin, the
+  // Euler and gyroscopic terms give p' = c_p q, q' = c_q p; the deficit of the allocated p' is
+  // asked of q as (nu_p - p'_allocated) / c_p (|c| > coupling_min), low-passed and limited.
+  bool coupling_assist = true;
+  double coupling_min_1ps = 1.0;
+  double coupling_rate_limit_radps = 2.0;
+  double coupling_time_constant_s = 0.05;
+  FaultMonitorParams fdi;
+  WlsParams allocation;
+  double reduced_yaw_weight = 0.0;      // allocation yaw weight in kReducedAttitude
+  SpinDesign spin;
+  bool spin_schedule = true;            // tilt n_B as the spin builds up (else at once)
+  double spin_schedule_exponent = 2.0;  // n_B blend lambda = (spin / spin_eq)^exponent
+  double hold_yaw_min_ratio = 0.98;     // yaw-balanced thrust / m g below this: reduced attitude
+  double hold_yaw_return_ratio = 1.15;  // ... above this again: back to holding yaw
+  double mode_persistence_s = 0.04;     // a switch condition must hold this long (estimator transient)
+  double thrust_margin = 0.05;          // fraction of available thrust kept for attitude
+  // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
+  // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
+  double reduced_speed_headroom = 0.97;
+  // Reduced attitude: remove the coning (the thrust axis circles the spin axis once per turn, so
+  // the vehicle circles with p_c = -a_c / Omega^2, v_c = -(e_z x a_c) / Omega, a_c the horizontal
+  // thrust component off the spin axis) from the position and velocity the position loop sees,
+  // above this spin rate, so that it does not answer at the spin frequency.
+  bool remove_coning = true;
+  double coning_min_spin_radps = 5.0;
+
+  template <class V>
+  static void fields(V& v) {
+    using param::kInf;
+    using param::Range;
+    using P = FtcIndiParams;
+    v.section("position", &P::position);
+    v.section("position_reduced", &P::position_reduced);
+    v.section("position_dual", &P::position_dual);
+    v.number("tilt_gain_1ps", &P::tilt_gain_1ps, "1/s", Range::open(0, 100),
+             "reduced-attitude P gain: body-rate command per rad of thrust-axis error");
+    v.number("reduced_tilt_gain_1ps", &P::reduced_tilt_gain_1ps, "1/s", Range::open(0, 100),
+             "the same gain while spinning (yaw given up)");
+    v.number("dual_loss_tilt_gain_1ps", &P::dual_loss_tilt_gain_1ps, "1/s", Range::open(0, 100),
+             "the same gain with two rotors lost");
+    v.number("yaw_gain_1ps", &P::yaw_gain_1ps, "1/s", Range::closed_open(0, 100),
+             "heading P gain while yaw is held");
+    v.number("tilt_rate_limit_radps", &P::tilt_rate_limit_radps, "rad/s", Range::open(0, kInf),
+             "limit of the body-rate command perpendicular to the thrust axis");
+    v.number("yaw_rate_limit_radps", &P::yaw_rate_limit_radps, "rad/s", Range::open(0, kInf),
+             "limit of the yaw-rate command");
+    v.vec3("rate_gain_1ps", &P::rate_gain_1ps, "1/s", Range::open(0, 1e3),
+           "rate loop P gains: angular acceleration command per rad/s of rate error");
+    v.boolean("indi_model_terms", &P::indi_model_terms,
+              "INDI inverts the modelled Euler and gyroscopic terms at the current state (else "
+              "the incremental form M_f + I (nu - wdot_f))");
+    v.boolean("coupling_assist", &P::coupling_assist,
+              "while spinning, ask a saturated roll (pitch) moment's deficit of the pitch (roll) rate");
+    v.number("coupling_min_1ps", &P::coupling_min_1ps, "1/s", Range::open(0, kInf),
+             "coupling assist only where the spin coupling exceeds this");
+    v.number("coupling_rate_limit_radps", &P::coupling_rate_limit_radps, "rad/s",
+             Range::closed_open(0, kInf), "limit of the coupling-assist rate");
+    v.number("coupling_time_constant_s", &P::coupling_time_constant_s, "s", Range::open(0, kInf),
+             "low-pass time constant of the coupling assist");
+    v.section("fdi", &P::fdi);
+    v.section("allocation", &P::allocation);
+    v.number("reduced_yaw_weight", &P::reduced_yaw_weight, "s^2/rad", Range::closed_open(0, 1e3),
+             "allocation yaw weight while spinning");
+    v.section("spin", &P::spin);
+    v.boolean("spin_schedule", &P::spin_schedule,
+              "tilt the thrust axis towards the spinning equilibrium as the spin builds up");
+    v.number("spin_schedule_exponent", &P::spin_schedule_exponent, "", Range::open(0, 20),
+             "blend (spin / equilibrium spin)^exponent of the thrust axis");
+    v.number("hold_yaw_min_ratio", &P::hold_yaw_min_ratio, "", Range::open(0, kInf),
+             "yaw-balanced thrust / m g below this: give yaw up (below hold_yaw_return_ratio)");
+    v.number("hold_yaw_return_ratio", &P::hold_yaw_return_ratio, "", Range::open(0, kInf),
+             "yaw-balanced thrust / m g above this: hold yaw again");
+    v.number("mode_persistence_s", &P::mode_persistence_s, "s", Range::closed_open(0, 10),
+             "a mode-switch condition must hold this long");
+    v.number("thrust_margin", &P::thrust_margin, "", Range::closed_open(0, 0.5),
+             "fraction of the available thrust kept for attitude");
+    v.number("reduced_speed_headroom", &P::reduced_speed_headroom, "", Range::open_closed(0.5, 1),
+             "while spinning, the busiest rotor's speed limit as a fraction of its maximum");
+    v.boolean("remove_coning", &P::remove_coning,
+              "remove the once-per-turn coning from what the spinning position loop sees");
+    v.number("coning_min_spin_radps", &P::coning_min_spin_radps, "rad/s",
+             Range::closed_open(0, kInf), "coning removal above this spin rate");
+  }
+
+  /// Field ranges plus the cross-field checks; throws std::invalid_argument "key = value:
+  /// expected ..." with the key below `controller.ftc.`.
+  void validate() const;
+  double dt_s() const { return 1.0 / rate_hz; }
+};
+
+struct FtcIndiStatus {
+  FtcMode mode = FtcMode::kNominal;
+  Vec3 n_B = Vec3::UnitZ();             // primary axis in use
+  double spin_radps = 0.0;              // omega . n_B
+  double thrust_cmd_N = 0.0;
+  double thrust_limit_N = 0.0;          // vertical limit given to the position loop
+  double thrust_held_N = 0.0;           // largest thrust with all moments zero (estimate)
+  double thrust_free_N = 0.0;           // largest thrust with roll/pitch zero, yaw free
+  Vec3 rate_cmd_radps = Vec3::Zero();
+  Vec3 moment_cmd_Nm = Vec3::Zero();
+  Vec3 euler_cmd_rad = Vec3::Zero();
+  Vec3 p_ref_W_m = Vec3::Zero();
+  SpinEquilibrium equilibrium;          // of the failed rotor (reduced attitude)
+  bool input_valid = true;
+};
+
+class FtcIndiController final : public Controller {
+ public:
+  FtcIndiController(const FtcAirframe& airframe, const FtcIndiParams& params);
+
+  void reset(const ControllerObservation& obs) override;
+  RotorVector update(const ControllerObservation& obs) override;
+  double dt_s() const override { return dt_s_; }
+  int n_rotors() const override { return a_.n_rotors; }
+  Vec3 attitude_cmd_rad() const override { return status_.euler_cmd_rad; }
+  std::vector<std::string> telemetry_names() const override;
+  void write_telemetry(double* out) const override;
+  FaultDiagnosis diagnosis() const override;
+  bool pop_event(ControllerEvent* event) override;
+
+  /// Prior knowledge of a fault (tests, or a supervisor): rotor i isolated with effectiveness e.
+  void declare_fault(double t_s, int i, double e) { monitor_.declare(t_s, i, e); }
+
+  const FtcIndiStatus& status() const { return status_; }
+  const FaultMonitor& monitor() const { return monitor_; }
+  const WlsAllocator& allocator() const { return alloc_; }
+  const FtcIndiParams& params() const { return params_; }
+
+ private:
+  void push_event(double t_s, const char* kind, const char* detail);
+  void refresh_availability();
+  void set_mode(double t_s, FtcMode m, const char* reason);
+
+  FtcAirframe a_;
+  FtcIndiParams params_;
+  double dt_s_;
+  PositionPid position_, position_reduced_, position_dual_;
+  bool dual_ = false;
+  FaultMonitor monitor_;
+  WlsAllocator alloc_, probe_;
+  RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_;
+  double actuator_decay_;
+  double e_solved_ = -1.0;
+  int reduce_count_ = 0, return_count_ = 0;
+  Vec3 assist_radps_ = Vec3::Zero();
+  double thrust_eq_max_N_ = 0.0;
+  FtcIndiStatus status_;
+  std::array<ControllerEvent, 16> events_{};
+  int ev_head_ = 0, ev_count_ = 0;
+};
+
+}  // namespace rotorftc::control::ftc

@@ -1,0 +1,91 @@
+// ftc_indi flown as users fly it (load_scenario + run_scenario, controller.type: ftc_indi): the
+// short checks of the integration pass. The paper's helix and S500 (scenarios/paper/fault50.yaml),
+// fault at t = 10 s; the thresholds are the targets of docs/ftc.md. The longer sweeps over rotors
+// and losses are in ftc_flight_slow_test.cpp (label slow).
+#include <gtest/gtest.h>
+
+#include "flight_probe.hpp"
+
+namespace rotorftc::ftc_testing {
+namespace {
+
+using control::ftc::FtcMode;
+
+// No fault: nothing detected, the helix tracked within 5 cm, yaw held; the fault-only metrics
+// are not applicable.
+TEST(FtcFlight, HealthyHelixWithinFiveCentimetres) {
+  const Flight f = fly("paper/healthy.yaml", {});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_LT(m.position_rmse_m, 0.05);
+  EXPECT_EQ(m.detected_rotor, -1);
+  EXPECT_TRUE(std::isnan(m.detection_delay_s));
+  EXPECT_TRUE(std::isnan(m.max_altitude_loss_m));
+  EXPECT_TRUE(std::isnan(m.position_rmse_settled_m));
+  ASSERT_EQ(m.effectiveness_estimate.size(), 4u);
+  for (double e : m.effectiveness_estimate) EXPECT_NEAR(e, 1.0, 0.05);
+  EXPECT_EQ(f.final_mode, FtcMode::kNominal);
+}
+
+// 50 % on rotor 1: detected and isolated within 0.25 s, estimated within 0.05, tracked within
+// 10 cm from the onset; the yaw-balanced thrust (4 b 0.5 Omega_max^2 = 15.8 N) still carries the
+// 15.7 N weight, so yaw is held.
+TEST(FtcFlight, FiftyPercentDetectedEstimatedAndTracked) {
+  const Flight f = fly("paper/fault50.yaml", {});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, 0);
+  EXPECT_GE(m.detection_delay_s, 0.0);
+  EXPECT_LT(m.detection_delay_s, 0.25);
+  ASSERT_EQ(m.effectiveness_estimate.size(), 4u);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)], i == 0 ? 0.5 : 1.0, 0.05) << i;
+  EXPECT_LT(m.position_rmse_after_fault_m, 0.10);
+  EXPECT_EQ(f.final_mode, FtcMode::kFaultHoldYaw);
+  // The new metrics agree with the probe's own reckoning from the state and the trajectory.
+  EXPECT_NEAR(m.max_altitude_loss_m, f.probe->sink_m, 1e-9);
+  EXPECT_NEAR(m.position_rmse_settled_m, f.probe->settled_rmse_m(), 1e-9);
+  EXPECT_TRUE(f.has_event("fault_detected", ""));
+}
+
+// Complete loss of rotor 1 at 10 m (scenarios/ftc/complete_loss.yaml): detected within 0.05 s,
+// the flight completes spinning (yaw given up), altitude loss <= 3 m, settled RMSE <= 15 cm.
+TEST(FtcFlight, CompleteLossOfRotorOneAtTenMetres) {
+  const Flight f = fly("ftc/complete_loss.yaml", {});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, 0);
+  EXPECT_LT(m.detection_delay_s, 0.05);
+  EXPECT_NEAR(m.effectiveness_estimate[0], 0.0, 0.05);
+  EXPECT_LT(m.max_altitude_loss_m, 3.0);
+  EXPECT_GT(m.max_altitude_loss_m, 0.1);  // it must sink while the spin builds up
+  EXPECT_LT(m.position_rmse_settled_m, 0.15);
+  EXPECT_NEAR(m.max_altitude_loss_m, f.probe->sink_m, 1e-9);
+  EXPECT_NEAR(m.position_rmse_settled_m, f.probe->settled_rmse_m(), 1e-9);
+  EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);
+  EXPECT_TRUE(f.has_event("mode_switch", "reduced"));
+}
+
+// Bad ftc keys are caught by the loader with the full key.
+TEST(FtcFlight, BadKeyNamesTheFullKey) {
+  try {
+    (void)scenario::load_scenario(kScenarios + "ftc/complete_loss.yaml",
+                                  {"controller.ftc.fdi.persistence=0"});
+    FAIL() << "accepted persistence 0";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("controller.ftc.fdi.persistence"), std::string::npos) << what;
+    EXPECT_NE(what.find("[1, 1000]"), std::string::npos) << what;
+  }
+  try {
+    (void)scenario::load_scenario(kScenarios + "ftc/complete_loss.yaml",
+                                  {"controller.ftc.hold_yaw_min_ratio=1.2"});
+    FAIL() << "accepted hold_yaw_min_ratio above hold_yaw_return_ratio";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.ftc.hold_yaw_min_ratio"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rotorftc::ftc_testing
