@@ -11,7 +11,7 @@ namespace rotorftc::testing {
 namespace {
 
 const std::string kHeader = "t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm\n";
-constexpr double kHoverRpm = 4407.6;  // sqrt(m g / 4 b) for the S500, MODEL.md
+constexpr double kHoverRpm = 4407.6;  // sqrt(m g / 4 b) for the S500 (docs/model.md)
 
 std::string hover_commands() { return kHeader + "0,4407.6,4407.6,4407.6,4407.6\n2,4407.6,4407.6,4407.6,4407.6\n"; }
 

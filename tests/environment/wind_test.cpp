@@ -49,9 +49,9 @@ DrydenParams enabled_dryden() {
 
 // --- dryden_scales ----------------------------------------------------------------------------
 
-TEST(DrydenScales, MatchModelMdValuesForTheVehicleAtTwoMetres) {
+TEST(DrydenScales, MatchTheStandardsValuesForTheVehicleAtTwoMetres) {
   const DrydenScales s = dryden_scales(enabled_dryden(), 2.0);
-  // MODEL.md section 6: sigma_w = 1.5, sigma_u = sigma_v = 2.94, L_u = 23, L_w = 3.05 (10 ft).
+  // MIL-F-8785C at the vehicle's 2 m (docs/environment.md): sigma_w = 1.5, sigma_u = sigma_v = 2.94, L_u = 23, L_w = 3.05 (10 ft).
   EXPECT_NEAR(s.sigma_w_mps, 1.5, 1e-12);
   EXPECT_NEAR(s.sigma_u_mps, 2.94, 0.01);
   EXPECT_NEAR(s.sigma_v_mps, 2.94, 0.01);
@@ -97,7 +97,7 @@ TEST(DrydenScales, InterpolateTheHighAltitudeTableAt3000ft) {
 }
 
 TEST(DrydenScales, HitTheOneInAHundredRowAtItsBreakpoints) {
-  // MODEL.md: 1e-2 row, ft/s at 3750, 7500, 15000 ft: 7.4, 6.7, 4.6 (1750 ft is below 2000 ft).
+  // MIL-F-8785C Fig. 7, 1e-2 row, ft/s at 3750, 7500, 15000 ft: 7.4, 6.7, 4.6 (1750 ft is below 2000 ft).
   const double alt_ft[] = {3750.0, 7500.0, 15000.0};
   const double sigma_fps[] = {7.4, 6.7, 4.6};
   for (int i = 0; i < 3; ++i) {

@@ -1,5 +1,5 @@
 #pragma once
-// Attitude loop (not spelled out in the paper, MODEL.md 7): Euler-angle errors (yaw wrapped) ->
+// Attitude loop (not spelled out in the paper; docs/controller.md): Euler-angle errors (yaw wrapped) ->
 // Euler-rate commands (P gains plus the commanded Euler-rate feedforward) -> body-rate command R
 // through the inverse of Eq. 3 at the measured attitude -> rate limits.
 #include "rotorftc/math/types.hpp"

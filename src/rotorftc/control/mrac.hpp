@@ -1,5 +1,5 @@
 #pragma once
-// Robust model reference adaptive control on top of INDI (Eq. 20-25, as corrected in MODEL.md 7).
+// Robust model reference adaptive control on top of INDI (Eq. 20-25, with the sign of Eq. 25 corrected; docs/controller.md).
 //
 // x = [p, q, r] (rad/s), R the body-rate command from the attitude loop, A_m = -diag(a) Hurwitz,
 // B_m = I, k_g = -A_m (unity DC gain), Q = diag(q), P = diag(q / (2 a)) solves

@@ -1,7 +1,7 @@
 #pragma once
 // Position loop (Eq. 26-27): PID per axis with the derivative on the measurement, anti-windup on
 // the integral (Fig. 5, ref. [29]), then the exact inversion of Eq. 1 from the desired
-// acceleration to thrust and roll/pitch commands (MODEL.md 7; replaces the garbled Eq. 28),
+// acceleration to thrust and roll/pitch commands (docs/controller.md; replaces the garbled Eq. 28),
 // with tilt and thrust limits (Eq. 9).
 //
 //   a_d = a_ref + Kp e + Ki int(e) + Kd (v_ref - v),   e = p_ref - p   (NED, per axis)

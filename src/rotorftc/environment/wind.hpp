@@ -1,6 +1,6 @@
 #pragma once
 // Wind at the vehicle: a constant mean wind plus Dryden turbulence (MIL-F-8785C, with the
-// conventions and defaults of Simulink's Dryden block; MODEL.md section 6).
+// conventions and defaults of Simulink's Dryden block; docs/environment.md).
 #include <cstdint>
 
 #include "rotorftc/math/random.hpp"
@@ -53,7 +53,7 @@ struct WindParams {
   void validate() const;
 };
 
-/// Intensities and scale lengths at a height above ground (MODEL.md section 6).
+/// Intensities and scale lengths at a height above ground (docs/environment.md).
 struct DrydenScales {
   double sigma_u_mps, sigma_v_mps, sigma_w_mps;
   double L_u_m, L_v_m, L_w_m;
