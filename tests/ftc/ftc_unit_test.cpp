@@ -90,7 +90,7 @@ TEST(FtcWls, FiftyPercentGivesUpYawBeforeThrustAndRollPitch) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// FDI and estimation on a synthetic plant: the true rigid body (QuadrotorPlant) hovering with
+// FDI and estimation on a synthetic plant: the true rigid body (MultirotorPlant) hovering with
 // rotor speeds that wander (so the controller's commands are not needed), a step loss on one
 // rotor, the gyro and accelerometer it would measure with the paper scenario's noise.
 struct Synthetic {
