@@ -8,16 +8,20 @@
 
 namespace rotorftc::bench {
 
-inline std::string paper_file() { return std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/fault50.yaml"; }
+inline std::string paper_file() {
+  return std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/fault50.yaml";
+}
 
 /// scenarios/paper/fault50.yaml with turbulence on, no log, and `duration_s`; `vehicle` names
 /// another file under vehicles/ (e.g. "hexa_x"), "" keeps the paper's S500.
 inline scenario::Scenario paper_scenario(double duration_s, bool turbulence = true,
                                          const std::string& vehicle = "") {
-  std::vector<std::string> sets = {"wind.dryden.enabled=" + std::string(turbulence ? "true" : "false"),
-                                   "log.rate_hz=0", "duration_s=" + std::to_string(duration_s)};
+  std::vector<std::string> sets = {
+      "wind.dryden.enabled=" + std::string(turbulence ? "true" : "false"), "log.rate_hz=0",
+      "duration_s=" + std::to_string(duration_s)};
   if (!vehicle.empty())
-    sets.push_back("vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/" + vehicle + ".yaml");
+    sets.push_back("vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/" + vehicle +
+                   ".yaml");
   return scenario::load_scenario(paper_file(), sets);
 }
 

@@ -14,9 +14,10 @@ namespace {
 
 // Per-step counters: ns per physics step and physics steps per second.
 void step_counters(benchmark::State& st, std::int64_t steps) {
-  st.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps) * 1e-9,
-                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  st.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  st.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
 struct Loop {
@@ -121,9 +122,10 @@ BENCHMARK(BM_PaperScenario40s)->Unit(benchmark::kMillisecond);
 // Cost against flight length (s) and physics step (us): arguments {duration_s, dt_us}.
 void BM_FlightScaling(benchmark::State& st) {
   const double dt_s = static_cast<double>(st.range(1)) * 1e-6;
-  const scenario::Scenario s = scenario::load_scenario(
-      paper_file(), {"log.rate_hz=0", "wind.dryden.enabled=true", "duration_s=" + std::to_string(st.range(0)),
-                     "sim.dt_s=" + std::to_string(dt_s)});
+  const scenario::Scenario s =
+      scenario::load_scenario(paper_file(), {"log.rate_hz=0", "wind.dryden.enabled=true",
+                                             "duration_s=" + std::to_string(st.range(0)),
+                                             "sim.dt_s=" + std::to_string(dt_s)});
   std::int64_t steps = 0;
   for (auto _ : st) {
     const scenario::RunOutput out = scenario::run_scenario(s);
@@ -133,8 +135,13 @@ void BM_FlightScaling(benchmark::State& st) {
   step_counters(st, steps);
 }
 BENCHMARK(BM_FlightScaling)
-    ->Args({10, 1000})->Args({20, 1000})->Args({40, 1000})->Args({80, 1000})
-    ->Args({40, 2000})->Args({40, 500})->Args({40, 250})
+    ->Args({10, 1000})
+    ->Args({20, 1000})
+    ->Args({40, 1000})
+    ->Args({80, 1000})
+    ->Args({40, 2000})
+    ->Args({40, 500})
+    ->Args({40, 250})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -118,8 +118,8 @@ void BM_OpenLoopReplay60s(benchmark::State& st) {
     steps += r.steps;
     benchmark::DoNotOptimize(r.final_state);
   }
-  st.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps) * 1e-9,
-                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   st.SetItemsProcessed(steps);
 }
 BENCHMARK(BM_OpenLoopReplay60s)->Unit(benchmark::kMillisecond);

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "parallel.hpp"
+#include "rotorftc/campaign/parallel.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/report/plot.hpp"
@@ -44,9 +44,9 @@ std::string default_scenario_dir() {
 }
 
 struct Job {
-  std::string name;        // e.g. fault50_calm_mrac
-  std::string group;       // calm_mrac
-  std::string label;       // fault50
+  std::string name;   // e.g. fault50_calm_mrac
+  std::string group;  // calm_mrac
+  std::string label;  // fault50
   scenario::Scenario scenario;
 };
 
@@ -74,10 +74,10 @@ std::string key_table(const std::vector<Job>& jobs, const std::vector<RunDirResu
     std::string status = m.status;
     if (m.status != "completed") status += " at " + num(m.status_time_s, 1) + " s";
     os << "| " << jobs[i].name << " | " << status << " | " << num(m.position_rmse_m, 4) << " | "
-       << num(m.position_rmse_after_fault_m, 4) << " | " << num(m.max_position_error_after_fault_m, 3)
-       << " | " << num(m.rotor_speed_max_rpm[0], 0) << " | "
-       << num(100.0 * m.rotor_saturation_fraction[0], 1) << " | " << num(m.recovery_time_s, 2) << " | "
-       << num(m.attitude_rmse_rad, 4) << " |\n";
+       << num(m.position_rmse_after_fault_m, 4) << " | "
+       << num(m.max_position_error_after_fault_m, 3) << " | " << num(m.rotor_speed_max_rpm[0], 0)
+       << " | " << num(100.0 * m.rotor_saturation_fraction[0], 1) << " | "
+       << num(m.recovery_time_s, 2) << " | " << num(m.attitude_rmse_rad, 4) << " |\n";
   }
   return os.str();
 }
@@ -85,7 +85,8 @@ std::string key_table(const std::vector<Job>& jobs, const std::vector<RunDirResu
 int run_paper(const PaperOptions& o) {
   const std::string folder = o.scenarios.empty() ? default_scenario_dir() : o.scenarios;
   if (!fs::is_directory(folder))
-    throw io::InputError(folder + ": no such scenario folder, expected the paper's scenarios (scenarios/paper)");
+    throw io::InputError(
+        folder + ": no such scenario folder, expected the paper's scenarios (scenarios/paper)");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(folder))
     if (e.path().extension() == ".yaml") files.push_back(e.path());
@@ -118,20 +119,23 @@ int run_paper(const PaperOptions& o) {
 
   io::prepare_output_dir(o.out, o.force);
   const fs::path out(o.out);
-  const unsigned n_jobs = o.jobs > 0 ? o.jobs : default_jobs();
-  std::printf("paper: %zu runs (%zu scenario files x calm/turbulent x INDI+MRAC/INDI alone) on %u threads\n",
-              jobs.size(), files.size(), n_jobs);
+  const unsigned n_jobs = o.jobs > 0 ? o.jobs : campaign::default_jobs();
+  std::printf(
+      "paper: %zu runs (%zu scenario files x calm/turbulent x INDI+MRAC/INDI alone) on %u "
+      "threads\n",
+      jobs.size(), files.size(), n_jobs);
   std::fflush(stdout);
   std::vector<RunDirResult> results(jobs.size());
   std::mutex print_mutex;
   std::size_t done = 0;
-  parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
+  campaign::parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
     const fs::path dir = out / "runs" / jobs[i].name;
     fs::create_directories(dir);
     results[i] = run_into_dir(jobs[i].scenario, dir.string(), !o.no_plot);
     std::lock_guard<std::mutex> lock(print_mutex);
     ++done;
-    std::printf("[%2zu/%zu] %s\n", done, jobs.size(), describe_run(jobs[i].name, results[i].output.metrics).c_str());
+    std::printf("[%2zu/%zu] %s\n", done, jobs.size(),
+                describe_run(jobs[i].name, results[i].output.metrics).c_str());
     for (const auto& m : results[i].plot_messages) std::printf("        figures: %s\n", m.c_str());
     std::fflush(stdout);
   });
@@ -148,8 +152,9 @@ int run_paper(const PaperOptions& o) {
       report::RunList runs;
       for (const auto& j : jobs)
         if (j.group == group) runs.emplace_back(j.label, out / "runs" / j.name);
-      const std::string title = std::string(v.wind == std::string("calm") ? "calm air" : "Dryden turbulence") +
-                                (v.controller == std::string("mrac") ? ", INDI + MRAC" : ", INDI alone");
+      const std::string title =
+          std::string(v.wind == std::string("calm") ? "calm air" : "Dryden turbulence") +
+          (v.controller == std::string("mrac") ? ", INDI + MRAC" : ", INDI alone");
       const report::PlotResult p = report::plot_comparison(runs, out / "comparison" / group, title);
       for (const auto& e : p.errors) std::printf("comparison figures: %s\n", e.c_str());
     }
@@ -162,15 +167,17 @@ int run_paper(const PaperOptions& o) {
     std::ifstream md(out / "summary.md");
     full.assign(std::istreambuf_iterator<char>(md), {});
   }
-  io::write_text_file_atomic((out / "summary.md").string(),
-                             "# rotorftc paper: summary\n\nKey figures (all metrics below and in summary.csv; "
-                             "RMSE after the fault runs from the onset to the end; '-' = no fault or not recovered):\n\n" +
-                                 table + "\n## All metrics\n\n" + full);
+  io::write_text_file_atomic(
+      (out / "summary.md").string(),
+      "# rotorftc paper: summary\n\nKey figures (all metrics below and in summary.csv; "
+      "RMSE after the fault runs from the onset to the end; '-' = no fault or not recovered):\n\n" +
+          table + "\n## All metrics\n\n" + full);
   std::printf("\n%s\n", table.c_str());
   std::printf("wrote %s (runs/, comparison/, summary.md, summary.csv)\n", o.out.c_str());
   std::size_t failed = 0;
   for (const auto& r : results) failed += r.output.result.status != sim::Status::kCompleted;
-  if (failed) std::printf("%zu of %zu runs did not complete (see summary.md)\n", failed, results.size());
+  if (failed)
+    std::printf("%zu of %zu runs did not complete (see summary.md)\n", failed, results.size());
   return 0;
 }
 
@@ -179,8 +186,9 @@ int run_paper(const PaperOptions& o) {
 void add_paper_command(CLI::App& app, Runner& run) {
   auto o = std::make_shared<PaperOptions>();
   CLI::App* c = app.add_subcommand(
-      "paper", "Reproduce the paper's experiments: every scenario of scenarios/paper, calm and turbulent, "
-               "INDI + MRAC and INDI alone");
+      "paper",
+      "Reproduce the paper's experiments: every scenario of scenarios/paper, calm and turbulent, "
+      "INDI + MRAC and INDI alone");
   c->add_option("--out", o->out, "output directory")->required();
   c->add_option("--scenarios", o->scenarios, "folder of scenario files (default: scenarios/paper)");
   c->add_option("--jobs,-j", o->jobs, "threads (default: all cores)");

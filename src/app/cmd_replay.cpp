@@ -73,8 +73,8 @@ int run_replay(const ReplayOptions& o) {
   cfg.dt_s = o.dt_s;
   cfg.duration_s = std::isnan(o.duration_s) ? table.t_s.back() : o.duration_s;
   if (!(cfg.duration_s > 0))
-    throw io::InputError(o.commands + ": the last row is at t = " +
-                         std::to_string(table.t_s.back()) +
+    throw io::InputError(o.commands +
+                         ": the last row is at t = " + std::to_string(table.t_s.back()) +
                          " s, so the replay would be empty; give --duration S");
   try {
     cfg.validate();
@@ -101,15 +101,17 @@ int run_replay(const ReplayOptions& o) {
   io::prepare_output_dir(o.out, o.force);
   const std::filesystem::path dir(o.out);
 
-  environment::WindModel wind(wind_params,
-                              math::derive_seed(o.seed, static_cast<std::uint64_t>(math::Stream::kTurbulence)));
+  environment::WindModel wind(
+      wind_params,
+      math::derive_seed(o.seed, static_cast<std::uint64_t>(math::Stream::kTurbulence)));
   model::PlantState initial;
   initial.rotor_speed_rpm = plant.airframe().saturate(table.rotor_cmd_rpm.front());
   io::TableCommandSource source(table);
   sim::Simulation sim(plant, cfg, faults, &wind, nullptr);
 
   std::unique_ptr<io::CsvLog> log;
-  if (o.log_rate_hz > 0) log = std::make_unique<io::CsvLog>((dir / "log.csv").string(), o.log_rate_hz, plant);
+  if (o.log_rate_hz > 0)
+    log = std::make_unique<io::CsvLog>((dir / "log.csv").string(), o.log_rate_hz, plant);
   const auto t0 = std::chrono::steady_clock::now();
   const sim::RunResult res = sim.run(initial, source, log.get());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -126,12 +128,15 @@ int run_replay(const ReplayOptions& o) {
   j["duration_s"] = cfg.duration_s;
   j["log_rows"] = log ? log->rows() : 0;
   j["seed"] = o.seed;
-  j["fault_onset_s"] = std::isfinite(faults.first_onset_s()) ? nlohmann::json(faults.first_onset_s()) : nlohmann::json(nullptr);
+  j["fault_onset_s"] = std::isfinite(faults.first_onset_s())
+                           ? nlohmann::json(faults.first_onset_s())
+                           : nlohmann::json(nullptr);
   const auto& s = res.final_state;
   j["final"] = {{"position_m", {s.p_W_m.x(), s.p_W_m.y(), s.p_W_m.z()}},
                 {"velocity_mps", {s.v_W_mps.x(), s.v_W_mps.y(), s.v_W_mps.z()}},
-                {"rotor_speed_rpm", std::vector<double>(s.rotor_speed_rpm.data(),
-                                                        s.rotor_speed_rpm.data() + s.rotor_speed_rpm.size())}};
+                {"rotor_speed_rpm",
+                 std::vector<double>(s.rotor_speed_rpm.data(),
+                                     s.rotor_speed_rpm.data() + s.rotor_speed_rpm.size())}};
   const model::Airframe& af = plant.airframe();
   j["n_rotors"] = af.n_rotors();
   j["limits"] = {{"rotor_speed_max_rpm", af.speed_max_rpm().maxCoeff()},
@@ -157,10 +162,12 @@ void add_replay_command(CLI::App& app, Runner& run) {
   c->add_option("--vehicle", o->vehicle, "vehicle file")->capture_default_str();
   c->add_option("--fault", o->faults, "ROTOR:LOSS@TIME, e.g. 1:0.5@10 (repeatable)");
   c->add_option("--duration", o->duration_s, "seconds (default: time of the last row)");
-  c->add_option("--log-rate-hz", o->log_rate_hz, "log rows per second, 0 = no log")->capture_default_str();
+  c->add_option("--log-rate-hz", o->log_rate_hz, "log rows per second, 0 = no log")
+      ->capture_default_str();
   c->add_option("--dt", o->dt_s, "physics step (s)")->capture_default_str();
   c->add_option("--wind", o->wind, "mean wind N,E,D (m/s)")->expected(3)->delimiter(',');
-  c->add_option("--turbulence", o->turbulence_w20_mps, "enable Dryden turbulence with this W20 (m/s)");
+  c->add_option("--turbulence", o->turbulence_w20_mps,
+                "enable Dryden turbulence with this W20 (m/s)");
   c->add_option("--seed", o->seed, "random seed")->capture_default_str();
   c->add_option("--out", o->out, "output directory")->required();
   c->add_flag("--force", o->force, "write into an existing, non-empty output directory");

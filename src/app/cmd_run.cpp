@@ -24,16 +24,18 @@ int print_plot_messages(const std::vector<std::string>& msgs) {
 }
 
 int run_run(const RunCliOptions& o) {
-  const scenario::Scenario s =
-      o.scenario.empty() ? scenario::default_scenario(o.sets) : scenario::load_scenario(o.scenario, o.sets);
+  const scenario::Scenario s = o.scenario.empty() ? scenario::default_scenario(o.sets)
+                                                  : scenario::load_scenario(o.scenario, o.sets);
   io::prepare_output_dir(o.out, o.force);
   const RunDirResult r = run_into_dir(s, o.out, !o.no_plot);
   std::printf("%s (%.2f s wall)\n", describe_run(s.name, r.output.metrics).c_str(), r.wall_s);
   print_plot_messages(r.plot_messages);
   std::printf("wrote %s\n", o.out.c_str());
   if (r.output.result.status != sim::Status::kCompleted)
-    std::fprintf(stderr, "rotorftc: the flight stopped early (%s at t = %.3f s): %s; its log is kept\n",
-                 r.output.metrics.status.c_str(), r.output.result.end_time_s, r.output.result.message.c_str());
+    std::fprintf(stderr,
+                 "rotorftc: the flight stopped early (%s at t = %.3f s): %s; its log is kept\n",
+                 r.output.metrics.status.c_str(), r.output.result.end_time_s,
+                 r.output.result.message.c_str());
   return r.output.result.status == sim::Status::kCompleted ? 0 : 1;
 }
 
@@ -50,7 +52,8 @@ void add_run_command(CLI::App& app, Runner& run) {
   c->add_flag("--no-plot", o->no_plot, "do not draw figures");
   c->callback([o, &run]() { run = [o]() { return run_run(*o); }; });
 
-  CLI::App* k = app.add_subcommand("keys", "Print every scenario key with its unit, default and range (Markdown)");
+  CLI::App* k = app.add_subcommand(
+      "keys", "Print every scenario key with its unit, default and range (Markdown)");
   k->callback([&run]() {
     run = []() {
       std::fputs(scenario::key_reference_markdown().c_str(), stdout);
@@ -59,7 +62,8 @@ void add_run_command(CLI::App& app, Runner& run) {
   });
 
   auto dir = std::make_shared<std::string>();
-  CLI::App* p = app.add_subcommand("plot", "Redraw the figures of a run directory from its log.csv");
+  CLI::App* p =
+      app.add_subcommand("plot", "Redraw the figures of a run directory from its log.csv");
   p->add_option("dir", *dir, "run directory (holds log.csv and metrics.json)")->required();
   p->callback([dir, &run]() {
     run = [dir]() {

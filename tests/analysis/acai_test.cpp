@@ -31,9 +31,12 @@ constexpr double kMass = 1.6;
 constexpr double kG = 9.81;
 constexpr double kMg = kMass * kG;
 
-HoverAirframe s500_airframe(double mass = kMass) { return {mass, Vec3(0.0176, 0.0176, 0.0362), kG}; }
+HoverAirframe s500_airframe(double mass = kMass) {
+  return {mass, Vec3(0.0176, 0.0176, 0.0362), kG};
+}
 
-RotorGeometry rotor(double x, double y, int spin, double b = kB, double k = kK, double speed = kSpeedMax) {
+RotorGeometry rotor(double x, double y, int spin, double b = kB, double k = kK,
+                    double speed = kSpeedMax) {
   return {Vec3(x, y, 0.0), spin, b, k * b, speed};
 }
 
@@ -70,11 +73,13 @@ constexpr double kDeg = kPi / 180.0;
 
 HoverAirframe hexa_airframe() { return {kHexMass, Vec3(0.0279, 0.0279, 0.0548), kG}; }
 
-std::vector<RotorGeometry> hexa(const std::vector<int>& spins, double speed = kHexSpeed, double first_deg = 30.0) {
+std::vector<RotorGeometry> hexa(const std::vector<int>& spins, double speed = kHexSpeed,
+                                double first_deg = 30.0) {
   std::vector<RotorGeometry> r;
   for (int i = 0; i < 6; ++i) {
     const double a = (first_deg + 60.0 * i) * kDeg;
-    r.push_back(rotor(kHexR * std::cos(a), kHexR * std::sin(a), spins[static_cast<std::size_t>(i)], kHexB, kHexK, speed));
+    r.push_back(rotor(kHexR * std::cos(a), kHexR * std::sin(a), spins[static_cast<std::size_t>(i)],
+                      kHexB, kHexK, speed));
   }
   return r;
 }
@@ -107,15 +112,18 @@ TEST(ThrustMap, BadInputNamesTheRotorTheFieldAndTheValue) {
     (void)thrust_map(r);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("rotors[2].spin = 0: expected +1 (ccw) or -1 (cw)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("rotors[2].spin = 0: expected +1 (ccw) or -1 (cw)"),
+              std::string::npos)
         << e.what();
   }
   r = plus_quad();
   r[3].speed_max_rpm = -1.0;
   EXPECT_THROW((void)thrust_map(r), std::invalid_argument);
   EXPECT_THROW((void)thrust_map(std::vector<RotorGeometry>{}), std::invalid_argument);
-  EXPECT_THROW((void)thrust_map(std::vector<RotorGeometry>(9, rotor(0.1, 0, 1))), std::invalid_argument);
-  EXPECT_THROW((void)analyse(plus_quad(), RotorVector::Constant(4, 1.5), s500_airframe()), std::invalid_argument);
+  EXPECT_THROW((void)thrust_map(std::vector<RotorGeometry>(9, rotor(0.1, 0, 1))),
+               std::invalid_argument);
+  EXPECT_THROW((void)analyse(plus_quad(), RotorVector::Constant(4, 1.5), s500_airframe()),
+               std::invalid_argument);
   EXPECT_THROW((void)analyse(plus_quad(), ones(3), s500_airframe()), std::invalid_argument);
   EXPECT_THROW((void)analyse(plus_quad(), ones(4), HoverAirframe{}), std::invalid_argument);
 }
@@ -297,10 +305,10 @@ TEST(Hexa, PpnnpnHandHoverSolutionsBalanceTheWrench) {
   const ThrustMap map = thrust_map(hexa(kPPNNPN));
   const double q = kHexMg / 8.0;
   RotorVector t1(6), t2(6), t6(6);
-  t1 << 0.0, q + 1.5 * q, q, q, q + 0.5 * q, q + q;                 // rotor 1 lost
+  t1 << 0.0, q + 1.5 * q, q, q, q + 0.5 * q, q + q;  // rotor 1 lost
   const double t = 1.5, t4 = (kHexMg - 8.0 * t) / 2.0;
-  t2 << t4 + 2.0 * t, 0.0, 3.0 * t, t4, 2.0 * t, t;                  // rotor 2 lost
-  t6 << kHexMg / 2.0, 0.0, 0.0, kHexMg / 2.0, 0.0, 0.0;             // rotor 6 lost
+  t2 << t4 + 2.0 * t, 0.0, 3.0 * t, t4, 2.0 * t, t;      // rotor 2 lost
+  t6 << kHexMg / 2.0, 0.0, 0.0, kHexMg / 2.0, 0.0, 0.0;  // rotor 6 lost
   const Wrench G(kHexMg, 0, 0, 0);
   for (const RotorVector* T : {&t1, &t2, &t6}) EXPECT_LT((map.per_thrust * *T - G).norm(), 1e-12);
   for (int i : {1, 2, 3, 4, 5}) {  // t1 and t2 strictly inside (0, T_max) apart from the lost rotor
@@ -338,14 +346,16 @@ TEST(Hexa, PpnnpnStaysControllableAfterLosingRotor1To4ButNot5Or6) {
   // No thrust margin rescues rotors 5 and 6: with T_max = 10 x 8 N the only hover has three
   // rotors at zero thrust, on the boundary of Omega.
   const auto strong = hexa(kPPNNPN, kHexSpeed * std::sqrt(10.0));
-  for (int i : {5, 6}) EXPECT_EQ(analyse(strong, lost(6, i), hexa_airframe()).acai_with_yaw, 0.0) << i;
+  for (int i : {5, 6})
+    EXPECT_EQ(analyse(strong, lost(6, i), hexa_airframe()).acai_with_yaw, 0.0) << i;
 }
 
 TEST(Hexa, TheSymmetryUsedAboveMapsPpnnpnOntoItsSpinSwap) {
   // i -> 5 - i (mod 6), 1-based: 1 -> 4, 2 -> 3, 3 -> 2, 4 -> 1, 5 -> 6, 6 -> 5.
   for (int i = 1; i <= 6; ++i) {
     const int j = (5 - i + 6) % 6 == 0 ? 6 : (5 - i + 6) % 6;
-    EXPECT_EQ(kPPNNPN[static_cast<std::size_t>(j - 1)], -kPPNNPN[static_cast<std::size_t>(i - 1)]) << i;
+    EXPECT_EQ(kPPNNPN[static_cast<std::size_t>(j - 1)], -kPPNNPN[static_cast<std::size_t>(i - 1)])
+        << i;
   }
 }
 
@@ -375,7 +385,8 @@ TEST(Hexa, BindingFacetsHaveTheHandDerivedDistances) {
   for (const auto& spins : {kPNPNPN, kPPNNPN})
     for (int i = 1; i <= 6; ++i)
       EXPECT_NEAR(analyse(hexa(spins), lost(6, i), hexa_airframe()).acai_without_yaw,
-                  kHexR * (2.0 * kHexTmax - kHexMg / 2.0) / N, 1e-12) << i;
+                  kHexR * (2.0 * kHexTmax - kHexMg / 2.0) / N, 1e-12)
+          << i;
 }
 
 // docs/vehicles.md gives the minimum-norm hover thrusts after a loss of PPNNPN (what an allocator
@@ -389,9 +400,14 @@ TEST(Hexa, BindingFacetsHaveTheHandDerivedDistances) {
 TEST(Hexa, PpnnpnMinimumNormHoverAfterALossIsThePseudoInverseSolution) {
   const ThrustMap map = thrust_map(hexa(kPPNNPN));
   const Wrench G(kHexMg, 0, 0, 0);
-  struct Case { int lost; std::vector<double> hand; };
-  const std::vector<Case> cases{{1, {0, 6, 3, 2, 4, 5}}, {2, {11, 0, 9, 5, 6, 3}},
-                                {4, {2, 3, 6, 0, 5, 4}}, {3, {5, 9, 0, 11, 3, 6}}};
+  struct Case {
+    int lost;
+    std::vector<double> hand;
+  };
+  const std::vector<Case> cases{{1, {0, 6, 3, 2, 4, 5}},
+                                {2, {11, 0, 9, 5, 6, 3}},
+                                {4, {2, 3, 6, 0, 5, 4}},
+                                {3, {5, 9, 0, 11, 3, 6}}};
   const std::vector<double> scale{kHexMg / 20.0, kHexMg / 34.0, kHexMg / 20.0, kHexMg / 34.0};
   for (std::size_t c = 0; c < cases.size(); ++c) {
     Eigen::MatrixXd B5(4, 5);
@@ -400,7 +416,8 @@ TEST(Hexa, PpnnpnMinimumNormHoverAfterALossIsThePseudoInverseSolution) {
     const Eigen::VectorXd t5 = B5.completeOrthogonalDecomposition().pseudoInverse() * G;
     for (int i = 0, k = 0; i < 6; ++i) {
       if (i == cases[c].lost - 1) continue;
-      EXPECT_NEAR(t5(k++), cases[c].hand[static_cast<std::size_t>(i)] * scale[c], 1e-12) << c << " " << i;
+      EXPECT_NEAR(t5(k++), cases[c].hand[static_cast<std::size_t>(i)] * scale[c], 1e-12)
+          << c << " " << i;
     }
   }
 }
@@ -411,7 +428,8 @@ double acai4(const std::vector<RotorGeometry>& r, const RotorVector& e, double m
   return acai(map.per_thrust, map.thrust_max_N.cwiseProduct(e), Wrench(mg, 0, 0, 0));
 }
 
-std::vector<RotorGeometry> transformed(std::vector<RotorGeometry> r, double yaw_rad, bool mirror, bool flip_spin) {
+std::vector<RotorGeometry> transformed(std::vector<RotorGeometry> r, double yaw_rad, bool mirror,
+                                       bool flip_spin) {
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ()).toRotationMatrix();
   for (auto& x : r) {
     x.position_m = Rz * x.position_m;
@@ -425,9 +443,15 @@ std::vector<RotorGeometry> transformed(std::vector<RotorGeometry> r, double yaw_
 // distance is kept. A mirror y -> -y flips the sign of Mx, a spin swap the sign of Mz: also
 // isometries fixing G.
 TEST(Invariance, RotationAboutZMirrorAndSpinSwapKeepAcai) {
-  struct Case { std::vector<RotorGeometry> r; RotorVector e; double mg; };
-  const std::vector<Case> cases{{x_quad(), ones(4), kMg}, {plus_quad(), lost(4, 2), kMg},
-                                {hexa(kPPNNPN), lost(6, 2), kHexMg}, {hexa(kPPNNPN), lost(6, 5), kHexMg},
+  struct Case {
+    std::vector<RotorGeometry> r;
+    RotorVector e;
+    double mg;
+  };
+  const std::vector<Case> cases{{x_quad(), ones(4), kMg},
+                                {plus_quad(), lost(4, 2), kMg},
+                                {hexa(kPPNNPN), lost(6, 2), kHexMg},
+                                {hexa(kPPNNPN), lost(6, 5), kHexMg},
                                 {hexa(kPNPNPN), ones(6), kHexMg}};
   for (const auto& c : cases) {
     const double ref = acai4(c.r, c.e, c.mg);
@@ -488,7 +512,8 @@ TEST(Invariance, PerRpmSquaredMapGivesThePerThrustValue) {
   const Wrench G(kHexMg, 0, 0, 0);
   for (int i = 1; i <= 6; ++i) {
     const RotorVector e = lost(6, i);
-    EXPECT_NEAR(acai(E, w2max.cwiseProduct(e), G), acai(map.per_thrust, map.thrust_max_N.cwiseProduct(e), G), 1e-12);
+    EXPECT_NEAR(acai(E, w2max.cwiseProduct(e), G),
+                acai(map.per_thrust, map.thrust_max_N.cwiseProduct(e), G), 1e-12);
     EXPECT_NEAR(acai_without_yaw(E, w2max.cwiseProduct(e), G),
                 acai_without_yaw(map.per_thrust, map.thrust_max_N.cwiseProduct(e), G), 1e-12);
   }
@@ -544,9 +569,15 @@ TEST(Degenerate, FewerGeneratorsThanFacetsNeedGiveMinusTheDistanceToTheirSpan) {
 TEST(Exactness, NoDirectionGivesLessThanTheFacetMinimum) {
   std::mt19937_64 gen(12345);
   auto uniform = [&gen] { return static_cast<double>(gen() >> 11) * 0x1.0p-53 * 2.0 - 1.0; };
-  struct Case { std::vector<RotorGeometry> r; RotorVector e; double mg; };
-  const std::vector<Case> cases{{x_quad(), ones(4), kMg}, {hexa(kPPNNPN), lost(6, 1), kHexMg},
-                                {hexa(kPPNNPN), lost(6, 2), kHexMg}, {hexa(kPNPNPN), ones(6), kHexMg}};
+  struct Case {
+    std::vector<RotorGeometry> r;
+    RotorVector e;
+    double mg;
+  };
+  const std::vector<Case> cases{{x_quad(), ones(4), kMg},
+                                {hexa(kPPNNPN), lost(6, 1), kHexMg},
+                                {hexa(kPPNNPN), lost(6, 2), kHexMg},
+                                {hexa(kPNPNPN), ones(6), kHexMg}};
   for (const auto& c : cases) {
     const ThrustMap map = thrust_map(c.r);
     const RotorVector u = map.thrust_max_N.cwiseProduct(c.e);

@@ -57,6 +57,8 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-inline std::string vehicle_path() { return std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/s500.yaml"; }
+inline std::string vehicle_path() {
+  return std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/s500.yaml";
+}
 
 }  // namespace rotorftc::testing

@@ -14,7 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr std::uint32_t kWidthPx = 1200, kHeightPx = 800;  // report::PlotOptions defaults
-const char* kRunFigures[] = {"rates", "euler", "rotors", "moments", "path3d", "position_error", "adaptive"};
+const char* kRunFigures[] = {"rates",  "euler",          "rotors",  "moments",
+                             "path3d", "position_error", "adaptive"};
 
 bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
 
@@ -27,14 +28,16 @@ void expect_valid_figure(const fs::path& stem) {
   EXPECT_TRUE(fs::exists(stem.string() + ".gp")) << stem;
 }
 
-const std::string kShortFault = " --set duration_s=3 --set faults.0.loss=0.3 --set faults.0.t_start_s=1 ";
+const std::string kShortFault =
+    " --set duration_s=3 --set faults.0.loss=0.3 --set faults.0.t_start_s=1 ";
 
 TEST(RunCli, WritesLogMetricsScenarioAndEveryFigure) {
   if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   TempDir d("run_figs");
   const CliResult r = run_cli("run" + kShortFault + "--out " + d / "out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* f : {"log.csv", "metrics.json", "scenario.yaml"}) EXPECT_TRUE(fs::exists(d.path() / "out" / f)) << f;
+  for (const char* f : {"log.csv", "metrics.json", "scenario.yaml"})
+    EXPECT_TRUE(fs::exists(d.path() / "out" / f)) << f;
   for (const char* f : kRunFigures) expect_valid_figure(d.path() / "out" / "figures" / f);
 }
 
@@ -85,8 +88,8 @@ TEST(PaperCli, WritesRunsComparisonsAndASummaryThatMatchesTheMetricsFiles) {
   const CliResult r = run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("4/4] "), std::string::npos) << "progress lines: " << r.output;
-  const std::vector<std::string> names = {"fault30_calm_mrac", "fault30_calm_indi", "fault30_turbulent_mrac",
-                                          "fault30_turbulent_indi"};
+  const std::vector<std::string> names = {"fault30_calm_mrac", "fault30_calm_indi",
+                                          "fault30_turbulent_mrac", "fault30_turbulent_indi"};
   // summary.csv: header + one row per run, values equal to each metrics.json.
   std::istringstream csv(read_file(d.path() / "out" / "summary.csv"));
   std::string header_line, line;
@@ -98,11 +101,13 @@ TEST(PaperCli, WritesRunsComparisonsAndASummaryThatMatchesTheMetricsFiles) {
     ASSERT_EQ(cells.size(), header.size());
     const std::string name(cells[0]);
     EXPECT_EQ(name, names[static_cast<std::size_t>(rows)]);
-    const auto metrics = nlohmann::json::parse(read_file(d.path() / "out" / "runs" / name / "metrics.json"));
+    const auto metrics =
+        nlohmann::json::parse(read_file(d.path() / "out" / "runs" / name / "metrics.json"));
     for (std::size_t c = 0; c < header.size(); ++c) {
       if (header[c] == "position_rmse_m" || header[c] == "position_rmse_after_fault_m" ||
           header[c] == "attitude_rmse_rad") {
-        EXPECT_EQ(as_double(cells[c]), metrics[std::string(header[c])].get<double>()) << name << " " << header[c];
+        EXPECT_EQ(as_double(cells[c]), metrics[std::string(header[c])].get<double>())
+            << name << " " << header[c];
       }
       if (header[c] == "rotor_speed_max_rpm_1") {
         EXPECT_EQ(as_double(cells[c]), metrics["rotor_speed_max_rpm"][0].get<double>()) << name;
@@ -114,10 +119,12 @@ TEST(PaperCli, WritesRunsComparisonsAndASummaryThatMatchesTheMetricsFiles) {
     ++rows;
   }
   EXPECT_EQ(rows, 4);
-  EXPECT_NE(read_file(d.path() / "out" / "summary.md").find("fault30_turbulent_indi"), std::string::npos);
+  EXPECT_NE(read_file(d.path() / "out" / "summary.md").find("fault30_turbulent_indi"),
+            std::string::npos);
   if (have_gnuplot()) {
     for (const char* g : {"calm_mrac", "calm_indi", "turbulent_mrac", "turbulent_indi"})
-      for (const char* f : {"compare_position_error", "compare_rotor1_speed", "compare_roll", "compare_yaw"})
+      for (const char* f :
+           {"compare_position_error", "compare_rotor1_speed", "compare_roll", "compare_yaw"})
         expect_valid_figure(d.path() / "out" / "comparison" / g / f);
     expect_valid_figure(d.path() / "out" / "runs" / "fault30_calm_mrac" / "figures" / "rotors");
   }

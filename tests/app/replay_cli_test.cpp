@@ -13,7 +13,9 @@ namespace {
 const std::string kHeader = "t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm\n";
 constexpr double kHoverRpm = 4407.6;  // sqrt(m g / 4 b) for the S500 (docs/model.md)
 
-std::string hover_commands() { return kHeader + "0,4407.6,4407.6,4407.6,4407.6\n2,4407.6,4407.6,4407.6,4407.6\n"; }
+std::string hover_commands() {
+  return kHeader + "0,4407.6,4407.6,4407.6,4407.6\n2,4407.6,4407.6,4407.6,4407.6\n";
+}
 
 // Expect a non-zero exit with a message that contains every fragment.
 void expect_error(const std::string& args, std::initializer_list<std::string> fragments) {
@@ -27,21 +29,24 @@ void expect_error(const std::string& args, std::initializer_list<std::string> fr
 TEST(ReplayCli, WritesLogWithRowsAtZeroAndEveryPeriodAndASummary) {
   TempDir d("replay_ok");
   write_file(d / "cmd.csv", hover_commands());
-  const CliResult r = run_cli("replay " + d / "cmd.csv" + " --vehicle " + vehicle_path() + " --out " + d / "out");
+  const CliResult r =
+      run_cli("replay " + d / "cmd.csv" + " --vehicle " + vehicle_path() + " --out " + d / "out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string log = read_file(d.path() / "out" / "log.csv");
   std::istringstream in(log);
   std::string header, line;
   std::getline(in, header);
-  for (const char* col : {"t_s", "x_m", "vz_mps", "phi_rad", "r_radps", "omega4_rpm", "omega1_cmd_rpm",
-                          "thrust_N", "mz_Nm", "fault4", "wind_d_mps"})
+  for (const char* col : {"t_s", "x_m", "vz_mps", "phi_rad", "r_radps", "omega4_rpm",
+                          "omega1_cmd_rpm", "thrust_N", "mz_Nm", "fault4", "wind_d_mps"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
   int rows = 0;
   double last_t = -1;
   while (std::getline(in, line)) {
     const double t = std::stod(line.substr(0, line.find(',')));
-    if (rows == 0) EXPECT_EQ(t, 0.0);
-    else EXPECT_NEAR(t - last_t, 0.01, 1e-9);
+    if (rows == 0)
+      EXPECT_EQ(t, 0.0);
+    else
+      EXPECT_NEAR(t - last_t, 0.01, 1e-9);
     last_t = t;
     ++rows;
   }
@@ -53,7 +58,9 @@ TEST(ReplayCli, WritesLogWithRowsAtZeroAndEveryPeriodAndASummary) {
 TEST(ReplayCli, HoverCommandsKeepTheVehicleInPlace) {
   TempDir d("replay_hover");
   write_file(d / "cmd.csv", hover_commands());
-  ASSERT_EQ(run_cli("replay " + d / "cmd.csv --vehicle " + vehicle_path() + " --out " + d / "out").exit_code, 0);
+  ASSERT_EQ(run_cli("replay " + d / "cmd.csv --vehicle " + vehicle_path() + " --out " + d / "out")
+                .exit_code,
+            0);
   const std::string log = read_file(d.path() / "out" / "log.csv");
   const std::string last = log.substr(log.rfind('\n', log.size() - 2) + 1);
   std::istringstream ls(last);
@@ -66,8 +73,11 @@ TEST(ReplayCli, HoverCommandsKeepTheVehicleInPlace) {
 
 TEST(ReplayCli, SameSeedGivesABitIdenticalLog) {
   TempDir d("replay_seed");
-  write_file(d / "cmd.csv", kHeader + "0,4407.6,4407.6,4407.6,4407.6\n1,4450,4400,4407.6,4407.6\n3,4407.6,4407.6,4407.6,4407.6\n");
-  const std::string base = d / "cmd.csv" + " --vehicle " + vehicle_path() + " --turbulence 15 --wind 2,1,0 ";
+  write_file(d / "cmd.csv", kHeader +
+                                "0,4407.6,4407.6,4407.6,4407.6\n1,4450,4400,4407.6,4407.6\n3,4407."
+                                "6,4407.6,4407.6,4407.6\n");
+  const std::string base =
+      d / "cmd.csv" + " --vehicle " + vehicle_path() + " --turbulence 15 --wind 2,1,0 ";
   ASSERT_EQ(run_cli("replay " + base + "--seed 5 --out " + d / "a").exit_code, 0);
   ASSERT_EQ(run_cli("replay " + base + "--seed 5 --out " + d / "b").exit_code, 0);
   EXPECT_EQ(read_file(d.path() / "a" / "log.csv"), read_file(d.path() / "b" / "log.csv"));
@@ -76,7 +86,10 @@ TEST(ReplayCli, SameSeedGivesABitIdenticalLog) {
 TEST(ReplayCli, FaultFlagReducesThrustOfThatRotor) {
   TempDir d("replay_fault");
   write_file(d / "cmd.csv", hover_commands());
-  ASSERT_EQ(run_cli("replay " + d / "cmd.csv --vehicle " + vehicle_path() + " --fault 1:0.5@1 --out " + d / "out").exit_code, 0);
+  ASSERT_EQ(run_cli("replay " + d / "cmd.csv --vehicle " + vehicle_path() +
+                    " --fault 1:0.5@1 --out " + d / "out")
+                .exit_code,
+            0);
   const std::string log = read_file(d.path() / "out" / "log.csv");
   // Row at t = 1.05 s, 50 ms after the onset (open loop, before it tumbles): fault1 is 0.5.
   const auto pos = log.find("\n1.05,");
@@ -115,7 +128,8 @@ TEST(ReplayCli, RejectsBadCommandFiles) {
   expect_error(d / "nan.csv" + v, {"nan.csv:2", "omega3_cmd_rpm", "'nan'"});
   write_file(d / "inf.csv", kHeader + "0,4400,4400,4400,inf\n");
   expect_error(d / "inf.csv" + v, {"inf.csv:2", "'inf'"});
-  write_file(d / "back.csv", kHeader + "0,4400,4400,4400,4400\n2,4400,4400,4400,4400\n1,4400,4400,4400,4400\n");
+  write_file(d / "back.csv",
+             kHeader + "0,4400,4400,4400,4400\n2,4400,4400,4400,4400\n1,4400,4400,4400,4400\n");
   expect_error(d / "back.csv" + v, {"back.csv:4", "t_s = 1", "increas"});
   write_file(d / "short.csv", kHeader + "0,4400,4400\n");
   expect_error(d / "short.csv" + v, {"short.csv:2", "fields"});
@@ -150,7 +164,8 @@ TEST(ReplayCli, RejectsBadVehicleFilesNamingKeyAndLine) {
   std::string unit = good;
   unit.replace(unit.find("unit: kg\n"), 9, "unit: g\n");
   write_file(d / "unit.yaml", unit);
-  expect_error(args + d / "unit.yaml", {"unit.yaml:" + line_of("unit: kg\n"), "mass_kg.unit = 'g'", "'kg'"});
+  expect_error(args + d / "unit.yaml",
+               {"unit.yaml:" + line_of("unit: kg\n"), "mass_kg.unit = 'g'", "'kg'"});
   write_file(d / "bad.yaml", "mass_kg: [1, 2\n");
   expect_error(args + d / "bad.yaml", {"bad.yaml", "YAML syntax error"});
   expect_error(args + d / "none.yaml", {"none.yaml", "no such file"});

@@ -43,14 +43,18 @@ std::vector<std::string> column(const fs::path& runs_csv, const std::string& nam
   return out;
 }
 
-CliResult campaign_cli(const std::string& args) { return run_cli("campaign " + args + " --quiet --no-plot"); }
+CliResult campaign_cli(const std::string& args) {
+  return run_cli("campaign " + args + " --quiet --no-plot");
+}
 
 class CampaignCli : public ::testing::Test {
  protected:
   void SetUp() override { write_text(dir_.path() / "grid.yaml", grid_campaign()); }
   std::string file() const { return dir_ / "grid.yaml"; }
   std::string out(const std::string& name) const { return dir_ / name; }
-  std::string runs(const std::string& name) const { return read_file(fs::path(out(name)) / "runs.csv"); }
+  std::string runs(const std::string& name) const {
+    return read_file(fs::path(out(name)) / "runs.csv");
+  }
   // The uninterrupted campaign on one thread: the reference of the other tests.
   const std::string& whole() {
     if (whole_.empty()) {
@@ -68,7 +72,8 @@ TEST_F(CampaignCli, WritesOneSortedRowPerRunAndTheZeroLossRunsComplete) {
   const auto ls = lines(whole());
   ASSERT_EQ(ls.size(), 1u + kGridRuns);
   const auto index = column(fs::path(out("whole")) / "runs.csv", "index");
-  for (int i = 0; i < kGridRuns; ++i) EXPECT_EQ(index[static_cast<std::size_t>(i)], std::to_string(i));
+  for (int i = 0; i < kGridRuns; ++i)
+    EXPECT_EQ(index[static_cast<std::size_t>(i)], std::to_string(i));
   const auto loss = column(fs::path(out("whole")) / "runs.csv", "faults.0.loss");
   const auto wind = column(fs::path(out("whole")) / "runs.csv", "wind.dryden.enabled");
   const auto status = column(fs::path(out("whole")) / "runs.csv", "status");
@@ -115,7 +120,8 @@ TEST_F(CampaignCli, ResumedAfterAnInterruptionEqualsUninterrupted) {
 
   const CliResult r = campaign_cli(file() + " --out " + out("cut") + " --resume --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("flew " + std::to_string(kGridRuns - kKept) + " runs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("flew " + std::to_string(kGridRuns - kKept) + " runs"), std::string::npos)
+      << r.output;
   EXPECT_EQ(runs("cut"), reference);
 
   // Resuming a finished campaign flies nothing and changes nothing.
@@ -127,14 +133,16 @@ TEST_F(CampaignCli, ResumedAfterAnInterruptionEqualsUninterrupted) {
 
 TEST_F(CampaignCli, KilledMidwayThenResumedEqualsUninterrupted) {
   // A longer campaign (36 runs), killed with SIGKILL once a few rows are in runs.csv.
-  write_text(dir_.path() / "long.yaml", campaign_head() + "seeds: 6\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n"
-                                                          "  wind.dryden.enabled: [false, true]\n");
+  write_text(dir_.path() / "long.yaml", campaign_head() +
+                                            "seeds: 6\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n"
+                                            "  wind.dryden.enabled: [false, true]\n");
   const std::string long_file = dir_ / "long.yaml";
   ASSERT_EQ(campaign_cli(long_file + " --out " + out("long_whole") + " --jobs 2").exit_code, 0);
   const std::string reference = runs("long_whole");
 
   const std::string exe = ROTORFTC_CLI, o = out("killed");
-  std::vector<std::string> args = {exe, "campaign", long_file, "--out", o, "--jobs", "2", "--quiet", "--no-plot"};
+  std::vector<std::string> args = {exe,      "campaign", long_file, "--out",    o,
+                                   "--jobs", "2",        "--quiet", "--no-plot"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -162,7 +170,8 @@ TEST_F(CampaignCli, ResumeRefusesAnotherCampaignAndWritesNothing) {
   whole();
   const std::string before = read_file(fs::path(out("whole")) / "campaign.yaml");
   write_text(dir_.path() / "other.yaml", grid_campaign() + "seed: 4\n");
-  write_text(dir_.path() / "other.yaml", campaign_head() + "seeds: 3\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n");
+  write_text(dir_.path() / "other.yaml",
+             campaign_head() + "seeds: 3\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n");
   const CliResult r = campaign_cli(dir_ / "other.yaml" + " --out " + out("whole") + " --resume");
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("another campaign"), std::string::npos) << r.output;
@@ -179,11 +188,12 @@ TEST_F(CampaignCli, ShardsMergedEqualTheWholeAndMergeReportsGapsAndOverlaps) {
   std::string dirs;
   for (int k = 0; k < kShards; ++k) {
     const std::string name = "shard" + std::to_string(k);
-    const CliResult r = campaign_cli(file() + " --out " + out(name) + " --jobs 1 --shard " + std::to_string(k) + "/" +
-                                     std::to_string(kShards));
+    const CliResult r = campaign_cli(file() + " --out " + out(name) + " --jobs 1 --shard " +
+                                     std::to_string(k) + "/" + std::to_string(kShards));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(lines(runs(name)).size(), 1u + kGridRuns / kShards);
-    for (const auto& i : column(fs::path(out(name)) / "runs.csv", "index")) EXPECT_EQ(std::stoi(i) % kShards, k);
+    for (const auto& i : column(fs::path(out(name)) / "runs.csv", "index"))
+      EXPECT_EQ(std::stoi(i) % kShards, k);
     dirs += ' ';
     dirs += out(name);
   }
@@ -192,7 +202,8 @@ TEST_F(CampaignCli, ShardsMergedEqualTheWholeAndMergeReportsGapsAndOverlaps) {
   EXPECT_EQ(runs("merged"), whole());
 
   // Two shards of three: the missing runs are reported, with a non-zero exit.
-  const CliResult gap = run_cli("merge " + out("shard0") + " " + out("shard2") + " --out " + out("gap") + " --no-plot");
+  const CliResult gap = run_cli("merge " + out("shard0") + " " + out("shard2") + " --out " +
+                                out("gap") + " --no-plot");
   EXPECT_EQ(gap.exit_code, 1) << gap.output;
   std::string expected = std::to_string(kGridRuns / kShards);
   expected += " runs are in no input (first: 1 4 7 10)";
@@ -203,14 +214,16 @@ TEST_F(CampaignCli, ShardsMergedEqualTheWholeAndMergeReportsGapsAndOverlaps) {
   EXPECT_EQ(runs("gap"), whole());
 
   // The same shard twice overlaps: an error, and nothing is written.
-  const CliResult twice = run_cli("merge " + out("shard0") + " " + out("shard0") + " --out " + out("twice"));
+  const CliResult twice =
+      run_cli("merge " + out("shard0") + " " + out("shard0") + " --out " + out("twice"));
   EXPECT_NE(twice.exit_code, 0) << twice.output;
   EXPECT_NE(twice.output.find("overlap"), std::string::npos) << twice.output;
   EXPECT_FALSE(fs::exists(out("twice")));
   // Another campaign's directory does not merge.
   write_text(dir_.path() / "other.yaml", campaign_head() + "grid:\n  faults.0.loss: [0.0]\n");
   ASSERT_EQ(campaign_cli(dir_ / "other.yaml" + " --out " + out("other")).exit_code, 0);
-  const CliResult other = run_cli("merge " + out("shard0") + " " + out("other") + " --out " + out("mixed"));
+  const CliResult other =
+      run_cli("merge " + out("shard0") + " " + out("other") + " --out " + out("mixed"));
   EXPECT_NE(other.exit_code, 0) << other.output;
   EXPECT_NE(other.output.find("another campaign"), std::string::npos) << other.output;
   EXPECT_FALSE(fs::exists(out("mixed")));
@@ -238,9 +251,11 @@ TEST_F(CampaignCli, SummaryListsWorstCasesWithACommandThatRerunsThem) {
   EXPECT_NE(md.find("## Fault-tolerance envelope"), std::string::npos);
   const auto at = md.find("rotorftc run ");
   ASSERT_NE(at, std::string::npos) << md;
-  const std::string cmd = md.substr(at + std::string("rotorftc ").size(), md.find('\n', at) - at - 9);
+  const std::string cmd =
+      md.substr(at + std::string("rotorftc ").size(), md.find('\n', at) - at - 9);
   // Rerun the worst case alone; its metrics equal its row (same seed, same values).
-  const std::string rerun = cmd.substr(0, cmd.find(" --out ")) + " --out " + out("rerun") + " --no-plot";
+  const std::string rerun =
+      cmd.substr(0, cmd.find(" --out ")) + " --out " + out("rerun") + " --no-plot";
   const CliResult r = run_cli(rerun);
   ASSERT_TRUE(fs::exists(fs::path(out("rerun")) / "metrics.json")) << rerun << "\n" << r.output;
   const std::string metrics = read_file(fs::path(out("rerun")) / "metrics.json");
@@ -248,16 +263,19 @@ TEST_F(CampaignCli, SummaryListsWorstCasesWithACommandThatRerunsThem) {
   const std::string seed = cmd.substr(seed_at + 5, cmd.find(' ', seed_at) - seed_at - 5);
   const auto seeds = column(fs::path(out("whole")) / "runs.csv", "seed");
   const auto rmse = column(fs::path(out("whole")) / "runs.csv", "position_rmse_m");
-  const auto row = static_cast<std::size_t>(std::find(seeds.begin(), seeds.end(), seed) - seeds.begin());
+  const auto row =
+      static_cast<std::size_t>(std::find(seeds.begin(), seeds.end(), seed) - seeds.begin());
   ASSERT_LT(row, seeds.size());
-  EXPECT_NE(metrics.find("\"position_rmse_m\": " + rmse[row]), std::string::npos) << metrics << rmse[row];
+  EXPECT_NE(metrics.find("\"position_rmse_m\": " + rmse[row]), std::string::npos)
+      << metrics << rmse[row];
 }
 
 TEST_F(CampaignCli, ARunThatThrowsIsAnErrorRowNotACrashOfTheCampaign) {
   // 300 Hz is a valid controller rate alone, but not a whole number of 1 ms physics steps: the
   // sampled runs that draw it fail their scenario check when they are made.
-  write_text(dir_.path() / "err.yaml", campaign_head() + "sample:\n  samples: 8\n  keys:\n"
-                                                         "    controller.rate_hz: {choice: [500, 300]}\n");
+  write_text(dir_.path() / "err.yaml", campaign_head() +
+                                           "sample:\n  samples: 8\n  keys:\n"
+                                           "    controller.rate_hz: {choice: [500, 300]}\n");
   const CliResult r = campaign_cli(dir_ / "err.yaml" + " --out " + out("err"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const auto rate = column(fs::path(out("err")) / "runs.csv", "controller.rate_hz");
@@ -284,9 +302,12 @@ TEST_F(CampaignCli, BadInputGivesOneClearErrorAndWritesNothing) {
   const std::vector<Case> cases = {
       {head + "grid:\n  faults.0.los: [0.1]\n", "", ":8: grid: unknown key 'faults.0.los'"},
       {head + "grid:\n  faults.0.loss: []\n", "", ":8: grid: faults.0.loss: empty"},
-      {head + "sample:\n  samples: 0\n  keys:\n    faults.0.loss: {uniform: [0, 1]}\n", "", ":8: sample: samples"},
-      {head + "sample:\n  samples: 10000001\n  keys:\n    faults.0.loss: {uniform: [0, 1]}\n", "", ":8: sample: samples"},
-      {head + "sample:\n  samples: 2\n  keys:\n    faults.0.loss: {uniform: [0.5, 0.5]}\n", "", ":10: sample: faults.0.loss"},
+      {head + "sample:\n  samples: 0\n  keys:\n    faults.0.loss: {uniform: [0, 1]}\n", "",
+       ":8: sample: samples"},
+      {head + "sample:\n  samples: 10000001\n  keys:\n    faults.0.loss: {uniform: [0, 1]}\n", "",
+       ":8: sample: samples"},
+      {head + "sample:\n  samples: 2\n  keys:\n    faults.0.loss: {uniform: [0.5, 0.5]}\n", "",
+       ":10: sample: faults.0.loss"},
       {grid_campaign(), " --shard 3/2", "--shard 3/2"},
       {grid_campaign(), " --keep-logs some", "--keep-logs some"},
   };
@@ -296,7 +317,8 @@ TEST_F(CampaignCli, BadInputGivesOneClearErrorAndWritesNothing) {
     const std::string o = out("bad_out" + std::to_string(i));
     const CliResult r = campaign_cli(f + " --out " + o + cases[i].args);
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(cases[i].fragment), std::string::npos) << "case " << i << ": " << r.output;
+    EXPECT_NE(r.output.find(cases[i].fragment), std::string::npos)
+        << "case " << i << ": " << r.output;
     if (cases[i].args.empty()) {
       EXPECT_NE(r.output.find(f), std::string::npos) << r.output;
     }

@@ -55,7 +55,8 @@ TEST(CampaignSpec, BaseOverridesAndRunValuesReachTheScenario) {
 
 TEST(CampaignSpec, RangeShorthandGivesRoundDecimalsInclusiveOfBothEnds) {
   TempDir d("spec_range");
-  const CampaignSpec c = load(d, campaign_head() + "grid:\n  faults.0.loss: {from: 0.0, to: 0.70, step: 0.01}\n");
+  const CampaignSpec c =
+      load(d, campaign_head() + "grid:\n  faults.0.loss: {from: 0.0, to: 0.70, step: 0.01}\n");
   ASSERT_EQ(c.grid.at(0).values.size(), 71u);  // 0.00, 0.01, ..., 0.70
   EXPECT_EQ(c.grid[0].values[3], "0.03");
   EXPECT_EQ(c.grid[0].values[70], "0.7");
@@ -63,7 +64,9 @@ TEST(CampaignSpec, RangeShorthandGivesRoundDecimalsInclusiveOfBothEnds) {
 
 TEST(CampaignSpec, NestedSetMapsFlattenToDottedKeys) {
   TempDir d("spec_nested");
-  const CampaignSpec c = load(d, "base: " + base_scenario() + "\nset:\n  wind:\n    dryden:\n      enabled: true\n  duration_s: 2\n");
+  const CampaignSpec c =
+      load(d, "base: " + base_scenario() +
+                  "\nset:\n  wind:\n    dryden:\n      enabled: true\n  duration_s: 2\n");
   EXPECT_TRUE(c.base.wind.dryden.enabled);
   EXPECT_EQ(c.runs(), 1);
   EXPECT_EQ(c.name, "c");  // the file's stem by default
@@ -78,9 +81,11 @@ void expect_bad(const std::string& text, int line, std::initializer_list<std::st
     ADD_FAILURE() << "no error for:\n" << text;
   } catch (const io::InputError& e) {
     const std::string msg = e.what();
-    const std::string where = d / "bad.yaml" + (line > 0 ? ":" + std::to_string(line) : std::string());
+    const std::string where =
+        d / "bad.yaml" + (line > 0 ? ":" + std::to_string(line) : std::string());
     EXPECT_EQ(msg.rfind(where, 0), 0u) << msg;
-    for (const auto& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "missing '" << f << "' in " << msg;
+    for (const auto& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << "missing '" << f << "' in " << msg;
   }
 }
 
@@ -88,52 +93,69 @@ void expect_bad(const std::string& text, int line, std::initializer_list<std::st
 constexpr int kHeadLines = 6;
 
 TEST(CampaignSpec, UnknownKeyIsAnErrorWithASuggestion) {
-  expect_bad(campaign_head() + "grid:\n  faults.0.los: [0.1]\n", kHeadLines + 2, {"faults.0.los", "did you mean"});
-  expect_bad(campaign_head() + "sample:\n  samples: 3\n  keys:\n    wind.dryden.enable: {choice: [true]}\n",
+  expect_bad(campaign_head() + "grid:\n  faults.0.los: [0.1]\n", kHeadLines + 2,
+             {"faults.0.los", "did you mean"});
+  expect_bad(campaign_head() +
+                 "sample:\n  samples: 3\n  keys:\n    wind.dryden.enable: {choice: [true]}\n",
              kHeadLines + 4, {"wind.dryden.enable"});
   expect_bad("base: " + base_scenario() + "\nset:\n  duration: 3\n", 3, {"duration"});
 }
 
 TEST(CampaignSpec, EmptyListsAndRangesAreErrors) {
-  expect_bad(campaign_head() + "grid:\n  faults.0.loss: []\n", kHeadLines + 2, {"faults.0.loss", "empty"});
-  expect_bad(campaign_head() + "grid:\n  faults.0.loss: {from: 0.5, to: 0.1, step: 0.1}\n", kHeadLines + 2,
+  expect_bad(campaign_head() + "grid:\n  faults.0.loss: []\n", kHeadLines + 2,
              {"faults.0.loss", "empty"});
-  expect_bad(campaign_head() + "sample:\n  samples: 3\n  keys:\n    faults.0.loss: {uniform: [0.4, 0.4]}\n",
+  expect_bad(campaign_head() + "grid:\n  faults.0.loss: {from: 0.5, to: 0.1, step: 0.1}\n",
+             kHeadLines + 2, {"faults.0.loss", "empty"});
+  expect_bad(campaign_head() +
+                 "sample:\n  samples: 3\n  keys:\n    faults.0.loss: {uniform: [0.4, 0.4]}\n",
              kHeadLines + 4, {"faults.0.loss", "empty"});
-  expect_bad(campaign_head() + "sample:\n  samples: 3\n  keys:\n    wind.dryden.enabled: {choice: []}\n",
-             kHeadLines + 4, {"wind.dryden.enabled", "empty"});
+  expect_bad(
+      campaign_head() + "sample:\n  samples: 3\n  keys:\n    wind.dryden.enabled: {choice: []}\n",
+      kHeadLines + 4, {"wind.dryden.enabled", "empty"});
 }
 
 TEST(CampaignSpec, SampleCountOfZeroOrAboveTheLimitIsAnError) {
   const std::string keys = "  keys:\n    faults.0.loss: {uniform: [0, 1]}\n";
   expect_bad(campaign_head() + "sample:\n  samples: 0\n" + keys, kHeadLines + 2, {"samples"});
-  expect_bad(campaign_head() + "sample:\n  samples: 20000000\n" + keys, kHeadLines + 2, {"samples"});
+  expect_bad(campaign_head() + "sample:\n  samples: 20000000\n" + keys, kHeadLines + 2,
+             {"samples"});
   expect_bad(campaign_head() + "seeds: 0\n", kHeadLines + 1, {"seeds"});
   // Each count within the limit, their product above it.
-  expect_bad(campaign_head() + "seeds: 1000\nsample:\n  samples: 100000\n" + keys, kHeadLines + 1, {"runs", "limit"});
+  expect_bad(campaign_head() + "seeds: 1000\nsample:\n  samples: 100000\n" + keys, kHeadLines + 1,
+             {"runs", "limit"});
 }
 
 TEST(CampaignSpec, ValuesOutsideTheKeysRangeAreErrors) {
-  expect_bad(campaign_head() + "grid:\n  faults.0.loss: [0.2, 1.5]\n", kHeadLines + 2, {"faults.0.loss", "1.5", "[0, 1]"});
-  expect_bad(campaign_head() + "sample:\n  samples: 3\n  keys:\n    faults.0.loss: {uniform: [0.5, 2]}\n",
-             kHeadLines + 4, {"faults.0.loss", "[0, 1]"});
-  expect_bad(campaign_head() + "grid:\n  faults.0.rotor: [1, 5]\n", kHeadLines + 2, {"faults.0.rotor"});
-  expect_bad(campaign_head() + "grid:\n  faults.3.loss: [0.1]\n", kHeadLines + 2, {"faults.3.loss", "does not exist"});
+  expect_bad(campaign_head() + "grid:\n  faults.0.loss: [0.2, 1.5]\n", kHeadLines + 2,
+             {"faults.0.loss", "1.5", "[0, 1]"});
+  expect_bad(
+      campaign_head() + "sample:\n  samples: 3\n  keys:\n    faults.0.loss: {uniform: [0.5, 2]}\n",
+      kHeadLines + 4, {"faults.0.loss", "[0, 1]"});
+  expect_bad(campaign_head() + "grid:\n  faults.0.rotor: [1, 5]\n", kHeadLines + 2,
+             {"faults.0.rotor"});
+  expect_bad(campaign_head() + "grid:\n  faults.3.loss: [0.1]\n", kHeadLines + 2,
+             {"faults.3.loss", "does not exist"});
 }
 
 TEST(CampaignSpec, DistributionsMustFitTheKeyType) {
   const std::string head = campaign_head() + "sample:\n  samples: 3\n  keys:\n";
-  expect_bad(head + "    wind.dryden.enabled: {uniform: [0, 1]}\n", kHeadLines + 4, {"wind.dryden.enabled", "uniform"});
-  expect_bad(head + "    faults.0.loss: {gaussian: {mean: 0.1, sd: 0.1}}\n", kHeadLines + 4, {"faults.0.loss", "gaussian"});
-  expect_bad(head + "    faults.0.loss: {normal: {mean: 0.1, sd: 0}}\n", kHeadLines + 4, {"faults.0.loss", "sd"});
-  expect_bad(head + "    faults.0.rotor: {integer: [1.5, 3]}\n", kHeadLines + 4, {"faults.0.rotor", "whole"});
+  expect_bad(head + "    wind.dryden.enabled: {uniform: [0, 1]}\n", kHeadLines + 4,
+             {"wind.dryden.enabled", "uniform"});
+  expect_bad(head + "    faults.0.loss: {gaussian: {mean: 0.1, sd: 0.1}}\n", kHeadLines + 4,
+             {"faults.0.loss", "gaussian"});
+  expect_bad(head + "    faults.0.loss: {normal: {mean: 0.1, sd: 0}}\n", kHeadLines + 4,
+             {"faults.0.loss", "sd"});
+  expect_bad(head + "    faults.0.rotor: {integer: [1.5, 3]}\n", kHeadLines + 4,
+             {"faults.0.rotor", "whole"});
 }
 
 TEST(CampaignSpec, StructuralMistakesAreErrors) {
   expect_bad(campaign_head() + "grids:\n  faults.0.loss: [0.1]\n", kHeadLines + 1, {"grids"});
   expect_bad("name: x\nseeds: 2\n", 0, {"base"});
   expect_bad("base: no_such_file.yaml\n", 1, {"no_such_file.yaml"});
-  expect_bad(campaign_head() + "grid:\n  faults.0.loss: [0.1]\nsample:\n  samples: 2\n  keys:\n    faults.0.loss: {uniform: [0, 1]}\n",
+  expect_bad(campaign_head() +
+                 "grid:\n  faults.0.loss: [0.1]\nsample:\n  samples: 2\n  keys:\n    "
+                 "faults.0.loss: {uniform: [0, 1]}\n",
              kHeadLines + 6, {"faults.0.loss", "twice"});
   expect_bad(campaign_head() + "grid:\n  seed: [1, 2]\n", kHeadLines + 2, {"seed"});
   expect_bad(campaign_head() + "grid:\n  faults: [[]]\n", kHeadLines + 2, {"faults", "list"});
@@ -141,7 +163,8 @@ TEST(CampaignSpec, StructuralMistakesAreErrors) {
 
 TEST(CampaignSpec, CrossFieldErrorsOfAGridPointAreFoundBeforeAnyRun) {
   // 1 / (rate dt) must be whole: 300 Hz with 1 ms is not.
-  expect_bad(campaign_head() + "grid:\n  controller.rate_hz: [500, 300]\n", kHeadLines + 2, {"controller.rate_hz"});
+  expect_bad(campaign_head() + "grid:\n  controller.rate_hz: [500, 300]\n", kHeadLines + 2,
+             {"controller.rate_hz"});
 }
 
 TEST(Shard, ParsesKOverNAndRejectsTheRest) {

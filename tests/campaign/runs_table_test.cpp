@@ -36,7 +36,8 @@ TEST(RunsTable, ErrorRowsHaveEveryColumn) {
   const auto f = io::split_csv(row);
   const auto h = campaign::runs_header({"a", "b"});
   ASSERT_EQ(f.size(), h.size());
-  EXPECT_EQ(f[static_cast<std::size_t>(std::find(h.begin(), h.end(), "status") - h.begin())], "error");
+  EXPECT_EQ(f[static_cast<std::size_t>(std::find(h.begin(), h.end(), "status") - h.begin())],
+            "error");
   EXPECT_EQ(f.back(), "boom, \"bad\" second line");
 }
 
@@ -50,8 +51,9 @@ TEST(RunsTable, ScanKeepsCompleteRowsOnceAndSortRewritesByIndex) {
   std::size_t dropped = 0;
   std::vector<std::int64_t> repeated;
   std::vector<std::int64_t> kept;
-  const auto n = campaign::scan_runs_file(path, header, 3, &done, &dropped, &repeated,
-                                          [&](std::int64_t i, const std::string&) { kept.push_back(i); });
+  const auto n =
+      campaign::scan_runs_file(path, header, 3, &done, &dropped, &repeated,
+                               [&](std::int64_t i, const std::string&) { kept.push_back(i); });
   EXPECT_EQ(n, 2);
   EXPECT_EQ(kept, (std::vector<std::int64_t>{2, 0}));
   EXPECT_EQ(dropped, 4u);
@@ -68,8 +70,8 @@ TEST(RunsTable, ScanRejectsAnotherHeader) {
   write_file(d.path() / "runs.csv", "index,y\n0,a\n");
   std::vector<bool> done(1, false);
   std::size_t dropped = 0;
-  EXPECT_THROW(campaign::scan_runs_file(d.path() / "runs.csv", {"index", "x"}, 1, &done, &dropped, nullptr,
-                                        [](std::int64_t, const std::string&) {}),
+  EXPECT_THROW(campaign::scan_runs_file(d.path() / "runs.csv", {"index", "x"}, 1, &done, &dropped,
+                                        nullptr, [](std::int64_t, const std::string&) {}),
                io::InputError);
 }
 

@@ -20,13 +20,14 @@ constexpr int kSamples = 400;
 constexpr int kSeeds = 2;
 
 campaign::CampaignSpec sampled(const TempDir& d) {
-  write_text(d.path() / "s.yaml", campaign_head() + "seeds: " + std::to_string(kSeeds) + "\nsample:\n  samples: " +
-                                      std::to_string(kSamples) +
-                                      "\n  keys:\n"
-                                      "    faults.0.loss: {uniform: [0.1, 0.6]}\n"
-                                      "    faults.0.rotor: {integer: [1, 4]}\n"
-                                      "    faults.0.t_start_s: {normal: {mean: 1.0, sd: 0.5, lo: 0.5, hi: 1.5}}\n"
-                                      "    wind.dryden.enabled: {choice: [false, true]}\n");
+  write_text(d.path() / "s.yaml",
+             campaign_head() + "seeds: " + std::to_string(kSeeds) +
+                 "\nsample:\n  samples: " + std::to_string(kSamples) +
+                 "\n  keys:\n"
+                 "    faults.0.loss: {uniform: [0.1, 0.6]}\n"
+                 "    faults.0.rotor: {integer: [1, 4]}\n"
+                 "    faults.0.t_start_s: {normal: {mean: 1.0, sd: 0.5, lo: 0.5, hi: 1.5}}\n"
+                 "    wind.dryden.enabled: {choice: [false, true]}\n");
   return campaign::load_campaign(d / "s.yaml");
 }
 
@@ -98,17 +99,21 @@ TEST(Sampler, RunsDoNotDependOnTheOrderTheyAreMadeIn) {
 
 TEST(Sampler, SeedFollowsTheDocumentedDerivation) {
   constexpr std::uint64_t kCampaignSeed = 42;
-  const std::uint64_t master = math::derive_seed(kCampaignSeed, static_cast<std::uint64_t>(math::Stream::kCampaign));
+  const std::uint64_t master =
+      math::derive_seed(kCampaignSeed, static_cast<std::uint64_t>(math::Stream::kCampaign));
   for (std::int64_t i : {0, 1, 7, 1000}) {
     EXPECT_EQ(campaign::run_seed(kCampaignSeed, i),
-              math::derive_seed(master, static_cast<std::uint64_t>(i)) % (campaign::max_scenario_seed() + 1));
+              math::derive_seed(master, static_cast<std::uint64_t>(i)) %
+                  (campaign::max_scenario_seed() + 1));
   }
   EXPECT_NE(campaign::run_seed(kCampaignSeed, 0), campaign::run_seed(kCampaignSeed + 1, 0));
 }
 
 TEST(Sampler, AddingAKeyLeavesTheOtherKeysValues) {
   TempDir d("sampler_add");
-  const std::string head = campaign_head() + "sample:\n  samples: 20\n  keys:\n    faults.0.loss: {uniform: [0.1, 0.6]}\n";
+  const std::string head =
+      campaign_head() +
+      "sample:\n  samples: 20\n  keys:\n    faults.0.loss: {uniform: [0.1, 0.6]}\n";
   write_text(d.path() / "a.yaml", head);
   write_text(d.path() / "b.yaml", head + "    wind.dryden.enabled: {choice: [false, true]}\n");
   const auto a = campaign::load_campaign(d / "a.yaml"), b = campaign::load_campaign(d / "b.yaml");
@@ -117,7 +122,8 @@ TEST(Sampler, AddingAKeyLeavesTheOtherKeysValues) {
 }
 
 TEST(Sampler, NumberTextReadsBackExactly) {
-  for (const double v : {0.1, 1.0 / 3.0, 1e-300, 6250.0, -2.5e7}) EXPECT_EQ(std::stod(campaign::number_text(v)), v);
+  for (const double v : {0.1, 1.0 / 3.0, 1e-300, 6250.0, -2.5e7})
+    EXPECT_EQ(std::stod(campaign::number_text(v)), v);
   EXPECT_EQ(campaign::number_text(0.03), "0.03");
 }
 

@@ -14,17 +14,21 @@ inline constexpr const char* kFlightS = "3.0";
 inline constexpr const char* kOnsetS = "1.0";
 #endif
 
-inline std::string base_scenario() { return std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/fault50.yaml"; }
+inline std::string base_scenario() {
+  return std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/fault50.yaml";
+}
 
 /// Header of a campaign on the paper's fault50 scenario, short flights.
 inline std::string campaign_head(const std::string& name = "t") {
-  return "name: " + name + "\nbase: " + base_scenario() + "\nseed: 3\nset:\n  duration_s: " + kFlightS +
-         "\n  faults.0.t_start_s: " + kOnsetS + "\n";
+  return "name: " + name + "\nbase: " + base_scenario() +
+         "\nseed: 3\nset:\n  duration_s: " + kFlightS + "\n  faults.0.t_start_s: " + kOnsetS + "\n";
 }
 
 /// 3 losses x 2 winds x 2 seeds = 12 runs.
 inline std::string grid_campaign() {
-  return campaign_head() + "seeds: 2\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n  wind.dryden.enabled: [false, true]\n";
+  return campaign_head() +
+         "seeds: 2\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n  wind.dryden.enabled: [false, "
+         "true]\n";
 }
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) {

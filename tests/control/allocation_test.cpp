@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/ring_vehicle.hpp"
+
 #include "../support/rotor_vector.hpp"
 
 #include "rotorftc/math/random.hpp"
@@ -55,9 +57,9 @@ TEST(Allocation, EveryModeKeepsRotorCommandsWithinTheSpeedLimits) {
   for (AllocationMode mode : kModes) {
     Allocator a = make(mode);
     for (int n = 0; n < 2000; ++n) {
-      const RotorVector cmd = a.allocate(rng.uniform(-5.0, 40.0),
-                                  Vec3(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-1, 1)),
-                                  rng.uniform(-0.5, 0.5));
+      const RotorVector cmd = a.allocate(
+          rng.uniform(-5.0, 40.0), Vec3(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-1, 1)),
+          rng.uniform(-0.5, 0.5));
       ASSERT_GE(cmd.minCoeff(), veh.rotor_speed_min_rpm);
       ASSERT_LE(cmd.maxCoeff(), veh.rotor_speed_max_rpm * (1.0 + 1e-12));
       ASSERT_TRUE(cmd.allFinite());
@@ -77,7 +79,8 @@ TEST(Allocation, ThrustLastKeepsAllMomentsAndLowersThrust) {
   const Wrench U = mixer.wrench(cmd);
   EXPECT_NEAR((U.tail<3>() - kTrimMoment).norm(), 0.0, 1e-9);
   EXPECT_LT(U[0], kHighThrust);
-  EXPECT_NEAR(cmd.maxCoeff(), mixer.speed_max_rpm().maxCoeff(), 1e-6);  // the limiting rotor is pinned
+  EXPECT_NEAR(cmd.maxCoeff(), mixer.speed_max_rpm().maxCoeff(),
+              1e-6);  // the limiting rotor is pinned
   EXPECT_NEAR(a.status().thrust_available_N, U[0], 1e-9);
   EXPECT_NEAR(a.status().thrust_shift_N, U[0] - kHighThrust, 1e-9);
 }
@@ -140,21 +143,11 @@ TEST(Allocation, FullRollAndPitchLeaveNoRoomForYaw) {
 
 // Six and eight rotors: the pseudo-inverse reproduces a feasible wrench exactly (B P = I), and
 // no command leaves the speed range whatever is asked.
-model::VehicleParams ring(int n, double radius_m) {
-  model::VehicleParams p;
-  p.rotors.assign(static_cast<std::size_t>(n), model::RotorSpec{});
-  for (int i = 0; i < n; ++i) {
-    const double az = 2.0 * kPi * (i + 0.5) / n;
-    p.rotors[i].position_m = Vec3(radius_m * std::cos(az), radius_m * std::sin(az), 0.0);
-    p.rotors[i].spin = i % 2 == 0 ? model::Spin::kCcw : model::Spin::kCw;
-  }
-  return p;
-}
 
 class ManyRotors : public ::testing::TestWithParam<int> {};
 
 TEST_P(ManyRotors, FeasibleWrenchIsReproducedAndCommandsStayInRange) {
-  const model::Airframe af(ring(GetParam(), 0.275));
+  const model::Airframe af(testing::ring_vehicle(GetParam(), 0.275));
   math::Rng rng(21);
   for (AllocationMode mode : kModes) {
     AllocationParams p;
@@ -178,7 +171,7 @@ TEST_P(ManyRotors, FeasibleWrenchIsReproducedAndCommandsStayInRange) {
 }
 
 TEST_P(ManyRotors, ThrustLastGivesUpThrustBeforeAnyMomentWhenARotorSaturates) {
-  const model::Airframe af(ring(GetParam(), 0.275));
+  const model::Airframe af(testing::ring_vehicle(GetParam(), 0.275));
   Allocator a(AllocationParams{}, af);
   const Vec3 M(0.8, -0.4, 0.05);
   const RotorVector cmd = a.allocate(af.thrust_max_N(), M);  // cannot fit with full thrust
@@ -193,7 +186,7 @@ INSTANTIATE_TEST_SUITE_P(SixAndEight, ManyRotors, ::testing::Values(6, 8));
 TEST(Allocation, AnEstimatedLostRotorIsNotCommandedAndTheRestGiveTheWrench) {
   // Hexarotor PPNNPN-like ring with rotor 2 (index 1) estimated lost: the pseudo-inverse of
   // B diag(e) has a zero row for it, and the five others reproduce any wrench they can.
-  const model::Airframe af(ring(6, 0.275));
+  const model::Airframe af(testing::ring_vehicle(6, 0.275));
   Allocator a(AllocationParams{}, af);
   RotorVector e = RotorVector::Ones(6);
   e[1] = 0.0;

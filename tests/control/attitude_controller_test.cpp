@@ -30,8 +30,8 @@ TEST(AttitudeController, BodyRatesProduceTheCommandedEulerRates) {
   math::Rng rng(2);
   for (int n = 0; n < 1000; ++n) {
     const Vec3 euler(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(-3.0, 3.0));
-    const Vec3 cmd = euler + Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2),
-                                  rng.uniform(-0.2, 0.2));
+    const Vec3 cmd =
+        euler + Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
     const Vec3 ff(0.0, 0.0, rng.uniform(-1.0, 1.0));
     const Vec3 R = c.update(euler, cmd, ff);
     Vec3 e = cmd - euler;

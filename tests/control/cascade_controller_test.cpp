@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/ring_vehicle.hpp"
+
 #include "../support/allocation_counter.hpp"
 #include "rotorftc/math/random.hpp"
 #include "rotorftc/model/airframe.hpp"
@@ -28,21 +30,11 @@ ControllerObservation hover_obs(const model::VehicleParams& veh, const Vec3& p) 
   return in;
 }
 
-model::VehicleParams ring(int n) {
-  model::VehicleParams p;
-  p.rotors.assign(static_cast<std::size_t>(n), model::RotorSpec{});
-  for (int i = 0; i < n; ++i) {
-    const double az = 2.0 * kPi * (i + 0.5) / n;
-    p.rotors[i].position_m = Vec3(0.25 * std::cos(az), 0.25 * std::sin(az), 0.0);
-    p.rotors[i].spin = i % 2 == 0 ? model::Spin::kCcw : model::Spin::kCw;
-  }
-  return p;
-}
 
 TEST(CascadeController, HoldsHoverSpeedAtTheHoverEquilibrium) {
   // At rest at the reference, level, no noise: the command is the hover speed of Eq. 7, for the
   // paper's quadrotor and for 6 and 8 rotors alike.
-  for (const model::VehicleParams& veh : {model::VehicleParams{}, ring(6), ring(8)}) {
+  for (const model::VehicleParams& veh : {model::VehicleParams{}, testing::ring_vehicle(6), testing::ring_vehicle(8)}) {
     CascadeController c(veh, CascadeParams{});
     ASSERT_EQ(c.n_rotors(), veh.n_rotors());
     const ControllerObservation in = hover_obs(veh, Vec3(1.0, 2.0, -3.0));
@@ -57,7 +49,7 @@ TEST(CascadeController, HoldsHoverSpeedAtTheHoverEquilibrium) {
 }
 
 TEST(CascadeController, UpdateAllocatesNothingForFourSixAndEightRotors) {
-  for (const model::VehicleParams& veh : {model::VehicleParams{}, ring(6), ring(8)}) {
+  for (const model::VehicleParams& veh : {model::VehicleParams{}, testing::ring_vehicle(6), testing::ring_vehicle(8)}) {
     for (IndiFeedback fb : {IndiFeedback::kFilteredActuator, IndiFeedback::kCommandedMoment}) {
       CascadeParams cp;
       cp.indi.feedback = fb;

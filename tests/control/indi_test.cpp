@@ -78,7 +78,7 @@ TEST(Indi, FilteredActuatorVariantRejectsAnUnknownConstantMoment) {
   Vec3 w = Vec3::Zero();
   RotorVector rotor = RotorVector::Constant(4, hover);
   const double a = std::exp(-veh.motor_bandwidth_radps * kDt);
-  for (int k = 0; k < 2500; ++k) {  // 5 s
+  for (int k = 0; k < 2500; ++k) {      // 5 s
     constexpr double kRateGain = 20.0;  // 1/s
     const Vec3 M = indi.update(w, -kRateGain * w, rotor, false);
     const RotorVector cmd = alloc.allocate(veh.mass_kg * veh.gravity_mps2, M);
@@ -101,9 +101,11 @@ TEST(Indi, CommandedMomentVariantFeedsBackTheCommittedMoment) {
   IndiParams p;
   p.feedback = IndiFeedback::kCommandedMoment;
   IndiRateController indi(p, veh, kDt);
-  indi.reset(Vec3::Zero(), RotorVector::Constant(4, model::Airframe(veh).hover_speed_rpm(veh.mass_kg * veh.gravity_mps2)[0]));
+  indi.reset(Vec3::Zero(), RotorVector::Constant(4, model::Airframe(veh).hover_speed_rpm(
+                                                        veh.mass_kg * veh.gravity_mps2)[0]));
   const Vec3 applied(0.05, -0.02, 0.01);
-  indi.commit(applied, RotorVector::Constant(4, model::Airframe(veh).hover_speed_rpm(veh.mass_kg * veh.gravity_mps2)[0]));
+  indi.commit(applied, RotorVector::Constant(4, model::Airframe(veh).hover_speed_rpm(
+                                                    veh.mass_kg * veh.gravity_mps2)[0]));
   // At rest (filter steady at zero rates) with v = 0 the command is the previous moment.
   const Vec3 M = indi.update(Vec3::Zero(), Vec3::Zero(), RotorVector::Zero(4), false);
   EXPECT_NEAR((M - applied).norm(), 0.0, 1e-15);

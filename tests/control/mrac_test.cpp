@@ -162,7 +162,7 @@ double predictor_error_rms(OmegaMode mode, const Vec3& omega_true, double t0, do
     const Vec3 R(std::sin(2.0 * t), 0.5 * std::cos(1.3 * t), 0.3 * std::sin(0.7 * t));
     const Vec3 v = m.update(x, R);
     const Vec3 u = v + p.reference_poles_radps.cwiseProduct(x);  // u_ad
-    for (int j = 0; j < 10; ++j) {  // RK4 sub-steps, u held
+    for (int j = 0; j < 10; ++j) {                               // RK4 sub-steps, u held
       const double h = kDt / 10.0;
       const Vec3 k1 = plant.deriv(x, u), k2 = plant.deriv(x + 0.5 * h * k1, u);
       const Vec3 k3 = plant.deriv(x + 0.5 * h * k2, u), k4 = plant.deriv(x + h * k3, u);
@@ -202,7 +202,8 @@ TEST(RobustMrac, RejectsInvalidParameters) {
     p.validate(kDt);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("gamma_sigma = -1: expected a number in [0, 1000000000)"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("gamma_sigma = -1: expected a number in [0, 1000000000)"),
+              std::string::npos);
   }
 }
 

@@ -26,11 +26,10 @@ TEST(ThrustAttitudeInversion, PushedBackThroughEq1ReturnsTheDesiredAcceleration)
   for (int n = 0; n < 5000; ++n) {
     const Vec3 a(rng.uniform(-8.0, 8.0), rng.uniform(-8.0, 8.0), rng.uniform(-15.0, 9.0));
     const double yaw = rng.uniform(-kPi, kPi);
-    const ThrustAttitude ta = invert_thrust_attitude(a, std::sin(yaw), std::cos(yaw),
-                                                     veh.mass_kg, veh.gravity_mps2);
+    const ThrustAttitude ta =
+        invert_thrust_attitude(a, std::sin(yaw), std::cos(yaw), veh.mass_kg, veh.gravity_mps2);
     const Vec3 back =
-        eq1_accel(ta.thrust_N, Vec3(ta.roll_rad, ta.pitch_rad, yaw), veh.mass_kg,
-                  veh.gravity_mps2);
+        eq1_accel(ta.thrust_N, Vec3(ta.roll_rad, ta.pitch_rad, yaw), veh.mass_kg, veh.gravity_mps2);
     ASSERT_NEAR((back - a).norm(), 0.0, 1e-11) << "n " << n;
   }
 }
@@ -165,8 +164,7 @@ TEST(PositionPid, AntiWindupStopsIntegratorGrowthUnderSaturation) {
                       held_vertical_integral(AntiWindup::kNone, 0.5 * kT);
   EXPECT_NEAR(std::abs(none), naive_growth, 1e-6 * naive_growth);
   for (AntiWindup aw : {AntiWindup::kBackCalculation, AntiWindup::kConditional}) {
-    const double growth =
-        held_vertical_integral(aw, kT) - held_vertical_integral(aw, 0.5 * kT);
+    const double growth = held_vertical_integral(aw, kT) - held_vertical_integral(aw, 0.5 * kT);
     // Back-calculation settles with time constant 1 / k_aw = 0.5 s: e^-8 of it is left.
     EXPECT_LT(std::abs(growth), 1e-3 * naive_growth) << static_cast<int>(aw);
   }

@@ -10,14 +10,15 @@
 namespace rotorftc::control {
 namespace {
 
-constexpr double kWn = 50.0;     // Eq. 17
-constexpr double kZeta = 0.55;   // Eq. 17
+constexpr double kWn = 50.0;    // Eq. 17
+constexpr double kZeta = 0.55;  // Eq. 17
 constexpr double kDt = 1.0 / 500.0;
 
 // Analytic unit-step response of wn^2 / (s^2 + 2 zeta wn s + wn^2) from rest (zeta < 1).
 double step_y(double t, double wn, double z) {
   const double wd = wn * std::sqrt(1.0 - z * z);
-  return 1.0 - std::exp(-z * wn * t) * (std::cos(wd * t) + z / std::sqrt(1.0 - z * z) * std::sin(wd * t));
+  return 1.0 -
+         std::exp(-z * wn * t) * (std::cos(wd * t) + z / std::sqrt(1.0 - z * z) * std::sin(wd * t));
 }
 double step_ydot(double t, double wn, double z) {
   const double wd = wn * std::sqrt(1.0 - z * z);
@@ -127,7 +128,8 @@ TEST(SecondOrderFilter, RejectsInvalidParameters) {
     p.validate(kDt);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("damping = nan: expected a number in (0, 10)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("damping = nan: expected a number in (0, 10)"),
+              std::string::npos)
         << e.what();
   }
 }

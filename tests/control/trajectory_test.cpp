@@ -14,7 +14,8 @@ namespace {
 void expect_consistent(const Trajectory& traj, double t0, double t1, double tol_v, double tol_a) {
   constexpr double kH = 1e-4;
   for (double t = t0; t <= t1; t += 0.037) {
-    const TrajectoryPoint m = traj.evaluate(t - kH), c = traj.evaluate(t), p = traj.evaluate(t + kH);
+    const TrajectoryPoint m = traj.evaluate(t - kH), c = traj.evaluate(t),
+                          p = traj.evaluate(t + kH);
     const Vec3 v_num = (p.p_W_m - m.p_W_m) / (2.0 * kH);
     const Vec3 a_num = (p.v_W_mps - m.v_W_mps) / (2.0 * kH);
     ASSERT_NEAR((v_num - c.v_W_mps).norm(), 0.0, tol_v) << "t " << t;
@@ -58,8 +59,7 @@ TEST(HelixTrajectory, CruisesOnTheCircleAtRadiusTimesRateAndClimbs) {
     const TrajectoryPoint p = traj.evaluate(t);
     const Vec3 d = p.p_W_m - h.centre_W_m;
     EXPECT_NEAR(std::hypot(d.x(), d.y()), h.radius_m, 1e-12);
-    EXPECT_NEAR(std::hypot(p.v_W_mps.x(), p.v_W_mps.y()), h.radius_m * h.angular_rate_radps,
-                1e-12);
+    EXPECT_NEAR(std::hypot(p.v_W_mps.x(), p.v_W_mps.y()), h.radius_m * h.angular_rate_radps, 1e-12);
     EXPECT_NEAR(p.v_W_mps.z(), -h.climb_rate_mps, 1e-12);  // up is -z
     // Centripetal acceleration r w^2 towards the axis.
     EXPECT_NEAR(std::hypot(p.a_W_mps2.x(), p.a_W_mps2.y()),
@@ -97,8 +97,8 @@ TEST(HoverTrajectory, HoldsThePointAndHeading) {
 
 WaypointParams square() {
   WaypointParams w;
-  w.waypoints = {{Vec3(0, 0, -2), 0.0}, {Vec3(4, 0, -2), 0.5}, {Vec3(4, 3, -3), 3.0},
-                 {Vec3(0, 3, -2), -3.0}};
+  w.waypoints = {
+      {Vec3(0, 0, -2), 0.0}, {Vec3(4, 0, -2), 0.5}, {Vec3(4, 3, -3), 3.0}, {Vec3(0, 3, -2), -3.0}};
   w.cruise_speed_mps = 1.5;
   w.t_start_s = 2.0;
   return w;

@@ -51,7 +51,8 @@ DrydenParams enabled_dryden() {
 
 TEST(DrydenScales, MatchTheStandardsValuesForTheVehicleAtTwoMetres) {
   const DrydenScales s = dryden_scales(enabled_dryden(), 2.0);
-  // MIL-F-8785C at the vehicle's 2 m (docs/environment.md): sigma_w = 1.5, sigma_u = sigma_v = 2.94, L_u = 23, L_w = 3.05 (10 ft).
+  // MIL-F-8785C at the vehicle's 2 m (docs/environment.md): sigma_w = 1.5, sigma_u = sigma_v
+  // = 2.94, L_u = 23, L_w = 3.05 (10 ft).
   EXPECT_NEAR(s.sigma_w_mps, 1.5, 1e-12);
   EXPECT_NEAR(s.sigma_u_mps, 2.94, 0.01);
   EXPECT_NEAR(s.sigma_v_mps, 2.94, 0.01);
@@ -97,7 +98,8 @@ TEST(DrydenScales, InterpolateTheHighAltitudeTableAt3000ft) {
 }
 
 TEST(DrydenScales, HitTheOneInAHundredRowAtItsBreakpoints) {
-  // MIL-F-8785C Fig. 7, 1e-2 row, ft/s at 3750, 7500, 15000 ft: 7.4, 6.7, 4.6 (1750 ft is below 2000 ft).
+  // MIL-F-8785C Fig. 7, 1e-2 row, ft/s at 3750, 7500, 15000 ft: 7.4, 6.7, 4.6 (1750 ft is below
+  // 2000 ft).
   const double alt_ft[] = {3750.0, 7500.0, 15000.0};
   const double sigma_fps[] = {7.4, 6.7, 4.6};
   for (int i = 0; i < 3; ++i) {
@@ -111,7 +113,7 @@ TEST(DrydenScales, UseTheRequestedExceedanceRow) {
   struct Case {
     double prob, alt_ft, sigma_fps;
   };
-  const Case cases[] = {{2e-1, 3750.0, 1.5}, {1e-1, 3750.0, 3.3},  {1e-3, 3750.0, 10.6},
+  const Case cases[] = {{2e-1, 3750.0, 1.5},  {1e-1, 3750.0, 3.3},  {1e-3, 3750.0, 10.6},
                         {1e-4, 7500.0, 15.1}, {1e-5, 7500.0, 23.6}, {1e-6, 15000.0, 30.7}};
   for (const Case& c : cases) {
     DrydenParams p = enabled_dryden();
@@ -139,7 +141,8 @@ TEST(DrydenScales, BlendLinearlyAndContinuouslyBetween1000And2000ft) {
                          below.L_u_m,       below.L_v_m,       below.L_w_m};
     const double a[6] = {above.sigma_u_mps, above.sigma_v_mps, above.sigma_w_mps,
                          above.L_u_m,       above.L_v_m,       above.L_w_m};
-    for (int i = 0; i < 6; ++i) EXPECT_NEAR(a[i], b[i], 1e-6 * std::abs(b[i])) << edge_ft << " " << i;
+    for (int i = 0; i < 6; ++i)
+      EXPECT_NEAR(a[i], b[i], 1e-6 * std::abs(b[i])) << edge_ft << " " << i;
   }
 }
 
@@ -267,7 +270,8 @@ double autocov(const std::vector<double>& x, int lag) {
   const double m = mean(x);
   const std::size_t n = x.size() - static_cast<std::size_t>(lag);
   double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) sum += (x[i] - m) * (x[i + static_cast<std::size_t>(lag)] - m);
+  for (std::size_t i = 0; i < n; ++i)
+    sum += (x[i] - m) * (x[i + static_cast<std::size_t>(lag)] - m);
   return sum / static_cast<double>(n);
 }
 
@@ -297,8 +301,8 @@ WindParams east_wind(double sample_rate_hz) {
 TEST(WindModel, LongRunAlongWindAndLateralMatchSigmaAndDrydenCorrelation) {
   const DrydenScales sc = dryden_scales(enabled_dryden(), kHeightM);
   const double dt = kStepRatio * sc.L_u_m / kWindEast;
-  const Series s = run(east_wind(1.0 / dt), kSeed, dt, kSamples, Vec3(0, 0, -kHeightM),
-                       Vec3::Zero());
+  const Series s =
+      run(east_wind(1.0 / dt), kSeed, dt, kSamples, Vec3(0, 0, -kHeightM), Vec3::Zero());
   const double var_u = autocov(s.e, 0), var_v = autocov(s.n, 0);
   EXPECT_NEAR(var_u / (sc.sigma_u_mps * sc.sigma_u_mps), 1.0, kVarianceTol);
   EXPECT_NEAR(var_v / (sc.sigma_v_mps * sc.sigma_v_mps), 1.0, kVarianceTol);
@@ -321,8 +325,8 @@ TEST(WindModel, LongRunAlongWindAndLateralMatchSigmaAndDrydenCorrelation) {
 TEST(WindModel, LongRunVerticalMatchesSigmaAndDrydenCorrelation) {
   const DrydenScales sc = dryden_scales(enabled_dryden(), kHeightM);
   const double dt = kStepRatio * sc.L_w_m / kWindEast;
-  const Series s = run(east_wind(1.0 / dt), kSeed + 1, dt, kSamples, Vec3(0, 0, -kHeightM),
-                       Vec3::Zero());
+  const Series s =
+      run(east_wind(1.0 / dt), kSeed + 1, dt, kSamples, Vec3(0, 0, -kHeightM), Vec3::Zero());
   const double var_w = autocov(s.d, 0);
   EXPECT_NEAR(var_w / (sc.sigma_w_mps * sc.sigma_w_mps), 1.0, kVarianceTol);
   EXPECT_NEAR(mean(s.d) / sc.sigma_w_mps, 0.0, kMeanTol);
@@ -655,7 +659,8 @@ TEST(WindParams, ValidateNamesTheOffendingField) {
   expect_rejected(wp, "dryden.ground_altitude_m = nan: expected a number in [-10000, 100000] m");
   wp = WindParams();
   wp.mean_W_mps = Vec3(0.0, std::nan(""), 0.0);
-  expect_rejected(wp, "mean_mps[1] = nan: expected a list of 3 numbers [a, b, c], each in [-100, 100] m/s");
+  expect_rejected(
+      wp, "mean_mps[1] = nan: expected a list of 3 numbers [a, b, c], each in [-100, 100] m/s");
   wp = WindParams();
   wp.mean_W_mps = Vec3(80.0, 80.0, 0.0);
   expect_rejected(wp, "mean_mps = ");

@@ -24,7 +24,11 @@ class Probe final : public sim::Observer {
  public:
   Probe(const model::VehicleParams& vehicle, const control::Trajectory& traj, double onset_s,
         double settle_s, double late_from_s)
-      : vehicle_(vehicle), traj_(traj), onset_s_(onset_s), settle_s_(settle_s), late_from_s_(late_from_s) {}
+      : vehicle_(vehicle),
+        traj_(traj),
+        onset_s_(onset_s),
+        settle_s_(settle_s),
+        late_from_s_(late_from_s) {}
   void on_step(const sim::StepContext& ctx) override {
     if (!ctx.control_step) return;
     const control::TrajectoryPoint ref = traj_.evaluate(ctx.t_s);
@@ -37,7 +41,8 @@ class Probe final : public sim::Observer {
     final_error_m = (p - ref.p_W_m).norm();
     if (ctx.t_s >= late_from_s_) {
       const Vec3& w = ctx.state.omega_B_radps;
-      if (late_rpm.empty()) late_rpm.assign(static_cast<std::size_t>(ctx.state.rotor_speed_rpm.size()), 0.0);
+      if (late_rpm.empty())
+        late_rpm.assign(static_cast<std::size_t>(ctx.state.rotor_speed_rpm.size()), 0.0);
       for (std::size_t i = 0; i < late_rpm.size(); ++i)
         late_rpm[i] += ctx.state.rotor_speed_rpm[static_cast<Eigen::Index>(i)];
       spin_sum += w.norm();
@@ -63,7 +68,9 @@ class Probe final : public sim::Observer {
     }
   }
   double settled_rmse_m() const { return std::sqrt(sum_e2 / std::max(n_settled, 1.0)); }
-  double late_rpm_mean(int i) const { return late_rpm[static_cast<std::size_t>(i)] / std::max(n_late, 1.0); }
+  double late_rpm_mean(int i) const {
+    return late_rpm[static_cast<std::size_t>(i)] / std::max(n_late, 1.0);
+  }
   double late_spin_radps() const { return spin_sum / std::max(n_late, 1.0); }
   double late_tilt_rad() const { return tilt_sum / std::max(n_late, 1.0); }
   double late_mean(double sum) const { return sum / std::max(n_late, 1.0); }
@@ -87,7 +94,8 @@ struct Flight {
   bool completed() const { return out.metrics.status == "completed"; }
   bool has_event(const std::string& kind, const std::string& detail_part) const {
     for (const auto& e : out.events)
-      if (kind == e.kind && std::string(e.detail).find(detail_part) != std::string::npos) return true;
+      if (kind == e.kind && std::string(e.detail).find(detail_part) != std::string::npos)
+        return true;
     return false;
   }
 };
@@ -106,7 +114,8 @@ inline Flight fly(const std::string& file, const std::vector<std::string>& overr
   const auto traj = scenario::make_trajectory(s);
   double onset = 1e9;
   for (const auto& e : s.faults) onset = std::min(onset, e.t_start_s);
-  f.probe = std::make_unique<Probe>(scenario::true_vehicle(s), *traj, onset, s.metrics.settle_after_fault_s, late_from_s);
+  f.probe = std::make_unique<Probe>(scenario::true_vehicle(s), *traj, onset,
+                                    s.metrics.settle_after_fault_s, late_from_s);
   scenario::RunOptions o;
   o.controller = ctrl.get();
   o.observer = f.probe.get();

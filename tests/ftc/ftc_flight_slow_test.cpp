@@ -33,8 +33,8 @@ TEST_P(FtcPartial, DetectIsolateEstimateAndTrack) {
   EXPECT_LT(m.detection_delay_s, 0.25);
   ASSERT_EQ(m.effectiveness_estimate.size(), 4u);
   for (int i = 0; i < 4; ++i)
-    EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)], i == c.rotor ? 1.0 - c.loss : 1.0,
-                0.05)
+    EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)],
+                i == c.rotor ? 1.0 - c.loss : 1.0, 0.05)
         << i;
   EXPECT_LT(m.position_rmse_after_fault_m, c.loss <= 0.5 ? 0.10 : 0.15);
   EXPECT_EQ(f.final_mode, c.loss <= 0.5 ? FtcMode::kFaultHoldYaw : FtcMode::kReducedAttitude);
@@ -124,16 +124,17 @@ TEST(FtcFlightSlow, SpinningHoverBalancesYawAndWeight) {
   const double yaw_rotor = p.late_mean(p.yaw_rotor_sum), yaw_drag = p.late_mean(p.yaw_drag_sum);
   EXPECT_GT(std::abs(yaw_rotor), 0.05);  // a net yaw moment: the lost rotor's pair is short
   EXPECT_NEAR(yaw_drag, yaw_rotor, 0.05 * std::abs(yaw_rotor));
-  EXPECT_NEAR(p.late_mean(p.vertical_thrust_sum), v.mass_kg * v.gravity_mps2, 0.02 * v.mass_kg * v.gravity_mps2);
+  EXPECT_NEAR(p.late_mean(p.vertical_thrust_sum), v.mass_kg * v.gravity_mps2,
+              0.02 * v.mass_kg * v.gravity_mps2);
   EXPECT_NEAR(p.late_spin_radps(), 14.06, 0.5);  // measured 14.17
-  EXPECT_LT(p.late_rpm_mean(0), 1.0);             // the lost rotor is stopped
+  EXPECT_LT(p.late_rpm_mean(0), 1.0);            // the lost rotor is stopped
 }
 
 // Six rotors (vehicles/hexa_x.yaml): the controller is built from the vehicle's own layout; one
 // rotor lost on the helix at 10 m is detected, isolated and flown out.
 TEST(FtcFlightSlow, HexarotorLosesOneRotor) {
-  const Flight f = fly("ftc/complete_loss.yaml", {"vehicle=" + std::string(ROTORFTC_SOURCE_DIR) +
-                                                  "/vehicles/hexa_x.yaml"});
+  const Flight f = fly("ftc/complete_loss.yaml",
+                       {"vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/hexa_x.yaml"});
   const scenario::Metrics& m = f.out.metrics;
   ASSERT_TRUE(f.completed()) << m.status_reason;
   ASSERT_EQ(m.effectiveness_estimate.size(), 6u);

@@ -39,7 +39,8 @@ TEST(FtcFlight, FiftyPercentDetectedEstimatedAndTracked) {
   EXPECT_LT(m.detection_delay_s, 0.25);
   ASSERT_EQ(m.effectiveness_estimate.size(), 4u);
   for (int i = 0; i < 4; ++i)
-    EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)], i == 0 ? 0.5 : 1.0, 0.05) << i;
+    EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)], i == 0 ? 0.5 : 1.0, 0.05)
+        << i;
   EXPECT_LT(m.position_rmse_after_fault_m, 0.10);
   EXPECT_EQ(f.final_mode, FtcMode::kFaultHoldYaw);
   // The new metrics agree with the probe's own reckoning from the state and the trajectory.

@@ -16,7 +16,7 @@
 namespace rotorftc::control::ftc {
 namespace {
 
-const model::VehicleParams kVehicle;  // the S500
+const model::VehicleParams kVehicle;             // the S500
 constexpr double kB = 7.89 / (6250.0 * 6250.0);  // b (N/rpm^2), paper Sec. 2e
 constexpr double kL = 0.243;                     // arm (m)
 constexpr double kW2max = 6250.0 * 6250.0;
@@ -27,8 +27,8 @@ TEST(FtcAirframe, PlusGeometryGivesThePaperEq7) {
   // Eq. 7 by hand: column i is [b, -y_i b, x_i b, s_i d] for rotor 1 right (+y, ccw), 2 left
   // (ccw), 3 front (+x, cw), 4 rear (cw).
   const double d = kVehicle.torque_coeff_Nm_per_rpm2;
-  const double K[4][4] = {{kB, kB, kB, kB}, {-kL * kB, kL * kB, 0, 0}, {0, 0, kL * kB, -kL * kB},
-                          {d, d, -d, -d}};
+  const double K[4][4] = {
+      {kB, kB, kB, kB}, {-kL * kB, kL * kB, 0, 0}, {0, 0, kL * kB, -kL * kB}, {d, d, -d, -d}};
   for (int i = 0; i < 4; ++i)
     for (int r = 0; r < 4; ++r) EXPECT_NEAR(a.B(r, i), K[r][i], 1e-20) << r << "," << i;
   EXPECT_NEAR(a.rotor_position_m(0).y(), kL, 1e-12);
@@ -57,8 +57,8 @@ TEST(FtcWls, BoundsHoldForRandomWrenches) {
     RotorVector e(4);
     for (int i = 0; i < 4; ++i) e[i] = E(rng);
     w.set_effectiveness(e);
-    const WlsResult& r =
-        w.allocate(Wrench(T(rng), M(rng), M(rng), Z(rng)), WlsParams{}.weights(), RotorVector::Constant(4, 0.5));
+    const WlsResult& r = w.allocate(Wrench(T(rng), M(rng), M(rng), Z(rng)), WlsParams{}.weights(),
+                                    RotorVector::Constant(4, 0.5));
     for (int i = 0; i < 4; ++i) {
       EXPECT_GE(r.u[i], 0.0);
       EXPECT_LE(r.u[i], 1.0);
@@ -78,14 +78,16 @@ TEST(FtcWls, FiftyPercentGivesUpYawBeforeThrustAndRollPitch) {
   w.set_effectiveness(e);
   const double ceiling_yaw_held = 4.0 * kB * 0.5 * kW2max;
   EXPECT_NEAR(ceiling_yaw_held, 15.78, 0.005);
-  const WlsResult& r = w.allocate(Wrench(20.0, 0, 0, 0), WlsParams{}.weights(), RotorVector::Constant(4, 0.5));
-  EXPECT_GT(r.wrench[0], 19.9);                    // thrust kept
-  EXPECT_NEAR(r.wrench[1], 0.0, 2e-3);             // roll kept
-  EXPECT_NEAR(r.wrench[2], 0.0, 2e-3);             // pitch kept
-  EXPECT_LT(r.wrench[3], -0.02);                   // yaw given up (the cw pair works harder)
+  const WlsResult& r =
+      w.allocate(Wrench(20.0, 0, 0, 0), WlsParams{}.weights(), RotorVector::Constant(4, 0.5));
+  EXPECT_GT(r.wrench[0], 19.9);         // thrust kept
+  EXPECT_NEAR(r.wrench[1], 0.0, 2e-3);  // roll kept
+  EXPECT_NEAR(r.wrench[2], 0.0, 2e-3);  // pitch kept
+  EXPECT_LT(r.wrench[3], -0.02);        // yaw given up (the cw pair works harder)
   // Yaw weight zero: the largest thrust with roll and pitch balanced is rotors 3, 4 at max and
   // e1 w1 = w2 = 0.5 w_max: b (0.5 + 0.5 + 1 + 1) w_max = 23.67 N.
-  const WlsResult& r2 = w.allocate(Wrench(40.0, 0, 0, 0), Wrench(1, 300, 300, 0), RotorVector::Ones(4));
+  const WlsResult& r2 =
+      w.allocate(Wrench(40.0, 0, 0, 0), Wrench(1, 300, 300, 0), RotorVector::Ones(4));
   EXPECT_NEAR(r2.wrench[0], 3.0 * kB * kW2max, 0.02);
 }
 
@@ -157,9 +159,11 @@ TEST(FtcFdi, SyntheticPlantRightRotorAndEstimate) {
       const Synthetic r = run_synthetic(rotor, loss, 1.0, 1.6, 7 + rotor);
       EXPECT_FALSE(r.false_alarm_before);
       EXPECT_EQ(r.rotor, rotor) << "loss " << loss;
-      EXPECT_LT(r.detect_t - 1.0, loss >= 0.99 ? 0.05 : 0.25) << "rotor " << rotor << " loss " << loss;
+      EXPECT_LT(r.detect_t - 1.0, loss >= 0.99 ? 0.05 : 0.25)
+          << "rotor " << rotor << " loss " << loss;
       for (int i = 0; i < 4; ++i)
-        EXPECT_NEAR(r.e_hat[i], i == rotor ? 1.0 - loss : 1.0, 0.03) << rotor << " " << loss << " " << i;
+        EXPECT_NEAR(r.e_hat[i], i == rotor ? 1.0 - loss : 1.0, 0.03)
+            << rotor << " " << loss << " " << i;
     }
   }
 }
@@ -359,7 +363,8 @@ TEST(FtcController, UpdateAllocatesNothing) {
     (void)c.update(o);
     c.write_telemetry(tel.data());
     ControllerEvent e;
-    while (c.pop_event(&e)) {}
+    while (c.pop_event(&e)) {
+    }
   }
   EXPECT_EQ(rotorftc::testing::allocations() - before, 0);
   EXPECT_EQ(c.status().mode, FtcMode::kReducedAttitude);

@@ -30,7 +30,7 @@ TEST(Airframe, PlusLayoutBoundsEqualThePapersEq9And10) {
   EXPECT_NEAR(a.thrust_max_N(), kPaperThrustMaxN, 1e-9);
   EXPECT_NEAR(a.moment_max_Nm()[0], kPaperMxyMaxNm, 5e-4);  // paper rounds to 3 decimals
   EXPECT_NEAR(a.moment_max_Nm()[1], kPaperMxyMaxNm, 5e-4);
-  EXPECT_NEAR(a.moment_max_Nm()[2], kPaperMzMaxNm, 5e-3);   // paper rounds 0.3266 to 0.33
+  EXPECT_NEAR(a.moment_max_Nm()[2], kPaperMzMaxNm, 5e-3);  // paper rounds 0.3266 to 0.33
   EXPECT_NEAR(VehicleParams{}.thrust_coeff_N_per_rpm2 * kMaxSpeedRpm * kMaxSpeedRpm,
               kMaxThrustPerMotorN, 1e-12);
 }
@@ -114,7 +114,8 @@ TEST(Airframe, HexaLayoutsPutRotorIAt30Plus60iDegreesWithTheirSpinStrings) {
   // Rotor i at azimuth 30 + 60 (i - 1) deg from the nose, clockwise from above (towards +y).
   const char* spins_x = "PNPNPN";
   const char* spins_ppnnpn = "PPNNPN";
-  for (auto [name, spins] : {std::pair{"hexa_x", spins_x}, std::pair{"hexa_ppnnpn", spins_ppnnpn}}) {
+  for (auto [name, spins] :
+       {std::pair{"hexa_x", spins_x}, std::pair{"hexa_ppnnpn", spins_ppnnpn}}) {
     const VehicleParams p = load(name);
     for (int i = 0; i < 6; ++i) {
       const double az = (30.0 + 60.0 * i) * 3.14159265358979323846 / 180.0;
@@ -158,7 +159,8 @@ TEST(Airframe, ValidateRejectsNoRotorsAndTooMany) {
     p.validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("rotors.1.speed_max_rpm = -1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rotors.1.speed_max_rpm = -1"), std::string::npos)
+        << e.what();
   }
 }
 

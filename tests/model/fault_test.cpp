@@ -42,7 +42,7 @@ TEST(Fault, IntermittentFollowsPeriodAndDuty) {
   e.t_start_s = 1.0;
   e.period_s = 2.0;
   e.duty = 0.25;
-  EXPECT_DOUBLE_EQ(e.loss_at(1.1), 0.7);   // first 0.5 s of each 2 s period
+  EXPECT_DOUBLE_EQ(e.loss_at(1.1), 0.7);  // first 0.5 s of each 2 s period
   EXPECT_DOUBLE_EQ(e.loss_at(1.6), 0.0);
   EXPECT_DOUBLE_EQ(e.loss_at(3.2), 0.7);
   EXPECT_DOUBLE_EQ(e.loss_at(4.0), 0.0);

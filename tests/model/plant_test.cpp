@@ -19,7 +19,8 @@ constexpr double kB = 7.89 / (6250.0 * 6250.0);  // paper: 7.89 N per motor at 6
 constexpr double kPaperHoverRpm = 4408.0;        // sqrt(m g / 4 b), the paper's "near 4400"
 
 // Classic RK4 on the plant, written here so the model tests do not depend on the sim module.
-StateVector rk4(const MultirotorPlant& plant, const StateVector& x, const PlantInput& in, double h) {
+StateVector rk4(const MultirotorPlant& plant, const StateVector& x, const PlantInput& in,
+                double h) {
   const StateVector k1 = plant.derivative(x, in);
   const StateVector k2 = plant.derivative(x + 0.5 * h * k1, in);
   const StateVector k3 = plant.derivative(x + 0.5 * h * k2, in);
@@ -39,9 +40,9 @@ TEST(Plant, HoverEquilibriumIsAt4408Rpm) {
   PlantInput in;
   in.rotor_cmd_rpm = s.rotor_speed_rpm;
   const StateVector dx = plant.derivative(pack(s), in);
-  EXPECT_LT(dx.segment<3>(3).norm(), 1e-12);   // no acceleration
-  EXPECT_LT(dx.segment<3>(10).norm(), 1e-12);  // no angular acceleration
-  EXPECT_LT(dx.segment<4>(kRotor).norm(), 1e-9);   // rotors settled
+  EXPECT_LT(dx.segment<3>(3).norm(), 1e-12);      // no acceleration
+  EXPECT_LT(dx.segment<3>(10).norm(), 1e-12);     // no angular acceleration
+  EXPECT_LT(dx.segment<4>(kRotor).norm(), 1e-9);  // rotors settled
 }
 
 TEST(Plant, HoverWithHalfLossOnRotor1Needs6233RpmOnRotor1) {

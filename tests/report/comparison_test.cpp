@@ -9,8 +9,8 @@ namespace {
 
 using namespace testing;
 
-const std::vector<std::string> kComparisonFigures = {"compare_position_error", "compare_rotor1_speed",
-                                                     "compare_roll", "compare_yaw"};
+const std::vector<std::string> kComparisonFigures = {
+    "compare_position_error", "compare_rotor1_speed", "compare_roll", "compare_yaw"};
 
 // Runs "healthy" (no fault) and "loss20".."loss60" (onset 2 s), each its own directory.
 RunList make_runs(const fs::path& root) {

@@ -15,11 +15,11 @@ namespace {
 
 using namespace testing;
 
-const std::vector<std::string> kClosedLoopFigures = {"rates",  "euler",          "rotors",  "moments",
-                                                     "position", "path3d", "position_error", "adaptive"};
+const std::vector<std::string> kClosedLoopFigures = {
+    "rates", "euler", "rotors", "moments", "position", "path3d", "position_error", "adaptive"};
 const std::vector<std::string> kTimeFigures = {"rates",    "euler",          "rotors",  "moments",
                                                "position", "position_error", "adaptive"};
-constexpr int kWidth = 900;   // a size other than the default, to prove it is honoured
+constexpr int kWidth = 900;  // a size other than the default, to prove it is honoured
 constexpr int kHeight = 600;
 
 PlotOptions small_options() {
@@ -70,8 +70,10 @@ TEST_F(PlotRunTest, WritesNothingOutsideTheFiguresFolder) {
   std::set<std::string> top;
   for (const auto& e : fs::directory_iterator(dir.path())) top.insert(e.path().filename().string());
   EXPECT_EQ(top, (std::set<std::string>{"figures", "log.csv", "metrics.json"}));
-  for (const auto& f : result.figures) EXPECT_EQ(f.parent_path(), fs::absolute(dir.path() / "figures"));
-  for (const auto& f : result.scripts) EXPECT_EQ(f.parent_path(), fs::absolute(dir.path() / "figures"));
+  for (const auto& f : result.figures)
+    EXPECT_EQ(f.parent_path(), fs::absolute(dir.path() / "figures"));
+  for (const auto& f : result.scripts)
+    EXPECT_EQ(f.parent_path(), fs::absolute(dir.path() / "figures"));
 }
 
 TEST_F(PlotRunTest, OpenLoopLogSkipsControllerFiguresAndStillPlotsThePlant) {
@@ -227,7 +229,8 @@ TEST_F(PlotRunTest, QuotesNamesSoTheyCannotInjectGnuplotCommands) {
   write_metrics(dir.path(), "pilot's helix'; system 'touch INJECTED", "2.0");
   const auto result = plot_run(dir.path(), small_options());
   EXPECT_TRUE(result.ok()) << (result.errors.empty() ? "" : result.errors.front());
-  EXPECT_NE(read_text(dir.path() / "figures" / "rates.gp").find("'pilot''s helix''; system ''touch INJECTED: body rates'"),
+  EXPECT_NE(read_text(dir.path() / "figures" / "rates.gp")
+                .find("'pilot''s helix''; system ''touch INJECTED: body rates'"),
             std::string::npos);
   EXPECT_FALSE(fs::exists("INJECTED"));
   EXPECT_FALSE(fs::exists(dir.path() / "figures" / "INJECTED"));
@@ -244,7 +247,8 @@ TEST(PlotRunWithoutGnuplot, WritesDataAndScriptsAndSaysGnuplotIsNotFound) {
   EXPECT_FALSE(result.gnuplot_found);
   EXPECT_FALSE(result.ok());
   ASSERT_EQ(result.errors.size(), 1u);
-  EXPECT_NE(result.errors.front().find("gnuplot not found: install it with `sudo apt-get install gnuplot-nox`"),
+  EXPECT_NE(result.errors.front().find(
+                "gnuplot not found: install it with `sudo apt-get install gnuplot-nox`"),
             std::string::npos);
   EXPECT_TRUE(result.figures.empty());
   for (const auto& name : kClosedLoopFigures) {
@@ -266,7 +270,8 @@ TEST(PlotRunWithoutGnuplot, MarksADivergenceAndWarnsOfAnOnsetOutsideTheLog) {
   EXPECT_NE(gp.find("set label 1 'diverged' at 3.5"), std::string::npos);
   EXPECT_EQ(gp.find("'fault'"), std::string::npos);
   bool warned = false;
-  for (const auto& w : result.warnings) warned = warned || w.find("fault at t = 99 s") != std::string::npos;
+  for (const auto& w : result.warnings)
+    warned = warned || w.find("fault at t = 99 s") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 

@@ -22,16 +22,16 @@ namespace rotorftc::report::testing {
 
 namespace fs = std::filesystem;
 
-constexpr double kDt = 0.01;          // log period (s)
-constexpr double kDuration = 4.0;     // log length (s)
-constexpr double kFaultOnset = 2.0;   // fault onset (s)
+constexpr double kDt = 0.01;         // log period (s)
+constexpr double kDuration = 4.0;    // log length (s)
+constexpr double kFaultOnset = 2.0;  // fault onset (s)
 constexpr double kRpmLimit = 6250.0;
 constexpr double kThrustLimit = 31.56;
 constexpr double kMxyLimit = 1.917;
 constexpr double kMzLimit = 0.3266;
-constexpr double kRadius = 2.0;       // helix radius (m)
-constexpr double kOmegaPath = 0.5;    // helix angular speed (rad/s)
-constexpr double kClimb = 0.25;       // climb rate (m/s)
+constexpr double kRadius = 2.0;     // helix radius (m)
+constexpr double kOmegaPath = 0.5;  // helix angular speed (rad/s)
+constexpr double kClimb = 0.25;     // climb rate (m/s)
 
 /// A fresh, empty directory under the system temp dir, removed at destruction.
 class TempDir {
@@ -103,7 +103,8 @@ inline double signal(const std::string& name, double t) {
   if (name == "fault1") return t >= kFaultOnset ? 0.4 : 0.0;
   if (name == "fault2" || name == "fault3" || name == "fault4") return 0.0;
   if (name.rfind("wind_", 0) == 0) return 0.0;
-  if (name.rfind("theta_hat_", 0) == 0) return t >= kFaultOnset ? 0.4 * (1.0 - std::exp(-(t - kFaultOnset))) : 0.0;
+  if (name.rfind("theta_hat_", 0) == 0)
+    return t >= kFaultOnset ? 0.4 * (1.0 - std::exp(-(t - kFaultOnset))) : 0.0;
   if (name.rfind("sigma_hat_", 0) == 0) return 0.01 * std::sin(w * t);
   if (name == "omega_hat_p") return signal("p_radps", t) + 0.001;
   if (name == "omega_hat_q") return signal("q_radps", t) + 0.001;
@@ -112,21 +113,23 @@ inline double signal(const std::string& name, double t) {
 }
 
 inline std::vector<std::string> plant_columns() {
-  std::vector<std::string> c = {"t_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "phi_rad", "theta_rad",
-                                "psi_rad", "p_radps", "q_radps", "r_radps"};
+  std::vector<std::string> c = {"t_s",     "x_m",     "y_m",     "z_m",       "vx_mps",
+                                "vy_mps",  "vz_mps",  "phi_rad", "theta_rad", "psi_rad",
+                                "p_radps", "q_radps", "r_radps"};
   for (int i = 1; i <= 4; ++i) c.push_back("omega" + std::to_string(i) + "_rpm");
   for (int i = 1; i <= 4; ++i) c.push_back("omega" + std::to_string(i) + "_cmd_rpm");
-  for (const char* n : {"thrust_N", "mx_Nm", "my_Nm", "mz_Nm", "fault1", "fault2", "fault3", "fault4",
-                        "wind_n_mps", "wind_e_mps", "wind_d_mps"}) {
+  for (const char* n : {"thrust_N", "mx_Nm", "my_Nm", "mz_Nm", "fault1", "fault2", "fault3",
+                        "fault4", "wind_n_mps", "wind_e_mps", "wind_d_mps"}) {
     c.push_back(n);
   }
   return c;
 }
 
 inline std::vector<std::string> controller_columns() {
-  std::vector<std::string> c = {"x_ref_m", "y_ref_m", "z_ref_m", "phi_cmd_rad", "theta_cmd_rad", "psi_cmd_rad",
-                                "p_cmd_radps", "q_cmd_radps", "r_cmd_radps", "thrust_cmd_N", "mx_cmd_Nm",
-                                "my_cmd_Nm", "mz_cmd_Nm"};
+  std::vector<std::string> c = {"x_ref_m",       "y_ref_m",      "z_ref_m",     "phi_cmd_rad",
+                                "theta_cmd_rad", "psi_cmd_rad",  "p_cmd_radps", "q_cmd_radps",
+                                "r_cmd_radps",   "thrust_cmd_N", "mx_cmd_Nm",   "my_cmd_Nm",
+                                "mz_cmd_Nm"};
   for (const char* base : {"theta_hat_", "sigma_hat_", "omega_hat_"}) {
     for (const char* a : {"p", "q", "r"}) c.push_back(std::string(base) + a);
   }
@@ -137,7 +140,8 @@ using Override = std::function<double(const std::string& column, double t)>;
 
 /// Writes dir/log.csv with the given columns, in reverse order (lookups must go by name), plus
 /// an unknown column.
-inline void write_log(const fs::path& dir, std::vector<std::string> columns, const Override& override_fn = {}) {
+inline void write_log(const fs::path& dir, std::vector<std::string> columns,
+                      const Override& override_fn = {}) {
   columns.push_back("extra_unknown_column");
   std::reverse(columns.begin(), columns.end());
   std::ofstream out(dir / "log.csv");
@@ -161,12 +165,14 @@ inline std::vector<std::string> all_columns() {
   return c;
 }
 
-inline void write_metrics(const fs::path& dir, const std::string& scenario, const std::string& fault_onset_json) {
+inline void write_metrics(const fs::path& dir, const std::string& scenario,
+                          const std::string& fault_onset_json) {
   std::ofstream out(dir / "metrics.json");
   out << "{\n  \"status\": \"completed\",\n  \"status_time_s\": " << kDuration << ",\n"
       << "  \"fault_onset_s\": " << fault_onset_json << ",\n"
-      << "  \"limits\": {\"rotor_speed_max_rpm\": " << kRpmLimit << ", \"thrust_max_N\": " << kThrustLimit
-      << ", \"moment_xy_max_Nm\": " << kMxyLimit << ", \"moment_z_max_Nm\": " << kMzLimit << "},\n"
+      << "  \"limits\": {\"rotor_speed_max_rpm\": " << kRpmLimit
+      << ", \"thrust_max_N\": " << kThrustLimit << ", \"moment_xy_max_Nm\": " << kMxyLimit
+      << ", \"moment_z_max_Nm\": " << kMzLimit << "},\n"
       << "  \"scenario\": \"" << scenario << "\",\n"
       << "  \"rms_position_error_m\": 0.1234567,\n"
       << "  \"rotor_speed_max_rpm\": [5200.5, 4300, 4310.25, 4299.75]\n}\n";
@@ -213,7 +219,8 @@ inline std::string svg_problem(const std::string& text) {
   int roots = 0;
   std::string root;
   const auto trimmed = text.substr(text.find_first_not_of(" \t\r\n"));
-  if (trimmed.rfind("<?xml", 0) != 0 && trimmed.rfind("<svg", 0) != 0) return "does not start with <?xml or <svg";
+  if (trimmed.rfind("<?xml", 0) != 0 && trimmed.rfind("<svg", 0) != 0)
+    return "does not start with <?xml or <svg";
   if (text.find("</svg>") == std::string::npos) return "no </svg>";
   while ((i = text.find('<', i)) != std::string::npos) {
     auto skip_to = [&](const char* end) {
@@ -258,11 +265,13 @@ inline std::string svg_problem(const std::string& text) {
     const bool self_closing = !tag.empty() && tag.back() == '/';
     const auto name_start = closing ? 1 : 0;
     const auto name_end = tag.find_first_of(" \t\r\n/", static_cast<std::size_t>(name_start));
-    const std::string name = tag.substr(name_start, name_end == std::string::npos ? std::string::npos : name_end - name_start);
+    const std::string name = tag.substr(
+        name_start, name_end == std::string::npos ? std::string::npos : name_end - name_start);
     if (name.empty()) return "empty tag name";
     if (closing) {
       if (stack.empty() || stack.back() != name) {
-        return "</" + name + "> closes " + (stack.empty() ? std::string("nothing") : "<" + stack.back() + ">");
+        return "</" + name + "> closes " +
+               (stack.empty() ? std::string("nothing") : "<" + stack.back() + ">");
       }
       stack.pop_back();
     } else if (!self_closing) {
@@ -277,7 +286,8 @@ inline std::string svg_problem(const std::string& text) {
     }
   }
   if (!stack.empty()) return "<" + stack.back() + "> never closed";
-  if (roots != 1 || root != "svg") return "expected one root <svg>, got " + std::to_string(roots) + " root(s), " + root;
+  if (roots != 1 || root != "svg")
+    return "expected one root <svg>, got " + std::to_string(roots) + " root(s), " + root;
   return "";
 }
 

@@ -61,7 +61,8 @@ Csv read_summary(const fs::path& file) {
   for (std::size_t r = 1; r < rows.size(); ++r) {
     EXPECT_EQ(rows[r].size(), csv.header.size()) << "row " << r;
     std::map<std::string, std::string> m;
-    for (std::size_t c = 0; c < rows[r].size() && c < csv.header.size(); ++c) m[csv.header[c]] = rows[r][c];
+    for (std::size_t c = 0; c < rows[r].size() && c < csv.header.size(); ++c)
+      m[csv.header[c]] = rows[r][c];
     csv.rows.push_back(m);
   }
   return csv;
@@ -103,13 +104,15 @@ class SummaryTest : public ::testing::Test {
 };
 
 // Checks one metric (scalar, array or object) against the row, by the documented flattening.
-void expect_cell(const std::map<std::string, std::string>& row, const std::string& key, const json& v) {
+void expect_cell(const std::map<std::string, std::string>& row, const std::string& key,
+                 const json& v) {
   if (v.is_object()) {
     for (const auto& [k, x] : v.items()) expect_cell(row, key + "." + k, x);
     return;
   }
   if (v.is_array()) {
-    for (std::size_t i = 0; i < v.size(); ++i) expect_cell(row, key + "_" + std::to_string(i + 1), v[i]);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      expect_cell(row, key + "_" + std::to_string(i + 1), v[i]);
     return;
   }
   ASSERT_TRUE(row.count(key)) << "no column " << key;

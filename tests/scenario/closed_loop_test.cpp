@@ -15,7 +15,7 @@ namespace rotorftc::scenario {
 namespace {
 
 #ifdef ROTORFTC_SANITIZE
-constexpr double kDuration = 20.0;  // keep the sanitizer build fast
+constexpr double kDuration = 20.0;                   // keep the sanitizer build fast
 constexpr double kRmseAfterFiftyPercentFault = 1.0;  // 10 s after the fault: the drop weighs more
 #else
 constexpr double kDuration = 40.0;
@@ -35,7 +35,8 @@ class Probe final : public sim::Observer {
     if (!ctx.control_step) return;
     const bool after = ctx.t_s >= kFaultTime;
     const bool settled = ctx.t_s >= kFaultTime + kSettleS;
-    for (int i = 0; i < 4; ++i) (after ? sum_after[i] : sum_before[i]) += ctx.state.rotor_speed_rpm[i];
+    for (int i = 0; i < 4; ++i)
+      (after ? sum_after[i] : sum_before[i]) += ctx.state.rotor_speed_rpm[i];
     (after ? n_after : n_before) += 1;
     if (after) {
       max_rotor1_after_rpm = std::max(max_rotor1_after_rpm, ctx.state.rotor_speed_rpm[0]);
@@ -131,7 +132,9 @@ TEST(ClosedLoop, TheIndiTypeIsTheCascadeWithMracOff) {
   b.controller.mrac.enabled = false;
   const Metrics ma = run_scenario(a).metrics, mb = run_scenario(b).metrics;
   EXPECT_EQ(ma.position_rmse_m, mb.position_rmse_m);
-  const Metrics mrac = run_scenario(load_scenario(kPaper + "fault40.yaml", {"log.rate_hz=0", "duration_s=15"})).metrics;
+  const Metrics mrac =
+      run_scenario(load_scenario(kPaper + "fault40.yaml", {"log.rate_hz=0", "duration_s=15"}))
+          .metrics;
   EXPECT_NE(mrac.position_rmse_m, ma.position_rmse_m);
 }
 

@@ -13,7 +13,9 @@ namespace {
 class Stub final : public control::Controller {
  public:
   void reset(const control::ControllerObservation&) override {}
-  RotorVector update(const control::ControllerObservation&) override { return RotorVector::Zero(4); }
+  RotorVector update(const control::ControllerObservation&) override {
+    return RotorVector::Zero(4);
+  }
   double dt_s() const override { return 0.01; }
   int n_rotors() const override { return 4; }
   Vec3 attitude_cmd_rad() const override { return Vec3::Zero(); }

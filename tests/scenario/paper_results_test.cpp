@@ -39,7 +39,8 @@ TEST_P(FaultLevel, KeepsFullAttitudeControlAndTracksWithinTenCentimetres) {
   EXPECT_TRUE(m.recovered);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwentyAndFortyPercent, FaultLevel, ::testing::Values("fault20", "fault40"));
+INSTANTIATE_TEST_SUITE_P(TwentyAndFortyPercent, FaultLevel,
+                         ::testing::Values("fault20", "fault40"));
 
 // At 50% loss full attitude control is kept, but with every moment balanced the rotors can give
 // at most 2 b Omega_max^2 = 15.78 N against the 15.74 N the climbing helix needs: 0.02 m/s^2 to
@@ -75,7 +76,8 @@ TEST(PaperResults, SixtyPercentLossSaturatesRotor1AndTrackingDegrades) {
   const Metrics m60 = fly("fault60");
   const Metrics m50 = fly("fault50");
   EXPECT_GT(m60.rotor_saturation_fraction[0], 0.05);
-  const bool degraded = m60.status != "completed" || m60.position_rmse_after_fault_m > 3.0 * m50.position_rmse_after_fault_m;
+  const bool degraded = m60.status != "completed" ||
+                        m60.position_rmse_after_fault_m > 3.0 * m50.position_rmse_after_fault_m;
   EXPECT_TRUE(degraded) << m60.status << " " << m60.position_rmse_after_fault_m;
 }
 

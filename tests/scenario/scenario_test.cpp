@@ -30,7 +30,8 @@ std::string read(const fs::path& p) {
 class TempFile {
  public:
   TempFile(const std::string& name, const std::string& text)
-      : path_(fs::temp_directory_path() / ("rotorftc_scn_" + std::to_string(::getpid()) + "_" + name)) {
+      : path_(fs::temp_directory_path() /
+              ("rotorftc_scn_" + std::to_string(::getpid()) + "_" + name)) {
     std::ofstream(path_) << text;
   }
   ~TempFile() { fs::remove(path_); }
@@ -47,7 +48,8 @@ void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
     f();
     FAIL() << "no error";
   } catch (const io::InputError& e) {
-    for (const auto& s : fragments) EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
+    for (const auto& s : fragments)
+      EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
   }
 }
 
@@ -114,20 +116,20 @@ TEST(ScenarioKeys, VehicleOverridesAreKeysThatCampaignsCanSweepAndScenarioYamlRe
   ASSERT_NE(find_key("vehicle_overrides.mass_kg", &index), nullptr);
   ASSERT_NE(find_key("vehicle_overrides.rotors.2.spin", &index), nullptr);
   EXPECT_EQ(index, 2);
-  const Scenario s = load_scenario(kRoot + "/scenarios/paper/fault50.yaml",
-                                   {"vehicle_overrides.mass_kg=1.55"});
+  const Scenario s =
+      load_scenario(kRoot + "/scenarios/paper/fault50.yaml", {"vehicle_overrides.mass_kg=1.55"});
   EXPECT_DOUBLE_EQ(s.vehicle.mass_kg, 1.55);
   TempFile f("overrides.yaml", to_yaml(s));
   EXPECT_DOUBLE_EQ(load_scenario(f.str()).vehicle.mass_kg, 1.55);
   // A vehicle file named after an override keeps the override.
-  const Scenario t = default_scenario({"vehicle_overrides.mass_kg=1.2",
-                                       "vehicle=" + kRoot + "/vehicles/s500_x.yaml"});
+  const Scenario t = default_scenario(
+      {"vehicle_overrides.mass_kg=1.2", "vehicle=" + kRoot + "/vehicles/s500_x.yaml"});
   EXPECT_DOUBLE_EQ(t.vehicle.mass_kg, 1.2);
   EXPECT_TRUE(t.vehicle.rotor_reaction_torque);
   // Validated like the file, named with the real key and where it came from.
-  expect_input_error([] { default_scenario({"vehicle_overrides.mass_kg=-1"}); },
-                     {"--set vehicle_overrides.mass_kg=-1", "vehicle_overrides.mass_kg = '-1'",
-                      "(0, 10000) kg"});
+  expect_input_error(
+      [] { default_scenario({"vehicle_overrides.mass_kg=-1"}); },
+      {"--set vehicle_overrides.mass_kg=-1", "vehicle_overrides.mass_kg = '-1'", "(0, 10000) kg"});
   expect_input_error([] { default_scenario({"vehicle_overrides.rotors.1.speed_max_rpm=-5"}); },
                      {"vehicle_overrides.rotors.1.speed_max_rpm"});
 }
@@ -195,13 +197,15 @@ TEST(Scenario, AblationScenariosAreThePaperScenariosFlownByTheIndiController) {
 
 TEST(VehicleFile, TheOldArmLengthFormIsRejectedWithTheRotorsBlockToPaste) {
   TempFile v("old.yaml", "name: old\nmass_kg: 1.6\narm_length_m:\n  value: 0.3\n  unit: m\n");
-  expect_input_error([&] { io::load_vehicle_file(v.str()); },
-                     {v.str() + ":3", "arm_length_m", "rotors:", "{position_m: [0.0, 0.3, 0.0], spin: ccw}"});
+  expect_input_error(
+      [&] { io::load_vehicle_file(v.str()); },
+      {v.str() + ":3", "arm_length_m", "rotors:", "{position_m: [0.0, 0.3, 0.0], spin: ccw}"});
 }
 
 TEST(VehicleFile, UnitsAreCheckedAgainstTheDeclaration) {
   TempFile v("unit.yaml", "mass_kg:\n  value: 1.6\n  unit: g\n");
-  expect_input_error([&] { io::load_vehicle_file(v.str()); }, {v.str() + ":3", "mass_kg.unit", "'kg'"});
+  expect_input_error([&] { io::load_vehicle_file(v.str()); },
+                     {v.str() + ":3", "mass_kg.unit", "'kg'"});
   TempFile w("spin.yaml", "rotors:\n  value:\n    - {position_m: [0, 0.2, 0], spin: left}\n");
   expect_input_error([&] { io::load_vehicle_file(w.str()); },
                      {w.str() + ":3", "rotors.0.spin = 'left'", "one of ccw, cw"});
@@ -218,7 +222,8 @@ TEST(Scenario, UnknownKeyNamesFileLineAndANearMiss) {
 
 TEST(Scenario, WrongTypesAndRangesNameKeyValueAndRange) {
   TempFile a("type.yaml", "duration_s: long\n");
-  expect_input_error([&] { load_scenario(a.str()); }, {a.str() + ":1", "duration_s = 'long'", "(0, 1000000]"});
+  expect_input_error([&] { load_scenario(a.str()); },
+                     {a.str() + ":1", "duration_s = 'long'", "(0, 1000000]"});
   TempFile b("range.yaml", "faults:\n  - rotor: 5\n");
   expect_input_error([&] { load_scenario(b.str()); },
                      {b.str() + ":2", "faults.0.rotor = 5", "from 1 to 4", "'s500' has 4 rotors"});
@@ -227,9 +232,11 @@ TEST(Scenario, WrongTypesAndRangesNameKeyValueAndRange) {
   TempFile c("loss.yaml", "faults:\n  - {rotor: 1, loss: 1.5}\n");
   expect_input_error([&] { load_scenario(c.str()); }, {"faults.0.loss = '1.5'", "[0, 1]"});
   TempFile d("enum.yaml", "trajectory:\n  type: circle\n");
-  expect_input_error([&] { load_scenario(d.str()); }, {d.str() + ":2", "'circle'", "helix, hover, waypoints"});
+  expect_input_error([&] { load_scenario(d.str()); },
+                     {d.str() + ":2", "'circle'", "helix, hover, waypoints"});
   TempFile e("vec.yaml", "wind:\n  mean_mps: [1, 2]\n");
-  expect_input_error([&] { load_scenario(e.str()); }, {e.str() + ":2", "wind.mean_mps", "3 numbers"});
+  expect_input_error([&] { load_scenario(e.str()); },
+                     {e.str() + ":2", "wind.mean_mps", "3 numbers"});
   TempFile g("bool.yaml", "controller:\n  mrac:\n    enabled: maybe\n");
   expect_input_error([&] { load_scenario(g.str()); }, {g.str() + ":3", "true or false"});
 }
@@ -250,14 +257,17 @@ TEST(Scenario, SetOverridesAnyKeyWithTheSameChecks) {
   EXPECT_EQ(s.faults[0].rotor, 1);
   EXPECT_DOUBLE_EQ(s.faults[0].loss, 0.3);
   EXPECT_DOUBLE_EQ(s.wind.mean_W_mps.x(), 2.0);
-  expect_input_error([] { default_scenario({"faults.3.loss=0.3"}); }, {"faults.3.loss", "does not exist"});
+  expect_input_error([] { default_scenario({"faults.3.loss=0.3"}); },
+                     {"faults.3.loss", "does not exist"});
   expect_input_error([] { default_scenario({"nosuch=1"}); }, {"unknown key 'nosuch'"});
-  expect_input_error([] { default_scenario({"duration_s=-1"}); }, {"--set duration_s=-1", "duration_s = '-1'"});
+  expect_input_error([] { default_scenario({"duration_s=-1"}); },
+                     {"--set duration_s=-1", "duration_s = '-1'"});
   expect_input_error([] { default_scenario({"duration_s"}); }, {"key.path=value"});
 }
 
 TEST(Scenario, ResolvedYamlRepeatsTheScenarioExactly) {
-  const Scenario s = load_scenario(kRoot + "/scenarios/paper/fault40.yaml", {"seed=77", "wind.dryden.enabled=true"});
+  const Scenario s = load_scenario(kRoot + "/scenarios/paper/fault40.yaml",
+                                   {"seed=77", "wind.dryden.enabled=true"});
   const std::string text = to_yaml(s);
   TempFile f("resolved.yaml", text);
   const Scenario again = load_scenario(f.str());
@@ -268,7 +278,8 @@ TEST(Scenario, ResolvedYamlRepeatsTheScenarioExactly) {
 
 Scenario short_noisy_flight(std::uint64_t seed) {
   return default_scenario({"duration_s=3", "log.rate_hz=0", "wind.dryden.enabled=true",
-                           "seed=" + std::to_string(seed), "faults.0.loss=0.3", "faults.0.t_start_s=1"});
+                           "seed=" + std::to_string(seed), "faults.0.loss=0.3",
+                           "faults.0.t_start_s=1"});
 }
 
 TEST(Scenario, SameSeedSameNumbersAndAnotherSeedOthers) {
@@ -293,11 +304,16 @@ TEST(Scenario, RunsInParallelThreadsGiveTheSerialNumbers) {
 
 TEST(Scenario, ModelErrorChangesThePlantNotTheController) {
   // A heavier plant than the model: hover needs more thrust, so the rotors spin faster.
-  const Metrics nominal = run_scenario(default_scenario({"duration_s=5", "log.rate_hz=0", "trajectory.type=hover"})).metrics;
-  const Metrics heavy = run_scenario(default_scenario({"duration_s=5", "log.rate_hz=0", "trajectory.type=hover",
-                                                       "uncertainty.mass_scale=1.2"})).metrics;
+  const Metrics nominal =
+      run_scenario(default_scenario({"duration_s=5", "log.rate_hz=0", "trajectory.type=hover"}))
+          .metrics;
+  const Metrics heavy =
+      run_scenario(default_scenario({"duration_s=5", "log.rate_hz=0", "trajectory.type=hover",
+                                     "uncertainty.mass_scale=1.2"}))
+          .metrics;
   // sqrt(1.2) more speed for 1.2 times the weight.
-  EXPECT_NEAR(heavy.rotor_speed_mean_rpm[0] / nominal.rotor_speed_mean_rpm[0], std::sqrt(1.2), 0.01);
+  EXPECT_NEAR(heavy.rotor_speed_mean_rpm[0] / nominal.rotor_speed_mean_rpm[0], std::sqrt(1.2),
+              0.01);
 }
 
 }  // namespace

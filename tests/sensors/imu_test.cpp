@@ -71,8 +71,7 @@ const double kLag1Tol = 5.0 / std::sqrt(static_cast<double>(kN));
 
 void expect_white(const Moments& m, const Vec3& bias, double sigma) {
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(m.mean[i], bias[i], kMeanSigmas * sigma / std::sqrt(static_cast<double>(kN)))
-        << i;
+    EXPECT_NEAR(m.mean[i], bias[i], kMeanSigmas * sigma / std::sqrt(static_cast<double>(kN))) << i;
     EXPECT_NEAR(m.std[i] / sigma, 1.0, kStdRelTol) << i;
     EXPECT_NEAR(m.lag1[i], 0.0, kLag1Tol) << i;
   }
@@ -81,16 +80,16 @@ void expect_white(const Moments& m, const Vec3& bias, double sigma) {
 TEST(Imu, GyroMeanIsTheBiasAndStdIsDensityOverRootDt) {
   const ImuParams p = noisy();
   Imu imu(p, kSeed);
-  const Moments m =
-      moments(imu, [](const ImuSample& s) { return s.gyro_B_radps; }, kOmega);
+  const Moments m = moments(
+      imu, [](const ImuSample& s) { return s.gyro_B_radps; }, kOmega);
   expect_white(m, p.gyro_bias_radps, p.gyro_noise_density_radps_rthz / std::sqrt(kDt));
 }
 
 TEST(Imu, AccelMeanIsTheBiasAndStdIsDensityOverRootDt) {
   const ImuParams p = noisy();
   Imu imu(p, kSeed);
-  const Moments m =
-      moments(imu, [](const ImuSample& s) { return s.accel_B_mps2; }, kForce);
+  const Moments m = moments(
+      imu, [](const ImuSample& s) { return s.accel_B_mps2; }, kForce);
   expect_white(m, p.accel_bias_mps2, p.accel_noise_density_mps2_rthz / std::sqrt(kDt));
 }
 
@@ -102,8 +101,8 @@ TEST(Imu, NoiseScalesWithTheSamplePeriod) {
   constexpr double kSlowDt = 4.0 * kDt;
   double sum2 = 0.0;
   for (int i = 0; i < kN; ++i) {
-    const double e = imu.sample(kOmega, kForce, kSlowDt).gyro_B_radps.x() - kOmega.x() -
-                     p.gyro_bias_radps.x();
+    const double e =
+        imu.sample(kOmega, kForce, kSlowDt).gyro_B_radps.x() - kOmega.x() - p.gyro_bias_radps.x();
     sum2 += e * e;
   }
   const double sigma = p.gyro_noise_density_radps_rthz / std::sqrt(kSlowDt);
@@ -202,7 +201,8 @@ TEST(ImuParams, ValidateNamesTheOffendingField) {
   EXPECT_NO_THROW(noisy().validate());
   ImuParams p;
   p.gyro_noise_density_radps_rthz = -1e-3;
-  expect_rejected(p, "gyro.noise_density_radps_rthz = -0.001: expected a number in [0, 10) rad/s/sqrt(Hz)");
+  expect_rejected(
+      p, "gyro.noise_density_radps_rthz = -0.001: expected a number in [0, 10) rad/s/sqrt(Hz)");
   p = ImuParams();
   p.accel_noise_density_mps2_rthz = 10.0;
   expect_rejected(p, "accel.noise_density_mps2_rthz = 10: expected");

@@ -2,6 +2,8 @@
 // turbulence, noisy sensors, faults and the CSV log all on.
 #include <gtest/gtest.h>
 
+#include "../support/ring_vehicle.hpp"
+
 #include <cmath>
 
 #include <atomic>
@@ -51,23 +53,16 @@ class WobbleSource final : public CommandSource {
   RotorVector hover_;
 };
 
-/// n rotors evenly on a circle of 0.25 m, alternating spin (n = 4, 6, 8).
-model::VehicleParams ring(int n) {
-  model::VehicleParams p;
-  p.rotors.assign(static_cast<std::size_t>(n), model::RotorSpec{});
-  for (int i = 0; i < n; ++i) {
-    const double az = 2.0 * kPi * i / n;
-    p.rotors[i].position_m = Vec3(0.25 * std::cos(az), 0.25 * std::sin(az), 0.0);
-    p.rotors[i].spin = i % 2 == 0 ? model::Spin::kCcw : model::Spin::kCw;
-  }
-  p.rotor_reaction_torque = true;
-  return p;
+
+/// The layout the allocation test flies: phase 0 (rotor 1 on the nose), reaction torque on.
+model::VehicleParams ring_vehicle_reacting(int n) {
+  return rotorftc::testing::ring_vehicle(n, 0.25, 0.0, true);
 }
 
 class StepsAllocateNothing : public ::testing::TestWithParam<int> {};
 
 TEST_P(StepsAllocateNothing, WithTurbulenceNoiseFaultsAndTheLogOn) {
-  const model::MultirotorPlant plant{ring(GetParam())};
+  const model::MultirotorPlant plant{ring_vehicle_reacting(GetParam())};
   ASSERT_EQ(plant.n_rotors(), GetParam());
   SimConfig cfg;
   cfg.duration_s = 10.0;

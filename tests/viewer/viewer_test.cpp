@@ -24,14 +24,17 @@ using rotorftc::viewer::write_view;
 
 namespace {
 
-fs::path test_root() { return fs::temp_directory_path() / ("rotorftc_viewer_test_" + std::to_string(getpid())); }
+fs::path test_root() {
+  return fs::temp_directory_path() / ("rotorftc_viewer_test_" + std::to_string(getpid()));
+}
 
 /// Removes this process's directories when the tests are done.
 class Cleanup : public ::testing::Environment {
  public:
   void TearDown() override { fs::remove_all(test_root()); }
 };
-[[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new Cleanup);
+[[maybe_unused]] ::testing::Environment* const kCleanup =
+    ::testing::AddGlobalTestEnvironment(new Cleanup);
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = test_root() / name;
@@ -66,13 +69,16 @@ std::string make_log(int n, int rows, bool reference, double loss = 0.3, bool qu
   os.precision(10);
   for (int i = 0; i < rows; ++i) {
     const double t = 0.01 * i;
-    os << t << ',' << 0.1 * t << ',' << -0.2 * t << ',' << -1 - 0.01 * t << ',' << 0.01 * t << ",0,0";
+    os << t << ',' << 0.1 * t << ',' << -0.2 * t << ',' << -1 - 0.01 * t << ',' << 0.01 * t
+       << ",0,0";
     if (quaternion) os << ',' << std::cos(0.005 * t) << ',' << std::sin(0.005 * t) << ",0,0";
     for (int k = 1; k <= n; ++k) os << ',' << 4000 + 10 * k + t;
     for (int k = 1; k <= n; ++k) os << ",4000";
     os << ",15.7";
     for (int k = 1; k <= n; ++k) os << ',' << (k == 1 && t >= 1.0 ? loss : 0.0);
-    if (reference) os << ',' << 0.1 * t + 0.05 << ',' << -0.2 * t << ',' << -1 - 0.01 * t << ',' << (t >= 1.5 ? 1 : 0);
+    if (reference)
+      os << ',' << 0.1 * t + 0.05 << ',' << -0.2 * t << ',' << -1 - 0.01 * t << ','
+         << (t >= 1.5 ? 1 : 0);
     os << "\n";
   }
   return os.str();
@@ -121,7 +127,9 @@ std::string error_of(const std::string& dir) {
   return "(no error)";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 }  // namespace
 
@@ -130,7 +138,9 @@ TEST(WriteView, FourRotorRunDirEmbedsTheLogTheLayoutAndTheEvents) {
   write(d / "log.csv", make_log(4, 301, true));
   const double s = 0.25 / std::numbers::sqrt2;
   write(d / "vehicle.yaml", vehicle_yaml({{s, s, 0}, {-s, -s, 0}, {s, -s, 0}, {-s, s, 0}}));
-  write(d / "metrics.json", R"({"status": "completed", "fault_onset_s": 1.0, "detected_rotor": 1, "detection_delay_s": 0.2})");
+  write(
+      d / "metrics.json",
+      R"({"status": "completed", "fault_onset_s": 1.0, "detected_rotor": 1, "detection_delay_s": 0.2})");
   const std::string path = write_view(d.string());
   EXPECT_EQ(fs::path(path), d / "view.html");
   const std::string page = slurp(path);
@@ -153,7 +163,8 @@ TEST(WriteView, FourRotorRunDirEmbedsTheLogTheLayoutAndTheEvents) {
   EXPECT_EQ(m.at("embedded_rows"), 301);
 
   // Values: what make_log wrote, to the stored quantum.
-  const auto t = column(j, "t_s"), x = column(j, "x_m"), y = column(j, "y_m"), w3 = column(j, "omega3_rpm");
+  const auto t = column(j, "t_s"), x = column(j, "x_m"), y = column(j, "y_m"),
+             w3 = column(j, "omega3_rpm");
   ASSERT_EQ(t.size(), 301u);
   for (std::size_t i = 0; i < t.size(); i += 37) {
     EXPECT_NEAR(t[i], 0.01 * static_cast<double>(i), 1e-4);
@@ -186,15 +197,19 @@ TEST(WriteView, SixRotorReplayDirHasSixRotorsAndNoReference) {
   const fs::path d = fresh_dir("hexa");
   write(d / "log.csv", make_log(6, 50, false, 0.0, true));
   std::vector<std::array<double, 3>> pos;
-  for (int k = 0; k < 6; ++k) pos.push_back({0.3 * std::cos(k * std::numbers::pi / 3), 0.3 * std::sin(k * std::numbers::pi / 3), -0.02});
+  for (int k = 0; k < 6; ++k)
+    pos.push_back({0.3 * std::cos(k * std::numbers::pi / 3),
+                   0.3 * std::sin(k * std::numbers::pi / 3), -0.02});
   write(d / "vehicle.yaml", vehicle_yaml(pos));
-  write(d / "summary.json", R"({"command": "replay", "status": "completed", "fault_onset_s": null})");
+  write(d / "summary.json",
+        R"({"command": "replay", "status": "completed", "fault_onset_s": null})");
   const json j = embedded(write_view(d.string()));
   const json& m = j.at("meta");
   EXPECT_EQ(m.at("rotor_count"), 6);
   EXPECT_EQ(m.at("rotors").size(), 6u);
   EXPECT_EQ(m.at("source_kind"), "replay");
-  EXPECT_NEAR(m.at("rotors")[2].at("position_m")[1].get<double>(), 0.3 * std::sin(2 * std::numbers::pi / 3), 1e-5);
+  EXPECT_NEAR(m.at("rotors")[2].at("position_m")[1].get<double>(),
+              0.3 * std::sin(2 * std::numbers::pi / 3), 1e-5);
   EXPECT_TRUE(j.at("columns").contains("omega6_rpm"));
   EXPECT_FALSE(j.at("columns").contains("omega7_rpm"));
   EXPECT_FALSE(j.at("columns").contains("x_ref_m"));
@@ -213,7 +228,8 @@ TEST(WriteView, WithoutVehicleYamlRotorsGoOnA25cmCircleAndThePageSaysSo) {
     const auto& p = m.at("rotors")[static_cast<std::size_t>(k)].at("position_m");
     const double x = p[0].get<double>(), y = p[1].get<double>();
     EXPECT_NEAR(std::hypot(x, y), 0.25, 1e-12);
-    EXPECT_NEAR(std::atan2(y, x), std::remainder(k * std::numbers::pi / 3, 2 * std::numbers::pi), 1e-12);
+    EXPECT_NEAR(std::atan2(y, x), std::remainder(k * std::numbers::pi / 3, 2 * std::numbers::pi),
+                1e-12);
   }
   EXPECT_FALSE(m.at("layout_from_file").get<bool>());
   EXPECT_TRUE(contains(m.at("notes").dump(), "no vehicle.yaml"));
@@ -243,7 +259,8 @@ TEST(WriteView, OutFileIsHonouredAndNoTemporaryIsLeft) {
 TEST(WriteView, EventsFileIsUsedAndCannotCloseTheDataScript) {
   const fs::path d = fresh_dir("events");
   write(d / "log.csv", make_log(4, 200, true));
-  write(d / "events.csv", "t_s,kind,detail\n1.1,fault_detected,rotor 1 </script><b>x</b>\n0.5,mode_switch,a, b\n");
+  write(d / "events.csv",
+        "t_s,kind,detail\n1.1,fault_detected,rotor 1 </script><b>x</b>\n0.5,mode_switch,a, b\n");
   const std::string path = write_view(d.string());
   const std::string page = slurp(path);
   const std::string tpl = rotorftc::viewer::view_template();
@@ -301,7 +318,8 @@ TEST(WriteViewErrors, MalformedCsvNamesFileLineAndWhatWasExpected) {
   const fs::path d = fresh_dir("malformed");
   const std::string good = make_log(4, 5, false);
   const std::string header = good.substr(0, good.find('\n') + 1);
-  const std::string row1 = good.substr(header.size(), good.find('\n', header.size()) + 1 - header.size());
+  const std::string row1 =
+      good.substr(header.size(), good.find('\n', header.size()) + 1 - header.size());
 
   write(d / "log.csv", header + row1 + "0.01,1,2\n");
   std::string e = error_of(d.string());
@@ -321,7 +339,8 @@ TEST(WriteViewErrors, MalformedCsvNamesFileLineAndWhatWasExpected) {
   EXPECT_TRUE(contains(e, "log.csv:1:")) << e;
   EXPECT_TRUE(contains(e, "no column 'psi_rad'")) << e;
 
-  write(d / "log.csv", "t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,omega1_rpm,omega3_rpm\n0,0,0,0,0,0,0,1,1\n");
+  write(d / "log.csv",
+        "t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,omega1_rpm,omega3_rpm\n0,0,0,0,0,0,0,1,1\n");
   e = error_of(d.string());
   EXPECT_TRUE(contains(e, "omega3_rpm' without omega2_rpm")) << e;
 
@@ -345,9 +364,11 @@ TEST(WriteViewErrors, VehicleAndMetricsProblemsNameTheFile) {
   EXPECT_TRUE(contains(e, "vehicle.yaml:5:")) << e;  // where the list starts
   EXPECT_TRUE(contains(e, "3 rotors, expected 4")) << e;
 
-  write(d / "vehicle.yaml",
-        "rotors:\n  value:\n    - {position_m: [0.2, 0, 0], spin: ccw}\n    - {position_m: [-0.2, 0, 0], spin: ccw}\n"
-        "    - {position_m: [0, 0.2], spin: cw}\n    - {position_m: [0, -0.2, 0], spin: sideways}\n");
+  write(
+      d / "vehicle.yaml",
+      "rotors:\n  value:\n    - {position_m: [0.2, 0, 0], spin: ccw}\n    - {position_m: [-0.2, 0, "
+      "0], spin: ccw}\n"
+      "    - {position_m: [0, 0.2], spin: cw}\n    - {position_m: [0, -0.2, 0], spin: sideways}\n");
   e = error_of(d.string());
   EXPECT_TRUE(contains(e, "vehicle.yaml:5:")) << e;
   EXPECT_TRUE(contains(e, "rotors[2].position_m")) << e;
@@ -370,9 +391,12 @@ TEST(ViewCli, RunAndReplayDirectoriesGiveAPageAndBadInputExitsTwo) {
   using rotorftc::testing::run_cli;
   const fs::path root = fresh_dir("cli");
   const std::string src = ROTORFTC_SOURCE_DIR;
-  // A run: the paper's 40% fault on rotor 1 at t = 10 s (scenarios/paper/fault40.yaml), cut to 12 s.
+  // A run: the paper's 40% fault on rotor 1 at t = 10 s (scenarios/paper/fault40.yaml), cut to 12
+  // s.
   const fs::path run = root / "run";
-  auto r = run_cli("run " + src + "/scenarios/paper/fault40.yaml --set duration_s=12 --no-plot --out " + run.string());
+  auto r =
+      run_cli("run " + src + "/scenarios/paper/fault40.yaml --set duration_s=12 --no-plot --out " +
+              run.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_cli("view " + run.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -387,8 +411,11 @@ TEST(ViewCli, RunAndReplayDirectoriesGiveAPageAndBadInputExitsTwo) {
 
   // A replay: two seconds of hover commands, no controller columns, no reference.
   const fs::path replay = root / "replay";
-  write(root / "commands.csv", "t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm\n0,4400,4400,4400,4400\n2,4400,4400,4400,4400\n");
-  r = run_cli("replay " + (root / "commands.csv").string() + " --vehicle " + src + "/vehicles/s500.yaml --out " + replay.string());
+  write(root / "commands.csv",
+        "t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm\n0,4400,4400,4400,4400\n2,"
+        "4400,4400,4400,4400\n");
+  r = run_cli("replay " + (root / "commands.csv").string() + " --vehicle " + src +
+              "/vehicles/s500.yaml --out " + replay.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const fs::path out = root / "replay.html";
   r = run_cli("view " + replay.string() + " --out " + out.string());

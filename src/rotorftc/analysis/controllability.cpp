@@ -98,7 +98,8 @@ ZonotopeResult signed_distance(const Generators<K>& g_all, const Vec<K>& G, cons
     for (int i = 0; i < kPick; ++i) idx[static_cast<std::size_t>(i)] = i;
     while (true) {
       std::array<Vec<K>, kPick> u;
-      for (int i = 0; i < kPick; ++i) u[static_cast<std::size_t>(i)] = unit.col(idx[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < kPick; ++i)
+        u[static_cast<std::size_t>(i)] = unit.col(idx[static_cast<std::size_t>(i)]);
       Vec<K> xi = normal_of<K>(u);
       const double volume = xi.norm();
       if (volume > tol.facet_volume) {
@@ -113,7 +114,8 @@ ZonotopeResult signed_distance(const Generators<K>& g_all, const Vec<K>& G, cons
       while (i >= 0 && idx[static_cast<std::size_t>(i)] == n - kPick + i) --i;
       if (i < 0) break;
       ++idx[static_cast<std::size_t>(i)];
-      for (int k = i + 1; k < kPick; ++k) idx[static_cast<std::size_t>(k)] = idx[static_cast<std::size_t>(k - 1)] + 1;
+      for (int k = i + 1; k < kPick; ++k)
+        idx[static_cast<std::size_t>(k)] = idx[static_cast<std::size_t>(k - 1)] + 1;
     }
   }
 
@@ -131,13 +133,17 @@ ZonotopeResult signed_distance(const Generators<K>& g_all, const Vec<K>& G, cons
 
 void check_map(const EffectivenessMatrix& B, const RotorVector& u_max) {
   const Eigen::Index n = B.cols();
-  if (n < 1 || n > kMaxRotors) bad("rotor count = " + std::to_string(n) + ": expected 1.." + std::to_string(kMaxRotors));
+  if (n < 1 || n > kMaxRotors)
+    bad("rotor count = " + std::to_string(n) + ": expected 1.." + std::to_string(kMaxRotors));
   if (u_max.size() != n)
-    bad("u_max size = " + std::to_string(u_max.size()) + ": expected one limit per rotor (" + std::to_string(n) + ")");
+    bad("u_max size = " + std::to_string(u_max.size()) + ": expected one limit per rotor (" +
+        std::to_string(n) + ")");
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (!B.col(i).allFinite()) bad("B column " + std::to_string(i + 1) + ": expected finite entries");
+    if (!B.col(i).allFinite())
+      bad("B column " + std::to_string(i + 1) + ": expected finite entries");
     if (!std::isfinite(u_max(i)) || u_max(i) < 0.0)
-      bad("u_max[" + std::to_string(i + 1) + "] = " + num(u_max(i)) + ": expected a finite value >= 0");
+      bad("u_max[" + std::to_string(i + 1) + "] = " + num(u_max(i)) +
+          ": expected a finite value >= 0");
   }
 }
 
@@ -176,29 +182,35 @@ int hover_kalman_rank(const Generators<K>& g, const Vec<K>& J, double rel_tol) {
 }
 
 void check_airframe(const HoverAirframe& a) {
-  if (!(a.mass_kg > 0.0) || !std::isfinite(a.mass_kg)) bad("mass_kg = " + num(a.mass_kg) + ": expected a finite value > 0");
+  if (!(a.mass_kg > 0.0) || !std::isfinite(a.mass_kg))
+    bad("mass_kg = " + num(a.mass_kg) + ": expected a finite value > 0");
   if (!(a.gravity_mps2 > 0.0) || !std::isfinite(a.gravity_mps2))
     bad("gravity_mps2 = " + num(a.gravity_mps2) + ": expected a finite value > 0");
   for (int i = 0; i < 3; ++i)
     if (!(a.inertia_kgm2(i) > 0.0) || !std::isfinite(a.inertia_kgm2(i)))
-      bad("inertia_kgm2[" + std::to_string(i) + "] = " + num(a.inertia_kgm2(i)) + ": expected a finite value > 0");
+      bad("inertia_kgm2[" + std::to_string(i) + "] = " + num(a.inertia_kgm2(i)) +
+          ": expected a finite value > 0");
 }
 
 }  // namespace
 
 ThrustMap thrust_map(std::span<const RotorGeometry> rotors) {
   const auto n = static_cast<Eigen::Index>(rotors.size());
-  if (n < 1 || n > kMaxRotors) bad("rotors: " + std::to_string(n) + " given: expected 1.." + std::to_string(kMaxRotors));
+  if (n < 1 || n > kMaxRotors)
+    bad("rotors: " + std::to_string(n) + " given: expected 1.." + std::to_string(kMaxRotors));
   ThrustMap map{EffectivenessMatrix(4, n), RotorVector(n)};
   for (Eigen::Index i = 0; i < n; ++i) {
     const RotorGeometry& r = rotors[static_cast<std::size_t>(i)];
     const std::string key = "rotors[" + std::to_string(i + 1) + "].";
     if (!r.position_m.allFinite()) bad(key + "position_m: expected finite coordinates");
-    if (r.spin != 1 && r.spin != -1) bad(key + "spin = " + std::to_string(r.spin) + ": expected +1 (ccw) or -1 (cw)");
+    if (r.spin != 1 && r.spin != -1)
+      bad(key + "spin = " + std::to_string(r.spin) + ": expected +1 (ccw) or -1 (cw)");
     if (!(r.thrust_coeff_N_per_rpm2 > 0.0) || !std::isfinite(r.thrust_coeff_N_per_rpm2))
-      bad(key + "thrust_coeff_N_per_rpm2 = " + num(r.thrust_coeff_N_per_rpm2) + ": expected a finite value > 0");
+      bad(key + "thrust_coeff_N_per_rpm2 = " + num(r.thrust_coeff_N_per_rpm2) +
+          ": expected a finite value > 0");
     if (!(r.torque_coeff_Nm_per_rpm2 >= 0.0) || !std::isfinite(r.torque_coeff_Nm_per_rpm2))
-      bad(key + "torque_coeff_Nm_per_rpm2 = " + num(r.torque_coeff_Nm_per_rpm2) + ": expected a finite value >= 0");
+      bad(key + "torque_coeff_Nm_per_rpm2 = " + num(r.torque_coeff_Nm_per_rpm2) +
+          ": expected a finite value >= 0");
     if (!(r.speed_max_rpm > 0.0) || !std::isfinite(r.speed_max_rpm))
       bad(key + "speed_max_rpm = " + num(r.speed_max_rpm) + ": expected a finite value > 0");
     map.per_thrust.col(i) << 1.0, -r.position_m.y(), r.position_m.x(),
@@ -208,7 +220,8 @@ ThrustMap thrust_map(std::span<const RotorGeometry> rotors) {
   return map;
 }
 
-double acai(const EffectivenessMatrix& B, const RotorVector& u_max, const Wrench& G, const Tolerances& tol) {
+double acai(const EffectivenessMatrix& B, const RotorVector& u_max, const Wrench& G,
+            const Tolerances& tol) {
   check_map(B, u_max);
   return signed_distance<4>(generators<4>(B, u_max), G, tol).distance;
 }
@@ -237,7 +250,8 @@ ControllabilityReport analyse(const EffectivenessMatrix& B, const RotorVector& u
   r.facets_with_yaw = z4.facets;
   r.facets_without_yaw = z3.facets;
 
-  const Vec<4> J4(airframe.mass_kg, airframe.inertia_kgm2(0), airframe.inertia_kgm2(1), airframe.inertia_kgm2(2));
+  const Vec<4> J4(airframe.mass_kg, airframe.inertia_kgm2(0), airframe.inertia_kgm2(1),
+                  airframe.inertia_kgm2(2));
   r.kalman_rank_with_yaw = hover_kalman_rank<4>(g4, J4, tol.rank);
   r.kalman_rank_without_yaw = hover_kalman_rank<3>(g3, J4.head<3>(), tol.rank);
   r.controllable_with_yaw = r.kalman_rank_with_yaw == 8 && r.acai_with_yaw > 0.0;
@@ -245,15 +259,17 @@ ControllabilityReport analyse(const EffectivenessMatrix& B, const RotorVector& u
   return r;
 }
 
-ControllabilityReport analyse(std::span<const RotorGeometry> rotors, const RotorVector& effectiveness,
-                              const HoverAirframe& airframe, const Tolerances& tol) {
+ControllabilityReport analyse(std::span<const RotorGeometry> rotors,
+                              const RotorVector& effectiveness, const HoverAirframe& airframe,
+                              const Tolerances& tol) {
   const ThrustMap map = thrust_map(rotors);
   if (effectiveness.size() != map.thrust_max_N.size())
-    bad("effectiveness size = " + std::to_string(effectiveness.size()) + ": expected one value per rotor (" +
-        std::to_string(map.thrust_max_N.size()) + ")");
+    bad("effectiveness size = " + std::to_string(effectiveness.size()) +
+        ": expected one value per rotor (" + std::to_string(map.thrust_max_N.size()) + ")");
   for (Eigen::Index i = 0; i < effectiveness.size(); ++i)
     if (!(effectiveness(i) >= 0.0 && effectiveness(i) <= 1.0))
-      bad("effectiveness[" + std::to_string(i + 1) + "] = " + num(effectiveness(i)) + ": expected 0..1");
+      bad("effectiveness[" + std::to_string(i + 1) + "] = " + num(effectiveness(i)) +
+          ": expected 0..1");
   const RotorVector u_max = map.thrust_max_N.cwiseProduct(effectiveness);
   return analyse(map.per_thrust, u_max, airframe, tol);
 }

@@ -27,11 +27,11 @@ namespace rotorftc::analysis {
 
 /// One rotor, as the integrator maps it from the vehicle model.
 struct RotorGeometry {
-  Vec3 position_m{Vec3::Zero()};            // hub position, body FRD (x forward, y right, z down)
-  int spin = 1;                             // +1 ccw seen from above, -1 cw
-  double thrust_coeff_N_per_rpm2 = 0.0;     // b_i > 0
-  double torque_coeff_Nm_per_rpm2 = 0.0;    // d_i >= 0
-  double speed_max_rpm = 0.0;               // Omega_max_i > 0
+  Vec3 position_m{Vec3::Zero()};          // hub position, body FRD (x forward, y right, z down)
+  int spin = 1;                           // +1 ccw seen from above, -1 cw
+  double thrust_coeff_N_per_rpm2 = 0.0;   // b_i > 0
+  double torque_coeff_Nm_per_rpm2 = 0.0;  // d_i >= 0
+  double speed_max_rpm = 0.0;             // Omega_max_i > 0
 };
 
 /// B per unit of rotor thrust and the thrust limits of a layout.
@@ -79,14 +79,14 @@ double acai_without_yaw(const EffectivenessMatrix& B, const RotorVector& u_max, 
 
 /// Mass properties for the hover wrench and the linearised hover.
 struct HoverAirframe {
-  double mass_kg = 0.0;                   // > 0
-  Vec3 inertia_kgm2{Vec3::Zero()};        // Ixx, Iyy, Izz > 0
-  double gravity_mps2 = 9.81;             // > 0
+  double mass_kg = 0.0;             // > 0
+  Vec3 inertia_kgm2{Vec3::Zero()};  // Ixx, Iyy, Izz > 0
+  double gravity_mps2 = 9.81;       // > 0
 };
 
 struct ControllabilityReport {
-  double acai_with_yaw = 0.0;             // 4D, [T, Mx, My, Mz] (N and N m)
-  double acai_without_yaw = 0.0;          // 3D, [T, Mx, My]
+  double acai_with_yaw = 0.0;     // 4D, [T, Mx, My, Mz] (N and N m)
+  double acai_without_yaw = 0.0;  // 3D, [T, Mx, My]
   /// Du et al.'s condition for the hover: rank of the controllability matrix full and
   /// ACAI > 0 (necessary and sufficient for the linearised hover with bounded rotor thrusts).
   bool controllable_with_yaw = false;     // states h, phi, theta, psi and their rates (8)
@@ -97,7 +97,7 @@ struct ControllabilityReport {
   int kalman_rank_without_yaw = 0;        // the same without yaw, of 6
   int facets_with_yaw = 0;                // facet normals evaluated (k-1 subsets of full rank)
   int facets_without_yaw = 0;
-  Wrench hover_wrench{Wrench::Zero()};    // G = [m g, 0, 0, 0]
+  Wrench hover_wrench{Wrench::Zero()};  // G = [m g, 0, 0, 0]
 };
 
 /// Both indices and both rank conditions. The linearised hover (as in Du et al.) is
@@ -110,8 +110,9 @@ ControllabilityReport analyse(const EffectivenessMatrix& B, const RotorVector& u
 
 /// The same from the geometry, rotor i limited to [0, e_i T_max_i] with e_i in [0, 1] its
 /// effectiveness (1 healthy, 0 lost).
-ControllabilityReport analyse(std::span<const RotorGeometry> rotors, const RotorVector& effectiveness,
-                              const HoverAirframe& airframe, const Tolerances& tol = {});
+ControllabilityReport analyse(std::span<const RotorGeometry> rotors,
+                              const RotorVector& effectiveness, const HoverAirframe& airframe,
+                              const Tolerances& tol = {});
 
 /// Rank of the Kalman controllability matrix [Bc, A Bc, ..., A^(n-1) Bc] of x' = A x + Bc u
 /// (A n x n, Bc n x m), singular values at most rel_tol times the largest counting as zero.

@@ -47,8 +47,8 @@ std::string override_message(const std::string& what, const std::string& where) 
 }
 
 // Applies key=text to s; rethrows errors as "FILE:LINE: context: message".
-void apply(scenario::Scenario& s, const std::string& key, const std::string& text, const std::string& file,
-           long line, const std::string& context) {
+void apply(scenario::Scenario& s, const std::string& key, const std::string& text,
+           const std::string& file, long line, const std::string& context) {
   const std::string assignment = key + "=" + text;
   const std::string origin = "campaign";
   try {
@@ -57,13 +57,15 @@ void apply(scenario::Scenario& s, const std::string& key, const std::string& tex
     std::string rest = override_message(e.what(), origin + " " + assignment);
     // The registry names list items generically ("faults[].loss"): name the concrete key.
     int index = -1;
-    if (const scenario::KeySpec* k = scenario::find_key(key, &index); k != nullptr && rest.rfind(k->path, 0) == 0)
+    if (const scenario::KeySpec* k = scenario::find_key(key, &index);
+        k != nullptr && rest.rfind(k->path, 0) == 0)
       rest = key + rest.substr(k->path.size());
     fail(file, line, context + ": " + rest);
   }
 }
 
-void validate_at(const scenario::Scenario& s, const std::string& file, long line, const std::string& context) {
+void validate_at(const scenario::Scenario& s, const std::string& file, long line,
+                 const std::string& context) {
   try {
     s.validate("campaign");
   } catch (const io::InputError& e) {
@@ -77,8 +79,9 @@ const scenario::KeySpec& require_key(const scenario::Scenario& base, const std::
                                      const std::string& section) {
   for (const auto& l : scenario::scenario_keys().lists)
     if (l.path == key)
-      fail(file, line, section + ": " + key + ": a whole list cannot be varied; vary its items' keys, e.g. " +
-                           key + ".0." + (key == "faults" ? "loss" : "<item key>"));
+      fail(file, line,
+           section + ": " + key + ": a whole list cannot be varied; vary its items' keys, e.g. " +
+               key + ".0." + (key == "faults" ? "loss" : "<item key>"));
   int index = -1;
   const scenario::KeySpec* k = scenario::find_key(key, &index);
   if (k == nullptr) {
@@ -97,17 +100,18 @@ double read_number(const YAML::Node& n, const std::string& file, const std::stri
 std::int64_t read_count(const YAML::Node& n, const std::string& file, const std::string& what,
                         std::int64_t lo, std::int64_t hi) {
   double v = 0.0;
-  if (!n.IsScalar() || !io::parse_finite_double(n.Scalar(), &v) || v != std::floor(v) || v < static_cast<double>(lo) ||
-      v > static_cast<double>(hi))
+  if (!n.IsScalar() || !io::parse_finite_double(n.Scalar(), &v) || v != std::floor(v) ||
+      v < static_cast<double>(lo) || v > static_cast<double>(hi))
     fail(file, io::line_of(n),
-         what + " = " + io::describe(n) + ": expected a whole number in [" + std::to_string(lo) + ", " +
-             std::to_string(hi) + "]");
+         what + " = " + io::describe(n) + ": expected a whole number in [" + std::to_string(lo) +
+             ", " + std::to_string(hi) + "]");
   return static_cast<std::int64_t>(v);
 }
 
 // Flattens `set:` (nested maps or dotted keys) into "key=value" overrides.
 void flatten_sets(const YAML::Node& n, const std::string& prefix, const std::string& file,
-                  std::vector<std::pair<std::string, long>>* out_key_line, std::vector<std::string>* out) {
+                  std::vector<std::pair<std::string, long>>* out_key_line,
+                  std::vector<std::string>* out) {
   for (const auto& kv : n) {
     const std::string key = kv.first.as<std::string>();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
@@ -123,7 +127,8 @@ void flatten_sets(const YAML::Node& n, const std::string& prefix, const std::str
   }
 }
 
-std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key, const std::string& file) {
+std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key,
+                                     const std::string& file) {
   std::vector<std::string> values;
   const long line = io::line_of(n);
   if (n.IsSequence()) {
@@ -132,19 +137,25 @@ std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key
     for (const auto& kv : n) {
       const std::string f = kv.first.as<std::string>();
       if (f != "from" && f != "to" && f != "step")
-        fail(file, io::line_of(kv.first), "grid: " + key + ": unknown field '" + f + "' (expected from, to, step)");
+        fail(file, io::line_of(kv.first),
+             "grid: " + key + ": unknown field '" + f + "' (expected from, to, step)");
     }
     const double from = read_number(n["from"], file, "grid: " + key + ".from");
     const double to = read_number(n["to"], file, "grid: " + key + ".to");
     const double step = read_number(n["step"], file, "grid: " + key + ".step");
     if (!(step > 0) || !std::isfinite(from) || !std::isfinite(to))
       fail(file, line, "grid: " + key + ": expected finite from and to and a step > 0");
-    if (to < from) fail(file, line, "grid: " + key + ": empty range (to " + number_text(to) + " < from " + number_text(from) + ")");
+    if (to < from)
+      fail(file, line,
+           "grid: " + key + ": empty range (to " + number_text(to) + " < from " +
+               number_text(from) + ")");
     const double count = std::floor((to - from) / step + 1e-9) + 1.0;
     if (count > static_cast<double>(kMaxGridValues))
-      fail(file, line, "grid: " + key + ": more than " + std::to_string(kMaxGridValues) + " values");
+      fail(file, line,
+           "grid: " + key + ": more than " + std::to_string(kMaxGridValues) + " values");
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(count); ++i) {
-      // from + i step, rounded to 12 significant digits so 0.01 steps give 0.03, not 0.030000000000000002.
+      // from + i step, rounded to 12 significant digits so 0.01 steps give 0.03, not
+      // 0.030000000000000002.
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.12g", from + static_cast<double>(i) * step);
       double v = 0.0;
@@ -153,19 +164,22 @@ std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key
     }
   } else {
     fail(file, line,
-         "grid: " + key + " = " + io::describe(n) + ": expected a list of values [a, b, ...] or {from: a, to: b, step: h}");
+         "grid: " + key + " = " + io::describe(n) +
+             ": expected a list of values [a, b, ...] or {from: a, to: b, step: h}");
   }
   if (values.empty()) fail(file, line, "grid: " + key + ": empty list of values");
   return values;
 }
 
 // Reads [lo, hi] or {lo: a, hi: b}.
-std::pair<double, double> read_bounds(const YAML::Node& n, const std::string& file, const std::string& what) {
+std::pair<double, double> read_bounds(const YAML::Node& n, const std::string& file,
+                                      const std::string& what) {
   if (n.IsSequence() && n.size() == 2)
     return {read_number(n[0], file, what + " lo"), read_number(n[1], file, what + " hi")};
   if (n.IsMap() && n["lo"] && n["hi"] && n.size() == 2)
     return {read_number(n["lo"], file, what + ".lo"), read_number(n["hi"], file, what + ".hi")};
-  fail(file, io::line_of(n), what + " = " + io::describe(n) + ": expected [lo, hi] or {lo: a, hi: b}");
+  fail(file, io::line_of(n),
+       what + " = " + io::describe(n) + ": expected [lo, hi] or {lo: a, hi: b}");
 }
 
 SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scenario::KeySpec& spec,
@@ -177,50 +191,69 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
   if (!n.IsMap() || n.size() != 1)
     fail(file, k.line,
          what + " = " + io::describe(n) +
-             ": expected one of {uniform: [lo, hi]}, {normal: {mean: m, sd: s}}, {integer: [lo, hi]}, {choice: [a, b, ...]}");
+             ": expected one of {uniform: [lo, hi]}, {normal: {mean: m, sd: s}}, {integer: [lo, "
+             "hi]}, {choice: [a, b, ...]}");
   const std::string dist = n.begin()->first.as<std::string>();
   const YAML::Node arg = n.begin()->second;
   const bool numeric = spec.kind == param::Kind::kNumber;
-  const bool integral = numeric || spec.kind == param::Kind::kInteger || spec.kind == param::Kind::kIndex;
+  const bool integral =
+      numeric || spec.kind == param::Kind::kInteger || spec.kind == param::Kind::kIndex;
   if (dist == "uniform" || dist == "integer") {
     k.dist = dist == "uniform" ? Distribution::kUniform : Distribution::kInteger;
     if (k.dist == Distribution::kUniform && !numeric)
-      fail(file, k.line, what + ": uniform needs a number key (this one is " + spec.type_text() + "; use integer or choice)");
+      fail(file, k.line,
+           what + ": uniform needs a number key (this one is " + spec.type_text() +
+               "; use integer or choice)");
     if (k.dist == Distribution::kInteger && !integral)
-      fail(file, k.line, what + ": integer needs a number or integer key (this one is " + spec.type_text() + "; use choice)");
+      fail(file, k.line,
+           what + ": integer needs a number or integer key (this one is " + spec.type_text() +
+               "; use choice)");
     std::tie(k.lo, k.hi) = read_bounds(arg, file, what + "." + dist);
     if (!std::isfinite(k.lo) || !std::isfinite(k.hi) || !(k.hi >= k.lo) ||
         (k.dist == Distribution::kUniform && k.hi == k.lo))
-      fail(file, k.line, what + "." + dist + ": empty range [" + number_text(k.lo) + ", " + number_text(k.hi) + "]");
+      fail(file, k.line,
+           what + "." + dist + ": empty range [" + number_text(k.lo) + ", " + number_text(k.hi) +
+               "]");
     if (k.dist == Distribution::kInteger && (k.lo != std::floor(k.lo) || k.hi != std::floor(k.hi)))
       fail(file, k.line, what + ".integer: expected whole-number bounds");
   } else if (dist == "normal") {
     k.dist = Distribution::kNormal;
-    if (!numeric) fail(file, k.line, what + ": normal needs a number key (this one is " + spec.type_text() + ")");
+    if (!numeric)
+      fail(file, k.line,
+           what + ": normal needs a number key (this one is " + spec.type_text() + ")");
     if (!arg.IsMap() || !arg["mean"] || !arg["sd"])
-      fail(file, k.line, what + ".normal = " + io::describe(arg) + ": expected {mean: m, sd: s[, lo: a, hi: b]}");
+      fail(file, k.line,
+           what + ".normal = " + io::describe(arg) + ": expected {mean: m, sd: s[, lo: a, hi: b]}");
     for (const auto& kv : arg) {
       const std::string f = kv.first.as<std::string>();
       if (f != "mean" && f != "sd" && f != "lo" && f != "hi")
-        fail(file, io::line_of(kv.first), what + ".normal: unknown field '" + f + "' (expected mean, sd, lo, hi)");
+        fail(file, io::line_of(kv.first),
+             what + ".normal: unknown field '" + f + "' (expected mean, sd, lo, hi)");
     }
     k.mean = read_number(arg["mean"], file, what + ".normal.mean");
     k.sd = read_number(arg["sd"], file, what + ".normal.sd");
     // Clipped to lo/hi, by default the key's own range.
     k.lo = arg["lo"] ? read_number(arg["lo"], file, what + ".normal.lo") : spec.range.lo;
     k.hi = arg["hi"] ? read_number(arg["hi"], file, what + ".normal.hi") : spec.range.hi;
-    if (!(k.sd > 0) || !std::isfinite(k.mean)) fail(file, k.line, what + ".normal: expected a finite mean and sd > 0");
-    if (!(k.hi > k.lo)) fail(file, k.line, what + ".normal: empty clipping range [" + number_text(k.lo) + ", " + number_text(k.hi) + "]");
+    if (!(k.sd > 0) || !std::isfinite(k.mean))
+      fail(file, k.line, what + ".normal: expected a finite mean and sd > 0");
+    if (!(k.hi > k.lo))
+      fail(file, k.line,
+           what + ".normal: empty clipping range [" + number_text(k.lo) + ", " + number_text(k.hi) +
+               "]");
     // An open end of the key's range cannot be reached by clipping: stay just inside.
     if (!arg["lo"] && spec.range.lo_open) k.lo = std::nextafter(k.lo, k.hi);
     if (!arg["hi"] && spec.range.hi_open) k.hi = std::nextafter(k.hi, k.lo);
   } else if (dist == "choice") {
     k.dist = Distribution::kChoice;
-    if (!arg.IsSequence()) fail(file, k.line, what + ".choice = " + io::describe(arg) + ": expected a list [a, b, ...]");
+    if (!arg.IsSequence())
+      fail(file, k.line, what + ".choice = " + io::describe(arg) + ": expected a list [a, b, ...]");
     for (const auto& v : arg) k.choices.push_back(flow_text(v));
     if (k.choices.empty()) fail(file, k.line, what + ".choice: empty list");
   } else {
-    fail(file, k.line, what + ": unknown distribution '" + dist + "' (expected uniform, normal, integer or choice)");
+    fail(file, k.line,
+         what + ": unknown distribution '" + dist +
+             "' (expected uniform, normal, integer or choice)");
   }
   return k;
 }
@@ -228,7 +261,8 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
 // The values a sampled key can take that are checked against the key's range before any run.
 std::vector<std::string> probe_values(const SampledKey& k) {
   switch (k.dist) {
-    case Distribution::kChoice: return k.choices;
+    case Distribution::kChoice:
+      return k.choices;
     case Distribution::kNormal: {
       std::vector<std::string> v;
       for (double x : {k.lo, k.hi, std::clamp(k.mean, k.lo, k.hi)})
@@ -236,7 +270,8 @@ std::vector<std::string> probe_values(const SampledKey& k) {
       return v;
     }
     case Distribution::kUniform:
-    case Distribution::kInteger: break;
+    case Distribution::kInteger:
+      break;
   }
   return {number_text(k.lo), number_text(k.hi)};
 }
@@ -248,7 +283,9 @@ std::int64_t CampaignSpec::grid_size() const {
   for (const auto& a : grid) n *= static_cast<std::int64_t>(a.values.size());
   return n;
 }
-std::int64_t CampaignSpec::points() const { return grid_size() * std::max<std::int64_t>(samples, 1); }
+std::int64_t CampaignSpec::points() const {
+  return grid_size() * std::max<std::int64_t>(samples, 1);
+}
 std::int64_t CampaignSpec::runs() const { return points() * seeds; }
 
 std::vector<std::string> CampaignSpec::varied_keys() const {
@@ -265,26 +302,34 @@ CampaignSpec load_campaign(const std::string& path) {
   const std::string& file = path;
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    static const std::set<std::string> known = {"name", "description", "base", "set", "seed", "seeds", "grid", "sample"};
+    static const std::set<std::string> known = {"name", "description", "base", "set",
+                                                "seed", "seeds",       "grid", "sample"};
     if (!known.count(key))
       fail(file, io::line_of(kv.first),
-           "unknown campaign key '" + key + "' (expected name, description, base, set, seed, seeds, grid, sample)");
+           "unknown campaign key '" + key +
+               "' (expected name, description, base, set, seed, seeds, grid, sample)");
   }
-  c.name = root["name"] ? io::read_string(root["name"], file, "name") : fs::path(path).stem().string();
-  if (!root["base"]) fail(file, 0, "base: missing: expected the base scenario file (relative to the campaign file)");
+  c.name =
+      root["name"] ? io::read_string(root["name"], file, "name") : fs::path(path).stem().string();
+  if (!root["base"])
+    fail(file, 0, "base: missing: expected the base scenario file (relative to the campaign file)");
   const std::string base = io::read_string(root["base"], file, "base");
-  const fs::path bp = fs::path(base).is_relative() ? fs::path(path).parent_path() / base : fs::path(base);
+  const fs::path bp =
+      fs::path(base).is_relative() ? fs::path(path).parent_path() / base : fs::path(base);
   c.base_path = fs::absolute(bp).lexically_normal().string();
   if (!fs::is_regular_file(c.base_path))
-    fail(file, io::line_of(root["base"]), "base = '" + base + "': no such scenario file (" + c.base_path + ")");
+    fail(file, io::line_of(root["base"]),
+         "base = '" + base + "': no such scenario file (" + c.base_path + ")");
 
   if (root["seed"]) {
     const YAML::Node n = root["seed"];
     try {
-      if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-') throw YAML::Exception(YAML::Mark(), "");
+      if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-')
+        throw YAML::Exception(YAML::Mark(), "");
       c.seed = n.as<std::uint64_t>();
     } catch (const YAML::Exception&) {
-      fail(file, io::line_of(n), "seed = " + io::describe(n) + ": expected a whole number in [0, 2^64)");
+      fail(file, io::line_of(n),
+           "seed = " + io::describe(n) + ": expected a whole number in [0, 2^64)");
     }
   }
   if (root["seeds"]) c.seeds = read_count(root["seeds"], file, "seeds", 1, kMaxRuns);
@@ -292,7 +337,8 @@ CampaignSpec load_campaign(const std::string& path) {
   // Base scenario with the base overrides: their errors name the campaign file and line.
   std::vector<std::pair<std::string, long>> set_lines;
   if (root["set"]) {
-    if (!root["set"].IsMap()) fail(file, io::line_of(root["set"]), "set: expected a mapping of key: value");
+    if (!root["set"].IsMap())
+      fail(file, io::line_of(root["set"]), "set: expected a mapping of key: value");
     flatten_sets(root["set"], "", file, &set_lines, &c.base_sets);
   }
   try {
@@ -302,19 +348,26 @@ CampaignSpec load_campaign(const std::string& path) {
   }
   for (std::size_t i = 0; i < c.base_sets.size(); ++i) {
     const auto eq = c.base_sets[i].find('=');
-    apply(c.base, c.base_sets[i].substr(0, eq), c.base_sets[i].substr(eq + 1), file, set_lines[i].second, "set");
+    apply(c.base, c.base_sets[i].substr(0, eq), c.base_sets[i].substr(eq + 1), file,
+          set_lines[i].second, "set");
   }
   validate_at(c.base, file, root["set"] ? io::line_of(root["set"]) : 0, "set");
 
   std::set<std::string> seen;
   auto check_new = [&](const std::string& key, long line, const std::string& section) {
-    if (!seen.insert(key).second) fail(file, line, section + ": " + key + ": varied twice (in grid and sample, or repeated)");
-    if (key == "seed") fail(file, line, section + ": seed: the scenario seed is derived per run; vary `seeds:` (replicates) or set the campaign `seed:`");
+    if (!seen.insert(key).second)
+      fail(file, line, section + ": " + key + ": varied twice (in grid and sample, or repeated)");
+    if (key == "seed")
+      fail(file, line,
+           section +
+               ": seed: the scenario seed is derived per run; vary `seeds:` (replicates) or set "
+               "the campaign `seed:`");
   };
 
   if (root["grid"]) {
     const YAML::Node g = root["grid"];
-    if (!g.IsMap() || g.size() == 0) fail(file, io::line_of(g), "grid: expected a mapping of key: [values]");
+    if (!g.IsMap() || g.size() == 0)
+      fail(file, io::line_of(g), "grid: expected a mapping of key: [values]");
     double size = 1.0;
     for (const auto& kv : g) {
       GridAxis a;
@@ -336,16 +389,21 @@ CampaignSpec load_campaign(const std::string& path) {
   if (root["sample"]) {
     const YAML::Node s = root["sample"];
     const long line = io::line_of(s);
-    if (!s.IsMap()) fail(file, line, "sample: expected {samples: N, keys: {key: distribution, ...}}");
+    if (!s.IsMap())
+      fail(file, line, "sample: expected {samples: N, keys: {key: distribution, ...}}");
     for (const auto& kv : s) {
       const std::string f = kv.first.as<std::string>();
-      if (f != "samples" && f != "keys") fail(file, io::line_of(kv.first), "sample: unknown field '" + f + "' (expected samples, keys)");
+      if (f != "samples" && f != "keys")
+        fail(file, io::line_of(kv.first),
+             "sample: unknown field '" + f + "' (expected samples, keys)");
     }
-    if (!s["samples"]) fail(file, line, "sample: samples: missing: expected the number of random points");
+    if (!s["samples"])
+      fail(file, line, "sample: samples: missing: expected the number of random points");
     c.samples = read_count(s["samples"], file, "sample: samples", 1, kMaxRuns);
     const YAML::Node keys = s["keys"];
     if (!keys || !keys.IsMap() || keys.size() == 0)
-      fail(file, keys ? io::line_of(keys) : line, "sample: keys: expected a mapping of key: distribution");
+      fail(file, keys ? io::line_of(keys) : line,
+           "sample: keys: expected a mapping of key: distribution");
     for (const auto& kv : keys) {
       const std::string key = kv.first.as<std::string>();
       const long kline = io::line_of(kv.first);
@@ -360,11 +418,13 @@ CampaignSpec load_campaign(const std::string& path) {
       c.sampled.push_back(std::move(k));
     }
   }
-  const double runs = static_cast<double>(c.grid_size()) * static_cast<double>(std::max<std::int64_t>(c.samples, 1)) *
+  const double runs = static_cast<double>(c.grid_size()) *
+                      static_cast<double>(std::max<std::int64_t>(c.samples, 1)) *
                       static_cast<double>(c.seeds);
   if (runs > static_cast<double>(kMaxRuns))
     fail(file, root["seeds"] ? io::line_of(root["seeds"]) : 0,
-         "grid x samples x seeds = " + number_text(runs) + " runs: more than the limit of " + std::to_string(kMaxRuns));
+         "grid x samples x seeds = " + number_text(runs) + " runs: more than the limit of " +
+             std::to_string(kMaxRuns));
 
   // Cross-field checks of every grid point (e.g. controller.rate_hz with sim.dt_s).
   const std::int64_t gsize = c.grid_size();
@@ -435,8 +495,8 @@ std::string identity_yaml(const CampaignSpec& c) {
   e << YAML::Key << "seeds" << YAML::Value << c.seeds;
   e << YAML::Key << "grid" << YAML::Value << YAML::BeginSeq;
   for (const auto& a : c.grid) {
-    e << YAML::BeginMap << YAML::Key << "key" << YAML::Value << a.key << YAML::Key << "values" << YAML::Value
-      << YAML::Flow << YAML::BeginSeq;
+    e << YAML::BeginMap << YAML::Key << "key" << YAML::Value << a.key << YAML::Key << "values"
+      << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const auto& v : a.values) e << YAML::DoubleQuoted << v;
     e << YAML::EndSeq << YAML::EndMap;
   }
@@ -448,14 +508,14 @@ std::string identity_yaml(const CampaignSpec& c) {
     switch (k.dist) {
       case Distribution::kUniform:
       case Distribution::kInteger:
-        e << YAML::Key << (k.dist == Distribution::kUniform ? "uniform" : "integer") << YAML::Value << YAML::Flow
-          << YAML::BeginSeq << number_text(k.lo) << number_text(k.hi) << YAML::EndSeq;
+        e << YAML::Key << (k.dist == Distribution::kUniform ? "uniform" : "integer") << YAML::Value
+          << YAML::Flow << YAML::BeginSeq << number_text(k.lo) << number_text(k.hi) << YAML::EndSeq;
         break;
       case Distribution::kNormal:
-        e << YAML::Key << "normal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mean"
-          << YAML::Value << number_text(k.mean) << YAML::Key << "sd" << YAML::Value << number_text(k.sd)
-          << YAML::Key << "lo" << YAML::Value << number_text(k.lo) << YAML::Key << "hi" << YAML::Value
-          << number_text(k.hi) << YAML::EndMap;
+        e << YAML::Key << "normal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "mean" << YAML::Value << number_text(k.mean) << YAML::Key << "sd" << YAML::Value
+          << number_text(k.sd) << YAML::Key << "lo" << YAML::Value << number_text(k.lo) << YAML::Key
+          << "hi" << YAML::Value << number_text(k.hi) << YAML::EndMap;
         break;
       case Distribution::kChoice:
         e << YAML::Key << "choice" << YAML::Value << YAML::Flow << YAML::BeginSeq;

@@ -34,20 +34,20 @@ struct SampledKey {
 };
 
 struct CampaignSpec {
-  std::string file;                 // the campaign file as given
-  std::string name;                 // default: the file's stem
-  std::string base_path;            // base scenario, absolute and normalised
+  std::string file;                    // the campaign file as given
+  std::string name;                    // default: the file's stem
+  std::string base_path;               // base scenario, absolute and normalised
   std::vector<std::string> base_sets;  // "key=value", applied to every run before its own values
-  std::uint64_t seed = 1;           // campaign seed
-  std::int64_t seeds = 1;           // replicates per point (each with its own scenario seed)
+  std::uint64_t seed = 1;              // campaign seed
+  std::int64_t seeds = 1;              // replicates per point (each with its own scenario seed)
   std::vector<GridAxis> grid;
-  std::int64_t samples = 0;         // random points per grid point; 0: no random sampling
+  std::int64_t samples = 0;  // random points per grid point; 0: no random sampling
   std::vector<SampledKey> sampled;
-  scenario::Scenario base;          // the base scenario with base_sets applied, validated
+  scenario::Scenario base;  // the base scenario with base_sets applied, validated
 
-  std::int64_t grid_size() const;   // product of the axes' sizes (1 without a grid)
-  std::int64_t points() const;      // grid_size() * max(samples, 1)
-  std::int64_t runs() const;        // points() * seeds
+  std::int64_t grid_size() const;  // product of the axes' sizes (1 without a grid)
+  std::int64_t points() const;     // grid_size() * max(samples, 1)
+  std::int64_t runs() const;       // points() * seeds
   /// Grid keys in file order, then sampled keys in file order: the value columns of runs.csv.
   std::vector<std::string> varied_keys() const;
 };
@@ -62,9 +62,9 @@ CampaignSpec load_campaign(const std::string& path);
 /// varying fastest among the axes.
 struct RunSpec {
   std::int64_t index = 0;
-  std::int64_t point = 0;      // index / seeds
-  std::int64_t replicate = 0;  // index % seeds
-  std::uint64_t seed = 0;      // the run's scenario seed
+  std::int64_t point = 0;           // index / seeds
+  std::int64_t replicate = 0;       // index % seeds
+  std::uint64_t seed = 0;           // the run's scenario seed
   std::vector<std::string> values;  // one per varied_keys() entry
 };
 RunSpec run_spec(const CampaignSpec& c, std::int64_t index);

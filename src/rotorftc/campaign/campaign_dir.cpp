@@ -9,15 +9,16 @@ namespace rotorftc::campaign {
 
 Shard parse_shard(const std::string& text) {
   const auto fail = [&]() -> Shard {
-    throw io::InputError("--shard " + text +
-                         ": expected K/N with whole numbers 0 <= K < N (0-based: shard K runs the runs "
-                         "K, K + N, K + 2N, ...)");
+    throw io::InputError(
+        "--shard " + text +
+        ": expected K/N with whole numbers 0 <= K < N (0-based: shard K runs the runs "
+        "K, K + N, K + 2N, ...)");
   };
   const auto slash = text.find('/');
   if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size()) return fail();
   const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
-  if (a.find_first_not_of("0123456789") != std::string::npos || b.find_first_not_of("0123456789") != std::string::npos ||
-      a.size() > 8 || b.size() > 8)
+  if (a.find_first_not_of("0123456789") != std::string::npos ||
+      b.find_first_not_of("0123456789") != std::string::npos || a.size() > 8 || b.size() > 8)
     return fail();
   Shard s{std::stoll(a), std::stoll(b)};
   if (s.count < 1 || s.index >= s.count) return fail();
@@ -27,10 +28,13 @@ Shard parse_shard(const std::string& text) {
 std::string campaign_file_text(const CampaignSpec& c, const Shard& shard) {
   const std::string identity = identity_yaml(c);
   YAML::Emitter head;
-  head << YAML::BeginMap << YAML::Key << "id" << YAML::Value << campaign_id(identity) << YAML::Key << "source"
-       << YAML::Value << c.file << YAML::Key << "shard" << YAML::Value << shard.text() << YAML::EndMap;
-  return "# Resolved campaign written by rotorftc campaign. `--resume` and `rotorftc merge` compare its id\n"
-         "# (a hash of everything below `shard`); the shard K/N runs the runs K, K + N, K + 2N, ...\n" +
+  head << YAML::BeginMap << YAML::Key << "id" << YAML::Value << campaign_id(identity) << YAML::Key
+       << "source" << YAML::Value << c.file << YAML::Key << "shard" << YAML::Value << shard.text()
+       << YAML::EndMap;
+  return "# Resolved campaign written by rotorftc campaign. `--resume` and `rotorftc merge` "
+         "compare its id\n"
+         "# (a hash of everything below `shard`); the shard K/N runs the runs K, K + N, K + 2N, "
+         "...\n" +
          std::string(head.c_str()) + "\n" + identity;
 }
 
@@ -55,7 +59,8 @@ DirInfo read_dir_info(const std::filesystem::path& dir) {
   return d;
 }
 
-std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index, std::int64_t runs) {
+std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index,
+                              std::int64_t runs) {
   const int digits = static_cast<int>(std::to_string(std::max<std::int64_t>(runs - 1, 0)).size());
   char buf[32];
   std::snprintf(buf, sizeof buf, "%0*lld", digits, static_cast<long long>(index));

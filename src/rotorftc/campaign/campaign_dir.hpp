@@ -22,7 +22,9 @@ struct Shard {
   std::int64_t count = 1;
   bool contains(std::int64_t run) const { return run % count == index; }
   /// Runs of this shard among `runs`.
-  std::int64_t size(std::int64_t runs) const { return runs > index ? (runs - index + count - 1) / count : 0; }
+  std::int64_t size(std::int64_t runs) const {
+    return runs > index ? (runs - index + count - 1) / count : 0;
+  }
   std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
 /// Parses "K/N". Throws io::InputError "--shard TEXT: expected K/N with 0 <= K < N".
@@ -34,9 +36,9 @@ struct DirInfo {
   std::string source;  // the campaign file it was run from
   Shard shard;
   std::string name;
-  std::string base;                // base scenario (absolute)
-  std::vector<std::string> sets;   // base overrides
-  std::int64_t runs = 0;           // runs of the whole campaign
+  std::string base;               // base scenario (absolute)
+  std::vector<std::string> sets;  // base overrides
+  std::int64_t runs = 0;          // runs of the whole campaign
 };
 
 /// Text of campaign.yaml for this campaign and shard.
@@ -45,6 +47,7 @@ std::string campaign_file_text(const CampaignSpec& c, const Shard& shard);
 DirInfo read_dir_info(const std::filesystem::path& dir);
 
 /// Folder of a kept run log: DIR/runs/<index, zero-padded to the digits of runs - 1>.
-std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index, std::int64_t runs);
+std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index,
+                              std::int64_t runs);
 
 }  // namespace rotorftc::campaign

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 
+#include "rotorftc/campaign/parallel.hpp"
 #include "rotorftc/campaign/progress.hpp"
 #include "rotorftc/campaign/runs_table.hpp"
 #include "rotorftc/campaign/summary.hpp"
@@ -34,7 +35,9 @@ class RowWriter {
  public:
   explicit RowWriter(const fs::path& path) : path_(path.string()) {
     fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw io::InputError(io::located(path_, 0, std::string("cannot be opened: ") + std::strerror(errno)));
+    if (fd_ < 0)
+      throw io::InputError(
+          io::located(path_, 0, std::string("cannot be opened: ") + std::strerror(errno)));
   }
   ~RowWriter() {
     if (fd_ >= 0) ::close(fd_);
@@ -46,7 +49,9 @@ class RowWriter {
     while (off < row.size()) {
       const ssize_t n = ::write(fd_, row.data() + off, row.size() - off);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw io::InputError(io::located(path_, 0, std::string("write failed: ") + std::strerror(errno)));
+      if (n <= 0)
+        throw io::InputError(
+            io::located(path_, 0, std::string("write failed: ") + std::strerror(errno)));
       off += static_cast<std::size_t>(n);
     }
   }
@@ -57,14 +62,17 @@ class RowWriter {
 };
 
 void remove_outputs(const fs::path& dir) {
-  for (const char* name : {kRunsFile, kSummaryFile, kFiguresDir, kRunDirs}) fs::remove_all(dir / name);
+  for (const char* name : {kRunsFile, kSummaryFile, kFiguresDir, kRunDirs})
+    fs::remove_all(dir / name);
 }
 
 // Flies one run into a kept run directory: scenario.yaml, log.csv, metrics.json.
-scenario::Metrics fly_with_log(const CampaignSpec& c, scenario::Scenario s, const RunSpec& r, const fs::path& dir) {
+scenario::Metrics fly_with_log(const CampaignSpec& c, scenario::Scenario s, const RunSpec& r,
+                               const fs::path& dir) {
   fs::create_directories(dir);
   s.name = c.name + "_" + std::to_string(r.index);
-  if (!(s.log_rate_hz > 0)) s.log_rate_hz = c.base.log_rate_hz > 0 ? c.base.log_rate_hz : kDefaultLogRateHz;
+  if (!(s.log_rate_hz > 0))
+    s.log_rate_hz = c.base.log_rate_hz > 0 ? c.base.log_rate_hz : kDefaultLogRateHz;
   return scenario::fly_into_dir(s, dir.string()).metrics;
 }
 
@@ -80,15 +88,18 @@ KeepLogs parse_keep_logs(const std::string& text) {
 }
 
 std::string shell_quote(const std::string& w) {
-  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.,/=:+@%") ==
-                        std::string::npos)
+  if (!w.empty() &&
+      w.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.,/=:+@%") ==
+          std::string::npos)
     return w;
   std::string q = "'";
   for (const char ch : w) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
   return q + "'";
 }
 
-std::string rerun_command(const std::string& base, const std::vector<std::string>& sets, const std::string& out) {
+std::string rerun_command(const std::string& base, const std::vector<std::string>& sets,
+                          const std::string& out) {
   std::string cmd = "rotorftc run " + shell_quote(base);
   for (const auto& s : sets) cmd += " --set " + shell_quote(s);
   return cmd + " --out " + shell_quote(out);
@@ -110,18 +121,23 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   if (o.resume && has_campaign) {
     const DirInfo info = read_dir_info(dir);
     if (info.id != id)
-      throw io::InputError(io::located((dir / kCampaignFile).string(), 0,
-                                       "written by another campaign (or the campaign or its base scenario changed "
-                                       "since; id " + info.id + ", now " + id + "): nothing to resume"));
+      throw io::InputError(
+          io::located((dir / kCampaignFile).string(), 0,
+                      "written by another campaign (or the campaign or its base scenario changed "
+                      "since; id " +
+                          info.id + ", now " + id + "): nothing to resume"));
     if (info.shard.index != o.shard.index || info.shard.count != o.shard.count)
-      throw io::InputError(io::located((dir / kCampaignFile).string(), 0,
-                                       "holds shard " + info.shard.text() + ", not --shard " + o.shard.text()));
+      throw io::InputError(
+          io::located((dir / kCampaignFile).string(), 0,
+                      "holds shard " + info.shard.text() + ", not --shard " + o.shard.text()));
     const auto h = read_header(dir / kRunsFile);
     if (!h.empty() && h != header)
-      throw io::InputError(io::located((dir / kRunsFile).string(), 1, "the header differs from this campaign's columns"));
+      throw io::InputError(io::located((dir / kRunsFile).string(), 1,
+                                       "the header differs from this campaign's columns"));
     resuming = true;
   } else if (o.resume && fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
-    throw io::InputError(io::located(o.out_dir, 0, "--resume: no campaign.yaml here, and the directory is not empty"));
+    throw io::InputError(io::located(
+        o.out_dir, 0, "--resume: no campaign.yaml here, and the directory is not empty"));
   } else if (!o.resume) {
     io::prepare_output_dir(o.out_dir, o.force);
     if (has_campaign) remove_outputs(dir);  // --force over an old campaign: start over
@@ -151,60 +167,47 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
     io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
     io::write_text_file_atomic(runs_csv.string(), io::join_csv(header));
   }
-  if (resuming) io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
+  if (resuming)
+    io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
 
   // ---- fly the rest
   RowWriter writer(runs_csv);
   std::mutex mutex;
   Progress progress(result.shard_runs, result.resumed, o.progress);
-  std::atomic<std::int64_t> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr error;
   std::int64_t flown = 0, errors = 0;
   const std::size_t n_varied = c.varied_keys().size();
-  auto worker = [&]() {
-    for (;;) {
-      const std::int64_t j = next.fetch_add(1);
-      const std::int64_t index = o.shard.index + j * o.shard.count;
-      if (index >= runs || stop) return;
-      if (done[static_cast<std::size_t>(index)]) continue;
-      try {
-        const RunSpec r = run_spec(c, index);
-        std::string row;
-        bool is_error = false;
-        try {
-          scenario::Scenario s = make_scenario(c, r);
-          scenario::Metrics m;
-          if (o.keep_logs == KeepLogs::kAll) {
-            m = fly_with_log(c, s, r, run_dir(dir, index, runs));
-          } else {
-            s.log_rate_hz = 0.0;  // metrics only
-            m = scenario::run_scenario(s).metrics;
-            if (o.keep_logs == KeepLogs::kFailures && !success(m)) fly_with_log(c, s, r, run_dir(dir, index, runs));
-          }
-          row = format_row(r, s, m);
-        } catch (const std::exception& e) {
-          row = error_row(r, n_varied, e.what());
-          is_error = true;
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        writer.write(row);
-        ++flown;
-        errors += is_error;
-        progress.tick();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        stop = true;
+  // This shard's runs are index = shard.index + j * shard.count; a run that throws becomes an
+  // error row; anything else (a failed write) stops the campaign and is rethrown.
+  const std::int64_t slots =
+      runs > o.shard.index ? (runs - o.shard.index + o.shard.count - 1) / o.shard.count : 0;
+  parallel_for(static_cast<std::size_t>(slots), std::max(1u, o.jobs), [&](std::size_t j) {
+    const std::int64_t index = o.shard.index + static_cast<std::int64_t>(j) * o.shard.count;
+    if (index >= runs || done[static_cast<std::size_t>(index)]) return;
+    const RunSpec r = run_spec(c, index);
+    std::string row;
+    bool is_error = false;
+    try {
+      scenario::Scenario s = make_scenario(c, r);
+      scenario::Metrics m;
+      if (o.keep_logs == KeepLogs::kAll) {
+        m = fly_with_log(c, s, r, run_dir(dir, index, runs));
+      } else {
+        s.log_rate_hz = 0.0;  // metrics only
+        m = scenario::run_scenario(s).metrics;
+        if (o.keep_logs == KeepLogs::kFailures && !success(m))
+          fly_with_log(c, s, r, run_dir(dir, index, runs));
       }
+      row = format_row(r, s, m);
+    } catch (const std::exception& e) {
+      row = error_row(r, n_varied, e.what());
+      is_error = true;
     }
-  };
-  const unsigned jobs = std::max(1u, o.jobs);
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < jobs; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+    std::lock_guard<std::mutex> lock(mutex);
+    writer.write(row);
+    ++flown;
+    errors += is_error;
+    progress.tick();
+  });
   progress.finish();
   result.flown = flown;
   result.errors = errors;

@@ -19,13 +19,13 @@ KeepLogs parse_keep_logs(const std::string& text);
 
 struct CampaignOptions {
   std::string out_dir;
-  unsigned jobs = 1;          // threads
-  bool resume = false;        // finish the runs missing from out_dir/runs.csv
-  bool force = false;         // start over in an existing directory
+  unsigned jobs = 1;    // threads
+  bool resume = false;  // finish the runs missing from out_dir/runs.csv
+  bool force = false;   // start over in an existing directory
   KeepLogs keep_logs = KeepLogs::kNone;
   Shard shard;
-  bool progress = true;       // progress on stderr
-  bool plot = true;           // figures (gnuplot) with the summary
+  bool progress = true;  // progress on stderr
+  bool plot = true;      // figures (gnuplot) with the summary
 };
 
 struct CampaignResult {
@@ -43,7 +43,8 @@ struct CampaignResult {
 CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o);
 
 /// "rotorftc run BASE --set k=v ... --out OUT": the command that flies run `r` alone (with a log).
-std::string rerun_command(const std::string& base, const std::vector<std::string>& sets, const std::string& out);
+std::string rerun_command(const std::string& base, const std::vector<std::string>& sets,
+                          const std::string& out);
 
 /// Quotes a word for a POSIX shell when it needs it.
 std::string shell_quote(const std::string& word);

@@ -24,8 +24,8 @@ std::string as_whole(const std::string& text, const std::string& file) {
 }
 }  // namespace
 
-MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::string& out_dir, bool force,
-                            bool plot) {
+MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::string& out_dir,
+                            bool force, bool plot) {
   if (inputs.empty()) throw io::InputError("merge: expected at least one campaign directory");
   // ---- check every input before writing
   std::vector<DirInfo> infos;
@@ -33,14 +33,17 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
     infos.push_back(read_dir_info(in));
     if (infos.back().id != infos.front().id)
       throw io::InputError(io::located((fs::path(in) / kCampaignFile).string(), 0,
-                                       "another campaign than " + inputs.front() + " (id " + infos.back().id +
-                                           " versus " + infos.front().id + "): only shards of one campaign merge"));
+                                       "another campaign than " + inputs.front() + " (id " +
+                                           infos.back().id + " versus " + infos.front().id +
+                                           "): only shards of one campaign merge"));
     if (fs::weakly_canonical(in) == fs::weakly_canonical(out_dir))
       throw io::InputError(in + ": an input cannot also be the --out directory");
   }
   const std::int64_t runs = infos.front().runs;
   const auto header = read_header(fs::path(inputs.front()) / kRunsFile);
-  if (header.empty()) throw io::InputError(io::located((fs::path(inputs.front()) / kRunsFile).string(), 0, "missing or empty"));
+  if (header.empty())
+    throw io::InputError(
+        io::located((fs::path(inputs.front()) / kRunsFile).string(), 0, "missing or empty"));
   std::vector<bool> done(static_cast<std::size_t>(runs), false);
   {
     std::vector<int> who(static_cast<std::size_t>(runs), -1);
@@ -52,8 +55,9 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
                      [&](std::int64_t index, const std::string&) {
                        const auto i = static_cast<std::size_t>(index);
                        if (who[i] >= 0)
-                         throw io::InputError(inputs[k] + ": run " + std::to_string(index) + " is also in " +
-                                              inputs[static_cast<std::size_t>(who[i])] + ": the inputs overlap");
+                         throw io::InputError(
+                             inputs[k] + ": run " + std::to_string(index) + " is also in " +
+                             inputs[static_cast<std::size_t>(who[i])] + ": the inputs overlap");
                        who[i] = static_cast<int>(k);
                      });
     }
@@ -61,9 +65,11 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
   // ---- write
   io::prepare_output_dir(out_dir, force);
   const fs::path out(out_dir);
-  for (const char* name : {kRunsFile, kSummaryFile, kFiguresDir, kRunDirs}) fs::remove_all(out / name);
+  for (const char* name : {kRunsFile, kSummaryFile, kFiguresDir, kRunDirs})
+    fs::remove_all(out / name);
   const std::string first_yaml = (fs::path(inputs.front()) / kCampaignFile).string();
-  io::write_text_file_atomic((out / kCampaignFile).string(), as_whole(io::read_text_file(first_yaml), first_yaml));
+  io::write_text_file_atomic((out / kCampaignFile).string(),
+                             as_whole(io::read_text_file(first_yaml), first_yaml));
   MergeResult r;
   r.runs = runs;
   {
@@ -80,7 +86,8 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
     const fs::path logs = fs::path(in) / kRunDirs;
     if (fs::is_directory(logs)) {
       fs::create_directories(out / kRunDirs);
-      fs::copy(logs, out / kRunDirs, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      fs::copy(logs, out / kRunDirs,
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     }
   }
   sort_runs_file(out / kRunsFile);

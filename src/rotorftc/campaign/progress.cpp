@@ -7,8 +7,8 @@
 
 namespace rotorftc::campaign {
 namespace {
-constexpr double kTtyPeriodS = 0.1;    // redraw rate of the bar
-constexpr double kPlainPeriodS = 10.0; // plain lines in logs
+constexpr double kTtyPeriodS = 0.1;     // redraw rate of the bar
+constexpr double kPlainPeriodS = 10.0;  // plain lines in logs
 constexpr int kBarWidth = 30;
 }  // namespace
 
@@ -16,10 +16,14 @@ std::string format_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const long t = std::lround(s);
   char buf[32];
-  if (s < 9.95) std::snprintf(buf, sizeof buf, "%.1fs", s);
-  else if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  else std::snprintf(buf, sizeof buf, "%lds", t);
+  if (s < 9.95)
+    std::snprintf(buf, sizeof buf, "%.1fs", s);
+  else if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", t);
   return buf;
 }
 
@@ -48,24 +52,26 @@ void Progress::finish() {
 }
 
 void Progress::draw(bool final) {
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const std::int64_t finished = already_ + done_;
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
   const double left = rate > 0 ? static_cast<double>(total_ - finished) / rate : std::nan("");
-  const double frac = total_ > 0 ? static_cast<double>(finished) / static_cast<double>(total_) : 1.0;
+  const double frac =
+      total_ > 0 ? static_cast<double>(finished) / static_cast<double>(total_) : 1.0;
   if (tty_) {
     char bar[kBarWidth + 1];
     const int fill = static_cast<int>(frac * kBarWidth);
     for (int i = 0; i < kBarWidth; ++i) bar[i] = i < fill ? '#' : '-';
     bar[kBarWidth] = '\0';
-    std::fprintf(out_, "\r[%s] %lld/%lld runs  %.1f runs/s  %s %s\033[K", bar, static_cast<long long>(finished),
-                 static_cast<long long>(total_), rate, final ? "took" : "left",
-                 format_duration(final ? elapsed : left).c_str());
+    std::fprintf(out_, "\r[%s] %lld/%lld runs  %.1f runs/s  %s %s\033[K", bar,
+                 static_cast<long long>(finished), static_cast<long long>(total_), rate,
+                 final ? "took" : "left", format_duration(final ? elapsed : left).c_str());
     if (final) std::fputc('\n', out_);
   } else {
-    std::fprintf(out_, "campaign: %lld/%lld runs (%.0f%%), %.1f runs/s, %s %s\n", static_cast<long long>(finished),
-                 static_cast<long long>(total_), 100.0 * frac, rate, final ? "took" : "left",
-                 format_duration(final ? elapsed : left).c_str());
+    std::fprintf(out_, "campaign: %lld/%lld runs (%.0f%%), %.1f runs/s, %s %s\n",
+                 static_cast<long long>(finished), static_cast<long long>(total_), 100.0 * frac,
+                 rate, final ? "took" : "left", format_duration(final ? elapsed : left).c_str());
   }
   std::fflush(out_);
 }

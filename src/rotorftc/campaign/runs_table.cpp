@@ -17,7 +17,9 @@ namespace {
 const std::vector<std::string> kLeading = {"index", "point", "replicate", "seed"};
 const std::vector<std::string> kDerived = {"fault_rotor", "fault_loss", "turbulence"};
 
-std::string opt(double v, bool present) { return present && std::isfinite(v) ? number_text(v) : std::string(); }
+std::string opt(double v, bool present) {
+  return present && std::isfinite(v) ? number_text(v) : std::string();
+}
 
 std::string one_line(std::string s) {
   for (auto& ch : s)
@@ -49,9 +51,11 @@ const std::vector<std::string>& metric_columns() {
                                   "attitude_rmse_rad",
                                   "yaw_rmse_rad",
                                   "max_tilt_rad"};
-    for (const char* name : {"rotor_speed_max_rpm_", "rotor_speed_mean_rpm_", "rotor_saturation_fraction_"})
+    for (const char* name :
+         {"rotor_speed_max_rpm_", "rotor_speed_mean_rpm_", "rotor_saturation_fraction_"})
       for (int i = 1; i <= 4; ++i) c.push_back(name + std::to_string(i));
-    for (const char* name : {"recovered", "recovery_time_s", "control_steps", "message"}) c.push_back(name);
+    for (const char* name : {"recovered", "recovery_time_s", "control_steps", "message"})
+      c.push_back(name);
     return c;
   }();
   return cols;
@@ -86,7 +90,8 @@ std::string format_row(const RunSpec& r, const scenario::Scenario& s, const scen
   f.push_back(number_text(m.attitude_rmse_rad));
   f.push_back(number_text(m.yaw_rmse_rad));
   f.push_back(number_text(m.max_tilt_rad));
-  for (const auto* a : {&m.rotor_speed_max_rpm, &m.rotor_speed_mean_rpm, &m.rotor_saturation_fraction})
+  for (const auto* a :
+       {&m.rotor_speed_max_rpm, &m.rotor_speed_mean_rpm, &m.rotor_saturation_fraction})
     for (const double v : *a) f.push_back(number_text(v));
   f.push_back(m.recovered ? "true" : "false");
   f.push_back(opt(m.recovery_time_s, fault));
@@ -129,8 +134,9 @@ std::string row_field(std::string_view line, std::size_t field) {
   return field < f.size() ? f[field] : std::string();
 }
 
-std::int64_t scan_runs_file(const std::filesystem::path& path, const std::vector<std::string>& expected_header,
-                            std::int64_t runs, std::vector<bool>* done, std::size_t* dropped,
+std::int64_t scan_runs_file(const std::filesystem::path& path,
+                            const std::vector<std::string>& expected_header, std::int64_t runs,
+                            std::vector<bool>* done, std::size_t* dropped,
                             std::vector<std::int64_t>* repeated,
                             const std::function<void(std::int64_t, const std::string&)>& append) {
   std::ifstream in(path, std::ios::binary);
@@ -141,8 +147,9 @@ std::int64_t scan_runs_file(const std::filesystem::path& path, const std::vector
     return 0;  // empty, or the header itself cut short
   }
   if (io::split_csv(line) != expected_header)
-    throw io::InputError(io::located(path.string(), 1,
-                                     "the header differs from this campaign's runs.csv columns (another campaign?)"));
+    throw io::InputError(io::located(
+        path.string(), 1,
+        "the header differs from this campaign's runs.csv columns (another campaign?)"));
   std::int64_t kept = 0;
   const std::size_t fields = expected_header.size();
   while (std::getline(in, line)) {
@@ -187,7 +194,8 @@ void sort_runs_file(const std::filesystem::path& path) {
     entries.push_back(e);
   }
   if (sorted) return;
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.index < b.index; });
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.index < b.index; });
   const std::filesystem::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -35,8 +35,9 @@ std::vector<std::string> read_header(const std::filesystem::path& path);
 /// in *done (size runs). Returns the number of rows kept; *dropped counts the others (incomplete,
 /// unreadable or repeated lines), *repeated those whose index was already done. Throws
 /// io::InputError naming the file when its header is not `expected_header`.
-std::int64_t scan_runs_file(const std::filesystem::path& in, const std::vector<std::string>& expected_header,
-                            std::int64_t runs, std::vector<bool>* done, std::size_t* dropped,
+std::int64_t scan_runs_file(const std::filesystem::path& in,
+                            const std::vector<std::string>& expected_header, std::int64_t runs,
+                            std::vector<bool>* done, std::size_t* dropped,
                             std::vector<std::int64_t>* repeated,
                             const std::function<void(std::int64_t, const std::string&)>& append);
 

@@ -29,7 +29,9 @@ std::uint64_t max_scenario_seed() {
   static const std::uint64_t max = [] {
     int index = -1;
     const scenario::KeySpec* k = scenario::find_key("seed", &index);
-    return k != nullptr && k->range.hi >= 1.0 && k->range.hi < 1.8e19 ? static_cast<std::uint64_t>(k->range.hi) : std::uint64_t{1} << 53;
+    return k != nullptr && k->range.hi >= 1.0 && k->range.hi < 1.8e19
+               ? static_cast<std::uint64_t>(k->range.hi)
+               : std::uint64_t{1} << 53;
   }();
   return max;
 }
@@ -46,8 +48,10 @@ std::string sample_value(const SampledKey& k, std::uint64_t campaign_seed, std::
                         static_cast<std::uint64_t>(point));
   math::Rng rng(math::derive_seed(point_seed, key_index));
   switch (k.dist) {
-    case Distribution::kUniform: return number_text(rng.uniform(k.lo, k.hi));
-    case Distribution::kNormal: return number_text(std::clamp(k.mean + k.sd * rng.normal(), k.lo, k.hi));
+    case Distribution::kUniform:
+      return number_text(rng.uniform(k.lo, k.hi));
+    case Distribution::kNormal:
+      return number_text(std::clamp(k.mean + k.sd * rng.normal(), k.lo, k.hi));
     case Distribution::kInteger: {
       const double n = k.hi - k.lo + 1.0;  // inclusive range of whole numbers
       const double v = std::min(k.lo + std::floor(rng.uniform() * n), k.hi);
@@ -55,7 +59,8 @@ std::string sample_value(const SampledKey& k, std::uint64_t campaign_seed, std::
     }
     case Distribution::kChoice: {
       const auto n = k.choices.size();
-      const auto i = std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)), n - 1);
+      const auto i =
+          std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)), n - 1);
       return k.choices[i];
     }
   }

@@ -25,21 +25,23 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxExactLosses = 101;  // more distinct losses: bins of kLossBin
 constexpr double kLossBin = 0.05;
-constexpr std::size_t kMaxExactOnsets = 20;   // more distinct onsets: kOnsetBins equal bins
+constexpr std::size_t kMaxExactOnsets = 20;  // more distinct onsets: kOnsetBins equal bins
 constexpr int kOnsetBins = 10;
 
 // Severity classes of a run, worst first.
 enum Class { kError = 0, kLost = 1, kNotRecovered = 2, kSuccess = 3 };
 
 struct Columns {
-  std::size_t status, time, loss, rotor, turbulence, onset, rmse, rmse_fault, recovered, message, seed, index;
+  std::size_t status, time, loss, rotor, turbulence, onset, rmse, rmse_fault, recovered, message,
+      seed, index;
   std::size_t first_key, n_keys;
   std::vector<std::string> keys;
 
   explicit Columns(const std::vector<std::string>& h, const std::string& file) {
     auto at = [&](const char* name) {
       const auto it = std::find(h.begin(), h.end(), name);
-      if (it == h.end()) throw io::InputError(io::located(file, 1, std::string("no column '") + name + "'"));
+      if (it == h.end())
+        throw io::InputError(io::located(file, 1, std::string("no column '") + name + "'"));
       return static_cast<std::size_t>(it - h.begin());
     };
     index = at("index");
@@ -56,7 +58,8 @@ struct Columns {
     message = at("message");
     first_key = seed + 1;
     n_keys = rotor - first_key;
-    keys.assign(h.begin() + static_cast<std::ptrdiff_t>(first_key), h.begin() + static_cast<std::ptrdiff_t>(rotor));
+    keys.assign(h.begin() + static_cast<std::ptrdiff_t>(first_key),
+                h.begin() + static_cast<std::ptrdiff_t>(rotor));
   }
 };
 
@@ -75,7 +78,10 @@ struct Row {
     if (s != "completed") return kLost;
     return f[c.recovered] == "true" ? kSuccess : kNotRecovered;
   }
-  double loss() const { const double v = num(f[c.loss]); return std::isfinite(v) ? v : 0.0; }
+  double loss() const {
+    const double v = num(f[c.loss]);
+    return std::isfinite(v) ? v : 0.0;
+  }
   std::string rotor() const { return f[c.rotor].empty() ? "none" : f[c.rotor]; }
   std::string condition() const { return f[c.turbulence] == "true" ? "turbulent" : "calm"; }
   double onset() const { return num(f[c.onset]); }
@@ -87,7 +93,8 @@ struct Row {
 
 struct Agg {
   std::int64_t n = 0, success = 0, completed = 0;
-  double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  double sum = 0, lo = std::numeric_limits<double>::infinity(),
+         hi = -std::numeric_limits<double>::infinity();
   void add(const Row& r) {
     ++n;
     const Class k = r.cls();
@@ -102,7 +109,9 @@ struct Agg {
       }
     }
   }
-  double rate() const { return n ? 100.0 * static_cast<double>(success) / static_cast<double>(n) : std::nan(""); }
+  double rate() const {
+    return n ? 100.0 * static_cast<double>(success) / static_cast<double>(n) : std::nan("");
+  }
   double mean() const { return completed ? sum / static_cast<double>(completed) : std::nan(""); }
 };
 
@@ -111,9 +120,15 @@ std::string fmt(double v, Fmt f = Fmt::kG4) {
   if (!std::isfinite(v)) return "";
   char buf[64];
   switch (f) {
-    case Fmt::kG4: std::snprintf(buf, sizeof buf, "%.4g", v); break;
-    case Fmt::kG6: std::snprintf(buf, sizeof buf, "%.6g", v); break;
-    case Fmt::kF1: std::snprintf(buf, sizeof buf, "%.1f", v); break;
+    case Fmt::kG4:
+      std::snprintf(buf, sizeof buf, "%.4g", v);
+      break;
+    case Fmt::kG6:
+      std::snprintf(buf, sizeof buf, "%.6g", v);
+      break;
+    case Fmt::kF1:
+      std::snprintf(buf, sizeof buf, "%.1f", v);
+      break;
   }
   return buf;
 }
@@ -135,7 +150,8 @@ void for_each_row(const fs::path& file, const Columns& cols, std::size_t n_field
 struct Binner {
   std::set<double> exact;
   bool binned = false;
-  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  double lo = std::numeric_limits<double>::infinity(),
+         hi = -std::numeric_limits<double>::infinity();
   std::size_t cap;
   explicit Binner(std::size_t c) : cap(c) {}
   void see(double v) {
@@ -179,10 +195,9 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
       ++result.missing;
       if (missing.size() < 20) missing.push_back(i);
     }
-  auto loss_bin = [&](double v) {
-    return losses.binned ? std::round(v / kLossBin) * kLossBin : v;
-  };
-  const double onset_w = onsets.binned && onsets.hi > onsets.lo ? (onsets.hi - onsets.lo) / kOnsetBins : 0.0;
+  auto loss_bin = [&](double v) { return losses.binned ? std::round(v / kLossBin) * kLossBin : v; };
+  const double onset_w =
+      onsets.binned && onsets.hi > onsets.lo ? (onsets.hi - onsets.lo) / kOnsetBins : 0.0;
   auto onset_bin = [&](double v) {
     if (!std::isfinite(v)) return std::nan("");
     if (onset_w <= 0) return v;
@@ -203,7 +218,8 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
   std::vector<Worst> worst;
   auto worse = [](const Worst& a, const Worst& b) {
     if (a.cls != b.cls) return a.cls < b.cls;
-    if (a.cls != kSuccess && a.loss != b.loss) return a.loss < b.loss;  // failing at a small loss: most surprising
+    if (a.cls != kSuccess && a.loss != b.loss)
+      return a.loss < b.loss;  // failing at a small loss: most surprising
     if (a.rmse != b.rmse) return a.rmse > b.rmse || (std::isnan(b.rmse) && !std::isnan(a.rmse));
     return a.index < b.index;
   };
@@ -235,7 +251,8 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
     std::ofstream o(figdir / "by_loss.csv", std::ios::trunc);
     o << "loss";
     for (std::size_t k = 0; k < curves.size(); ++k)
-      o << ",success_" << k << ",rmse_mean_" << k << ",rmse_min_" << k << ",rmse_max_" << k << ",runs_" << k;
+      o << ",success_" << k << ",rmse_mean_" << k << ",rmse_min_" << k << ",rmse_max_" << k
+        << ",runs_" << k;
     o << "\n";
     for (const double l : all_losses) {
       o << number_text(l);
@@ -247,8 +264,9 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
           continue;
         }
         const Agg& a = it->second;
-        o << "," << fmt(a.rate(), Fmt::kG6) << "," << fmt(a.mean(), Fmt::kG6) << "," << fmt(a.completed ? a.lo : std::nan(""), Fmt::kG6)
-          << "," << fmt(a.completed ? a.hi : std::nan(""), Fmt::kG6) << "," << a.n;
+        o << "," << fmt(a.rate(), Fmt::kG6) << "," << fmt(a.mean(), Fmt::kG6) << ","
+          << fmt(a.completed ? a.lo : std::nan(""), Fmt::kG6) << ","
+          << fmt(a.completed ? a.hi : std::nan(""), Fmt::kG6) << "," << a.n;
       }
       o << "\n";
     }
@@ -263,8 +281,10 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
     double all_ok = std::nan(""), any = std::nan("");
     bool broken = false;
     for (const auto& [l, a] : m) {
-      if (a.success == a.n && !broken) all_ok = l;
-      else broken = true;
+      if (a.success == a.n && !broken)
+        all_ok = l;
+      else
+        broken = true;
       if (a.success > 0) any = l;
     }
     envelope.push_back(Env{key.first, key.second, all_ok, any});
@@ -282,31 +302,59 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
       for (const auto& c : curves) {
         const auto it = std::find_if(envelope.begin(), envelope.end(),
                                      [&](const Env& e) { return e.curve == c && e.onset == t; });
-        if (it == envelope.end()) o << ",,";
-        else o << "," << fmt(it->recovered, Fmt::kG6) << "," << fmt(it->any, Fmt::kG6);
+        if (it == envelope.end())
+          o << ",,";
+        else
+          o << "," << fmt(it->recovered, Fmt::kG6) << "," << fmt(it->any, Fmt::kG6);
       }
       o << "\n";
     }
   }
   std::vector<XyFigure> figures;
   if (!all_losses.empty()) {
-    XyFigure s{"success_vs_loss", info.name + ": success rate against loss of effectiveness", "loss of effectiveness f",
-               "success rate (%): completed and recovered", "by_loss.csv", "loss", {}, false, -2.0, 102.0};
-    XyFigure e{"rmse_vs_loss", info.name + ": position RMSE after the fault (completed runs; bars: min to max)",
-               "loss of effectiveness f", "position RMSE after fault (m)", "by_loss.csv", "loss", {}, true, 0.0, 0.0};
+    XyFigure s{"success_vs_loss",
+               info.name + ": success rate against loss of effectiveness",
+               "loss of effectiveness f",
+               "success rate (%): completed and recovered",
+               "by_loss.csv",
+               "loss",
+               {},
+               false,
+               -2.0,
+               102.0};
+    XyFigure e{"rmse_vs_loss",
+               info.name + ": position RMSE after the fault (completed runs; bars: min to max)",
+               "loss of effectiveness f",
+               "position RMSE after fault (m)",
+               "by_loss.csv",
+               "loss",
+               {},
+               true,
+               0.0,
+               0.0};
     for (std::size_t k = 0; k < curves.size(); ++k) {
       const std::string ks = std::to_string(k);
       s.curves.push_back({"success_" + ks, curve_title(curves[k]), "", ""});
-      e.curves.push_back({"rmse_mean_" + ks, curve_title(curves[k]), "rmse_min_" + ks, "rmse_max_" + ks});
+      e.curves.push_back(
+          {"rmse_mean_" + ks, curve_title(curves[k]), "rmse_min_" + ks, "rmse_max_" + ks});
     }
     figures.push_back(std::move(s));
     figures.push_back(std::move(e));
   }
   if (!all_onsets.empty()) {
-    XyFigure f{"envelope", info.name + ": fault-tolerance envelope (largest loss every run recovered from)",
-               "fault onset time (s)", "largest loss recovered", "envelope.csv", "onset_s", {}, false, -0.02, 1.02};
+    XyFigure f{"envelope",
+               info.name + ": fault-tolerance envelope (largest loss every run recovered from)",
+               "fault onset time (s)",
+               "largest loss recovered",
+               "envelope.csv",
+               "onset_s",
+               {},
+               false,
+               -0.02,
+               1.02};
     for (std::size_t k = 0; k < curves.size(); ++k)
-      if (curves[k].second != "none") f.curves.push_back({"recovered_" + std::to_string(k), curve_title(curves[k]), "", ""});
+      if (curves[k].second != "none")
+        f.curves.push_back({"recovered_" + std::to_string(k), curve_title(curves[k]), "", ""});
     if (!f.curves.empty()) figures.push_back(std::move(f));
   }
   result.messages = write_figures(figures, figdir, options.plot);
@@ -320,64 +368,90 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
     for (const auto& s : info.sets) md << " `" << s << "`";
   }
   md << "; " << info.runs << " runs";
-  if (info.shard.count > 1) md << ", this directory is shard " << info.shard.text() << " (" << info.shard.size(info.runs) << " runs)";
+  if (info.shard.count > 1)
+    md << ", this directory is shard " << info.shard.text() << " (" << info.shard.size(info.runs)
+       << " runs)";
   md << "; " << result.rows << " in runs.csv";
   if (result.missing > 0) {
     md << ", **" << result.missing << " missing** (first:";
     for (const auto i : missing) md << " " << i;
-    md << "; finish them with `rotorftc campaign " << info.source << " --out " << dir.string() << " --resume"
-       << (info.shard.count > 1 ? " --shard " + info.shard.text() : std::string()) << "`)";
+    md << "; finish them with `rotorftc campaign " << info.source << " --out " << dir.string()
+       << " --resume" << (info.shard.count > 1 ? " --shard " + info.shard.text() : std::string())
+       << "`)";
   }
-  md << ".\n\nA run **succeeds** when the flight completed and, with a fault, recovered: the RMS position error "
-        "over a sliding `metrics.recovery_window_s` came back inside `metrics.recovery_band_m` and stayed there to "
+  md << ".\n\nA run **succeeds** when the flight completed and, with a fault, recovered: the RMS "
+        "position error "
+        "over a sliding `metrics.recovery_window_s` came back inside `metrics.recovery_band_m` and "
+        "stayed there to "
         "the end.\n\n";
   md << "| status | runs | share |\n|---|---:|---:|\n";
   for (const auto& [s, n] : by_status)
-    md << "| " << s << " | " << n << " | " << fmt(100.0 * static_cast<double>(n) / static_cast<double>(std::max<std::int64_t>(result.rows, 1)), Fmt::kF1) << "% |\n";
+    md << "| " << s << " | " << n << " | "
+       << fmt(100.0 * static_cast<double>(n) /
+                  static_cast<double>(std::max<std::int64_t>(result.rows, 1)),
+              Fmt::kF1)
+       << "% |\n";
   md << "| **succeeded** | " << success << " | "
-     << fmt(100.0 * static_cast<double>(success) / static_cast<double>(std::max<std::int64_t>(result.rows, 1)), Fmt::kF1) << "% |\n\n";
+     << fmt(100.0 * static_cast<double>(success) /
+                static_cast<double>(std::max<std::int64_t>(result.rows, 1)),
+            Fmt::kF1)
+     << "% |\n\n";
 
-  md << "## Fault-tolerance envelope\n\nLargest loss of effectiveness up to which every run recovered (all lower loss "
+  md << "## Fault-tolerance envelope\n\nLargest loss of effectiveness up to which every run "
+        "recovered (all lower loss "
         "levels too), and the largest with at least one success"
-     << (onsets.binned ? "; onset times in " + std::to_string(kOnsetBins) + " equal bins" : std::string())
+     << (onsets.binned ? "; onset times in " + std::to_string(kOnsetBins) + " equal bins"
+                       : std::string())
      << (losses.binned ? "; losses in bins of " + fmt(kLossBin) : std::string()) << ".\n\n"
-     << "| condition | rotor | fault onset (s) | largest loss recovered | largest loss with a success |\n|---|---|---:|---:|---:|\n";
+     << "| condition | rotor | fault onset (s) | largest loss recovered | largest loss with a "
+        "success |\n|---|---|---:|---:|---:|\n";
   for (const auto& e : envelope) {
     if (e.curve.second == "none") continue;
     md << "| " << e.curve.first << " | " << e.curve.second << " | " << fmt(e.onset) << " | "
        << (std::isfinite(e.recovered) ? fmt(e.recovered) : std::string("none")) << " | "
        << (std::isfinite(e.any) ? fmt(e.any) : std::string("none")) << " |\n";
   }
-  md << "\n## Success rate and position RMSE by loss level\n\nRMSE: position RMSE after the fault (whole flight without "
+  md << "\n## Success rate and position RMSE by loss level\n\nRMSE: position RMSE after the fault "
+        "(whole flight without "
         "one) of the completed runs, mean and range.\n\n"
-     << "| condition | rotor | loss | runs | success | RMSE mean (m) | RMSE min (m) | RMSE max (m) |\n"
+     << "| condition | rotor | loss | runs | success | RMSE mean (m) | RMSE min (m) | RMSE max (m) "
+        "|\n"
      << "|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [c, m] : by_loss)
     for (const auto& [l, a] : m)
-      md << "| " << c.first << " | " << c.second << " | " << fmt(l) << " | " << a.n << " | " << fmt(a.rate(), Fmt::kF1)
-         << "% | " << fmt(a.mean()) << " | " << fmt(a.completed ? a.lo : std::nan("")) << " | " << fmt(a.completed ? a.hi : std::nan(""))
-         << " |\n";
+      md << "| " << c.first << " | " << c.second << " | " << fmt(l) << " | " << a.n << " | "
+         << fmt(a.rate(), Fmt::kF1) << "% | " << fmt(a.mean()) << " | "
+         << fmt(a.completed ? a.lo : std::nan("")) << " | "
+         << fmt(a.completed ? a.hi : std::nan("")) << " |\n";
 
-  md << "\n## Worst cases\n\nFailures first (errors, then diverged or crashed, then not recovered; at the smallest loss "
-        "first), then the largest position RMSE. Each command flies the run alone, with its log and figures.\n\n";
+  md << "\n## Worst cases\n\nFailures first (errors, then diverged or crashed, then not recovered; "
+        "at the smallest loss "
+        "first), then the largest position RMSE. Each command flies the run alone, with its log "
+        "and figures.\n\n";
   const fs::path abs_dir = fs::absolute(dir).lexically_normal();
   for (const auto& w : worst) {
     md << "- run " << w.index << ":";
     std::vector<std::string> sets = info.sets;
     for (std::size_t k = 0; k < cols.n_keys; ++k) {
-      md << " " << cols.keys[k] << " = " << w.f[cols.first_key + k] << (k + 1 < cols.n_keys ? "," : "");
+      md << " " << cols.keys[k] << " = " << w.f[cols.first_key + k]
+         << (k + 1 < cols.n_keys ? "," : "");
       sets.push_back(cols.keys[k] + "=" + w.f[cols.first_key + k]);
     }
     sets.push_back("seed=" + w.f[cols.seed]);
-    md << (cols.n_keys ? ";" : "") << " **" << w.f[cols.status] << "** at t = " << w.f[cols.time] << " s";
-    if (w.f[cols.status] == "completed") md << (w.f[cols.recovered] == "true" ? ", recovered" : ", not recovered");
+    md << (cols.n_keys ? ";" : "") << " **" << w.f[cols.status] << "** at t = " << w.f[cols.time]
+       << " s";
+    if (w.f[cols.status] == "completed")
+      md << (w.f[cols.recovered] == "true" ? ", recovered" : ", not recovered");
     if (std::isfinite(w.rmse)) md << ", position RMSE " << fmt(w.rmse) << " m";
     if (!w.f[cols.message].empty()) md << " (" << w.f[cols.message] << ")";
     md << "\n\n  ```\n  "
-       << rerun_command(info.base, sets, (abs_dir / "rerun" / std::to_string(w.index)).string()) << "\n  ```\n";
+       << rerun_command(info.base, sets, (abs_dir / "rerun" / std::to_string(w.index)).string())
+       << "\n  ```\n";
   }
   md << "\n## Figures\n\n";
-  for (const auto& f : figures) md << "- `figures/" << f.name << ".png` (`.svg`, data `" << f.data_file << "`, script `" << f.name << ".gp`): " << f.title << "\n";
+  for (const auto& f : figures)
+    md << "- `figures/" << f.name << ".png` (`.svg`, data `" << f.data_file << "`, script `"
+       << f.name << ".gp`): " << f.title << "\n";
   if (!result.messages.empty()) {
     md << "\nFigures not drawn:\n";
     for (const auto& m : result.messages) md << "- " << m << "\n";

@@ -13,8 +13,8 @@
 namespace rotorftc::campaign {
 
 struct SummaryOptions {
-  bool plot = true;         // render the figures with gnuplot (scripts and data are always written)
-  std::size_t worst = 10;   // worst cases listed
+  bool plot = true;        // render the figures with gnuplot (scripts and data are always written)
+  std::size_t worst = 10;  // worst cases listed
 };
 
 struct SummaryResult {

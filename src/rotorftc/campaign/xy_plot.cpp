@@ -11,9 +11,12 @@ namespace {
 std::string quote(const std::string& text) {
   std::string out = "'";
   for (const char c : text) {
-    if (c == '\'') out += "''";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '\'')
+      out += "''";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -28,26 +31,30 @@ constexpr int kNumColors = 8;
 std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) {
   std::ostringstream o;
   o << "# rotorftc campaign figure '" << fig.name << "': " << fig.title << "\n"
-    << "# Written by rotorftc campaign. Rerun from any folder:  gnuplot " << (folder / (fig.name + ".gp")).string()
-    << "\n# It reads " << fig.data_file << " beside this script and writes " << fig.name << ".png / " << fig.name
+    << "# Written by rotorftc campaign. Rerun from any folder:  gnuplot "
+    << (folder / (fig.name + ".gp")).string() << "\n# It reads " << fig.data_file
+    << " beside this script and writes " << fig.name << ".png / " << fig.name
     << ".svg beside it.\n\n"
-    << "# ---- settings (override: gnuplot -e \"formats='svg'; width=1600\" " << fig.name << ".gp) ----\n"
+    << "# ---- settings (override: gnuplot -e \"formats='svg'; width=1600\" " << fig.name
+    << ".gp) ----\n"
     << "if (!exists(\"formats\")) formats = 'png svg'\n"
     << "if (!exists(\"width\")) width = 1200\n"
     << "if (!exists(\"height\")) height = 800\n"
     << "if (!exists(\"font_spec\")) font_spec = 'Sans,11'\n\n"
     << "script = exists(\"ARG0\") ? ARG0 : ''\n"
     << "here = ''\n"
-    << "do for [i = strlen(script):1:-1] { if (script[i:i] eq '/') { here = script[1:i]; break } }\n"
-    << "if (strlen(script) == 0) { here = " << quote(folder.string() + "/") << " }  # read from stdin\n"
+    << "do for [i = strlen(script):1:-1] { if (script[i:i] eq '/') { here = script[1:i]; break } "
+       "}\n"
+    << "if (strlen(script) == 0) { here = " << quote(folder.string() + "/")
+    << " }  # read from stdin\n"
     << "data = here." << quote(fig.data_file) << "\n\n"
     << "set encoding utf8\nset datafile separator comma\nset datafile columnheaders\n"
     << "set datafile missing ''\n"
     << "set grid xtics ytics lc rgb '#cccccc' lw 1 dt 1\n"
     << "set key outside right top Left reverse\n";
   for (int k = 0; k < 2 * kNumColors; ++k)
-    o << "set style line " << (k + 1) << " lc rgb '" << kColors[k % kNumColors] << "' lw 2 pt 7 ps 0.8"
-      << (k >= kNumColors ? " dt 2" : "") << "\n";
+    o << "set style line " << (k + 1) << " lc rgb '" << kColors[k % kNumColors]
+      << "' lw 2 pt 7 ps 0.8" << (k >= kNumColors ? " dt 2" : "") << "\n";
   o << "set xlabel " << quote(fig.xlabel) << "\nset ylabel " << quote(fig.ylabel) << "\n";
   if (fig.log_y) o << "set logscale y\n";
   if (fig.y_max > fig.y_min) o << "set yrange [" << fig.y_min << ":" << fig.y_max << "]\n";
@@ -55,7 +62,8 @@ std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) 
     << "  if (fmt eq 'svg') {\n"
     << "    set terminal svg size width, height noenhanced font font_spec background rgb 'white'\n"
     << "  } else {\n"
-    << "    set terminal pngcairo size width, height noenhanced font font_spec background rgb 'white'\n"
+    << "    set terminal pngcairo size width, height noenhanced font font_spec background rgb "
+       "'white'\n"
     << "  }\n"
     << "  set output here." << quote(fig.name + ".") << ".fmt\n"
     << "  set title " << quote(fig.title) << " font ',13'\n"
@@ -63,7 +71,8 @@ std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) 
   for (std::size_t k = 0; k < fig.curves.size(); ++k) {
     const auto& c = fig.curves[k];
     const int style = static_cast<int>(k % (2 * kNumColors)) + 1;
-    o << (k ? ", \\\n       " : "") << "data using " << quote(fig.x_column) << ":" << quote(c.y_column);
+    o << (k ? ", \\\n       " : "") << "data using " << quote(fig.x_column) << ":"
+      << quote(c.y_column);
     if (!c.low_column.empty() && !c.high_column.empty())
       o << ":" << quote(c.low_column) << ":" << quote(c.high_column) << " with yerrorlines";
     else
@@ -74,8 +83,8 @@ std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) 
   return o.str();
 }
 
-std::vector<std::string> write_figures(const std::vector<XyFigure>& figures, const std::filesystem::path& folder,
-                                       bool render) {
+std::vector<std::string> write_figures(const std::vector<XyFigure>& figures,
+                                       const std::filesystem::path& folder, bool render) {
   std::vector<std::string> messages;
   for (const auto& f : figures) {
     std::ofstream out(folder / (f.name + ".gp"), std::ios::trunc);
@@ -86,13 +95,15 @@ std::vector<std::string> write_figures(const std::vector<XyFigure>& figures, con
   const auto command = report::gnuplot_command("");
   const auto exe = report::find_executable(command);
   if (!exe) {
-    messages.push_back(std::string(report::kGnuplotMissingHint) + "; scripts are in " + folder.string());
+    messages.push_back(std::string(report::kGnuplotMissingHint) + "; scripts are in " +
+                       folder.string());
     return messages;
   }
   for (const auto& f : figures) {
     const auto run = report::run_gnuplot(*exe, folder / (f.name + ".gp"));
     if (!run.ok())
-      messages.push_back("gnuplot failed on " + (folder / (f.name + ".gp")).string() + ": " + run.stderr_text);
+      messages.push_back("gnuplot failed on " + (folder / (f.name + ".gp")).string() + ": " +
+                         run.stderr_text);
   }
   return messages;
 }

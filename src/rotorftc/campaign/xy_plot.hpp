@@ -15,7 +15,7 @@ struct XyCurve {
 };
 
 struct XyFigure {
-  std::string name;       // file stem
+  std::string name;  // file stem
   std::string title;
   std::string xlabel, ylabel;
   std::string data_file;  // CSV beside the script, x column first
@@ -30,7 +30,7 @@ std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder);
 
 /// Writes each figure's script into folder (the data must be there already) and, when `render`,
 /// runs gnuplot on each. Returns what went wrong (gnuplot missing or failing), empty if nothing.
-std::vector<std::string> write_figures(const std::vector<XyFigure>& figures, const std::filesystem::path& folder,
-                                       bool render);
+std::vector<std::string> write_figures(const std::vector<XyFigure>& figures,
+                                       const std::filesystem::path& folder, bool render);
 
 }  // namespace rotorftc::campaign

@@ -56,10 +56,14 @@ void Allocator::thrust_interval(const Row& m, double* c_lo, double* c_hi) const 
 
 RotorVector Allocator::allocate(double thrust_N, const Vec3& moment_Nm, double yaw_error_rad) {
   switch (n_) {  // the common rotor counts with their loops unrolled
-    case 4: return allocate_n<4>(thrust_N, moment_Nm, yaw_error_rad);
-    case 6: return allocate_n<6>(thrust_N, moment_Nm, yaw_error_rad);
-    case 8: return allocate_n<8>(thrust_N, moment_Nm, yaw_error_rad);
-    default: return allocate_n<0>(thrust_N, moment_Nm, yaw_error_rad);
+    case 4:
+      return allocate_n<4>(thrust_N, moment_Nm, yaw_error_rad);
+    case 6:
+      return allocate_n<6>(thrust_N, moment_Nm, yaw_error_rad);
+    case 8:
+      return allocate_n<8>(thrust_N, moment_Nm, yaw_error_rad);
+    default:
+      return allocate_n<0>(thrust_N, moment_Nm, yaw_error_rad);
   }
 }
 
@@ -71,8 +75,8 @@ const RotorVector& Allocator::allocate_n(double thrust_N, const Vec3& moment_Nm,
   Wrench U;
   U[0] = std::clamp(thrust_N, 0.0, airframe_.thrust_max_N());
   for (int a = 0; a < 3; ++a) U[a + 1] = std::clamp(moment_Nm[a], -mmax[a], mmax[a]);
-  status_.moment_limited = U[0] != thrust_N || U[1] != moment_Nm.x() || U[2] != moment_Nm.y() ||
-                           U[3] != moment_Nm.z();
+  status_.moment_limited =
+      U[0] != thrust_N || U[1] != moment_Nm.x() || U[2] != moment_Nm.y() || U[3] != moment_Nm.z();
   status_.wrench_limited = U;
 
   const int n = N > 0 ? N : n_;
@@ -119,8 +123,10 @@ const RotorVector& Allocator::allocate_n(double thrust_N, const Vec3& moment_Nm,
       double alpha_keep_thrust = 1.0;
       for (int i = 0; i < n; ++i) {
         const double base = c_r * t_[i] + r[i];
-        if (base + y[i] > hi_[i]) alpha_keep_thrust = std::min(alpha_keep_thrust, (hi_[i] - base) / y[i]);
-        if (base + y[i] < lo_[i]) alpha_keep_thrust = std::min(alpha_keep_thrust, (lo_[i] - base) / y[i]);
+        if (base + y[i] > hi_[i])
+          alpha_keep_thrust = std::min(alpha_keep_thrust, (hi_[i] - base) / y[i]);
+        if (base + y[i] < lo_[i])
+          alpha_keep_thrust = std::min(alpha_keep_thrust, (lo_[i] - base) / y[i]);
       }
       alpha_fit = 1.0;  // all of yaw fits at c_r when alpha_keep_thrust is 1; else search
       double m_lo = 0.0, m_hi = 0.0;

@@ -37,7 +37,8 @@ struct AllocationParams {
                   "what gives way when the rotors saturate: clamp each rotor (the paper), thrust "
                   "last, or yaw last");
     v.number("yaw_error_budget_rad", &AllocationParams::yaw_error_budget_rad, "rad",
-             param::Range::open_closed(0, kPi), "yaw_last: yaw error at which yaw takes full priority again");
+             param::Range::open_closed(0, kPi),
+             "yaw_last: yaw error at which yaw takes full priority again");
   }
   void validate() const { param::check_fields(*this); }
 };
@@ -46,11 +47,11 @@ struct AllocationStatus {
   Wrench wrench_limited = Wrench::Zero();    // [T, M] after the Eq. 9-10 limits
   Wrench wrench_allocated = Wrench::Zero();  // B diag(e) Omega_cmd^2 (the allocator's model)
   RotorVector rotor_cmd_rpm;
-  bool moment_limited = false;       // Eq. 9-10 limits were active
-  bool rotor_saturated = false;      // the wrench did not fit: shifted, scaled or clamped
-  double yaw_scale = 1.0;            // kThrustLast, kYawLast: fraction of the yaw moment kept
-  double thrust_available_N = 0.0;   // largest thrust that fits with the moments to be kept
-  double thrust_shift_N = 0.0;       // kThrustLast, kYawLast: allocated minus commanded thrust
+  bool moment_limited = false;      // Eq. 9-10 limits were active
+  bool rotor_saturated = false;     // the wrench did not fit: shifted, scaled or clamped
+  double yaw_scale = 1.0;           // kThrustLast, kYawLast: fraction of the yaw moment kept
+  double thrust_available_N = 0.0;  // largest thrust that fits with the moments to be kept
+  double thrust_shift_N = 0.0;      // kThrustLast, kYawLast: allocated minus commanded thrust
 };
 
 class Allocator {
@@ -84,8 +85,8 @@ class Allocator {
   int n_;
   EffectivenessMatrix B_eff_;
   Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::ColMajor, kMaxRotors, 4> P_;
-  Row lo_{}, hi_{};      // Omega^2 bounds (rpm^2) per rotor
-  Row t_{}, inv_t_{};    // thrust direction P e_T and its inverse (0 where t_i <= 0)
+  Row lo_{}, hi_{};         // Omega^2 bounds (rpm^2) per rotor
+  Row t_{}, inv_t_{};       // thrust direction P e_T and its inverse (0 where t_i <= 0)
   Row pr_{}, pp_{}, py_{};  // P's roll, pitch and yaw columns
   double inv_yaw_budget_ = 1.0;
   AllocationStatus status_;

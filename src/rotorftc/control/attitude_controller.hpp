@@ -1,16 +1,16 @@
 #pragma once
-// Attitude loop (not spelled out in the paper; docs/controller.md): Euler-angle errors (yaw wrapped) ->
-// Euler-rate commands (P gains plus the commanded Euler-rate feedforward) -> body-rate command R
-// through the inverse of Eq. 3 at the measured attitude -> rate limits.
+// Attitude loop (not spelled out in the paper; docs/controller.md): Euler-angle errors (yaw
+// wrapped) -> Euler-rate commands (P gains plus the commanded Euler-rate feedforward) -> body-rate
+// command R through the inverse of Eq. 3 at the measured attitude -> rate limits.
 #include "rotorftc/math/types.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
 
 struct AttitudeParams {
-  Vec3 gain_1ps{7.0, 7.0, 3.0};               // roll, pitch, yaw P gains (1/s)
-  Vec3 rate_limit_radps{3.0, 3.0, 1.5};        // |p|, |q|, |r| command limits
-  bool euler_rate_feedforward = true;          // add the commanded Euler rates
+  Vec3 gain_1ps{7.0, 7.0, 3.0};          // roll, pitch, yaw P gains (1/s)
+  Vec3 rate_limit_radps{3.0, 3.0, 1.5};  // |p|, |q|, |r| command limits
+  bool euler_rate_feedforward = true;    // add the commanded Euler rates
 
   template <class V>
   static void fields(V& v) {
@@ -25,9 +25,9 @@ struct AttitudeParams {
 };
 
 struct AttitudeStatus {
-  Vec3 euler_error_rad = Vec3::Zero();      // [phi, theta, psi] command - measured, psi wrapped
-  Vec3 euler_rate_cmd_radps = Vec3::Zero(); // Euler-rate command
-  Vec3 rate_cmd_radps = Vec3::Zero();       // body-rate command R (after limits)
+  Vec3 euler_error_rad = Vec3::Zero();       // [phi, theta, psi] command - measured, psi wrapped
+  Vec3 euler_rate_cmd_radps = Vec3::Zero();  // Euler-rate command
+  Vec3 rate_cmd_radps = Vec3::Zero();        // body-rate command R (after limits)
   bool rate_limited = false;
 };
 

@@ -23,8 +23,8 @@ CascadeController::CascadeController(const model::VehicleParams& vehicle,
       allocator_(params.allocation, model::Airframe(vehicle)),
       hover_rpm_(allocator_.airframe().hover_speed_rpm(vehicle.mass_kg * vehicle.gravity_mps2)),
       last_cmd_rpm_(hover_rpm_),
-      thrust_filter_alpha_(1.0 - std::exp(-params.dt_s() /
-                                          std::max(params.thrust_available_filter_s, 1e-9))) {
+      thrust_filter_alpha_(
+          1.0 - std::exp(-params.dt_s() / std::max(params.thrust_available_filter_s, 1e-9))) {
   ControllerObservation obs;
   reset(obs);
 }
@@ -63,8 +63,7 @@ RotorVector CascadeController::update(const ControllerObservation& in) {
   const PositionStatus& ps = position_.status();
   const bool avail_limited = ps.thrust_limited && ps.thrust_limit_N < position_.thrust_max_N();
   const double thrust_cmd = avail_limited ? position_.thrust_max_N() : sp.thrust_N;
-  const RotorVector cmd =
-      allocator_.allocate(thrust_cmd, M, attitude_.status().euler_error_rad[2]);
+  const RotorVector cmd = allocator_.allocate(thrust_cmd, M, attitude_.status().euler_error_rad[2]);
   const AllocationStatus& as = allocator_.status();
   indi_.commit(as.wrench_allocated.tail<3>(), cmd);
   last_cmd_rpm_ = cmd;
@@ -81,15 +80,42 @@ RotorVector CascadeController::update(const ControllerObservation& in) {
 }
 
 std::vector<std::string> CascadeController::telemetry_names() const {
-  return {"x_ref_m",         "y_ref_m",         "z_ref_m",         "phi_cmd_rad",
-          "theta_cmd_rad",   "psi_cmd_rad",     "p_cmd_radps",     "q_cmd_radps",
-          "r_cmd_radps",     "thrust_cmd_N",    "mx_cmd_Nm",       "my_cmd_Nm",
-          "mz_cmd_Nm",       "xm_p_radps",      "xm_q_radps",      "xm_r_radps",
-          "xhat_p_radps",    "xhat_q_radps",    "xhat_r_radps",    "xdot_f_p_radps2",
-          "xdot_f_q_radps2", "xdot_f_r_radps2", "v_p_radps2",      "v_q_radps2",
-          "v_r_radps2",      "u_ad_p_radps2",   "u_ad_q_radps2",   "u_ad_r_radps2",
-          "theta_hat_p_1ps", "theta_hat_q_1ps", "theta_hat_r_1ps", "sigma_hat_p_radps2",
-          "sigma_hat_q_radps2", "sigma_hat_r_radps2", "omega_hat_p", "omega_hat_q",
+  return {"x_ref_m",
+          "y_ref_m",
+          "z_ref_m",
+          "phi_cmd_rad",
+          "theta_cmd_rad",
+          "psi_cmd_rad",
+          "p_cmd_radps",
+          "q_cmd_radps",
+          "r_cmd_radps",
+          "thrust_cmd_N",
+          "mx_cmd_Nm",
+          "my_cmd_Nm",
+          "mz_cmd_Nm",
+          "xm_p_radps",
+          "xm_q_radps",
+          "xm_r_radps",
+          "xhat_p_radps",
+          "xhat_q_radps",
+          "xhat_r_radps",
+          "xdot_f_p_radps2",
+          "xdot_f_q_radps2",
+          "xdot_f_r_radps2",
+          "v_p_radps2",
+          "v_q_radps2",
+          "v_r_radps2",
+          "u_ad_p_radps2",
+          "u_ad_q_radps2",
+          "u_ad_r_radps2",
+          "theta_hat_p_1ps",
+          "theta_hat_q_1ps",
+          "theta_hat_r_1ps",
+          "sigma_hat_p_radps2",
+          "sigma_hat_q_radps2",
+          "sigma_hat_r_radps2",
+          "omega_hat_p",
+          "omega_hat_q",
           "omega_hat_r"};
 }
 

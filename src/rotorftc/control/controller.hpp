@@ -20,30 +20,30 @@ namespace rotorftc::control {
 /// What a controller sees at one control step.
 struct ControllerObservation {
   double t_s = 0.0;
-  Vec3 p_W_m = Vec3::Zero();            // position, NED (m)
-  Vec3 v_W_mps = Vec3::Zero();          // velocity, NED (m/s)
-  Quat q_WB = Quat::Identity();         // attitude, body FRD -> world NED
-  Vec3 euler_rad = Vec3::Zero();        // [phi, theta, psi] of q_WB
-  Vec3 gyro_B_radps = Vec3::Zero();     // IMU: measured body rates (rad/s)
-  Vec3 accel_B_mps2 = Vec3::Zero();     // IMU: measured specific force, body (m/s^2)
-  RotorVector rotor_speed_rpm;          // measured rotor speeds; valid when has_rotor_speed
+  Vec3 p_W_m = Vec3::Zero();         // position, NED (m)
+  Vec3 v_W_mps = Vec3::Zero();       // velocity, NED (m/s)
+  Quat q_WB = Quat::Identity();      // attitude, body FRD -> world NED
+  Vec3 euler_rad = Vec3::Zero();     // [phi, theta, psi] of q_WB
+  Vec3 gyro_B_radps = Vec3::Zero();  // IMU: measured body rates (rad/s)
+  Vec3 accel_B_mps2 = Vec3::Zero();  // IMU: measured specific force, body (m/s^2)
+  RotorVector rotor_speed_rpm;       // measured rotor speeds; valid when has_rotor_speed
   bool has_rotor_speed = false;
-  TrajectoryPoint ref;                  // the reference at t_s
+  TrajectoryPoint ref;  // the reference at t_s
 };
 
 /// What the controller believes about rotor faults (for metrics.json; controllers without
 /// fault detection report none).
 struct FaultDiagnosis {
-  int detected_rotor = -1;              // 0-based; -1: no fault detected
-  double detection_time_s = -1.0;       // time of the first detection; < 0: none
-  RotorVector effectiveness_estimate;   // empty: the controller does not estimate it
+  int detected_rotor = -1;             // 0-based; -1: no fault detected
+  double detection_time_s = -1.0;      // time of the first detection; < 0: none
+  RotorVector effectiveness_estimate;  // empty: the controller does not estimate it
 };
 
 /// A discrete event (mode switch, detection), logged to events.csv with its reason.
 struct ControllerEvent {
   double t_s = 0.0;
-  char kind[24] = {};    // e.g. "fault_detected", "mode_switch"
-  char detail[104] = {}; // human-readable reason
+  char kind[24] = {};     // e.g. "fault_detected", "mode_switch"
+  char detail[104] = {};  // human-readable reason
 };
 
 class Controller {

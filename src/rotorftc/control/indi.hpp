@@ -34,18 +34,19 @@ struct IndiParams {
                   "U_fb in Eq. 18: previous commanded moment (paper) or filtered actuator moment "
                   "(Smeur et al.)");
     v.section("filter", &IndiParams::filter);
-    v.boolean("use_measured_rotor_speed", &IndiParams::use_measured_rotor_speed,
-              "filtered_actuator: use measured rotor speeds when sensors.measured_rotor_speed is on");
+    v.boolean(
+        "use_measured_rotor_speed", &IndiParams::use_measured_rotor_speed,
+        "filtered_actuator: use measured rotor speeds when sensors.measured_rotor_speed is on");
   }
   void validate(double dt_s) const;
 };
 
 struct IndiStatus {
-  Vec3 rates_f_radps = Vec3::Zero();      // gyro rates through C(s)
-  Vec3 xdot_f_radps2 = Vec3::Zero();      // filtered angular acceleration (Eq. 19)
-  Vec3 moment_fb_Nm = Vec3::Zero();       // U_fb used in Eq. 18
-  Vec3 moment_cmd_Nm = Vec3::Zero();      // Eq. 18 output, before the limits
-  RotorVector actuator_model_rpm;         // rotor speeds of the actuator model
+  Vec3 rates_f_radps = Vec3::Zero();  // gyro rates through C(s)
+  Vec3 xdot_f_radps2 = Vec3::Zero();  // filtered angular acceleration (Eq. 19)
+  Vec3 moment_fb_Nm = Vec3::Zero();   // U_fb used in Eq. 18
+  Vec3 moment_cmd_Nm = Vec3::Zero();  // Eq. 18 output, before the limits
+  RotorVector actuator_model_rpm;     // rotor speeds of the actuator model
 };
 
 class IndiRateController {

@@ -75,7 +75,8 @@ Vec3 RobustMrac::update(const Vec3& x, const Vec3& R) {
     const MracParams& P = params_;
     const double eps = P.projection_tolerance;
     const Vec3 pxt = p_.cwiseProduct(xtilde);
-    theta_ += dt_s_ * P.gamma_theta * projection<3>(theta_, Vec3(-pxt * x_inf), P.theta_max_1ps, eps);
+    theta_ +=
+        dt_s_ * P.gamma_theta * projection<3>(theta_, Vec3(-pxt * x_inf), P.theta_max_1ps, eps);
     theta_ = clamp_ball(theta_, P.theta_max_1ps);
     sigma_ += dt_s_ * P.gamma_sigma * projection<3>(sigma_, Vec3(-pxt), P.sigma_max_radps2, eps);
     sigma_ = clamp_ball(sigma_, P.sigma_max_radps2);
@@ -88,9 +89,9 @@ Vec3 RobustMrac::update(const Vec3& x, const Vec3& R) {
     } else {
       for (int i = 0; i < 3; ++i) {
         const double y = -pxt[i] * u_ad[i];
-        const double w = omega_[i] + dt_s_ * P.gamma_omega *
-                                         projection_interval(omega_[i], y, P.omega_min,
-                                                             P.omega_max, eps);
+        const double w =
+            omega_[i] + dt_s_ * P.gamma_omega *
+                            projection_interval(omega_[i], y, P.omega_min, P.omega_max, eps);
         omega_[i] = std::clamp(w, P.omega_min, P.omega_max);
       }
     }

@@ -1,5 +1,6 @@
 #pragma once
-// Robust model reference adaptive control on top of INDI (Eq. 20-25, with the sign of Eq. 25 corrected; docs/controller.md).
+// Robust model reference adaptive control on top of INDI (Eq. 20-25, with the sign of Eq. 25
+// corrected; docs/controller.md).
 //
 // x = [p, q, r] (rad/s), R the body-rate command from the attitude loop, A_m = -diag(a) Hurwitz,
 // B_m = I, k_g = -A_m (unity DC gain), Q = diag(q), P = diag(q / (2 a)) solves
@@ -33,25 +34,26 @@ struct MracParams {
   OmegaMode omega_mode = OmegaMode::kScalar;
   Vec3 reference_poles_radps{30.0, 30.0, 8.0};  // a in A_m = -diag(a)
   Vec3 lyapunov_q{1.0, 1.0, 1.0};               // Q = diag(q)
-  double gamma_theta = 50.0;   // adaptation gains (Eq. 23)
+  double gamma_theta = 50.0;                    // adaptation gains (Eq. 23)
   double gamma_sigma = 200.0;
   double gamma_omega = 0.0;
-  double theta_max_1ps = 5.0;        // |theta_hat| <= theta_max (rad/s^2 per rad/s)
-  double sigma_max_radps2 = 50.0;    // |sigma_hat| <= sigma_max
-  double omega_min = 0.5;            // omega_L
-  double omega_max = 2.0;            // omega_U
+  double theta_max_1ps = 5.0;      // |theta_hat| <= theta_max (rad/s^2 per rad/s)
+  double sigma_max_radps2 = 50.0;  // |sigma_hat| <= sigma_max
+  double omega_min = 0.5;          // omega_L
+  double omega_max = 2.0;          // omega_U
   double omega_init = 1.0;
   double projection_tolerance = 0.1;  // eps in Eq. 24
 
   template <class V>
   static void fields(V& v) {
     using param::Range;
-    v.boolean("enabled", &MracParams::enabled, "robust MRAC on (false: INDI alone, v = A_m x + k_g R)");
+    v.boolean("enabled", &MracParams::enabled,
+              "robust MRAC on (false: INDI alone, v = A_m x + k_g R)");
     v.enumeration("omega_mode", &MracParams::omega_mode,
                   {{"scalar", OmegaMode::kScalar}, {"per_axis", OmegaMode::kPerAxis}},
                   "omega estimate: the paper's scalar or per axis");
-    v.vec3("reference_poles_radps", &MracParams::reference_poles_radps, "rad/s", Range::open(0, 1e3),
-           "a in A_m = -diag(a) (Eq. 20); a dt < 1");
+    v.vec3("reference_poles_radps", &MracParams::reference_poles_radps, "rad/s",
+           Range::open(0, 1e3), "a in A_m = -diag(a) (Eq. 20); a dt < 1");
     v.vec3("lyapunov_q", &MracParams::lyapunov_q, "", Range::open(0, 1e6),
            "Q = diag(q) in A_m^T P + P A_m = -Q");
     v.number("gamma_theta", &MracParams::gamma_theta, "", Range::closed_open(0, 1e9),
@@ -78,14 +80,14 @@ struct MracParams {
 };
 
 struct MracStatus {
-  Vec3 xm_radps = Vec3::Zero();          // reference model state
-  Vec3 xhat_radps = Vec3::Zero();        // predictor state
-  Vec3 xtilde_radps = Vec3::Zero();      // xhat - x
-  Vec3 u_ad_radps2 = Vec3::Zero();       // adaptive control (Eq. 25)
-  Vec3 v_radps2 = Vec3::Zero();          // pseudo-control for INDI
+  Vec3 xm_radps = Vec3::Zero();      // reference model state
+  Vec3 xhat_radps = Vec3::Zero();    // predictor state
+  Vec3 xtilde_radps = Vec3::Zero();  // xhat - x
+  Vec3 u_ad_radps2 = Vec3::Zero();   // adaptive control (Eq. 25)
+  Vec3 v_radps2 = Vec3::Zero();      // pseudo-control for INDI
   Vec3 theta_hat_1ps = Vec3::Zero();
   Vec3 sigma_hat_radps2 = Vec3::Zero();
-  Vec3 omega_hat = Vec3::Ones();         // per axis; scalar mode repeats the one value
+  Vec3 omega_hat = Vec3::Ones();  // per axis; scalar mode repeats the one value
 };
 
 class RobustMrac {
@@ -107,10 +109,10 @@ class RobustMrac {
  private:
   MracParams params_;
   double dt_s_;
-  Vec3 a_;      // poles (A_m = -diag(a)), k_g = diag(a)
-  Vec3 phi_;    // e^{-a dt}
-  Vec3 psi_;    // (1 - e^{-a dt}) / a: ZOH input gain
-  Vec3 p_;      // P diagonal
+  Vec3 a_;    // poles (A_m = -diag(a)), k_g = diag(a)
+  Vec3 phi_;  // e^{-a dt}
+  Vec3 psi_;  // (1 - e^{-a dt}) / a: ZOH input gain
+  Vec3 p_;    // P diagonal
   Vec3 xm_ = Vec3::Zero(), xhat_ = Vec3::Zero();
   Vec3 theta_ = Vec3::Zero(), sigma_ = Vec3::Zero(), omega_ = Vec3::Ones();
   MracStatus status_;

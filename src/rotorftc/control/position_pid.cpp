@@ -8,8 +8,7 @@
 
 namespace rotorftc::control {
 
-ThrustAttitude invert_thrust_attitude(const Vec3& a, double spsi, double cpsi, double m,
-                                      double g) {
+ThrustAttitude invert_thrust_attitude(const Vec3& a, double spsi, double cpsi, double m, double g) {
   // Specific thrust vector (T/m) b3 = g e_z - a (NED, b3 the body z axis).
   const Vec3 f(-a.x(), -a.y(), g - a.z());
   const double fn = f.norm();

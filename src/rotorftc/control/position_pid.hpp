@@ -25,18 +25,18 @@ enum class AntiWindup {
 };
 
 struct PositionPidParams {
-  Vec3 kp_1ps2{5.0, 5.0, 12.0};      // Kp per axis (NED x, y, z)
-  Vec3 ki_1ps3{2.0, 2.0, 8.0};       // Ki
-  Vec3 kd_1ps{4.0, 4.0, 7.0};        // Kd
+  Vec3 kp_1ps2{5.0, 5.0, 12.0};             // Kp per axis (NED x, y, z)
+  Vec3 ki_1ps3{2.0, 2.0, 8.0};              // Ki
+  Vec3 kd_1ps{4.0, 4.0, 7.0};               // Kd
   Vec3 integral_limit_mps2{3.0, 3.0, 4.0};  // |Ki int(e)| per axis
   AntiWindup anti_windup = AntiWindup::kBackCalculation;
-  double back_calculation_gain_1ps = 2.0;   // k_aw
-  bool velocity_feedforward = true;         // Kd (v_ref - v); false: -Kd v only
-  bool drag_feedforward = false;            // add (k/m) v from the vehicle model to a_d
-  double tilt_max_rad = 0.6;                // limit on the angle between thrust and vertical
-  double thrust_min_N = 0.5;                // Eq. 9 lower bound (kept > 0 for the inversion)
-  double thrust_max_fraction = 1.0;         // of 4 b Omega_max^2 (Eq. 9)
-  double min_vertical_accel_mps2 = 1.0;     // thrust's vertical part never below this (g - zdd)
+  double back_calculation_gain_1ps = 2.0;  // k_aw
+  bool velocity_feedforward = true;        // Kd (v_ref - v); false: -Kd v only
+  bool drag_feedforward = false;           // add (k/m) v from the vehicle model to a_d
+  double tilt_max_rad = 0.6;               // limit on the angle between thrust and vertical
+  double thrust_min_N = 0.5;               // Eq. 9 lower bound (kept > 0 for the inversion)
+  double thrust_max_fraction = 1.0;        // of 4 b Omega_max^2 (Eq. 9)
+  double min_vertical_accel_mps2 = 1.0;    // thrust's vertical part never below this (g - zdd)
   // Under the thrust limit this much horizontal acceleration keeps priority over the vertical
   // demand; the vertical demand comes next and the rest of the horizontal last.
   double horizontal_priority_accel_mps2 = 1.0;
@@ -93,16 +93,16 @@ ThrustAttitude invert_thrust_attitude(const Vec3& a_W_mps2, double sin_yaw, doub
 
 struct PositionSetpoint {
   double thrust_N = 0.0;
-  Vec3 euler_cmd_rad = Vec3::Zero();       // [phi_c, theta_c, psi_c]
-  Vec3 euler_rate_ff_radps = Vec3::Zero(); // [0, 0, psi_c rate]
+  Vec3 euler_cmd_rad = Vec3::Zero();        // [phi_c, theta_c, psi_c]
+  Vec3 euler_rate_ff_radps = Vec3::Zero();  // [0, 0, psi_c rate]
 };
 
 struct PositionStatus {
-  Vec3 error_m = Vec3::Zero();                 // p_ref - p
-  Vec3 integral_mps2 = Vec3::Zero();           // Ki int(e) (acceleration units)
-  Vec3 accel_desired_mps2 = Vec3::Zero();      // a_d before limits
-  Vec3 accel_achievable_mps2 = Vec3::Zero();   // a_d after the tilt and thrust limits
-  double thrust_limit_N = 0.0;                 // limit used this step
+  Vec3 error_m = Vec3::Zero();                // p_ref - p
+  Vec3 integral_mps2 = Vec3::Zero();          // Ki int(e) (acceleration units)
+  Vec3 accel_desired_mps2 = Vec3::Zero();     // a_d before limits
+  Vec3 accel_achievable_mps2 = Vec3::Zero();  // a_d after the tilt and thrust limits
+  double thrust_limit_N = 0.0;                // limit used this step
   bool tilt_limited = false;
   bool thrust_limited = false;
 };

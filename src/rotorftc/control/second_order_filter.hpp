@@ -21,7 +21,8 @@ struct SecondOrderFilterParams {
   template <class V>
   static void fields(V& v) {
     v.number("natural_freq_radps", &SecondOrderFilterParams::natural_freq_radps, "rad/s",
-             param::Range::open(0, 1e4), "omega_n of C(s) (Eq. 17); below the Nyquist rate pi / dt");
+             param::Range::open(0, 1e4),
+             "omega_n of C(s) (Eq. 17); below the Nyquist rate pi / dt");
     v.number("damping", &SecondOrderFilterParams::damping, "", param::Range::open(0, 10),
              "zeta of C(s) (Eq. 17)");
   }

@@ -39,7 +39,7 @@ struct HelixParams {
   double t_start_s = 0.0;           // hold the start point at rest before this time
   double ramp_s = 3.0;              // angular and climb rates ramp up smoothly over this time
   YawMode yaw_mode = YawMode::kConstant;
-  double yaw_rad = 0.0;             // kConstant heading; kTangent adds it as an offset
+  double yaw_rad = 0.0;  // kConstant heading; kTangent adds it as an offset
 
   template <class V>
   static void fields(V& v) {
@@ -92,7 +92,8 @@ struct HoverParams {
   static void fields(V& v) {
     v.vec3("position_m", &HoverParams::p_W_m, "m", param::Range::open(-1e6, 1e6),
            "hover point (NED)");
-    v.number("yaw_rad", &HoverParams::yaw_rad, "rad", param::Range::open(-1e3, 1e3), "hover heading");
+    v.number("yaw_rad", &HoverParams::yaw_rad, "rad", param::Range::open(-1e3, 1e3),
+             "hover heading");
   }
   void validate() const { param::check_fields(*this); }
 };
@@ -120,10 +121,10 @@ struct Waypoint {
 };
 
 struct WaypointParams {
-  std::vector<Waypoint> waypoints;   // at least one; the first is held until t_start_s
-  double cruise_speed_mps = 1.0;     // peak speed of each rest-to-rest segment
-  double yaw_rate_max_radps = 0.5;   // peak yaw rate of each segment
-  double min_segment_s = 0.5;        // shortest segment duration
+  std::vector<Waypoint> waypoints;  // at least one; the first is held until t_start_s
+  double cruise_speed_mps = 1.0;    // peak speed of each rest-to-rest segment
+  double yaw_rate_max_radps = 0.5;  // peak yaw rate of each segment
+  double min_segment_s = 0.5;       // shortest segment duration
   double t_start_s = 0.0;
 
   static constexpr std::size_t kMaxWaypoints = 64;
@@ -135,10 +136,12 @@ struct WaypointParams {
              "peak speed of each segment");
     v.number("yaw_rate_max_radps", &P::yaw_rate_max_radps, "rad/s", Range::open(0, 100),
              "peak yaw rate of each segment");
-    v.number("min_segment_s", &P::min_segment_s, "s", Range::open(0, 1e4), "shortest segment duration");
+    v.number("min_segment_s", &P::min_segment_s, "s", Range::open(0, 1e4),
+             "shortest segment duration");
     v.number("t_start_s", &P::t_start_s, "s", Range::closed(0, 1e6),
              "hold the first waypoint until this time");
-    v.list("points", &P::waypoints, kMaxWaypoints, "m", "waypoints; each item takes the points[] keys");
+    v.list("points", &P::waypoints, kMaxWaypoints, "m",
+           "waypoints; each item takes the points[] keys");
   }
   /// Field ranges plus at least one waypoint.
   void validate() const;

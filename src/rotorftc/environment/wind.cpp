@@ -15,7 +15,7 @@ constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kSqrt3 = 1.73205080756887729353;
 constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr double kOutZ1 = 1.22474487139158904910;  // sqrt(3/2): weight of z1 in v and w
-constexpr double kOutZ2 = (1.0 - kSqrt3) / 2.0;     // weight of z2 in v and w
+constexpr double kOutZ2 = (1.0 - kSqrt3) / 2.0;    // weight of z2 in v and w
 
 constexpr double kMinHeightFt = 10.0;     // MIL-F-8785C low-altitude model clamps h at 10 ft
 constexpr double kLowTopFt = 1000.0;      // low-altitude model up to here
@@ -86,7 +86,6 @@ double high_altitude_sigma_fps(const ExceedanceRow& row, double h_ft) {
   }
   return row.sigma_fps[kTableCols - 1];
 }
-
 
 }  // namespace
 

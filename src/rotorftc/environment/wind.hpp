@@ -101,14 +101,14 @@ class WindModel {
   WindParams params_;
   math::Rng rng_;
   Vec3 turbulence_W_ = Vec3::Zero();
-  Vec3 e_u_W_ = Vec3::UnitX();    // turbulence axes in NED: u along the mean wind, horizontal
-  Vec3 e_v_W_ = Vec3::UnitY();    // v = e_w x e_u (east of u), w down
+  Vec3 e_u_W_ = Vec3::UnitX();  // turbulence axes in NED: u along the mean wind, horizontal
+  Vec3 e_v_W_ = Vec3::UnitY();  // v = e_w x e_u (east of u), w down
   DrydenScales scales_{};
   double scales_height_m_ = 0.0;  // height the cached scales belong to
   bool scales_valid_ = false;
   double inv_L_u_ = 0.0, inv_L_v_ = 0.0, inv_L_w_ = 0.0;  // 1/m
   double update_threshold_s_ = 0.0;
-  double state_u_ = 0.0;          // normalised filter states (unit stationary variance)
+  double state_u_ = 0.0;  // normalised filter states (unit stationary variance)
   double state_v_[2] = {0.0, 0.0};
   double state_w_[2] = {0.0, 0.0};
   double time_since_update_s_ = 0.0;

@@ -20,9 +20,8 @@ CommandTable load_command_table(const std::string& path, int n_rotors) {
   std::size_t li = 0;
   while (li < lines.size() && trim(lines[li]).empty()) ++li;
   if (li == lines.size())
-    throw InputError(located(path, 0,
-                             "empty file, expected the header " + expected_header +
-                                 " and at least one row"));
+    throw InputError(located(
+        path, 0, "empty file, expected the header " + expected_header + " and at least one row"));
   const long header_line = static_cast<long>(li) + 1;
   const auto header = split(lines[li], ',');
   std::vector<int> col(kColumns.size(), -1);
@@ -31,8 +30,8 @@ CommandTable load_command_table(const std::string& path, int n_rotors) {
     for (std::size_t k = 0; k < kColumns.size(); ++k) {
       if (name == kColumns[k]) {
         if (col[k] >= 0)
-          throw InputError(located(path, header_line,
-                                   "column '" + std::string(name) + "' appears twice"));
+          throw InputError(
+              located(path, header_line, "column '" + std::string(name) + "' appears twice"));
         col[k] = static_cast<int>(c);
       }
     }

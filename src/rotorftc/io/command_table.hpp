@@ -10,7 +10,7 @@
 namespace rotorftc::io {
 
 struct CommandTable {
-  std::vector<double> t_s;          // strictly increasing, >= 0
+  std::vector<double> t_s;                 // strictly increasing, >= 0
   std::vector<RotorVector> rotor_cmd_rpm;  // finite, >= 0, n_rotors entries each
 };
 

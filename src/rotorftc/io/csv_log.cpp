@@ -9,9 +9,9 @@
 namespace rotorftc::io {
 
 std::vector<std::string> plant_columns(int n) {
-  std::vector<std::string> c = {"t_s",     "x_m",       "y_m",     "z_m",     "vx_mps",  "vy_mps",
-                                "vz_mps",  "phi_rad",   "theta_rad", "psi_rad", "qw",      "qx",
-                                "qy",      "qz",        "p_radps", "q_radps", "r_radps"};
+  std::vector<std::string> c = {"t_s",    "x_m",     "y_m",       "z_m",     "vx_mps", "vy_mps",
+                                "vz_mps", "phi_rad", "theta_rad", "psi_rad", "qw",     "qx",
+                                "qy",     "qz",      "p_radps",   "q_radps", "r_radps"};
   for (int i = 1; i <= n; ++i) c.push_back("omega" + std::to_string(i) + "_rpm");
   for (int i = 1; i <= n; ++i) c.push_back("omega" + std::to_string(i) + "_cmd_rpm");
   for (const char* name : {"thrust_N", "mx_Nm", "my_Nm", "mz_Nm"}) c.emplace_back(name);

@@ -50,8 +50,8 @@ class CsvLog final : public sim::Observer {
   long rows_ = 0;
   const model::MultirotorPlant& plant_;
   const ExtraColumns* extra_;
-  std::vector<double> values_;   // sized once
-  std::vector<char> line_;       // sized once
+  std::vector<double> values_;  // sized once
+  std::vector<char> line_;      // sized once
   std::size_t n_plant_ = 0;
 };
 

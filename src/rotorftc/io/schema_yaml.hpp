@@ -69,7 +69,9 @@ void set_field(const param::Field<Root>& f, Root& root, int index, const YAML::N
     return v;
   };
   switch (f.kind) {
-    case Kind::kNumber: f.number(root, index) = number_in_range(n, key); return;
+    case Kind::kNumber:
+      f.number(root, index) = number_in_range(n, key);
+      return;
     case Kind::kInteger:
     case Kind::kIndex: {
       const double v = number_in_range(n, key);
@@ -112,11 +114,16 @@ YAML::Node get_field(const param::Field<Root>& f, const Root& root, int index) {
   using param::Kind;
   Root& r = const_cast<Root&>(root);
   switch (f.kind) {
-    case Kind::kNumber: return number_node(f.number(r, index));
-    case Kind::kInteger: return YAML::Node(f.get_integer(root, index));
-    case Kind::kIndex: return YAML::Node(f.get_integer(root, index) + 1);
-    case Kind::kBool: return YAML::Node(f.flag(r, index) ? "true" : "false");
-    case Kind::kString: return YAML::Node(f.text(r, index));
+    case Kind::kNumber:
+      return number_node(f.number(r, index));
+    case Kind::kInteger:
+      return YAML::Node(f.get_integer(root, index));
+    case Kind::kIndex:
+      return YAML::Node(f.get_integer(root, index) + 1);
+    case Kind::kBool:
+      return YAML::Node(f.flag(r, index) ? "true" : "false");
+    case Kind::kString:
+      return YAML::Node(f.text(r, index));
     case Kind::kVec3: {
       YAML::Node n(YAML::NodeType::Sequence);
       const Vec3& v = f.vec3(r, index);
@@ -151,8 +158,12 @@ class SchemaApplier {
 
   SchemaApplier(const param::FieldTable<Root>& table, Root& root, std::string file,
                 OriginMap* origins = nullptr, std::string docs_hint = "", OnSet on_set = nullptr)
-      : t_(table), root_(root), file_(std::move(file)), origins_(origins),
-        hint_(std::move(docs_hint)), on_set_(std::move(on_set)) {}
+      : t_(table),
+        root_(root),
+        file_(std::move(file)),
+        origins_(origins),
+        hint_(std::move(docs_hint)),
+        on_set_(std::move(on_set)) {}
 
   /// A whole mapping, keys relative to `prefix` ("" at the top). `skip` names top-level keys
   /// the caller handles itself.
@@ -173,7 +184,8 @@ class SchemaApplier {
       if (index >= 0) {
         const param::ListField<Root>& l = t_.lists[f->list];
         const std::size_t size = l.size(root_);
-        if (static_cast<std::size_t>(index) > size || static_cast<std::size_t>(index) >= l.max_items)
+        if (static_cast<std::size_t>(index) > size ||
+            static_cast<std::size_t>(index) >= l.max_items)
           throw InputError(at(n).where() + ": " + path + ": item " + std::to_string(index) +
                            " does not exist (" + l.path + " has " + std::to_string(size) +
                            " items; the next new one is " + std::to_string(size) + ", at most " +

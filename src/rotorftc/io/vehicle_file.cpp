@@ -97,9 +97,9 @@ model::VehicleParams parse_vehicle(const YAML::Node& root, const std::string& fi
       for (const auto& f : value) {
         const std::string fk = key_text(f.first, at);
         if (fk != "value" && fk != "unit" && fk != "provenance")
-          throw InputError(located(file, line_of(f.first),
-                                   key + ": unknown field '" + fk +
-                                       "', expected value, unit or provenance"));
+          throw InputError(
+              located(file, line_of(f.first),
+                      key + ": unknown field '" + fk + "', expected value, unit or provenance"));
       }
       if (const YAML::Node u = value["unit"]) {
         if (!u.IsScalar() || normalise_unit(u.Scalar()) != normalise_unit(*unit))

@@ -12,8 +12,8 @@ YAML::Node load_yaml_string(const std::string& text, const std::string& origin) 
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(located(origin, e.mark.is_null() ? 0 : e.mark.line + 1,
-                             "YAML syntax error: " + e.msg));
+    throw InputError(
+        located(origin, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg));
   }
 }
 

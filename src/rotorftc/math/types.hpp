@@ -19,7 +19,8 @@ using RotorVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kM
 /// Wrench [T (N), Mx, My, Mz (N m)] in the body frame FRD, T along -z_B. Not a rotor vector.
 using Wrench = Eigen::Matrix<double, 4, 1>;
 /// Effectiveness matrix: column i is the wrench of rotor i per unit of Omega_i^2 (rpm^2).
-using EffectivenessMatrix = Eigen::Matrix<double, 4, Eigen::Dynamic, Eigen::ColMajor, 4, kMaxRotors>;
+using EffectivenessMatrix =
+    Eigen::Matrix<double, 4, Eigen::Dynamic, Eigen::ColMajor, 4, kMaxRotors>;
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kRpmToRadps = 2.0 * kPi / 60.0;  // rpm -> rad/s

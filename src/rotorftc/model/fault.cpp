@@ -39,8 +39,9 @@ FaultSchedule::FaultSchedule(int n_rotors) : n_rotors_(n_rotors) {
 void FaultSchedule::add(const FaultEvent& e) {
   e.validate();
   if (e.rotor >= n_rotors_)
-    param::fail("rotor", std::to_string(e.rotor + 1),
-                "a rotor number from 1 to " + std::to_string(n_rotors_) + " (the vehicle's rotors)");
+    param::fail(
+        "rotor", std::to_string(e.rotor + 1),
+        "a rotor number from 1 to " + std::to_string(n_rotors_) + " (the vehicle's rotors)");
   if (n_ >= kMaxEvents) {
     std::ostringstream os;
     os << "faults: at most " << kMaxEvents << " fault events are supported";

@@ -16,15 +16,15 @@ enum class FaultKind {
 };
 
 struct FaultEvent {
-  int rotor = 0;                  // rotor index 0..n-1 (rotor 1 of the paper is index 0)
+  int rotor = 0;  // rotor index 0..n-1 (rotor 1 of the paper is index 0)
   FaultKind kind = FaultKind::kStep;
-  double t_start_s = 0.0;         // onset time t_f
+  double t_start_s = 0.0;                                    // onset time t_f
   double t_end_s = std::numeric_limits<double>::infinity();  // fault clears at this time
-  double loss = 0.0;              // f in [0, 1]; 1 is a lost rotor
-  double loss_start = 0.0;        // kRamp: level at t_start_s
-  double ramp_s = 0.0;            // kRamp: duration of the ramp (s), >= 0
-  double period_s = 1.0;          // kIntermittent: period (s), > 0
-  double duty = 0.5;              // kIntermittent: fraction of the period the fault is on, (0, 1]
+  double loss = 0.0;                                         // f in [0, 1]; 1 is a lost rotor
+  double loss_start = 0.0;                                   // kRamp: level at t_start_s
+  double ramp_s = 0.0;    // kRamp: duration of the ramp (s), >= 0
+  double period_s = 1.0;  // kIntermittent: period (s), > 0
+  double duty = 0.5;      // kIntermittent: fraction of the period the fault is on, (0, 1]
 
   /// Loss of this event alone at time t (0 when inactive).
   double loss_at(double t_s) const;
@@ -35,10 +35,12 @@ struct FaultEvent {
   template <class V>
   static void fields(V& v) {
     using param::Range;
-    v.index1("rotor", &FaultEvent::rotor, Range::closed(1, kMaxRotors),
-             "rotor number, 1 to the vehicle's rotor count (s500: 1 right, 2 left, 3 front, 4 rear)");
+    v.index1(
+        "rotor", &FaultEvent::rotor, Range::closed(1, kMaxRotors),
+        "rotor number, 1 to the vehicle's rotor count (s500: 1 right, 2 left, 3 front, 4 rear)");
     v.enumeration("type", &FaultEvent::kind,
-                  {{"step", FaultKind::kStep}, {"ramp", FaultKind::kRamp},
+                  {{"step", FaultKind::kStep},
+                   {"ramp", FaultKind::kRamp},
                    {"intermittent", FaultKind::kIntermittent}},
                   "step (Eq. 12), linear ramp, or intermittent on/off");
     v.number("loss", &FaultEvent::loss, "", Range::closed(0, 1),
@@ -46,10 +48,12 @@ struct FaultEvent {
     v.number("t_start_s", &FaultEvent::t_start_s, "s", Range::closed(0, 1e6), "onset time t_f");
     v.number("t_end_s", &FaultEvent::t_end_s, "s", Range::open_closed(0, param::kInf),
              "the fault clears at this time (.inf: never)");
-    v.number("loss_start", &FaultEvent::loss_start, "", Range::closed(0, 1), "ramp: loss at t_start_s");
+    v.number("loss_start", &FaultEvent::loss_start, "", Range::closed(0, 1),
+             "ramp: loss at t_start_s");
     v.number("ramp_s", &FaultEvent::ramp_s, "s", Range::closed(0, 1e6),
              "ramp: duration from loss_start to loss");
-    v.number("period_s", &FaultEvent::period_s, "s", Range::open_closed(0, 1e6), "intermittent: period");
+    v.number("period_s", &FaultEvent::period_s, "s", Range::open_closed(0, 1e6),
+             "intermittent: period");
     v.number("duty", &FaultEvent::duty, "", Range::open_closed(0, 1),
              "intermittent: fraction of each period the fault is on");
   }

@@ -42,9 +42,10 @@ MultirotorPlant::StepInput MultirotorPlant::prepare(const PlantInput& in) const 
   StepInput s;
   const int n = n_rotors();
   const bool healthy = in.effectiveness.size() == 0;
+  const bool at_rest = in.rotor_cmd_rpm.size() == 0;
   for (int i = 0; i < n; ++i) {
     s.B_eff.col(i) = airframe_.B().col(i) * (healthy ? 1.0 : in.effectiveness[i]);
-    s.target_rpm[i] = params_.motor_gain * in.rotor_cmd_rpm[i];
+    s.target_rpm[i] = at_rest ? 0.0 : params_.motor_gain * in.rotor_cmd_rpm[i];
   }
   s.wind_W_mps = in.wind_W_mps;
   return s;
@@ -52,9 +53,12 @@ MultirotorPlant::StepInput MultirotorPlant::prepare(const PlantInput& in) const 
 
 StateVector MultirotorPlant::derivative(const StateVector& x, const StepInput& in) const {
   switch (n_rotors()) {  // the rotor block at its real size for the common counts
-    case 4: return derivative_n<4>(x, in);
-    case 6: return derivative_n<6>(x, in);
-    default: return derivative_n<kMaxRotors>(x, in);  // padded: rotors past n stay at 0
+    case 4:
+      return derivative_n<4>(x, in);
+    case 6:
+      return derivative_n<6>(x, in);
+    default:
+      return derivative_n<kMaxRotors>(x, in);  // padded: rotors past n stay at 0
   }
 }
 
@@ -68,14 +72,14 @@ StateVector MultirotorPlant::derivative_n(const StateVector& x, const StepInput&
   const Block rotor = x.segment<N>(kRotor);
 
   const Wrench U = in.B_eff.leftCols<N>() * rotor.cwiseProduct(rotor);  // Eq. 7 with Eq. 11
-  const Mat3 R_WB = q.toRotationMatrix();                  // unit-norm q assumed
+  const Mat3 R_WB = q.toRotationMatrix();                               // unit-norm q assumed
 
   StateVector dx;
   dx[kPad] = 0.0;
   // Eq. 1: gravity, thrust along -z_B, drag on the air-relative velocity.
   const Vec3 drag_W = -P.drag_translational_Nspm.cwiseProduct(v - in.wind_W_mps);
-  const Vec3 a_W = Vec3(0.0, 0.0, P.gravity_mps2) - (U[0] / P.mass_kg) * R_WB.col(2) +
-                   drag_W / P.mass_kg;
+  const Vec3 a_W =
+      Vec3(0.0, 0.0, P.gravity_mps2) - (U[0] / P.mass_kg) * R_WB.col(2) + drag_W / P.mass_kg;
   dx.segment<3>(kPosition) = v;
   dx.segment<3>(kVelocity) = a_W;
 
@@ -107,8 +111,9 @@ StateVector MultirotorPlant::derivative_n(const StateVector& x, const StepInput&
 }
 
 Vec3 MultirotorPlant::specific_force_B(const PlantState& s, const PlantInput& in) const {
-  const Wrench U = in.effectiveness.size() == 0 ? airframe_.wrench(s.rotor_speed_rpm)
-                                                : airframe_.wrench(s.rotor_speed_rpm, in.effectiveness);
+  const Wrench U = in.effectiveness.size() == 0
+                       ? airframe_.wrench(s.rotor_speed_rpm)
+                       : airframe_.wrench(s.rotor_speed_rpm, in.effectiveness);
   const Vec3 drag_W = -params_.drag_translational_Nspm.cwiseProduct(s.v_W_mps - in.wind_W_mps);
   const Vec3 drag_B = s.q_WB.conjugate() * drag_W;
   return Vec3(0.0, 0.0, -U[0] / params_.mass_kg) + drag_B / params_.mass_kg;

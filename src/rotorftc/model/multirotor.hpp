@@ -12,12 +12,12 @@ struct PlantState {
   Vec3 v_W_mps = Vec3::Zero();        // velocity, NED (m/s)
   Quat q_WB = Quat::Identity();       // attitude, body FRD -> world NED
   Vec3 omega_B_radps = Vec3::Zero();  // body rates p, q, r (rad/s)
-  RotorVector rotor_speed_rpm;        // Omega_1..n (rpm)
+  RotorVector rotor_speed_rpm;        // Omega_1..n (rpm); empty = every rotor at rest
 };
 
 struct PlantInput {
-  RotorVector rotor_cmd_rpm;    // u_i (rpm), within each rotor's limits (the simulator saturates)
-  RotorVector effectiveness;    // 1 - f_i (Eq. 12); empty = every rotor healthy
+  RotorVector rotor_cmd_rpm;  // u_i (rpm), within each rotor's limits (the simulator saturates)
+  RotorVector effectiveness;  // 1 - f_i (Eq. 12); empty = every rotor healthy
   Vec3 wind_W_mps = Vec3::Zero();  // air velocity, NED (mean wind + turbulence)
 };
 
@@ -79,9 +79,9 @@ class MultirotorPlant {
   VehicleParams params_;
   Airframe airframe_;
   Vec3 inv_inertia_;
-  RotorBlock omega0_ = RotorBlock::Zero();       // motor bandwidth per rotor, 0 past n
-  RotorBlock spin_reaction_ = RotorBlock::Zero(); // s_i J_T (2 pi / 60) if modelled, else 0
-  RotorBlock spin_gyro_ = RotorBlock::Zero();     // s_i J_T (2 pi / 60): rotor angular momentum
+  RotorBlock omega0_ = RotorBlock::Zero();         // motor bandwidth per rotor, 0 past n
+  RotorBlock spin_reaction_ = RotorBlock::Zero();  // s_i J_T (2 pi / 60) if modelled, else 0
+  RotorBlock spin_gyro_ = RotorBlock::Zero();      // s_i J_T (2 pi / 60): rotor angular momentum
 };
 
 }  // namespace rotorftc::model

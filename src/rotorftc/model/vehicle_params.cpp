@@ -26,8 +26,8 @@ void VehicleParams::validate() const {
     if (!(speed_max_rpm(i) > speed_min_rpm(i)))
       param::fail("rotors." + std::to_string(i) + ".speed_max_rpm",
                   param::format_number(speed_max_rpm(i)),
-                  "a speed above the rotor's lower limit " + param::format_number(speed_min_rpm(i)) +
-                      " rpm");
+                  "a speed above the rotor's lower limit " +
+                      param::format_number(speed_min_rpm(i)) + " rpm");
   }
 }
 

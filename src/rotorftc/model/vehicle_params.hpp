@@ -36,15 +36,16 @@ struct RotorSpec {
     v.enumeration("spin", &RotorSpec::spin, {{"ccw", Spin::kCcw}, {"cw", Spin::kCw}},
                   "spin seen from above (ccw: +d Omega^2 yaw reaction)");
     v.optional_number("thrust_coeff_N_per_rpm2", &RotorSpec::thrust_coeff_N_per_rpm2, "N/rpm^2",
-             param::Range::open(0, 1), "this rotor's b (default: the vehicle's)");
+                      param::Range::open(0, 1), "this rotor's b (default: the vehicle's)");
     v.optional_number("torque_coeff_Nm_per_rpm2", &RotorSpec::torque_coeff_Nm_per_rpm2, "N m/rpm^2",
-             param::Range::open(0, 1), "this rotor's d (default: the vehicle's)");
-    v.optional_number("speed_min_rpm", &RotorSpec::speed_min_rpm, "rpm", param::Range::closed_open(0, 1e6),
-             "this rotor's lower speed limit (default: the vehicle's)");
+                      param::Range::open(0, 1), "this rotor's d (default: the vehicle's)");
+    v.optional_number("speed_min_rpm", &RotorSpec::speed_min_rpm, "rpm",
+                      param::Range::closed_open(0, 1e6),
+                      "this rotor's lower speed limit (default: the vehicle's)");
     v.optional_number("speed_max_rpm", &RotorSpec::speed_max_rpm, "rpm", param::Range::open(0, 1e6),
-             "this rotor's upper speed limit (default: the vehicle's)");
+                      "this rotor's upper speed limit (default: the vehicle's)");
     v.optional_number("motor_bandwidth_radps", &RotorSpec::motor_bandwidth_radps, "rad/s",
-             param::Range::open(0, 1e5), "this rotor's omega_0 (default: the vehicle's)");
+                      param::Range::open(0, 1e5), "this rotor's omega_0 (default: the vehicle's)");
   }
 };
 
@@ -55,15 +56,15 @@ struct VehicleParams {
   std::string name = "s500";
   double mass_kg = 1.6;
   double gravity_mps2 = 9.81;
-  Vec3 inertia_kgm2{0.0176, 0.0176, 0.0362};       // Ixx, Iyy, Izz (body FRD principal axes)
+  Vec3 inertia_kgm2{0.0176, 0.0176, 0.0362};  // Ixx, Iyy, Izz (body FRD principal axes)
   double thrust_coeff_N_per_rpm2 = 7.89 / (6250.0 * 6250.0);             // b (Eq. 6)
   double torque_coeff_Nm_per_rpm2 = 2.07e-2 * 7.89 / (6250.0 * 6250.0);  // d = k b (Eq. 6)
-  double rotor_inertia_kgm2 = 6.5e-5;               // J_T, one propeller plus motor bell
-  double motor_bandwidth_radps = 30.0;              // omega_0 (Eq. 5)
-  double motor_gain = 1.0;                          // K (Eq. 5), rpm per rpm of command
-  double rotor_speed_min_rpm = 0.0;                 // command saturation (Sec. 2e)
+  double rotor_inertia_kgm2 = 6.5e-5;   // J_T, one propeller plus motor bell
+  double motor_bandwidth_radps = 30.0;  // omega_0 (Eq. 5)
+  double motor_gain = 1.0;              // K (Eq. 5), rpm per rpm of command
+  double rotor_speed_min_rpm = 0.0;     // command saturation (Sec. 2e)
   double rotor_speed_max_rpm = 6250.0;
-  Vec3 drag_translational_Nspm{0.25, 0.25, 0.25};   // kx, ky, kz on air-relative velocity (NED)
+  Vec3 drag_translational_Nspm{0.25, 0.25, 0.25};     // kx, ky, kz on air-relative velocity (NED)
   Vec3 drag_rotational_Nms2{1.0e-3, 1.0e-3, 1.0e-3};  // k_phi, k_theta, k_psi (p|p| form)
   bool rotor_reaction_torque = false;  // + s_i J_T dOmega_i/dt about z_B (not in the paper)
   std::vector<RotorSpec> rotors = plus_layout(0.243);
@@ -89,10 +90,11 @@ struct VehicleParams {
              "motor gain K (Eq. 5)");
     v.number("rotor_speed_min_rpm", &VehicleParams::rotor_speed_min_rpm, "rpm",
              Range::closed_open(0, 1e6), "lower rotor speed limit");
-    v.number("rotor_speed_max_rpm", &VehicleParams::rotor_speed_max_rpm, "rpm",
-             Range::open(0, 1e6), "upper rotor speed limit Omega_max");
+    v.number("rotor_speed_max_rpm", &VehicleParams::rotor_speed_max_rpm, "rpm", Range::open(0, 1e6),
+             "upper rotor speed limit Omega_max");
     v.vec3("drag_translational_Nspm", &VehicleParams::drag_translational_Nspm, "N s/m",
-           Range::closed_open(0, 1e3), "translational drag [kx, ky, kz] on the air-relative velocity");
+           Range::closed_open(0, 1e3),
+           "translational drag [kx, ky, kz] on the air-relative velocity");
     v.vec3("drag_rotational_Nms2", &VehicleParams::drag_rotational_Nms2, "N m s^2",
            Range::closed_open(0, 1e3), "rotational drag [k_phi, k_theta, k_psi] (p|p| form)");
     v.boolean("rotor_reaction_torque", &VehicleParams::rotor_reaction_torque,
@@ -103,11 +105,17 @@ struct VehicleParams {
 
   int n_rotors() const { return static_cast<int>(rotors.size()); }
   /// Per-rotor values with the vehicle-wide ones where the rotor sets none.
-  double thrust_coeff(int i) const { return pick(rotors[i].thrust_coeff_N_per_rpm2, thrust_coeff_N_per_rpm2); }
-  double torque_coeff(int i) const { return pick(rotors[i].torque_coeff_Nm_per_rpm2, torque_coeff_Nm_per_rpm2); }
+  double thrust_coeff(int i) const {
+    return pick(rotors[i].thrust_coeff_N_per_rpm2, thrust_coeff_N_per_rpm2);
+  }
+  double torque_coeff(int i) const {
+    return pick(rotors[i].torque_coeff_Nm_per_rpm2, torque_coeff_Nm_per_rpm2);
+  }
   double speed_min_rpm(int i) const { return pick(rotors[i].speed_min_rpm, rotor_speed_min_rpm); }
   double speed_max_rpm(int i) const { return pick(rotors[i].speed_max_rpm, rotor_speed_max_rpm); }
-  double motor_bandwidth(int i) const { return pick(rotors[i].motor_bandwidth_radps, motor_bandwidth_radps); }
+  double motor_bandwidth(int i) const {
+    return pick(rotors[i].motor_bandwidth_radps, motor_bandwidth_radps);
+  }
 
   /// Field ranges (check_fields) plus the checks across fields: 1..8 rotors, each rotor's
   /// speed range non-empty. Throws std::invalid_argument "key = value: expected ...".

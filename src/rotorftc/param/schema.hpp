@@ -76,8 +76,8 @@ enum class Kind {
   kIndex,    // 1-based in files, 0-based in memory (rotor numbers)
   kBool,
   kString,
-  kVec3,     // three numbers, each in the range
-  kEnum,     // one of the choices
+  kVec3,  // three numbers, each in the range
+  kEnum,  // one of the choices
 };
 
 /// One field of a root struct, flattened (dotted path, list items as "faults[].loss").
@@ -86,31 +86,37 @@ template <class Root>
 struct Field {
   std::string path;
   Kind kind = Kind::kNumber;
-  std::string unit;   // "" for none
+  std::string unit;  // "" for none
   Range range = Range::any();
   std::string doc;
-  std::vector<std::string> choices;  // kEnum
+  std::vector<std::string> choices;                 // kEnum
   std::size_t list = static_cast<std::size_t>(-1);  // index into FieldTable::lists, or none
   bool optional = false;  // kNumber: NaN means "not set" (e.g. a rotor inherits the vehicle's)
 
-  std::function<double&(Root&, int)> number;                  // kNumber
-  std::function<Vec3&(Root&, int)> vec3;                      // kVec3
-  std::function<bool&(Root&, int)> flag;                      // kBool
-  std::function<std::string&(Root&, int)> text;               // kString
-  std::function<long long(const Root&, int)> get_integer;     // kInteger, kIndex (0-based), kEnum
+  std::function<double&(Root&, int)> number;               // kNumber
+  std::function<Vec3&(Root&, int)> vec3;                   // kVec3
+  std::function<bool&(Root&, int)> flag;                   // kBool
+  std::function<std::string&(Root&, int)> text;            // kString
+  std::function<long long(const Root&, int)> get_integer;  // kInteger, kIndex (0-based), kEnum
   std::function<void(Root&, int, long long)> set_integer;
 
   bool in_list() const { return list != static_cast<std::size_t>(-1); }
   /// Type in words for docs: "number", "integer", "bool", "string", "[x, y, z]", "enum".
   std::string type_text() const {
     switch (kind) {
-      case Kind::kNumber: return "number";
+      case Kind::kNumber:
+        return "number";
       case Kind::kInteger:
-      case Kind::kIndex: return "integer";
-      case Kind::kBool: return "bool";
-      case Kind::kString: return "string";
-      case Kind::kVec3: return "[x, y, z]";
-      case Kind::kEnum: return "enum";
+      case Kind::kIndex:
+        return "integer";
+      case Kind::kBool:
+        return "bool";
+      case Kind::kString:
+        return "string";
+      case Kind::kVec3:
+        return "[x, y, z]";
+      case Kind::kEnum:
+        return "enum";
     }
     return "?";
   }
@@ -122,22 +128,31 @@ struct Field {
         for (const auto& c : choices) s += (s.empty() ? "" : ", ") + c;
         return s;
       }
-      case Kind::kBool: return "true, false";
-      case Kind::kString: return "";
-      default: return range.text();
+      case Kind::kBool:
+        return "true, false";
+      case Kind::kString:
+        return "";
+      default:
+        return range.text();
     }
   }
   /// "a value in [0, 1] rad/s", "one of a, b", ... for "expected ..." in messages.
   std::string expected_text() const {
     const std::string u = unit.empty() ? "" : " " + unit;
     switch (kind) {
-      case Kind::kNumber: return "a number in " + range.text() + u;
+      case Kind::kNumber:
+        return "a number in " + range.text() + u;
       case Kind::kInteger:
-      case Kind::kIndex: return "an integer in " + range.text() + u;
-      case Kind::kBool: return "true or false";
-      case Kind::kString: return "a string";
-      case Kind::kVec3: return "a list of 3 numbers [a, b, c], each in " + range.text() + u;
-      case Kind::kEnum: return "one of " + range_text();
+      case Kind::kIndex:
+        return "an integer in " + range.text() + u;
+      case Kind::kBool:
+        return "true or false";
+      case Kind::kString:
+        return "a string";
+      case Kind::kVec3:
+        return "a list of 3 numbers [a, b, c], each in " + range.text() + u;
+      case Kind::kEnum:
+        return "one of " + range_text();
     }
     return "?";
   }
@@ -257,8 +272,8 @@ class Collector {
   template <class Sub>
   void section(const char* key, Sub Owner::*m) {
     auto a = access_;
-    Collector<Root, Sub> sub(table_, path(key),
-                             [a, m](Root& root, int i) -> Sub& { return a(root, i).*m; }, list_);
+    Collector<Root, Sub> sub(
+        table_, path(key), [a, m](Root& root, int i) -> Sub& { return a(root, i).*m; }, list_);
     Sub::fields(sub);
   }
   /// A list of items of type Item (Item::fields declares the item keys).
@@ -277,7 +292,9 @@ class Collector {
     const std::size_t index = table_.lists.size() - 1;
     Collector<Root, Item> items(
         table_, l.path + "[]",
-        [a, m](Root& root, int i) -> Item& { return (a(root, -1).*m)[static_cast<std::size_t>(i)]; },
+        [a, m](Root& root, int i) -> Item& {
+          return (a(root, -1).*m)[static_cast<std::size_t>(i)];
+        },
         index);
     Item::fields(items);
   }
@@ -338,8 +355,7 @@ const Field<Root>* FieldTable<Root>::find(const std::string& path, int* index) c
     const std::string suffix = f.path.substr(br + 2);
     if (path.rfind(prefix, 0) != 0 || path.size() <= prefix.size() + suffix.size()) continue;
     if (path.compare(path.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
-    const std::string idx =
-        path.substr(prefix.size(), path.size() - prefix.size() - suffix.size());
+    const std::string idx = path.substr(prefix.size(), path.size() - prefix.size() - suffix.size());
     if (idx.empty() || idx.size() > 4 || idx.find_first_not_of("0123456789") != std::string::npos)
       continue;
     *index = std::stoi(idx);
@@ -398,7 +414,8 @@ void check_fields(const T& obj, const std::string& prefix = "") {
         }
         case Kind::kBool:
         case Kind::kString:
-        case Kind::kEnum: break;
+        case Kind::kEnum:
+          break;
       }
     }
   }

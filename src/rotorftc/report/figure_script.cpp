@@ -39,17 +39,20 @@ std::string preamble(std::string_view name, std::string_view title, const Script
        "columns.\n\n"
     << "# ---- settings (override from the command line: gnuplot -e \"formats='svg'; width=1600\" "
     << name << ".gp) ----\n"
-    << "if (!exists(\"formats\")) formats = " << gp_quote(formats) << "   # files to write: png and/or svg\n"
+    << "if (!exists(\"formats\")) formats = " << gp_quote(formats)
+    << "   # files to write: png and/or svg\n"
     << "if (!exists(\"width\")) width = " << s.width_px << "        # canvas size (px)\n"
     << "if (!exists(\"height\")) height = " << s.height_px << "\n"
     << "if (!exists(\"font_spec\")) font_spec = " << gp_quote(s.font) << "\n\n"
     << "# ---- this script's folder: gnuplot sets ARG0 to the script's path --------------\n"
     << "script = exists(\"ARG0\") ? ARG0 : ''\n"
     << "here = ''\n"
-    << "do for [i = strlen(script):1:-1] { if (script[i:i] eq '/') { here = script[1:i]; break } }\n";
+    << "do for [i = strlen(script):1:-1] { if (script[i:i] eq '/') { here = script[1:i]; break } "
+       "}\n";
   const auto folder = s.folder.string();
   if (!folder.empty() && folder.find_first_of("\r\n") == std::string::npos) {
-    o << "if (strlen(script) == 0) { here = " << gp_quote(folder + "/") << " }  # read from stdin\n";
+    o << "if (strlen(script) == 0) { here = " << gp_quote(folder + "/")
+      << " }  # read from stdin\n";
   }
   for (std::size_t i = 0; i < data_files.size(); ++i) {
     o << "data" << (i + 1) << " = here." << gp_quote(data_files[i]) << "\n";
@@ -82,11 +85,13 @@ std::string terminal_loop_begin(std::string_view name) {
   std::ostringstream o;
   o << "\n# ---- draw once per format ------------------------------------------------------\n"
     << "do for [fmt in formats] {\n"
-    << "  if (fmt ne 'png' && fmt ne 'svg') { print 'unknown format '.fmt.' (use png or svg)'; continue }\n"
+    << "  if (fmt ne 'png' && fmt ne 'svg') { print 'unknown format '.fmt.' (use png or svg)'; "
+       "continue }\n"
     << "  if (fmt eq 'svg') {\n"
     << "    set terminal svg size width, height noenhanced font font_spec background rgb 'white'\n"
     << "  } else {\n"
-    << "    set terminal pngcairo size width, height noenhanced font font_spec background rgb 'white'\n"
+    << "    set terminal pngcairo size width, height noenhanced font font_spec background rgb "
+       "'white'\n"
     << "  }\n"
     << "  set output here." << gp_quote(std::string(name) + ".") << ".fmt\n";
   return o.str();
@@ -120,7 +125,8 @@ bool DataTable::has(std::string_view name) const {
   return false;
 }
 
-void write_data_csv(const std::filesystem::path& file, const DataTable& table, std::size_t max_rows) {
+void write_data_csv(const std::filesystem::path& file, const DataTable& table,
+                    std::size_t max_rows) {
   std::ofstream out(file, std::ios::trunc);
   if (!out) throw std::runtime_error(file.string() + ": cannot write the figure data");
   for (std::size_t c = 0; c < table.names.size(); ++c) out << (c ? "," : "") << table.names[c];
@@ -144,9 +150,12 @@ void write_data_csv(const std::filesystem::path& file, const DataTable& table, s
 std::string gp_quote(std::string_view text) {
   std::string out = "'";
   for (const char c : text) {
-    if (c == '\'') out += "''";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '\'')
+      out += "''";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   out += '\'';
   return out;
@@ -174,7 +183,8 @@ std::string time_figure_script(const TimeFigure& fig, const ScriptSettings& sett
   if (fig.t1_s > fig.t0_s) {
     o << "set xrange [" << gp_number(fig.t0_s) << ":" << gp_number(fig.t1_s) << "]\n";
   }
-  if (!fig.events.empty()) o << "\n# ---- events (from metrics.json) ---------------------------------------------\n";
+  if (!fig.events.empty())
+    o << "\n# ---- events (from metrics.json) ---------------------------------------------\n";
   for (std::size_t k = 0; k < fig.events.size(); ++k) {
     const auto& e = fig.events[k];
     const auto color = gp_quote(e.color.empty() ? kEventColor : e.color);
@@ -195,11 +205,14 @@ std::string time_figure_script(const TimeFigure& fig, const ScriptSettings& sett
     o << "\n  # panel " << (i + 1) << ": " << file_stem_comment(p.ylabel) << "\n"
       << "  set tmargin at screen " << gp_number(top) << "; set bmargin at screen "
       << gp_number(top - h) << "\n";
-    if (last) o << "  set format x '%g'; set xlabel " << gp_quote(fig.xlabel) << "\n";
-    else o << "  set format x ''; unset xlabel\n";
+    if (last)
+      o << "  set format x '%g'; set xlabel " << gp_quote(fig.xlabel) << "\n";
+    else
+      o << "  set format x ''; unset xlabel\n";
     o << "  set ylabel " << gp_quote(p.ylabel) << "\n";
     if (p.yrange) {
-      o << "  set yrange [" << gp_number(p.yrange->first) << ":" << gp_number(p.yrange->second) << "]\n";
+      o << "  set yrange [" << gp_number(p.yrange->first) << ":" << gp_number(p.yrange->second)
+        << "]\n";
     } else {
       o << "  set autoscale y\n";
     }

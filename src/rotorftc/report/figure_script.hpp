@@ -22,8 +22,8 @@ enum Style : int {
   kComponent1Dashed = 6,
   kComponent2Dashed = 7,
   kComponent3Dashed = 8,
-  kLimit = 9,       // dash-dot dark red: actuator limit (Eq. 10)
-  kRun1 = 11,       // comparison runs, kRun1 + k for run k (up to 8 colours, then they repeat)
+  kLimit = 9,  // dash-dot dark red: actuator limit (Eq. 10)
+  kRun1 = 11,  // comparison runs, kRun1 + k for run k (up to 8 colours, then they repeat)
 };
 inline constexpr int kRunStyles = 8;
 
@@ -42,7 +42,8 @@ struct DataTable {
 
 /// Writes every stride-th row (and the last), stride = ceil(rows / max_rows); max_rows 0 keeps
 /// all. Throws std::runtime_error naming the file when it cannot be written.
-void write_data_csv(const std::filesystem::path& file, const DataTable& table, std::size_t max_rows);
+void write_data_csv(const std::filesystem::path& file, const DataTable& table,
+                    std::size_t max_rows);
 
 struct Curve {
   std::string data_file;  // CSV beside the script
@@ -60,8 +61,8 @@ struct HLine {
 
 struct VLine {
   double t_s = 0.0;
-  std::string label;   // drawn at the top of each panel
-  std::string color;   // e.g. "#555555"
+  std::string label;  // drawn at the top of each panel
+  std::string color;  // e.g. "#555555"
 };
 
 struct Panel {

@@ -41,7 +41,8 @@ std::optional<std::filesystem::path> find_executable(const std::string& command)
   for (;;) {
     const auto colon = path.find(':', start);
     const auto dir = path.substr(start, colon == std::string_view::npos ? colon : colon - start);
-    const auto candidate = (dir.empty() ? std::filesystem::path(".") : std::filesystem::path(dir)) / command;
+    const auto candidate =
+        (dir.empty() ? std::filesystem::path(".") : std::filesystem::path(dir)) / command;
     if (is_executable_file(candidate)) return candidate;
     if (colon == std::string_view::npos) break;
     start = colon + 1;
@@ -49,7 +50,8 @@ std::optional<std::filesystem::path> find_executable(const std::string& command)
   return std::nullopt;
 }
 
-GnuplotRun run_gnuplot(const std::filesystem::path& executable, const std::filesystem::path& script) {
+GnuplotRun run_gnuplot(const std::filesystem::path& executable,
+                       const std::filesystem::path& script) {
   GnuplotRun run;
   int err_pipe[2] = {-1, -1};
   if (::pipe2(err_pipe, O_CLOEXEC) != 0) {
@@ -89,8 +91,10 @@ GnuplotRun run_gnuplot(const std::filesystem::path& executable, const std::files
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return run;
   }
-  if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) run.stderr_text += "\nkilled by signal " + std::to_string(WTERMSIG(status));
+  if (WIFEXITED(status))
+    run.exit_code = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status))
+    run.stderr_text += "\nkilled by signal " + std::to_string(WTERMSIG(status));
   return run;
 }
 

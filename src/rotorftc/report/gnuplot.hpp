@@ -28,6 +28,7 @@ struct GnuplotRun {
 };
 
 /// Runs `gnuplot script` with stdin and stdout on /dev/null; returns its exit code and stderr.
-GnuplotRun run_gnuplot(const std::filesystem::path& executable, const std::filesystem::path& script);
+GnuplotRun run_gnuplot(const std::filesystem::path& executable,
+                       const std::filesystem::path& script);
 
 }  // namespace rotorftc::report

@@ -12,7 +12,8 @@ namespace {
 
 using io::trim;
 
-[[noreturn]] void fail(const std::filesystem::path& file, std::size_t line, const std::string& what) {
+[[noreturn]] void fail(const std::filesystem::path& file, std::size_t line,
+                       const std::string& what) {
   throw std::runtime_error(file.string() + " line " + std::to_string(line) + ": " + what);
 }
 
@@ -21,8 +22,8 @@ using io::trim;
 LogTable LogTable::read_csv(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) {
-    throw std::runtime_error(file.string() +
-                             ": cannot open (expected a CSV log with a header line and numeric rows)");
+    throw std::runtime_error(
+        file.string() + ": cannot open (expected a CSV log with a header line and numeric rows)");
   }
   LogTable table;
   table.file_ = file;
@@ -53,21 +54,24 @@ LogTable LogTable::read_csv(const std::filesystem::path& file) {
     }
     if (fields.size() != table.names_.size()) {
       fail(file, line_no,
-           "expected " + std::to_string(table.names_.size()) + " comma-separated fields (one per "
-           "header column), got " + std::to_string(fields.size()));
+           "expected " + std::to_string(table.names_.size()) +
+               " comma-separated fields (one per "
+               "header column), got " +
+               std::to_string(fields.size()));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       double value = 0.0;
       if (!io::parse_double(fields[c], &value)) {
         fail(file, line_no,
-             "column " + std::to_string(c + 1) + " (" + table.names_[c] + "): expected a number, got '" +
-                 std::string(fields[c]) + "'");
+             "column " + std::to_string(c + 1) + " (" + table.names_[c] +
+                 "): expected a number, got '" + std::string(fields[c]) + "'");
       }
       table.columns_[c].push_back(value);
     }
   }
   if (!have_header) fail(file, line_no + 1, "empty file, expected a header line of column names");
-  if (table.rows() == 0) fail(file, line_no + 1, "no data rows after the header, expected numeric rows");
+  if (table.rows() == 0)
+    fail(file, line_no + 1, "no data rows after the header, expected numeric rows");
   return table;
 }
 

@@ -75,8 +75,8 @@ class FigureData {
   bool add_values(const std::string& out_name, std::vector<double> v, std::string_view source) {
     if (table.has(out_name)) return true;
     if (!any_finite(v)) {
-      warnings_->push_back(figure_ + ": " + std::string(source) +
-                           " has no finite value in " + log_.file().string() + ", not plotted");
+      warnings_->push_back(figure_ + ": " + std::string(source) + " has no finite value in " +
+                           log_.file().string() + ", not plotted");
       return false;
     }
     table.add(out_name, std::move(v));
@@ -113,7 +113,8 @@ Panel make_panel(FigureData& d, const std::string& ylabel, const std::vector<Ite
   Panel p;
   p.ylabel = ylabel;
   for (const auto& it : items) {
-    if (d.add(it.log_name, it.out_name, it.scale)) p.curves.push_back(d.curve(it.out_name, it.title, it.style));
+    if (d.add(it.log_name, it.out_name, it.scale))
+      p.curves.push_back(d.curve(it.out_name, it.title, it.style));
   }
   return p;
 }
@@ -139,8 +140,9 @@ std::vector<VLine> events_in_span(const RunInfo& info, double t0, double t1,
   std::vector<VLine> events;
   auto add = [&](double t, const std::string& label, const char* color) {
     if (t < t0 || t > t1) {
-      warnings->push_back(label + " at t = " + fmt_limit(t) + " s lies outside the log's time span [" +
-                          fmt_limit(t0) + ", " + fmt_limit(t1) + "] s, not marked");
+      warnings->push_back(label + " at t = " + fmt_limit(t) +
+                          " s lies outside the log's time span [" + fmt_limit(t0) + ", " +
+                          fmt_limit(t1) + "] s, not marked");
       return;
     }
     events.push_back(VLine{t, label, color});
@@ -170,12 +172,13 @@ std::optional<std::pair<double, double>> flat_panel_range(const FigureData& d, c
   return std::make_pair(lo - half, hi + half);
 }
 
-std::optional<Pending> finish_time_figure(const RunContext& ctx, FigureData& d, const std::string& name,
-                                          const std::string& subject, std::vector<Panel> panels,
-                                          const std::string& needs) {
+std::optional<Pending> finish_time_figure(const RunContext& ctx, FigureData& d,
+                                          const std::string& name, const std::string& subject,
+                                          std::vector<Panel> panels, const std::string& needs) {
   std::erase_if(panels, [](const Panel& p) { return p.curves.empty(); });
   if (panels.empty()) {
-    ctx.warnings->push_back(name + ": skipped, " + ctx.log.file().string() + " has none of " + needs);
+    ctx.warnings->push_back(name + ": skipped, " + ctx.log.file().string() + " has none of " +
+                            needs);
     return std::nullopt;
   }
   for (auto& p : panels) {
@@ -206,10 +209,10 @@ std::optional<Pending> rates_figure(const RunContext& ctx) {
   const char* names[3] = {"roll rate p", "pitch rate q", "yaw rate r"};
   for (int i = 0; i < 3; ++i) {
     const std::string a = axes[i];
-    panels.push_back(make_panel(d, std::string(names[i]) + " (deg/s)",
-                                {{a + "_radps", a + "_degps", a, kRadToDeg, detail::kMeasured},
-                                 {a + "_cmd_radps", a + "_cmd_degps", a + " command", kRadToDeg,
-                                  detail::kCommand}}));
+    panels.push_back(make_panel(
+        d, std::string(names[i]) + " (deg/s)",
+        {{a + "_radps", a + "_degps", a, kRadToDeg, detail::kMeasured},
+         {a + "_cmd_radps", a + "_cmd_degps", a + " command", kRadToDeg, detail::kCommand}}));
   }
   return finish_time_figure(ctx, d, "rates", "body rates", std::move(panels),
                             "p/q/r_radps, p/q/r_cmd_radps");
@@ -222,10 +225,10 @@ std::optional<Pending> euler_figure(const RunContext& ctx) {
   const char* names[3] = {"roll phi", "pitch theta", "yaw psi"};
   for (int i = 0; i < 3; ++i) {
     const std::string a = axes[i];
-    panels.push_back(make_panel(d, std::string(names[i]) + " (deg)",
-                                {{a + "_rad", a + "_deg", a, kRadToDeg, detail::kMeasured},
-                                 {a + "_cmd_rad", a + "_cmd_deg", a + " command", kRadToDeg,
-                                  detail::kCommand}}));
+    panels.push_back(make_panel(
+        d, std::string(names[i]) + " (deg)",
+        {{a + "_rad", a + "_deg", a, kRadToDeg, detail::kMeasured},
+         {a + "_cmd_rad", a + "_cmd_deg", a + " command", kRadToDeg, detail::kCommand}}));
   }
   return finish_time_figure(ctx, d, "euler", "Euler angles", std::move(panels),
                             "phi/theta/psi_rad, phi/theta/psi_cmd_rad");
@@ -246,7 +249,8 @@ std::optional<Pending> rotors_figure(const RunContext& ctx) {
       lo = std::min(lo, a);
       hi = std::max(hi, b);
     }
-    if (limit && !p.curves.empty()) p.hlines.push_back(HLine{*limit, "limit " + fmt_limit(*limit) + " rpm"});
+    if (limit && !p.curves.empty())
+      p.hlines.push_back(HLine{*limit, "limit " + fmt_limit(*limit) + " rpm"});
     panels.push_back(std::move(p));
   }
   // One y range for all rotors, so the faulty rotor compares at a glance with the others.
@@ -268,9 +272,10 @@ std::optional<Pending> moments_figure(const RunContext& ctx) {
   std::vector<Panel> panels;
   auto panel = [&](const std::string& base, const std::string& unit, const std::string& label,
                    std::optional<double> limit, bool symmetric) {
-    auto p = make_panel(d, label,
-                        {{base + "_" + unit, base + "_" + unit, "produced", 1.0, detail::kMeasured},
-                         {base + "_cmd_" + unit, base + "_cmd_" + unit, "command", 1.0, detail::kCommand}});
+    auto p = make_panel(
+        d, label,
+        {{base + "_" + unit, base + "_" + unit, "produced", 1.0, detail::kMeasured},
+         {base + "_cmd_" + unit, base + "_cmd_" + unit, "command", 1.0, detail::kCommand}});
     if (limit && !p.curves.empty()) {
       // Eq. 10: |m_xy| <= moment_xy_max, |m_z| <= moment_z_max, 0 <= T <= thrust_max.
       p.hlines.push_back(HLine{*limit, (symmetric ? "limit ±" : "limit ") + fmt_limit(*limit)});
@@ -295,9 +300,10 @@ std::optional<Pending> position_figure(const RunContext& ctx) {
   panels.push_back(make_panel(d, "east y (m)",
                               {{"y_m", "east_m", "east", 1.0, detail::kMeasured},
                                {"y_ref_m", "east_ref_m", "reference", 1.0, detail::kCommand}}));
-  panels.push_back(make_panel(d, "altitude -z (m)",
-                              {{"z_m", "altitude_m", "altitude", -1.0, detail::kMeasured},
-                               {"z_ref_m", "altitude_ref_m", "reference", -1.0, detail::kCommand}}));
+  panels.push_back(
+      make_panel(d, "altitude -z (m)",
+                 {{"z_m", "altitude_m", "altitude", -1.0, detail::kMeasured},
+                  {"z_ref_m", "altitude_ref_m", "reference", -1.0, detail::kCommand}}));
   return finish_time_figure(ctx, d, "position", "position", std::move(panels),
                             "x/y/z_m, x/y/z_ref_m");
 }
@@ -351,9 +357,10 @@ std::optional<Pending> position_error_figure(const RunContext& ctx) {
 std::optional<Pending> adaptive_figure(const RunContext& ctx) {
   FigureData d(ctx.log, "adaptive", ctx.warnings);
   auto three = [](const std::string& base, const std::string& out_suffix) {
-    return std::vector<Item>{{base + "_p", base + "_p" + out_suffix, "p axis", 1.0, detail::kComponent1},
-                             {base + "_q", base + "_q" + out_suffix, "q axis", 1.0, detail::kComponent2},
-                             {base + "_r", base + "_r" + out_suffix, "r axis", 1.0, detail::kComponent3}};
+    return std::vector<Item>{
+        {base + "_p", base + "_p" + out_suffix, "p axis", 1.0, detail::kComponent1},
+        {base + "_q", base + "_q" + out_suffix, "q axis", 1.0, detail::kComponent2},
+        {base + "_r", base + "_r" + out_suffix, "r axis", 1.0, detail::kComponent3}};
   };
   std::vector<Panel> panels;
   panels.push_back(make_panel(d, "adaptive gain theta_hat", three("theta_hat", "")));
@@ -361,11 +368,13 @@ std::optional<Pending> adaptive_figure(const RunContext& ctx) {
   auto omega = make_panel(d, "predictor omega_hat (rad/s)", three("omega_hat", ""));
   if (!omega.curves.empty()) {
     // The measured rates beside the predictor's, dashed, to show the prediction error.
-    const std::vector<Item> measured = {{"p_radps", "p_radps", "p measured", 1.0, detail::kComponent1Dashed},
-                                        {"q_radps", "q_radps", "q measured", 1.0, detail::kComponent2Dashed},
-                                        {"r_radps", "r_radps", "r measured", 1.0, detail::kComponent3Dashed}};
+    const std::vector<Item> measured = {
+        {"p_radps", "p_radps", "p measured", 1.0, detail::kComponent1Dashed},
+        {"q_radps", "q_radps", "q measured", 1.0, detail::kComponent2Dashed},
+        {"r_radps", "r_radps", "r measured", 1.0, detail::kComponent3Dashed}};
     for (const auto& it : measured) {
-      if (d.add(it.log_name, it.out_name)) omega.curves.push_back(d.curve(it.out_name, it.title, it.style));
+      if (d.add(it.log_name, it.out_name))
+        omega.curves.push_back(d.curve(it.out_name, it.title, it.style));
     }
   }
   panels.push_back(std::move(omega));
@@ -378,7 +387,8 @@ std::optional<Pending> wind_figure(const RunContext& ctx) {
   bool nonzero = false;
   for (const auto* c : cols) {
     if (const auto* v = ctx.log.column(c)) {
-      nonzero = nonzero || std::any_of(v->begin(), v->end(), [](double x) { return std::isfinite(x) && x != 0.0; });
+      nonzero = nonzero || std::any_of(v->begin(), v->end(),
+                                       [](double x) { return std::isfinite(x) && x != 0.0; });
     }
   }
   if (!nonzero) return std::nullopt;  // calm air or no wind columns: nothing to show
@@ -396,7 +406,8 @@ std::optional<Pending> path3d_figure(const RunContext& ctx) {
   const auto* y = ctx.log.column("y_m");
   const auto* z = ctx.log.column("z_m");
   if (x == nullptr || y == nullptr || z == nullptr) {
-    ctx.warnings->push_back("path3d: skipped, " + ctx.log.file().string() + " lacks one of x_m, y_m, z_m");
+    ctx.warnings->push_back("path3d: skipped, " + ctx.log.file().string() +
+                            " lacks one of x_m, y_m, z_m");
     return std::nullopt;
   }
   FigureData d(ctx.log, "path3d", ctx.warnings);
@@ -415,7 +426,8 @@ std::optional<Pending> path3d_figure(const RunContext& ctx) {
   if (ctx.log.has("x_ref_m") && ctx.log.has("y_ref_m") && ctx.log.has("z_ref_m") &&
       d.add("y_ref_m", "east_ref_m") && d.add("x_ref_m", "north_ref_m") &&
       d.add("z_ref_m", "altitude_ref_m", -1.0)) {
-    fig.curves.push_back(Curve{d.file(), "east_ref_m", "north_ref_m", "reference", detail::kCommand});
+    fig.curves.push_back(
+        Curve{d.file(), "east_ref_m", "north_ref_m", "reference", detail::kCommand});
     fig.z_columns.push_back("altitude_ref_m");
   }
   if (fig.curves.empty()) return std::nullopt;
@@ -437,7 +449,8 @@ std::optional<Pending> path3d_figure(const RunContext& ctx) {
   return p;
 }
 
-// ---- writing and rendering ------------------------------------------------------------------------
+// ---- writing and rendering
+// ------------------------------------------------------------------------
 
 detail::ScriptSettings settings_for(const PlotOptions& o, const std::filesystem::path& folder) {
   detail::ScriptSettings s;
@@ -465,7 +478,8 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 void write_and_render(const std::vector<Pending>& figures, const std::filesystem::path& folder,
                       const PlotOptions& options, PlotResult* result) {
   for (const auto& f : figures) {
-    for (const auto& [file, table] : f.data) detail::write_data_csv(folder / file, table, options.max_points);
+    for (const auto& [file, table] : f.data)
+      detail::write_data_csv(folder / file, table, options.max_points);
     const auto script = folder / (f.name + ".gp");
     write_text(script, f.script);
     result->scripts.push_back(script);
@@ -492,7 +506,8 @@ void write_and_render(const std::vector<Pending>& figures, const std::filesystem
     const auto err = trim_text(run.stderr_text);
     if (!run.ok()) {
       result->errors.push_back("gnuplot failed on " + script.string() + " (exit " +
-                               std::to_string(run.exit_code) + ")" + (err.empty() ? "" : ": " + err));
+                               std::to_string(run.exit_code) + ")" +
+                               (err.empty() ? "" : ": " + err));
       continue;
     }
     if (!err.empty()) result->warnings.push_back(script.string() + ": gnuplot: " + err);
@@ -501,7 +516,8 @@ void write_and_render(const std::vector<Pending>& figures, const std::filesystem
       if (std::filesystem::file_size(out, ec) > 0 && !ec) {
         result->figures.push_back(out);
       } else {
-        result->errors.push_back("gnuplot ran " + script.string() + " but wrote no " + out.string());
+        result->errors.push_back("gnuplot ran " + script.string() + " but wrote no " +
+                                 out.string());
       }
     }
   }
@@ -510,7 +526,8 @@ void write_and_render(const std::vector<Pending>& figures, const std::filesystem
 std::pair<double, double> time_span(const LogTable& log) {
   const auto [t0, t1] = finite_range(log.require(kTime));
   if (!std::isfinite(t0)) {
-    throw std::runtime_error(log.file().string() + " line 2: column t_s has no finite value, expected times in s");
+    throw std::runtime_error(log.file().string() +
+                             " line 2: column t_s has no finite value, expected times in s");
   }
   return {t0, t1};
 }
@@ -518,9 +535,14 @@ std::pair<double, double> time_span(const LogTable& log) {
 }  // namespace
 
 void PlotOptions::validate() const {
-  if (width_px <= 0) throw std::invalid_argument("PlotOptions.width_px must be > 0, got " + std::to_string(width_px));
-  if (height_px <= 0) throw std::invalid_argument("PlotOptions.height_px must be > 0, got " + std::to_string(height_px));
-  if (!png && !svg) throw std::invalid_argument("PlotOptions: png and svg are both false, no format to write");
+  if (width_px <= 0)
+    throw std::invalid_argument("PlotOptions.width_px must be > 0, got " +
+                                std::to_string(width_px));
+  if (height_px <= 0)
+    throw std::invalid_argument("PlotOptions.height_px must be > 0, got " +
+                                std::to_string(height_px));
+  if (!png && !svg)
+    throw std::invalid_argument("PlotOptions: png and svg are both false, no format to write");
 }
 
 PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& options) {
@@ -568,11 +590,12 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     t1 = std::max(t1, b);
     Run run{label, "compare_run" + std::to_string(k + 1) + ".csv", {}, read_run_info(dir)};
     FigureData d(log, "compare (" + label + ")", &result.warnings);
-    if (log.has("x_m") && log.has("y_m") && log.has("z_m") && log.has("x_ref_m") && log.has("y_ref_m") &&
-        log.has("z_ref_m")) {
+    if (log.has("x_m") && log.has("y_m") && log.has("z_m") && log.has("x_ref_m") &&
+        log.has("y_ref_m") && log.has("z_ref_m")) {
       std::vector<double> e(log.rows());
       const auto &x = *log.column("x_m"), &y = *log.column("y_m"), &z = *log.column("z_m");
-      const auto &xr = *log.column("x_ref_m"), &yr = *log.column("y_ref_m"), &zr = *log.column("z_ref_m");
+      const auto &xr = *log.column("x_ref_m"), &yr = *log.column("y_ref_m"),
+                 &zr = *log.column("z_ref_m");
       for (std::size_t i = 0; i < e.size(); ++i) {
         e[i] = std::sqrt((x[i] - xr[i]) * (x[i] - xr[i]) + (y[i] - yr[i]) * (y[i] - yr[i]) +
                          (z[i] - zr[i]) * (z[i] - zr[i]));
@@ -592,9 +615,12 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
   for (const auto& r : loaded) {
     if (!r.info.fault_onset_s) continue;
     const double t = *r.info.fault_onset_s;
-    auto it = std::find_if(onsets.begin(), onsets.end(), [&](const auto& o) { return std::abs(o.first - t) <= 1e-9; });
-    if (it == onsets.end()) onsets.push_back({t, {r.label}});
-    else it->second.push_back(r.label);
+    auto it = std::find_if(onsets.begin(), onsets.end(),
+                           [&](const auto& o) { return std::abs(o.first - t) <= 1e-9; });
+    if (it == onsets.end())
+      onsets.push_back({t, {r.label}});
+    else
+      it->second.push_back(r.label);
   }
   for (const auto& [t, labels] : onsets) {
     if (t < t0 || t > t1) continue;
@@ -610,10 +636,12 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
   for (const auto& r : loaded) {
     const auto l = r.info.limits.rotor_speed_max_rpm;
     if (!l) continue;
-    if (!rpm_limit) rpm_limit = l;
+    if (!rpm_limit)
+      rpm_limit = l;
     else if (*l != *rpm_limit) {
-      result.warnings.push_back("compare_rotor1_speed: runs have different rotor speed limits; drawing " +
-                                fmt_limit(*rpm_limit) + " rpm (" + loaded.front().label + "'s or the first found)");
+      result.warnings.push_back(
+          "compare_rotor1_speed: runs have different rotor speed limits; drawing " +
+          fmt_limit(*rpm_limit) + " rpm (" + loaded.front().label + "'s or the first found)");
       break;
     }
   }
@@ -638,7 +666,8 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     Pending pending{s.name, "", {}};
     for (std::size_t k = 0; k < loaded.size(); ++k) {
       if (!loaded[k].table.has(s.column)) {
-        result.warnings.push_back(s.name + ": run '" + loaded[k].label + "' has no " + s.column + ", left out");
+        result.warnings.push_back(s.name + ": run '" + loaded[k].label + "' has no " + s.column +
+                                  ", left out");
         continue;
       }
       p.curves.push_back(Curve{loaded[k].file, kTime, s.column, loaded[k].label,

@@ -11,8 +11,8 @@
 namespace rotorftc::report {
 
 struct PlotOptions {
-  std::string gnuplot;            // executable; empty: $ROTORFTC_GNUPLOT if set, else "gnuplot" on PATH
-  int width_px = 1200;            // canvas size of PNG and SVG
+  std::string gnuplot;  // executable; empty: $ROTORFTC_GNUPLOT if set, else "gnuplot" on PATH
+  int width_px = 1200;  // canvas size of PNG and SVG
   int height_px = 800;
   bool png = true;                // pngcairo, for viewing
   bool svg = true;                // svg, for papers
@@ -27,7 +27,7 @@ struct PlotResult {
   std::vector<std::filesystem::path> figures;  // image files written (png, svg)
   std::vector<std::filesystem::path> scripts;  // gnuplot scripts written, one per figure
   std::vector<std::string> warnings;           // skipped figures or curves, gnuplot's own warnings
-  std::vector<std::string> errors;             // gnuplot missing or failed: those images are missing
+  std::vector<std::string> errors;  // gnuplot missing or failed: those images are missing
   bool gnuplot_found = false;
 
   bool ok() const { return errors.empty(); }

@@ -41,11 +41,13 @@ RunInfo read_run_info(const std::filesystem::path& run_dir) {
   } catch (const json::exception& e) {
     throw std::runtime_error(file.string() + ": invalid JSON (" + e.what() + ")");
   }
-  if (!j.is_object()) throw std::runtime_error(file.string() + ": expected a JSON object at the top");
+  if (!j.is_object())
+    throw std::runtime_error(file.string() + ": expected a JSON object at the top");
   info.has_metrics = true;
   if (const auto it = j.find("scenario"); it != j.end() && !it->is_null()) {
     if (!it->is_string()) {
-      throw std::runtime_error(file.string() + ": \"scenario\" must be a string, got " + it->dump());
+      throw std::runtime_error(file.string() + ": \"scenario\" must be a string, got " +
+                               it->dump());
     }
     if (!it->get<std::string>().empty()) info.scenario = it->get<std::string>();
   }

@@ -15,12 +15,12 @@ struct Limits {
 };
 
 struct RunInfo {
-  std::string scenario;                  // metrics "scenario", else the run directory's name
-  std::optional<double> fault_onset_s;   // empty for null or a missing metrics.json
-  std::string status;                    // "completed", "diverged", "crashed" or empty
+  std::string scenario;                 // metrics "scenario", else the run directory's name
+  std::optional<double> fault_onset_s;  // empty for null or a missing metrics.json
+  std::string status;                   // "completed", "diverged", "crashed" or empty
   std::optional<double> status_time_s;
   Limits limits;
-  bool has_metrics = false;              // metrics.json was found
+  bool has_metrics = false;  // metrics.json was found
 };
 
 /// Reads run_dir/metrics.json when it exists (else only the scenario name is set, from the

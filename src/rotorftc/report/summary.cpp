@@ -13,11 +13,13 @@ namespace {
 
 using Json = nlohmann::ordered_json;  // keeps the files' key order for the columns
 
-void flatten(const std::string& key, const Json& value, std::vector<std::pair<std::string, const Json*>>* out) {
+void flatten(const std::string& key, const Json& value,
+             std::vector<std::pair<std::string, const Json*>>* out) {
   if (value.is_object()) {
     for (const auto& [k, v] : value.items()) flatten(key.empty() ? k : key + "." + k, v, out);
   } else if (value.is_array()) {
-    for (std::size_t i = 0; i < value.size(); ++i) flatten(key + "_" + std::to_string(i + 1), value[i], out);
+    for (std::size_t i = 0; i < value.size(); ++i)
+      flatten(key + "_" + std::to_string(i + 1), value[i], out);
   } else {
     out->emplace_back(key, &value);
   }
@@ -49,8 +51,10 @@ std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
   std::string out = "\"";
   for (const char c : s) {
-    if (c == '"') out += "\"\"";
-    else out += c;
+    if (c == '"')
+      out += "\"\"";
+    else
+      out += c;
   }
   return out + "\"";
 }
@@ -58,9 +62,12 @@ std::string csv_field(const std::string& s) {
 std::string md_cell(const std::string& s) {
   std::string out;
   for (const char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -76,13 +83,16 @@ void write_summary(const MetricsList& metrics_files, const std::filesystem::path
   std::vector<std::map<std::string, const Json*>> rows;
   for (const auto& [name, file] : metrics_files) {
     std::ifstream in(file);
-    if (!in) throw std::runtime_error(file.string() + ": cannot open (expected a metrics.json of run '" + name + "')");
+    if (!in)
+      throw std::runtime_error(file.string() + ": cannot open (expected a metrics.json of run '" +
+                               name + "')");
     try {
       docs.push_back(Json::parse(in));
     } catch (const Json::exception& e) {
       throw std::runtime_error(file.string() + ": invalid JSON (" + e.what() + ")");
     }
-    if (!docs.back().is_object()) throw std::runtime_error(file.string() + ": expected a JSON object at the top");
+    if (!docs.back().is_object())
+      throw std::runtime_error(file.string() + ": expected a JSON object at the top");
   }
   for (const auto& doc : docs) {
     std::vector<std::pair<std::string, const Json*>> flat;

@@ -9,7 +9,8 @@
 namespace rotorftc::scenario {
 namespace {
 
-std::unique_ptr<control::Controller> make_indi_mrac(const Scenario& s, const model::VehicleParams& m) {
+std::unique_ptr<control::Controller> make_indi_mrac(const Scenario& s,
+                                                    const model::VehicleParams& m) {
   return std::make_unique<control::CascadeController>(m, s.controller);
 }
 
@@ -21,7 +22,8 @@ std::unique_ptr<control::Controller> make_indi(const Scenario& s, const model::V
 
 // The controller's model from the vehicle model (any rotor count and layout); one rate key for
 // every controller (controller.rate_hz).
-std::unique_ptr<control::Controller> make_ftc_indi(const Scenario& s, const model::VehicleParams& m) {
+std::unique_ptr<control::Controller> make_ftc_indi(const Scenario& s,
+                                                   const model::VehicleParams& m) {
   control::ftc::FtcIndiParams p = s.ftc;
   p.rate_hz = s.controller.rate_hz;
   return std::make_unique<control::ftc::FtcIndiController>(control::ftc::ftc_airframe(m), p);
@@ -34,8 +36,10 @@ const std::vector<ControllerEntry>& controller_registry() {
       {"indi_mrac", "the paper: position PID, attitude P, robust MRAC on INDI (controller.*)",
        &make_indi_mrac},
       {"indi", "the same cascade with MRAC off (the paper's ablation)", &make_indi},
-      {"ftc_indi", "fault-tolerant INDI: fault detection, WLS allocation, spinning hover after a "
-                   "complete rotor loss (controller.ftc.*, docs/ftc.md)", &make_ftc_indi},
+      {"ftc_indi",
+       "fault-tolerant INDI: fault detection, WLS allocation, spinning hover after a "
+       "complete rotor loss (controller.ftc.*, docs/ftc.md)",
+       &make_ftc_indi},
   };
   return registry;
 }

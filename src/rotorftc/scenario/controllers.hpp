@@ -17,7 +17,8 @@ struct ControllerEntry {
   const char* name;
   const char* doc;
   /// Builds the controller from the scenario, with `model` as the controller's vehicle model.
-  std::unique_ptr<control::Controller> (*make)(const Scenario& s, const model::VehicleParams& model);
+  std::unique_ptr<control::Controller> (*make)(const Scenario& s,
+                                               const model::VehicleParams& model);
 };
 
 const std::vector<ControllerEntry>& controller_registry();

@@ -103,9 +103,10 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
     // Recovered: inside the band from some time on, and the flight completed.
     const bool inside_at_end = last_outside_band_s_ < t_s - 1e-9 - 2.0 * controller_.dt_s();
     m_.recovered = status == sim::Status::kCompleted && inside_at_end;
-    m_.recovery_time_s =
-        m_.recovered ? std::max(0.0, last_outside_band_s_ < 0 ? 0.0 : last_outside_band_s_ - m_.fault_onset_s)
-                     : kNotApplicable;
+    m_.recovery_time_s = m_.recovered ? std::max(0.0, last_outside_band_s_ < 0
+                                                          ? 0.0
+                                                          : last_outside_band_s_ - m_.fault_onset_s)
+                                      : kNotApplicable;
   } else if (m_.has_fault()) {
     m_.recovered = false;  // ended before the fault
   }
@@ -113,8 +114,9 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
   m_.detected_rotor = d.detected_rotor;
   if (d.detected_rotor >= 0 && m_.has_fault())
     m_.detection_delay_s = d.detection_time_s - m_.fault_onset_s;
-  m_.effectiveness_estimate.assign(d.effectiveness_estimate.data(),
-                                   d.effectiveness_estimate.data() + d.effectiveness_estimate.size());
+  m_.effectiveness_estimate.assign(
+      d.effectiveness_estimate.data(),
+      d.effectiveness_estimate.data() + d.effectiveness_estimate.size());
 }
 
 std::string metrics_json(const Metrics& m, const std::string& scenario_name,
@@ -144,15 +146,17 @@ std::string metrics_json(const Metrics& m, const std::string& scenario_name,
   j["control_steps"] = m.control_steps;
   j["detected_rotor"] = m.detected_rotor >= 0 ? json(m.detected_rotor + 1) : json(nullptr);
   j["detection_delay_s"] = opt(m.detection_delay_s);
-  j["effectiveness_estimate"] = m.effectiveness_estimate.empty() ? json(nullptr) : json(m.effectiveness_estimate);
+  j["effectiveness_estimate"] =
+      m.effectiveness_estimate.empty() ? json(nullptr) : json(m.effectiveness_estimate);
   j["n_rotors"] = airframe.n_rotors();
   const RotorVector& smax = airframe.speed_max_rpm();
-  j["limits"] = {{"rotor_speed_max_rpm", smax.maxCoeff()},
-                 {"thrust_max_N", airframe.thrust_max_N()},
-                 {"moment_xy_max_Nm", std::min(airframe.moment_max_Nm()[0], airframe.moment_max_Nm()[1])},
-                 {"moment_x_max_Nm", airframe.moment_max_Nm()[0]},
-                 {"moment_y_max_Nm", airframe.moment_max_Nm()[1]},
-                 {"moment_z_max_Nm", airframe.moment_max_Nm()[2]}};
+  j["limits"] = {
+      {"rotor_speed_max_rpm", smax.maxCoeff()},
+      {"thrust_max_N", airframe.thrust_max_N()},
+      {"moment_xy_max_Nm", std::min(airframe.moment_max_Nm()[0], airframe.moment_max_Nm()[1])},
+      {"moment_x_max_Nm", airframe.moment_max_Nm()[0]},
+      {"moment_y_max_Nm", airframe.moment_max_Nm()[1]},
+      {"moment_z_max_Nm", airframe.moment_max_Nm()[2]}};
   return j.dump(2) + "\n";
 }
 

@@ -16,11 +16,11 @@ namespace rotorftc::scenario {
 inline constexpr double kNotApplicable = std::numeric_limits<double>::quiet_NaN();
 
 struct Metrics {
-  std::string status = "running";       // completed | diverged | crashed
+  std::string status = "running";  // completed | diverged | crashed
   double status_time_s = 0.0;
   std::string status_reason;
   double fault_onset_s = kNotApplicable;
-  double position_rmse_m = 0.0;         // after metrics.settle_time_s
+  double position_rmse_m = 0.0;  // after metrics.settle_time_s
   double position_rmse_after_fault_m = kNotApplicable;
   double max_position_error_m = 0.0;
   double max_position_error_after_fault_m = kNotApplicable;
@@ -29,17 +29,17 @@ struct Metrics {
   // Position RMSE from settle_after_fault_s after the onset to the end (NaN: no fault, or the
   // run ended before that).
   double position_rmse_settled_m = kNotApplicable;
-  double attitude_rmse_rad = 0.0;       // |euler_cmd - euler| (yaw wrapped) over commanded axes
+  double attitude_rmse_rad = 0.0;  // |euler_cmd - euler| (yaw wrapped) over commanded axes
   double yaw_rmse_rad = 0.0;
   double max_tilt_rad = 0.0;
-  std::vector<double> rotor_speed_max_rpm;        // one entry per rotor
+  std::vector<double> rotor_speed_max_rpm;  // one entry per rotor
   std::vector<double> rotor_speed_mean_rpm;
   std::vector<double> rotor_saturation_fraction;  // command at a speed limit
   double recovery_time_s = kNotApplicable;        // NaN: no fault, or not recovered by the end
   bool recovered = true;
   long control_steps = 0;
   // The controller's fault diagnosis at the end (controllers without one report none).
-  int detected_rotor = -1;              // 0-based; -1: none
+  int detected_rotor = -1;  // 0-based; -1: none
   double detection_delay_s = kNotApplicable;
   std::vector<double> effectiveness_estimate;  // empty: not estimated
 
@@ -60,8 +60,9 @@ struct MetricsConfig {
 /// current control step (the runner fills it before calling the controller).
 class MetricsAccumulator final : public sim::Observer {
  public:
-  MetricsAccumulator(const control::Controller& controller, const control::ControllerObservation& obs,
-                     const model::Airframe& airframe, const MetricsConfig& config);
+  MetricsAccumulator(const control::Controller& controller,
+                     const control::ControllerObservation& obs, const model::Airframe& airframe,
+                     const MetricsConfig& config);
   void on_step(const sim::StepContext& ctx) override;
   void on_end(double t_s, sim::Status status) override;
   const Metrics& metrics() const { return m_; }

@@ -62,10 +62,12 @@ class TelemetryColumns final : public io::ExtraColumns {
 
 std::unique_ptr<control::Trajectory> make_trajectory(const Scenario& s) {
   switch (s.trajectory.type) {
-    case TrajectoryType::kHover: return std::make_unique<control::HoverTrajectory>(s.trajectory.hover);
+    case TrajectoryType::kHover:
+      return std::make_unique<control::HoverTrajectory>(s.trajectory.hover);
     case TrajectoryType::kWaypoints:
       return std::make_unique<control::WaypointTrajectory>(s.trajectory.waypoints);
-    case TrajectoryType::kHelix: break;
+    case TrajectoryType::kHelix:
+      break;
   }
   return std::make_unique<control::HelixTrajectory>(s.trajectory.helix);
 }
@@ -92,7 +94,8 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
   cfg.crash_altitude_m = s.crash_altitude_m;
 
   using math::Stream;
-  environment::WindModel wind(s.wind, math::derive_seed(s.seed, static_cast<std::uint64_t>(Stream::kTurbulence)));
+  environment::WindModel wind(
+      s.wind, math::derive_seed(s.seed, static_cast<std::uint64_t>(Stream::kTurbulence)));
   sensors::Imu imu(s.imu, s.seed);  // derives its gyro and accelerometer streams itself
 
   const auto traj = make_trajectory(s);
@@ -117,7 +120,8 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
 
   ControllerSource source(*controller, *traj, s.measured_rotor_speed);
   MetricsConfig mc;
-  mc.fault_onset_s = std::isfinite(faults.first_onset_s()) ? faults.first_onset_s() : kNotApplicable;
+  mc.fault_onset_s =
+      std::isfinite(faults.first_onset_s()) ? faults.first_onset_s() : kNotApplicable;
   mc.recovery_band_m = s.metrics.recovery_band_m;
   mc.settle_time_s = s.metrics.settle_time_s;
   mc.settle_after_fault_s = s.metrics.settle_after_fault_s;

@@ -28,14 +28,16 @@ std::string flow_text(const YAML::Node& n) {
 
 /// Loads the vehicle file (or the built-in S500) and applies the recorded overrides again.
 void reload_vehicle(Scenario& s) {
-  s.vehicle = s.vehicle_file.empty() ? model::VehicleParams{} : io::load_vehicle_file(s.vehicle_file);
+  s.vehicle =
+      s.vehicle_file.empty() ? model::VehicleParams{} : io::load_vehicle_file(s.vehicle_file);
   const auto& table = scenario_keys();
   for (const auto& [key, text] : s.vehicle_override_log) {
     int index = -1;
     const auto* f = table.find(key, &index);
     const auto* l = table.find_list(key);
     const YAML::Node n = io::load_yaml_string(text, key);
-    const io::Origin o = s.origins.count(key) ? s.origins.at(key) : io::Origin{"vehicle_overrides", 0};
+    const io::Origin o =
+        s.origins.count(key) ? s.origins.at(key) : io::Origin{"vehicle_overrides", 0};
     if (l != nullptr) {
       io::SchemaApplier<Scenario>(table, s, o.file).value(key, n, YAML::Node());
     } else if (f != nullptr) {
@@ -122,9 +124,9 @@ void Scenario::validate(const std::string& origin) const {
   checked(*this, kOverrides, origin, [&] { vehicle.validate(); });
   const double ratio = 1.0 / (controller.rate_hz * dt_s);
   if (std::fabs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1)
-    throw io::InputError(where(*this, "controller.rate_hz", origin) + ": controller.rate_hz = " +
-                         param::format_number(controller.rate_hz) + " with sim.dt_s = " +
-                         param::format_number(dt_s) +
+    throw io::InputError(where(*this, "controller.rate_hz", origin) +
+                         ": controller.rate_hz = " + param::format_number(controller.rate_hz) +
+                         " with sim.dt_s = " + param::format_number(dt_s) +
                          ": expected a controller period that is a whole number of physics steps");
   sim::SimConfig cfg;
   cfg.dt_s = dt_s;
@@ -143,8 +145,9 @@ void Scenario::validate(const std::string& origin) const {
     const std::string prefix = "faults." + std::to_string(i) + ".";
     checked(*this, prefix, origin, [&] { faults[i].validate(); });
     if (faults[i].rotor >= vehicle.n_rotors())
-      throw io::InputError(where(*this, prefix + "rotor", origin) + ": " + prefix + "rotor = " +
-                           std::to_string(faults[i].rotor + 1) + ": expected a rotor number from 1 to " +
+      throw io::InputError(where(*this, prefix + "rotor", origin) + ": " + prefix +
+                           "rotor = " + std::to_string(faults[i].rotor + 1) +
+                           ": expected a rotor number from 1 to " +
                            std::to_string(vehicle.n_rotors()) + " (vehicle '" + vehicle.name +
                            "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
   }
@@ -157,7 +160,8 @@ void Scenario::validate(const std::string& origin) const {
 void apply_override(Scenario& s, const std::string& assignment, const std::string& origin) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw io::InputError(origin + " '" + assignment + "': expected key.path=value, e.g. duration_s=60");
+    throw io::InputError(origin + " '" + assignment +
+                         "': expected key.path=value, e.g. duration_s=60");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   const std::string from = origin + " " + assignment;
@@ -190,7 +194,8 @@ std::string to_yaml(const Scenario& s) {
   e << root;
   std::string head =
       "# Fully resolved scenario written by rotorftc: rerun with `rotorftc run scenario.yaml`.\n"
-      "# The vehicle ('" + s.vehicle.name + "') is held by value under vehicle_overrides.\n";
+      "# The vehicle ('" +
+      s.vehicle.name + "') is held by value under vehicle_overrides.\n";
   return head + e.c_str() + "\n";
 }
 

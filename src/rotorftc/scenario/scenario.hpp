@@ -31,7 +31,8 @@ struct TrajectorySpec {
   template <class V>
   static void fields(V& v) {
     v.enumeration("type", &TrajectorySpec::type,
-                  {{"helix", TrajectoryType::kHelix}, {"hover", TrajectoryType::kHover},
+                  {{"helix", TrajectoryType::kHelix},
+                   {"hover", TrajectoryType::kHover},
                    {"waypoints", TrajectoryType::kWaypoints}},
                   "reference trajectory");
     v.section("helix", &TrajectorySpec::helix);
@@ -41,18 +42,19 @@ struct TrajectorySpec {
 };
 
 struct MetricsSpec {
-  double recovery_band_m = 0.1;   // recovered once the position error stays below this
-  double settle_time_s = 0.0;     // position RMSE ignores the first settle_time_s
-  double settle_after_fault_s = 5.0; // position_rmse_settled_m starts this long after the onset
-  double recovery_window_s = 1.0; // recovery judged on the RMS error over this sliding window
+  double recovery_band_m = 0.1;       // recovered once the position error stays below this
+  double settle_time_s = 0.0;         // position RMSE ignores the first settle_time_s
+  double settle_after_fault_s = 5.0;  // position_rmse_settled_m starts this long after the onset
+  double recovery_window_s = 1.0;     // recovery judged on the RMS error over this sliding window
 
   template <class V>
   static void fields(V& v) {
     using param::Range;
     v.number("recovery_band_m", &MetricsSpec::recovery_band_m, "m", Range::open_closed(0, 1e3),
              "recovered once the windowed RMS position error stays below this band");
-    v.number("recovery_window_s", &MetricsSpec::recovery_window_s, "s", Range::closed(0, 100),
-             "recovery is judged on the RMS position error over this sliding window (0: instantaneous)");
+    v.number(
+        "recovery_window_s", &MetricsSpec::recovery_window_s, "s", Range::closed(0, 100),
+        "recovery is judged on the RMS position error over this sliding window (0: instantaneous)");
     v.number("settle_time_s", &MetricsSpec::settle_time_s, "s", Range::closed(0, 1e6),
              "position_rmse_m ignores the first settle_time_s");
     v.number("settle_after_fault_s", &MetricsSpec::settle_after_fault_s, "s", Range::closed(0, 1e6),
@@ -75,25 +77,26 @@ std::vector<std::string> controller_type_names();
 struct Scenario {
   std::string name = "unnamed";
   std::string description;
-  std::string vehicle_file;               // "" = built-in S500 (same as vehicles/s500.yaml)
-  model::VehicleParams vehicle;           // the file's vehicle with vehicle_overrides applied
-  double mass_scale = 1.0;                // true plant mass / model mass (model error)
-  double inertia_scale = 1.0;             // true plant inertia / model inertia
+  std::string vehicle_file;      // "" = built-in S500 (same as vehicles/s500.yaml)
+  model::VehicleParams vehicle;  // the file's vehicle with vehicle_overrides applied
+  double mass_scale = 1.0;       // true plant mass / model mass (model error)
+  double inertia_scale = 1.0;    // true plant inertia / model inertia
   std::uint64_t seed = 1;
   double duration_s = 40.0;
-  double dt_s = 1e-3;                     // physics step
+  double dt_s = 1e-3;  // physics step
   sim::Integrator integrator = sim::Integrator::kRk4;
-  double crash_altitude_m = 0.0;          // crashed when -z drops below (the ground)
+  double crash_altitude_m = 0.0;  // crashed when -z drops below (the ground)
   std::string controller_type = "indi_mrac";
-  control::CascadeParams controller;      // the cascade's gains (indi_mrac, indi)
-  control::ftc::FtcIndiParams ftc;        // ftc_indi's gains (controller.ftc.*)
+  control::CascadeParams controller;  // the cascade's gains (indi_mrac, indi)
+  control::ftc::FtcIndiParams ftc;    // ftc_indi's gains (controller.ftc.*)
   TrajectorySpec trajectory;
-  Vec3 initial_offset_m = Vec3::Zero();   // initial position minus the trajectory's start
+  Vec3 initial_offset_m = Vec3::Zero();  // initial position minus the trajectory's start
   std::vector<model::FaultEvent> faults;
   environment::WindParams wind;
-  sensors::ImuParams imu = default_imu();  // realistic MEMS noise with vibration (docs/environment.md)
-  bool measured_rotor_speed = false;      // controller sees the rotor speeds (ESC telemetry)
-  double log_rate_hz = 100.0;             // 0 = no log
+  sensors::ImuParams imu =
+      default_imu();                  // realistic MEMS noise with vibration (docs/environment.md)
+  bool measured_rotor_speed = false;  // controller sees the rotor speeds (ESC telemetry)
+  double log_rate_hz = 100.0;         // 0 = no log
   MetricsSpec metrics;
 
   // Bookkeeping of the loaders (not keys): vehicle_overrides as given, in order, re-applied
@@ -107,16 +110,19 @@ struct Scenario {
     using S = Scenario;
     v.text("name", &S::name, "scenario name (titles, summaries)");
     v.text("description", &S::description, "free text");
-    v.text("vehicle", &S::vehicle_file,
-           "vehicle file, relative to the scenario file; empty = built-in S500 (vehicles/s500.yaml)");
+    v.text(
+        "vehicle", &S::vehicle_file,
+        "vehicle file, relative to the scenario file; empty = built-in S500 (vehicles/s500.yaml)");
     v.section("vehicle_overrides", &S::vehicle);
-    v.integer("seed", &S::seed, "", Range::closed(0, 1e15), "master seed of turbulence and sensor noise");
+    v.integer("seed", &S::seed, "", Range::closed(0, 1e15),
+              "master seed of turbulence and sensor noise");
     v.number("duration_s", &S::duration_s, "s", Range::open_closed(0, 1e6), "flight duration");
     v.number("sim.dt_s", &S::dt_s, "s", Range::closed(1e-6, 0.1), "physics step");
     v.enumeration("sim.integrator", &S::integrator,
                   {{"rk4", sim::Integrator::kRk4}, {"euler", sim::Integrator::kEuler}},
                   "fixed-step integrator");
-    v.number("sim.crash_altitude_m", &S::crash_altitude_m, "m", Range::closed_open(-param::kInf, 1e6),
+    v.number("sim.crash_altitude_m", &S::crash_altitude_m, "m",
+             Range::closed_open(-param::kInf, 1e6),
              "the run stops as crashed when the altitude -z drops below this (-inf: no ground)");
     v.number("uncertainty.mass_scale", &S::mass_scale, "", Range::closed(0.1, 10),
              "true mass / the controller's model mass");
@@ -124,8 +130,9 @@ struct Scenario {
              "true inertia / the controller's model inertia (all three axes)");
     v.vec3("initial.offset_m", &S::initial_offset_m, "m", Range::closed(-1e3, 1e3),
            "initial position minus the trajectory's start (NED)");
-    v.boolean("sensors.measured_rotor_speed", &S::measured_rotor_speed,
-              "the controller reads the true rotor speeds (ESC telemetry) instead of its actuator model");
+    v.boolean(
+        "sensors.measured_rotor_speed", &S::measured_rotor_speed,
+        "the controller reads the true rotor speeds (ESC telemetry) instead of its actuator model");
     v.section("sensors", &S::imu);
     v.number("log.rate_hz", &S::log_rate_hz, "Hz", Range::closed(0, 1e6),
              "log rows per second; 0 = no log (metrics only)");

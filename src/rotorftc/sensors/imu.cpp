@@ -10,7 +10,6 @@
 namespace rotorftc::sensors {
 namespace {
 
-
 std::uint64_t stream_seed(std::uint64_t seed, math::Stream stream) {
   return math::derive_seed(seed, static_cast<std::uint64_t>(stream));
 }

@@ -20,8 +20,10 @@ struct ImuParams {
     using param::Range;
     using P = ImuParams;
     v.number("gyro.noise_density_radps_rthz", &P::gyro_noise_density_radps_rthz, "rad/s/sqrt(Hz)",
-             Range::closed_open(0, 10), "gyro white noise density (sigma per sample = density / sqrt(dt))");
-    v.vec3("gyro.bias_radps", &P::gyro_bias_radps, "rad/s", Range::open(-10, 10), "constant gyro bias");
+             Range::closed_open(0, 10),
+             "gyro white noise density (sigma per sample = density / sqrt(dt))");
+    v.vec3("gyro.bias_radps", &P::gyro_bias_radps, "rad/s", Range::open(-10, 10),
+           "constant gyro bias");
     v.number("accel.noise_density_mps2_rthz", &P::accel_noise_density_mps2_rthz, "m/s^2/sqrt(Hz)",
              Range::closed_open(0, 10), "accelerometer white noise density");
     v.vec3("accel.bias_mps2", &P::accel_bias_mps2, "m/s^2", Range::open(-10, 10),

@@ -7,7 +7,8 @@ namespace rotorftc::sim {
 
 enum class Integrator { kEuler, kRk4 };
 
-inline model::StateVector step_euler(const model::MultirotorPlant& plant, const model::StateVector& x,
+inline model::StateVector step_euler(const model::MultirotorPlant& plant,
+                                     const model::StateVector& x,
                                      const model::MultirotorPlant::StepInput& in, double dt) {
   return x + dt * plant.derivative(x, in);
 }
@@ -24,10 +25,10 @@ inline model::StateVector step_rk4(const model::MultirotorPlant& plant, const mo
 /// One step of the chosen integrator (input prepared once with MultirotorPlant::prepare), then
 /// the quaternion is renormalised.
 inline model::StateVector integrate(const model::MultirotorPlant& plant, Integrator method,
-                                    const model::StateVector& x, const model::MultirotorPlant::StepInput& in,
-                                    double dt) {
-  model::StateVector y = method == Integrator::kRk4 ? step_rk4(plant, x, in, dt)
-                                                    : step_euler(plant, x, in, dt);
+                                    const model::StateVector& x,
+                                    const model::MultirotorPlant::StepInput& in, double dt) {
+  model::StateVector y =
+      method == Integrator::kRk4 ? step_rk4(plant, x, in, dt) : step_euler(plant, x, in, dt);
   y.segment<4>(model::kQuaternion).normalize();
   return y;
 }

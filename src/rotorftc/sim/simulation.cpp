@@ -9,26 +9,30 @@ namespace rotorftc::sim {
 
 const char* to_string(Status s) {
   switch (s) {
-    case Status::kRunning: return "running";
-    case Status::kCompleted: return "completed";
-    case Status::kDiverged: return "diverged";
-    case Status::kCrashed: return "crashed";
+    case Status::kRunning:
+      return "running";
+    case Status::kCompleted:
+      return "completed";
+    case Status::kDiverged:
+      return "diverged";
+    case Status::kCrashed:
+      return "crashed";
   }
   return "unknown";
 }
 
 void SimConfig::validate() const {
   require_not_nan(std::isfinite(dt_s) && dt_s >= 1e-6 && dt_s <= 0.1, "dt_s", dt_s,
-          "a physics step in [1e-6, 0.1] s");
+                  "a physics step in [1e-6, 0.1] s");
   require_not_nan(std::isfinite(duration_s) && duration_s > 0 && duration_s <= 1e6, "duration_s",
-          duration_s, "a duration in (0, 1e6] s");
+                  duration_s, "a duration in (0, 1e6] s");
   require_not_nan(control_decimation >= 1 && control_decimation <= 1000, "control_decimation",
-          control_decimation, "an integer in [1, 1000]");
+                  control_decimation, "an integer in [1, 1000]");
   require_not_nan(max_speed_mps > 0, "max_speed_mps", max_speed_mps, "a positive speed");
   require_not_nan(max_rate_radps > 0, "max_rate_radps", max_rate_radps, "a positive rate");
   require_not_nan(max_distance_m > 0, "max_distance_m", max_distance_m, "a positive distance");
   require_not_nan(!std::isnan(crash_altitude_m) && crash_altitude_m < 1e6, "crash_altitude_m",
-          crash_altitude_m, "an altitude below 1e6 m (or -inf for no ground)");
+                  crash_altitude_m, "an altitude below 1e6 m (or -inf for no ground)");
 }
 
 std::int64_t SimConfig::num_steps() const {
@@ -87,8 +91,13 @@ RunResult Simulation::run(const model::PlantState& initial, CommandSource& sourc
   const int n_rotors = plant_.n_rotors();
 
   RunResult res;
-  model::StateVector x = model::pack(initial);
   model::PlantState state = initial;
+  if (state.rotor_speed_rpm.size() == 0) state.rotor_speed_rpm = RotorVector::Zero(n_rotors);
+  if (state.rotor_speed_rpm.size() != n_rotors)
+    throw std::invalid_argument("initial rotor speeds: " +
+                                std::to_string(state.rotor_speed_rpm.size()) +
+                                " values for a vehicle of " + std::to_string(n_rotors) + " rotors");
+  model::StateVector x = model::pack(state);
   model::PlantInput input;
   sensors::ImuSample imu{initial.omega_B_radps, Vec3(0.0, 0.0, -plant_.params().gravity_mps2)};
   input.rotor_cmd_rpm = airframe.saturate(RotorVector::Zero(n_rotors));
@@ -130,8 +139,10 @@ RunResult Simulation::run(const model::PlantState& initial, CommandSource& sourc
   }
   res.steps = k;
   res.end_time_s = static_cast<double>(k) * dt;
-  if (res.status == Status::kRunning) res.status = Status::kCompleted;
-  else res.message = why;
+  if (res.status == Status::kRunning)
+    res.status = Status::kCompleted;
+  else
+    res.message = why;
   if (observer != nullptr) {
     // The final state, with the last step's input (it is not integrated further).
     if (res.status == Status::kCompleted)

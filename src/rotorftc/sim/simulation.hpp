@@ -18,14 +18,14 @@ enum class Status { kRunning, kCompleted, kDiverged, kCrashed };
 const char* to_string(Status s);
 
 struct SimConfig {
-  double dt_s = 1e-3;                    // physics step
+  double dt_s = 1e-3;  // physics step
   double duration_s = 10.0;
   Integrator integrator = Integrator::kRk4;
-  int control_decimation = 1;            // command source every N physics steps
+  int control_decimation = 1;  // command source every N physics steps
   double crash_altitude_m = -std::numeric_limits<double>::infinity();  // crash if -z below
-  double max_speed_mps = 1.0e3;          // diverged if |v| exceeds
-  double max_rate_radps = 1.0e3;         // diverged if |omega_B| exceeds
-  double max_distance_m = 1.0e5;         // diverged if |p| exceeds
+  double max_speed_mps = 1.0e3;                                        // diverged if |v| exceeds
+  double max_rate_radps = 1.0e3;  // diverged if |omega_B| exceeds
+  double max_distance_m = 1.0e5;  // diverged if |p| exceeds
 
   void validate() const;  // throws std::invalid_argument naming the key
   std::int64_t num_steps() const;
@@ -51,9 +51,9 @@ struct StepContext {
   std::int64_t step;
   double t_s;
   const model::PlantState& state;
-  const model::PlantInput& input;   // saturated rotor command, effectiveness, wind of this step
-  const sensors::ImuSample& imu;    // latest IMU sample
-  bool control_step;                // the command source ran at this step
+  const model::PlantInput& input;  // saturated rotor command, effectiveness, wind of this step
+  const sensors::ImuSample& imu;   // latest IMU sample
+  bool control_step;               // the command source ran at this step
 };
 
 /// Called at every physics step (and once more at the final time); logs and metrics hook here.
@@ -76,8 +76,7 @@ class Simulation {
  public:
   /// wind and imu may be null (calm air, perfect sensors). Validates the configuration.
   Simulation(const model::MultirotorPlant& plant, const SimConfig& config,
-             const model::FaultSchedule& faults, environment::WindModel* wind,
-             sensors::Imu* imu);
+             const model::FaultSchedule& faults, environment::WindModel* wind, sensors::Imu* imu);
 
   /// Runs from `initial` to the configured duration or until the status leaves kRunning.
   RunResult run(const model::PlantState& initial, CommandSource& source, Observer* observer);

@@ -35,14 +35,16 @@ struct Log {
   std::string path;
   std::vector<std::string> names;
   std::map<std::string, std::size_t, std::less<>> index;
-  std::vector<std::vector<double>> cols;  // only the columns the page needs
+  std::vector<std::vector<double>> cols;                 // only the columns the page needs
   std::map<std::string, std::size_t, std::less<>> kept;  // name -> position in cols
   std::size_t rotors = 0;
   std::size_t rows = 0;
   std::optional<double> truncated_at_s;  // the log ends in non-finite values here
 
   bool has(std::string_view name) const { return kept.find(name) != kept.end(); }
-  const std::vector<double>& col(std::string_view name) const { return cols[kept.find(name)->second]; }
+  const std::vector<double>& col(std::string_view name) const {
+    return cols[kept.find(name)->second];
+  }
 };
 
 /// Columns the page uses, with the quantum they are stored at. Listed in the page's order.
@@ -70,45 +72,55 @@ Log read_log(const std::string& path) {
   const std::string text = io::read_text_file(path);
   const std::vector<std::string_view> lines = io::split(text, '\n');
   if (lines.empty() || io::trim(lines[0]).empty())
-    throw InputError(located(path, 1, "empty header line; expected the log.csv column names "
-                                      "(t_s,x_m,y_m,z_m,...,omega1_rpm,...)"));
+    throw InputError(located(path, 1,
+                             "empty header line; expected the log.csv column names "
+                             "(t_s,x_m,y_m,z_m,...,omega1_rpm,...)"));
   for (std::string_view h : io::split(lines[0], ',')) {
     const std::string name(io::trim(h));
     if (name.empty())
-      throw InputError(located(path, 1, "an empty column name in the header; expected names "
-                                        "separated by commas"));
+      throw InputError(located(path, 1,
+                               "an empty column name in the header; expected names "
+                               "separated by commas"));
     if (!log.index.emplace(name, log.names.size()).second)
       throw InputError(located(path, 1, "column '" + name + "' appears twice in the header"));
     log.names.push_back(name);
   }
-  for (const char* req : {"t_s", "x_m", "y_m", "z_m", "phi_rad", "theta_rad", "psi_rad", "omega1_rpm"})
+  for (const char* req :
+       {"t_s", "x_m", "y_m", "z_m", "phi_rad", "theta_rad", "psi_rad", "omega1_rpm"})
     if (log.index.find(req) == log.index.end())
-      throw InputError(located(path, 1, std::string("no column '") + req +
-                                            "' in the header; expected the columns of a rotorftc "
-                                            "log (t_s, x_m, y_m, z_m, phi_rad, theta_rad, psi_rad, "
-                                            "omega1_rpm..omegaN_rpm, ...)"));
+      throw InputError(located(path, 1,
+                               std::string("no column '") + req +
+                                   "' in the header; expected the columns of a rotorftc "
+                                   "log (t_s, x_m, y_m, z_m, phi_rad, theta_rad, psi_rad, "
+                                   "omega1_rpm..omegaN_rpm, ...)"));
   while (log.index.count(rotor_col("omega", log.rotors + 1, "_rpm"))) ++log.rotors;
   for (const auto& name : log.names) {
     // A rotor speed column past a gap (omega6_rpm without omega5_rpm) is a broken header.
-    if (name.rfind("omega", 0) == 0 && name.size() > 9 && name.compare(name.size() - 4, 4, "_rpm") == 0 &&
-        name.find("_cmd") == std::string::npos) {
+    if (name.rfind("omega", 0) == 0 && name.size() > 9 &&
+        name.compare(name.size() - 4, 4, "_rpm") == 0 && name.find("_cmd") == std::string::npos) {
       const std::string digits = name.substr(5, name.size() - 9);
-      if (!digits.empty() && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+      if (!digits.empty() &&
+          std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
           std::stoul(digits) > log.rotors)
-        throw InputError(located(path, 1, "column '" + name + "' without omega" +
-                                              std::to_string(log.rotors + 1) +
-                                              "_rpm; expected rotor speed columns omega1_rpm.."
-                                              "omegaN_rpm with no gap"));
+        throw InputError(located(path, 1,
+                                 "column '" + name + "' without omega" +
+                                     std::to_string(log.rotors + 1) +
+                                     "_rpm; expected rotor speed columns omega1_rpm.."
+                                     "omegaN_rpm with no gap"));
     }
   }
 
-  std::vector<Wanted> wanted = {{"t_s", 1e-4}, {"x_m", 1e-4}, {"y_m", 1e-4}, {"z_m", 1e-4},
-                                {"phi_rad", 1e-5}, {"theta_rad", 1e-5}, {"psi_rad", 1e-5}};
-  if (log.index.count("qw") && log.index.count("qx") && log.index.count("qy") && log.index.count("qz"))
+  std::vector<Wanted> wanted = {{"t_s", 1e-4},    {"x_m", 1e-4},     {"y_m", 1e-4},
+                                {"z_m", 1e-4},    {"phi_rad", 1e-5}, {"theta_rad", 1e-5},
+                                {"psi_rad", 1e-5}};
+  if (log.index.count("qw") && log.index.count("qx") && log.index.count("qy") &&
+      log.index.count("qz"))
     for (const char* q : {"qw", "qx", "qy", "qz"}) wanted.push_back({q, 1e-5});
-  for (std::size_t k = 1; k <= log.rotors; ++k) wanted.push_back({rotor_col("omega", k, "_rpm"), 0.1});
+  for (std::size_t k = 1; k <= log.rotors; ++k)
+    wanted.push_back({rotor_col("omega", k, "_rpm"), 0.1});
   for (std::size_t k = 1; k <= log.rotors; ++k) wanted.push_back({rotor_col("fault", k, ""), 1e-4});
-  for (std::size_t k = 1; k <= log.rotors; ++k) wanted.push_back({rotor_col("eff_hat", k, ""), 1e-4});
+  for (std::size_t k = 1; k <= log.rotors; ++k)
+    wanted.push_back({rotor_col("eff_hat", k, ""), 1e-4});
   for (const char* c : {"thrust_N"}) wanted.push_back({c, 1e-3});
   for (const char* c : {"x_ref_m", "y_ref_m", "z_ref_m"}) wanted.push_back({c, 1e-4});
   for (const char* c : {"phi_cmd_rad", "theta_cmd_rad", "psi_cmd_rad"}) wanted.push_back({c, 1e-5});
@@ -131,9 +143,9 @@ Log read_log(const std::string& path) {
     if (line.empty()) continue;
     const std::vector<std::string_view> f = io::split(line, ',');
     if (f.size() != log.names.size())
-      throw InputError(located(path, lineno, std::to_string(f.size()) + " fields, expected " +
-                                                 std::to_string(log.names.size()) +
-                                                 " (one per header column)"));
+      throw InputError(located(path, lineno,
+                               std::to_string(f.size()) + " fields, expected " +
+                                   std::to_string(log.names.size()) + " (one per header column)"));
     std::vector<double> row(src.size());
     bool finite = true;
     for (std::size_t c = 0; c < src.size(); ++c) {
@@ -142,9 +154,9 @@ Log read_log(const std::string& path) {
         finite = false;
         continue;
       }
-      throw InputError(located(path, lineno, "column '" + log.names[src[c]] + "' = '" +
-                                                 std::string(io::trim(f[src[c]])) +
-                                                 "': expected a number"));
+      throw InputError(located(path, lineno,
+                               "column '" + log.names[src[c]] + "' = '" +
+                                   std::string(io::trim(f[src[c]])) + "': expected a number"));
     }
     if (!finite) {
       // A diverged flight's last rows: the page ends at the last finite one.
@@ -152,16 +164,17 @@ Log read_log(const std::string& path) {
       break;
     }
     if (row[t_col] < t_prev)
-      throw InputError(located(path, lineno, "t_s = " + std::string(io::trim(f[src[t_col]])) +
-                                                 " after t_s = " + std::to_string(t_prev) +
-                                                 ": expected non-decreasing times"));
+      throw InputError(located(path, lineno,
+                               "t_s = " + std::string(io::trim(f[src[t_col]])) + " after t_s = " +
+                                   std::to_string(t_prev) + ": expected non-decreasing times"));
     t_prev = row[t_col];
     for (std::size_t c = 0; c < src.size(); ++c) log.cols[c].push_back(row[c]);
     ++log.rows;
   }
   if (log.rows == 0)
-    throw InputError(located(path, 2, "no data rows (with finite values); expected at least one "
-                                      "row after the header"));
+    throw InputError(located(path, 2,
+                             "no data rows (with finite values); expected at least one "
+                             "row after the header"));
   return log;
 }
 
@@ -181,14 +194,18 @@ Layout read_vehicle(const std::string& path, std::size_t rotors_in_log) {
   Layout l;
   const YAML::Node root = io::load_yaml_file(path);
   const YAML::Node rotors_key = root["rotors"];
-  if (!rotors_key) throw InputError(located(path, 0, "no 'rotors' key; expected the rotors block of the vehicle format"));
+  if (!rotors_key)
+    throw InputError(
+        located(path, 0, "no 'rotors' key; expected the rotors block of the vehicle format"));
   const YAML::Node rotors = unwrap(rotors_key);
   if (!rotors.IsSequence() || rotors.size() == 0)
-    io::fail_at(rotors, path, "rotors", "a list of 1..8 rotors {position_m: [x, y, z], spin: ccw|cw}");
+    io::fail_at(rotors, path, "rotors",
+                "a list of 1..8 rotors {position_m: [x, y, z], spin: ccw|cw}");
   if (rotors.size() != rotors_in_log)
     throw InputError(located(path, io::line_of(rotors),
                              "rotors: " + std::to_string(rotors.size()) + " rotors, expected " +
-                                 std::to_string(rotors_in_log) + " as log.csv has omega1_rpm..omega" +
+                                 std::to_string(rotors_in_log) +
+                                 " as log.csv has omega1_rpm..omega" +
                                  std::to_string(rotors_in_log) + "_rpm"));
   for (std::size_t k = 0; k < rotors.size(); ++k) {
     const YAML::Node r = rotors[k];
@@ -244,8 +261,8 @@ json read_json_file(const std::string& path) {
 std::optional<double> json_number(const json& j, const char* key, const std::string& path) {
   if (!j.is_object() || !j.contains(key) || j[key].is_null()) return std::nullopt;
   if (!j[key].is_number() || !std::isfinite(j[key].get<double>()))
-    throw InputError(located(path, 0, std::string(key) + " = " + j[key].dump() +
-                                          ": expected a number or null"));
+    throw InputError(
+        located(path, 0, std::string(key) + " = " + j[key].dump() + ": expected a number or null"));
   return j[key].get<double>();
 }
 
@@ -261,22 +278,27 @@ std::vector<Event> read_events(const std::string& path) {
   const auto lines = io::split(text, '\n');
   const auto header = io::split(lines[0], ',');
   if (header.size() < 2 || io::trim(header[0]) != "t_s" || io::trim(header[1]) != "kind")
-    throw InputError(located(path, 1, "header '" + std::string(io::trim(lines[0])) +
-                                          "': expected t_s,kind,detail"));
+    throw InputError(located(
+        path, 1, "header '" + std::string(io::trim(lines[0])) + "': expected t_s,kind,detail"));
   for (std::size_t li = 1; li < lines.size(); ++li) {
     const std::string_view line = io::trim(lines[li]);
     if (line.empty()) continue;
     const long lineno = static_cast<long>(li + 1);
     const auto c1 = line.find(',');
     if (c1 == std::string_view::npos)
-      throw InputError(located(path, lineno, "'" + std::string(line) + "': expected t_s,kind,detail"));
+      throw InputError(
+          located(path, lineno, "'" + std::string(line) + "': expected t_s,kind,detail"));
     const auto c2 = line.find(',', c1 + 1);
     Event e{};
     if (!io::parse_finite_double(line.substr(0, c1), &e.t_s))
-      throw InputError(located(path, lineno, "t_s = '" + std::string(io::trim(line.substr(0, c1))) +
-                                                 "': expected a time in s"));
-    e.kind = std::string(io::trim(line.substr(c1 + 1, c2 == std::string_view::npos ? std::string_view::npos : c2 - c1 - 1)));
-    if (e.kind.empty()) throw InputError(located(path, lineno, "empty kind: expected e.g. fault_detected, mode_switch"));
+      throw InputError(located(
+          path, lineno,
+          "t_s = '" + std::string(io::trim(line.substr(0, c1))) + "': expected a time in s"));
+    e.kind = std::string(io::trim(
+        line.substr(c1 + 1, c2 == std::string_view::npos ? std::string_view::npos : c2 - c1 - 1)));
+    if (e.kind.empty())
+      throw InputError(
+          located(path, lineno, "empty kind: expected e.g. fault_detected, mode_switch"));
     if (c2 != std::string_view::npos) e.detail = std::string(io::trim(line.substr(c2 + 1)));
     out.push_back(std::move(e));
   }
@@ -284,7 +306,8 @@ std::vector<Event> read_events(const std::string& path) {
 }
 
 /// Integers, delta-coded: value[i] = scale * (v[0] + ... + v[i]). Compact and exact.
-json encode_column(const std::vector<double>& v, const std::vector<std::size_t>& rows, double scale) {
+json encode_column(const std::vector<double>& v, const std::vector<std::size_t>& rows,
+                   double scale) {
   json arr = json::array();
   std::int64_t prev = 0;
   for (std::size_t i : rows) {
@@ -306,15 +329,17 @@ std::string fmt(double v, int decimals) {
 json flight_data(const std::string& run_dir) {
   std::error_code ec;
   if (!fs::is_directory(run_dir, ec))
-    throw InputError(located(run_dir, 0, fs::exists(run_dir, ec)
-                                             ? "is not a directory; expected a run directory (with log.csv)"
-                                             : "no such directory; expected a run directory written by "
-                                               "rotorftc run or replay (with log.csv)"));
+    throw InputError(located(run_dir, 0,
+                             fs::exists(run_dir, ec)
+                                 ? "is not a directory; expected a run directory (with log.csv)"
+                                 : "no such directory; expected a run directory written by "
+                                   "rotorftc run or replay (with log.csv)"));
   const fs::path dir(run_dir);
   const std::string log_path = (dir / "log.csv").string();
   if (!fs::exists(log_path, ec))
-    throw InputError(located(log_path, 0, "no such file; expected the flight log of the run "
-                                          "directory (written when the log rate is > 0)"));
+    throw InputError(located(log_path, 0,
+                             "no such file; expected the flight log of the run "
+                             "directory (written when the log rate is > 0)"));
   const Log log = read_log(log_path);
   std::vector<std::string> notes;
 
@@ -344,11 +369,15 @@ json flight_data(const std::string& run_dir) {
   }
   if (!metrics.is_object()) throw InputError(located(metrics_path, 0, "expected a JSON object"));
   std::string source_kind = "log";
-  if (metrics.contains("command") && metrics["command"].is_string()) source_kind = metrics["command"].get<std::string>();
-  else if (fs::path(metrics_path).filename() == "metrics.json") source_kind = "run";
-  if (metrics_path.empty()) notes.push_back("no metrics.json or summary.json: fault onset taken from the log");
+  if (metrics.contains("command") && metrics["command"].is_string())
+    source_kind = metrics["command"].get<std::string>();
+  else if (fs::path(metrics_path).filename() == "metrics.json")
+    source_kind = "run";
+  if (metrics_path.empty())
+    notes.push_back("no metrics.json or summary.json: fault onset taken from the log");
   std::string status;
-  if (metrics.contains("status") && metrics["status"].is_string()) status = metrics["status"].get<std::string>();
+  if (metrics.contains("status") && metrics["status"].is_string())
+    status = metrics["status"].get<std::string>();
 
   // Events: the file's, then what the metrics and the log say when the file does not.
   std::vector<Event> events;
@@ -390,10 +419,11 @@ json flight_data(const std::string& run_dir) {
     const auto& m = log.col("ftc_mode");
     for (std::size_t i = 1; i < log.rows; ++i)
       if (m[i] != m[i - 1])
-        events.push_back({log.col("t_s")[i], "mode_switch",
-                          "mode " + fmt(m[i - 1], 0) + " -> " + fmt(m[i], 0)});
+        events.push_back(
+            {log.col("t_s")[i], "mode_switch", "mode " + fmt(m[i - 1], 0) + " -> " + fmt(m[i], 0)});
   }
-  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t_s < b.t_s; });
+  std::stable_sort(events.begin(), events.end(),
+                   [](const Event& a, const Event& b) { return a.t_s < b.t_s; });
 
   // Rows to embed: all of them up to kMaxEmbeddedRows, else every stride-th (and the last).
   std::vector<std::size_t> rows;
@@ -401,8 +431,8 @@ json flight_data(const std::string& run_dir) {
   for (std::size_t i = 0; i < log.rows; i += stride) rows.push_back(i);
   if ((log.rows - 1) % stride != 0) rows.push_back(log.rows - 1);
   if (stride > 1)
-    notes.push_back(std::to_string(log.rows) + " log rows thinned to " + std::to_string(rows.size()) +
-                    " (every " + std::to_string(stride) + "th)");
+    notes.push_back(std::to_string(log.rows) + " log rows thinned to " +
+                    std::to_string(rows.size()) + " (every " + std::to_string(stride) + "th)");
   if (log.truncated_at_s)
     notes.push_back("the log ends in non-finite values at t = " + fmt(*log.truncated_at_s, 3) +
                     " s; shown up to the last finite row");
@@ -415,13 +445,15 @@ json flight_data(const std::string& run_dir) {
       hi = std::max(hi, v);
     }
   if (layout.rpm_min) lo = *layout.rpm_min;
-  if (layout.rpm_max) hi = *layout.rpm_max;
+  if (layout.rpm_max)
+    hi = *layout.rpm_max;
   else if (metrics.contains("limits") && metrics["limits"].is_object())
     if (const auto m = json_number(metrics["limits"], "rotor_speed_max_rpm", metrics_path)) hi = *m;
   if (!(hi > lo)) hi = lo + 1.0;
 
   json jevents = json::array();
-  for (const auto& e : events) jevents.push_back({{"t_s", e.t_s}, {"kind", e.kind}, {"detail", e.detail}});
+  for (const auto& e : events)
+    jevents.push_back({{"t_s", e.t_s}, {"kind", e.kind}, {"detail", e.detail}});
   json meta = {
       {"run_name", fs::absolute(dir).lexically_normal().filename().empty()
                        ? fs::absolute(dir).lexically_normal().parent_path().filename().string()
@@ -443,27 +475,35 @@ json flight_data(const std::string& run_dir) {
   for (const auto& [name, pos] : log.kept) {
     (void)pos;
     double scale = 1e-4;
-    if (name.find("_rad") != std::string::npos || (name.size() == 2 && name[0] == 'q')) scale = 1e-5;
-    else if (name.find("_rpm") != std::string::npos) scale = 0.1;
-    else if (name == "thrust_N") scale = 1e-3;
-    else if (name == "ftc_mode") scale = 1.0;
+    if (name.find("_rad") != std::string::npos || (name.size() == 2 && name[0] == 'q'))
+      scale = 1e-5;
+    else if (name.find("_rpm") != std::string::npos)
+      scale = 0.1;
+    else if (name == "thrust_N")
+      scale = 1e-3;
+    else if (name == "ftc_mode")
+      scale = 1.0;
     columns[name] = encode_column(log.col(name), rows, scale);
   }
-  return {{"format", "rotorftc-view-1"}, {"meta", std::move(meta)}, {"columns", std::move(columns)}};
+  return {
+      {"format", "rotorftc-view-1"}, {"meta", std::move(meta)}, {"columns", std::move(columns)}};
 }
 
 std::string render_page(const json& data) {
   const std::string& tpl = view_template();
   const auto at = tpl.find(kPlaceholder);
-  if (at == std::string::npos) throw std::logic_error("viewer template without its data placeholder");
+  if (at == std::string::npos)
+    throw std::logic_error("viewer template without its data placeholder");
   // ASCII-only JSON with every '<' (only ever inside strings) written \u003c, so no text from a
   // file can close or re-open a <script> element.
   const std::string text = data.dump(-1, ' ', true, json::error_handler_t::replace);
   std::string safe;
   safe.reserve(text.size() + 16);
   for (char c : text) {
-    if (c == '<') safe += "\\u003c";
-    else safe += c;
+    if (c == '<')
+      safe += "\\u003c";
+    else
+      safe += c;
   }
   std::string page;
   page.reserve(tpl.size() + safe.size());

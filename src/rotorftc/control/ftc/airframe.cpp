@@ -24,14 +24,15 @@ void FtcAirframe::validate() const {
   }
   detail::require(mass_kg > 0, "airframe.mass_kg", mass_kg, "a positive mass");
   detail::require(gravity_mps2 > 0, "airframe.gravity_mps2", gravity_mps2, "positive gravity");
-  detail::require_each(inertia_kgm2, [](double v) { return v > 0; }, "airframe.inertia_kgm2",
-                       "positive inertias");
+  detail::require_each(
+      inertia_kgm2, [](double v) { return v > 0; }, "airframe.inertia_kgm2", "positive inertias");
   detail::require(rotor_inertia_kgm2 >= 0, "airframe.rotor_inertia_kgm2", rotor_inertia_kgm2,
                   "a rotor inertia >= 0");
   detail::require(motor_bandwidth_radps > 0, "airframe.motor_bandwidth_radps",
                   motor_bandwidth_radps, "a positive bandwidth");
-  detail::require_each(drag_rotational_Nms2, [](double v) { return v >= 0; },
-                       "airframe.drag_rotational_Nms2", "drag coefficients >= 0");
+  detail::require_each(
+      drag_rotational_Nms2, [](double v) { return v >= 0; }, "airframe.drag_rotational_Nms2",
+      "drag coefficients >= 0");
 }
 
 Vec3 FtcAirframe::rotor_position_m(int i) const {
@@ -57,8 +58,8 @@ FtcAirframe ftc_airframe(const model::VehicleParams& v) {
   return a;
 }
 
-FtcAirframe airframe_from_geometry(const model::VehicleParams& v, const Vec3* pos, const double* spins,
-                                   int n) {
+FtcAirframe airframe_from_geometry(const model::VehicleParams& v, const Vec3* pos,
+                                   const double* spins, int n) {
   model::VehicleParams g = v;
   g.rotors.assign(static_cast<std::size_t>(n), model::RotorSpec{});
   for (int i = 0; i < n; ++i) {

@@ -11,15 +11,15 @@ namespace rotorftc::control::ftc {
 
 struct FtcAirframe {
   int n_rotors = 0;
-  EffectivenessMatrix B;             // 4 x n, per rpm^2
-  RotorVector speed_min_rpm;         // per rotor
+  EffectivenessMatrix B;      // 4 x n, per rpm^2
+  RotorVector speed_min_rpm;  // per rotor
   RotorVector speed_max_rpm;
-  RotorVector spin;                  // +1 ccw seen from above (+d Omega^2 about z_B), -1 cw
+  RotorVector spin;  // +1 ccw seen from above (+d Omega^2 about z_B), -1 cw
   double mass_kg = 1.6;
   double gravity_mps2 = 9.81;
   Vec3 inertia_kgm2{0.0176, 0.0176, 0.0362};
-  double rotor_inertia_kgm2 = 6.5e-5;   // J_T (gyroscopic moment of the spinning rotors)
-  double motor_bandwidth_radps = 30.0;  // actuator model when rotor speeds are not measured
+  double rotor_inertia_kgm2 = 6.5e-5;           // J_T (gyroscopic moment of the spinning rotors)
+  double motor_bandwidth_radps = 30.0;          // actuator model when rotor speeds are not measured
   Vec3 drag_rotational_Nms2{1e-3, 1e-3, 1e-3};  // k p|p| per axis
 
   /// Throws std::invalid_argument "airframe.key = value: expected ...".

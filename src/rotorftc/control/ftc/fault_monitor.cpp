@@ -14,7 +14,8 @@ void FaultMonitorParams::validate(double dt_s) const {
                   estimation_time_constant_s, "a time constant of at least one control step");
 }
 
-FaultMonitor::FaultMonitor(const FtcAirframe& airframe, const FaultMonitorParams& params, double dt_s)
+FaultMonitor::FaultMonitor(const FtcAirframe& airframe, const FaultMonitorParams& params,
+                           double dt_s)
     : a_((airframe.validate(), airframe)),
       params_((params.validate(dt_s), params)),
       dt_s_(dt_s),
@@ -182,7 +183,8 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
       status_.candidate_explained = best_pair_chi;
     }
   }
-  const int key = raise_a < 0 ? -1 : raise_a * kMaxRotors + (raise_b < 0 ? kMaxRotors - 1 : raise_b);
+  const int key =
+      raise_a < 0 ? -1 : raise_a * kMaxRotors + (raise_b < 0 ? kMaxRotors - 1 : raise_b);
   if (raise_a >= 0) {
     streak_ = (key == streak_rotor_) ? streak_ + 1 : 1;
     streak_rotor_ = key;

@@ -24,17 +24,17 @@
 namespace rotorftc::control::ftc {
 
 struct FaultMonitorParams {
-  SecondOrderFilterParams filter;         // C(s): 50 rad/s, 0.55 (the INDI filter)
-  double detection_threshold = 0.15;      // apparent loss (of effectiveness) that raises a fault
-  double explained_min = 0.8;             // fraction of |r|^2 the isolated rotor must explain
-  double residual_floor_radps2 = 3.0;     // |r| below this never raises a fault
-  int persistence = 3;                    // consecutive samples with the same rotor
-  double min_speed_fraction = 0.2;        // rotor observable above this fraction of max speed
+  SecondOrderFilterParams filter;      // C(s): 50 rad/s, 0.55 (the INDI filter)
+  double detection_threshold = 0.15;   // apparent loss (of effectiveness) that raises a fault
+  double explained_min = 0.8;          // fraction of |r|^2 the isolated rotor must explain
+  double residual_floor_radps2 = 3.0;  // |r| below this never raises a fault
+  int persistence = 3;                 // consecutive samples with the same rotor
+  double min_speed_fraction = 0.2;     // rotor observable above this fraction of max speed
   double estimation_time_constant_s = 0.02;
-  double thrust_weight = 0.1;             // weight of the accelerometer residual (vs rad/s^2)
-  double lost_threshold = 0.05;           // e_hat below this: rotor lost
-  int max_faults = 2;                     // rotors that can be isolated (1 or 2)
-  bool pair_hypotheses = true;            // also fit pairs when no single rotor explains r
+  double thrust_weight = 0.1;    // weight of the accelerometer residual (vs rad/s^2)
+  double lost_threshold = 0.05;  // e_hat below this: rotor lost
+  int max_faults = 2;            // rotors that can be isolated (1 or 2)
+  bool pair_hypotheses = true;   // also fit pairs when no single rotor explains r
 
   template <class V>
   static void fields(V& v) {
@@ -71,14 +71,14 @@ struct FaultMonitorStatus {
   Vec3 residual_moment_radps2 = Vec3::Zero();
   double residual_thrust_mps2 = 0.0;
   double residual_norm = 0.0;
-  int candidate = -1;           // best-explaining rotor this step (0-based), -1 none
-  double candidate_de = 0.0;    // its fitted effectiveness change
+  int candidate = -1;         // best-explaining rotor this step (0-based), -1 none
+  double candidate_de = 0.0;  // its fitted effectiveness change
   double candidate_explained = 0.0;
   int n_isolated = 0;
   int isolated[kMaxRotors] = {};
-  int new_fault = -1;           // rotor isolated at this step, -1 none
-  int new_fault2 = -1;          // second rotor of a pair isolated at this step, -1 none
-  int candidate2 = -1;          // second rotor of the best pair hypothesis, -1 none
+  int new_fault = -1;   // rotor isolated at this step, -1 none
+  int new_fault2 = -1;  // second rotor of a pair isolated at this step, -1 none
+  int candidate2 = -1;  // second rotor of the best pair hypothesis, -1 none
   double first_detection_s = -1.0;
 };
 
@@ -108,14 +108,13 @@ class FaultMonitor {
   Vec3 nonrotor_moment(const Vec3& w, const RotorVector& rpm) const;
 
  private:
-
   FtcAirframe a_;
   FaultMonitorParams params_;
   double dt_s_;
   SecondOrderFilter gyro_, accel_, dist_;
   Eigen::Matrix2d ad_;
   Eigen::Vector2d bd_;
-  RotorVector w2_y_, w2_yd_;   // per-rotor C(s) state on Omega_i^2
+  RotorVector w2_y_, w2_yd_;  // per-rotor C(s) state on Omega_i^2
   RotorVector e_hat_;
   Vec3 inv_I_;
   double sqrt_wT_;

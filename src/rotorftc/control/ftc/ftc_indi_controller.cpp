@@ -32,9 +32,12 @@ model::VehicleParams position_vehicle(const FtcAirframe& a) {
 
 const char* to_string(FtcMode m) {
   switch (m) {
-    case FtcMode::kNominal: return "nominal";
-    case FtcMode::kFaultHoldYaw: return "fault_hold_yaw";
-    case FtcMode::kReducedAttitude: return "reduced_attitude";
+    case FtcMode::kNominal:
+      return "nominal";
+    case FtcMode::kFaultHoldYaw:
+      return "fault_hold_yaw";
+    case FtcMode::kReducedAttitude:
+      return "reduced_attitude";
   }
   return "unknown";
 }
@@ -81,7 +84,7 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
   dual_ = false;
   monitor_.reset(obs.gyro_B_radps, rpm,
                  obs.accel_B_mps2.allFinite() && obs.accel_B_mps2.norm() > 0 ? obs.accel_B_mps2.z()
-                                                                            : -a_.gravity_mps2);
+                                                                             : -a_.gravity_mps2);
   e_used_ = RotorVector::Ones(n);
   alloc_.set_effectiveness(e_used_);
   last_cmd_ = rpm;
@@ -109,8 +112,10 @@ void FtcIndiController::push_event(double t_s, const char* kind, const char* det
   e.t_s = t_s;
   std::snprintf(e.kind, sizeof(e.kind), "%s", kind);
   std::snprintf(e.detail, sizeof(e.detail), "%s", detail);
-  if (ev_count_ < 16) ++ev_count_;
-  else ev_head_ = (ev_head_ + 1) % 16;  // full: drop the oldest
+  if (ev_count_ < 16)
+    ++ev_count_;
+  else
+    ev_head_ = (ev_head_ + 1) % 16;  // full: drop the oldest
 }
 
 bool FtcIndiController::pop_event(ControllerEvent* event) {
@@ -126,8 +131,10 @@ void FtcIndiController::set_mode(double t_s, FtcMode m, const char* reason) {
   char buf[104];
   std::snprintf(buf, sizeof(buf), "%s -> %s: %s", to_string(status_.mode), to_string(m), reason);
   // Bumpless: the loop taking over starts from the other's integral.
-  if (m == FtcMode::kReducedAttitude) position_reduced_.reset(position_.status().integral_mps2);
-  else if (status_.mode == FtcMode::kReducedAttitude) position_.reset(position_reduced_.status().integral_mps2);
+  if (m == FtcMode::kReducedAttitude)
+    position_reduced_.reset(position_.status().integral_mps2);
+  else if (status_.mode == FtcMode::kReducedAttitude)
+    position_.reset(position_reduced_.status().integral_mps2);
   status_.mode = m;
   push_event(t_s, "mode_switch", buf);
 }
@@ -182,8 +189,8 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
       set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "fault isolated, yaw-balanced thrust suffices");
     if (status_.mode != FtcMode::kReducedAttitude && reduce_count_ >= need) {
       char buf[96];
-      std::snprintf(buf, sizeof(buf), "yaw-balanced thrust %.2f N < %.2f m g", status_.thrust_held_N,
-                    params_.hold_yaw_min_ratio);
+      std::snprintf(buf, sizeof(buf), "yaw-balanced thrust %.2f N < %.2f m g",
+                    status_.thrust_held_N, params_.hold_yaw_min_ratio);
       set_mode(obs.t_s, FtcMode::kReducedAttitude, buf);
     } else if (status_.mode == FtcMode::kReducedAttitude && return_count_ >= need) {
       set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "yaw-balanced thrust recovered");
@@ -193,8 +200,8 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
 
   // 3. Primary axis n_B (reduced attitude: the spinning equilibrium of the failed rotor).
   Vec3 n_B = Vec3::UnitZ();
-  double thrust_avail = status_.mode == FtcMode::kNominal ? status_.thrust_held_N
-                                                          : status_.thrust_free_N;
+  double thrust_avail =
+      status_.mode == FtcMode::kNominal ? status_.thrust_held_N : status_.thrust_free_N;
   const Vec3& w = obs.gyro_B_radps;
   if (reduced) {
     int failed = fs.isolated[0];
@@ -266,8 +273,10 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   const double en = e.norm(), c = n_B.dot(h);
   const double theta = std::atan2(en, c);
   Vec3 axis = Vec3::Zero();
-  if (en > 1e-9) axis = e / en;
-  else if (c < 0) axis = (Vec3::UnitX() - n_B * n_B.x()).normalized();  // upside down: any axis
+  if (en > 1e-9)
+    axis = e / en;
+  else if (c < 0)
+    axis = (Vec3::UnitX() - n_B * n_B.x()).normalized();  // upside down: any axis
   const double k_tilt = dual ? params_.dual_loss_tilt_gain_1ps
                              : (reduced ? params_.reduced_tilt_gain_1ps : params_.tilt_gain_1ps);
   Vec3 w_perp = k_tilt * theta * axis;
@@ -287,11 +296,10 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   Wrench act = Wrench::Zero();
   const RotorVector& w2f = monitor_.w2_f();
   for (int i = 0; i < n; ++i) act += a_.B.col(i) * (e_hat[i] * w2f[i]);
-  const Vec3 M =
-      params_.indi_model_terms
-          ? Vec3(a_.inertia_kgm2.cwiseProduct(nu - fs.residual_moment_radps2) -
-                 monitor_.nonrotor_moment(w, rpm))
-          : Vec3(act.tail<3>() + a_.inertia_kgm2.cwiseProduct(nu - monitor_.wdot_f()));
+  const Vec3 M = params_.indi_model_terms
+                     ? Vec3(a_.inertia_kgm2.cwiseProduct(nu - fs.residual_moment_radps2) -
+                            monitor_.nonrotor_moment(w, rpm))
+                     : Vec3(act.tail<3>() + a_.inertia_kgm2.cwiseProduct(nu - monitor_.wdot_f()));
   status_.moment_cmd_Nm = M;
 
   // 7. Allocation: roll/pitch > thrust > yaw; lost rotors preferred off.
@@ -345,13 +353,12 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
 std::vector<std::string> FtcIndiController::telemetry_names() const {
   std::vector<std::string> names = {"ftc_mode"};
   for (int i = 0; i < a_.n_rotors; ++i) names.push_back("eff_hat" + std::to_string(i + 1));
-  const char* rest[] = {"x_ref_m",        "y_ref_m",          "z_ref_m",
-                        "fdi_candidate",  "fdi_de",           "fdi_explained",
-                        "fdi_residual",   "res_p_radps2",     "res_q_radps2",
-                        "res_r_radps2",   "res_thrust_mps2",  "n_tilt_rad",
-                        "spin_radps",     "thrust_cmd_N",     "thrust_limit_N",
-                        "p_cmd_radps",    "q_cmd_radps",      "r_cmd_radps",
-                        "mx_cmd_Nm",      "my_cmd_Nm",        "mz_cmd_Nm"};
+  const char* rest[] = {"x_ref_m",      "y_ref_m",       "z_ref_m",         "fdi_candidate",
+                        "fdi_de",       "fdi_explained", "fdi_residual",    "res_p_radps2",
+                        "res_q_radps2", "res_r_radps2",  "res_thrust_mps2", "n_tilt_rad",
+                        "spin_radps",   "thrust_cmd_N",  "thrust_limit_N",  "p_cmd_radps",
+                        "q_cmd_radps",  "r_cmd_radps",   "mx_cmd_Nm",       "my_cmd_Nm",
+                        "mz_cmd_Nm"};
   for (const char* r : rest) names.emplace_back(r);
   return names;
 }

@@ -51,14 +51,14 @@ struct FtcIndiParams {
   double rate_hz = 500.0;
   PositionPidParams position;
   PositionPidParams position_reduced = reduced_position_defaults();  // gains while spinning
-  double tilt_gain_1ps = 7.0;           // reduced-attitude P gain (rad/s per rad)
-  double reduced_tilt_gain_1ps = 7.0;   // ... while spinning (kReducedAttitude)
+  double tilt_gain_1ps = 7.0;          // reduced-attitude P gain (rad/s per rad)
+  double reduced_tilt_gain_1ps = 7.0;  // ... while spinning (kReducedAttitude)
   // Two rotors lost (e.g. two opposing ones: one moment axis left, the other reached only through
   // the spin coupling): a faster tilt loop and more position damping (measured, docs/ftc.md).
   double dual_loss_tilt_gain_1ps = 12.0;
   PositionPidParams position_dual = dual_position_defaults();
   double yaw_gain_1ps = 3.0;
-  double tilt_rate_limit_radps = 4.0;   // |omega_cmd| perpendicular to n_B
+  double tilt_rate_limit_radps = 4.0;  // |omega_cmd| perpendicular to n_B
   double yaw_rate_limit_radps = 1.5;
   Vec3 rate_gain_1ps{60.0, 60.0, 8.0};  // nu = K (omega_cmd - omega)
   // INDI form: true, M = I nu - D(omega, Omega) - I r_M: the modelled Euler and gyroscopic terms
@@ -74,14 +74,14 @@ struct FtcIndiParams {
   double coupling_time_constant_s = 0.05;
   FaultMonitorParams fdi;
   WlsParams allocation;
-  double reduced_yaw_weight = 0.0;      // allocation yaw weight in kReducedAttitude
+  double reduced_yaw_weight = 0.0;  // allocation yaw weight in kReducedAttitude
   SpinDesign spin;
   bool spin_schedule = true;            // tilt n_B as the spin builds up (else at once)
   double spin_schedule_exponent = 2.0;  // n_B blend lambda = (spin / spin_eq)^exponent
   double hold_yaw_min_ratio = 0.98;     // yaw-balanced thrust / m g below this: reduced attitude
   double hold_yaw_return_ratio = 1.15;  // ... above this again: back to holding yaw
-  double mode_persistence_s = 0.04;     // a switch condition must hold this long (estimator transient)
-  double thrust_margin = 0.05;          // fraction of available thrust kept for attitude
+  double mode_persistence_s = 0.04;  // a switch condition must hold this long (estimator transient)
+  double thrust_margin = 0.05;       // fraction of available thrust kept for attitude
   // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
   // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
   double reduced_speed_headroom = 0.97;
@@ -117,8 +117,9 @@ struct FtcIndiParams {
     v.boolean("indi_model_terms", &P::indi_model_terms,
               "INDI inverts the modelled Euler and gyroscopic terms at the current state (else "
               "the incremental form M_f + I (nu - wdot_f))");
-    v.boolean("coupling_assist", &P::coupling_assist,
-              "while spinning, ask a saturated roll (pitch) moment's deficit of the pitch (roll) rate");
+    v.boolean(
+        "coupling_assist", &P::coupling_assist,
+        "while spinning, ask a saturated roll (pitch) moment's deficit of the pitch (roll) rate");
     v.number("coupling_min_1ps", &P::coupling_min_1ps, "1/s", Range::open(0, kInf),
              "coupling assist only where the spin coupling exceeds this");
     v.number("coupling_rate_limit_radps", &P::coupling_rate_limit_radps, "rad/s",
@@ -158,17 +159,17 @@ struct FtcIndiParams {
 
 struct FtcIndiStatus {
   FtcMode mode = FtcMode::kNominal;
-  Vec3 n_B = Vec3::UnitZ();             // primary axis in use
-  double spin_radps = 0.0;              // omega . n_B
+  Vec3 n_B = Vec3::UnitZ();  // primary axis in use
+  double spin_radps = 0.0;   // omega . n_B
   double thrust_cmd_N = 0.0;
-  double thrust_limit_N = 0.0;          // vertical limit given to the position loop
-  double thrust_held_N = 0.0;           // largest thrust with all moments zero (estimate)
-  double thrust_free_N = 0.0;           // largest thrust with roll/pitch zero, yaw free
+  double thrust_limit_N = 0.0;  // vertical limit given to the position loop
+  double thrust_held_N = 0.0;   // largest thrust with all moments zero (estimate)
+  double thrust_free_N = 0.0;   // largest thrust with roll/pitch zero, yaw free
   Vec3 rate_cmd_radps = Vec3::Zero();
   Vec3 moment_cmd_Nm = Vec3::Zero();
   Vec3 euler_cmd_rad = Vec3::Zero();
   Vec3 p_ref_W_m = Vec3::Zero();
-  SpinEquilibrium equilibrium;          // of the failed rotor (reduced attitude)
+  SpinEquilibrium equilibrium;  // of the failed rotor (reduced attitude)
   bool input_valid = true;
 };
 

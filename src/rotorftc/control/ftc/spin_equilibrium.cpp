@@ -15,7 +15,10 @@ int opposite_rotor(const FtcAirframe& a, int i) {
     if (j == i) continue;
     const Vec3 pj = a.rotor_position_m(j);
     const double c = -pi.dot(pj) / (pi.norm() * pj.norm() + 1e-300);
-    if (c > best_c) { best_c = c; best = j; }
+    if (c > best_c) {
+      best_c = c;
+      best = j;
+    }
   }
   return best_c > 0.9 ? best : -1;
 }
@@ -76,8 +79,8 @@ SpinEquilibrium solve_spin_equilibrium(const FtcAirframe& a, const RotorVector& 
   for (int i = 0; i < 4; ++i)
     if (i != failed && i != o) cr[k++] = i;
   const double wmax = a.speed_max_rpm[failed] * a.speed_max_rpm[failed];
-  Ctx c{&a, &e, failed, o, cr[0], cr[1], d.opposite_ratio,
-        wmax * d.failed_usable_fraction * d.failed_usable_fraction};
+  Ctx c{&a,    &e,    failed,           o,
+        cr[0], cr[1], d.opposite_ratio, wmax * d.failed_usable_fraction * d.failed_usable_fraction};
   const double s_scale = a.speed_max_rpm[cr[0]] * a.speed_max_rpm[cr[0]];
 
   // Initial guess: level thrust m g, spin from the yaw torque against the yaw drag.

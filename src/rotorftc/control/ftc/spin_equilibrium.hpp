@@ -17,8 +17,8 @@
 namespace rotorftc::control::ftc {
 
 struct SpinDesign {
-  double opposite_ratio = 0.75;        // rho: opposite rotor square / cross rotor square
-  double failed_usable_fraction = 0.9; // of the failed rotor's max speed (control margin)
+  double opposite_ratio = 0.75;         // rho: opposite rotor square / cross rotor square
+  double failed_usable_fraction = 0.9;  // of the failed rotor's max speed (control margin)
 
   template <class V>
   static void fields(V& v) {
@@ -36,10 +36,10 @@ struct SpinEquilibrium {
   Vec3 omega_B_radps = Vec3::Zero();
   RotorVector rotor_rpm;
   double thrust_N = 0.0;
-  double tilt_rad = 0.0;       // angle between z_B and the spin axis
-  Vec3 n_B = Vec3::UnitZ();    // spin axis in the body frame, pointing down (n_z > 0)
+  double tilt_rad = 0.0;     // angle between z_B and the spin axis
+  Vec3 n_B = Vec3::UnitZ();  // spin axis in the body frame, pointing down (n_z > 0)
   int failed = -1, opposite = -1, cross[2] = {-1, -1};
-  double residual = 0.0;       // max |equation| at the solution
+  double residual = 0.0;  // max |equation| at the solution
   int iterations = 0;
 };
 

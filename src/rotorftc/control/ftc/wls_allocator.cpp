@@ -108,10 +108,18 @@ const WlsResult& WlsAllocator::allocate(const Wrench& wrench, const Wrench& weig
       const double p = p_free[a];
       if (p > 0.0 && u[i] + p > 1.0) {
         const double s = (1.0 - u[i]) / p;
-        if (s < alpha) { alpha = s; block = i; block_side = 1; }
+        if (s < alpha) {
+          alpha = s;
+          block = i;
+          block_side = 1;
+        }
       } else if (p < 0.0 && u[i] + p < u_min_[i]) {
         const double s = (u_min_[i] - u[i]) / p;
-        if (s < alpha) { alpha = s; block = i; block_side = -1; }
+        if (s < alpha) {
+          alpha = s;
+          block = i;
+          block_side = -1;
+        }
       }
     }
     for (int a = 0; a < nf; ++a) u[free_idx[a]] += alpha * p_free[a];
@@ -127,7 +135,10 @@ const WlsResult& WlsAllocator::allocate(const Wrench& wrench, const Wrench& weig
     for (int i = 0; i < n; ++i) {
       if (ws[i] == 0) continue;
       const double lambda = ws[i] < 0 ? g2[i] : -g2[i];  // >= 0 at the optimum
-      if (lambda < worst_lambda) { worst_lambda = lambda; worst = i; }
+      if (lambda < worst_lambda) {
+        worst_lambda = lambda;
+        worst = i;
+      }
     }
     if (worst < 0) {
       res_.converged = true;

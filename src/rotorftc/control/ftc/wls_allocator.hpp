@@ -14,13 +14,14 @@
 
 namespace rotorftc::control::ftc {
 
-using RotorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRotors, kMaxRotors>;
+using RotorMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRotors, kMaxRotors>;
 
 struct WlsParams {
-  double thrust_weight = 10.0;             // W_v for T/m (per m/s^2)
-  Vec3 moment_weights{30.0, 30.0, 0.3};    // W_v for [p', q', r'] (per rad/s^2)
-  double regularisation = 1e-4;            // eps on (u - u_pref), normalised units
-  int max_iterations = 40;                 // active-set iterations (each adds or frees a bound)
+  double thrust_weight = 10.0;           // W_v for T/m (per m/s^2)
+  Vec3 moment_weights{30.0, 30.0, 0.3};  // W_v for [p', q', r'] (per rad/s^2)
+  double regularisation = 1e-4;          // eps on (u - u_pref), normalised units
+  int max_iterations = 40;               // active-set iterations (each adds or frees a bound)
 
   template <class V>
   static void fields(V& v) {
@@ -43,9 +44,9 @@ struct WlsParams {
 };
 
 struct WlsResult {
-  RotorVector u;               // normalised squared speeds
-  RotorVector omega_cmd_rpm;   // sqrt(u) Omega_max
-  Wrench wrench;               // B diag(e_hat) Omega^2 (N, N m): what the estimate says it gives
+  RotorVector u;              // normalised squared speeds
+  RotorVector omega_cmd_rpm;  // sqrt(u) Omega_max
+  Wrench wrench;              // B diag(e_hat) Omega^2 (N, N m): what the estimate says it gives
   int iterations = 0;
   bool converged = false;
 };
@@ -75,9 +76,9 @@ class WlsAllocator {
   WlsParams params_;
   Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxRotors> Bn_;  // healthy, normalised
   Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxRotors> Be_;  // with e_hat
-  Wrench row_scale_;            // 1/m, 1/Ixx, 1/Iyy, 1/Izz
+  Wrench row_scale_;                                               // 1/m, 1/Ixx, 1/Iyy, 1/Izz
   RotorVector w2max_, u_min_, e_hat_;
-  RotorVector u_;               // warm start
+  RotorVector u_;  // warm start
   WlsResult res_;
 };
 

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-namespace rotorftc::app {
+namespace rotorftc::campaign {
 
 template <class Fn>
 void parallel_for(std::size_t n, unsigned jobs, Fn&& fn) {
@@ -37,4 +37,4 @@ void parallel_for(std::size_t n, unsigned jobs, Fn&& fn) {
 /// Default number of jobs: the machine's cores.
 inline unsigned default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-}  // namespace rotorftc::app
+}  // namespace rotorftc::campaign
