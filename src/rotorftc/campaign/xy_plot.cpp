@@ -3,23 +3,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "rotorftc/report/figure_script.hpp"
 #include "rotorftc/report/gnuplot.hpp"
 
 namespace rotorftc::campaign {
 namespace {
-
-std::string quote(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) {
-    if (c == '\'')
-      out += "''";
-    else if (c == '\n' || c == '\r')
-      out += ' ';
-    else
-      out += c;
-  }
-  return out + "'";
-}
 
 // Colours of the report module's comparison runs, then dashed repeats.
 constexpr const char* kColors[] = {"#0072BD", "#D95319", "#EDB120", "#7E2F8E",
@@ -45,9 +33,9 @@ std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) 
     << "here = ''\n"
     << "do for [i = strlen(script):1:-1] { if (script[i:i] eq '/') { here = script[1:i]; break } "
        "}\n"
-    << "if (strlen(script) == 0) { here = " << quote(folder.string() + "/")
+    << "if (strlen(script) == 0) { here = " << report::detail::gp_quote(folder.string() + "/")
     << " }  # read from stdin\n"
-    << "data = here." << quote(fig.data_file) << "\n\n"
+    << "data = here." << report::detail::gp_quote(fig.data_file) << "\n\n"
     << "set encoding utf8\nset datafile separator comma\nset datafile columnheaders\n"
     << "set datafile missing ''\n"
     << "set grid xtics ytics lc rgb '#cccccc' lw 1 dt 1\n"
@@ -55,7 +43,7 @@ std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) 
   for (int k = 0; k < 2 * kNumColors; ++k)
     o << "set style line " << (k + 1) << " lc rgb '" << kColors[k % kNumColors]
       << "' lw 2 pt 7 ps 0.8" << (k >= kNumColors ? " dt 2" : "") << "\n";
-  o << "set xlabel " << quote(fig.xlabel) << "\nset ylabel " << quote(fig.ylabel) << "\n";
+  o << "set xlabel " << report::detail::gp_quote(fig.xlabel) << "\nset ylabel " << report::detail::gp_quote(fig.ylabel) << "\n";
   if (fig.log_y) o << "set logscale y\n";
   if (fig.y_max > fig.y_min) o << "set yrange [" << fig.y_min << ":" << fig.y_max << "]\n";
   o << "\ndo for [fmt in formats] {\n"
@@ -65,19 +53,19 @@ std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) 
     << "    set terminal pngcairo size width, height noenhanced font font_spec background rgb "
        "'white'\n"
     << "  }\n"
-    << "  set output here." << quote(fig.name + ".") << ".fmt\n"
-    << "  set title " << quote(fig.title) << " font ',13'\n"
+    << "  set output here." << report::detail::gp_quote(fig.name + ".") << ".fmt\n"
+    << "  set title " << report::detail::gp_quote(fig.title) << " font ',13'\n"
     << "  plot ";
   for (std::size_t k = 0; k < fig.curves.size(); ++k) {
     const auto& c = fig.curves[k];
     const int style = static_cast<int>(k % (2 * kNumColors)) + 1;
-    o << (k ? ", \\\n       " : "") << "data using " << quote(fig.x_column) << ":"
-      << quote(c.y_column);
+    o << (k ? ", \\\n       " : "") << "data using " << report::detail::gp_quote(fig.x_column) << ":"
+      << report::detail::gp_quote(c.y_column);
     if (!c.low_column.empty() && !c.high_column.empty())
-      o << ":" << quote(c.low_column) << ":" << quote(c.high_column) << " with yerrorlines";
+      o << ":" << report::detail::gp_quote(c.low_column) << ":" << report::detail::gp_quote(c.high_column) << " with yerrorlines";
     else
       o << " with linespoints";
-    o << " ls " << style << " title " << quote(c.title);
+    o << " ls " << style << " title " << report::detail::gp_quote(c.title);
   }
   o << "\n  set output\n}\n";
   return o.str();
