@@ -25,20 +25,27 @@ struct Plant {
 };
 
 // One physics step as the engine does it: wind at the vehicle, then RK4 with the quaternion
-// renormalised.
-void physics_step(benchmark::State& st, const std::string& vehicle) {
+// renormalised, on the state at the vehicle's own rotor count (sim::Simulation::run_n).
+template <int N>
+void physics_step_n(benchmark::State& st, const std::string& vehicle) {
   Plant p(vehicle);
   environment::WindModel wind(p.s.wind, 1);
-  model::StateVector x = model::pack(p.state);
+  model::StateVectorN<N> x = model::pack_n<N>(p.state);
   const double dt = p.s.dt_s;
   // As the engine steps between control steps: the command and the effectiveness are held,
-  // the wind moves (sim::Simulation::run).
+  // the wind moves.
   model::MultirotorPlant::StepInput in = p.plant.prepare(p.input);
   for (auto _ : st) {
-    in.wind_W_mps = wind.step(dt, x.segment<3>(0), x.segment<3>(3));
-    x = sim::integrate(p.plant, sim::Integrator::kRk4, x, in, dt);
+    in.wind_W_mps = wind.step(dt, x.template segment<3>(0), x.template segment<3>(3));
+    x = sim::integrate_n<N>(p.plant, sim::Integrator::kRk4, x, in, dt);
     benchmark::DoNotOptimize(x);
   }
+}
+void physics_step(benchmark::State& st, const std::string& vehicle) {
+  if (vehicle.empty())
+    physics_step_n<4>(st, vehicle);
+  else
+    physics_step_n<6>(st, vehicle);
 }
 void BM_PhysicsStepRk4Turbulence(benchmark::State& st) { physics_step(st, ""); }
 BENCHMARK(BM_PhysicsStepRk4Turbulence);

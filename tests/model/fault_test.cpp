@@ -2,6 +2,7 @@
 
 #include "../support/rotor_vector.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 #include "rotorftc/model/fault.hpp"
@@ -93,6 +94,59 @@ TEST(Fault, ValidateRejectsOutOfRangeValuesNamingTheKey) {
   FaultEvent lost;
   lost.loss = 1.0;  // a lost rotor is a valid input
   EXPECT_NO_THROW(lost.validate());
+}
+
+// The simulator evaluates the schedule only at next_change_s(t): held in between, the
+// effectiveness must equal a fresh evaluation at every step, for every kind of fault and
+// overlapping events, on step grids that do and do not land on the breakpoints.
+TEST(Fault, EffectivenessHeldUntilNextChangeEqualsEvaluationAtEveryStep) {
+  FaultSchedule s(6);
+  FaultEvent step;
+  step.rotor = 0;
+  step.loss = 0.5;
+  step.t_start_s = 1.0;
+  step.t_end_s = 3.0;
+  s.add(step);
+  FaultEvent ramp;
+  ramp.rotor = 1;
+  ramp.kind = FaultKind::kRamp;
+  ramp.t_start_s = 0.5;
+  ramp.ramp_s = 0.7;
+  ramp.loss_start = 0.1;
+  ramp.loss = 0.9;
+  s.add(ramp);
+  FaultEvent flicker;
+  flicker.rotor = 1;
+  flicker.kind = FaultKind::kIntermittent;
+  flicker.t_start_s = 2.0;
+  flicker.t_end_s = 2.5;
+  flicker.period_s = 0.1;
+  flicker.duty = 0.3;
+  s.add(flicker);
+  FaultEvent total = step;
+  total.rotor = 5;
+  total.loss = 1.0;
+  total.t_start_s = 2.2;
+  total.t_end_s = std::numeric_limits<double>::infinity();
+  s.add(total);
+  for (double dt : {1e-3, 7.3e-4, 0.05}) {
+    RotorVector held = RotorVector::Ones(6);
+    double next = -std::numeric_limits<double>::infinity();
+    int evaluations = 0, steps = 0;
+    for (int k = 0; k * dt < 4.0; ++k, ++steps) {
+      const double t = k * dt;
+      if (t >= next) {
+        s.update_effectiveness(t, &held);
+        next = s.next_change_s(t);
+        ++evaluations;
+      }
+      ASSERT_EQ(held, s.effectiveness(t)) << "dt " << dt << " t " << t;
+    }
+    // Evaluated during the ramp and the intermittent window, not at every step.
+    EXPECT_LT(evaluations, steps * 3 / 4) << "dt " << dt;
+  }
+  EXPECT_EQ(s.next_change_s(10.0), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(FaultSchedule(4).next_change_s(0.0), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

@@ -295,129 +295,149 @@ std::vector<std::string> CampaignSpec::varied_keys() const {
   return keys;
 }
 
-CampaignSpec load_campaign(const std::string& path) {
-  const YAML::Node root = io::load_yaml_file(path);
-  CampaignSpec c;
-  c.file = path;
-  const std::string& file = path;
+namespace {
+
+void check_top_level_keys(const YAML::Node& root, const std::string& file) {
+  static const std::set<std::string> known = {"name", "description", "base", "set",
+                                              "seed", "seeds",       "grid", "sample"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    static const std::set<std::string> known = {"name", "description", "base", "set",
-                                                "seed", "seeds",       "grid", "sample"};
     if (!known.count(key))
       fail(file, io::line_of(kv.first),
            "unknown campaign key '" + key +
                "' (expected name, description, base, set, seed, seeds, grid, sample)");
   }
-  c.name =
-      root["name"] ? io::read_string(root["name"], file, "name") : fs::path(path).stem().string();
+}
+
+// name, base (resolved against the campaign file's folder), seed and seeds.
+void read_header(const YAML::Node& root, const std::string& file, CampaignSpec* c) {
+  c->name =
+      root["name"] ? io::read_string(root["name"], file, "name") : fs::path(file).stem().string();
   if (!root["base"])
     fail(file, 0, "base: missing: expected the base scenario file (relative to the campaign file)");
   const std::string base = io::read_string(root["base"], file, "base");
   const fs::path bp =
-      fs::path(base).is_relative() ? fs::path(path).parent_path() / base : fs::path(base);
-  c.base_path = fs::absolute(bp).lexically_normal().string();
-  if (!fs::is_regular_file(c.base_path))
+      fs::path(base).is_relative() ? fs::path(file).parent_path() / base : fs::path(base);
+  c->base_path = fs::absolute(bp).lexically_normal().string();
+  if (!fs::is_regular_file(c->base_path))
     fail(file, io::line_of(root["base"]),
-         "base = '" + base + "': no such scenario file (" + c.base_path + ")");
-
+         "base = '" + base + "': no such scenario file (" + c->base_path + ")");
   if (root["seed"]) {
     const YAML::Node n = root["seed"];
     try {
       if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-')
         throw YAML::Exception(YAML::Mark(), "");
-      c.seed = n.as<std::uint64_t>();
+      c->seed = n.as<std::uint64_t>();
     } catch (const YAML::Exception&) {
       fail(file, io::line_of(n),
            "seed = " + io::describe(n) + ": expected a whole number in [0, 2^64)");
     }
   }
-  if (root["seeds"]) c.seeds = read_count(root["seeds"], file, "seeds", 1, kMaxRuns);
+  if (root["seeds"]) c->seeds = read_count(root["seeds"], file, "seeds", 1, kMaxRuns);
+}
 
-  // Base scenario with the base overrides: their errors name the campaign file and line.
+// The base scenario with the campaign's `set:` overrides; their errors name the campaign file
+// and line.
+void read_base(const YAML::Node& root, const std::string& file, CampaignSpec* c) {
   std::vector<std::pair<std::string, long>> set_lines;
   if (root["set"]) {
     if (!root["set"].IsMap())
       fail(file, io::line_of(root["set"]), "set: expected a mapping of key: value");
-    flatten_sets(root["set"], "", file, &set_lines, &c.base_sets);
+    flatten_sets(root["set"], "", file, &set_lines, &c->base_sets);
   }
   try {
-    c.base = scenario::load_scenario(c.base_path);
+    c->base = scenario::load_scenario(c->base_path);
   } catch (const io::InputError& e) {
     fail(file, io::line_of(root["base"]), std::string("base: ") + e.what());
   }
-  for (std::size_t i = 0; i < c.base_sets.size(); ++i) {
-    const auto eq = c.base_sets[i].find('=');
-    apply(c.base, c.base_sets[i].substr(0, eq), c.base_sets[i].substr(eq + 1), file,
+  for (std::size_t i = 0; i < c->base_sets.size(); ++i) {
+    const auto eq = c->base_sets[i].find('=');
+    apply(c->base, c->base_sets[i].substr(0, eq), c->base_sets[i].substr(eq + 1), file,
           set_lines[i].second, "set");
   }
-  validate_at(c.base, file, root["set"] ? io::line_of(root["set"]) : 0, "set");
+  validate_at(c->base, file, root["set"] ? io::line_of(root["set"]) : 0, "set");
+}
 
-  std::set<std::string> seen;
-  auto check_new = [&](const std::string& key, long line, const std::string& section) {
-    if (!seen.insert(key).second)
-      fail(file, line, section + ": " + key + ": varied twice (in grid and sample, or repeated)");
+// A key may be varied once, and never the per-run seed.
+class VariedKeys {
+ public:
+  explicit VariedKeys(const std::string& file) : file_(file) {}
+  void add(const std::string& key, long line, const std::string& section) {
+    if (!seen_.insert(key).second)
+      fail(file_, line, section + ": " + key + ": varied twice (in grid and sample, or repeated)");
     if (key == "seed")
-      fail(file, line,
+      fail(file_, line,
            section +
                ": seed: the scenario seed is derived per run; vary `seeds:` (replicates) or set "
                "the campaign `seed:`");
-  };
+  }
 
-  if (root["grid"]) {
-    const YAML::Node g = root["grid"];
-    if (!g.IsMap() || g.size() == 0)
-      fail(file, io::line_of(g), "grid: expected a mapping of key: [values]");
-    double size = 1.0;
-    for (const auto& kv : g) {
-      GridAxis a;
-      a.key = kv.first.as<std::string>();
-      a.line = io::line_of(kv.first);
-      check_new(a.key, a.line, "grid");
-      a.values = grid_values(kv.second, a.key, file);
-      require_key(c.base, a.key, a.values.front(), file, a.line, "grid");
-      for (const auto& v : a.values) {
-        scenario::Scenario copy = c.base;
-        apply(copy, a.key, v, file, a.line, "grid");
-      }
-      size *= static_cast<double>(a.values.size());
-      if (size > static_cast<double>(kMaxRuns))
-        fail(file, a.line, "grid: more than " + std::to_string(kMaxRuns) + " grid points");
-      c.grid.push_back(std::move(a));
+ private:
+  const std::string& file_;
+  std::set<std::string> seen_;
+};
+
+// grid: {key: [values]}; every value is applied to a copy of the base so that a bad one fails
+// before any run.
+void read_grid(const YAML::Node& g, const std::string& file, VariedKeys* varied, CampaignSpec* c) {
+  if (!g.IsMap() || g.size() == 0)
+    fail(file, io::line_of(g), "grid: expected a mapping of key: [values]");
+  double size = 1.0;
+  for (const auto& kv : g) {
+    GridAxis a;
+    a.key = kv.first.as<std::string>();
+    a.line = io::line_of(kv.first);
+    varied->add(a.key, a.line, "grid");
+    a.values = grid_values(kv.second, a.key, file);
+    require_key(c->base, a.key, a.values.front(), file, a.line, "grid");
+    for (const auto& v : a.values) {
+      scenario::Scenario copy = c->base;
+      apply(copy, a.key, v, file, a.line, "grid");
     }
+    size *= static_cast<double>(a.values.size());
+    if (size > static_cast<double>(kMaxRuns))
+      fail(file, a.line, "grid: more than " + std::to_string(kMaxRuns) + " grid points");
+    c->grid.push_back(std::move(a));
   }
-  if (root["sample"]) {
-    const YAML::Node s = root["sample"];
-    const long line = io::line_of(s);
-    if (!s.IsMap())
-      fail(file, line, "sample: expected {samples: N, keys: {key: distribution, ...}}");
-    for (const auto& kv : s) {
-      const std::string f = kv.first.as<std::string>();
-      if (f != "samples" && f != "keys")
-        fail(file, io::line_of(kv.first),
-             "sample: unknown field '" + f + "' (expected samples, keys)");
-    }
-    if (!s["samples"])
-      fail(file, line, "sample: samples: missing: expected the number of random points");
-    c.samples = read_count(s["samples"], file, "sample: samples", 1, kMaxRuns);
-    const YAML::Node keys = s["keys"];
-    if (!keys || !keys.IsMap() || keys.size() == 0)
-      fail(file, keys ? io::line_of(keys) : line,
-           "sample: keys: expected a mapping of key: distribution");
-    for (const auto& kv : keys) {
-      const std::string key = kv.first.as<std::string>();
-      const long kline = io::line_of(kv.first);
-      check_new(key, kline, "sample");
-      const scenario::KeySpec& spec = require_key(c.base, key, "0", file, kline, "sample");
-      SampledKey k = read_sampled(key, kv.second, spec, file);
-      k.line = kline;
-      for (const auto& v : probe_values(k)) {
-        scenario::Scenario copy = c.base;
-        apply(copy, key, v, file, kline, "sample");
-      }
-      c.sampled.push_back(std::move(k));
-    }
+}
+
+// sample: {samples: N, keys: {key: distribution}}; each distribution's reachable extremes are
+// applied to a copy of the base.
+void read_sample(const YAML::Node& s, const std::string& file, VariedKeys* varied,
+                 CampaignSpec* c) {
+  const long line = io::line_of(s);
+  if (!s.IsMap()) fail(file, line, "sample: expected {samples: N, keys: {key: distribution, ...}}");
+  for (const auto& kv : s) {
+    const std::string f = kv.first.as<std::string>();
+    if (f != "samples" && f != "keys")
+      fail(file, io::line_of(kv.first),
+           "sample: unknown field '" + f + "' (expected samples, keys)");
   }
+  if (!s["samples"])
+    fail(file, line, "sample: samples: missing: expected the number of random points");
+  c->samples = read_count(s["samples"], file, "sample: samples", 1, kMaxRuns);
+  const YAML::Node keys = s["keys"];
+  if (!keys || !keys.IsMap() || keys.size() == 0)
+    fail(file, keys ? io::line_of(keys) : line,
+         "sample: keys: expected a mapping of key: distribution");
+  for (const auto& kv : keys) {
+    const std::string key = kv.first.as<std::string>();
+    const long kline = io::line_of(kv.first);
+    varied->add(key, kline, "sample");
+    const scenario::KeySpec& spec = require_key(c->base, key, "0", file, kline, "sample");
+    SampledKey k = read_sampled(key, kv.second, spec, file);
+    k.line = kline;
+    for (const auto& v : probe_values(k)) {
+      scenario::Scenario copy = c->base;
+      apply(copy, key, v, file, kline, "sample");
+    }
+    c->sampled.push_back(std::move(k));
+  }
+}
+
+// The run count within the limit, and the cross-field checks of every grid point (e.g.
+// controller.rate_hz with sim.dt_s).
+void check_size_and_points(const YAML::Node& root, const std::string& file, const CampaignSpec& c) {
   const double runs = static_cast<double>(c.grid_size()) *
                       static_cast<double>(std::max<std::int64_t>(c.samples, 1)) *
                       static_cast<double>(c.seeds);
@@ -425,21 +445,33 @@ CampaignSpec load_campaign(const std::string& path) {
     fail(file, root["seeds"] ? io::line_of(root["seeds"]) : 0,
          "grid x samples x seeds = " + number_text(runs) + " runs: more than the limit of " +
              std::to_string(kMaxRuns));
-
-  // Cross-field checks of every grid point (e.g. controller.rate_hz with sim.dt_s).
   const std::int64_t gsize = c.grid_size();
-  if (!c.grid.empty() && gsize <= kMaxCheckedPoints) {
-    for (std::int64_t g = 0; g < gsize; ++g) {
-      RunSpec r = run_spec(c, g * std::max<std::int64_t>(c.samples, 1) * c.seeds);
-      scenario::Scenario s = c.base;
-      std::string combo;
-      for (std::size_t i = 0; i < c.grid.size(); ++i) {
-        apply(s, c.grid[i].key, r.values[i], file, c.grid[i].line, "grid");
-        combo += (i ? ", " : "") + c.grid[i].key + "=" + r.values[i];
-      }
-      validate_at(s, file, c.grid.front().line, "grid point " + combo);
+  if (c.grid.empty() || gsize > kMaxCheckedPoints) return;
+  for (std::int64_t g = 0; g < gsize; ++g) {
+    RunSpec r = run_spec(c, g * std::max<std::int64_t>(c.samples, 1) * c.seeds);
+    scenario::Scenario s = c.base;
+    std::string combo;
+    for (std::size_t i = 0; i < c.grid.size(); ++i) {
+      apply(s, c.grid[i].key, r.values[i], file, c.grid[i].line, "grid");
+      combo += (i ? ", " : "") + c.grid[i].key + "=" + r.values[i];
     }
+    validate_at(s, file, c.grid.front().line, "grid point " + combo);
   }
+}
+
+}  // namespace
+
+CampaignSpec load_campaign(const std::string& path) {
+  const YAML::Node root = io::load_yaml_file(path);
+  CampaignSpec c;
+  c.file = path;
+  check_top_level_keys(root, path);
+  read_header(root, path, &c);
+  read_base(root, path, &c);
+  VariedKeys varied(path);
+  if (root["grid"]) read_grid(root["grid"], path, &varied, &c);
+  if (root["sample"]) read_sample(root["sample"], path, &varied, &c);
+  check_size_and_points(root, path, c);
   return c;
 }
 

@@ -1,4 +1,3 @@
-#include "rotorftc/text/csv.hpp"
 #include "rotorftc/campaign/executor.hpp"
 
 #include <fcntl.h>
@@ -18,9 +17,10 @@
 #include "rotorftc/campaign/progress.hpp"
 #include "rotorftc/campaign/runs_table.hpp"
 #include "rotorftc/campaign/summary.hpp"
-#include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/scenario/run_dir.hpp"
+#include "rotorftc/text/csv.hpp"
+#include "rotorftc/text/error.hpp"
 
 namespace rotorftc::campaign {
 namespace {
@@ -105,16 +105,13 @@ std::string rerun_command(const std::string& base, const std::vector<std::string
   return cmd + " --out " + shell_quote(out);
 }
 
-CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const fs::path dir(o.out_dir);
-  const std::int64_t runs = c.runs();
-  const std::vector<std::string> header = runs_header(c.varied_keys());
-  const std::string id = campaign_id(identity_yaml(c));
-  CampaignResult result;
-  result.shard_runs = o.shard.size(runs);
+namespace {
 
-  // ---- the output directory: check everything before writing anything
+// Checks the output directory before anything is written: a resume must find this campaign's
+// own campaign.yaml, shard and runs.csv header; a fresh start needs an empty (or --force)
+// directory. Returns whether the campaign resumes.
+bool prepare_campaign_dir(const fs::path& dir, const std::string& id,
+                          const std::vector<std::string>& header, const CampaignOptions& o) {
   std::error_code ec;
   const bool has_campaign = fs::is_regular_file(dir / kCampaignFile, ec);
   bool resuming = false;
@@ -143,8 +140,15 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
     if (has_campaign) remove_outputs(dir);  // --force over an old campaign: start over
   }
   fs::create_directories(dir);
+  return resuming;
+}
 
-  // ---- runs.csv: the finished runs (resume), then append
+// runs.csv and campaign.yaml: on a resume the finished runs of this shard are kept (rows cut
+// short are dropped and counted) and marked done; otherwise both files start afresh.
+std::vector<bool> start_runs_file(const fs::path& dir, const CampaignSpec& c,
+                                  const std::vector<std::string>& header, bool resuming,
+                                  const CampaignOptions& o, CampaignResult* result) {
+  const std::int64_t runs = c.runs();
   std::vector<bool> done(static_cast<std::size_t>(runs), false);
   const fs::path runs_csv = dir / kRunsFile;
   if (resuming && fs::exists(runs_csv)) {
@@ -157,9 +161,9 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
                      [&](std::int64_t index, const std::string& line) {
                        if (!o.shard.contains(index)) return;
                        out << line;
-                       ++result.resumed;
+                       ++result->resumed;
                      });
-      result.dropped = static_cast<std::int64_t>(dropped);
+      result->dropped = static_cast<std::int64_t>(dropped);
       if (!out) throw io::InputError(io::located(tmp.string(), 0, "write failed"));
     }
     fs::rename(tmp, runs_csv);
@@ -169,39 +173,59 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   }
   if (resuming)
     io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
+  return done;
+}
 
-  // ---- fly the rest
+// One run's row of runs.csv (an error row if the run throws), keeping its log as asked.
+std::string fly_run(const CampaignSpec& c, const RunSpec& r, const fs::path& dir,
+                    const CampaignOptions& o, bool* is_error) {
+  try {
+    scenario::Scenario s = make_scenario(c, r);
+    scenario::Metrics m;
+    const std::int64_t runs = c.runs();
+    if (o.keep_logs == KeepLogs::kAll) {
+      m = fly_with_log(c, s, r, run_dir(dir, r.index, runs));
+    } else {
+      s.log_rate_hz = 0.0;  // metrics only
+      m = scenario::run_scenario(s).metrics;
+      if (o.keep_logs == KeepLogs::kFailures && !success(m))
+        fly_with_log(c, s, r, run_dir(dir, r.index, runs));
+    }
+    *is_error = false;
+    return format_row(r, s, m);
+  } catch (const std::exception& e) {
+    *is_error = true;
+    return error_row(r, c.varied_keys().size(), e.what());
+  }
+}
+
+}  // namespace
+
+CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(o.out_dir);
+  const std::int64_t runs = c.runs();
+  const std::vector<std::string> header = runs_header(c.varied_keys());
+  CampaignResult result;
+  result.shard_runs = o.shard.size(runs);
+  const bool resuming = prepare_campaign_dir(dir, campaign_id(identity_yaml(c)), header, o);
+  const std::vector<bool> done = start_runs_file(dir, c, header, resuming, o, &result);
+
+  // Fly the rest. This shard's runs are index = shard.index + j * shard.count; a run that
+  // throws becomes an error row; anything else (a failed write) stops the campaign and is
+  // rethrown.
+  const fs::path runs_csv = dir / kRunsFile;
   RowWriter writer(runs_csv);
   std::mutex mutex;
   Progress progress(result.shard_runs, result.resumed, o.progress);
   std::int64_t flown = 0, errors = 0;
-  const std::size_t n_varied = c.varied_keys().size();
-  // This shard's runs are index = shard.index + j * shard.count; a run that throws becomes an
-  // error row; anything else (a failed write) stops the campaign and is rethrown.
   const std::int64_t slots =
       runs > o.shard.index ? (runs - o.shard.index + o.shard.count - 1) / o.shard.count : 0;
   parallel_for(static_cast<std::size_t>(slots), std::max(1u, o.jobs), [&](std::size_t j) {
     const std::int64_t index = o.shard.index + static_cast<std::int64_t>(j) * o.shard.count;
     if (index >= runs || done[static_cast<std::size_t>(index)]) return;
-    const RunSpec r = run_spec(c, index);
-    std::string row;
     bool is_error = false;
-    try {
-      scenario::Scenario s = make_scenario(c, r);
-      scenario::Metrics m;
-      if (o.keep_logs == KeepLogs::kAll) {
-        m = fly_with_log(c, s, r, run_dir(dir, index, runs));
-      } else {
-        s.log_rate_hz = 0.0;  // metrics only
-        m = scenario::run_scenario(s).metrics;
-        if (o.keep_logs == KeepLogs::kFailures && !success(m))
-          fly_with_log(c, s, r, run_dir(dir, index, runs));
-      }
-      row = format_row(r, s, m);
-    } catch (const std::exception& e) {
-      row = error_row(r, n_varied, e.what());
-      is_error = true;
-    }
+    const std::string row = fly_run(c, run_spec(c, index), dir, o, &is_error);
     std::lock_guard<std::mutex> lock(mutex);
     writer.write(row);
     ++flown;
@@ -212,7 +236,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   result.flown = flown;
   result.errors = errors;
 
-  // ---- sorted runs.csv, summary, figures
+  // Sorted runs.csv, summary, figures.
   sort_runs_file(runs_csv);
   SummaryOptions so;
   so.plot = o.plot;

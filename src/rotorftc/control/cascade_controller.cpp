@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rotorftc/control/detail/require.hpp"
+#include "rotorftc/math/finite.hpp"
 
 namespace rotorftc::control {
 
@@ -44,11 +45,9 @@ void CascadeController::reset(const ControllerObservation& obs) {
 
 RotorVector CascadeController::update(const ControllerObservation& in) {
   const TrajectoryPoint& ref = in.ref;
-  const bool ok = in.p_W_m.allFinite() && in.v_W_mps.allFinite() && in.euler_rad.allFinite() &&
-                  in.gyro_B_radps.allFinite() &&
-                  (!in.has_rotor_speed || in.rotor_speed_rpm.allFinite()) &&
-                  ref.p_W_m.allFinite() && ref.v_W_mps.allFinite() && ref.a_W_mps2.allFinite() &&
-                  std::isfinite(ref.yaw_rad) && std::isfinite(ref.yaw_rate_radps);
+  const bool ok = math::all_finite(in.p_W_m, in.v_W_mps, in.euler_rad, in.gyro_B_radps, ref.p_W_m,
+                                   ref.v_W_mps, ref.a_W_mps2, ref.yaw_rad, ref.yaw_rate_radps) &&
+                  (!in.has_rotor_speed || math::all_finite(in.rotor_speed_rpm));
   input_valid_ = ok;
   if (!ok) return last_cmd_rpm_;  // hold the last command, state untouched
 

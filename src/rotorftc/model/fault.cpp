@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -76,6 +77,26 @@ double FaultSchedule::first_onset_s() const {
   double t = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n_; ++i) t = std::min(t, events_[i].t_start_s);
   return t;
+}
+
+double FaultSchedule::next_change_s(double t_s) const {
+  double next = std::numeric_limits<double>::infinity();
+  auto consider = [&](double b) {
+    if (b > t_s) next = std::min(next, b);
+  };
+  for (int i = 0; i < n_; ++i) {
+    const FaultEvent& e = events_[i];
+    consider(e.t_start_s);
+    consider(e.t_end_s);
+    const bool active = t_s >= e.t_start_s && t_s < e.t_end_s;
+    if (e.kind == FaultKind::kRamp && e.ramp_s > 0.0) {
+      const double ramp_end = e.t_start_s + e.ramp_s;
+      if (active && t_s < ramp_end) return t_s;
+      consider(ramp_end);
+    }
+    if (e.kind == FaultKind::kIntermittent && active) return t_s;
+  }
+  return next;
 }
 
 }  // namespace rotorftc::model

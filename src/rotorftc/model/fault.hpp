@@ -85,6 +85,11 @@ class FaultSchedule {
   int n_rotors() const { return n_rotors_; }
   /// Earliest onset among the events (infinity when there is none).
   double first_onset_s() const;
+  /// The earliest time after t_s at which the effectiveness can differ from its value at t_s:
+  /// the next onset, end or end of a ramp, or t_s itself while a ramp or an intermittent fault
+  /// is active (it may change at every step). Infinity when it never changes again. The
+  /// simulator evaluates the schedule only from then on.
+  double next_change_s(double t_s) const;
 
  private:
   std::array<FaultEvent, kMaxEvents> events_{};

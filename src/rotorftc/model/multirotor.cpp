@@ -4,26 +4,11 @@
 
 namespace rotorftc::model {
 
-StateVector pack(const PlantState& s) {
-  StateVector x = StateVector::Zero();
-  x.segment<3>(kPosition) = s.p_W_m;
-  x.segment<3>(kVelocity) = s.v_W_mps;
-  x[kQuaternion] = s.q_WB.w();
-  x[kQuaternion + 1] = s.q_WB.x();
-  x[kQuaternion + 2] = s.q_WB.y();
-  x[kQuaternion + 3] = s.q_WB.z();
-  x.segment<3>(kRate) = s.omega_B_radps;
-  x.segment(kRotor, s.rotor_speed_rpm.size()) = s.rotor_speed_rpm;
-  return x;
-}
+StateVector pack(const PlantState& s) { return pack_n<kMaxRotors>(s); }
 
 PlantState unpack(const StateVector& x, int n_rotors) {
   PlantState s;
-  s.p_W_m = x.segment<3>(kPosition);
-  s.v_W_mps = x.segment<3>(kVelocity);
-  s.q_WB = Quat(x[kQuaternion], x[kQuaternion + 1], x[kQuaternion + 2], x[kQuaternion + 3]);
-  s.omega_B_radps = x.segment<3>(kRate);
-  s.rotor_speed_rpm = x.segment(kRotor, n_rotors);
+  unpack_n<kMaxRotors>(x, n_rotors, &s);
   return s;
 }
 
@@ -52,36 +37,40 @@ MultirotorPlant::StepInput MultirotorPlant::prepare(const PlantInput& in) const 
 }
 
 StateVector MultirotorPlant::derivative(const StateVector& x, const StepInput& in) const {
+  StateVector dx = StateVector::Zero();
   switch (n_rotors()) {  // the rotor block at its real size for the common counts
     case 4:
-      return derivative_n<4>(x, in);
+      dx.head<kRotor + 4>() = derivative_n<4>(x.head<kRotor + 4>(), in);
+      return dx;
     case 6:
-      return derivative_n<6>(x, in);
+      dx.head<kRotor + 6>() = derivative_n<6>(x.head<kRotor + 6>(), in);
+      return dx;
     default:
       return derivative_n<kMaxRotors>(x, in);  // padded: rotors past n stay at 0
   }
 }
 
 template <int N>
-StateVector MultirotorPlant::derivative_n(const StateVector& x, const StepInput& in) const {
+StateVectorN<N> MultirotorPlant::derivative_n(const StateVectorN<N>& x, const StepInput& in) const {
+  static_assert(N <= kMaxRotors);
   const VehicleParams& P = params_;
   const Quat q(x[kQuaternion], x[kQuaternion + 1], x[kQuaternion + 2], x[kQuaternion + 3]);
-  const Vec3 v = x.segment<3>(kVelocity);
-  const Vec3 w = x.segment<3>(kRate);
+  const Vec3 v = x.template segment<3>(kVelocity);
+  const Vec3 w = x.template segment<3>(kRate);
   using Block = Eigen::Matrix<double, N, 1>;
-  const Block rotor = x.segment<N>(kRotor);
+  const Block rotor = x.template segment<N>(kRotor);
 
   const Wrench U = in.B_eff.leftCols<N>() * rotor.cwiseProduct(rotor);  // Eq. 7 with Eq. 11
   const Mat3 R_WB = q.toRotationMatrix();                               // unit-norm q assumed
 
-  StateVector dx;
+  StateVectorN<N> dx;
   dx[kPad] = 0.0;
   // Eq. 1: gravity, thrust along -z_B, drag on the air-relative velocity.
   const Vec3 drag_W = -P.drag_translational_Nspm.cwiseProduct(v - in.wind_W_mps);
   const Vec3 a_W =
       Vec3(0.0, 0.0, P.gravity_mps2) - (U[0] / P.mass_kg) * R_WB.col(2) + drag_W / P.mass_kg;
-  dx.segment<3>(kPosition) = v;
-  dx.segment<3>(kVelocity) = a_W;
+  dx.template segment<3>(kPosition) = v;
+  dx.template segment<3>(kVelocity) = a_W;
 
   // Quaternion kinematics q_dot = 0.5 q (x) [0, omega_B] (equivalent to Eq. 3).
   const double qw = x[kQuaternion], qx = x[kQuaternion + 1], qy = x[kQuaternion + 2],
@@ -94,8 +83,7 @@ StateVector MultirotorPlant::derivative_n(const StateVector& x, const StepInput&
 
   // Eq. 5: first-order rotor lag towards the command (rotors past n stay at 0).
   const Block rotor_dot = omega0_.head<N>().cwiseProduct(in.target_rpm.head<N>() - rotor);
-  dx.segment<N>(kRotor) = rotor_dot;
-  if constexpr (N < kMaxRotors) dx.segment<kMaxRotors - N>(kRotor + N).setZero();
+  dx.template segment<N>(kRotor) = rotor_dot;
 
   // Eq. 2 (corrected): Euler's equations, p|p| drag, rotor gyroscopics J_T Omega_r with
   // Omega_r = (2 pi / 60) sum s_i Omega_i, and the optional spin-up reaction s_i J_T dOmega_i/dt.
@@ -109,6 +97,13 @@ StateVector MultirotorPlant::derivative_n(const StateVector& x, const StepInput&
   dx[kRate + 2] = ((I[0] - I[1]) * p * qr + U[3] + drag_M[2] + reaction) * inv_inertia_[2];
   return dx;
 }
+
+template StateVectorN<4> MultirotorPlant::derivative_n<4>(const StateVectorN<4>&,
+                                                          const StepInput&) const;
+template StateVectorN<6> MultirotorPlant::derivative_n<6>(const StateVectorN<6>&,
+                                                          const StepInput&) const;
+template StateVectorN<8> MultirotorPlant::derivative_n<8>(const StateVectorN<8>&,
+                                                          const StepInput&) const;
 
 Vec3 MultirotorPlant::specific_force_B(const PlantState& s, const PlantInput& in) const {
   const Wrench U = in.effectiveness.size() == 0

@@ -21,18 +21,48 @@ struct PlantInput {
   Vec3 wind_W_mps = Vec3::Zero();  // air velocity, NED (mean wind + turbulence)
 };
 
-/// Flat state for the integrators: [p(3) v(3) q(w,x,y,z)(4) omega(3) pad(1) rotor(kMaxRotors)],
-/// rotors past n held at 0. The pad (always 0) puts the rotor block at an even index: the
+/// Flat state for the integrators: [p(3) v(3) q(w,x,y,z)(4) omega(3) pad(1) rotor(N)]. The
+/// simulator uses StateVectorN<N> at the vehicle's own rotor count for 4, 6 and 8 rotors (so a
+/// quadrotor integrates 18 numbers, not 22) and StateVector, N = kMaxRotors with rotors past n
+/// held at 0, otherwise. The pad (always 0) puts the rotor block at an even index: the
 /// integrator writes the state two doubles at a time, and a rotor block straddling those pairs
 /// made every derivative's load of it miss store forwarding (docs/performance.md).
 inline constexpr int kPosition = 0, kVelocity = 3, kQuaternion = 6, kRate = 10, kPad = 13,
                      kRotor = 14;
 inline constexpr int kStateSize = kRotor + kMaxRotors;
-using StateVector = Eigen::Matrix<double, kStateSize, 1>;
+template <int N>
+using StateVectorN = Eigen::Matrix<double, kRotor + N, 1>;
+using StateVector = StateVectorN<kMaxRotors>;
 using RotorBlock = Eigen::Matrix<double, kMaxRotors, 1>;
 
 StateVector pack(const PlantState& s);
 PlantState unpack(const StateVector& x, int n_rotors);
+
+/// pack/unpack at a rotor block of N (n_rotors <= N; rotors past n_rotors are 0).
+template <int N>
+StateVectorN<N> pack_n(const PlantState& s) {
+  StateVectorN<N> x = StateVectorN<N>::Zero();
+  x.template segment<3>(kPosition) = s.p_W_m;
+  x.template segment<3>(kVelocity) = s.v_W_mps;
+  x[kQuaternion] = s.q_WB.w();
+  x[kQuaternion + 1] = s.q_WB.x();
+  x[kQuaternion + 2] = s.q_WB.y();
+  x[kQuaternion + 3] = s.q_WB.z();
+  x.template segment<3>(kRate) = s.omega_B_radps;
+  x.segment(kRotor, s.rotor_speed_rpm.size()) = s.rotor_speed_rpm;
+  return x;
+}
+template <int N>
+void unpack_n(const StateVectorN<N>& x, int n_rotors, PlantState* s) {
+  s->p_W_m = x.template segment<3>(kPosition);
+  s->v_W_mps = x.template segment<3>(kVelocity);
+  s->q_WB = Quat(x[kQuaternion], x[kQuaternion + 1], x[kQuaternion + 2], x[kQuaternion + 3]);
+  s->omega_B_radps = x.template segment<3>(kRate);
+  if (n_rotors == N)
+    s->rotor_speed_rpm = x.template segment<N>(kRotor);
+  else
+    s->rotor_speed_rpm = x.segment(kRotor, n_rotors);
+}
 
 class MultirotorPlant {
  public:
@@ -50,6 +80,10 @@ class MultirotorPlant {
   StepInput prepare(const PlantInput& in) const;
   /// Time derivative of the flat state (docs/model.md, Eq. 1-5 generalised).
   StateVector derivative(const StateVector& x, const StepInput& in) const;
+  /// The same at a rotor block of N = 4, 6 or 8 (instantiated in multirotor.cpp), N >= the
+  /// rotor count: what the simulator integrates.
+  template <int N>
+  StateVectorN<N> derivative_n(const StateVectorN<N>& x, const StepInput& in) const;
   StateVector derivative(const StateVector& x, const PlantInput& in) const {
     return derivative(x, prepare(in));
   }
@@ -73,9 +107,6 @@ class MultirotorPlant {
   int n_rotors() const { return airframe_.n_rotors(); }
 
  private:
-  template <int N>
-  StateVector derivative_n(const StateVector& x, const StepInput& in) const;
-
   VehicleParams params_;
   Airframe airframe_;
   Vec3 inv_inertia_;

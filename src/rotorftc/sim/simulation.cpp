@@ -1,7 +1,9 @@
 #include "rotorftc/sim/simulation.hpp"
+#include "rotorftc/math/finite.hpp"
 #include "rotorftc/math/require.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -47,13 +49,14 @@ Simulation::Simulation(const model::MultirotorPlant& plant, const SimConfig& con
   config_.validate();
 }
 
-Status Simulation::check(const model::StateVector& x, std::string* why) const {
-  if (!x.allFinite()) {
+Status Simulation::check(const double* x, int size, std::string* why) const {
+  const Eigen::Map<const Eigen::Matrix<double, model::kPad, 1>> body(x);
+  if (!math::all_finite(Eigen::Map<const Eigen::VectorXd>(x, size))) {
     *why = "state is not finite";
     return Status::kDiverged;
   }
-  const Vec3 p = x.segment<3>(model::kPosition), v = x.segment<3>(model::kVelocity),
-             w = x.segment<3>(model::kRate);
+  const Vec3 p = body.segment<3>(model::kPosition), v = body.segment<3>(model::kVelocity),
+             w = body.segment<3>(model::kRate);
   // Fast path without square roots: well inside every limit the norms cannot exceed them
   // (sqrt is monotonic; the 1e-9 margin covers the rounding of the squared limits).
   constexpr double kInside = 1.0 - 1e-9;
@@ -83,6 +86,19 @@ Status Simulation::check(const model::StateVector& x, std::string* why) const {
 
 RunResult Simulation::run(const model::PlantState& initial, CommandSource& source,
                           Observer* observer) {
+  switch (plant_.n_rotors()) {
+    case 4:
+      return run_n<4>(initial, source, observer);
+    case 6:
+      return run_n<6>(initial, source, observer);
+    default:
+      return run_n<kMaxRotors>(initial, source, observer);
+  }
+}
+
+template <int N>
+RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& source,
+                            Observer* observer) {
   const double dt = config_.dt_s;
   const std::int64_t n = config_.num_steps();
   const int decim = config_.control_decimation;
@@ -94,22 +110,29 @@ RunResult Simulation::run(const model::PlantState& initial, CommandSource& sourc
   model::PlantState state = initial;
   if (state.rotor_speed_rpm.size() == 0) state.rotor_speed_rpm = RotorVector::Zero(n_rotors);
   if (state.rotor_speed_rpm.size() != n_rotors)
-    throw std::invalid_argument("initial rotor speeds: " +
-                                std::to_string(state.rotor_speed_rpm.size()) +
-                                " values for a vehicle of " + std::to_string(n_rotors) + " rotors");
-  model::StateVector x = model::pack(state);
+    throw std::invalid_argument(
+        "initial rotor speeds: " + std::to_string(state.rotor_speed_rpm.size()) +
+        " values for a vehicle of " + std::to_string(n_rotors) + " rotors");
+  model::StateVectorN<N> x = model::pack_n<N>(state);
   model::PlantInput input;
   sensors::ImuSample imu{initial.omega_B_radps, Vec3(0.0, 0.0, -plant_.params().gravity_mps2)};
   input.rotor_cmd_rpm = airframe.saturate(RotorVector::Zero(n_rotors));
   input.effectiveness = RotorVector::Ones(n_rotors);
   model::MultirotorPlant::StepInput step_input;
   std::string why;
+  double next_fault_change_s = -std::numeric_limits<double>::infinity();
 
   std::int64_t k = 0;
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
     const bool control_step = (k % decim) == 0;
-    const bool effectiveness_changed = faults_.update_effectiveness(t, &input.effectiveness);
+    // The schedule is evaluated only where it can change (onsets, ends, ramps, intermittent
+    // faults): between those times the effectiveness is the same number.
+    bool effectiveness_changed = false;
+    if (t >= next_fault_change_s) {
+      effectiveness_changed = faults_.update_effectiveness(t, &input.effectiveness);
+      next_fault_change_s = faults_.next_change_s(t);
+    }
     input.wind_W_mps =
         wind_ != nullptr ? wind_->step(dt, state.p_W_m, state.v_W_mps) : Vec3::Zero();
     if (control_step) {
@@ -129,9 +152,9 @@ RunResult Simulation::run(const model::PlantState& initial, CommandSource& sourc
     } else {
       step_input.wind_W_mps = input.wind_W_mps;
     }
-    x = integrate(plant_, config_.integrator, x, step_input, dt);
-    state = model::unpack(x, n_rotors);
-    res.status = check(x, &why);
+    x = integrate_n<N>(plant_, config_.integrator, x, step_input, dt);
+    model::unpack_n<N>(x, n_rotors, &state);
+    res.status = check(x.data(), static_cast<int>(x.size()), &why);
     if (res.status != Status::kRunning) {
       ++k;
       break;

@@ -85,7 +85,11 @@ class Simulation {
   const model::MultirotorPlant& plant() const { return plant_; }
 
  private:
-  Status check(const model::StateVector& x, std::string* why) const;
+  // The loop at a rotor block of N (4, 6 or 8, at least the rotor count).
+  template <int N>
+  RunResult run_n(const model::PlantState& initial, CommandSource& source, Observer* observer);
+  // The status of a flat state of `size` numbers (model::StateVectorN).
+  Status check(const double* x, int size, std::string* why) const;
 
   const model::MultirotorPlant& plant_;
   SimConfig config_;

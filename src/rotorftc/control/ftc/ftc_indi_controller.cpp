@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "rotorftc/control/detail/require.hpp"
+#include "rotorftc/math/finite.hpp"
 #include "rotorftc/math/rotation.hpp"
 
 namespace rotorftc::control::ftc {
@@ -142,13 +143,11 @@ void FtcIndiController::set_mode(double t_s, FtcMode m, const char* reason) {
 RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   const int n = a_.n_rotors;
   const TrajectoryPoint& ref = obs.ref;
-  const bool ok = obs.p_W_m.allFinite() && obs.v_W_mps.allFinite() &&
-                  obs.q_WB.coeffs().allFinite() && obs.gyro_B_radps.allFinite() &&
-                  obs.accel_B_mps2.allFinite() && obs.euler_rad.allFinite() &&
+  const bool ok = math::all_finite(obs.p_W_m, obs.v_W_mps, obs.q_WB, obs.gyro_B_radps,
+                                   obs.accel_B_mps2, obs.euler_rad, ref.p_W_m, ref.v_W_mps,
+                                   ref.a_W_mps2, ref.yaw_rad, ref.yaw_rate_radps) &&
                   (!obs.has_rotor_speed ||
-                   (obs.rotor_speed_rpm.size() == n && obs.rotor_speed_rpm.allFinite())) &&
-                  ref.p_W_m.allFinite() && ref.v_W_mps.allFinite() && ref.a_W_mps2.allFinite() &&
-                  std::isfinite(ref.yaw_rad) && std::isfinite(ref.yaw_rate_radps);
+                   (obs.rotor_speed_rpm.size() == n && math::all_finite(obs.rotor_speed_rpm)));
   status_.input_valid = ok;
   if (!ok) return last_cmd_;
 
