@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   rotorftc::app::add_campaign_command(app, run);
   rotorftc::app::add_merge_command(app, run);
   rotorftc::app::add_view_command(app, run);
+  rotorftc::app::add_controllability_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,10 @@
 // where they are not; the physics behind each is stated at the test.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <string>
+
 #include "flight_probe.hpp"
 
 namespace rotorftc::ftc_testing {
@@ -141,6 +145,43 @@ TEST(FtcFlightSlow, HexarotorLosesOneRotor) {
   EXPECT_EQ(m.detected_rotor, 0);
   EXPECT_NEAR(m.effectiveness_estimate[0], 0.0, 0.05);
   EXPECT_LT(m.position_rmse_settled_m, 0.15);
+}
+
+// Upset recovery (Sun et al., ICRA 2020): rotor 1 lost from the start, the vehicle released at
+// 20 attitudes spread over the sphere of thrust-axis directions (a Fibonacci lattice, from
+// upright to upside down), each with its own heading, hovering at 60 m with no prior
+// knowledge of the fault. Every flight must complete (not lost_control: upside down for at
+// most sim.max_inverted_s), end in the spinning hover (thrust axis within 35 degrees of the
+// vertical; the equilibrium tilt is 24.5 degrees) and be back within 0.3 m of the hover point.
+TEST(FtcFlightSlow, UpsetRecoveryFromTwentyAttitudesWithOneRotorLost) {
+  constexpr int kAttitudes = 20;
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
+  int upside_down = 0;
+  for (int i = 0; i < kAttitudes; ++i) {
+    // Body z axis (down in FRD) in the world, from straight down (upright) to straight up.
+    const double cz = 1.0 - 2.0 * (i + 0.5) / kAttitudes;
+    const double r = std::sqrt(1.0 - cz * cz), az = golden * i;
+    const Vec3 d(r * std::cos(az), r * std::sin(az), cz);
+    // ZYX Euler angles with R e3 = d at zero yaw: [sin(theta) cos(phi), -sin(phi), cos(theta)
+    // cos(phi)] = d; then a heading of its own (yaw keeps the tilt).
+    const double phi = std::asin(-d.y()), theta = std::atan2(d.x(), d.z());
+    const double psi = std::remainder(0.9 * i, 2.0 * kPi);
+    upside_down += cz < 0.0;
+    char euler[96];
+    std::snprintf(euler, sizeof euler, "initial.euler_rad=[%.17g, %.17g, %.17g]", phi, theta, psi);
+    const Flight f = fly("ftc/complete_loss.yaml",
+                         {euler, "faults.0.t_start_s=0", "duration_s=30", "trajectory.type=hover",
+                          "trajectory.hover.position_m=[0, 0, -60]"});
+    const scenario::Metrics& m = f.out.metrics;
+    SCOPED_TRACE(std::string(euler) + " (tilt " + std::to_string(std::acos(cz) * 180 / kPi) +
+                 " deg)");
+    ASSERT_TRUE(f.completed()) << m.status << ": " << m.status_reason;
+    EXPECT_EQ(m.detected_rotor, 0);
+    EXPECT_LT(f.probe->final_error_m, 0.3);
+    const Quat q = f.out.result.final_state.q_WB;
+    EXPECT_GT(1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()), std::cos(35.0 * kPi / 180.0));
+  }
+  EXPECT_EQ(upside_down, kAttitudes / 2);  // half the attitudes start with the thrust axis up
 }
 
 }  // namespace

@@ -138,5 +138,19 @@ TEST(ClosedLoop, TheIndiTypeIsTheCascadeWithMracOff) {
   EXPECT_NE(mrac.position_rmse_m, ma.position_rmse_m);
 }
 
+// The paper's cascade after a complete loss of rotor 1, with no ground to hit: it cannot hold
+// attitude with three rotors and yaw held, tumbles, and must not be logged as completed (the
+// defect of issue 9: "the tumbling vehicle is even logged as completed").
+TEST(ClosedLoop, TumblingAfterACompleteLossWithNoGroundIsLostControlNotCompleted) {
+  const Scenario s = load_scenario(
+      kPaper + "fault50.yaml", {"log.rate_hz=0", "faults.0.loss=1", "sim.crash_altitude_m=-.inf"});
+  const RunOutput out = run_scenario(s);
+  EXPECT_EQ(out.metrics.status, "lost_control") << out.metrics.status_reason;
+  EXPECT_EQ(out.result.status, sim::Status::kLostControl);
+  EXPECT_GT(out.result.end_time_s, 10.0);  // after the onset at 10 s
+  EXPECT_LT(out.result.end_time_s, 40.0);  // and before the end of the flight
+  EXPECT_FALSE(out.metrics.recovered);
+}
+
 }  // namespace
 }  // namespace rotorftc::scenario

@@ -3,6 +3,8 @@
 #include "../support/rotor_vector.hpp"
 
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "rotorftc/sim/simulation.hpp"
@@ -149,6 +151,82 @@ TEST(Simulation, SaturatesRotorCommandsToTheLimitsOnce) {
   EXPECT_EQ(rec.last[1], 0.0);
   EXPECT_EQ(rec.last[2], 3000.0);
   EXPECT_EQ(rec.last[3], 6250.0);
+}
+
+// Upside down at hover speeds, no ground: the thrust pushes the vehicle down and nothing turns
+// it over, so it is inverted from the first step and the run stops as lost_control once
+// max_inverted_s has passed (never "completed", whatever the altitude).
+TEST(Simulation, UpsideDownWithNoGroundIsLostControlAfterMaxInvertedTime) {
+  const model::MultirotorPlant plant{model::VehicleParams{}};
+  SimConfig cfg;
+  cfg.duration_s = 10.0;
+  cfg.max_inverted_s = 1.5;
+  model::FaultSchedule none(4);
+  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  model::PlantState s0 = plant.hover_state(Vec3(0, 0, -100));
+  s0.q_WB = Quat(Eigen::AngleAxisd(kPi, Vec3::UnitX()));
+  ConstantSource src(s0.rotor_speed_rpm);
+  const RunResult r = sim.run(s0, src, nullptr);
+  EXPECT_EQ(r.status, Status::kLostControl);
+  EXPECT_STREQ(to_string(r.status), "lost_control");
+  EXPECT_NEAR(r.end_time_s, 1.5, 2e-3);
+  EXPECT_NE(r.message.find("max_inverted_s"), std::string::npos) << r.message;
+}
+
+// Tumbling at a constant roll rate with no moment (hover speeds on a symmetric "+" airframe):
+// the body z axis turns at p, so the vehicle is upside down half of each turn and the total
+// time inverted reaches max_inverted_s at about 2 max_inverted_s (within a turn).
+TEST(Simulation, TumblingIsLostControlWhenTotalInvertedTimeExceedsTheLimit) {
+  model::VehicleParams v;
+  v.drag_rotational_Nms2 = Vec3::Zero();  // no moment at all: the roll rate stays constant
+  const model::MultirotorPlant plant{v};
+  SimConfig cfg;
+  cfg.duration_s = 30.0;
+  cfg.max_inverted_s = 1.9;
+  model::FaultSchedule none(4);
+  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  model::PlantState s0 = plant.hover_state(Vec3(0, 0, -1000));
+  const double p = 2.0 * kPi;  // one turn per second: upside down from 0.25 s to 0.75 s of each
+  s0.omega_B_radps = Vec3(p, 0.0, 0.0);
+  ConstantSource src(s0.rotor_speed_rpm);
+  const RunResult r = sim.run(s0, src, nullptr);
+  EXPECT_EQ(r.status, Status::kLostControl);
+  // 1.9 s upside down in total: three half turns (1.5 s) and 0.4 s of the fourth, which starts
+  // at 3.25 s.
+  EXPECT_NEAR(r.end_time_s, 3.65, 2e-3);
+  EXPECT_NEAR(r.final_state.omega_B_radps.x(), p, 1e-9);
+}
+
+// Briefly inverted and ending so: shorter than the limit, but a flight that ends upside down is
+// not completed. Turned over and back before the end, it completes.
+TEST(Simulation, EndingUpsideDownIsLostControlButATurnOverAndBackCompletes) {
+  const model::MultirotorPlant plant{model::VehicleParams{}};
+  model::FaultSchedule none(4);
+  model::PlantState s0 = plant.hover_state(Vec3(0, 0, -100));
+  s0.q_WB = Quat(Eigen::AngleAxisd(kPi, Vec3::UnitX()));
+  ConstantSource src(s0.rotor_speed_rpm);
+  SimConfig cfg;
+  cfg.duration_s = 0.5;
+  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  const RunResult r = sim.run(s0, src, nullptr);
+  EXPECT_EQ(r.status, Status::kLostControl);
+  EXPECT_NE(r.message.find("end of the flight"), std::string::npos) << r.message;
+
+  // Level, one full roll turn in 1 s (inverted for 0.5 s in all), then level for the rest.
+  model::PlantState s1 = plant.hover_state(Vec3(0, 0, -100));
+  s1.omega_B_radps = Vec3(2.0 * kPi, 0.0, 0.0);
+  cfg.duration_s = 0.9;  // ends before the turn is complete: about 0.15 s from level, right side up
+  Simulation sim1(plant, cfg, none, nullptr, nullptr);
+  const RunResult r1 = sim1.run(s1, src, nullptr);
+  EXPECT_EQ(r1.status, Status::kCompleted) << r1.message;
+}
+
+TEST(Simulation, MaxInvertedTimeMustBePositive) {
+  SimConfig cfg;
+  cfg.max_inverted_s = 0.0;
+  EXPECT_THROW(cfg.validate(), std::invalid_argument);
+  cfg.max_inverted_s = std::numeric_limits<double>::infinity();
+  EXPECT_NO_THROW(cfg.validate());
 }
 
 }  // namespace

@@ -92,6 +92,7 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
   cfg.integrator = s.integrator;
   cfg.control_decimation = s.control_decimation();
   cfg.crash_altitude_m = s.crash_altitude_m;
+  cfg.max_inverted_s = s.max_inverted_s;
 
   using math::Stream;
   environment::WindModel wind(
@@ -100,8 +101,12 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
 
   const auto traj = make_trajectory(s);
   const control::TrajectoryPoint start = traj->evaluate(0.0);
-  const model::PlantState initial =
-      plant.hover_state(start.p_W_m + s.initial_offset_m, start.yaw_rad);
+  model::PlantState initial = plant.hover_state(start.p_W_m + s.initial_offset_m, start.yaw_rad);
+  if (s.initial_euler_rad != Vec3::Zero()) {
+    const Vec3 e = s.initial_euler_rad + Vec3(0.0, 0.0, start.yaw_rad);
+    initial.q_WB = math::quat_from_euler(e);
+  }
+  initial.omega_B_radps = s.initial_rate_radps;
 
   std::unique_ptr<control::Controller> own;
   control::Controller* controller = options.controller;

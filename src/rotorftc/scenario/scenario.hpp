@@ -86,11 +86,14 @@ struct Scenario {
   double dt_s = 1e-3;  // physics step
   sim::Integrator integrator = sim::Integrator::kRk4;
   double crash_altitude_m = 0.0;  // crashed when -z drops below (the ground)
+  double max_inverted_s = 2.0;    // lost_control once upside down this long in total
   std::string controller_type = "indi_mrac";
   control::CascadeParams controller;  // the cascade's gains (indi_mrac, indi)
   control::ftc::FtcIndiParams ftc;    // ftc_indi's gains (controller.ftc.*)
   TrajectorySpec trajectory;
   Vec3 initial_offset_m = Vec3::Zero();  // initial position minus the trajectory's start
+  Vec3 initial_euler_rad = Vec3::Zero();  // initial roll, pitch, yaw on top of the start yaw
+  Vec3 initial_rate_radps = Vec3::Zero();  // initial body rates p, q, r
   std::vector<model::FaultEvent> faults;
   environment::WindParams wind;
   sensors::ImuParams imu =
@@ -124,12 +127,21 @@ struct Scenario {
     v.number("sim.crash_altitude_m", &S::crash_altitude_m, "m",
              Range::closed_open(-param::kInf, 1e6),
              "the run stops as crashed when the altitude -z drops below this (-inf: no ground)");
+    v.number("sim.max_inverted_s", &S::max_inverted_s, "s", Range::open_closed(0, param::kInf),
+             "the run stops as lost_control once the vehicle has been upside down (body z axis "
+             "above the horizon) this long in total; a flight that ends upside down is "
+             "lost_control too (.inf: no time limit)");
     v.number("uncertainty.mass_scale", &S::mass_scale, "", Range::closed(0.1, 10),
              "true mass / the controller's model mass");
     v.number("uncertainty.inertia_scale", &S::inertia_scale, "", Range::closed(0.1, 10),
              "true inertia / the controller's model inertia (all three axes)");
     v.vec3("initial.offset_m", &S::initial_offset_m, "m", Range::closed(-1e3, 1e3),
            "initial position minus the trajectory's start (NED)");
+    v.vec3("initial.euler_rad", &S::initial_euler_rad, "rad", Range::closed(-kPi, kPi),
+           "initial attitude as ZYX Euler angles roll, pitch, yaw; the yaw adds to the "
+           "trajectory's start yaw ([pi, 0, 0]: upside down)");
+    v.vec3("initial.rate_radps", &S::initial_rate_radps, "rad/s", Range::closed(-100, 100),
+           "initial body rates p, q, r (FRD)");
     v.boolean(
         "sensors.measured_rotor_speed", &S::measured_rotor_speed,
         "the controller reads the true rotor speeds (ESC telemetry) instead of its actuator model");

@@ -19,6 +19,8 @@ const char* to_string(Status s) {
       return "diverged";
     case Status::kCrashed:
       return "crashed";
+    case Status::kLostControl:
+      return "lost_control";
   }
   return "unknown";
 }
@@ -33,6 +35,8 @@ void SimConfig::validate() const {
   require_not_nan(max_speed_mps > 0, "max_speed_mps", max_speed_mps, "a positive speed");
   require_not_nan(max_rate_radps > 0, "max_rate_radps", max_rate_radps, "a positive rate");
   require_not_nan(max_distance_m > 0, "max_distance_m", max_distance_m, "a positive distance");
+  require_not_nan(max_inverted_s > 0, "max_inverted_s", max_inverted_s,
+                  "a positive time (s), or inf for no limit");
   require_not_nan(!std::isnan(crash_altitude_m) && crash_altitude_m < 1e6, "crash_altitude_m",
                   crash_altitude_m, "an altitude below 1e6 m (or -inf for no ground)");
 }
@@ -41,6 +45,14 @@ std::int64_t SimConfig::num_steps() const {
   // Round, so that 40 s at 1 ms is exactly 40000 steps despite floating point.
   return static_cast<std::int64_t>(std::llround(duration_s / dt_s));
 }
+
+namespace {
+// Upside down: the body z axis (down in FRD) points above the horizon, R_WB(2, 2) < 0.
+bool is_inverted(const double* x) {
+  const double qx = x[model::kQuaternion + 1], qy = x[model::kQuaternion + 2];
+  return 1.0 - 2.0 * (qx * qx + qy * qy) < 0.0;
+}
+}  // namespace
 
 Simulation::Simulation(const model::MultirotorPlant& plant, const SimConfig& config,
                        const model::FaultSchedule& faults, environment::WindModel* wind,
@@ -121,6 +133,7 @@ RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& sou
   model::MultirotorPlant::StepInput step_input;
   std::string why;
   double next_fault_change_s = -std::numeric_limits<double>::infinity();
+  double inverted_s = 0.0;  // time upside down so far
 
   std::int64_t k = 0;
   for (; k < n; ++k) {
@@ -155,10 +168,21 @@ RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& sou
     x = integrate_n<N>(plant_, config_.integrator, x, step_input, dt);
     model::unpack_n<N>(x, n_rotors, &state);
     res.status = check(x.data(), static_cast<int>(x.size()), &why);
+    if (res.status == Status::kRunning && is_inverted(x.data())) {
+      inverted_s += dt;
+      if (inverted_s > config_.max_inverted_s) {
+        res.status = Status::kLostControl;
+        why = "upside down for more than sim.max_inverted_s in total";
+      }
+    }
     if (res.status != Status::kRunning) {
       ++k;
       break;
     }
+  }
+  if (res.status == Status::kRunning && is_inverted(x.data())) {
+    res.status = Status::kLostControl;
+    why = "upside down at the end of the flight";
   }
   res.steps = k;
   res.end_time_s = static_cast<double>(k) * dt;
