@@ -2,3 +2,4 @@ rotorftc_test(NAME scenario_test SOURCES scenario_test.cpp DEPS rotorftc::scenar
 rotorftc_test(NAME closed_loop_test SOURCES closed_loop_test.cpp DEPS rotorftc::scenario LABELS integration)
 rotorftc_test(NAME paper_results_test SOURCES paper_results_test.cpp DEPS rotorftc::scenario LABELS slow)
 rotorftc_test(NAME fault_metrics_test SOURCES fault_metrics_test.cpp DEPS rotorftc::scenario LABELS unit)
+rotorftc_test(NAME baselines_test SOURCES baselines_test.cpp DEPS rotorftc::scenario LABELS integration)

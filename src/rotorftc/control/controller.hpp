@@ -8,6 +8,7 @@
 //  - update() never throws and allocates nothing; non-finite input holds the last command.
 //  - telemetry_names() is fixed after construction; write_telemetry() writes exactly that many
 //    values for the last update().
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -45,6 +46,17 @@ struct ControllerEvent {
   char kind[24] = {};     // e.g. "fault_detected", "mode_switch"
   char detail[104] = {};  // human-readable reason
 };
+
+/// Every value a cascade-type controller reads is finite (rotor speeds only when measured); a
+/// controller holds its last command otherwise.
+inline bool observation_finite(const ControllerObservation& in) {
+  const TrajectoryPoint& ref = in.ref;
+  return in.p_W_m.allFinite() && in.v_W_mps.allFinite() && in.euler_rad.allFinite() &&
+         in.q_WB.coeffs().allFinite() && in.gyro_B_radps.allFinite() &&
+         (!in.has_rotor_speed || in.rotor_speed_rpm.allFinite()) && ref.p_W_m.allFinite() &&
+         ref.v_W_mps.allFinite() && ref.a_W_mps2.allFinite() && std::isfinite(ref.yaw_rad) &&
+         std::isfinite(ref.yaw_rate_radps);
+}
 
 class Controller {
  public:

@@ -4,6 +4,9 @@
 
 #include "rotorftc/control/cascade_controller.hpp"
 #include "rotorftc/control/ftc/ftc_indi_controller.hpp"
+#include "rotorftc/control/ndi_controller.hpp"
+#include "rotorftc/control/pid_controller.hpp"
+#include "rotorftc/scenario/model_error.hpp"
 #include "rotorftc/scenario/scenario.hpp"
 
 namespace rotorftc::scenario {
@@ -29,6 +32,16 @@ std::unique_ptr<control::Controller> make_ftc_indi(const Scenario& s,
   return std::make_unique<control::ftc::FtcIndiController>(control::ftc::ftc_airframe(m), p);
 }
 
+// The baselines fly the cascade's position loop, allocation and rate (controller.position.*,
+// controller.allocation.*, controller.rate_hz); ndi also its attitude loop (controller.attitude.*).
+std::unique_ptr<control::Controller> make_ndi(const Scenario& s, const model::VehicleParams& m) {
+  return std::make_unique<control::NdiController>(m, s.controller, s.ndi);
+}
+
+std::unique_ptr<control::Controller> make_pid(const Scenario& s, const model::VehicleParams& m) {
+  return std::make_unique<control::PidController>(m, s.controller, s.pid);
+}
+
 }  // namespace
 
 const std::vector<ControllerEntry>& controller_registry() {
@@ -40,6 +53,14 @@ const std::vector<ControllerEntry>& controller_registry() {
        "fault-tolerant INDI: fault detection, WLS allocation, spinning hover after a "
        "complete rotor loss (controller.ftc.*, docs/ftc.md)",
        &make_ftc_indi},
+      {"pid",
+       "PX4's cascade: position PID, quaternion attitude P with yaw weight, rate PID with "
+       "feed-forward and anti-windup (controller.pid.*, docs/baselines.md)",
+       &make_pid},
+      {"ndi",
+       "nonlinear dynamic inversion of the rate dynamics from the model, the cascade's outer "
+       "loops (controller.ndi.*, docs/baselines.md)",
+       &make_ndi},
   };
   return registry;
 }
@@ -52,8 +73,12 @@ std::vector<std::string> controller_type_names() {
 
 std::unique_ptr<control::Controller> make_controller(const Scenario& s,
                                                      const model::VehicleParams& model) {
+  // The one place model error enters: the controller is built from the erroneous model and
+  // observes the gyro late; the plant never sees either (runner.cpp builds it from the vehicle).
+  const model::VehicleParams believed = controller_model(s.model_error, model);
   for (const auto& e : controller_registry())
-    if (s.controller_type == e.name) return e.make(s, model);
+    if (s.controller_type == e.name)
+      return delay_gyro(e.make(s, believed), s.model_error.gyro_delay_steps);
   throw std::invalid_argument("controller.type = " + s.controller_type + ": unknown controller");
 }
 

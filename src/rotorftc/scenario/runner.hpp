@@ -1,6 +1,7 @@
 #pragma once
-// Runs one scenario: builds the plant (with model errors), the controller named by
-// controller.type (on the nominal model), the trajectory, faults, wind and sensors, flies it
+// Runs one scenario: builds the plant (the vehicle with the uncertainty.* scales), the controller
+// named by controller.type (on the vehicle with the model_error.* scales, model_error.hpp), the
+// trajectory, faults, wind and sensors, flies it
 // through sim::Simulation, and returns the metrics. Optional CSV log and events.
 #include <memory>
 #include <string>

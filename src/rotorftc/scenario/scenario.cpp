@@ -141,6 +141,10 @@ void Scenario::validate(const std::string& origin) const {
       p.rate_hz = controller.rate_hz;
       p.validate();
     });
+  if (controller_type == "ndi")
+    checked(*this, "controller.ndi.", origin, [&] { ndi.validate(controller.dt_s()); });
+  if (controller_type == "pid")
+    checked(*this, "controller.pid.", origin, [&] { pid.validate(controller.dt_s()); });
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const std::string prefix = "faults." + std::to_string(i) + ".";
     checked(*this, prefix, origin, [&] { faults[i].validate(); });

@@ -10,11 +10,14 @@
 
 #include "rotorftc/control/cascade_controller.hpp"
 #include "rotorftc/control/ftc/ftc_indi_controller.hpp"
+#include "rotorftc/control/ndi_controller.hpp"
+#include "rotorftc/control/pid_controller.hpp"
 #include "rotorftc/control/trajectory.hpp"
 #include "rotorftc/environment/wind.hpp"
 #include "rotorftc/io/schema_yaml.hpp"
 #include "rotorftc/model/fault.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
+#include "rotorftc/scenario/model_error.hpp"
 #include "rotorftc/sensors/imu.hpp"
 #include "rotorftc/sim/simulation.hpp"
 
@@ -89,6 +92,9 @@ struct Scenario {
   std::string controller_type = "indi_mrac";
   control::CascadeParams controller;  // the cascade's gains (indi_mrac, indi)
   control::ftc::FtcIndiParams ftc;    // ftc_indi's gains (controller.ftc.*)
+  control::NdiParams ndi;             // ndi's rate law (controller.ndi.*)
+  control::PidParams pid;             // pid's attitude and rate loops (controller.pid.*)
+  ModelErrorParams model_error;       // the controller's model against the truth (model_error.*)
   TrajectorySpec trajectory;
   Vec3 initial_offset_m = Vec3::Zero();  // initial position minus the trajectory's start
   std::vector<model::FaultEvent> faults;
@@ -145,6 +151,9 @@ struct Scenario {
              "the flight controller (docs/controller.md)");
     v.section("controller", &S::controller);
     v.section("controller.ftc", &S::ftc);
+    v.section("controller.ndi", &S::ndi);
+    v.section("controller.pid", &S::pid);
+    v.section("model_error", &S::model_error);
   }
 
   /// Cross-field checks (rates, dt, rotor numbers, every block's validate()); throws

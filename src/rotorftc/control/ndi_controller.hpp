@@ -1,0 +1,153 @@
+#pragma once
+// Nonlinear dynamic inversion (NDI) of the rate dynamics, the model-based baseline INDI is
+// usually compared with (`controller.type: ndi`, docs/baselines.md). The outer loops are the
+// cascade's (PositionPid, AttitudeController, Allocator, the available-thrust feedback, with the
+// controller.position/attitude/allocation keys), so that only the rate law differs from `indi`:
+//
+//     nu = K (R - omega) [+ Ki int(R - omega)]                     desired angular acceleration
+//     M  = J nu + omega x (J omega + H) + k_rot omega|omega|       from Euler's equations
+//     H  = -J_T (2 pi / 60) sum_i s_i Omega_i e_z                  rotor angular momentum (body)
+//
+// with J, J_T, the spins and k_rot from the controller's model of the vehicle and Omega_i the
+// measured rotor speeds (sensors.measured_rotor_speed) or a first-order model of the rotors
+// (Eq. 5) driven by the commands. No increments and no angular-acceleration feedback: the moment
+// comes from the model alone, so model error (inertia, effectiveness, rotor lag, delay) goes
+// straight into the closed loop. INDI's pseudo-control with MRAC off is the same
+// nu = a (R - omega), a = controller.mrac.reference_poles_radps; here K defaults to the same poles.
+#include <limits>
+
+#include "rotorftc/control/allocation.hpp"
+#include "rotorftc/control/attitude_controller.hpp"
+#include "rotorftc/control/available_thrust.hpp"
+#include "rotorftc/control/cascade_controller.hpp"
+#include "rotorftc/control/controller.hpp"
+#include "rotorftc/control/position_pid.hpp"
+#include "rotorftc/control/saturation.hpp"
+#include "rotorftc/model/airframe.hpp"
+#include "rotorftc/model/vehicle_params.hpp"
+#include "rotorftc/param/schema.hpp"
+
+namespace rotorftc::control {
+
+struct NdiParams {
+  Vec3 rate_gain_1ps{30.0, 30.0, 8.0};  // K in nu = K (R - omega)
+  Vec3 rate_integral_gain_1ps2{0.0, 0.0, 0.0};
+  Vec3 rate_integral_limit_radps2{60.0, 60.0, 10.0};
+  bool gyroscopic = true;       // omega x H of the spinning rotors
+  bool rotational_drag = true;  // k_rot omega|omega| of the model
+  bool use_measured_rotor_speed = true;
+
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    using P = NdiParams;
+    v.vec3("rate_gain_1ps", &P::rate_gain_1ps, "1/s", Range::open(0, 1e3),
+           "K in nu = K (R - omega): the rate-loop poles (INDI's MRAC reference poles)");
+    v.vec3("rate_integral_gain_1ps2", &P::rate_integral_gain_1ps2, "1/s^2",
+           Range::closed_open(0, 1e5),
+           "Ki of an optional integral of the rate error (0: pure NDI)");
+    v.vec3("rate_integral_limit_radps2", &P::rate_integral_limit_radps2, "rad/s^2",
+           Range::closed_open(0, 1e5), "limit of |Ki int(R - omega)| per axis");
+    v.boolean("gyroscopic", &P::gyroscopic,
+              "invert the rotors' gyroscopic moment omega x H (J_T of the model)");
+    v.boolean("rotational_drag", &P::rotational_drag,
+              "invert the model's rotational drag k omega|omega|");
+    v.boolean("use_measured_rotor_speed", &P::use_measured_rotor_speed,
+              "H from measured rotor speeds when sensors.measured_rotor_speed is on (else the "
+              "rotor model)");
+  }
+  /// Field ranges plus K dt < 1 (the rate loop must be slower than the controller).
+  void validate(double dt_s) const;
+};
+
+struct NdiStatus {
+  Vec3 nu_radps2 = Vec3::Zero();           // desired angular acceleration
+  Vec3 integral_radps2 = Vec3::Zero();     // Ki int(R - omega), included in nu
+  Vec3 moment_inertial_Nm = Vec3::Zero();  // J nu
+  Vec3 moment_coupling_Nm = Vec3::Zero();  // omega x (J omega + H) + drag
+  Vec3 moment_cmd_Nm = Vec3::Zero();       // their sum, before the limits
+  RotorVector rotor_model_rpm;             // rotor speeds of the model (or measured)
+  AxisSaturation saturation;               // from the last commit
+};
+
+/// The NDI rate law on its own (any rotor count). Allocation-free after construction.
+class NdiRateController {
+ public:
+  /// `vehicle` is the controller's model (inertia, J_T, spins, drag, omega_0).
+  NdiRateController(const NdiParams& params, const model::VehicleParams& vehicle, double dt_s);
+
+  void reset(const RotorVector& rotor_rpm);
+
+  /// nu from the rate command and the measured rates, then the inversion. Returns the moment
+  /// command (N m, body) before the limits. Never throws.
+  Vec3 update(const Vec3& gyro_B_radps, const Vec3& rate_cmd_radps,
+              const RotorVector& rotor_speed_rpm, bool has_rotor_speed);
+
+  /// What was sent: the rotor commands (drive the rotor model) and the moment allocation could
+  /// give (stops the integral of an axis that allocation could not follow).
+  void commit(const RotorVector& rotor_cmd_rpm, const Vec3& moment_allocated_Nm);
+
+  /// The inversion alone: the moment that gives angular acceleration nu at rates omega with the
+  /// rotors at `rotor_rpm`, by the model's Euler equations.
+  Vec3 moment_for(const Vec3& nu_radps2, const Vec3& omega_B_radps,
+                  const RotorVector& rotor_rpm) const;
+  /// The rotors' angular momentum in the body frame (N m s): -J_T sum s_i Omega_i e_z.
+  Vec3 rotor_momentum(const RotorVector& rotor_rpm) const;
+
+  const NdiStatus& status() const { return status_; }
+  const NdiParams& params() const { return params_; }
+  const Vec3& inertia_kgm2() const { return inertia_; }
+
+ private:
+  NdiParams params_;
+  double dt_s_;
+  Vec3 inertia_;
+  Vec3 drag_rot_;
+  model::Airframe airframe_;
+  double motor_gain_;
+  RotorVector spin_momentum_;  // s_i J_T (2 pi / 60) per rotor
+  RotorVector actuator_decay_;
+  RotorVector rotor_model_rpm_;
+  Vec3 integral_ = Vec3::Zero();
+  Vec3 last_error_ = Vec3::Zero();
+  Vec3 tolerance_Nm_;
+  NdiStatus status_;
+};
+
+class NdiController final : public Controller {
+ public:
+  /// The outer loops, rate and allocation from `outer` (the cascade's keys), the rate law from
+  /// `ndi`; `vehicle` is the controller's model. Throws std::invalid_argument.
+  NdiController(const model::VehicleParams& vehicle, const CascadeParams& outer,
+                const NdiParams& ndi);
+
+  void reset(const ControllerObservation& obs) override;
+  RotorVector update(const ControllerObservation& obs) override;
+  double dt_s() const override { return dt_s_; }
+  int n_rotors() const override { return allocator_.airframe().n_rotors(); }
+  Vec3 attitude_cmd_rad() const override { return euler_cmd_rad_; }
+  std::vector<std::string> telemetry_names() const override;
+  void write_telemetry(double* out) const override;
+
+  const NdiRateController& rate() const { return rate_; }
+  const PositionPid& position() const { return position_; }
+  const Allocator& allocation() const { return allocator_; }
+  bool input_valid() const { return input_valid_; }
+
+ private:
+  CascadeParams outer_;
+  double dt_s_;
+  PositionPid position_;
+  AttitudeController attitude_;
+  NdiRateController rate_;
+  Allocator allocator_;
+  AvailableThrust thrust_available_;
+  RotorVector hover_rpm_;
+  RotorVector last_cmd_rpm_;
+  bool input_valid_ = true;
+  Vec3 p_ref_W_m_ = Vec3::Zero();
+  Vec3 euler_cmd_rad_ = Vec3::Zero();
+  Vec3 rate_cmd_radps_ = Vec3::Zero();
+};
+
+}  // namespace rotorftc::control

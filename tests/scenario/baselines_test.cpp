@@ -1,0 +1,305 @@
+// The baseline controllers (pid, ndi) flown as users fly them, through run_scenario and the real
+// metrics on the paper's helix, and the model-error keys (model_error.*): they change what the
+// controller is built from and sees, never the plant.
+//
+// Targets (issue 10): the healthy helix in calm air within 10 cm RMSE and the 40% rotor-1 loss
+// within 15 cm RMSE after the fault, for every controller; the hover speed of the S500 is
+// sqrt(m g / 4 b) = 4408 rpm, the hexarotors' sqrt(m g / 6 b).
+#include <cmath>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rotorftc/scenario/controllers.hpp"
+#include "rotorftc/scenario/model_error.hpp"
+#include "rotorftc/scenario/runner.hpp"
+#include "rotorftc/text/error.hpp"
+
+namespace rotorftc::scenario {
+namespace {
+
+#ifdef ROTORFTC_SANITIZE
+constexpr double kDuration = 20.0;
+#else
+constexpr double kDuration = 40.0;
+#endif
+const std::string kRoot = ROTORFTC_SOURCE_DIR;
+const std::string kPaper = kRoot + "/scenarios/paper/";
+
+/// Mean rotor speeds over the flight (control steps).
+class RotorMean final : public sim::Observer {
+ public:
+  void on_step(const sim::StepContext& ctx) override {
+    if (!ctx.control_step) return;
+    if (sum.size() == 0) sum = RotorVector::Zero(ctx.state.rotor_speed_rpm.size());
+    sum += ctx.state.rotor_speed_rpm;
+    ++n;
+  }
+  RotorVector mean() const { return sum / std::max(n, 1.0); }
+  RotorVector sum;
+  double n = 0;
+};
+
+struct Flight {
+  Metrics metrics;
+  RotorVector mean_rpm;
+  double hover_rpm = 0;
+};
+
+Flight fly(const std::string& file, std::vector<std::string> sets) {
+  sets.push_back("duration_s=" + std::to_string(kDuration));
+  sets.push_back("log.rate_hz=0");
+  const Scenario s = load_scenario(kPaper + file, sets);
+  RotorMean probe;
+  RunOptions ro;
+  ro.observer = &probe;
+  Flight f;
+  f.metrics = run_scenario(s, ro).metrics;
+  f.mean_rpm = probe.mean();
+  const model::VehicleParams& v = s.vehicle;
+  f.hover_rpm = std::sqrt(v.mass_kg * v.gravity_mps2 / (v.n_rotors() * v.thrust_coeff_N_per_rpm2));
+  return f;
+}
+
+using TypeVehicle = std::tuple<std::string, std::string>;
+class BaselineHealthy : public ::testing::TestWithParam<TypeVehicle> {};
+
+TEST_P(BaselineHealthy, HelixInCalmAirWithinTenCentimetresNearHoverSpeed) {
+  const auto& [type, vehicle] = GetParam();
+  const Flight f = fly("healthy.yaml", {"controller.type=" + type,
+                                        "vehicle=" + kRoot + "/vehicles/" + vehicle + ".yaml"});
+  ASSERT_EQ(f.metrics.status, "completed");
+  EXPECT_LT(f.metrics.position_rmse_m, 0.10);
+  // The helix needs about the weight (0.5 m/s^2 of turn is 0.1% more thrust): every rotor
+  // near its hover speed on average.
+  for (int i = 0; i < f.mean_rpm.size(); ++i)
+    EXPECT_NEAR(f.mean_rpm[i], f.hover_rpm, 0.03 * f.hover_rpm);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vehicles, BaselineHealthy,
+                         ::testing::Combine(::testing::Values("pid", "ndi"),
+                                            ::testing::Values("s500", "s500_x", "hexa_x",
+                                                              "hexa_ppnnpn")),
+                         [](const ::testing::TestParamInfo<TypeVehicle>& i) {
+                           return std::get<0>(i.param) + "_" + std::get<1>(i.param);
+                         });
+
+class BaselineFault : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BaselineFault, FortyPercentLossOnRotorOneWithinFifteenCentimetres) {
+  const Flight f = fly("fault40.yaml", {"controller.type=" + GetParam()});
+  ASSERT_EQ(f.metrics.status, "completed");
+  EXPECT_LT(f.metrics.position_rmse_after_fault_m, 0.15);
+}
+
+INSTANTIATE_TEST_SUITE_P(Types, BaselineFault, ::testing::Values("pid", "ndi"));
+
+// ---------------------------------------------------------------------------------------------
+// Model error.
+
+TEST(ModelError, ControllerModelIsTheVehicleTimesTheScales) {
+  model::VehicleParams v;
+  v.rotors[1].thrust_coeff_N_per_rpm2 = 3e-7;  // one rotor with its own coefficients
+  v.rotors[2].motor_bandwidth_radps = 40.0;
+  ModelErrorParams e;
+  e.inertia_scale = 0.5;
+  e.mass_scale = 1.2;
+  e.motor_bandwidth_scale = 2.0;
+  e.thrust_coeff_scale = 0.8;
+  e.torque_coeff_scale = 1.5;
+  const model::VehicleParams m = controller_model(e, v);
+  EXPECT_EQ(m.inertia_kgm2, 0.5 * v.inertia_kgm2);
+  EXPECT_EQ(m.mass_kg, 1.2 * v.mass_kg);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_DOUBLE_EQ(m.motor_bandwidth(i), 2.0 * v.motor_bandwidth(i));
+    EXPECT_DOUBLE_EQ(m.thrust_coeff(i), 0.8 * v.thrust_coeff(i));
+    EXPECT_DOUBLE_EQ(m.torque_coeff(i), 1.5 * v.torque_coeff(i));
+  }
+  // Everything else is the vehicle's.
+  EXPECT_EQ(m.rotor_speed_max_rpm, v.rotor_speed_max_rpm);
+  EXPECT_EQ(m.gravity_mps2, v.gravity_mps2);
+  EXPECT_EQ(m.drag_translational_Nspm, v.drag_translational_Nspm);
+}
+
+/// Records what the plant does at every physics step and the commands it was given.
+class PlantRecorder final : public sim::Observer {
+ public:
+  void on_step(const sim::StepContext& ctx) override {
+    if (ctx.control_step) commands.push_back(ctx.input.rotor_cmd_rpm);
+    model::PlantState s = ctx.state;
+    states.push_back(model::pack(s));
+  }
+  std::vector<RotorVector> commands;
+  std::vector<model::StateVector> states;
+};
+
+/// Plays recorded rotor commands back, one per control step.
+class Playback final : public control::Controller {
+ public:
+  Playback(const std::vector<RotorVector>& cmds, double dt) : cmds_(cmds), dt_(dt) {}
+  void reset(const control::ControllerObservation&) override { k_ = 0; }
+  RotorVector update(const control::ControllerObservation&) override {
+    return cmds_[std::min(k_++, cmds_.size() - 1)];
+  }
+  double dt_s() const override { return dt_; }
+  int n_rotors() const override { return static_cast<int>(cmds_.front().size()); }
+  Vec3 attitude_cmd_rad() const override { return Vec3::Zero(); }
+  std::vector<std::string> telemetry_names() const override { return {}; }
+  void write_telemetry(double*) const override {}
+
+ private:
+  const std::vector<RotorVector>& cmds_;
+  double dt_;
+  std::size_t k_ = 0;
+};
+
+const std::vector<std::string> kEveryError = {
+    "model_error.inertia_scale=0.5",       "model_error.mass_scale=1.1",
+    "model_error.motor_bandwidth_scale=2", "model_error.thrust_coeff_scale=0.9",
+    "model_error.torque_coeff_scale=1.2",  "model_error.gyro_delay_steps=2"};
+
+TEST(ModelError, PlantRespondsToIdenticalCommandsIdentically) {
+  // Fly a faulty helix with every model error on, then play the commands the plant received
+  // back, open loop, into the scenario without model error: if any key had touched the plant
+  // (its inertia, mass, rotors) or its sensors' effect on it, the two state histories would
+  // part. They must agree to the bit.
+  for (const std::string type : {"indi_mrac", "ndi", "pid", "ftc_indi"}) {
+    std::vector<std::string> sets = {"controller.type=" + type, "duration_s=12", "log.rate_hz=0"};
+    std::vector<std::string> with_error = sets;
+    with_error.insert(with_error.end(), kEveryError.begin(), kEveryError.end());
+    const Scenario erroneous = load_scenario(kPaper + "fault40.yaml", with_error);
+    const Scenario exact = load_scenario(kPaper + "fault40.yaml", sets);
+
+    PlantRecorder closed;
+    RunOptions ro;
+    ro.observer = &closed;
+    const RunOutput a = run_scenario(erroneous, ro);
+    ASSERT_EQ(a.metrics.status, "completed") << type;
+
+    PlantRecorder open;
+    Playback playback(closed.commands, exact.controller.dt_s());
+    RunOptions rb;
+    rb.controller = &playback;
+    rb.observer = &open;
+    run_scenario(exact, rb);
+    ASSERT_EQ(open.states.size(), closed.states.size()) << type;
+    for (std::size_t k = 0; k < open.states.size(); ++k)
+      ASSERT_EQ(open.states[k], closed.states[k]) << type << " at physics step " << k;
+
+    // ... while the controller did fly differently: the model error reached it.
+    PlantRecorder nominal;
+    RunOptions rn;
+    rn.observer = &nominal;
+    run_scenario(exact, rn);
+    double max_diff = 0;
+    for (std::size_t k = 0; k < nominal.commands.size(); ++k)
+      max_diff =
+          std::max(max_diff, (nominal.commands[k] - closed.commands[k]).cwiseAbs().maxCoeff());
+    EXPECT_GT(max_diff, 1.0) << type << ": the model error must change the commands (rpm)";
+  }
+}
+
+/// A synthetic flight segment: off the reference, rotating, rates changing every step.
+std::vector<control::ControllerObservation> observations() {
+  std::vector<control::ControllerObservation> obs(40);
+  for (std::size_t k = 0; k < obs.size(); ++k) {
+    auto& o = obs[k];
+    o.t_s = 0.002 * static_cast<double>(k);
+    o.p_W_m = Vec3(0.1, -0.05, -2.0);
+    o.v_W_mps = Vec3(0.2, 0.1, 0.0);
+    o.euler_rad = Vec3(0.02, -0.01, 0.05);
+    o.q_WB = Quat(Eigen::AngleAxisd(0.05, Vec3::UnitZ()) * Eigen::AngleAxisd(-0.01, Vec3::UnitY()) *
+                  Eigen::AngleAxisd(0.02, Vec3::UnitX()));
+    o.gyro_B_radps = Vec3(0.3 * std::sin(0.3 * k), -0.2 * std::cos(0.2 * k), 0.1);
+    o.accel_B_mps2 = Vec3(0.0, 0.0, -9.81);
+    o.ref.p_W_m = Vec3(0.0, 0.0, -2.0);
+    o.ref.v_W_mps = Vec3(0.5, 0.0, 0.0);
+  }
+  return obs;
+}
+
+std::vector<RotorVector> commands_of(const Scenario& s) {
+  auto c = make_controller(s, s.vehicle);
+  auto obs = observations();
+  control::ControllerObservation start = obs.front();
+  start.rotor_speed_rpm = model::Airframe(s.vehicle).hover_speed_rpm(s.vehicle.mass_kg * 9.81);
+  start.has_rotor_speed = true;
+  c->reset(start);
+  std::vector<RotorVector> out;
+  for (const auto& o : obs) out.push_back(c->update(o));
+  return out;
+}
+
+TEST(ModelError, EveryKeyReachesEveryControllersModel) {
+  // Identical observations, one key off its default: the commands change, because each key is
+  // part of what every controller is built from. The exception is by design: pid has no
+  // actuator model, so the motor bandwidth cannot reach it.
+  for (const auto& type : controller_type_names()) {
+    const Scenario exact = default_scenario({"controller.type=" + type});
+    const std::vector<RotorVector> base = commands_of(exact);
+    for (const auto& key : kEveryError) {
+      const Scenario s = default_scenario({"controller.type=" + type, key});
+      const std::vector<RotorVector> c = commands_of(s);
+      double diff = 0;
+      for (std::size_t k = 0; k < c.size(); ++k)
+        diff = std::max(diff, (c[k] - base[k]).cwiseAbs().maxCoeff());
+      if (type == "pid" && key.find("motor_bandwidth") != std::string::npos)
+        EXPECT_EQ(diff, 0.0) << type << " " << key;
+      else
+        EXPECT_GT(diff, 1e-6) << type << " " << key;
+    }
+  }
+}
+
+/// Records the gyro rates it is given.
+class GyroSpy final : public control::Controller {
+ public:
+  explicit GyroSpy(std::vector<Vec3>* seen) : seen_(seen) {}
+  void reset(const control::ControllerObservation&) override {}
+  RotorVector update(const control::ControllerObservation& o) override {
+    seen_->push_back(o.gyro_B_radps);
+    return RotorVector::Zero(4);
+  }
+  double dt_s() const override { return 0.002; }
+  int n_rotors() const override { return 4; }
+  Vec3 attitude_cmd_rad() const override { return Vec3::Zero(); }
+  std::vector<std::string> telemetry_names() const override { return {}; }
+  void write_telemetry(double*) const override {}
+
+ private:
+  std::vector<Vec3>* seen_;
+};
+
+TEST(ModelError, GyroDelaySeesEachSampleExactlyKStepsLate) {
+  for (int k : {0, 1, 3, ModelErrorParams::kMaxGyroDelaySteps}) {
+    std::vector<Vec3> seen;
+    auto c = delay_gyro(std::make_unique<GyroSpy>(&seen), k);
+    control::ControllerObservation o;
+    o.gyro_B_radps = Vec3(-1, -1, -1);  // the sample at reset fills the delay line
+    c->reset(o);
+    for (int n = 0; n < 30; ++n) {
+      o.gyro_B_radps = Vec3(n, 2.0 * n, 3.0 * n);
+      o.p_W_m = Vec3(n, 0, 0);
+      c->update(o);
+    }
+    ASSERT_EQ(seen.size(), 30u);
+    for (int n = 0; n < 30; ++n) {
+      const Vec3 expected = n >= k ? Vec3(n - k, 2.0 * (n - k), 3.0 * (n - k)) : Vec3(-1, -1, -1);
+      EXPECT_EQ(seen[n], expected) << "delay " << k << " step " << n;
+    }
+  }
+}
+
+TEST(ModelError, KeysHaveNoErrorAsDefaultAndAreRangeChecked) {
+  const Scenario s = default_scenario();
+  EXPECT_TRUE(s.model_error.none());
+  EXPECT_THROW(default_scenario({"model_error.inertia_scale=0"}), io::InputError);
+  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=-1"}), io::InputError);
+  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=1.5"}), io::InputError);
+  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=21"}), io::InputError);
+}
+
+}  // namespace
+}  // namespace rotorftc::scenario
