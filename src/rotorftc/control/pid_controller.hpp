@@ -72,8 +72,8 @@ class QuaternionAttitudeControl {
 };
 
 struct RatePidParams {
-  Vec3 kp_1ps{20.0, 20.0, 8.0};
-  Vec3 ki_1ps2{40.0, 40.0, 8.0};
+  Vec3 kp_1ps{30.0, 30.0, 8.0};
+  Vec3 ki_1ps2{200.0, 200.0, 8.0};
   Vec3 kd{0.15, 0.15, 0.0};
   Vec3 kff_1ps{0.0, 0.0, 0.0};
   Vec3 integral_limit_radps2{60.0, 60.0, 5.0};
