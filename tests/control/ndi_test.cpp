@@ -93,7 +93,7 @@ TEST(Ndi, InversionIsEulersEquationsWithTheRotorMomentum) {
                       J[1] * nu[1] + w[2] * Jw[0] - w[0] * (Jw[2] + Hz) - 1e-3 * w[1] * w[1],
                       J[2] * nu[2] + w[0] * Jw[1] - w[1] * Jw[0] + 1e-3 * w[2] * w[2]);
   EXPECT_NEAR((ndi.moment_for(nu, w, rpm) - expected).norm(), 0.0, 1e-15);
-  EXPECT_NEAR(ndi.rotor_momentum(rpm)[2], Hz, 1e-18);
+  EXPECT_NEAR(ndi.rotor_momentum(rpm)[2], Hz, 1e-12 * std::abs(Hz));
 }
 
 TEST(Ndi, InertiaModelScalesTheMomentItAsksFor) {

@@ -160,6 +160,14 @@ const std::vector<std::string> kEveryError = {
     "model_error.motor_bandwidth_scale=2", "model_error.thrust_coeff_scale=0.9",
     "model_error.torque_coeff_scale=1.2",  "model_error.gyro_delay_steps=2"};
 
+// Every key at once, mild enough that every controller still completes the faulty helix (an
+// over-estimated motor bandwidth together with a gyro delay loses indi_mrac and ftc_indi:
+// docs/baselines.md).
+const std::vector<std::string> kCombinedError = {
+    "model_error.inertia_scale=0.8",         "model_error.mass_scale=1.05",
+    "model_error.motor_bandwidth_scale=0.8", "model_error.thrust_coeff_scale=0.95",
+    "model_error.torque_coeff_scale=1.1",    "model_error.gyro_delay_steps=2"};
+
 TEST(ModelError, PlantRespondsToIdenticalCommandsIdentically) {
   // Fly a faulty helix with every model error on, then play the commands the plant received
   // back, open loop, into the scenario without model error: if any key had touched the plant
@@ -168,7 +176,7 @@ TEST(ModelError, PlantRespondsToIdenticalCommandsIdentically) {
   for (const std::string type : {"indi_mrac", "ndi", "pid", "ftc_indi"}) {
     std::vector<std::string> sets = {"controller.type=" + type, "duration_s=12", "log.rate_hz=0"};
     std::vector<std::string> with_error = sets;
-    with_error.insert(with_error.end(), kEveryError.begin(), kEveryError.end());
+    with_error.insert(with_error.end(), kCombinedError.begin(), kCombinedError.end());
     const Scenario erroneous = load_scenario(kPaper + "fault40.yaml", with_error);
     const Scenario exact = load_scenario(kPaper + "fault40.yaml", sets);
 
@@ -206,13 +214,14 @@ std::vector<control::ControllerObservation> observations() {
   std::vector<control::ControllerObservation> obs(40);
   for (std::size_t k = 0; k < obs.size(); ++k) {
     auto& o = obs[k];
-    o.t_s = 0.002 * static_cast<double>(k);
+    const double x = static_cast<double>(k);
+    o.t_s = 0.002 * x;
     o.p_W_m = Vec3(0.1, -0.05, -2.0);
     o.v_W_mps = Vec3(0.2, 0.1, 0.0);
     o.euler_rad = Vec3(0.02, -0.01, 0.05);
     o.q_WB = Quat(Eigen::AngleAxisd(0.05, Vec3::UnitZ()) * Eigen::AngleAxisd(-0.01, Vec3::UnitY()) *
                   Eigen::AngleAxisd(0.02, Vec3::UnitX()));
-    o.gyro_B_radps = Vec3(0.3 * std::sin(0.3 * k), -0.2 * std::cos(0.2 * k), 0.1);
+    o.gyro_B_radps = Vec3(0.3 * std::sin(0.3 * x), -0.2 * std::cos(0.2 * x), 0.1);
     o.accel_B_mps2 = Vec3(0.0, 0.0, -9.81);
     o.ref.p_W_m = Vec3(0.0, 0.0, -2.0);
     o.ref.v_W_mps = Vec3(0.5, 0.0, 0.0);
