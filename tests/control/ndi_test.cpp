@@ -9,9 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/allocation_counter.hpp"
+
 #include "../support/ring_vehicle.hpp"
 
 #include "rotorftc/control/allocation.hpp"
+#include "rotorftc/math/random.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/model/multirotor.hpp"
 
@@ -149,6 +152,32 @@ TEST(Ndi, RejectsARateLoopFasterThanTheController) {
   NdiParams p;
   p.rate_gain_1ps = Vec3(30.0, 600.0, 8.0);  // 600 * 1/500 > 1
   EXPECT_THROW(NdiRateController(p, model::VehicleParams{}, kDt), std::invalid_argument);
+}
+
+TEST(NdiController, UpdateAllocatesNothingForFourSixAndEightRotors) {
+  for (const model::VehicleParams& veh :
+       {model::VehicleParams{}, testing::ring_vehicle(6), testing::ring_vehicle(8)}) {
+    NdiController c(veh, CascadeParams{}, NdiParams{});
+    const HelixTrajectory traj{HelixParams{}};
+    ControllerObservation in;
+    in.p_W_m = traj.start_point_W_m();
+    in.rotor_speed_rpm = model::Airframe(veh).hover_speed_rpm(veh.mass_kg * veh.gravity_mps2);
+    in.has_rotor_speed = true;
+    c.reset(in);
+    std::vector<double> telemetry(c.telemetry_names().size());
+    math::Rng rng(1);
+    const long before = testing::allocations();
+    for (int k = 0; k < 5000; ++k) {
+      in.t_s = k * c.dt_s();
+      in.gyro_B_radps = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
+      in.euler_rad = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
+      in.q_WB = math::quat_from_euler(in.euler_rad);
+      in.ref = traj.evaluate(in.t_s);
+      c.update(in);
+      c.write_telemetry(telemetry.data());
+    }
+    EXPECT_EQ(testing::allocations() - before, 0) << veh.n_rotors() << " rotors";
+  }
 }
 
 }  // namespace

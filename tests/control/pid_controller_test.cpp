@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/allocation_counter.hpp"
+#include "../support/ring_vehicle.hpp"
+
+#include "rotorftc/math/random.hpp"
 #include "rotorftc/math/rotation.hpp"
 
 namespace rotorftc::control {
@@ -215,6 +219,32 @@ TEST(PidController, NonFiniteInputHoldsTheLastCommand) {
   const RotorVector held = c.update(bad);
   EXPECT_FALSE(c.input_valid());
   EXPECT_EQ((held - first).norm(), 0.0);
+}
+
+TEST(PidController, UpdateAllocatesNothingForFourSixAndEightRotors) {
+  for (const model::VehicleParams& veh :
+       {model::VehicleParams{}, testing::ring_vehicle(6), testing::ring_vehicle(8)}) {
+    PidController c(veh, CascadeParams{}, PidParams{});
+    const HelixTrajectory traj{HelixParams{}};
+    ControllerObservation in;
+    in.p_W_m = traj.start_point_W_m();
+    in.rotor_speed_rpm = model::Airframe(veh).hover_speed_rpm(veh.mass_kg * veh.gravity_mps2);
+    in.has_rotor_speed = true;
+    c.reset(in);
+    std::vector<double> telemetry(c.telemetry_names().size());
+    math::Rng rng(1);
+    const long before = testing::allocations();
+    for (int k = 0; k < 5000; ++k) {
+      in.t_s = k * c.dt_s();
+      in.gyro_B_radps = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
+      in.euler_rad = Vec3(rng.normal(), rng.normal(), rng.normal()) * 0.05;
+      in.q_WB = math::quat_from_euler(in.euler_rad);
+      in.ref = traj.evaluate(in.t_s);
+      c.update(in);
+      c.write_telemetry(telemetry.data());
+    }
+    EXPECT_EQ(testing::allocations() - before, 0) << veh.n_rotors() << " rotors";
+  }
 }
 
 }  // namespace

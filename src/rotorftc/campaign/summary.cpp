@@ -35,7 +35,9 @@ struct Columns {
   std::size_t status, time, loss, rotor, turbulence, onset, rmse, rmse_fault, recovered, message,
       seed, index;
   std::size_t first_key, n_keys;
+  std::size_t controller = kNone;  // a controller.type column (a grid or sample key), if any
   std::vector<std::string> keys;
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
   explicit Columns(const std::vector<std::string>& h, const std::string& file) {
     auto at = [&](const char* name) {
@@ -58,6 +60,8 @@ struct Columns {
     message = at("message");
     first_key = seed + 1;
     n_keys = rotor - first_key;
+    if (const auto it = std::find(h.begin(), h.end(), "controller.type"); it != h.end())
+      controller = static_cast<std::size_t>(it - h.begin());
     keys.assign(h.begin() + static_cast<std::ptrdiff_t>(first_key),
                 h.begin() + static_cast<std::ptrdiff_t>(rotor));
   }
@@ -83,7 +87,12 @@ struct Row {
     return std::isfinite(v) ? v : 0.0;
   }
   std::string rotor() const { return f[c.rotor].empty() ? "none" : f[c.rotor]; }
-  std::string condition() const { return f[c.turbulence] == "true" ? "turbulent" : "calm"; }
+  /// calm or turbulent, and the controller when the campaign varies it (one curve each).
+  std::string condition() const {
+    std::string cond = f[c.turbulence] == "true" ? "turbulent" : "calm";
+    if (c.controller != Columns::kNone) cond += " " + f[c.controller];
+    return cond;
+  }
   double onset() const { return num(f[c.onset]); }
   double rmse() const {
     const double a = num(f[c.rmse_fault]);
