@@ -97,6 +97,26 @@ TEST_F(CampaignCli, WritesOneSortedRowPerRunAndTheZeroLossRunsComplete) {
   EXPECT_FALSE(fs::exists(fs::path(out("whole")) / "runs"));  // no logs by default
 }
 
+TEST_F(CampaignCli, AControllerTypeGridGivesOneCurvePerController) {
+  // runs.csv records the controller of each run, and the summary keeps the controllers apart
+  // (a curve, and a row of the loss table, per controller); a campaign that does not vary the
+  // controller keeps its plain calm/turbulent groups.
+  write_text(dir_.path() / "ctl.yaml", campaign_head("ctl") +
+                                           "grid:\n  controller.type: [indi, pid, ndi]\n"
+                                           "  faults.0.loss: [0.0, 0.4]\n");
+  const CliResult r = campaign_cli((dir_ / "ctl.yaml") + " --out " + out("ctl"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto type = column(fs::path(out("ctl")) / "runs.csv", "controller.type");
+  std::sort(type.begin(), type.end());
+  EXPECT_EQ(type, (std::vector<std::string>{"indi", "indi", "ndi", "ndi", "pid", "pid"}));
+  const std::string md = read_file(fs::path(out("ctl")) / "summary.md");
+  for (const std::string t : {"indi", "pid", "ndi"})
+    EXPECT_NE(md.find("| calm " + t + " | 1 | 0.4 | 1 |"), std::string::npos) << t << "\n" << md;
+  whole();
+  const std::string plain = read_file(fs::path(out("whole")) / "summary.md");
+  EXPECT_NE(plain.find("| calm | 1 | 0.5 |"), std::string::npos) << plain;
+}
+
 TEST_F(CampaignCli, OneAndTwoJobsGiveIdenticalRuns) {
   const CliResult r = campaign_cli(file() + " --out " + out("two") + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
