@@ -78,8 +78,13 @@ TEST(ReplayCli, SameSeedGivesABitIdenticalLog) {
                                 "6,4407.6,4407.6,4407.6\n");
   const std::string base =
       d / "cmd.csv" + " --vehicle " + vehicle_path() + " --turbulence 15 --wind 2,1,0 ";
-  ASSERT_EQ(run_cli("replay " + base + "--seed 5 --out " + d / "a").exit_code, 0);
-  ASSERT_EQ(run_cli("replay " + base + "--seed 5 --out " + d / "b").exit_code, 0);
+  // Open loop in turbulence the vehicle turns over (lost_control, exit code 1): the same seed
+  // must still give the same log, byte for byte.
+  const CliResult a = run_cli("replay " + base + "--seed 5 --out " + d / "a");
+  const CliResult b = run_cli("replay " + base + "--seed 5 --out " + d / "b");
+  ASSERT_LE(a.exit_code, 1) << a.output;
+  ASSERT_EQ(a.exit_code, b.exit_code) << b.output;
+  ASSERT_TRUE(std::filesystem::exists(d.path() / "a" / "log.csv")) << a.output;
   EXPECT_EQ(read_file(d.path() / "a" / "log.csv"), read_file(d.path() / "b" / "log.csv"));
 }
 

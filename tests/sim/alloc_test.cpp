@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <new>
 
 #include "rotorftc/io/csv_log.hpp"
@@ -67,6 +68,8 @@ TEST_P(StepsAllocateNothing, WithTurbulenceNoiseFaultsAndTheLogOn) {
   SimConfig cfg;
   cfg.duration_s = 10.0;
   cfg.control_decimation = 2;
+  // The wobbling open-loop commands turn the vehicle over: fly on regardless, every step counts.
+  cfg.max_inverted_s = std::numeric_limits<double>::infinity();
   model::FaultSchedule faults(plant.n_rotors());
   model::FaultEvent e;
   e.loss = 0.2;

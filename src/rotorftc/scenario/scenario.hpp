@@ -136,7 +136,7 @@ struct Scenario {
     v.number("sim.max_inverted_s", &S::max_inverted_s, "s", Range::open_closed(0, param::kInf),
              "the run stops as lost_control once the vehicle has been upside down (body z axis "
              "above the horizon) this long in total; a flight that ends upside down is "
-             "lost_control too (.inf: no time limit)");
+             "lost_control too (.inf: the rule is off, e.g. for open-loop studies)");
     v.number("uncertainty.mass_scale", &S::mass_scale, "", Range::closed(0.1, 10),
              "true mass / the controller's model mass");
     v.number("uncertainty.inertia_scale", &S::inertia_scale, "", Range::closed(0.1, 10),

@@ -180,7 +180,8 @@ RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& sou
       break;
     }
   }
-  if (res.status == Status::kRunning && is_inverted(x.data())) {
+  if (res.status == Status::kRunning && std::isfinite(config_.max_inverted_s) &&
+      is_inverted(x.data())) {
     res.status = Status::kLostControl;
     why = "upside down at the end of the flight";
   }

@@ -16,7 +16,8 @@ namespace rotorftc::sim {
 
 /// kLostControl: upside down (the body z axis above the horizon) for longer than
 /// SimConfig::max_inverted_s in total, or at the end of the flight: a tumbling or inverted
-/// vehicle never counts as completed, even with no ground to crash into.
+/// vehicle never counts as completed, even with no ground to crash into (unless
+/// max_inverted_s is infinite, which turns the rule off).
 enum class Status { kRunning, kCompleted, kDiverged, kCrashed, kLostControl };
 const char* to_string(Status s);
 
@@ -29,7 +30,8 @@ struct SimConfig {
   double max_speed_mps = 1.0e3;                                        // diverged if |v| exceeds
   double max_rate_radps = 1.0e3;  // diverged if |omega_B| exceeds
   double max_distance_m = 1.0e5;  // diverged if |p| exceeds
-  double max_inverted_s = 2.0;    // lost control once upside down this long in total (inf: never)
+  double max_inverted_s = 2.0;    // lost control once upside down this long in total, or at the
+                                  // end (inf: never judged, e.g. for open-loop studies)
 
   void validate() const;  // throws std::invalid_argument naming the key
   std::int64_t num_steps() const;
