@@ -10,10 +10,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ROTORFTC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(ROTORFTC_BUILD_TESTS "Build the unit and integration tests" ON)
-option(ROTORFTC_BUILD_BENCH "Build the Google Benchmark suite" ON)
+# Tests and benchmarks only when rotorftc is the top-level project (not under add_subdirectory).
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(rotorftc_top_level ON)
+else()
+  set(rotorftc_top_level OFF)
+endif()
+option(ROTORFTC_BUILD_TESTS "Build the unit and integration tests" ${rotorftc_top_level})
+option(ROTORFTC_BUILD_BENCH "Build the Google Benchmark suite" ${rotorftc_top_level})
 set(ROTORFTC_EXCLUDE "" CACHE STRING "Modules (and their test folders) to leave out, for development")
 
+include(GNUInstallDirs)
 include(cmake/RotorftcOptions.cmake)
 
 # Dependencies: all from Debian packages (see docs/dependencies.md for why each is here).
@@ -24,6 +31,30 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src)
+include(cmake/RotorftcInstall.cmake)
+
+# The Python module (python/, docs/python.md): pybind11 and numpy from Debian, for Debian's
+# /usr/bin/python3 (not whichever python3 is first on the PATH). On by default when found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(rotorftc_python_default ON)
+else()
+  set(rotorftc_python_default OFF)
+endif()
+option(ROTORFTC_BUILD_PYTHON "Build the Python module (needs pybind11)" ${rotorftc_python_default})
+if(ROTORFTC_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "ROTORFTC_BUILD_PYTHON is ON but pybind11 was not found for "
+            "${Python3_EXECUTABLE}: run `bash scripts/setup.sh` (installs python3-pybind11)")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(ROTORFTC_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,8 @@
 # Warnings as errors for every rotorftc target, and the optional sanitizer configuration.
 add_library(rotorftc_options INTERFACE)
+# Exported because the static libraries carry it as a link-only dependency; installed, it keeps
+# only its link options (the sanitizer's), never the warning flags.
+install(TARGETS rotorftc_options EXPORT rotorftcTargets)
 target_compile_options(rotorftc_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
@@ -18,14 +21,22 @@ function(rotorftc_module)
   set(target rotorftc_${M_NAME})
   if(M_SOURCES)
     add_library(${target} STATIC ${M_SOURCES})
-    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    # Position-independent, so the static libraries also link into the Python module (python/).
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                $<INSTALL_INTERFACE:include>)
     target_link_libraries(${target} PUBLIC ${M_DEPS} PRIVATE rotorftc_options)
   else()
     add_library(${target} INTERFACE)
-    target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_include_directories(${target} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                   $<INSTALL_INTERFACE:include>)
     target_link_libraries(${target} INTERFACE ${M_DEPS})
   endif()
   add_library(rotorftc::${M_NAME} ALIAS ${target})
+  # Installed and exported as rotorftc::<name> (cmake/RotorftcInstall.cmake).
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${M_NAME})
+  install(TARGETS ${target} EXPORT rotorftcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  set_property(GLOBAL APPEND PROPERTY ROTORFTC_MODULES ${target})
 endfunction()
 
 # rotorftc_test(NAME <name> SOURCES ... DEPS ... [LABELS ...])

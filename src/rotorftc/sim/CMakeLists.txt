@@ -1,2 +1,2 @@
-rotorftc_module(NAME sim SOURCES simulation.cpp
+rotorftc_module(NAME sim SOURCES simulation.cpp stepper.cpp
   DEPS rotorftc::model rotorftc::environment rotorftc::sensors)
