@@ -1,0 +1,304 @@
+"""rotorftc from Python: fly scenarios, step the plant yourself, batch many flights.
+
+    import rotorftc
+    r = rotorftc.run("scenarios/paper/fault50_calm_mrac.yaml", {"duration_s": 20})
+    r.status, r.metrics["position_rmse_m"], r.log["x_m"]
+
+See docs/python.md. Units are SI with the unit in the name (rpm for rotor speeds); frames are
+NED (world) and FRD (body) as everywhere in rotorftc.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import os
+import subprocess
+import tempfile
+from typing import Any, Callable, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _rotorftc as _core
+
+__all__ = [
+    "InputError",
+    "Result",
+    "Scenario",
+    "Simulation",
+    "BatchSimulation",
+    "run",
+    "keys",
+    "load_scenario",
+    "campaign",
+]
+
+#: Raised for bad input (unknown key, value out of range, bad file); a ValueError whose message
+#: is the one the CLI prints after "rotorftc: error: ".
+InputError = _core.InputError
+Scenario = _core.Scenario
+
+ScenarioLike = Union[str, os.PathLike, Mapping[str, Any], "Scenario", None]
+
+
+def _value_text(v: Any) -> str:
+    """A Python value as the YAML text of a --set value."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float, np.integer, np.floating)):
+        return repr(float(v)) if isinstance(v, (float, np.floating)) else str(int(v))
+    if isinstance(v, str):
+        return v
+    if isinstance(v, np.ndarray):
+        v = v.tolist()
+    return json.dumps(v)
+
+
+def _overrides(overrides: Optional[Mapping[str, Any]]) -> list:
+    if overrides is None:
+        return []
+    if not isinstance(overrides, Mapping):
+        raise TypeError("overrides: expected a dict of key -> value (as --set key=value)")
+    return [f"{k}={_value_text(v)}" for k, v in overrides.items()]
+
+
+def _absolute_paths(d: Mapping[str, Any]) -> dict:
+    """A scenario dict with its `base` and `vehicle` files taken from the working directory."""
+    out = dict(d)
+    for key in ("base", "vehicle"):
+        v = out.get(key)
+        if isinstance(v, (str, os.PathLike)) and str(v) and not os.path.isabs(v):
+            out[key] = os.path.abspath(v)
+    return out
+
+
+def load_scenario(scenario: ScenarioLike = None,
+                  overrides: Optional[Mapping[str, Any]] = None) -> Scenario:
+    """A checked scenario from a file path, a dict (the same keys as a scenario file), or None
+    (the built-in defaults), with `overrides` applied as `--set` would."""
+    sets = _overrides(overrides)
+    if isinstance(scenario, Scenario):
+        if sets:
+            raise TypeError("overrides: pass a path or a dict to apply overrides")
+        return scenario
+    if scenario is None:
+        return _core.load_scenario("", sets)
+    if isinstance(scenario, Mapping):
+        # JSON is YAML: the dict goes through the same loader, `base:` inheritance included.
+        with tempfile.TemporaryDirectory(prefix="rotorftc_") as tmp:
+            path = os.path.join(tmp, "scenario.yaml")
+            with open(path, "w", encoding="utf-8") as f:
+                json.dump(_absolute_paths(scenario), f, default=_json_default)
+            return _core.load_scenario(path, sets)
+    return _core.load_scenario(os.fspath(scenario), sets)
+
+
+def _json_default(o: Any):
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, (np.integer,)):
+        return int(o)
+    if isinstance(o, (np.floating,)):
+        return float(o)
+    raise TypeError(f"scenario: {o!r} is not a number, string, list or dict")
+
+
+class Result:
+    """One flight: `status` ("completed", "diverged", "crashed"), `metrics` (metrics.json as a
+    dict), `log` (column name -> numpy array, one per log.csv column; None without a log),
+    `events` (list of (t_s, kind, detail)), `end_time_s`, `message` (why it stopped)."""
+
+    def __init__(self, raw: dict, log: Optional[dict]):
+        self.status: str = raw["status"]
+        self.end_time_s: float = raw["end_time_s"]
+        self.message: str = raw["message"]
+        self.metrics: dict = json.loads(raw["metrics_json"])
+        self.events: list = list(raw["events"])
+        self.log: Optional[dict] = log
+
+    def __repr__(self) -> str:
+        rmse = self.metrics.get("position_rmse_m")
+        return f"Result(status={self.status!r}, end_time_s={self.end_time_s}, position_rmse_m={rmse})"
+
+
+def read_log(path: str) -> dict:
+    """A log.csv as a dict of column name -> float64 array."""
+    with open(path, newline="", encoding="utf-8") as f:
+        header = next(csv.reader(f))
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {name: np.ascontiguousarray(data[:, i]) for i, name in enumerate(header)}
+
+
+def run(scenario: ScenarioLike = None, overrides: Optional[Mapping[str, Any]] = None,
+        controller: Any = None, log: bool = True) -> Result:
+    """Flies one scenario closed loop, as `rotorftc run` does (same metrics, same log).
+
+    scenario: path, dict or Scenario (None: the defaults); overrides: key -> value, as --set.
+    controller: None (the scenario's controller.type), a callable obs -> rotor commands (rpm),
+    or an object with update(obs) (and optionally reset(obs)); it is called at
+    controller.rate_hz with a dict (t_s, position_m, velocity_mps, quaternion_wxyz, euler_rad,
+    gyro_radps, accel_mps2, rotor_speed_rpm (None unless sensors.measured_rotor_speed),
+    ref_position_m, ref_velocity_mps, ref_acceleration_mps2, ref_yaw_rad, ref_yaw_rate_radps).
+    log: read log.csv into Result.log (at the scenario's log.rate_hz)."""
+    s = load_scenario(scenario, overrides)
+    if not log or s.log_rate_hz <= 0:
+        return Result(_core.run(s, "", controller), None)
+    with tempfile.TemporaryDirectory(prefix="rotorftc_run_") as tmp:
+        path = os.path.join(tmp, "log.csv")
+        raw = _core.run(s, path, controller)
+        return Result(raw, read_log(path))
+
+
+def keys() -> list:
+    """The scenario keys (the schema `rotorftc keys` prints): one dict per key with key, type,
+    unit, default (YAML text), range, doc (and choices for enumerations)."""
+    return list(_core.key_table())
+
+
+def keys_markdown() -> str:
+    """Exactly what `rotorftc keys` prints."""
+    return _core.key_reference_markdown()
+
+
+class Simulation:
+    """One flight of a scenario, one control step per call: you give the rotor commands.
+
+    reset(seed=None) -> obs; step(rotor_cmd_rpm) -> (obs, done). The scenario's faults, wind and
+    IMU act as in run(); its controller does not fly (you are the controller). obs is a dict of
+    numpy arrays: t_s, position_m, velocity_mps, quaternion_wxyz, euler_rad, rates_radps,
+    rotor_speed_rpm, gyro_radps and accel_mps2 (the IMU sample), effectiveness (1 - loss per
+    rotor, the fault state) and wind_mps. dt_s is the control period (commands are held for
+    dt_s / physics_dt_s physics steps)."""
+
+    def __init__(self, scenario: ScenarioLike = None,
+                 overrides: Optional[Mapping[str, Any]] = None):
+        self.scenario = load_scenario(scenario, overrides)
+        self._sim = _core.Simulation(self.scenario)
+        self.dt_s: float = self._sim.dt_s
+        self.physics_dt_s: float = self._sim.physics_dt_s
+        self.n_rotors: int = self._sim.n_rotors
+        #: The controller's model: mass, inertia, effectiveness matrix B (4 x n, per rpm^2),
+        #: speed limits, hover speeds.
+        self.vehicle: dict = self.scenario.vehicle
+
+    def reset(self, seed: Optional[int] = None) -> dict:
+        return self._sim.reset(seed)
+
+    def step(self, rotor_cmd_rpm: Sequence[float]):
+        return self._sim.step(np.asarray(rotor_cmd_rpm, dtype=np.float64))
+
+    def observation(self) -> dict:
+        return self._sim.observation()
+
+    @property
+    def status(self) -> str:
+        return self._sim.status
+
+    @property
+    def message(self) -> str:
+        return self._sim.message
+
+    @property
+    def t_s(self) -> float:
+        return self._sim.t_s
+
+
+class BatchSimulation:
+    """n independent flights of one scenario stepped together, on `threads` threads (default:
+    every core) with the GIL released. Flight i is exactly Simulation(scenario) reset with
+    seed = seeds[i] (and its fault, when given): the numbers are bit-identical.
+
+    reset(seed=None, faults=None, indices=None) -> (obs, done)
+        seed: base seed (default: the scenario's); flight i gets seed + i.
+        faults: None (the scenario's faults) or a dict of arrays, one entry per flight reset:
+            rotor (1-based, as in scenario files; 0 keeps the scenario's faults), loss, t_start_s.
+        indices: the flights to reset (default: all); others keep flying.
+    step(rotor_cmd_rpm) -> (obs, done): commands of shape (n, n_rotors); flights that are done
+    stay where they stopped. obs: the Simulation's arrays with a leading axis n, plus status
+    (0 running, 1 completed, 2 diverged, 3 crashed)."""
+
+    def __init__(self, scenario: ScenarioLike = None, n: int = 1, threads: Optional[int] = None,
+                 overrides: Optional[Mapping[str, Any]] = None):
+        self.scenario = load_scenario(scenario, overrides)
+        self._b = _core.BatchSimulation(self.scenario, int(n), threads)
+        self.n: int = self._b.n
+        self.n_rotors: int = self._b.n_rotors
+        self.threads: int = self._b.threads
+        self.dt_s: float = self._b.dt_s
+        self.physics_dt_s: float = self._b.physics_dt_s
+        self.control_decimation: int = self._b.control_decimation
+        self.vehicle: dict = self.scenario.vehicle
+        self.seeds = np.asarray(self.scenario.seed + np.arange(self.n), dtype=np.uint64)
+
+    def reset(self, seed: Optional[int] = None, faults: Optional[Mapping[str, Any]] = None,
+              indices: Optional[Sequence[int]] = None):
+        idx = np.arange(self.n) if indices is None else np.asarray(indices, dtype=np.int64)
+        base = self.scenario.seed if seed is None else int(seed)
+        seeds = (base + idx).astype(np.uint64)
+        self.seeds[idx] = seeds
+        m = len(idx)
+        if faults is None:
+            rotor = np.full(m, -1)
+            loss = np.zeros(m)
+            onset = np.zeros(m)
+        else:
+            rotor = np.broadcast_to(np.asarray(faults.get("rotor", 0), dtype=np.int64), (m,)) - 1
+            loss = np.broadcast_to(np.asarray(faults.get("loss", 0.0), dtype=np.float64), (m,))
+            onset = np.broadcast_to(np.asarray(faults.get("t_start_s", 0.0), dtype=np.float64),
+                                    (m,))
+        return self._b.reset([int(i) for i in idx], [int(s) for s in seeds],
+                             [int(r) for r in rotor], [float(x) for x in loss],
+                             [float(x) for x in onset])
+
+    def step(self, rotor_cmd_rpm):
+        return self._b.step(np.ascontiguousarray(rotor_cmd_rpm, dtype=np.float64))
+
+    def messages(self) -> list:
+        """Why each flight stopped ("" while running or when completed)."""
+        return list(self._b.messages())
+
+
+def _paths():
+    from . import _paths as p  # generated: build tree or install prefix
+    return p
+
+
+def cli_path() -> str:
+    """The `rotorftc` binary built or installed with this module."""
+    return _paths().CLI
+
+
+def data_dir() -> str:
+    """The directory holding vehicles/, scenarios/ and campaigns/."""
+    return _paths().DATA_DIR
+
+
+def campaign(path: Union[str, os.PathLike], out: Union[str, os.PathLike],
+             jobs: Optional[int] = None, force: bool = False, plot: bool = False,
+             quiet: bool = True) -> dict:
+    """Runs a campaign file with the `rotorftc campaign` binary into `out`; returns
+    {"out": out, "runs": list of dicts, one per row of runs.csv}. Raises InputError with the
+    CLI's message when the campaign is refused."""
+    cmd = [cli_path(), "campaign", os.fspath(path), "--out", os.fspath(out)]
+    if jobs is not None:
+        cmd += ["--jobs", str(int(jobs))]
+    if force:
+        cmd.append("--force")
+    if not plot:
+        cmd.append("--no-plot")
+    if quiet:
+        cmd.append("--quiet")
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        msg = p.stderr.strip().splitlines()
+        prefix = "rotorftc: error: "
+        text = next((l[len(prefix):] for l in msg if l.startswith(prefix)), p.stderr.strip())
+        raise InputError(text)
+    runs_csv = os.path.join(os.fspath(out), "runs.csv")
+    runs = []
+    if os.path.exists(runs_csv):
+        with open(runs_csv, newline="", encoding="utf-8") as f:
+            runs = list(csv.DictReader(f))
+    return {"out": os.fspath(out), "runs": runs}
+
+
+from . import envs  # noqa: E402  (the environments use the classes above)

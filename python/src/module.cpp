@@ -1,0 +1,464 @@
+// The C++ half of the Python module `rotorftc` (python/rotorftc/__init__.py is the other half):
+// scenarios, run_scenario (with a built-in or a Python controller), the key schema, a
+// step-by-step Simulation and a threaded BatchSimulation. docs/python.md.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "flight.hpp"
+#include "rotorftc/math/rotation.hpp"
+#include "rotorftc/model/airframe.hpp"
+#include "rotorftc/scenario/keys.hpp"
+#include "rotorftc/scenario/metrics.hpp"
+#include "rotorftc/scenario/reference.hpp"
+#include "rotorftc/scenario/runner.hpp"
+#include "rotorftc/scenario/scenario.hpp"
+#include "rotorftc/text/error.hpp"
+
+namespace py = pybind11;
+
+namespace rotorftc::python {
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+Array vec_array(const double* data, py::ssize_t n) {
+  Array a(n);
+  std::memcpy(a.mutable_data(), data, static_cast<std::size_t>(n) * sizeof(double));
+  return a;
+}
+Array vec3(const Vec3& v) { return vec_array(v.data(), 3); }
+Array rotor_array(const RotorVector& v) { return vec_array(v.data(), v.size()); }
+Array quat_wxyz(const Quat& q) {
+  const double d[4] = {q.w(), q.x(), q.y(), q.z()};
+  return vec_array(d, 4);
+}
+
+/// A Python sequence of numbers -> rotor vector of exactly n entries (ValueError otherwise).
+RotorVector to_rotor_vector(const py::handle& h, int n, const char* what) {
+  const Array a = Array::ensure(h);
+  if (!a || a.ndim() != 1 || a.shape(0) != n)
+    throw py::value_error(std::string(what) + ": expected " + std::to_string(n) +
+                          " rotor speed commands (rpm), one per rotor");
+  RotorVector v(n);
+  for (int i = 0; i < n; ++i) v[i] = a.data()[i];
+  return v;
+}
+
+// ------------------------------------------------------------------------------------------
+// Scenario helpers
+
+scenario::Scenario load(const std::string& path, const std::vector<std::string>& overrides) {
+  return path.empty() ? scenario::default_scenario(overrides)
+                      : scenario::load_scenario(path, overrides);
+}
+
+py::dict vehicle_info(const scenario::Scenario& s) {
+  // The controller's model of the vehicle (the scenario's, before the uncertainty scales).
+  const model::Airframe af(s.vehicle);
+  const auto& B = af.B();
+  Array b({static_cast<py::ssize_t>(4), static_cast<py::ssize_t>(B.cols())});
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < B.cols(); ++c) b.mutable_at(r, c) = B(r, c);
+  py::dict d;
+  d["name"] = s.vehicle.name;
+  d["n_rotors"] = af.n_rotors();
+  d["mass_kg"] = s.vehicle.mass_kg;
+  d["gravity_mps2"] = s.vehicle.gravity_mps2;
+  d["inertia_kgm2"] = vec3(s.vehicle.inertia_kgm2);
+  d["effectiveness_matrix"] = b;
+  d["speed_min_rpm"] = rotor_array(af.speed_min_rpm());
+  d["speed_max_rpm"] = rotor_array(af.speed_max_rpm());
+  d["spin"] = rotor_array(af.spin());
+  d["hover_speed_rpm"] = rotor_array(af.hover_speed_rpm(s.vehicle.mass_kg * s.vehicle.gravity_mps2));
+  return d;
+}
+
+py::list key_table() {
+  py::list out;
+  const scenario::Scenario def;
+  for (const auto& l : scenario::scenario_keys().lists) {
+    py::dict d;
+    d["key"] = l.path;
+    d["type"] = "list";
+    d["unit"] = "";
+    d["default"] = std::to_string(l.size(def)) + " items";
+    d["range"] = "at most " + std::to_string(l.max_items) + " items";
+    d["doc"] = l.doc;
+    out.append(d);
+  }
+  for (const auto& k : scenario::scenario_keys().fields) {
+    py::dict d;
+    d["key"] = k.path;
+    d["type"] = k.type_text();
+    d["unit"] = k.unit;
+    d["default"] = scenario::default_text(k);
+    d["range"] = k.range_text();
+    d["doc"] = k.doc;
+    d["choices"] = k.choices;
+    out.append(d);
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------
+// A controller written in Python, flown by run_scenario like a built-in one.
+
+py::dict controller_obs(const control::ControllerObservation& o) {
+  py::dict d;
+  d["t_s"] = o.t_s;
+  d["position_m"] = vec3(o.p_W_m);
+  d["velocity_mps"] = vec3(o.v_W_mps);
+  d["quaternion_wxyz"] = quat_wxyz(o.q_WB);
+  d["euler_rad"] = vec3(o.euler_rad);
+  d["gyro_radps"] = vec3(o.gyro_B_radps);
+  d["accel_mps2"] = vec3(o.accel_B_mps2);
+  if (o.has_rotor_speed)
+    d["rotor_speed_rpm"] = rotor_array(o.rotor_speed_rpm);
+  else
+    d["rotor_speed_rpm"] = py::none();
+  d["ref_position_m"] = vec3(o.ref.p_W_m);
+  d["ref_velocity_mps"] = vec3(o.ref.v_W_mps);
+  d["ref_acceleration_mps2"] = vec3(o.ref.a_W_mps2);
+  d["ref_yaw_rad"] = o.ref.yaw_rad;
+  d["ref_yaw_rate_radps"] = o.ref.yaw_rate_radps;
+  return d;
+}
+
+class PyController final : public control::Controller {
+ public:
+  PyController(py::object obj, double dt_s, int n_rotors)
+      : obj_(std::move(obj)), dt_s_(dt_s), n_(n_rotors) {
+    has_update_ = py::hasattr(obj_, "update");
+    has_reset_ = py::hasattr(obj_, "reset");
+    if (!has_update_ && !PyCallable_Check(obj_.ptr()))
+      throw py::type_error(
+          "controller: expected a callable obs -> rotor commands, or an object with update(obs) "
+          "(and optionally reset(obs))");
+  }
+  void reset(const control::ControllerObservation& obs) override {
+    if (has_reset_) obj_.attr("reset")(controller_obs(obs));
+  }
+  // Exceptions raised in Python propagate out of run_scenario (nothing is left half-done).
+  RotorVector update(const control::ControllerObservation& obs) override {
+    const py::object r = has_update_ ? obj_.attr("update")(controller_obs(obs))
+                                     : obj_(controller_obs(obs));
+    return to_rotor_vector(r, n_, "controller");
+  }
+  double dt_s() const override { return dt_s_; }
+  int n_rotors() const override { return n_; }
+  Vec3 attitude_cmd_rad() const override {
+    return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
+  std::vector<std::string> telemetry_names() const override { return {}; }
+  void write_telemetry(double*) const override {}
+
+ private:
+  py::object obj_;
+  double dt_s_;
+  int n_;
+  bool has_update_ = false, has_reset_ = false;
+};
+
+py::dict run(const scenario::Scenario& s, const std::string& log_path, py::object controller) {
+  scenario::RunOptions opt;
+  opt.log_path = log_path;
+  scenario::RunOutput out;
+  if (controller.is_none()) {
+    py::gil_scoped_release release;
+    out = scenario::run_scenario(s, opt);
+  } else {
+    PyController c(controller, 1.0 / s.controller.rate_hz, s.vehicle.n_rotors());
+    opt.controller = &c;
+    out = scenario::run_scenario(s, opt);
+  }
+  const model::Airframe af(scenario::true_vehicle(s));
+  py::dict d;
+  d["status"] = std::string(sim::to_string(out.result.status));
+  d["end_time_s"] = out.result.end_time_s;
+  d["steps"] = out.result.steps;
+  d["message"] = out.result.message;
+  d["metrics_json"] = scenario::metrics_json(out.metrics, s.name, af);
+  py::list events;
+  for (const auto& e : out.events) events.append(py::make_tuple(e.t_s, e.kind, e.detail));
+  d["events"] = events;
+  return d;
+}
+
+// ------------------------------------------------------------------------------------------
+// Simulation: one flight, one control step per call.
+
+py::dict flight_obs(const sim::Stepper& st) {
+  const auto& x = st.state();
+  py::dict d;
+  d["t_s"] = st.t_s();
+  d["position_m"] = vec3(x.p_W_m);
+  d["velocity_mps"] = vec3(x.v_W_mps);
+  d["quaternion_wxyz"] = quat_wxyz(x.q_WB);
+  d["euler_rad"] = vec3(math::euler_from_quat(x.q_WB));
+  d["rates_radps"] = vec3(x.omega_B_radps);
+  d["rotor_speed_rpm"] = rotor_array(x.rotor_speed_rpm);
+  d["gyro_radps"] = vec3(st.imu().gyro_B_radps);
+  d["accel_mps2"] = vec3(st.imu().accel_B_mps2);
+  d["effectiveness"] = rotor_array(st.input().effectiveness);
+  d["wind_mps"] = vec3(st.input().wind_W_mps);
+  return d;
+}
+
+class PySimulation {
+ public:
+  explicit PySimulation(const scenario::Scenario& s)
+      : shared_(std::make_unique<FlightShared>(s)), flight_(*shared_) {
+    flight_.reset(s.seed);
+  }
+  py::dict reset(std::optional<std::uint64_t> seed) {
+    flight_.reset(seed.value_or(shared_->s.seed));
+    return flight_obs(flight_.stepper());
+  }
+  py::tuple step(const py::handle& cmd) {
+    const RotorVector c = to_rotor_vector(cmd, n_rotors(), "step");
+    flight_.step(c);
+    return py::make_tuple(flight_obs(flight_.stepper()), flight_.stepper().done());
+  }
+  py::dict observation() const { return flight_obs(flight_.stepper()); }
+  int n_rotors() const { return shared_->plant.n_rotors(); }
+  double dt_s() const { return shared_->cfg.dt_s * shared_->cfg.control_decimation; }
+  double physics_dt_s() const { return shared_->cfg.dt_s; }
+  std::string status() const { return sim::to_string(flight_.stepper().status()); }
+  std::string message() const { return flight_.stepper().message(); }
+  double t_s() const { return flight_.stepper().t_s(); }
+  const scenario::Scenario& scenario() const { return shared_->s; }
+
+ private:
+  std::unique_ptr<FlightShared> shared_;
+  Flight flight_;
+};
+
+// ------------------------------------------------------------------------------------------
+// BatchSimulation: n flights of one scenario, stepped together on threads, GIL released.
+
+class PyBatch {
+ public:
+  PyBatch(const scenario::Scenario& s, int n, std::optional<int> threads)
+      : shared_(std::make_unique<FlightShared>(s)), n_(n) {
+    if (n < 1) throw py::value_error("BatchSimulation: n = " + std::to_string(n) +
+                                     ": expected at least one flight");
+    const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads_ = std::clamp(threads.value_or(hw), 1, n);
+    flights_.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      flights_.push_back(std::make_unique<Flight>(*shared_));
+      flights_.back()->reset(s.seed + static_cast<std::uint64_t>(i));
+    }
+  }
+
+  /// Resets the flights at `indices` with the given seeds and (optionally) one fault each
+  /// (rotor 0-based, loss, onset; rotor < 0: the scenario's faults). Returns the observation.
+  py::tuple reset(const std::vector<int>& indices, const std::vector<std::uint64_t>& seeds,
+                  const std::vector<int>& fault_rotor, const std::vector<double>& fault_loss,
+                  const std::vector<double>& fault_t_start_s) {
+    const std::size_t m = indices.size();
+    if (seeds.size() != m || fault_rotor.size() != m || fault_loss.size() != m ||
+        fault_t_start_s.size() != m)
+      throw py::value_error("BatchSimulation.reset: indices, seeds and faults differ in length");
+    for (std::size_t j = 0; j < m; ++j) {
+      const int i = indices[j];
+      if (i < 0 || i >= n_)
+        throw py::index_error("BatchSimulation.reset: flight " + std::to_string(i) +
+                              " out of range [0, " + std::to_string(n_) + ")");
+      std::optional<FaultOverride> f;
+      if (fault_rotor[j] >= 0) f = FaultOverride{fault_rotor[j], fault_loss[j], fault_t_start_s[j]};
+      try {
+        flights_[static_cast<std::size_t>(i)]->reset(seeds[j], f);
+      } catch (const std::invalid_argument& e) {
+        throw py::value_error(std::string("BatchSimulation.reset: fault of flight ") +
+                              std::to_string(i) + ": " + e.what());
+      }
+    }
+    return observe();
+  }
+
+  py::tuple step(const py::handle& commands) {
+    const int nr = n_rotors();
+    const Array cmd = Array::ensure(commands);
+    if (!cmd || cmd.ndim() != 2 || cmd.shape(0) != n_ || cmd.shape(1) != nr)
+      throw py::value_error("BatchSimulation.step: expected rotor commands of shape (" +
+                            std::to_string(n_) + ", " + std::to_string(nr) + ") (rpm)");
+    const double* c = cmd.data();
+    {
+      py::gil_scoped_release release;
+      parallel([&](int i) {
+        Flight& f = *flights_[static_cast<std::size_t>(i)];
+        if (f.stepper().done()) return;
+        RotorVector u(nr);
+        for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
+        f.step(u);
+      });
+    }
+    return observe();
+  }
+
+  int n() const { return n_; }
+  int n_rotors() const { return shared_->plant.n_rotors(); }
+  int threads() const { return threads_; }
+  double dt_s() const { return shared_->cfg.dt_s * shared_->cfg.control_decimation; }
+  double physics_dt_s() const { return shared_->cfg.dt_s; }
+  int control_decimation() const { return shared_->cfg.control_decimation; }
+  std::vector<std::string> messages() const {
+    std::vector<std::string> m;
+    for (const auto& f : flights_) m.push_back(f->stepper().message());
+    return m;
+  }
+
+ private:
+  template <class Fn>
+  void parallel(Fn&& fn) {
+    // Contiguous blocks, one per thread (the calling thread takes the first).
+    auto block = [&](int t) {
+      const int lo = static_cast<int>(static_cast<long long>(n_) * t / threads_);
+      const int hi = static_cast<int>(static_cast<long long>(n_) * (t + 1) / threads_);
+      for (int i = lo; i < hi; ++i) fn(i);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads_; ++t) pool.emplace_back(block, t);
+    block(0);
+    for (auto& th : pool) th.join();
+  }
+
+  py::tuple observe() {
+    const int nr = n_rotors();
+    const auto n = static_cast<py::ssize_t>(n_);
+    Array t(n), pos({n, py::ssize_t{3}}), vel({n, py::ssize_t{3}}), quat({n, py::ssize_t{4}}),
+        eul({n, py::ssize_t{3}}), rates({n, py::ssize_t{3}}), rotor({n, py::ssize_t{nr}}),
+        gyro({n, py::ssize_t{3}}), acc({n, py::ssize_t{3}}), eff({n, py::ssize_t{nr}});
+    py::array_t<bool> done(n);
+    py::array_t<int> status(n);
+    double *pt = t.mutable_data(), *pp = pos.mutable_data(), *pv = vel.mutable_data(),
+           *pq = quat.mutable_data(), *pe = eul.mutable_data(), *pr = rates.mutable_data(),
+           *pw = rotor.mutable_data(), *pg = gyro.mutable_data(), *pa = acc.mutable_data(),
+           *pf = eff.mutable_data();
+    bool* pd = done.mutable_data();
+    int* ps = status.mutable_data();
+    {
+      py::gil_scoped_release release;
+      parallel([&](int i) {
+        const sim::Stepper& st = flights_[static_cast<std::size_t>(i)]->stepper();
+        const auto& x = st.state();
+        pt[i] = st.t_s();
+        const Vec3 e = math::euler_from_quat(x.q_WB);
+        for (int k = 0; k < 3; ++k) {
+          pp[3 * i + k] = x.p_W_m[k];
+          pv[3 * i + k] = x.v_W_mps[k];
+          pe[3 * i + k] = e[k];
+          pr[3 * i + k] = x.omega_B_radps[k];
+          pg[3 * i + k] = st.imu().gyro_B_radps[k];
+          pa[3 * i + k] = st.imu().accel_B_mps2[k];
+        }
+        pq[4 * i + 0] = x.q_WB.w();
+        pq[4 * i + 1] = x.q_WB.x();
+        pq[4 * i + 2] = x.q_WB.y();
+        pq[4 * i + 3] = x.q_WB.z();
+        for (int r = 0; r < nr; ++r) {
+          pw[nr * i + r] = x.rotor_speed_rpm[r];
+          pf[nr * i + r] = st.input().effectiveness[r];
+        }
+        pd[i] = st.done();
+        ps[i] = static_cast<int>(st.status());
+      });
+    }
+    py::dict obs;
+    obs["t_s"] = t;
+    obs["position_m"] = pos;
+    obs["velocity_mps"] = vel;
+    obs["quaternion_wxyz"] = quat;
+    obs["euler_rad"] = eul;
+    obs["rates_radps"] = rates;
+    obs["rotor_speed_rpm"] = rotor;
+    obs["gyro_radps"] = gyro;
+    obs["accel_mps2"] = acc;
+    obs["effectiveness"] = eff;
+    obs["status"] = status;
+    return py::make_tuple(obs, done);
+  }
+
+  std::unique_ptr<FlightShared> shared_;
+  int n_;
+  int threads_ = 1;
+  std::vector<std::unique_ptr<Flight>> flights_;
+};
+
+}  // namespace
+}  // namespace rotorftc::python
+
+PYBIND11_MODULE(_rotorftc, m) {
+  using namespace rotorftc;
+  using namespace rotorftc::python;
+  m.doc() = "rotorftc's C++ core; use the `rotorftc` package (docs/python.md)";
+
+  // Input errors carry the CLI's message (the CLI prints "rotorftc: error: " + message).
+  static py::exception<io::InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const io::InputError& e) {
+      input_error(e.what());
+    } catch (const std::invalid_argument& e) {
+      input_error(e.what());
+    }
+  });
+
+  py::class_<scenario::Scenario>(m, "Scenario")
+      .def_readonly("name", &scenario::Scenario::name)
+      .def_readonly("seed", &scenario::Scenario::seed)
+      .def_readonly("duration_s", &scenario::Scenario::duration_s)
+      .def_readonly("dt_s", &scenario::Scenario::dt_s)
+      .def_readonly("log_rate_hz", &scenario::Scenario::log_rate_hz)
+      .def_readonly("controller_type", &scenario::Scenario::controller_type)
+      .def_property_readonly("controller_rate_hz",
+                             [](const scenario::Scenario& s) { return s.controller.rate_hz; })
+      .def_property_readonly("n_rotors",
+                             [](const scenario::Scenario& s) { return s.vehicle.n_rotors(); })
+      .def_property_readonly("vehicle", &vehicle_info)
+      .def("to_yaml", &scenario::to_yaml);
+
+  m.def("load_scenario", &load, py::arg("path"), py::arg("overrides"));
+  m.def("run", &run, py::arg("scenario"), py::arg("log_path"), py::arg("controller"));
+  m.def("key_table", &key_table);
+  m.def("key_reference_markdown", &scenario::key_reference_markdown);
+
+  py::class_<PySimulation>(m, "Simulation")
+      .def(py::init<const scenario::Scenario&>(), py::arg("scenario"))
+      .def("reset", &PySimulation::reset, py::arg("seed") = py::none())
+      .def("step", &PySimulation::step, py::arg("rotor_cmd_rpm"))
+      .def("observation", &PySimulation::observation)
+      .def_property_readonly("n_rotors", &PySimulation::n_rotors)
+      .def_property_readonly("dt_s", &PySimulation::dt_s)
+      .def_property_readonly("physics_dt_s", &PySimulation::physics_dt_s)
+      .def_property_readonly("status", &PySimulation::status)
+      .def_property_readonly("message", &PySimulation::message)
+      .def_property_readonly("t_s", &PySimulation::t_s)
+      .def_property_readonly("scenario", &PySimulation::scenario);
+
+  py::class_<PyBatch>(m, "BatchSimulation")
+      .def(py::init<const scenario::Scenario&, int, std::optional<int>>(), py::arg("scenario"),
+           py::arg("n"), py::arg("threads") = py::none())
+      .def("reset", &PyBatch::reset)
+      .def("step", &PyBatch::step, py::arg("rotor_cmd_rpm"))
+      .def("messages", &PyBatch::messages)
+      .def_property_readonly("n", &PyBatch::n)
+      .def_property_readonly("n_rotors", &PyBatch::n_rotors)
+      .def_property_readonly("threads", &PyBatch::threads)
+      .def_property_readonly("dt_s", &PyBatch::dt_s)
+      .def_property_readonly("physics_dt_s", &PyBatch::physics_dt_s)
+      .def_property_readonly("control_decimation", &PyBatch::control_decimation);
+}
