@@ -277,7 +277,7 @@ def campaign(path: Union[str, os.PathLike], out: Union[str, os.PathLike],
              quiet: bool = True) -> dict:
     """Runs a campaign file with the `rotorftc campaign` binary into `out`; returns
     {"out": out, "runs": list of dicts, one per row of runs.csv}. Raises InputError with the
-    CLI's message when the campaign is refused."""
+    CLI's message when the campaign is refused; runs that failed have status "error"."""
     cmd = [cli_path(), "campaign", os.fspath(path), "--out", os.fspath(out)]
     if jobs is not None:
         cmd += ["--jobs", str(int(jobs))]
@@ -288,12 +288,15 @@ def campaign(path: Union[str, os.PathLike], out: Union[str, os.PathLike],
     if quiet:
         cmd.append("--quiet")
     p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode != 0:
-        msg = p.stderr.strip().splitlines()
-        prefix = "rotorftc: error: "
-        text = next((l[len(prefix):] for l in msg if l.startswith(prefix)), p.stderr.strip())
-        raise InputError(text)
     runs_csv = os.path.join(os.fspath(out), "runs.csv")
+    if p.returncode != 0:
+        prefix = "rotorftc: error: "
+        errors = [l[len(prefix):] for l in p.stderr.splitlines() if l.startswith(prefix)]
+        if errors:
+            raise InputError(errors[0])
+        if not os.path.exists(runs_csv):
+            raise RuntimeError(f"rotorftc campaign failed: {p.stderr.strip()}")
+        # Otherwise some runs failed with an error: their rows say so (status "error").
     runs = []
     if os.path.exists(runs_csv):
         with open(runs_csv, newline="", encoding="utf-8") as f:
