@@ -99,7 +99,7 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   // Signatures h_j of every observable rotor.
   const double w2min_frac = params_.min_speed_fraction * params_.min_speed_fraction;
   Eigen::Vector4d h[kMaxRotors];
-  bool ok[kMaxRotors];
+  bool ok[kMaxRotors] = {};  // initialised: with -fPIC GCC 12 warns maybe-uninitialized
   for (int j = 0; j < n; ++j) {
     const double w2max = a_.speed_max_rpm[j] * a_.speed_max_rpm[j];
     ok[j] = w2_y_[j] >= w2min_frac * w2max;  // a slow rotor tells nothing
