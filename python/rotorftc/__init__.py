@@ -257,19 +257,19 @@ class BatchSimulation:
         return list(self._b.messages())
 
 
-def _paths():
-    from . import _paths as p  # generated: build tree or install prefix
-    return p
+def _location():
+    import importlib
+    return importlib.import_module("._paths", __name__)  # generated: build tree or install prefix
 
 
 def cli_path() -> str:
     """The `rotorftc` binary built or installed with this module."""
-    return _paths().CLI
+    return _location().CLI
 
 
 def data_dir() -> str:
     """The directory holding vehicles/, scenarios/ and campaigns/."""
-    return _paths().DATA_DIR
+    return _location().DATA_DIR
 
 
 def campaign(path: Union[str, os.PathLike], out: Union[str, os.PathLike],

@@ -285,7 +285,7 @@ class PyBatch {
                               std::to_string(i) + ": " + e.what());
       }
     }
-    return observe();
+    return observe([](int) {});
   }
 
   py::tuple step(const py::handle& commands) {
@@ -295,17 +295,13 @@ class PyBatch {
       throw py::value_error("BatchSimulation.step: expected rotor commands of shape (" +
                             std::to_string(n_) + ", " + std::to_string(nr) + ") (rpm)");
     const double* c = cmd.data();
-    {
-      py::gil_scoped_release release;
-      parallel([&](int i) {
-        Flight& f = *flights_[static_cast<std::size_t>(i)];
-        if (f.stepper().done()) return;
-        RotorVector u(nr);
-        for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
-        f.step(u);
-      });
-    }
-    return observe();
+    return observe([&](int i) {
+      Flight& f = *flights_[static_cast<std::size_t>(i)];
+      if (f.stepper().done()) return;
+      RotorVector u(nr);
+      for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
+      f.step(u);
+    });
   }
 
   int n() const { return n_; }
@@ -335,7 +331,10 @@ class PyBatch {
     for (auto& th : pool) th.join();
   }
 
-  py::tuple observe() {
+  /// Runs `advance(i)` for every flight and then fills the observation arrays, in one parallel
+  /// region (threads started once per call) with the GIL released.
+  template <class Advance>
+  py::tuple observe(Advance&& advance) {
     const int nr = n_rotors();
     const auto n = static_cast<py::ssize_t>(n_);
     Array t(n), pos({n, py::ssize_t{3}}), vel({n, py::ssize_t{3}}), quat({n, py::ssize_t{4}}),
@@ -352,6 +351,7 @@ class PyBatch {
     {
       py::gil_scoped_release release;
       parallel([&](int i) {
+        advance(i);
         const sim::Stepper& st = flights_[static_cast<std::size_t>(i)]->stepper();
         const auto& x = st.state();
         pt[i] = st.t_s();

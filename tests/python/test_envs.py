@@ -72,10 +72,14 @@ def test_vector_env_runs_and_resets_itself():
     assert obs.shape == (8, 20)
     rng = np.random.default_rng(0)
     ended = 0
-    for _ in range(300):
+    for _ in range(5000):  # at most 10 s: random rotor speeds cannot hover that long
         obs, r, term, trunc, info = venv.step(rng.uniform(-1, 1, (8, 4)))
         assert obs.shape == (8, 20) and r.shape == (8,)
         ended += int((term | trunc).sum())
         if "final_observation" in info:
             assert info["final_observation"].shape[1] == 20
+            # The restarted environments begin at their target, at rest.
+            restarted = np.flatnonzero(term | trunc)
+            assert np.allclose(obs[restarted, :6], 0.0)
+            break
     assert ended > 0  # random actions end episodes, which restart in place

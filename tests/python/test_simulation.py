@@ -85,23 +85,29 @@ def test_faults_act_as_in_the_scenario():
 
 
 def test_stepping_equals_run_with_the_same_commands():
-    # A deterministic altitude hold written against the observation; flown by run() as a
-    # Python controller and by Simulation step by step, with turbulence and a fault: the final
-    # states must be the same doubles.
+    # A deterministic hover law written against the observation (altitude, attitude and rate
+    # feedback, mixed with the pseudo-inverse of B); flown by run() as a Python controller and
+    # by Simulation step by step, with turbulence, IMU noise and a fault: the final states must
+    # be the same doubles.
     over = {"duration_s": 3, "wind.dryden.enabled": True, "faults.0.t_start_s": 1.0,
             "faults.0.loss": 0.2, "log.rate_hz": 100}
-    path = scenario_path("paper/fault50.yaml")
-    s = rotorftc.load_scenario(path, over)
-    hover = s.vehicle["hover_speed_rpm"]
+    s = rotorftc.load_scenario(scenario_path("paper/fault50.yaml"), over)
+    v = s.vehicle
+    P = np.linalg.pinv(v["effectiveness_matrix"])
+    lo, hi = v["speed_min_rpm"] ** 2, v["speed_max_rpm"] ** 2
 
-    def law(position, velocity, z_ref):
-        return hover * (1 + 0.05 * (position[2] - z_ref) + 0.05 * velocity[2])
+    def law(o, z_ref):
+        thrust = v["mass_kg"] * (v["gravity_mps2"] + 4.0 * (o["position_m"][2] - z_ref)
+                                 + 3.0 * o["velocity_mps"][2])
+        e = o["euler_rad"] * np.array([1.0, 1.0, 0.0])
+        moment = v["inertia_kgm2"] * (-64.0 * e - 14.0 * o["gyro_radps"])
+        return np.sqrt(np.clip(P @ np.concatenate([[thrust], moment]), lo, hi))
 
     z_ref = {}
 
     def controller(o):
         z_ref.setdefault("z", o["position_m"][2])
-        return law(o["position_m"], o["velocity_mps"], z_ref["z"])
+        return law(o, z_ref["z"])
 
     r = rotorftc.run(s, controller=controller)
     sim = rotorftc.Simulation(s)
@@ -109,13 +115,16 @@ def test_stepping_equals_run_with_the_same_commands():
     z0 = obs["position_m"][2]
     done = False
     while not done:
-        obs, done = sim.step(law(obs["position_m"], obs["velocity_mps"], z0))
+        obs, done = sim.step(law(obs, z0))
     assert r.status == sim.status == "completed"
+    assert np.array_equal(obs["effectiveness"], [0.8, 1, 1, 1])
     last = {k: v[-1] for k, v in r.log.items()}
     assert last["t_s"] == obs["t_s"]
     assert np.array_equal([last["x_m"], last["y_m"], last["z_m"]], obs["position_m"])
     assert np.array_equal([last["qw"], last["qx"], last["qy"], last["qz"]], obs["quaternion_wxyz"])
     assert np.array_equal([last[f"omega{i}_rpm"] for i in range(1, 5)], obs["rotor_speed_rpm"])
+    # The turbulence moved it: a law that ignores the noise would not end at the start.
+    assert np.linalg.norm(obs["position_m"][:2]) > 1e-4
 
 
 def test_bad_command_shape_raises():
