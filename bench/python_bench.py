@@ -29,16 +29,22 @@ def batch(n, threads, seconds):
     b = rotorftc.BatchSimulation(None, n, threads=threads, overrides=HOVER)
     b.reset()
     rng = np.random.default_rng(0)
-    cmds = b.vehicle["hover_speed_rpm"] * (1 + 1e-3 * rng.standard_normal((64, n, b.n_rotors)))
+    # Hover speeds with 1e-6 relative noise: the vehicles stay airborne for the whole
+    # measurement (a flight that crashes stops costing anything; the count below uses the
+    # flights' own clocks, so it would not be flattered).
+    cmds = b.vehicle["hover_speed_rpm"] * (1 + 1e-6 * rng.standard_normal((64, n, b.n_rotors)))
     for k in range(20):  # warm up
-        b.step(cmds[k % 64])
-    calls, t0 = 0, time.perf_counter()
+        obs, _ = b.step(cmds[k % 64])
+    t_start = obs["t_s"].copy()
+    calls, t0, c0 = 0, time.perf_counter(), time.process_time()
     while time.perf_counter() - t0 < seconds:
         for k in range(50):
-            b.step(cmds[k % 64])
+            obs, done = b.step(cmds[k % 64])
         calls += 50
-    wall = time.perf_counter() - t0
-    return n * calls * b.control_decimation / wall, calls, wall
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    steps = float(np.sum(np.round((obs["t_s"] - t_start) / b.physics_dt_s)))
+    assert not done.any(), "a flight stopped during the measurement"
+    return steps / wall, calls, wall, steps / cpu
 
 
 def single(seconds):
@@ -75,11 +81,14 @@ def main():
     ap.add_argument("--cli", default=None)
     a = ap.parse_args()
     cli = a.cli or rotorftc.cli_path()
-    rate, calls, wall = batch(a.n, a.threads, a.seconds)
+    print(f"load average before: {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    rate, calls, wall, per_cpu = batch(a.n, a.threads, a.seconds)
     print(f"BatchSimulation n={a.n} threads={a.threads or os.cpu_count()}: "
-          f"{rate / 1e6:.2f} M physics steps/s ({calls} step() calls in {wall:.2f} s)")
-    rate1, _, _ = batch(a.n, 1, a.seconds / 2)
-    print(f"BatchSimulation n={a.n} threads=1: {rate1 / 1e6:.2f} M physics steps/s")
+          f"{rate / 1e6:.2f} M physics steps/s wall ({calls} step() calls in {wall:.2f} s); "
+          f"{per_cpu / 1e6:.2f} M physics steps per CPU-second")
+    rate1, _, _, per_cpu1 = batch(a.n, 1, a.seconds / 2)
+    print(f"BatchSimulation n={a.n} threads=1: {rate1 / 1e6:.2f} M physics steps/s wall; "
+          f"{per_cpu1 / 1e6:.2f} M per CPU-second")
     print(f"Simulation (one flight, one step() per control step): {single(a.seconds / 2) / 1e3:.1f} k physics steps/s")
     if os.path.exists(cli):
         py, c = run_vs_cli(cli)

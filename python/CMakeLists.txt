@@ -6,7 +6,7 @@
 set(py_out ${PROJECT_BINARY_DIR}/python/rotorftc)
 
 pybind11_add_module(rotorftc_python MODULE src/module.cpp)
-target_link_libraries(rotorftc_python PRIVATE rotorftc_scenario rotorftc_options)
+target_link_libraries(rotorftc_python PRIVATE rotorftc_scenario rotorftc_report rotorftc_options)
 set_target_properties(rotorftc_python PROPERTIES
   OUTPUT_NAME _rotorftc
   LIBRARY_OUTPUT_DIRECTORY ${py_out})

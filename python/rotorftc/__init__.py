@@ -121,11 +121,8 @@ class Result:
 
 
 def read_log(path: str) -> dict:
-    """A log.csv as a dict of column name -> float64 array."""
-    with open(path, newline="", encoding="utf-8") as f:
-        header = next(csv.reader(f))
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {name: np.ascontiguousarray(data[:, i]) for i, name in enumerate(header)}
+    """A log.csv as a dict of column name -> float64 array (the exact doubles of the file)."""
+    return dict(_core.read_log(os.fspath(path)))
 
 
 def run(scenario: ScenarioLike = None, overrides: Optional[Mapping[str, Any]] = None,

@@ -6,7 +6,11 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -18,6 +22,7 @@
 #include "flight.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/model/airframe.hpp"
+#include "rotorftc/report/log_table.hpp"
 #include "rotorftc/scenario/keys.hpp"
 #include "rotorftc/scenario/metrics.hpp"
 #include "rotorftc/scenario/reference.hpp"
@@ -195,6 +200,17 @@ py::dict run(const scenario::Scenario& s, const std::string& log_path, py::objec
   return d;
 }
 
+/// log.csv as column name -> array (std::from_chars reads back exactly what CsvLog wrote).
+py::dict read_log(const std::string& path) {
+  const report::LogTable t = report::LogTable::read_csv(path);
+  py::dict d;
+  for (const auto& name : t.names()) {
+    const std::vector<double>& c = *t.column(name);
+    d[py::str(name)] = vec_array(c.data(), static_cast<py::ssize_t>(c.size()));
+  }
+  return d;
+}
+
 // ------------------------------------------------------------------------------------------
 // Simulation: one flight, one control step per call.
 
@@ -247,6 +263,81 @@ class PySimulation {
 // ------------------------------------------------------------------------------------------
 // BatchSimulation: n flights of one scenario, stepped together on threads, GIL released.
 
+/// Persistent worker threads; run() hands out [lo, hi) chunks of 16 items through an atomic
+/// counter and the calling thread works too, so a worker that the OS schedules late costs
+/// nothing but its share (the machine may be busy). Which thread flies which flight never
+/// changes the numbers: flights share nothing mutable.
+class WorkPool {
+ public:
+  WorkPool() = default;
+  WorkPool(const WorkPool&) = delete;
+  WorkPool& operator=(const WorkPool&) = delete;
+  ~WorkPool() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+  void start(int workers) {
+    for (int t = 0; t < workers; ++t) threads_.emplace_back([this] { loop(); });
+  }
+  void run(int n, const std::function<void(int, int)>& fn) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      job_ = &fn;
+      n_ = n;
+      next_.store(0);
+      ++generation_;
+    }
+    wake_.notify_all();
+    work(fn, n);
+    std::unique_lock<std::mutex> lock(m_);
+    idle_.wait(lock, [this] { return active_ == 0; });
+    job_ = nullptr;
+  }
+
+ private:
+  static constexpr int kChunk = 16;
+  void work(const std::function<void(int, int)>& fn, int n) {
+    for (int lo; (lo = next_.fetch_add(kChunk)) < n;) fn(lo, std::min(n, lo + kChunk));
+  }
+  void loop() {
+    std::uint64_t seen = 0;
+    for (;;) {
+      const std::function<void(int, int)>* job = nullptr;
+      int n = 0;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) return;
+        seen = generation_;
+        if (job_ == nullptr || next_.load() >= n_) continue;  // finished without us
+        job = job_;
+        n = n_;
+        ++active_;
+      }
+      work(*job, n);
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        --active_;
+      }
+      idle_.notify_all();
+    }
+  }
+
+  std::vector<std::thread> threads_;
+  std::mutex m_;
+  std::condition_variable wake_, idle_;
+  const std::function<void(int, int)>* job_ = nullptr;
+  int n_ = 0;
+  std::atomic<int> next_{0};
+  std::uint64_t generation_ = 0;
+  int active_ = 0;
+  bool stop_ = false;
+};
+
 class PyBatch {
  public:
   PyBatch(const scenario::Scenario& s, int n, std::optional<int> threads)
@@ -255,6 +346,7 @@ class PyBatch {
                                      ": expected at least one flight");
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads_ = std::clamp(threads.value_or(hw), 1, n);
+    pool_.start(threads_ - 1);
     flights_.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       flights_.push_back(std::make_unique<Flight>(*shared_));
@@ -319,16 +411,9 @@ class PyBatch {
  private:
   template <class Fn>
   void parallel(Fn&& fn) {
-    // Contiguous blocks, one per thread (the calling thread takes the first).
-    auto block = [&](int t) {
-      const int lo = static_cast<int>(static_cast<long long>(n_) * t / threads_);
-      const int hi = static_cast<int>(static_cast<long long>(n_) * (t + 1) / threads_);
+    pool_.run(n_, [&](int lo, int hi) {
       for (int i = lo; i < hi; ++i) fn(i);
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads_; ++t) pool.emplace_back(block, t);
-    block(0);
-    for (auto& th : pool) th.join();
+    });
   }
 
   /// Runs `advance(i)` for every flight and then fills the observation arrays, in one parallel
@@ -395,6 +480,7 @@ class PyBatch {
   int n_;
   int threads_ = 1;
   std::vector<std::unique_ptr<Flight>> flights_;
+  WorkPool pool_;
 };
 
 }  // namespace
@@ -433,6 +519,7 @@ PYBIND11_MODULE(_rotorftc, m) {
 
   m.def("load_scenario", &load, py::arg("path"), py::arg("overrides"));
   m.def("run", &run, py::arg("scenario"), py::arg("log_path"), py::arg("controller"));
+  m.def("read_log", &read_log, py::arg("path"));
   m.def("key_table", &key_table);
   m.def("key_reference_markdown", &scenario::key_reference_markdown);
 
