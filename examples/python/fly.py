@@ -4,7 +4,8 @@
 1. fly the paper's 50% fault with its controller and print the metrics;
 2. sweep the fault level and see where the vehicle stops holding the helix;
 3. fly a controller written here (a geometric PD law) on the healthy helix;
-4. a Monte Carlo batch: 256 hovering vehicles, each with its own random fault, stepped together;
+4. a Monte Carlo batch: 512 hovering vehicles, each with its own random fault, flown together
+   by a vectorised numpy controller;
 5. plot with matplotlib when it is installed (apt-get install python3-matplotlib).
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/fly.py [--out figures_dir]
@@ -81,25 +82,36 @@ def main():
     print(f"geometric PD on the healthy helix: {pd.status}, "
           f"RMSE {pd.metrics['position_rmse_m']:.3f} m")
 
-    # 4. Monte Carlo: 256 hovering vehicles, a random rotor loses U(0, 0.5) at U(0.5, 1.5) s,
-    #    all flown open loop at the healthy hover speeds for 3 s (they cannot stay put).
-    n = 256
-    b = rotorftc.BatchSimulation(None, n, overrides={"trajectory.type": "hover", "duration_s": 3,
+    # 4. Monte Carlo: 512 hovering vehicles, a random rotor loses U(0, 0.6) of its
+    #    effectiveness at U(0.5, 1.5) s. All are flown together by one vectorised numpy law
+    #    (altitude and attitude PD, yaw left free, pseudo-inverse mixer): which losses does
+    #    such a simple controller survive for 5 s?
+    n = 512
+    b = rotorftc.BatchSimulation(None, n, overrides={"trajectory.type": "hover", "duration_s": 5,
                                                      "log.rate_hz": 0})
+    v = b.vehicle
     rng = np.random.default_rng(0)
-    faults = {"rotor": rng.integers(1, 5, n), "loss": rng.uniform(0, 0.5, n),
+    faults = {"rotor": rng.integers(1, 5, n), "loss": rng.uniform(0, 0.6, n),
               "t_start_s": rng.uniform(0.5, 1.5, n)}
     obs, done = b.reset(seed=1, faults=faults)
-    p0 = obs["position_m"].copy()
-    cmd = np.tile(b.vehicle["hover_speed_rpm"], (n, 1))
+    z_ref = obs["position_m"][:, 2].copy()
+    P = np.linalg.pinv(v["effectiveness_matrix"])
+    lo, hi = v["speed_min_rpm"] ** 2, v["speed_max_rpm"] ** 2
     t0 = time.perf_counter()
     while not done.all():
-        obs, done = b.step(cmd)
+        thrust = v["mass_kg"] * (v["gravity_mps2"] + 4.0 * (obs["position_m"][:, 2] - z_ref)
+                                 + 3.0 * obs["velocity_mps"][:, 2])
+        e = obs["euler_rad"] * np.array([1.0, 1.0, 0.0])       # yaw free
+        moment = v["inertia_kgm2"] * (-64.0 * e - 14.0 * obs["gyro_radps"])
+        moment[:, 2] = 0.0                                     # no yaw moment asked for
+        wrench = np.column_stack([thrust, moment])             # (n, 4)
+        obs, done = b.step(np.sqrt(np.clip(wrench @ P.T, lo, hi)))
     wall = time.perf_counter() - t0
-    drift = np.linalg.norm(obs["position_m"] - p0, axis=1)
-    print(f"batch of {n}: {n * 3000 / wall / 1e6:.1f} M physics steps/s; "
-          f"crashed {(obs['status'] == 3).sum()}, drift median {np.median(drift):.2f} m; "
-          f"correlation(loss, drift) {np.corrcoef(faults['loss'], drift)[0, 1]:.2f}")
+    survived = obs["status"] == 1
+    print(f"batch of {n}: 5 s in {wall:.2f} s wall; survived {survived.sum()} of {n}")
+    for a, c in ((0.0, 0.2), (0.2, 0.4), (0.4, 0.5), (0.5, 0.6)):
+        sel = (faults["loss"] >= a) & (faults["loss"] < c)
+        print(f"  loss {a:.1f}-{c:.1f}: {survived[sel].mean():5.0%} of {sel.sum()} survive")
 
     # 5. Figures.
     if args.out:
@@ -124,9 +136,9 @@ def main():
         ax[1].legend()
         fig.savefig(os.path.join(args.out, "fault50.png"), dpi=100)
         fig, ax = plt.subplots(figsize=(6, 4))
-        ax.scatter(faults["loss"], drift, s=8)
+        ax.scatter(faults["loss"], obs["t_s"], s=8, c=survived, cmap="coolwarm_r")
         ax.set_xlabel("loss of effectiveness")
-        ax.set_ylabel("drift after 3 s open loop (m)")
+        ax.set_ylabel("time flown (s)")
         fig.savefig(os.path.join(args.out, "monte_carlo.png"), dpi=100)
         print(f"wrote {args.out}/fault50.png, {args.out}/monte_carlo.png")
 

@@ -183,6 +183,16 @@ class Simulation:
     def step(self, rotor_cmd_rpm: Sequence[float]):
         return self._sim.step(np.asarray(rotor_cmd_rpm, dtype=np.float64))
 
+    def step_attitude(self, thrust_N: float, euler_cmd_rad: Sequence[float]):
+        """One control step flown by the scenario's inner loops (attitude P, robust MRAC --
+        off for controller.type indi --, INDI, allocation, with the controller.* gains) towards
+        a total thrust (N) and Euler angles [roll, pitch, yaw] (rad): your own outer loop."""
+        return self._sim.step_attitude(float(thrust_N), np.asarray(euler_cmd_rad, dtype=np.float64))
+
+    def step_rates(self, thrust_N: float, rates_cmd_radps: Sequence[float]):
+        """As step_attitude, from a body-rate command [p, q, r] (rad/s): MRAC, INDI, allocation."""
+        return self._sim.step_rates(float(thrust_N), np.asarray(rates_cmd_radps, dtype=np.float64))
+
     def observation(self) -> dict:
         return self._sim.observation()
 

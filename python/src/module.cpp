@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "flight.hpp"
+#include "inner_loops.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/report/log_table.hpp"
@@ -231,20 +232,46 @@ py::dict flight_obs(const sim::Stepper& st) {
   return d;
 }
 
+Vec3 to_vec3(const py::handle& h, const char* what) {
+  const Array a = Array::ensure(h);
+  if (!a || a.ndim() != 1 || a.shape(0) != 3)
+    throw py::value_error(std::string(what) + ": expected three numbers");
+  return Vec3(a.data()[0], a.data()[1], a.data()[2]);
+}
+
 class PySimulation {
  public:
   explicit PySimulation(const scenario::Scenario& s)
-      : shared_(std::make_unique<FlightShared>(s)), flight_(*shared_) {
-    flight_.reset(s.seed);
+      : shared_(std::make_unique<FlightShared>(s)), flight_(*shared_), inner_(s) {
+    reset(s.seed);
   }
   py::dict reset(std::optional<std::uint64_t> seed) {
     flight_.reset(seed.value_or(shared_->s.seed));
-    return flight_obs(flight_.stepper());
+    const auto& st = flight_.stepper();
+    inner_.reset(st.imu().gyro_B_radps, st.state().rotor_speed_rpm);
+    return flight_obs(st);
   }
   py::tuple step(const py::handle& cmd) {
     const RotorVector c = to_rotor_vector(cmd, n_rotors(), "step");
     flight_.step(c);
     return py::make_tuple(flight_obs(flight_.stepper()), flight_.stepper().done());
+  }
+  /// The scenario's inner loops (attitude, MRAC, INDI, allocation) fly the setpoint.
+  py::tuple step_attitude(double thrust_N, const py::handle& euler_cmd) {
+    const auto& st = flight_.stepper();
+    const RotorVector c =
+        inner_.attitude(thrust_N, to_vec3(euler_cmd, "step_attitude: euler_cmd_rad"),
+                        math::euler_from_quat(st.state().q_WB), st.imu().gyro_B_radps,
+                        st.state().rotor_speed_rpm);
+    flight_.step(c);
+    return py::make_tuple(flight_obs(st), st.done());
+  }
+  py::tuple step_rates(double thrust_N, const py::handle& rates_cmd) {
+    const auto& st = flight_.stepper();
+    const RotorVector c = inner_.rates(thrust_N, to_vec3(rates_cmd, "step_rates: rates_cmd_radps"),
+                                       st.imu().gyro_B_radps, st.state().rotor_speed_rpm);
+    flight_.step(c);
+    return py::make_tuple(flight_obs(st), st.done());
   }
   py::dict observation() const { return flight_obs(flight_.stepper()); }
   int n_rotors() const { return shared_->plant.n_rotors(); }
@@ -258,6 +285,7 @@ class PySimulation {
  private:
   std::unique_ptr<FlightShared> shared_;
   Flight flight_;
+  InnerLoops inner_;
 };
 
 // ------------------------------------------------------------------------------------------
@@ -527,6 +555,10 @@ PYBIND11_MODULE(_rotorftc, m) {
       .def(py::init<const scenario::Scenario&>(), py::arg("scenario"))
       .def("reset", &PySimulation::reset, py::arg("seed") = py::none())
       .def("step", &PySimulation::step, py::arg("rotor_cmd_rpm"))
+      .def("step_attitude", &PySimulation::step_attitude, py::arg("thrust_N"),
+           py::arg("euler_cmd_rad"))
+      .def("step_rates", &PySimulation::step_rates, py::arg("thrust_N"),
+           py::arg("rates_cmd_radps"))
       .def("observation", &PySimulation::observation)
       .def_property_readonly("n_rotors", &PySimulation::n_rotors)
       .def_property_readonly("dt_s", &PySimulation::dt_s)

@@ -132,3 +132,28 @@ def test_bad_command_shape_raises():
     sim.reset()
     with pytest.raises(ValueError, match="4 rotor speed commands"):
         sim.step([1.0, 2.0, 3.0])
+
+
+def test_own_outer_loop_on_the_builtin_inner_loops():
+    # A position P-D loop written here commanding thrust and attitude; the scenario's INDI +
+    # MRAC inner loops fly it. From 0.5 m off the hover point it must come back.
+    sim = rotorftc.Simulation(None, {**HOVER, "initial.offset_m": [0.5, -0.3, 0.2]})
+    obs = sim.reset()
+    v = sim.vehicle
+    target = obs["position_m"] - np.array([0.5, -0.3, 0.2])
+    m, g = v["mass_kg"], v["gravity_mps2"]
+    done = False
+    while not done:
+        e, vel = obs["position_m"] - target, obs["velocity_mps"]
+        a = -2.0 * e - 2.5 * vel  # desired acceleration, NED
+        thrust = m * (g - a[2]) / (np.cos(obs["euler_rad"][0]) * np.cos(obs["euler_rad"][1]))
+        # Small angles, yaw 0: pitch forward (negative) to accelerate north, roll right to go east.
+        euler = np.clip([a[1] / g, -a[0] / g, 0.0], -0.3, 0.3)
+        obs, done = sim.step_attitude(thrust, euler)
+    assert sim.status == "completed"
+    assert np.linalg.norm(obs["position_m"] - target) < 0.05
+    # Rates: hold the attitude level with zero rate commands and hover thrust.
+    sim.reset()
+    for _ in range(500):
+        obs, _ = sim.step_rates(m * g, [0.0, 0.0, 0.0])
+    assert np.linalg.norm(obs["rates_radps"]) < 0.05
