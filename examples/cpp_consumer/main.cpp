@@ -95,8 +95,8 @@ int main(int argc, char** argv) {
     options.controller = &controller;
     const sc::RunOutput out = sc::run_scenario(s, options);
 
-    std::printf("%s", sc::metrics_json(out.metrics, s.name, rotorftc::model::Airframe(s.vehicle))
-                          .c_str());
+    std::printf(
+        "%s", sc::metrics_json(out.metrics, s.name, rotorftc::model::Airframe(s.vehicle)).c_str());
     std::printf("\n%s: %s at t = %.2f s, position RMSE %.4f m\n", s.name.c_str(),
                 out.metrics.status.c_str(), out.result.end_time_s, out.metrics.position_rmse_m);
     return out.result.status == rotorftc::sim::Status::kCompleted ? 0 : 1;

@@ -86,7 +86,8 @@ py::dict vehicle_info(const scenario::Scenario& s) {
   d["speed_min_rpm"] = rotor_array(af.speed_min_rpm());
   d["speed_max_rpm"] = rotor_array(af.speed_max_rpm());
   d["spin"] = rotor_array(af.spin());
-  d["hover_speed_rpm"] = rotor_array(af.hover_speed_rpm(s.vehicle.mass_kg * s.vehicle.gravity_mps2));
+  d["hover_speed_rpm"] =
+      rotor_array(af.hover_speed_rpm(s.vehicle.mass_kg * s.vehicle.gravity_mps2));
   return d;
 }
 
@@ -157,8 +158,8 @@ class PyController final : public control::Controller {
   }
   // Exceptions raised in Python propagate out of run_scenario (nothing is left half-done).
   RotorVector update(const control::ControllerObservation& obs) override {
-    const py::object r = has_update_ ? obj_.attr("update")(controller_obs(obs))
-                                     : obj_(controller_obs(obs));
+    const py::object r =
+        has_update_ ? obj_.attr("update")(controller_obs(obs)) : obj_(controller_obs(obs));
     return to_rotor_vector(r, n_, "controller");
   }
   double dt_s() const override { return dt_s_; }
@@ -259,10 +260,9 @@ class PySimulation {
   /// The scenario's inner loops (attitude, MRAC, INDI, allocation) fly the setpoint.
   py::tuple step_attitude(double thrust_N, const py::handle& euler_cmd) {
     const auto& st = flight_.stepper();
-    const RotorVector c =
-        inner_.attitude(thrust_N, to_vec3(euler_cmd, "step_attitude: euler_cmd_rad"),
-                        math::euler_from_quat(st.state().q_WB), st.imu().gyro_B_radps,
-                        st.state().rotor_speed_rpm);
+    const RotorVector c = inner_.attitude(
+        thrust_N, to_vec3(euler_cmd, "step_attitude: euler_cmd_rad"),
+        math::euler_from_quat(st.state().q_WB), st.imu().gyro_B_radps, st.state().rotor_speed_rpm);
     flight_.step(c);
     return py::make_tuple(flight_obs(st), st.done());
   }
@@ -370,8 +370,9 @@ class PyBatch {
  public:
   PyBatch(const scenario::Scenario& s, int n, std::optional<int> threads)
       : shared_(std::make_unique<FlightShared>(s)), n_(n) {
-    if (n < 1) throw py::value_error("BatchSimulation: n = " + std::to_string(n) +
-                                     ": expected at least one flight");
+    if (n < 1)
+      throw py::value_error("BatchSimulation: n = " + std::to_string(n) +
+                            ": expected at least one flight");
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads_ = std::clamp(threads.value_or(hw), 1, n);
     pool_.start(threads_ - 1);
@@ -557,8 +558,7 @@ PYBIND11_MODULE(_rotorftc, m) {
       .def("step", &PySimulation::step, py::arg("rotor_cmd_rpm"))
       .def("step_attitude", &PySimulation::step_attitude, py::arg("thrust_N"),
            py::arg("euler_cmd_rad"))
-      .def("step_rates", &PySimulation::step_rates, py::arg("thrust_N"),
-           py::arg("rates_cmd_radps"))
+      .def("step_rates", &PySimulation::step_rates, py::arg("thrust_N"), py::arg("rates_cmd_radps"))
       .def("observation", &PySimulation::observation)
       .def_property_readonly("n_rotors", &PySimulation::n_rotors)
       .def_property_readonly("dt_s", &PySimulation::dt_s)

@@ -15,21 +15,19 @@ namespace {
 /// in the order of faults, wind, IMU and integration between run() and Stepper shows.
 RotorVector law(const model::MultirotorPlant& plant, double t, const model::PlantState& x,
                 const sensors::ImuSample& imu) {
-  const RotorVector hover = plant.airframe().hover_speed_rpm(plant.params().mass_kg *
-                                                             plant.params().gravity_mps2);
+  const RotorVector hover =
+      plant.airframe().hover_speed_rpm(plant.params().mass_kg * plant.params().gravity_mps2);
   RotorVector u = hover;
   for (int i = 0; i < u.size(); ++i)
-    u[i] *= 1.0 + 0.05 * (x.p_W_m.z() + 2.0) + 0.05 * x.v_W_mps.z() + 0.01 * imu.gyro_B_radps[i % 3] +
-            0.002 * std::sin(7.0 * t + i);
+    u[i] *= 1.0 + 0.05 * (x.p_W_m.z() + 2.0) + 0.05 * x.v_W_mps.z() +
+            0.01 * imu.gyro_B_radps[i % 3] + 0.002 * std::sin(7.0 * t + i);
   return u;
 }
 
 class LawSource final : public CommandSource {
  public:
   explicit LawSource(const model::MultirotorPlant& p) : plant_(p) {}
-  RotorVector command(const Observation& o) override {
-    return law(plant_, o.t_s, o.truth, o.imu);
-  }
+  RotorVector command(const Observation& o) override { return law(plant_, o.t_s, o.truth, o.imu); }
 
  private:
   const model::MultirotorPlant& plant_;

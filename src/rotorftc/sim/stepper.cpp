@@ -18,9 +18,9 @@ void Stepper::reset(const model::PlantState& initial) {
   state_ = initial;
   if (state_.rotor_speed_rpm.size() == 0) state_.rotor_speed_rpm = RotorVector::Zero(n_rotors);
   if (state_.rotor_speed_rpm.size() != n_rotors)
-    throw std::invalid_argument("initial rotor speeds: " +
-                                std::to_string(state_.rotor_speed_rpm.size()) +
-                                " values for a vehicle of " + std::to_string(n_rotors) + " rotors");
+    throw std::invalid_argument(
+        "initial rotor speeds: " + std::to_string(state_.rotor_speed_rpm.size()) +
+        " values for a vehicle of " + std::to_string(n_rotors) + " rotors");
   x_ = model::pack(state_);
   input_ = model::PlantInput{};
   input_.rotor_cmd_rpm = plant_.airframe().saturate(RotorVector::Zero(n_rotors));
