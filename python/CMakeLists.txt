@@ -3,6 +3,10 @@
 #     PYTHONPATH=build/python /usr/bin/python3 -c "import rotorftc"
 # works from the build tree; `cmake --install` puts the same files under
 # lib/python3/dist-packages/rotorftc (ROTORFTC_PYTHON_INSTALL_DIR).
+if(NOT TARGET rotorftc_scenario OR NOT TARGET rotorftc_report)
+  message(STATUS "rotorftc: Python module skipped (scenario or report left out by ROTORFTC_EXCLUDE)")
+  return()
+endif()
 set(py_out ${PROJECT_BINARY_DIR}/python/rotorftc)
 
 pybind11_add_module(rotorftc_python MODULE src/module.cpp)
