@@ -42,7 +42,7 @@ ScenarioLike = Union[str, os.PathLike, Mapping[str, Any], "Scenario", None]
 
 def _value_text(v: Any) -> str:
     """A Python value as the YAML text of a --set value."""
-    if isinstance(v, bool):
+    if isinstance(v, (bool, np.bool_)):
         return "true" if v else "false"
     if isinstance(v, (int, float, np.integer, np.floating)):
         return repr(float(v)) if isinstance(v, (float, np.floating)) else str(int(v))
