@@ -43,8 +43,8 @@ if(PYTHON)
     message(FATAL_ERROR "install test: the Python module was not installed")
   endif()
   step("import the installed Python module" ${CMAKE_COMMAND} -E env
-       PYTHONPATH=${prefix}/lib/python3/dist-packages ${PYTHON} -c
-       "import os, rotorftc; assert os.path.exists(rotorftc.cli_path()), rotorftc.cli_path(); assert os.path.isdir(os.path.join(rotorftc.data_dir(), 'scenarios')); r = rotorftc.run(os.path.join(rotorftc.data_dir(), 'scenarios/paper/healthy.yaml'), {'duration_s': 2}); assert r.status == 'completed', r.status; print(rotorftc.__file__)")
+       PYTHONPATH=${prefix}/lib/python3/dist-packages ${PYTHON}
+       ${CMAKE_CURRENT_LIST_DIR}/check_installed.py)
   if(NOT step_output MATCHES "^${prefix}")
     message(FATAL_ERROR "install test: imported ${step_output}, not the installed module")
   endif()
