@@ -291,10 +291,12 @@ class PySimulation {
 // ------------------------------------------------------------------------------------------
 // BatchSimulation: n flights of one scenario, stepped together on threads, GIL released.
 
-/// Persistent worker threads; run() hands out [lo, hi) chunks of 16 items through an atomic
-/// counter and the calling thread works too, so a worker that the OS schedules late costs
-/// nothing but its share (the machine may be busy). Which thread flies which flight never
-/// changes the numbers: flights share nothing mutable.
+/// Persistent worker threads. run(n, fn) splits [0, n) into one contiguous range per thread
+/// (the calling thread takes the first), so that a flight stays on the same core from call to
+/// call (its few kB stay in that core's cache); a thread that finishes its range takes 16-item
+/// chunks from the others', so a worker the OS schedules late (the machine may be busy) costs
+/// only its share. Which thread flies which flight never changes the numbers: flights share
+/// nothing mutable.
 class WorkPool {
  public:
   WorkPool() = default;
@@ -309,18 +311,23 @@ class WorkPool {
     for (auto& t : threads_) t.join();
   }
   void start(int workers) {
-    for (int t = 0; t < workers; ++t) threads_.emplace_back([this] { loop(); });
+    ranges_ = std::vector<Range>(static_cast<std::size_t>(workers + 1));
+    for (int t = 1; t <= workers; ++t) threads_.emplace_back([this, t] { loop(t); });
   }
   void run(int n, const std::function<void(int, int)>& fn) {
+    const int parts = static_cast<int>(ranges_.size());
     {
       std::lock_guard<std::mutex> lock(m_);
+      for (int r = 0; r < parts; ++r) {
+        auto& g = ranges_[static_cast<std::size_t>(r)];
+        g.next.store(static_cast<int>(static_cast<long long>(n) * r / parts));
+        g.end = static_cast<int>(static_cast<long long>(n) * (r + 1) / parts);
+      }
       job_ = &fn;
-      n_ = n;
-      next_.store(0);
       ++generation_;
     }
     wake_.notify_all();
-    work(fn, n);
+    work(fn, 0);
     std::unique_lock<std::mutex> lock(m_);
     idle_.wait(lock, [this] { return active_ == 0; });
     job_ = nullptr;
@@ -328,25 +335,36 @@ class WorkPool {
 
  private:
   static constexpr int kChunk = 16;
-  void work(const std::function<void(int, int)>& fn, int n) {
-    for (int lo; (lo = next_.fetch_add(kChunk)) < n;) fn(lo, std::min(n, lo + kChunk));
+  struct Range {
+    alignas(64) std::atomic<int> next{0};
+    int end = 0;
+  };
+  void work(const std::function<void(int, int)>& fn, int self) {
+    const int parts = static_cast<int>(ranges_.size());
+    for (int k = 0; k < parts; ++k) {
+      Range& g = ranges_[static_cast<std::size_t>((self + k) % parts)];
+      for (int lo; (lo = g.next.fetch_add(kChunk)) < g.end;) fn(lo, std::min(g.end, lo + kChunk));
+    }
   }
-  void loop() {
+  bool finished() const {
+    for (const auto& g : ranges_)
+      if (g.next.load() < g.end) return false;
+    return true;
+  }
+  void loop(int self) {
     std::uint64_t seen = 0;
     for (;;) {
       const std::function<void(int, int)>* job = nullptr;
-      int n = 0;
       {
         std::unique_lock<std::mutex> lock(m_);
         wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
         if (stop_) return;
         seen = generation_;
-        if (job_ == nullptr || next_.load() >= n_) continue;  // finished without us
+        if (job_ == nullptr || finished()) continue;  // done without us
         job = job_;
-        n = n_;
         ++active_;
       }
-      work(*job, n);
+      work(*job, self);
       {
         std::lock_guard<std::mutex> lock(m_);
         --active_;
@@ -356,11 +374,10 @@ class WorkPool {
   }
 
   std::vector<std::thread> threads_;
+  std::vector<Range> ranges_ = std::vector<Range>(1);
   std::mutex m_;
   std::condition_variable wake_, idle_;
   const std::function<void(int, int)>* job_ = nullptr;
-  int n_ = 0;
-  std::atomic<int> next_{0};
   std::uint64_t generation_ = 0;
   int active_ = 0;
   bool stop_ = false;

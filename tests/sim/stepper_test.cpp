@@ -33,12 +33,12 @@ class LawSource final : public CommandSource {
   const model::MultirotorPlant& plant_;
 };
 
-struct Bench {
+struct Rig {
   model::MultirotorPlant plant{model::VehicleParams{}};
   SimConfig cfg;
   model::FaultSchedule faults{4};
   environment::WindParams wp;
-  Bench(double duration_s, int decimation) {
+  Rig(double duration_s, int decimation) {
     cfg.duration_s = duration_s;
     cfg.control_decimation = decimation;
     model::FaultEvent e;
@@ -52,7 +52,7 @@ struct Bench {
 
 TEST(Stepper, SameNumbersAsRunWithTurbulenceFaultsAndNoise) {
   for (int decim : {1, 2, 5}) {
-    Bench a(0.7, decim);
+    Rig a(0.7, decim);
     environment::WindModel wind_a(a.wp, 11), wind_b(a.wp, 11);
     sensors::ImuParams ip;
     ip.gyro_noise_density_radps_rthz = 1e-3;
@@ -81,7 +81,7 @@ TEST(Stepper, SameNumbersAsRunWithTurbulenceFaultsAndNoise) {
 }
 
 TEST(Stepper, StopsOnACrashLikeRun) {
-  Bench a(5.0, 2);
+  Rig a(5.0, 2);
   a.cfg.crash_altitude_m = 0.0;
   const model::PlantState s0 = a.plant.hover_state(Vec3(0, 0, -1));
   Stepper st(a.plant, a.cfg, a.faults, nullptr, nullptr);
