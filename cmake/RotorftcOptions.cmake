@@ -21,8 +21,12 @@ function(rotorftc_module)
   set(target rotorftc_${M_NAME})
   if(M_SOURCES)
     add_library(${target} STATIC ${M_SOURCES})
-    # Position-independent, so the static libraries also link into the Python module (python/).
-    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    # Position-independent, so the static libraries also link into the Python module (python/)
+    # and into a user's shared libraries. The sanitizer build has no Python module and keeps
+    # its flags as they were.
+    if(NOT ROTORFTC_SANITIZE)
+      set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    endif()
     target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                                 $<INSTALL_INTERFACE:include>)
     target_link_libraries(${target} PUBLIC ${M_DEPS} PRIVATE rotorftc_options)
