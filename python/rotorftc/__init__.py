@@ -30,6 +30,7 @@ __all__ = [
     "keys",
     "load_scenario",
     "campaign",
+    "draw_faults",
 ]
 
 #: Raised for bad input (unknown key, value out of range, bad file); a ValueError whose message
@@ -262,6 +263,19 @@ class BatchSimulation:
     def messages(self) -> list:
         """Why each flight stopped ("" while running or when completed)."""
         return list(self._b.messages())
+
+
+def draw_faults(n: int, n_rotors: int = 4, loss=(0.0, 0.5), t_start_s=(0.0, 0.0),
+                seed: Optional[int] = None) -> dict:
+    """n single-rotor faults for BatchSimulation.reset(faults=...): rotor uniform in
+    1..n_rotors, loss uniform in `loss`, onset uniform in `t_start_s` (a number: fixed), from
+    numpy's default_rng(seed)."""
+    rng = np.random.default_rng(seed)
+    lo, hi = (loss, loss) if np.isscalar(loss) else loss
+    t0, t1 = (t_start_s, t_start_s) if np.isscalar(t_start_s) else t_start_s
+    return {"rotor": rng.integers(1, int(n_rotors) + 1, size=n),
+            "loss": rng.uniform(lo, hi, size=n),
+            "t_start_s": rng.uniform(t0, t1, size=n)}
 
 
 def _location():

@@ -76,3 +76,16 @@ def test_bad_shapes_and_faults_raise():
         batch.step(np.zeros((3, 4)))
     with pytest.raises(ValueError, match="rotor"):
         batch.reset(faults={"rotor": [9, 1], "loss": [0.5, 0.5], "t_start_s": [0, 0]})
+
+
+def test_draw_faults_within_their_ranges_and_reproducible():
+    f = rotorftc.draw_faults(1000, 6, loss=(0.2, 0.4), t_start_s=(1.0, 2.0), seed=3)
+    assert set(np.unique(f["rotor"])) == {1, 2, 3, 4, 5, 6}
+    assert f["loss"].min() >= 0.2 and f["loss"].max() < 0.4
+    assert f["t_start_s"].min() >= 1.0 and f["t_start_s"].max() < 2.0
+    g = rotorftc.draw_faults(1000, 6, loss=(0.2, 0.4), t_start_s=(1.0, 2.0), seed=3)
+    assert all(np.array_equal(f[k], g[k]) for k in f)
+    batch = rotorftc.BatchSimulation(None, 4, overrides=OVER)
+    obs, _ = batch.reset(faults=rotorftc.draw_faults(4, loss=0.5, t_start_s=0.0, seed=1))
+    # Onset at t = 0: the drawn rotor is at half effectiveness from the first observation.
+    assert np.allclose(np.sort(obs["effectiveness"], axis=1), [[0.5, 1, 1, 1]] * 4)
