@@ -14,7 +14,7 @@ import json
 import os
 import subprocess
 import tempfile
-from typing import Any, Callable, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
@@ -325,4 +325,4 @@ def campaign(path: Union[str, os.PathLike], out: Union[str, os.PathLike],
     return {"out": os.fspath(out), "runs": runs}
 
 
-from . import envs  # noqa: E402  (the environments use the classes above)
+from . import envs  # noqa: E402,F401  (rotorftc.envs; it uses the classes above)

@@ -1,7 +1,6 @@
 """rotorftc.envs: Gymnasium-API environments (gymnasium itself is optional)."""
 import numpy as np
 
-import rotorftc
 from rotorftc.envs import RotorFailureEnv, VectorRotorFailureEnv
 
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import rotorftc
-from conftest import ROOT, scenario_path
+from conftest import scenario_path
 
 
 def read_csv(path):
