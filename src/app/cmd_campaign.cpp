@@ -23,6 +23,7 @@ struct CampaignCliOptions {
   bool quiet = false;
   std::string shard = "0/1";
   std::string keep_logs = "none";
+  std::string style = "default";
 };
 
 int run_campaign_cli(const CampaignCliOptions& o) {
@@ -37,6 +38,9 @@ int run_campaign_cli(const CampaignCliOptions& o) {
   co.force = o.force;
   co.plot = !o.no_plot;
   co.progress = !o.quiet;
+  if (o.style != "default" && o.style != "paper")
+    throw io::InputError("--style " + o.style + ": expected default or paper");
+  co.paper_figures = o.style == "paper";
   std::printf(
       "campaign %s: %lld runs (%lld grid points x %lld samples x %lld seeds)%s on %u threads\n",
       spec.name.c_str(), static_cast<long long>(spec.runs()),
@@ -86,6 +90,10 @@ void add_campaign_command(CLI::App& app, Runner& run) {
   c->add_flag("--no-plot", o->no_plot,
               "summary without rendering figures (scripts and data are written)");
   c->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
+  c->add_option("--style", o->style,
+                "default, or paper: also vector PDFs at 3.5 in and 7.16 in width, 8 pt text, "
+                "into figures/paper/")
+      ->capture_default_str();
   c->callback([o, &run]() { run = [o]() { return run_campaign_cli(*o); }; });
 }
 

@@ -30,6 +30,7 @@ struct PaperOptions {
   bool force = false;
   bool no_plot = false;
   std::vector<std::string> sets;
+  FigureStyleCli figures;
 };
 
 struct Variant {
@@ -117,6 +118,7 @@ int run_paper(const PaperOptions& o) {
       jobs.push_back(std::move(j));
     }
 
+  const report::PlotOptions figures = o.figures.options();
   io::prepare_output_dir(o.out, o.force);
   const fs::path out(o.out);
   const unsigned n_jobs = o.jobs > 0 ? o.jobs : campaign::default_jobs();
@@ -131,7 +133,7 @@ int run_paper(const PaperOptions& o) {
   campaign::parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
     const fs::path dir = out / "runs" / jobs[i].name;
     fs::create_directories(dir);
-    results[i] = run_into_dir(jobs[i].scenario, dir.string(), !o.no_plot);
+    results[i] = run_into_dir(jobs[i].scenario, dir.string(), !o.no_plot, figures);
     std::lock_guard<std::mutex> lock(print_mutex);
     ++done;
     std::printf("[%2zu/%zu] %s\n", done, jobs.size(),
@@ -155,7 +157,8 @@ int run_paper(const PaperOptions& o) {
       const std::string title =
           std::string(v.wind == std::string("calm") ? "calm air" : "Dryden turbulence") +
           (v.controller == std::string("mrac") ? ", INDI + MRAC" : ", INDI alone");
-      const report::PlotResult p = report::plot_comparison(runs, out / "comparison" / group, title);
+      const report::PlotResult p =
+          report::plot_comparison(runs, out / "comparison" / group, title, figures);
       for (const auto& e : p.errors) std::printf("comparison figures: %s\n", e.c_str());
     }
   }
@@ -195,6 +198,7 @@ void add_paper_command(CLI::App& app, Runner& run) {
   c->add_option("--set", o->sets, "override a key in every scenario: key.path=value (repeatable)");
   c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
   c->add_flag("--no-plot", o->no_plot, "metrics and summary only, no figures");
+  o->figures.add_to(c);
   c->callback([o, &run]() { run = [o]() { return run_paper(*o); }; });
 }
 

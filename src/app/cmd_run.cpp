@@ -16,6 +16,7 @@ struct RunCliOptions {
   std::string out;
   bool force = false;
   bool no_plot = false;
+  FigureStyleCli figures;
 };
 
 int print_plot_messages(const std::vector<std::string>& msgs) {
@@ -27,7 +28,8 @@ int run_run(const RunCliOptions& o) {
   const scenario::Scenario s = o.scenario.empty() ? scenario::default_scenario(o.sets)
                                                   : scenario::load_scenario(o.scenario, o.sets);
   io::prepare_output_dir(o.out, o.force);
-  const RunDirResult r = run_into_dir(s, o.out, !o.no_plot);
+  const report::PlotOptions figures = o.figures.options();
+  const RunDirResult r = run_into_dir(s, o.out, !o.no_plot, figures);
   std::printf("%s (%.2f s wall)\n", describe_run(s.name, r.output.metrics).c_str(), r.wall_s);
   print_plot_messages(r.plot_messages);
   std::printf("wrote %s\n", o.out.c_str());
@@ -50,6 +52,7 @@ void add_run_command(CLI::App& app, Runner& run) {
   c->add_option("--out", o->out, "output directory")->required();
   c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
   c->add_flag("--no-plot", o->no_plot, "do not draw figures");
+  o->figures.add_to(c);
   c->callback([o, &run]() { run = [o]() { return run_run(*o); }; });
 
   CLI::App* k = app.add_subcommand(
@@ -61,15 +64,23 @@ void add_run_command(CLI::App& app, Runner& run) {
     };
   });
 
-  auto dir = std::make_shared<std::string>();
+  struct PlotCli {
+    std::string dir;
+    FigureStyleCli figures;
+  };
+  auto po = std::make_shared<PlotCli>();
   CLI::App* p =
       app.add_subcommand("plot", "Redraw the figures of a run directory from its log.csv");
-  p->add_option("dir", *dir, "run directory (holds log.csv and metrics.json)")->required();
-  p->callback([dir, &run]() {
-    run = [dir]() {
+  p->add_option("dir", po->dir, "run directory (holds log.csv and metrics.json)")->required();
+  po->figures.add_to(p);
+  p->callback([po, &run]() {
+    run = [po]() {
+      const report::PlotOptions figures = po->figures.options();
       try {
-        const int rc = print_plot_messages(plot_run_dir(*dir));
-        if (rc == 0) std::printf("wrote %s/figures\n", dir->c_str());
+        const int rc = print_plot_messages(plot_run_dir(po->dir, figures));
+        if (rc == 0)
+          std::printf("wrote %s/figures%s\n", po->dir.c_str(),
+                      figures.style == report::FigureStyle::kPaper ? "/paper" : "");
         return rc;
       } catch (const std::runtime_error& e) {
         throw io::InputError(e.what());

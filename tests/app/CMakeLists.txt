@@ -2,3 +2,5 @@ rotorftc_test(NAME replay_cli_test SOURCES replay_cli_test.cpp DEPS rotorftc::io
 add_dependencies(replay_cli_test rotorftc)
 rotorftc_test(NAME paper_cli_test SOURCES paper_cli_test.cpp DEPS rotorftc::io nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(paper_cli_test rotorftc)
+rotorftc_test(NAME plot_style_cli_test SOURCES plot_style_cli_test.cpp LABELS cli)
+add_dependencies(plot_style_cli_test rotorftc)

@@ -15,10 +15,12 @@ namespace {
 
 using namespace testing;
 
-const std::vector<std::string> kClosedLoopFigures = {
-    "rates", "euler", "rotors", "moments", "position", "path3d", "position_error", "adaptive"};
-const std::vector<std::string> kTimeFigures = {"rates",    "euler",          "rotors",  "moments",
-                                               "position", "position_error", "adaptive"};
+const std::vector<std::string> kClosedLoopFigures = {"rates",          "euler",         "rotors",
+                                                     "moments",        "position",      "path3d",
+                                                     "position_error", "effectiveness", "adaptive"};
+const std::vector<std::string> kTimeFigures = {"rates",         "euler",    "rotors",
+                                               "moments",       "position", "position_error",
+                                               "effectiveness", "adaptive"};
 constexpr int kWidth = 900;  // a size other than the default, to prove it is honoured
 constexpr int kHeight = 600;
 
@@ -235,6 +237,34 @@ TEST_F(PlotRunTest, QuotesNamesSoTheyCannotInjectGnuplotCommands) {
   EXPECT_FALSE(fs::exists("INJECTED"));
   EXPECT_FALSE(fs::exists(dir.path() / "figures" / "INJECTED"));
   expect_figure_files(dir.path() / "figures", "rates");
+}
+
+TEST_F(PlotRunTest, EffectivenessFigureShowsOneMinusTheLossOfEveryRotor) {
+  TempDir dir("effectiveness");
+  write_log(dir.path(), all_columns());
+  write_metrics(dir.path(), "helix", "2.0");
+  plot_run(dir.path(), small_options());
+  const auto figs = dir.path() / "figures";
+  const auto gp = read_text(figs / "effectiveness.gp");
+  for (const char* title : {"'rotor 1'", "'rotor 2'", "'rotor 3'", "'rotor 4'"})
+    EXPECT_NE(gp.find(title), std::string::npos) << title;
+  EXPECT_NE(gp.find("rotor effectiveness 1 - f (1)"), std::string::npos);
+  const auto csv = read_text(figs / "effectiveness.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t_s,effectiveness1,effectiveness2,effectiveness3,effectiveness4");
+  const auto last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  EXPECT_NE(last.find(",0.6,1,1,1\n"), std::string::npos) << last;  // 40% loss on rotor 1
+}
+
+TEST_F(PlotRunTest, AdaptiveEstimatesHaveUnits) {
+  TempDir dir("adaptive_units");
+  write_log(dir.path(), all_columns());
+  write_metrics(dir.path(), "helix", "2.0");
+  plot_run(dir.path(), small_options());
+  const auto gp = read_text(dir.path() / "figures" / "adaptive.gp");
+  EXPECT_NE(gp.find("theta_hat (1/s)"), std::string::npos);
+  EXPECT_NE(gp.find("sigma_hat (rad/s^2)"), std::string::npos);
+  EXPECT_NE(gp.find("omega_hat (1)"), std::string::npos);
 }
 
 TEST(PlotRunWithoutGnuplot, WritesDataAndScriptsAndSaysGnuplotIsNotFound) {

@@ -216,6 +216,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   sort_runs_file(runs_csv);
   SummaryOptions so;
   so.plot = o.plot;
+  so.paper = o.paper_figures;
   result.messages = write_summary(dir, so).messages;
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -26,6 +26,7 @@ struct CampaignOptions {
   Shard shard;
   bool progress = true;  // progress on stderr
   bool plot = true;      // figures (gnuplot) with the summary
+  bool paper_figures = false;  // also the paper-style figures (--style paper)
 };
 
 struct CampaignResult {

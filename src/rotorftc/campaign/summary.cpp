@@ -6,6 +6,8 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -17,6 +19,7 @@
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/text/text_file.hpp"
+#include "rotorftc/viewer/viewer.hpp"
 
 namespace rotorftc::campaign {
 namespace {
@@ -165,119 +168,110 @@ struct Binner {
   }
 };
 
-}  // namespace
+// ---- pass 1: counts, distinct losses and onsets, missing runs
+// ------------------------------------
 
-SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) {
-  SummaryResult result;
-  const DirInfo info = read_dir_info(dir);
-  const fs::path runs_csv = dir / kRunsFile;
-  const auto header = read_header(runs_csv);
-  if (header.empty()) throw io::InputError(io::located(runs_csv.string(), 0, "missing or empty"));
-  const Columns cols(header, runs_csv.string());
-
-  // Pass 1: counts and the distinct loss and onset values.
+struct Counts {
   std::map<std::string, std::int64_t> by_status;
-  Binner losses(kMaxExactLosses), onsets(kMaxExactOnsets);
-  std::vector<bool> seen(static_cast<std::size_t>(std::max<std::int64_t>(info.runs, 0)), false);
+  Binner losses{kMaxExactLosses}, onsets{kMaxExactOnsets};
   std::int64_t success = 0;
-  for_each_row(runs_csv, cols, header.size(), [&](const Row& r) {
-    ++result.rows;
-    ++by_status[r.get(cols.status)];
-    success += r.cls() == kSuccess;
-    losses.see(r.loss());
-    onsets.see(r.onset());
+  std::vector<std::int64_t> missing;  // the first 20 runs of the shard not in runs.csv
+};
+
+Counts count_runs(const fs::path& runs_csv, const Columns& cols, std::size_t n_fields,
+                  const DirInfo& info, SummaryResult* result) {
+  Counts c;
+  std::vector<bool> seen(static_cast<std::size_t>(std::max<std::int64_t>(info.runs, 0)), false);
+  for_each_row(runs_csv, cols, n_fields, [&](const Row& r) {
+    ++result->rows;
+    ++c.by_status[r.get(cols.status)];
+    c.success += r.cls() == kSuccess;
+    c.losses.see(r.loss());
+    c.onsets.see(r.onset());
     const std::int64_t i = row_index(r.get(cols.index) + ",");
     if (i >= 0 && i < info.runs) seen[static_cast<std::size_t>(i)] = true;
   });
-  std::vector<std::int64_t> missing;
   for (std::int64_t i = info.shard.index; i < info.runs; i += info.shard.count)
     if (!seen[static_cast<std::size_t>(i)]) {
-      ++result.missing;
-      if (missing.size() < 20) missing.push_back(i);
+      ++result->missing;
+      if (c.missing.size() < 20) c.missing.push_back(i);
     }
-  auto loss_bin = [&](double v) { return losses.binned ? std::round(v / kLossBin) * kLossBin : v; };
-  const double onset_w =
-      onsets.binned && onsets.hi > onsets.lo ? (onsets.hi - onsets.lo) / kOnsetBins : 0.0;
-  auto onset_bin = [&](double v) {
+  return c;
+}
+
+// Loss and onset values as grouped: exact, or binned when there are too many distinct ones.
+struct Bins {
+  const Counts& counts;
+  double onset_w;
+  explicit Bins(const Counts& c)
+      : counts(c),
+        onset_w(c.onsets.binned && c.onsets.hi > c.onsets.lo
+                    ? (c.onsets.hi - c.onsets.lo) / kOnsetBins
+                    : 0.0) {}
+  double loss(double v) const {
+    return counts.losses.binned ? std::round(v / kLossBin) * kLossBin : v;
+  }
+  double onset(double v) const {
     if (!std::isfinite(v)) return std::nan("");
     if (onset_w <= 0) return v;
-    const int b = std::min(kOnsetBins - 1, static_cast<int>((v - onsets.lo) / onset_w));
-    return onsets.lo + (b + 0.5) * onset_w;
-  };
+    const int b = std::min(kOnsetBins - 1, static_cast<int>((v - counts.onsets.lo) / onset_w));
+    return counts.onsets.lo + (b + 0.5) * onset_w;
+  }
+};
 
-  // Pass 2: per (condition, rotor, loss) and per (condition, rotor, onset, loss); worst cases.
-  using Curve = std::pair<std::string, std::string>;  // condition, rotor
-  std::map<Curve, std::map<double, Agg>> by_loss;
-  std::map<std::pair<Curve, double>, std::map<double, Agg>> by_onset;
-  struct Worst {
-    Class cls;
-    double loss, rmse;
-    std::int64_t index;
-    std::vector<std::string> f;
-  };
+// ---- pass 2: groups and worst cases
+// ----------------------------------------------------------------
+
+using CurveKey = std::pair<std::string, std::string>;  // condition, rotor
+
+struct Worst {
+  Class cls;
+  double loss, rmse;
+  std::int64_t index;
+  std::vector<std::string> f;
+};
+
+// Failures first (at the smallest loss: most surprising), then the largest RMSE.
+bool worse(const Worst& a, const Worst& b) {
+  if (a.cls != b.cls) return a.cls < b.cls;
+  if (a.cls != kSuccess && a.loss != b.loss) return a.loss < b.loss;
+  if (a.rmse != b.rmse) return a.rmse > b.rmse || (std::isnan(b.rmse) && !std::isnan(a.rmse));
+  return a.index < b.index;
+}
+
+struct Groups {
+  std::map<CurveKey, std::map<double, Agg>> by_loss;
+  std::map<std::pair<CurveKey, double>, std::map<double, Agg>> by_onset;
   std::vector<Worst> worst;
-  auto worse = [](const Worst& a, const Worst& b) {
-    if (a.cls != b.cls) return a.cls < b.cls;
-    if (a.cls != kSuccess && a.loss != b.loss)
-      return a.loss < b.loss;  // failing at a small loss: most surprising
-    if (a.rmse != b.rmse) return a.rmse > b.rmse || (std::isnan(b.rmse) && !std::isnan(a.rmse));
-    return a.index < b.index;
-  };
-  for_each_row(runs_csv, cols, header.size(), [&](const Row& r) {
-    const Curve curve{r.condition(), r.rotor()};
-    const double l = loss_bin(r.loss());
-    by_loss[curve][l].add(r);
-    by_onset[{curve, onset_bin(r.onset())}][l].add(r);
+};
+
+Groups group_runs(const fs::path& runs_csv, const Columns& cols, std::size_t n_fields,
+                  const Bins& bins, std::size_t n_worst) {
+  Groups g;
+  for_each_row(runs_csv, cols, n_fields, [&](const Row& r) {
+    const CurveKey curve{r.condition(), r.rotor()};
+    const double l = bins.loss(r.loss());
+    g.by_loss[curve][l].add(r);
+    g.by_onset[{curve, bins.onset(r.onset())}][l].add(r);
     Worst w{r.cls(), r.loss(), r.rmse(), row_index(r.get(cols.index) + ","), r.f};
-    if (worst.size() < options.worst || worse(w, worst.back())) {
-      worst.push_back(std::move(w));
-      std::sort(worst.begin(), worst.end(), worse);
-      if (worst.size() > options.worst) worst.pop_back();
+    if (g.worst.size() < n_worst || worse(w, g.worst.back())) {
+      g.worst.push_back(std::move(w));
+      std::sort(g.worst.begin(), g.worst.end(), worse);
+      if (g.worst.size() > n_worst) g.worst.pop_back();
     }
   });
+  return g;
+}
 
-  // ---- figures: data, scripts, images
-  const fs::path figdir = dir / kFiguresDir;
-  fs::create_directories(figdir);
-  std::vector<Curve> curves;
-  for (const auto& [c, _] : by_loss) curves.push_back(c);
-  auto curve_title = [&](const Curve& c) {
-    return (c.second == "none" ? std::string("no fault") : "rotor " + c.second) + ", " + c.first;
-  };
-  std::set<double> all_losses;
-  for (const auto& [c, m] : by_loss)
-    for (const auto& [l, a] : m) all_losses.insert(l);
-  {
-    std::ofstream o(figdir / "by_loss.csv", std::ios::trunc);
-    o << "loss";
-    for (std::size_t k = 0; k < curves.size(); ++k)
-      o << ",success_" << k << ",rmse_mean_" << k << ",rmse_min_" << k << ",rmse_max_" << k
-        << ",runs_" << k;
-    o << "\n";
-    for (const double l : all_losses) {
-      o << number_text(l);
-      for (const auto& c : curves) {
-        const auto& m = by_loss[c];
-        const auto it = m.find(l);
-        if (it == m.end()) {
-          o << ",,,,,";
-          continue;
-        }
-        const Agg& a = it->second;
-        o << "," << fmt(a.rate(), Fmt::kG6) << "," << fmt(a.mean(), Fmt::kG6) << ","
-          << fmt(a.completed ? a.lo : std::nan(""), Fmt::kG6) << ","
-          << fmt(a.completed ? a.hi : std::nan(""), Fmt::kG6) << "," << a.n;
-      }
-      o << "\n";
-    }
-  }
-  // Envelope: largest loss up to which every run of the (condition, rotor, onset) succeeded.
-  struct Env {
-    Curve curve;
-    double onset, recovered, any;
-  };
+// Envelope: largest loss up to which every run of the (condition, rotor, onset) succeeded.
+struct Env {
+  CurveKey curve;
+  double onset, recovered, any;
+};
+
+std::vector<Env> envelope_of(const Groups& g) {
   std::vector<Env> envelope;
-  for (const auto& [key, m] : by_onset) {
+  for (const auto& [key, m] : g.by_onset) {
     double all_ok = std::nan(""), any = std::nan("");
     bool broken = false;
     for (const auto& [l, a] : m) {
@@ -289,78 +283,240 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
     }
     envelope.push_back(Env{key.first, key.second, all_ok, any});
   }
+  return envelope;
+}
+
+// ---- figure data and figures
+// ----------------------------------------------------------------------
+
+std::string curve_title(const CurveKey& c) {
+  return (c.second == "none" ? std::string("no fault") : "rotor " + c.second) + ", " + c.first;
+}
+
+void write_by_loss_csv(const fs::path& figdir, const std::vector<CurveKey>& curves,
+                       const std::set<double>& all_losses, const Groups& g) {
+  std::ofstream o(figdir / "by_loss.csv", std::ios::trunc);
+  o << "loss";
+  for (std::size_t k = 0; k < curves.size(); ++k)
+    o << ",success_" << k << ",rmse_mean_" << k << ",rmse_min_" << k << ",rmse_max_" << k
+      << ",runs_" << k;
+  o << "\n";
+  for (const double l : all_losses) {
+    o << number_text(l);
+    for (const auto& c : curves) {
+      const auto& m = g.by_loss.at(c);
+      const auto it = m.find(l);
+      if (it == m.end()) {
+        o << ",,,,,";
+        continue;
+      }
+      const Agg& a = it->second;
+      o << "," << fmt(a.rate(), Fmt::kG6) << "," << fmt(a.mean(), Fmt::kG6) << ","
+        << fmt(a.completed ? a.lo : std::nan(""), Fmt::kG6) << ","
+        << fmt(a.completed ? a.hi : std::nan(""), Fmt::kG6) << "," << a.n;
+    }
+    o << "\n";
+  }
+}
+
+void write_envelope_csv(const fs::path& figdir, const std::vector<CurveKey>& curves,
+                        const std::set<double>& all_onsets, const std::vector<Env>& envelope) {
+  std::ofstream o(figdir / "envelope.csv", std::ios::trunc);
+  o << "onset_s";
+  for (std::size_t k = 0; k < curves.size(); ++k) o << ",recovered_" << k << ",any_" << k;
+  o << "\n";
+  for (const double t : all_onsets) {
+    o << number_text(t);
+    for (const auto& c : curves) {
+      const auto it = std::find_if(envelope.begin(), envelope.end(),
+                                   [&](const Env& e) { return e.curve == c && e.onset == t; });
+      if (it == envelope.end())
+        o << ",,";
+      else
+        o << "," << fmt(it->recovered, Fmt::kG6) << "," << fmt(it->any, Fmt::kG6);
+    }
+    o << "\n";
+  }
+}
+
+std::vector<XyFigure> loss_figures(const DirInfo& info, const std::vector<CurveKey>& curves) {
+  XyFigure s{"success_vs_loss",
+             info.name + ": success rate against loss of effectiveness",
+             "loss of effectiveness f",
+             "success rate (%): completed and recovered",
+             "by_loss.csv",
+             "loss",
+             {},
+             false,
+             -2.0,
+             102.0};
+  XyFigure e{"rmse_vs_loss",
+             info.name + ": position RMSE after the fault (completed runs; bars: min to max)",
+             "loss of effectiveness f",
+             "position RMSE after fault (m)",
+             "by_loss.csv",
+             "loss",
+             {},
+             true,
+             0.0,
+             0.0};
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const std::string ks = std::to_string(k);
+    s.curves.push_back({"success_" + ks, curve_title(curves[k]), "", ""});
+    e.curves.push_back(
+        {"rmse_mean_" + ks, curve_title(curves[k]), "rmse_min_" + ks, "rmse_max_" + ks});
+  }
+  return {std::move(s), std::move(e)};
+}
+
+std::optional<XyFigure> envelope_figure(const DirInfo& info, const std::vector<CurveKey>& curves) {
+  XyFigure f{"envelope",
+             info.name + ": fault-tolerance envelope (largest loss every run recovered from)",
+             "fault onset time (s)",
+             "largest loss recovered",
+             "envelope.csv",
+             "onset_s",
+             {},
+             false,
+             -0.02,
+             1.02};
+  for (std::size_t k = 0; k < curves.size(); ++k)
+    if (curves[k].second != "none")
+      f.curves.push_back({"recovered_" + std::to_string(k), curve_title(curves[k]), "", ""});
+  if (f.curves.empty()) return std::nullopt;
+  return f;
+}
+
+// Paper-style titles: no campaign id, the key where the curves are not.
+XyPaperText paper_text(const XyFigure& f, std::int64_t rows) {
+  if (f.name == "success_vs_loss")
+    return {"Success rate against loss of effectiveness",
+            std::to_string(rows) + " runs; success: completed and recovered", "bottom left"};
+  if (f.name == "rmse_vs_loss")
+    return {"Position RMSE after the fault", "completed runs: mean, bars from min to max",
+            "top left"};
+  return {"Fault-tolerance envelope", "largest loss every run recovered from", "bottom right"};
+}
+
+// Writes the figures' data into figdir, then their scripts and images (paper style too, into
+// figdir/paper, when asked). Returns the figures (default style) and what went wrong.
+std::vector<XyFigure> write_summary_figures(const fs::path& figdir, const DirInfo& info,
+                                            const Groups& g, const std::vector<Env>& envelope,
+                                            std::int64_t rows, const SummaryOptions& options,
+                                            std::vector<std::string>* messages) {
+  fs::create_directories(figdir);
+  std::vector<CurveKey> curves;
+  for (const auto& [c, _] : g.by_loss) curves.push_back(c);
+  std::set<double> all_losses;
+  for (const auto& [c, m] : g.by_loss)
+    for (const auto& [l, a] : m) all_losses.insert(l);
+  write_by_loss_csv(figdir, curves, all_losses, g);
   std::set<double> all_onsets;
   for (const auto& e : envelope)
     if (std::isfinite(e.onset)) all_onsets.insert(e.onset);
-  {
-    std::ofstream o(figdir / "envelope.csv", std::ios::trunc);
-    o << "onset_s";
-    for (std::size_t k = 0; k < curves.size(); ++k) o << ",recovered_" << k << ",any_" << k;
-    o << "\n";
-    for (const double t : all_onsets) {
-      o << number_text(t);
-      for (const auto& c : curves) {
-        const auto it = std::find_if(envelope.begin(), envelope.end(),
-                                     [&](const Env& e) { return e.curve == c && e.onset == t; });
-        if (it == envelope.end())
-          o << ",,";
-        else
-          o << "," << fmt(it->recovered, Fmt::kG6) << "," << fmt(it->any, Fmt::kG6);
-      }
-      o << "\n";
-    }
-  }
+  write_envelope_csv(figdir, curves, all_onsets, envelope);
   std::vector<XyFigure> figures;
-  if (!all_losses.empty()) {
-    XyFigure s{"success_vs_loss",
-               info.name + ": success rate against loss of effectiveness",
-               "loss of effectiveness f",
-               "success rate (%): completed and recovered",
-               "by_loss.csv",
-               "loss",
-               {},
-               false,
-               -2.0,
-               102.0};
-    XyFigure e{"rmse_vs_loss",
-               info.name + ": position RMSE after the fault (completed runs; bars: min to max)",
-               "loss of effectiveness f",
-               "position RMSE after fault (m)",
-               "by_loss.csv",
-               "loss",
-               {},
-               true,
-               0.0,
-               0.0};
-    for (std::size_t k = 0; k < curves.size(); ++k) {
-      const std::string ks = std::to_string(k);
-      s.curves.push_back({"success_" + ks, curve_title(curves[k]), "", ""});
-      e.curves.push_back(
-          {"rmse_mean_" + ks, curve_title(curves[k]), "rmse_min_" + ks, "rmse_max_" + ks});
-    }
-    figures.push_back(std::move(s));
-    figures.push_back(std::move(e));
-  }
+  if (!all_losses.empty()) figures = loss_figures(info, curves);
   if (!all_onsets.empty()) {
-    XyFigure f{"envelope",
-               info.name + ": fault-tolerance envelope (largest loss every run recovered from)",
-               "fault onset time (s)",
-               "largest loss recovered",
-               "envelope.csv",
-               "onset_s",
-               {},
-               false,
-               -0.02,
-               1.02};
-    for (std::size_t k = 0; k < curves.size(); ++k)
-      if (curves[k].second != "none")
-        f.curves.push_back({"recovered_" + std::to_string(k), curve_title(curves[k]), "", ""});
-    if (!f.curves.empty()) figures.push_back(std::move(f));
+    if (auto f = envelope_figure(info, curves)) figures.push_back(std::move(*f));
   }
-  result.messages = write_figures(figures, figdir, options.plot);
+  *messages = write_figures(figures, figdir, options.plot);
+  if (options.paper) {
+    const fs::path paper_dir = figdir / "paper";
+    fs::create_directories(paper_dir);
+    for (const char* data : {"by_loss.csv", "envelope.csv"})
+      fs::copy_file(figdir / data, paper_dir / data, fs::copy_options::overwrite_existing);
+    std::vector<XyPaperText> text;
+    for (const auto& f : figures) text.push_back(paper_text(f, rows));
+    const auto more = write_paper_figures(figures, text, paper_dir, options.plot);
+    messages->insert(messages->end(), more.begin(), more.end());
+  }
+  return figures;
+}
 
-  // ---- summary.md
-  std::ostringstream md;
+// ---- kept logs and their views ------------------------------------------------------------------
+
+constexpr std::size_t kMaxViews = 20;  // view.html pages the summary writes (about 1 MB each)
+
+struct KeptRun {
+  std::string name;    // folder under runs/
+  std::string status;  // "crashed at 3.1 s", from its metrics.json
+  bool view = false;   // runs/<name>/view.html exists
+};
+
+std::string status_of(const fs::path& metrics) {
+  std::ifstream in(metrics);
+  if (!in) return "";
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object() || !j.contains("status") || !j["status"].is_string()) return "";
+  std::string s = j["status"].get<std::string>();
+  if (j.contains("status_time_s") && j["status_time_s"].is_number())
+    s += " at " + fmt(j["status_time_s"].get<double>(), Fmt::kG4) + " s";
+  return s;
+}
+
+// The kept run directories (runs/<index>/ with a log.csv), in order; writes the view.html of
+// each that has none while fewer than kMaxViews exist (options.views).
+std::vector<KeptRun> kept_log_views(const fs::path& dir, const SummaryOptions& options,
+                                    std::vector<std::string>* messages) {
+  std::vector<KeptRun> kept;
+  const fs::path runs = dir / kRunDirs;
+  std::error_code ec;
+  if (!fs::is_directory(runs, ec)) return kept;
+  for (const auto& e : fs::directory_iterator(runs, ec))
+    if (e.is_directory() && fs::exists(e.path() / "log.csv"))
+      kept.push_back({e.path().filename().string(), "", false});
+  std::sort(kept.begin(), kept.end(),
+            [](const KeptRun& a, const KeptRun& b) { return a.name < b.name; });
+  std::size_t views = 0;
+  for (const auto& k : kept) views += fs::exists(runs / k.name / "view.html");
+  for (auto& k : kept) {
+    const fs::path run = runs / k.name;
+    k.status = status_of(run / "metrics.json");
+    if (options.views && !fs::exists(run / "view.html") && views < kMaxViews) {
+      try {
+        viewer::write_view(run.string());
+        ++views;
+      } catch (const std::exception& e) {
+        messages->push_back("view of " + run.string() + " not written: " + e.what());
+      }
+    }
+    k.view = fs::exists(run / "view.html");
+  }
+  return kept;
+}
+
+void md_kept_logs(std::ostream& md, const fs::path& dir, const std::vector<KeptRun>& kept) {
+  if (kept.empty()) return;
+  md << "\n## Kept logs\n\n"
+     << kept.size()
+     << " runs kept their log (`--keep-logs`). Each view is a 3D replay of the flight that opens "
+        "in a browser from the file, with no server or network (docs/viewer.md); the summary "
+        "writes at most "
+     << kMaxViews << ", `rotorftc view` writes the others.\n\n";
+  for (const auto& k : kept) {
+    const std::string run = std::string(kRunDirs) + "/" + k.name;
+    md << "- ";
+    if (k.view)
+      md << "[run " << k.name << "](" << run << "/view.html)";
+    else
+      md << "run " << k.name;
+    if (!k.status.empty()) md << ": " << k.status;
+    md << "; log `" << run << "/log.csv`";
+    if (!k.view) md << "; view: `rotorftc view " << (dir / kRunDirs / k.name).string() << "`";
+    md << "\n";
+  }
+}
+
+// ---- summary.md
+// -------------------------------------------------------------------------------------
+
+double share(std::int64_t n, std::int64_t rows) {
+  return 100.0 * static_cast<double>(n) / static_cast<double>(std::max<std::int64_t>(rows, 1));
+}
+
+void md_overview(std::ostream& md, const fs::path& dir, const DirInfo& info, const Counts& counts,
+                 const SummaryResult& result) {
   md << "# Campaign " << info.name << "\n\n"
      << "Base scenario `" << info.base << "`";
   if (!info.sets.empty()) {
@@ -374,7 +530,7 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
   md << "; " << result.rows << " in runs.csv";
   if (result.missing > 0) {
     md << ", **" << result.missing << " missing** (first:";
-    for (const auto i : missing) md << " " << i;
+    for (const auto i : counts.missing) md << " " << i;
     md << "; finish them with `rotorftc campaign " << info.source << " --out " << dir.string()
        << " --resume" << (info.shard.count > 1 ? " --shard " + info.shard.text() : std::string())
        << "`)";
@@ -385,24 +541,19 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
         "stayed there to "
         "the end.\n\n";
   md << "| status | runs | share |\n|---|---:|---:|\n";
-  for (const auto& [s, n] : by_status)
-    md << "| " << s << " | " << n << " | "
-       << fmt(100.0 * static_cast<double>(n) /
-                  static_cast<double>(std::max<std::int64_t>(result.rows, 1)),
-              Fmt::kF1)
-       << "% |\n";
-  md << "| **succeeded** | " << success << " | "
-     << fmt(100.0 * static_cast<double>(success) /
-                static_cast<double>(std::max<std::int64_t>(result.rows, 1)),
-            Fmt::kF1)
-     << "% |\n\n";
+  for (const auto& [s, n] : counts.by_status)
+    md << "| " << s << " | " << n << " | " << fmt(share(n, result.rows), Fmt::kF1) << "% |\n";
+  md << "| **succeeded** | " << counts.success << " | "
+     << fmt(share(counts.success, result.rows), Fmt::kF1) << "% |\n\n";
+}
 
+void md_envelope(std::ostream& md, const std::vector<Env>& envelope, const Counts& counts) {
   md << "## Fault-tolerance envelope\n\nLargest loss of effectiveness up to which every run "
         "recovered (all lower loss "
         "levels too), and the largest with at least one success"
-     << (onsets.binned ? "; onset times in " + std::to_string(kOnsetBins) + " equal bins"
-                       : std::string())
-     << (losses.binned ? "; losses in bins of " + fmt(kLossBin) : std::string()) << ".\n\n"
+     << (counts.onsets.binned ? "; onset times in " + std::to_string(kOnsetBins) + " equal bins"
+                              : std::string())
+     << (counts.losses.binned ? "; losses in bins of " + fmt(kLossBin) : std::string()) << ".\n\n"
      << "| condition | rotor | fault onset (s) | largest loss recovered | largest loss with a "
         "success |\n|---|---|---:|---:|---:|\n";
   for (const auto& e : envelope) {
@@ -411,19 +562,25 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
        << (std::isfinite(e.recovered) ? fmt(e.recovered) : std::string("none")) << " | "
        << (std::isfinite(e.any) ? fmt(e.any) : std::string("none")) << " |\n";
   }
+}
+
+void md_by_loss(std::ostream& md, const Groups& g) {
   md << "\n## Success rate and position RMSE by loss level\n\nRMSE: position RMSE after the fault "
         "(whole flight without "
         "one) of the completed runs, mean and range.\n\n"
      << "| condition | rotor | loss | runs | success | RMSE mean (m) | RMSE min (m) | RMSE max (m) "
         "|\n"
      << "|---|---|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& [c, m] : by_loss)
+  for (const auto& [c, m] : g.by_loss)
     for (const auto& [l, a] : m)
       md << "| " << c.first << " | " << c.second << " | " << fmt(l) << " | " << a.n << " | "
          << fmt(a.rate(), Fmt::kF1) << "% | " << fmt(a.mean()) << " | "
          << fmt(a.completed ? a.lo : std::nan("")) << " | "
          << fmt(a.completed ? a.hi : std::nan("")) << " |\n";
+}
 
+void md_worst(std::ostream& md, const fs::path& dir, const DirInfo& info, const Columns& cols,
+              const std::vector<Worst>& worst) {
   md << "\n## Worst cases\n\nFailures first (errors, then diverged or crashed, then not recovered; "
         "at the smallest loss "
         "first), then the largest position RMSE. Each command flies the run alone, with its log "
@@ -448,15 +605,50 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
        << rerun_command(info.base, sets, (abs_dir / "rerun" / std::to_string(w.index)).string())
        << "\n  ```\n";
   }
+}
+
+void md_figures(std::ostream& md, const std::vector<XyFigure>& figures,
+                const std::vector<std::string>& messages, bool paper) {
   md << "\n## Figures\n\n";
   for (const auto& f : figures)
     md << "- `figures/" << f.name << ".png` (`.svg`, data `" << f.data_file << "`, script `"
        << f.name << ".gp`): " << f.title << "\n";
-  if (!result.messages.empty()) {
+  if (paper && !figures.empty())
+    md << "\nPaper style (`--style paper`): `figures/paper/<name>_single.pdf` (3.5 in) and "
+          "`_double.pdf` (7.16 in), scripts `figures/paper/<name>.gp`.\n";
+  if (!messages.empty()) {
     md << "\nFigures not drawn:\n";
-    for (const auto& m : result.messages) md << "- " << m << "\n";
+    for (const auto& m : messages) md << "- " << m << "\n";
   }
+}
+
+}  // namespace
+
+SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) {
+  SummaryResult result;
+  const DirInfo info = read_dir_info(dir);
+  const fs::path runs_csv = dir / kRunsFile;
+  const auto header = read_header(runs_csv);
+  if (header.empty()) throw io::InputError(io::located(runs_csv.string(), 0, "missing or empty"));
+  const Columns cols(header, runs_csv.string());
+
+  const Counts counts = count_runs(runs_csv, cols, header.size(), info, &result);
+  const Groups groups = group_runs(runs_csv, cols, header.size(), Bins(counts), options.worst);
+  const std::vector<Env> envelope = envelope_of(groups);
+  const auto figures = write_summary_figures(dir / kFiguresDir, info, groups, envelope, result.rows,
+                                             options, &result.messages);
+  std::vector<std::string> view_messages;
+  const auto kept = kept_log_views(dir, options, &view_messages);
+
+  std::ostringstream md;
+  md_overview(md, dir, info, counts, result);
+  md_envelope(md, envelope, counts);
+  md_by_loss(md, groups);
+  md_worst(md, dir, info, cols, groups.worst);
+  md_kept_logs(md, dir, kept);
+  md_figures(md, figures, result.messages, options.paper);
   io::write_text_file_atomic((dir / kSummaryFile).string(), md.str());
+  result.messages.insert(result.messages.end(), view_messages.begin(), view_messages.end());
   return result;
 }
 

@@ -15,6 +15,8 @@ namespace rotorftc::campaign {
 struct SummaryOptions {
   bool plot = true;        // render the figures with gnuplot (scripts and data are always written)
   std::size_t worst = 10;  // worst cases listed
+  bool paper = false;      // also the paper-style figures (PDF) into figures/paper/
+  bool views = true;       // write view.html (3D replay) for kept logs that have none (up to 20)
 };
 
 struct SummaryResult {
@@ -23,7 +25,8 @@ struct SummaryResult {
   std::vector<std::string> messages;  // figures not drawn and why
 };
 
-/// Writes DIR/summary.md and DIR/figures/. Throws io::InputError naming the file when
+/// Writes DIR/summary.md and DIR/figures/ (and DIR/runs/<index>/view.html for kept logs, which
+/// summary.md links). Throws io::InputError naming the file when
 /// campaign.yaml or runs.csv is missing or malformed.
 SummaryResult write_summary(const std::filesystem::path& dir, const SummaryOptions& options = {});
 

@@ -25,12 +25,28 @@ struct XyFigure {
   double y_min = 0.0, y_max = 0.0;  // y range when y_max > y_min, else autoscale
 };
 
+/// Paper style (--style paper) of a figure: title without the campaign id, a second line, the
+/// key's place inside the plot (gnuplot words: "bottom left", "top left", ...).
+struct XyPaperText {
+  std::string title, subtitle;
+  std::string key = "top right";
+};
+
 /// The gnuplot script of a figure whose data lie in `folder`.
 std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder);
+
+/// The paper-style script: <name>_single.pdf (3.5 in) and <name>_double.pdf (7.16 in) by
+/// pdfcairo, 8 pt text at print size, the key inside the plot.
+std::string xy_paper_script(const XyFigure& fig, const XyPaperText& text,
+                            const std::filesystem::path& folder);
 
 /// Writes each figure's script into folder (the data must be there already) and, when `render`,
 /// runs gnuplot on each. Returns what went wrong (gnuplot missing or failing), empty if nothing.
 std::vector<std::string> write_figures(const std::vector<XyFigure>& figures,
                                        const std::filesystem::path& folder, bool render);
+/// The same with the paper-style scripts (text[k] for figures[k]).
+std::vector<std::string> write_paper_figures(const std::vector<XyFigure>& figures,
+                                             const std::vector<XyPaperText>& text,
+                                             const std::filesystem::path& folder, bool render);
 
 }  // namespace rotorftc::campaign

@@ -51,6 +51,7 @@ struct Curve {
   std::string y_column;
   std::string title;
   int style = kMeasured;
+  bool dashed = false;  // the style's colour, dashed (an estimate beside its true value)
 };
 
 struct HLine {
@@ -67,6 +68,7 @@ struct VLine {
 
 struct Panel {
   std::string ylabel;
+  std::string paper_ylabel;  // shorter label for the small panels of paper figures (empty: ylabel)
   std::vector<Curve> curves;
   std::vector<HLine> hlines;
   std::optional<std::pair<double, double>> yrange;  // empty: autoscale
@@ -74,8 +76,9 @@ struct Panel {
 
 /// Panels stacked over a shared time axis.
 struct TimeFigure {
-  std::string name;   // file stem: <name>.gp, .png, .svg
-  std::string title;  // figure title
+  std::string name;      // file stem: <name>.gp, .png, .svg
+  std::string title;     // figure title
+  std::string subtitle;  // paper style: second title line (the run in words)
   std::string xlabel = "time t (s)";
   std::vector<Panel> panels;
   std::vector<VLine> events;
@@ -91,6 +94,7 @@ struct Marker {
 struct PathFigure {
   std::string name;
   std::string title;
+  std::string subtitle;  // paper style: second title line
   std::string xlabel, ylabel, zlabel;
   std::vector<Curve> curves;  // x_column and y_column used; z in z_columns
   std::vector<std::string> z_columns;
@@ -104,7 +108,16 @@ struct ScriptSettings {
   bool svg = true;
   std::string font = "Sans,11";
   std::filesystem::path folder;  // absolute folder of the script (fallback when ARG0 is empty)
+  // Paper style: <name>_single.pdf / <name>_double.pdf by pdfcairo; the pixel size, png/svg and
+  // font above are not used.
+  bool paper = false;
+  bool paper_single = true;
+  bool paper_double = true;
+  int paper_font_pt = 8;
 };
+
+/// File names a paper-style script writes: <name>_single.pdf and/or <name>_double.pdf.
+std::vector<std::string> paper_outputs(std::string_view name, const ScriptSettings& settings);
 
 /// A gnuplot string literal: single quotes doubled, line breaks replaced by spaces.
 std::string gp_quote(std::string_view text);

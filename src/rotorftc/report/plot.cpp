@@ -13,6 +13,7 @@
 #include "rotorftc/report/gnuplot.hpp"
 #include "rotorftc/report/log_table.hpp"
 #include "rotorftc/report/run_info.hpp"
+#include "rotorftc/report/run_labels.hpp"
 
 namespace rotorftc::report {
 namespace {
@@ -133,7 +134,19 @@ struct RunContext {
   std::vector<VLine> events;
   double t0 = 0.0, t1 = 0.0;
   std::vector<std::string>* warnings;
+  RunLabels labels;  // paper style: the run in words
+
+  bool paper() const { return settings.paper; }
+  /// The default style's text, or the paper style's.
+  std::string pick(const std::string& screen, const std::string& paper_text) const {
+    return paper() ? paper_text : screen;
+  }
 };
+
+std::string capitalized(std::string s) {
+  if (!s.empty() && s[0] >= 'a' && s[0] <= 'z') s[0] = static_cast<char>(s[0] - 'a' + 'A');
+  return s;
+}
 
 std::vector<VLine> events_in_span(const RunInfo& info, double t0, double t1,
                                   std::vector<std::string>* warnings) {
@@ -186,7 +199,12 @@ std::optional<Pending> finish_time_figure(const RunContext& ctx, FigureData& d,
   }
   TimeFigure fig;
   fig.name = name;
-  fig.title = ctx.info.scenario + ": " + subject;
+  if (ctx.paper()) {
+    fig.title = capitalized(subject);
+    fig.subtitle = ctx.labels.summary().empty() ? ctx.info.scenario : ctx.labels.summary();
+  } else {
+    fig.title = ctx.info.scenario + ": " + subject;
+  }
   fig.panels = std::move(panels);
   fig.events = ctx.events;
   fig.t0_s = ctx.t0;
@@ -209,10 +227,13 @@ std::optional<Pending> rates_figure(const RunContext& ctx) {
   const char* names[3] = {"roll rate p", "pitch rate q", "yaw rate r"};
   for (int i = 0; i < 3; ++i) {
     const std::string a = axes[i];
-    panels.push_back(make_panel(
+    auto p = make_panel(
         d, std::string(names[i]) + " (deg/s)",
-        {{a + "_radps", a + "_degps", a, kRadToDeg, detail::kMeasured},
-         {a + "_cmd_radps", a + "_cmd_degps", a + " command", kRadToDeg, detail::kCommand}}));
+        {{a + "_radps", a + "_degps", ctx.pick(a, "measured"), kRadToDeg, detail::kMeasured},
+         {a + "_cmd_radps", a + "_cmd_degps", ctx.pick(a + " command", "command"), kRadToDeg,
+          detail::kCommand}});
+    p.paper_ylabel = a + " (deg/s)";
+    panels.push_back(std::move(p));
   }
   return finish_time_figure(ctx, d, "rates", "body rates", std::move(panels),
                             "p/q/r_radps, p/q/r_cmd_radps");
@@ -223,12 +244,16 @@ std::optional<Pending> euler_figure(const RunContext& ctx) {
   std::vector<Panel> panels;
   const char* axes[3] = {"phi", "theta", "psi"};
   const char* names[3] = {"roll phi", "pitch theta", "yaw psi"};
+  const char* paper_names[3] = {"roll", "pitch", "yaw"};
   for (int i = 0; i < 3; ++i) {
     const std::string a = axes[i];
-    panels.push_back(make_panel(
-        d, std::string(names[i]) + " (deg)",
-        {{a + "_rad", a + "_deg", a, kRadToDeg, detail::kMeasured},
-         {a + "_cmd_rad", a + "_cmd_deg", a + " command", kRadToDeg, detail::kCommand}}));
+    auto p =
+        make_panel(d, std::string(names[i]) + " (deg)",
+                   {{a + "_rad", a + "_deg", ctx.pick(a, "measured"), kRadToDeg, detail::kMeasured},
+                    {a + "_cmd_rad", a + "_cmd_deg", ctx.pick(a + " command", "command"), kRadToDeg,
+                     detail::kCommand}});
+    p.paper_ylabel = std::string(paper_names[i]) + " (deg)";
+    panels.push_back(std::move(p));
   }
   return finish_time_figure(ctx, d, "euler", "Euler angles", std::move(panels),
                             "phi/theta/psi_rad, phi/theta/psi_cmd_rad");
@@ -251,6 +276,7 @@ std::optional<Pending> rotors_figure(const RunContext& ctx) {
     }
     if (limit && !p.curves.empty())
       p.hlines.push_back(HLine{*limit, "limit " + fmt_limit(*limit) + " rpm"});
+    p.paper_ylabel = "rotor " + std::to_string(i) + " (rpm)";
     panels.push_back(std::move(p));
   }
   // One y range for all rotors, so the faulty rotor compares at a glance with the others.
@@ -271,22 +297,25 @@ std::optional<Pending> moments_figure(const RunContext& ctx) {
   const auto& lim = ctx.info.limits;
   std::vector<Panel> panels;
   auto panel = [&](const std::string& base, const std::string& unit, const std::string& label,
-                   std::optional<double> limit, bool symmetric) {
+                   const std::string& paper_label, std::optional<double> limit, bool symmetric) {
     auto p = make_panel(
         d, label,
         {{base + "_" + unit, base + "_" + unit, "produced", 1.0, detail::kMeasured},
          {base + "_cmd_" + unit, base + "_cmd_" + unit, "command", 1.0, detail::kCommand}});
     if (limit && !p.curves.empty()) {
       // Eq. 10: |m_xy| <= moment_xy_max, |m_z| <= moment_z_max, 0 <= T <= thrust_max.
-      p.hlines.push_back(HLine{*limit, (symmetric ? "limit ±" : "limit ") + fmt_limit(*limit)});
+      p.hlines.push_back(HLine{
+          *limit,
+          ctx.pick((symmetric ? "limit ±" : "limit ") + fmt_limit(*limit), "limit (Eq. 10)")});
       if (symmetric) p.hlines.push_back(HLine{-*limit, ""});
     }
+    p.paper_ylabel = paper_label;
     panels.push_back(std::move(p));
   };
-  panel("thrust", "N", "thrust (N)", lim.thrust_max_N, false);
-  panel("mx", "Nm", "roll mx (N m)", lim.moment_xy_max_Nm, true);
-  panel("my", "Nm", "pitch my (N m)", lim.moment_xy_max_Nm, true);
-  panel("mz", "Nm", "yaw mz (N m)", lim.moment_z_max_Nm, true);
+  panel("thrust", "N", "thrust (N)", "thrust (N)", lim.thrust_max_N, false);
+  panel("mx", "Nm", "roll mx (N m)", "mx (N m)", lim.moment_xy_max_Nm, true);
+  panel("my", "Nm", "pitch my (N m)", "my (N m)", lim.moment_xy_max_Nm, true);
+  panel("mz", "Nm", "yaw mz (N m)", "mz (N m)", lim.moment_z_max_Nm, true);
   return finish_time_figure(ctx, d, "moments", "thrust and moments", std::move(panels),
                             "thrust_N, mx/my/mz_Nm and their _cmd columns");
 }
@@ -294,16 +323,19 @@ std::optional<Pending> moments_figure(const RunContext& ctx) {
 std::optional<Pending> position_figure(const RunContext& ctx) {
   FigureData d(ctx.log, "position", ctx.warnings);
   std::vector<Panel> panels;
+  const std::string flown = "flown";
   panels.push_back(make_panel(d, "north x (m)",
-                              {{"x_m", "north_m", "north", 1.0, detail::kMeasured},
+                              {{"x_m", "north_m", ctx.pick("north", flown), 1.0, detail::kMeasured},
                                {"x_ref_m", "north_ref_m", "reference", 1.0, detail::kCommand}}));
   panels.push_back(make_panel(d, "east y (m)",
-                              {{"y_m", "east_m", "east", 1.0, detail::kMeasured},
+                              {{"y_m", "east_m", ctx.pick("east", flown), 1.0, detail::kMeasured},
                                {"y_ref_m", "east_ref_m", "reference", 1.0, detail::kCommand}}));
   panels.push_back(
       make_panel(d, "altitude -z (m)",
-                 {{"z_m", "altitude_m", "altitude", -1.0, detail::kMeasured},
+                 {{"z_m", "altitude_m", ctx.pick("altitude", flown), -1.0, detail::kMeasured},
                   {"z_ref_m", "altitude_ref_m", "reference", -1.0, detail::kCommand}}));
+  const char* paper_labels[3] = {"north (m)", "east (m)", "altitude (m)"};
+  for (int i = 0; i < 3; ++i) panels[static_cast<std::size_t>(i)].paper_ylabel = paper_labels[i];
   return finish_time_figure(ctx, d, "position", "position", std::move(panels),
                             "x/y/z_m, x/y/z_ref_m");
 }
@@ -323,6 +355,7 @@ std::optional<Pending> position_error_figure(const RunContext& ctx) {
                         {"z_m", "z_ref_m", "e_altitude_m", "altitude", -1.0, detail::kComponent3}};
   Panel components;
   components.ylabel = "error p - p_ref (m)";
+  components.paper_ylabel = "error (m)";
   std::vector<double> sq(ctx.log.rows(), 0.0);
   int n_axes = 0;
   for (const auto& a : axes) {
@@ -344,6 +377,7 @@ std::optional<Pending> position_error_figure(const RunContext& ctx) {
     for (auto& x : sq) x = std::sqrt(x);
     Panel norm;
     norm.ylabel = "|p - p_ref| (m)";
+    norm.paper_ylabel = "|error| (m)";
     if (d.add_values("e_norm_m", std::move(sq), "|p - p_ref|")) {
       norm.curves.push_back(d.curve("e_norm_m", "|p - p_ref|", detail::kMeasured));
     }
@@ -354,32 +388,66 @@ std::optional<Pending> position_error_figure(const RunContext& ctx) {
                             "the pairs x_m/x_ref_m, y_m/y_ref_m, z_m/z_ref_m");
 }
 
+// Units (docs/controller.md, Eq. 22-25): the predictor is xhat' = A_m xhat + omega_hat u_ad +
+// theta_hat |x|_inf + sigma_hat in rad/s^2 with |x|_inf a rate (rad/s), so theta_hat is in
+// (rad/s^2)/(rad/s) = 1/s, sigma_hat in rad/s^2, and omega_hat, the control effectiveness, is a
+// pure number (1 = nominal).
 std::optional<Pending> adaptive_figure(const RunContext& ctx) {
   FigureData d(ctx.log, "adaptive", ctx.warnings);
-  auto three = [](const std::string& base, const std::string& out_suffix) {
-    return std::vector<Item>{
-        {base + "_p", base + "_p" + out_suffix, "p axis", 1.0, detail::kComponent1},
-        {base + "_q", base + "_q" + out_suffix, "q axis", 1.0, detail::kComponent2},
-        {base + "_r", base + "_r" + out_suffix, "r axis", 1.0, detail::kComponent3}};
+  // The log names carry the unit (theta_hat_p_1ps); logs without it are read too.
+  auto three = [&](const std::string& base, const std::string& unit) {
+    const char* axes[3] = {"p", "q", "r"};
+    const int styles[3] = {detail::kComponent1, detail::kComponent2, detail::kComponent3};
+    std::vector<Item> items;
+    for (int i = 0; i < 3; ++i) {
+      const std::string bare = base + "_" + axes[i];
+      const std::string logged = ctx.log.has(bare + unit) ? bare + unit : bare;
+      items.push_back({logged, bare, std::string(axes[i]) + " axis", 1.0, styles[i]});
+    }
+    return items;
   };
   std::vector<Panel> panels;
-  panels.push_back(make_panel(d, "adaptive gain theta_hat", three("theta_hat", "")));
-  panels.push_back(make_panel(d, "disturbance sigma_hat", three("sigma_hat", "")));
-  auto omega = make_panel(d, "predictor omega_hat (rad/s)", three("omega_hat", ""));
-  if (!omega.curves.empty()) {
-    // The measured rates beside the predictor's, dashed, to show the prediction error.
-    const std::vector<Item> measured = {
-        {"p_radps", "p_radps", "p measured", 1.0, detail::kComponent1Dashed},
-        {"q_radps", "q_radps", "q measured", 1.0, detail::kComponent2Dashed},
-        {"r_radps", "r_radps", "r measured", 1.0, detail::kComponent3Dashed}};
-    for (const auto& it : measured) {
-      if (d.add(it.log_name, it.out_name))
-        omega.curves.push_back(d.curve(it.out_name, it.title, it.style));
-    }
-  }
-  panels.push_back(std::move(omega));
+  panels.push_back(make_panel(d, "adaptive gain theta_hat (1/s)", three("theta_hat", "_1ps")));
+  panels.back().paper_ylabel = "theta_hat (1/s)";
+  panels.push_back(make_panel(d, "disturbance sigma_hat (rad/s^2)", three("sigma_hat", "_radps2")));
+  panels.back().paper_ylabel = "sigma_hat (rad/s²)";
+  panels.push_back(make_panel(d, "effectiveness estimate omega_hat (1)", three("omega_hat", "")));
+  panels.back().paper_ylabel = "omega_hat (1)";
   return finish_time_figure(ctx, d, "adaptive", "adaptive estimates", std::move(panels),
                             axis_cols("theta_hat_", "sigma_hat_", "omega_hat_", "p/q/r"));
+}
+
+// Each rotor's effectiveness 1 - f_i over time (log columns fault1..faultN hold the loss f_i),
+// with the controller's estimate eff_hat<i> dashed when it logs one: the one figure where ramp
+// and intermittent faults show.
+std::optional<Pending> effectiveness_figure(const RunContext& ctx) {
+  FigureData d(ctx.log, "effectiveness", ctx.warnings);
+  Panel p;
+  p.ylabel = "rotor effectiveness 1 - f (1)";
+  p.paper_ylabel = "effectiveness (1)";
+  for (int i = 1; ctx.log.has("fault" + std::to_string(i)); ++i) {
+    const std::string k = std::to_string(i);
+    const int style = detail::kRun1 + (i - 1) % detail::kRunStyles;
+    const auto* loss = ctx.log.column("fault" + k);
+    std::vector<double> eff(loss->size());
+    for (std::size_t r = 0; r < eff.size(); ++r) eff[r] = 1.0 - (*loss)[r];
+    if (d.add_values("effectiveness" + k, std::move(eff), "fault" + k))
+      p.curves.push_back(d.curve("effectiveness" + k, "rotor " + k, style));
+  }
+  const std::size_t rotors = p.curves.size();
+  for (std::size_t i = 1; i <= rotors; ++i) {
+    const std::string k = std::to_string(i);
+    if (d.add("eff_hat" + k, "estimate" + k)) {
+      p.curves.push_back(
+          d.curve("estimate" + k, "rotor " + k + " estimate", p.curves[i - 1].style));
+      p.curves.back().dashed = true;
+    }
+  }
+  p.yrange = std::make_pair(-0.05, 1.05);
+  std::vector<Panel> panels;
+  panels.push_back(std::move(p));
+  return finish_time_figure(ctx, d, "effectiveness", "rotor effectiveness", std::move(panels),
+                            "fault1..N");
 }
 
 std::optional<Pending> wind_figure(const RunContext& ctx) {
@@ -413,7 +481,9 @@ std::optional<Pending> path3d_figure(const RunContext& ctx) {
   FigureData d(ctx.log, "path3d", ctx.warnings);
   PathFigure fig;
   fig.name = "path3d";
-  fig.title = ctx.info.scenario + ": 3D path";
+  fig.title = ctx.pick(ctx.info.scenario + ": 3D path", "3D path");
+  if (ctx.paper())
+    fig.subtitle = ctx.labels.summary().empty() ? ctx.info.scenario : ctx.labels.summary();
   // East on x, north on y, altitude up: a right-handed (ENU) frame, so the view from above is a
   // map (north up, east right) and turns are not mirrored.
   fig.xlabel = "east y (m)";
@@ -460,7 +530,16 @@ detail::ScriptSettings settings_for(const PlotOptions& o, const std::filesystem:
   s.svg = o.svg;
   s.font = o.font;
   s.folder = folder;
+  s.paper = o.style == FigureStyle::kPaper;
+  s.paper_single = o.paper_width != PaperWidth::kDouble;
+  s.paper_double = o.paper_width != PaperWidth::kSingle;
+  s.paper_font_pt = o.paper_font_pt;
   return s;
+}
+
+// Where a style's figures go: the default style into `folder`, the paper style into folder/paper.
+std::filesystem::path style_folder(const std::filesystem::path& folder, const PlotOptions& o) {
+  return o.style == FigureStyle::kPaper ? folder / "paper" : folder;
 }
 
 std::string trim_text(std::string s) {
@@ -496,8 +575,13 @@ void write_and_render(const std::vector<Pending>& figures, const std::filesystem
   for (const auto& f : figures) {
     const auto script = folder / (f.name + ".gp");
     std::vector<std::filesystem::path> outputs;
-    if (options.png) outputs.push_back(folder / (f.name + ".png"));
-    if (options.svg) outputs.push_back(folder / (f.name + ".svg"));
+    if (options.style == FigureStyle::kPaper) {
+      for (const auto& file : detail::paper_outputs(f.name, settings_for(options, folder)))
+        outputs.push_back(folder / file);
+    } else {
+      if (options.png) outputs.push_back(folder / (f.name + ".png"));
+      if (options.svg) outputs.push_back(folder / (f.name + ".svg"));
+    }
     for (const auto& out : outputs) {
       std::error_code ec;
       std::filesystem::remove(out, ec);  // a stale image must not pass for a new one
@@ -534,6 +618,19 @@ std::pair<double, double> time_span(const LogTable& log) {
 
 }  // namespace
 
+FigureStyle parse_figure_style(const std::string& text) {
+  if (text == "default") return FigureStyle::kDefault;
+  if (text == "paper") return FigureStyle::kPaper;
+  throw std::invalid_argument("--style " + text + ": expected default or paper");
+}
+
+PaperWidth parse_paper_width(const std::string& text) {
+  if (text == "single") return PaperWidth::kSingle;
+  if (text == "double") return PaperWidth::kDouble;
+  if (text == "both") return PaperWidth::kBoth;
+  throw std::invalid_argument("--width " + text + ": expected single, double or both");
+}
+
 void PlotOptions::validate() const {
   if (width_px <= 0)
     throw std::invalid_argument("PlotOptions.width_px must be > 0, got " +
@@ -541,8 +638,11 @@ void PlotOptions::validate() const {
   if (height_px <= 0)
     throw std::invalid_argument("PlotOptions.height_px must be > 0, got " +
                                 std::to_string(height_px));
-  if (!png && !svg)
+  if (!png && !svg && style == FigureStyle::kDefault)
     throw std::invalid_argument("PlotOptions: png and svg are both false, no format to write");
+  if (paper_font_pt < 8 || paper_font_pt > 14)
+    throw std::invalid_argument("PlotOptions.paper_font_pt must be in [8, 14] pt, got " +
+                                std::to_string(paper_font_pt));
 }
 
 PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& options) {
@@ -550,17 +650,20 @@ PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& opt
   const auto log = LogTable::read_csv(run_dir / "log.csv");
   log.require(kTime);
   const auto info = read_run_info(run_dir);
-  const auto folder = std::filesystem::absolute(run_dir / "figures").lexically_normal();
+  const auto folder =
+      style_folder(std::filesystem::absolute(run_dir / "figures").lexically_normal(), options);
   std::filesystem::create_directories(folder);
 
   PlotResult result;
   const auto [t0, t1] = time_span(log);
-  RunContext ctx{log, info, settings_for(options, folder), {}, t0, t1, &result.warnings};
+  RunContext ctx{log, info, settings_for(options, folder), {}, t0, t1, &result.warnings, {}};
+  if (ctx.paper()) ctx.labels = read_run_labels(run_dir);
   ctx.events = events_in_span(info, t0, t1, &result.warnings);
 
   std::vector<Pending> figures;
-  for (auto make : {rates_figure, euler_figure, rotors_figure, moments_figure, position_figure,
-                    path3d_figure, position_error_figure, adaptive_figure, wind_figure}) {
+  for (auto make :
+       {rates_figure, euler_figure, rotors_figure, moments_figure, position_figure, path3d_figure,
+        position_error_figure, effectiveness_figure, adaptive_figure, wind_figure}) {
     if (auto f = make(ctx)) figures.push_back(std::move(*f));
   }
   write_and_render(figures, folder, options, &result);
@@ -571,7 +674,8 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
                            const std::string& title_prefix, const PlotOptions& options) {
   options.validate();
   if (runs.empty()) throw std::invalid_argument("plot_comparison: no runs given");
-  const auto folder = std::filesystem::absolute(out_dir).lexically_normal();
+  const auto folder = style_folder(std::filesystem::absolute(out_dir).lexically_normal(), options);
+  const bool paper = options.style == FigureStyle::kPaper;
   PlotResult result;
 
   struct Run {
@@ -583,7 +687,12 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
   std::vector<Run> loaded;
   double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const auto& [label, dir] = runs[k];
+    const auto& [given_label, dir] = runs[k];
+    std::string label = given_label;
+    if (paper) {
+      const auto words = read_run_labels(dir).fault_short;
+      if (!words.empty()) label = words;
+    }
     const auto log = LogTable::read_csv(dir / "log.csv");
     const auto [a, b] = time_span(log);
     t0 = std::min(t0, a);
@@ -648,21 +757,25 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
 
   const auto settings = settings_for(options, folder);
   auto title = [&](const std::string& subject) {
+    if (paper) return capitalized(subject);
     return title_prefix.empty() ? subject : title_prefix + ": " + subject;
   };
   struct Spec {
-    std::string name, column, subject, ylabel;
+    std::string name, column, subject, ylabel, paper_ylabel;
   };
   const Spec specs[] = {
-      {"compare_position_error", "e_norm_m", "position error", "position error |p - p_ref| (m)"},
-      {"compare_rotor1_speed", "omega1_rpm", "rotor 1 speed", "rotor 1 speed (rpm)"},
-      {"compare_roll", "phi_deg", "roll angle", "roll phi (deg)"},
-      {"compare_yaw", "psi_deg", "yaw angle", "yaw psi (deg)"},
+      {"compare_position_error", "e_norm_m", "position error", "position error |p - p_ref| (m)",
+       "|error| (m)"},
+      {"compare_rotor1_speed", "omega1_rpm", "rotor 1 speed", "rotor 1 speed (rpm)",
+       "rotor 1 (rpm)"},
+      {"compare_roll", "phi_deg", "roll angle", "roll phi (deg)", "roll (deg)"},
+      {"compare_yaw", "psi_deg", "yaw angle", "yaw psi (deg)", "yaw (deg)"},
   };
   std::vector<Pending> figures;
   for (const auto& s : specs) {
     Panel p;
     p.ylabel = s.ylabel;
+    p.paper_ylabel = s.paper_ylabel;
     Pending pending{s.name, "", {}};
     for (std::size_t k = 0; k < loaded.size(); ++k) {
       if (!loaded[k].table.has(s.column)) {
@@ -683,6 +796,7 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     TimeFigure fig;
     fig.name = s.name;
     fig.title = title(s.subject);
+    if (paper) fig.subtitle = title_prefix;
     fig.panels.push_back(std::move(p));
     fig.events = events;
     fig.t0_s = t0;

@@ -72,15 +72,23 @@ std::string md_cell(const std::string& s) {
   return out;
 }
 
-}  // namespace
+using Row = std::map<std::string, const Json*>;
 
-void write_summary(const MetricsList& metrics_files, const std::filesystem::path& csv_out,
-                   const std::filesystem::path& md_out) {
+// Flattened metrics: the columns in order of first appearance, one row per document.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<Row> rows;
+
+  std::string cell(std::size_t r, const std::string& col, bool exact_form) const {
+    const auto it = rows[r].find(col);
+    if (it == rows[r].end()) return "";
+    return exact_form ? exact(*it->second) : rounded(*it->second);
+  }
+};
+
+std::vector<Json> read_metrics_files(const MetricsList& metrics_files) {
   std::vector<Json> docs;
   docs.reserve(metrics_files.size());
-  std::vector<std::string> columns;
-  std::map<std::string, std::size_t> column_index;
-  std::vector<std::map<std::string, const Json*>> rows;
   for (const auto& [name, file] : metrics_files) {
     std::ifstream in(file);
     if (!in)
@@ -94,57 +102,80 @@ void write_summary(const MetricsList& metrics_files, const std::filesystem::path
     if (!docs.back().is_object())
       throw std::runtime_error(file.string() + ": expected a JSON object at the top");
   }
+  return docs;
+}
+
+// The table points into docs, which must outlive it.
+Table flatten_all(const std::vector<Json>& docs) {
+  Table t;
+  std::map<std::string, std::size_t> column_index;
   for (const auto& doc : docs) {
     std::vector<std::pair<std::string, const Json*>> flat;
     flatten("", doc, &flat);
-    std::map<std::string, const Json*> row;
+    Row row;
     for (const auto& [key, value] : flat) {
-      if (column_index.emplace(key, columns.size()).second) columns.push_back(key);
+      if (column_index.emplace(key, t.columns.size()).second) t.columns.push_back(key);
       row[key] = value;
     }
-    rows.push_back(std::move(row));
+    t.rows.push_back(std::move(row));
   }
+  return t;
+}
 
-  auto cell = [&](std::size_t r, const std::string& col, bool exact_form) -> std::string {
-    const auto it = rows[r].find(col);
-    if (it == rows[r].end()) return "";
-    return exact_form ? exact(*it->second) : rounded(*it->second);
-  };
+std::ofstream open_output(const std::filesystem::path& file) {
+  if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file, std::ios::trunc);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write the summary");
+  return out;
+}
 
-  if (!csv_out.parent_path().empty()) std::filesystem::create_directories(csv_out.parent_path());
-  std::ofstream csv(csv_out, std::ios::trunc);
-  if (!csv) throw std::runtime_error(csv_out.string() + ": cannot write the summary");
+void write_csv(const MetricsList& metrics_files, const Table& t,
+               const std::filesystem::path& csv_out) {
+  std::ofstream csv = open_output(csv_out);
   csv << "name";
-  for (const auto& c : columns) csv << ',' << csv_field(c);
+  for (const auto& c : t.columns) csv << ',' << csv_field(c);
   csv << '\n';
-  for (std::size_t r = 0; r < rows.size(); ++r) {
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
     csv << csv_field(metrics_files[r].first);
-    for (const auto& c : columns) csv << ',' << csv_field(cell(r, c, true));
+    for (const auto& c : t.columns) csv << ',' << csv_field(t.cell(r, c, true));
     csv << '\n';
   }
   if (!csv) throw std::runtime_error(csv_out.string() + ": error while writing the summary");
+}
 
-  if (!md_out.parent_path().empty()) std::filesystem::create_directories(md_out.parent_path());
-  std::ofstream md(md_out, std::ios::trunc);
-  if (!md) throw std::runtime_error(md_out.string() + ": cannot write the summary");
-  md << "| name |";
-  for (const auto& c : columns) md << ' ' << md_cell(c) << " |";
-  md << "\n|:---|";
-  for (const auto& c : columns) {
-    bool numeric = true;
-    for (const auto& row : rows) {
-      const auto it = row.find(c);
-      if (it != row.end() && !it->second->is_number() && !it->second->is_null()) numeric = false;
-    }
-    md << (numeric ? "---:|" : ":---|");
+// A column is right-aligned when every value in it is a number (or null).
+bool numeric_column(const Table& t, const std::string& c) {
+  for (const auto& row : t.rows) {
+    const auto it = row.find(c);
+    if (it != row.end() && !it->second->is_number() && !it->second->is_null()) return false;
   }
+  return true;
+}
+
+void write_markdown(const MetricsList& metrics_files, const Table& t,
+                    const std::filesystem::path& md_out) {
+  std::ofstream md = open_output(md_out);
+  md << "| name |";
+  for (const auto& c : t.columns) md << ' ' << md_cell(c) << " |";
+  md << "\n|:---|";
+  for (const auto& c : t.columns) md << (numeric_column(t, c) ? "---:|" : ":---|");
   md << '\n';
-  for (std::size_t r = 0; r < rows.size(); ++r) {
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
     md << "| " << md_cell(metrics_files[r].first) << " |";
-    for (const auto& c : columns) md << ' ' << md_cell(cell(r, c, false)) << " |";
+    for (const auto& c : t.columns) md << ' ' << md_cell(t.cell(r, c, false)) << " |";
     md << '\n';
   }
   if (!md) throw std::runtime_error(md_out.string() + ": error while writing the summary");
+}
+
+}  // namespace
+
+void write_summary(const MetricsList& metrics_files, const std::filesystem::path& csv_out,
+                   const std::filesystem::path& md_out) {
+  const std::vector<Json> docs = read_metrics_files(metrics_files);
+  const Table table = flatten_all(docs);
+  write_csv(metrics_files, table, csv_out);
+  write_markdown(metrics_files, table, md_out);
 }
 
 }  // namespace rotorftc::report
