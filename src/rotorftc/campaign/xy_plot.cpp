@@ -91,7 +91,7 @@ std::string xy_paper_script(const XyFigure& fig, const XyPaperText& text,
     << "# pdfcairo draws text at 4/3 x fontscale x the font's size: fontscale 0.75 prints "
        "font_pt.\n"
     << "font_spec = sprintf('%s,%g', font_name, font_pt)\n"
-    << "title_font = sprintf(',%g', font_pt + 1)\n\n"
+    << "title_font = sprintf(',%g', font_pt)\n\n"
     << "script = exists(\"ARG0\") ? ARG0 : ''\n"
     << "here = ''\n"
     << "do for [i = strlen(script):1:-1] { if (script[i:i] eq '/') { here = script[1:i]; break } "

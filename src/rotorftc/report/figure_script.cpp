@@ -120,9 +120,12 @@ std::string title_clause(const std::string& title) {
 // ---- paper style --------------------------------------------------------------------------------
 // Layout in inches, converted to screen fractions inside the script (the page height depends on
 // the width and the number of panels).
-constexpr double kPaperLeftIn = 0.52, kPaperRightIn = 0.12;
+constexpr double kPaperLeftIn = 0.7, kPaperRightIn = 0.12;
 constexpr double kPaperTitleIn = 0.42;   // two title lines
-constexpr double kPaperBottomIn = 0.62;  // x tics, x label, one row of legend
+constexpr double kPaperBottomIn = 0.5;   // x tics and x label
+constexpr double kPaperKeyRowIn = 0.14;  // each row of the legend below
+constexpr std::size_t kPaperKeyColumns =
+    2;  // legend columns at single width (gnuplot fills columns)
 constexpr double kPaperGapIn = 0.07;
 
 std::string paper_widths(const ScriptSettings& s) {
@@ -149,14 +152,14 @@ std::string paper_preamble(std::string_view name, std::string_view title, const 
     << "if (!exists(\"widths\")) widths = " << gp_quote(paper_widths(s))
     << "   # single: 3.5 in, double: 7.16 in\n"
     << "if (!exists(\"font_pt\")) font_pt = " << s.paper_font_pt
-    << "   # text size at print size (pt); titles are 1 pt larger\n"
+    << "   # text size at print size (pt), titles too\n"
     << "if (!exists(\"font_name\")) font_name = 'Sans'\n"
     << "single_in = 3.5; double_in = 7.16\n"
     << "# pdfcairo draws text at 4/3 x fontscale x the font's size: fontscale 0.75 makes font_pt "
        "the\n"
     << "# printed size in points.\n"
     << "font_spec = sprintf('%s,%g', font_name, font_pt)\n"
-    << "title_font = sprintf(',%g', font_pt + 1)\n\n"
+    << "title_font = sprintf(',%g', font_pt)\n\n"
     << "# ---- this script's folder: gnuplot sets ARG0 to the script's path --------------\n"
     << "script = exists(\"ARG0\") ? ARG0 : ''\n"
     << "here = ''\n"
@@ -222,8 +225,12 @@ std::vector<int> paper_key_placement(const std::vector<Panel>& panels) {
   std::vector<std::string> shown;
   for (std::size_t i = 0; i < panels.size(); ++i) {
     std::string entries;
-    for (const auto& c : panels[i].curves) entries += c.title + "\n";
-    for (const auto& l : panels[i].hlines) entries += l.title + "\n";
+    for (const auto& c : panels[i].curves) {
+      if (!c.title.empty()) entries += c.title + "\n";
+    }
+    for (const auto& l : panels[i].hlines) {
+      if (!l.title.empty()) entries += l.title + "\n";
+    }
     bool titled = false;
     for (const auto& c : panels[i].curves) titled = titled || !c.title.empty();
     for (const auto& l : panels[i].hlines) titled = titled || !l.title.empty();
@@ -239,11 +246,22 @@ std::string paper_time_figure_script(const TimeFigure& fig, const ScriptSettings
   for (const auto& p : fig.panels) {
     for (const auto& c : p.curves) vars.add(c.data_file);
   }
+  const auto keys = paper_key_placement(fig.panels);
+  std::size_t key_rows = 0;  // of the legend below: up to kPaperKeyColumns entries a row
+  for (std::size_t i = 0; i < fig.panels.size(); ++i) {
+    if (keys[i] != 1) continue;
+    std::size_t n = 0;
+    for (const auto& c : fig.panels[i].curves) n += !c.title.empty();
+    for (const auto& l : fig.panels[i].hlines) n += !l.title.empty();
+    key_rows = (n + kPaperKeyColumns - 1) / kPaperKeyColumns;
+  }
   std::ostringstream o;
   o << paper_preamble(fig.name, fig.title, settings, vars.files);
   o << "panel_in = " << (fig.panels.size() == 1 ? "1.6" : "0.95")
     << "; gap_in = " << gp_number(kPaperGapIn) << "; top_in = " << gp_number(kPaperTitleIn)
-    << "; bottom_in = " << gp_number(kPaperBottomIn) << "   # layout (in)\n"
+    << "; bottom_in = "
+    << gp_number(kPaperBottomIn + kPaperKeyRowIn * static_cast<double>(key_rows))
+    << "   # layout (in)\n"
     << "panels = " << fig.panels.size() << "\n";
   if (fig.t1_s > fig.t0_s) {
     o << "set xrange [" << gp_number(fig.t0_s) << ":" << gp_number(fig.t1_s) << "]\n";
@@ -265,7 +283,6 @@ std::string paper_time_figure_script(const TimeFigure& fig, const ScriptSettings
     << "  set lmargin at screen " << gp_number(kPaperLeftIn) << " / width_in\n"
     << "  set rmargin at screen 1 - " << gp_number(kPaperRightIn) << " / width_in\n"
     << "  set multiplot title " << paper_title(fig.title, fig.subtitle) << " font title_font\n";
-  const auto keys = paper_key_placement(fig.panels);
   const std::size_t n = fig.panels.size();
   for (std::size_t i = 0; i < n; ++i) {
     const auto& p = fig.panels[i];
@@ -285,11 +302,15 @@ std::string paper_time_figure_script(const TimeFigure& fig, const ScriptSettings
     } else {
       o << "  set autoscale y\n";
     }
+    if (p.paper_ytic > 0)
+      o << "  set ytics " << gp_number(p.paper_ytic) << "\n";
+    else
+      o << "  set ytics autofreq\n";
     if (keys[i] == 1)
-      o << "  set key at screen 0.5, 0.04 / height_in center bottom horizontal Left noreverse "
-           "samplen 2 width 1 maxrows 2\n";
+      o << "  set key at screen 0.5, 0.04 / height_in center bottom horizontal Left reverse "
+           "samplen 2 width -2   # one legend for all panels, below them\n";
     else if (keys[i] == 2)
-      o << "  set key inside top right horizontal Left noreverse samplen 2 opaque box lw 0.5\n";
+      o << "  set key inside top right horizontal Left reverse samplen 2 opaque box lw 0.5\n";
     else
       o << "  unset key\n";
     std::vector<std::string> items;
@@ -323,8 +344,11 @@ std::string paper_path_figure_script(const PathFigure& fig, const ScriptSettings
     << "set grid xtics ytics ztics lc rgb '#dddddd' lw 0.5\n"
     << "set view 60, 30, 1.1, 1.0\n"
     << "set view equal xy   # same scale east and north: circles stay circles\n"
-    << "set xyplane relative 0\n"
-    << "set key at screen 0.5, screen 0.02 center bottom horizontal Left noreverse samplen 2\n";
+    << "set xyplane relative 0\n";
+  if (fig.paper_xtic > 0) o << "set xtics " << gp_number(fig.paper_xtic) << "\n";
+  if (fig.paper_ytic > 0) o << "set ytics " << gp_number(fig.paper_ytic) << "\n";
+  o << "set key at screen 0.5, screen 0.02 center bottom horizontal Left reverse samplen 2 "
+       "width -2\n";
   for (std::size_t k = 0; k < fig.markers.size(); ++k) {
     const auto& m = fig.markers[k];
     o << "set label " << (k + 1) << " " << gp_quote(m.label) << " at " << gp_number(m.x) << ", "

@@ -72,6 +72,7 @@ struct Panel {
   std::vector<Curve> curves;
   std::vector<HLine> hlines;
   std::optional<std::pair<double, double>> yrange;  // empty: autoscale
+  double paper_ytic = 0.0;  // paper style: y tic step (0: gnuplot's), about 4 tics per panel
 };
 
 /// Panels stacked over a shared time axis.
@@ -99,6 +100,7 @@ struct PathFigure {
   std::vector<Curve> curves;  // x_column and y_column used; z in z_columns
   std::vector<std::string> z_columns;
   std::vector<Marker> markers;
+  double paper_xtic = 0.0, paper_ytic = 0.0;  // paper style: tic steps (0: gnuplot's)
 };
 
 struct ScriptSettings {

@@ -169,7 +169,8 @@ std::vector<VLine> events_in_span(const RunInfo& info, double t0, double t1,
 
 // A y range for a panel whose curves and lines are all one constant (gnuplot would warn about an
 // empty range); empty otherwise, to let gnuplot autoscale.
-std::optional<std::pair<double, double>> flat_panel_range(const FigureData& d, const Panel& p) {
+// Finite min and max over a panel's curves and lines (lo > hi when there is nothing finite).
+std::pair<double, double> panel_span(const FigureData& d, const Panel& p) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& c : p.curves) {
     const auto [a, b] = finite_range(d.values(c.y_column));
@@ -180,6 +181,21 @@ std::optional<std::pair<double, double>> flat_panel_range(const FigureData& d, c
     lo = std::min(lo, l.value);
     hi = std::max(hi, l.value);
   }
+  return {lo, hi};
+}
+
+// A round tic step (1, 2 or 5 times a power of ten) for about four intervals over [lo, hi]: the
+// small panels of paper figures fit four or five 8 pt tic labels; 0 for an empty span.
+double paper_tic_step(double lo, double hi) {
+  if (!(hi > lo) || !std::isfinite(hi - lo)) return 0.0;
+  const double raw = (hi - lo) / 4.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double norm = raw / mag;
+  return (norm < 1.5 ? 1.0 : norm < 3.0 ? 2.0 : norm < 7.0 ? 5.0 : 10.0) * mag;
+}
+
+std::optional<std::pair<double, double>> flat_panel_range(const FigureData& d, const Panel& p) {
+  const auto [lo, hi] = panel_span(d, p);
   if (!(lo <= hi) || hi - lo > 1e-12 * std::max(1.0, std::abs(hi))) return std::nullopt;
   const double half = lo != 0.0 ? 0.1 * std::abs(lo) : 1.0;
   return std::make_pair(lo - half, hi + half);
@@ -196,6 +212,10 @@ std::optional<Pending> finish_time_figure(const RunContext& ctx, FigureData& d,
   }
   for (auto& p : panels) {
     if (!p.yrange) p.yrange = flat_panel_range(d, p);
+    if (ctx.paper()) {
+      const auto [lo, hi] = p.yrange ? *p.yrange : panel_span(d, p);
+      p.paper_ytic = paper_tic_step(lo, hi);
+    }
   }
   TimeFigure fig;
   fig.name = name;
@@ -438,8 +458,9 @@ std::optional<Pending> effectiveness_figure(const RunContext& ctx) {
   for (std::size_t i = 1; i <= rotors; ++i) {
     const std::string k = std::to_string(i);
     if (d.add("eff_hat" + k, "estimate" + k)) {
-      p.curves.push_back(
-          d.curve("estimate" + k, "rotor " + k + " estimate", p.curves[i - 1].style));
+      p.curves.push_back(d.curve("estimate" + k,
+                                 ctx.pick("rotor " + k + " estimate", "estimate " + k),
+                                 p.curves[i - 1].style));
       p.curves.back().dashed = true;
     }
   }
@@ -501,6 +522,12 @@ std::optional<Pending> path3d_figure(const RunContext& ctx) {
     fig.z_columns.push_back("altitude_ref_m");
   }
   if (fig.curves.empty()) return std::nullopt;
+  if (ctx.paper()) {
+    const auto [e0, e1] = finite_range(d.values("east_m"));
+    const auto [n0, n1] = finite_range(d.values("north_m"));
+    fig.paper_xtic = paper_tic_step(e0, e1);
+    fig.paper_ytic = paper_tic_step(n0, n1);
+  }
   // Markers at the first row, and at the rows nearest the fault onset and a divergence/crash.
   const auto& t = ctx.log.require(kTime);
   auto marker_at = [&](double t_s, const std::string& label) {
@@ -792,6 +819,20 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     }
     if (s.column == "omega1_rpm" && rpm_limit) {
       p.hlines.push_back(HLine{*rpm_limit, "limit " + fmt_limit(*rpm_limit) + " rpm"});
+    }
+    if (paper) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const auto& r : loaded) {
+        if (!r.table.has(s.column)) continue;
+        for (std::size_t c = 0; c < r.table.names.size(); ++c) {
+          if (r.table.names[c] != s.column) continue;
+          const auto [a, b] = finite_range(r.table.columns[c]);
+          lo = std::min(lo, a);
+          hi = std::max(hi, b);
+        }
+      }
+      for (const auto& l : p.hlines) hi = std::max(hi, l.value);
+      p.paper_ytic = paper_tic_step(lo, hi);
     }
     TimeFigure fig;
     fig.name = s.name;

@@ -35,7 +35,7 @@ struct PlotOptions {
   std::string font = "Sans,11";   // gnuplot font spec
   FigureStyle style = FigureStyle::kDefault;  // kPaper ignores the size, formats and font above
   PaperWidth paper_width = PaperWidth::kBoth;
-  int paper_font_pt = 8;  // printed text size of paper figures (titles 1 pt larger)
+  int paper_font_pt = 8;  // printed text size of paper figures (titles too)
 
   /// Throws std::invalid_argument naming the field and value (size <= 0, no format).
   void validate() const;

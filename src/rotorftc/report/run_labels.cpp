@@ -66,7 +66,7 @@ FaultText describe_fault(const YAML::Node& f) {
 std::string describe_controller(const YAML::Node& c) {
   const std::string type = get_or<std::string>(c, "type", "indi_mrac");
   const bool mrac = get_or<bool>(c ? c["mrac"] : YAML::Node(), "enabled", true);
-  if (type == "ftc_indi") return "fault-tolerant INDI (ftc_indi)";
+  if (type == "ftc_indi") return "fault-tolerant INDI";
   if (type == "indi" || !mrac) return "INDI alone";
   return "INDI + MRAC";
 }

@@ -9,7 +9,7 @@ namespace rotorftc::report {
 struct RunLabels {
   std::string fault;        // "20% loss on rotor 1 at 10 s", "rotor 1 lost at 10 s", "no fault"
   std::string fault_short;  // "20% loss", "rotor 1 lost", "no fault" (legends across runs)
-  std::string controller;   // "INDI + MRAC", "INDI alone", "fault-tolerant INDI (ftc_indi)"
+  std::string controller;   // "INDI + MRAC", "INDI alone", "fault-tolerant INDI" (ftc_indi)
   std::string air;          // "calm air", "Dryden turbulence", "mean wind 3 m/s"
 
   /// The non-empty parts joined with ", " (empty when nothing is known).
