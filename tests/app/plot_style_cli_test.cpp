@@ -27,7 +27,7 @@ double media_box_width(const std::string& pdf) {
 
 // The printed font size the script sets (font_pt = N), -1 when absent.
 double script_font_pt(const std::string& gp) {
-  static const std::regex font(R"(font_pt\)\) font_pt = ([0-9.]+))");
+  static const std::regex font(R"(exists\("font_pt"\)\) font_pt = ([0-9.]+))");
   std::smatch m;
   return std::regex_search(gp, m, font) ? std::stod(m[1].str()) : -1.0;
 }
@@ -80,7 +80,8 @@ TEST(PlotStyleCli, BothWidthsByDefaultAndBadValuesAreRefused) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const fs::path figs = d.path() / "run" / "figures" / "paper";
   EXPECT_NEAR(media_box_width(read_file(figs / "rotors_single.pdf")), 252.0, 0.5);
-  EXPECT_NEAR(media_box_width(read_file(figs / "rotors_double.pdf")), 7.16 * 72.0, 0.5);
+  // cairo rounds the page to whole points: 7.16 in = 515.52 pt -> 515 pt.
+  EXPECT_NEAR(media_box_width(read_file(figs / "rotors_double.pdf")), 7.16 * 72.0, 1.0);
   EXPECT_EQ(run_cli("plot " + d / "run" + " --style poster").exit_code, 2);
   EXPECT_EQ(run_cli("plot " + d / "run" + " --style paper --width triple").exit_code, 2);
 }
@@ -94,7 +95,7 @@ TEST(PlotStyleCli, CrashedRunCarriesTheCrashMarkerInBothStyles) {
   // Scripts are written even without gnuplot, so this test needs none.
   run_cli("plot " + d / "crash");
   run_cli("plot " + d / "crash" + " --style paper");
-  for (const fs::path folder :
+  for (const fs::path& folder :
        {d.path() / "crash" / "figures", d.path() / "crash" / "figures" / "paper"}) {
     for (const char* name : {"position_error", "rotors", "effectiveness"}) {
       const std::string gp = read_file(folder / (std::string(name) + ".gp"));

@@ -682,7 +682,14 @@ PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& opt
   std::filesystem::create_directories(folder);
 
   PlotResult result;
-  const auto [t0, t1] = time_span(log);
+  auto [t0, t1] = time_span(log);
+  // A flight that stops early (crashed, diverged) stops between two log rows: its status time
+  // can lie up to a row after the last one. The x range then runs to it, so that it is marked.
+  const auto& t = log.require(kTime);
+  const double row_s = t.size() > 1 ? (t1 - t0) / static_cast<double>(t.size() - 1) : 0.0;
+  if (info.status_time_s && info.status != "completed" && *info.status_time_s > t1 &&
+      *info.status_time_s <= t1 + 2.0 * row_s)
+    t1 = *info.status_time_s;
   RunContext ctx{log, info, settings_for(options, folder), {}, t0, t1, &result.warnings, {}};
   if (ctx.paper()) ctx.labels = read_run_labels(run_dir);
   ctx.events = events_in_span(info, t0, t1, &result.warnings);
