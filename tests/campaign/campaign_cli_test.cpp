@@ -242,7 +242,15 @@ TEST_F(CampaignCli, KeepLogsFailuresKeepsARunDirectoryForEachFailureOnly) {
     const fs::path d = fs::path(out("logs")) / "runs" / name;
     EXPECT_EQ(fs::exists(d / "log.csv"), failed) << d;
     EXPECT_EQ(fs::exists(d / "scenario.yaml"), failed) << d;
+    // Each kept log has its 3D view, linked from summary.md.
+    EXPECT_EQ(fs::exists(d / "view.html"), failed) << d;
+    const std::string link = std::string("[run ") + name + "](runs/" + name + "/view.html)";
+    EXPECT_EQ(read_file(fs::path(out("logs")) / "summary.md").find(link) != std::string::npos,
+              failed)
+        << link;
   }
+  EXPECT_NE(read_file(fs::path(out("logs")) / "summary.md").find("## Kept logs"),
+            std::string::npos);
 }
 
 TEST_F(CampaignCli, SummaryListsWorstCasesWithACommandThatRerunsThem) {
