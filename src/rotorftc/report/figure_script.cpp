@@ -308,7 +308,7 @@ std::string paper_time_figure_script(const TimeFigure& fig, const ScriptSettings
       o << "  set ytics autofreq\n";
     if (keys[i] == 1)
       o << "  set key at screen 0.5, 0.04 / height_in center bottom horizontal Left reverse "
-           "samplen 2 width -2   # one legend for all panels, below them\n";
+           "samplen 2 width -1   # one legend for all panels, below them\n";
     else if (keys[i] == 2)
       o << "  set key inside top right horizontal Left reverse samplen 2 opaque box lw 0.5\n";
     else

@@ -704,35 +704,37 @@ PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& opt
   return result;
 }
 
-PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out_dir,
-                           const std::string& title_prefix, const PlotOptions& options) {
-  options.validate();
-  if (runs.empty()) throw std::invalid_argument("plot_comparison: no runs given");
-  const auto folder = style_folder(std::filesystem::absolute(out_dir).lexically_normal(), options);
-  const bool paper = options.style == FigureStyle::kPaper;
-  PlotResult result;
+namespace {
 
-  struct Run {
-    std::string label;
-    std::string file;
-    DataTable table;
-    RunInfo info;
-  };
-  std::vector<Run> loaded;
-  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
+// ---- comparison figures ----------------------------------------------------------------------
+
+// One run of a comparison: its key title, data file and table, metrics.
+struct ComparedRun {
+  std::string label;
+  std::string file;
+  DataTable table;
+  RunInfo info;
+};
+
+// The runs' comparison data (position error norm, rotor 1, roll, yaw); [t0, t1] spans them all.
+std::vector<ComparedRun> load_compared_runs(const RunList& runs, bool paper, double* t0, double* t1,
+                                            std::vector<std::string>* warnings) {
+  std::vector<ComparedRun> loaded;
+  *t0 = std::numeric_limits<double>::infinity();
+  *t1 = -*t0;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const auto& [given_label, dir] = runs[k];
     std::string label = given_label;
-    if (paper) {
+    if (paper) {  // "20% loss" rather than the run's id
       const auto words = read_run_labels(dir).fault_short;
       if (!words.empty()) label = words;
     }
     const auto log = LogTable::read_csv(dir / "log.csv");
     const auto [a, b] = time_span(log);
-    t0 = std::min(t0, a);
-    t1 = std::max(t1, b);
-    Run run{label, "compare_run" + std::to_string(k + 1) + ".csv", {}, read_run_info(dir)};
-    FigureData d(log, "compare (" + label + ")", &result.warnings);
+    *t0 = std::min(*t0, a);
+    *t1 = std::max(*t1, b);
+    ComparedRun run{label, "compare_run" + std::to_string(k + 1) + ".csv", {}, read_run_info(dir)};
+    FigureData d(log, "compare (" + label + ")", warnings);
     if (log.has("x_m") && log.has("y_m") && log.has("z_m") && log.has("x_ref_m") &&
         log.has("y_ref_m") && log.has("z_ref_m")) {
       std::vector<double> e(log.rows());
@@ -751,8 +753,11 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     run.table = std::move(d.table);
     loaded.push_back(std::move(run));
   }
+  return loaded;
+}
 
-  // Fault onsets: one mark per distinct time, named by run when the runs disagree.
+// Fault onsets: one mark per distinct time, named by run when the runs disagree.
+std::vector<VLine> onset_events(const std::vector<ComparedRun>& loaded, double t0, double t1) {
   std::vector<VLine> events;
   std::vector<std::pair<double, std::vector<std::string>>> onsets;
   for (const auto& r : loaded) {
@@ -775,6 +780,12 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     }
     events.push_back(VLine{t, label, kFaultColor});
   }
+  return events;
+}
+
+// The rotor speed limit to draw: the first run's that has one (a warning when runs disagree).
+std::optional<double> common_rpm_limit(const std::vector<ComparedRun>& loaded,
+                                       std::vector<std::string>* warnings) {
   std::optional<double> rpm_limit;
   for (const auto& r : loaded) {
     const auto l = r.info.limits.rotor_speed_max_rpm;
@@ -782,22 +793,67 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     if (!rpm_limit)
       rpm_limit = l;
     else if (*l != *rpm_limit) {
-      result.warnings.push_back(
-          "compare_rotor1_speed: runs have different rotor speed limits; drawing " +
-          fmt_limit(*rpm_limit) + " rpm (" + loaded.front().label + "'s or the first found)");
+      warnings->push_back("compare_rotor1_speed: runs have different rotor speed limits; drawing " +
+                          fmt_limit(*rpm_limit) + " rpm (" + loaded.front().label +
+                          "'s or the first found)");
       break;
     }
   }
+  return rpm_limit;
+}
+
+struct ComparisonSpec {
+  std::string name, column, subject, ylabel, paper_ylabel;
+};
+
+// The single panel of a comparison figure: one curve per run that has the column.
+Panel comparison_panel(const ComparisonSpec& s, const std::vector<ComparedRun>& loaded,
+                       std::optional<double> rpm_limit, bool paper,
+                       std::vector<std::string>* warnings) {
+  Panel p;
+  p.ylabel = s.ylabel;
+  p.paper_ylabel = s.paper_ylabel;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t k = 0; k < loaded.size(); ++k) {
+    const auto& t = loaded[k].table;
+    if (!t.has(s.column)) {
+      warnings->push_back(s.name + ": run '" + loaded[k].label + "' has no " + s.column +
+                          ", left out");
+      continue;
+    }
+    p.curves.push_back(Curve{loaded[k].file, kTime, s.column, loaded[k].label,
+                             detail::kRun1 + static_cast<int>(k % detail::kRunStyles)});
+    for (std::size_t c = 0; c < t.names.size(); ++c) {
+      if (t.names[c] != s.column) continue;
+      const auto [a, b] = finite_range(t.columns[c]);
+      lo = std::min(lo, a);
+      hi = std::max(hi, b);
+    }
+  }
+  if (!p.curves.empty() && s.column == "omega1_rpm" && rpm_limit) {
+    p.hlines.push_back(HLine{*rpm_limit, "limit " + fmt_limit(*rpm_limit) + " rpm"});
+    hi = std::max(hi, *rpm_limit);
+  }
+  if (paper) p.paper_ytic = paper_tic_step(lo, hi);
+  return p;
+}
+
+}  // namespace
+
+PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out_dir,
+                           const std::string& title_prefix, const PlotOptions& options) {
+  options.validate();
+  if (runs.empty()) throw std::invalid_argument("plot_comparison: no runs given");
+  const auto folder = style_folder(std::filesystem::absolute(out_dir).lexically_normal(), options);
+  const bool paper = options.style == FigureStyle::kPaper;
+  PlotResult result;
+  double t0 = 0.0, t1 = 0.0;
+  auto loaded = load_compared_runs(runs, paper, &t0, &t1, &result.warnings);
+  const auto events = onset_events(loaded, t0, t1);
+  const auto rpm_limit = common_rpm_limit(loaded, &result.warnings);
 
   const auto settings = settings_for(options, folder);
-  auto title = [&](const std::string& subject) {
-    if (paper) return capitalized(subject);
-    return title_prefix.empty() ? subject : title_prefix + ": " + subject;
-  };
-  struct Spec {
-    std::string name, column, subject, ylabel, paper_ylabel;
-  };
-  const Spec specs[] = {
+  const ComparisonSpec specs[] = {
       {"compare_position_error", "e_norm_m", "position error", "position error |p - p_ref| (m)",
        "|error| (m)"},
       {"compare_rotor1_speed", "omega1_rpm", "rotor 1 speed", "rotor 1 speed (rpm)",
@@ -807,50 +863,24 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
   };
   std::vector<Pending> figures;
   for (const auto& s : specs) {
-    Panel p;
-    p.ylabel = s.ylabel;
-    p.paper_ylabel = s.paper_ylabel;
-    Pending pending{s.name, "", {}};
-    for (std::size_t k = 0; k < loaded.size(); ++k) {
-      if (!loaded[k].table.has(s.column)) {
-        result.warnings.push_back(s.name + ": run '" + loaded[k].label + "' has no " + s.column +
-                                  ", left out");
-        continue;
-      }
-      p.curves.push_back(Curve{loaded[k].file, kTime, s.column, loaded[k].label,
-                               detail::kRun1 + static_cast<int>(k % detail::kRunStyles)});
-    }
+    Panel p = comparison_panel(s, loaded, rpm_limit, paper, &result.warnings);
     if (p.curves.empty()) {
       result.warnings.push_back(s.name + ": skipped, no run has " + s.column);
       continue;
     }
-    if (s.column == "omega1_rpm" && rpm_limit) {
-      p.hlines.push_back(HLine{*rpm_limit, "limit " + fmt_limit(*rpm_limit) + " rpm"});
-    }
-    if (paper) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (const auto& r : loaded) {
-        if (!r.table.has(s.column)) continue;
-        for (std::size_t c = 0; c < r.table.names.size(); ++c) {
-          if (r.table.names[c] != s.column) continue;
-          const auto [a, b] = finite_range(r.table.columns[c]);
-          lo = std::min(lo, a);
-          hi = std::max(hi, b);
-        }
-      }
-      for (const auto& l : p.hlines) hi = std::max(hi, l.value);
-      p.paper_ytic = paper_tic_step(lo, hi);
-    }
     TimeFigure fig;
     fig.name = s.name;
-    fig.title = title(s.subject);
-    if (paper) fig.subtitle = title_prefix;
+    if (paper) {
+      fig.title = capitalized(s.subject);
+      fig.subtitle = title_prefix;
+    } else {
+      fig.title = title_prefix.empty() ? s.subject : title_prefix + ": " + s.subject;
+    }
     fig.panels.push_back(std::move(p));
     fig.events = events;
     fig.t0_s = t0;
     fig.t1_s = t1;
-    pending.script = detail::time_figure_script(fig, settings);
-    figures.push_back(std::move(pending));
+    figures.push_back(Pending{s.name, detail::time_figure_script(fig, settings), {}});
   }
   // The per-run data go with the first figure; every comparison script reads them.
   std::filesystem::create_directories(folder);
