@@ -69,7 +69,7 @@ do for [w in widths] {
   set ylabel 'rotor 1 (rpm)'
   set yrange [2715.0395787745715:6418.331448629782]
   set ytics 1000.0
-  set key at screen 0.5, 0.04 / height_in center bottom horizontal Left reverse samplen 2 width -2   # one legend for all panels, below them
+  set key at screen 0.5, 0.04 / height_in center bottom horizontal Left reverse samplen 2 width -1   # one legend for all panels, below them
   plot data1 using 't_s':'omega1_rpm' with lines ls 1 title 'speed', \
        data1 using 't_s':'omega1_cmd_rpm' with lines ls 2 title 'command', \
        6250.0 with lines ls 9 title 'limit 6250 rpm'
