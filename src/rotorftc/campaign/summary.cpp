@@ -391,11 +391,13 @@ std::optional<XyFigure> envelope_figure(const DirInfo& info, const std::vector<C
 XyPaperText paper_text(const XyFigure& f, std::int64_t rows) {
   if (f.name == "success_vs_loss")
     return {"Success rate against loss of effectiveness",
-            std::to_string(rows) + " runs; success: completed and recovered", "bottom left"};
+            std::to_string(rows) + " runs; success: completed and recovered", "bottom left",
+            "success rate (%)"};
   if (f.name == "rmse_vs_loss")
     return {"Position RMSE after the fault", "completed runs: mean, bars from min to max",
-            "top left"};
-  return {"Fault-tolerance envelope", "largest loss every run recovered from", "bottom right"};
+            "top left", "RMSE after fault (m)"};
+  return {"Fault-tolerance envelope", "largest loss every run recovered from", "bottom right",
+          "largest loss recovered"};
 }
 
 // Writes the figures' data into figdir, then their scripts and images (paper style too, into

@@ -104,12 +104,12 @@ std::string xy_paper_script(const XyFigure& fig, const XyPaperText& text,
     << "set grid xtics ytics lc rgb '#dddddd' lw 0.5 dt 1\n"
     << "set tics scale 0.6\n"
     << "set key inside " << text.key
-    << " vertical Left noreverse samplen 2 spacing 1 opaque box lw 0.5\n";
+    << " vertical Left reverse samplen 2 spacing 1 opaque box lw 0.5\n";
   for (int k = 0; k < 2 * kNumColors; ++k)
     o << "set style line " << (k + 1) << " lc rgb '" << kColors[k % kNumColors]
       << "' lw 1.5 pt 7 ps 0.35" << (k >= kNumColors ? " dt 2" : "") << "\n";
-  o << "set xlabel " << gp_quote(fig.xlabel) << " offset 0,0.4\nset ylabel " << gp_quote(fig.ylabel)
-    << "\n";
+  o << "set xlabel " << gp_quote(fig.xlabel) << " offset 0,0.4\nset ylabel "
+    << gp_quote(text.ylabel.empty() ? fig.ylabel : text.ylabel) << "\n";
   if (fig.log_y) o << "set logscale y\n";
   if (fig.y_max > fig.y_min) o << "set yrange [" << fig.y_min << ":" << fig.y_max << "]\n";
   o << "\ndo for [w in widths] {\n"

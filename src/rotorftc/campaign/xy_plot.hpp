@@ -30,6 +30,7 @@ struct XyFigure {
 struct XyPaperText {
   std::string title, subtitle;
   std::string key = "top right";
+  std::string ylabel;  // shorter y label for the small plot (empty: the figure's)
 };
 
 /// The gnuplot script of a figure whose data lie in `folder`.
