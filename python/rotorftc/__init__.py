@@ -104,7 +104,7 @@ def _json_default(o: Any):
 
 
 class Result:
-    """One flight: `status` ("completed", "diverged", "crashed"), `metrics` (metrics.json as a
+    """One flight: `status` ("completed", "diverged", "crashed", "lost_control"), `metrics` (metrics.json as a
     dict), `log` (column name -> numpy array, one per log.csv column; None without a log),
     `events` (list of (t_s, kind, detail)), `end_time_s`, `message` (why it stopped)."""
 

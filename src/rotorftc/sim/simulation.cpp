@@ -61,7 +61,22 @@ Simulation::Simulation(const model::MultirotorPlant& plant, const SimConfig& con
   config_.validate();
 }
 
-Status Simulation::check(const double* x, int size, std::string* why) const {
+Status FlightRules::after_step(const double* x, int size, std::string* why) {
+  const Status s = limits(x, size, why);
+  if (s != Status::kRunning || !is_inverted(x)) return s;
+  inverted_s_ += config_.dt_s;
+  if (!(inverted_s_ > config_.max_inverted_s)) return Status::kRunning;
+  *why = "upside down for more than sim.max_inverted_s in total";
+  return Status::kLostControl;
+}
+
+Status FlightRules::at_end(const double* x, std::string* why) const {
+  if (!std::isfinite(config_.max_inverted_s) || !is_inverted(x)) return Status::kCompleted;
+  *why = "upside down at the end of the flight";
+  return Status::kLostControl;
+}
+
+Status FlightRules::limits(const double* x, int size, std::string* why) const {
   const Eigen::Map<const Eigen::Matrix<double, model::kPad, 1>> body(x);
   if (!math::all_finite(Eigen::Map<const Eigen::VectorXd>(x, size))) {
     *why = "state is not finite";
@@ -133,7 +148,7 @@ RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& sou
   model::MultirotorPlant::StepInput step_input;
   std::string why;
   double next_fault_change_s = -std::numeric_limits<double>::infinity();
-  double inverted_s = 0.0;  // time upside down so far
+  FlightRules rules(config_);
 
   std::int64_t k = 0;
   for (; k < n; ++k) {
@@ -167,34 +182,20 @@ RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& sou
     }
     x = integrate_n<N>(plant_, config_.integrator, x, step_input, dt);
     model::unpack_n<N>(x, n_rotors, &state);
-    res.status = check(x.data(), static_cast<int>(x.size()), &why);
-    if (res.status == Status::kRunning && is_inverted(x.data())) {
-      inverted_s += dt;
-      if (inverted_s > config_.max_inverted_s) {
-        res.status = Status::kLostControl;
-        why = "upside down for more than sim.max_inverted_s in total";
-      }
-    }
+    res.status = rules.after_step(x.data(), static_cast<int>(x.size()), &why);
     if (res.status != Status::kRunning) {
       ++k;
       break;
     }
   }
-  if (res.status == Status::kRunning && std::isfinite(config_.max_inverted_s) &&
-      is_inverted(x.data())) {
-    res.status = Status::kLostControl;
-    why = "upside down at the end of the flight";
-  }
+  const bool ran_to_end = res.status == Status::kRunning;
+  if (ran_to_end) res.status = rules.at_end(x.data(), &why);
   res.steps = k;
   res.end_time_s = static_cast<double>(k) * dt;
-  if (res.status == Status::kRunning)
-    res.status = Status::kCompleted;
-  else
-    res.message = why;
+  if (res.status != Status::kCompleted) res.message = why;
   if (observer != nullptr) {
     // The final state, with the last step's input (it is not integrated further).
-    if (res.status == Status::kCompleted)
-      observer->on_step(StepContext{k, res.end_time_s, state, input, imu, false});
+    if (ran_to_end) observer->on_step(StepContext{k, res.end_time_s, state, input, imu, false});
     observer->on_end(res.end_time_s, res.status);
   }
   res.final_state = state;

@@ -37,6 +37,26 @@ struct SimConfig {
   std::int64_t num_steps() const;
 };
 
+/// The rules that end a flight, applied after every physics step by Simulation::run and by
+/// Stepper alike (one implementation): a non-finite state or a speed, rate or distance past its
+/// limit is diverged, an altitude below the ground crashed, and time upside down beyond
+/// max_inverted_s (or at the end) lost_control.
+class FlightRules {
+ public:
+  explicit FlightRules(const SimConfig& config) : config_(config) {}
+  void reset() { inverted_s_ = 0.0; }
+  /// After a step of dt_s to the flat state x (model::StateVectorN, `size` numbers).
+  Status after_step(const double* x, int size, std::string* why);
+  /// At the final time: kCompleted, or kLostControl when the flight ends upside down.
+  Status at_end(const double* x, std::string* why) const;
+  double inverted_s() const { return inverted_s_; }
+
+ private:
+  Status limits(const double* x, int size, std::string* why) const;
+  const SimConfig& config_;
+  double inverted_s_ = 0.0;  // time upside down so far
+};
+
 /// What a command source sees when it runs.
 struct Observation {
   double t_s;
@@ -94,8 +114,6 @@ class Simulation {
   // The loop at a rotor block of N (4, 6 or 8, at least the rotor count).
   template <int N>
   RunResult run_n(const model::PlantState& initial, CommandSource& source, Observer* observer);
-  // The status of a flat state of `size` numbers (model::StateVectorN).
-  Status check(const double* x, int size, std::string* why) const;
 
   const model::MultirotorPlant& plant_;
   SimConfig config_;

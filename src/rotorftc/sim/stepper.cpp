@@ -1,5 +1,6 @@
 #include "rotorftc/sim/stepper.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace rotorftc::sim {
@@ -7,7 +8,7 @@ namespace rotorftc::sim {
 Stepper::Stepper(const model::MultirotorPlant& plant, const SimConfig& config,
                  const model::FaultSchedule& faults, environment::WindModel* wind,
                  sensors::Imu* imu)
-    : plant_(plant), config_(config), faults_(faults), wind_(wind), imu_(imu) {
+    : plant_(plant), config_(config), faults_(faults), wind_(wind), imu_(imu), rules_(config_) {
   config_.validate();
 }
 
@@ -29,13 +30,20 @@ void Stepper::reset(const model::PlantState& initial) {
   step_input_ = model::MultirotorPlant::StepInput{};
   status_ = Status::kRunning;
   message_.clear();
+  rules_.reset();
+  next_fault_change_s_ = -std::numeric_limits<double>::infinity();
   begin_step();
 }
 
 void Stepper::begin_step() {
   const double dt = config_.dt_s;
   const double t = static_cast<double>(k_) * dt;
-  effectiveness_changed_ = faults_.update_effectiveness(t, &input_.effectiveness);
+  // As run(): the schedule is evaluated only where it can change.
+  effectiveness_changed_ = false;
+  if (t >= next_fault_change_s_) {
+    effectiveness_changed_ = faults_.update_effectiveness(t, &input_.effectiveness);
+    next_fault_change_s_ = faults_.next_change_s(t);
+  }
   input_.wind_W_mps =
       wind_ != nullptr ? wind_->step(dt, state_.p_W_m, state_.v_W_mps) : Vec3::Zero();
   if ((k_ % config_.control_decimation) == 0) {
@@ -48,44 +56,10 @@ void Stepper::begin_step() {
   }
 }
 
-Status Stepper::check(const model::StateVector& x) {
-  // The same limits as Simulation::run (one implementation: a one-step Simulation is not
-  // reachable from here, so the checks are repeated in the same order).
-  if (!x.allFinite()) {
-    message_ = "state is not finite";
-    return Status::kDiverged;
-  }
-  const Vec3 p = x.segment<3>(model::kPosition), v = x.segment<3>(model::kVelocity),
-             w = x.segment<3>(model::kRate);
-  constexpr double kInside = 1.0 - 1e-9;  // run()'s fast path without square roots
-  if (v.squaredNorm() < kInside * config_.max_speed_mps * config_.max_speed_mps &&
-      w.squaredNorm() < kInside * config_.max_rate_radps * config_.max_rate_radps &&
-      p.squaredNorm() < kInside * config_.max_distance_m * config_.max_distance_m &&
-      !(-p.z() < config_.crash_altitude_m))
-    return Status::kRunning;
-  if (v.norm() > config_.max_speed_mps) {
-    message_ = "speed exceeds max_speed_mps";
-    return Status::kDiverged;
-  }
-  if (w.norm() > config_.max_rate_radps) {
-    message_ = "body rate exceeds max_rate_radps";
-    return Status::kDiverged;
-  }
-  if (p.norm() > config_.max_distance_m) {
-    message_ = "distance from the origin exceeds max_distance_m";
-    return Status::kDiverged;
-  }
-  if (-p.z() < config_.crash_altitude_m) {
-    message_ = "altitude below crash_altitude_m";
-    return Status::kCrashed;
-  }
-  return Status::kRunning;
-}
-
 Status Stepper::step(const RotorVector& cmd_rpm) {
   if (status_ != Status::kRunning) return status_;
   if (k_ >= n_) {
-    status_ = Status::kCompleted;
+    status_ = rules_.at_end(x_.data(), &message_);
     return status_;
   }
   const int decim = config_.control_decimation;
@@ -101,10 +75,10 @@ Status Stepper::step(const RotorVector& cmd_rpm) {
     x_ = integrate(plant_, config_.integrator, x_, step_input_, config_.dt_s);
     state_ = model::unpack(x_, n_rotors);
     ++k_;
-    status_ = check(x_);
+    status_ = rules_.after_step(x_.data(), static_cast<int>(x_.size()), &message_);
     if (status_ != Status::kRunning) return status_;
     if (k_ >= n_) {
-      status_ = Status::kCompleted;
+      status_ = rules_.at_end(x_.data(), &message_);
       return status_;
     }
     begin_step();

@@ -29,7 +29,7 @@ class Stepper {
 
   bool done() const { return status_ != Status::kRunning; }
   Status status() const { return status_; }
-  const std::string& message() const { return message_; }  // why it stopped (diverged, crashed)
+  const std::string& message() const { return message_; }  // why it stopped (not completed)
   double t_s() const { return static_cast<double>(k_) * config_.dt_s; }
   std::int64_t physics_steps() const { return k_; }
   const model::PlantState& state() const { return state_; }
@@ -42,13 +42,13 @@ class Stepper {
   /// What run() does at the start of physics step k_ before the command: faults, wind, and at a
   /// control step the IMU sample.
   void begin_step();
-  Status check(const model::StateVector& x);
 
   const model::MultirotorPlant& plant_;
   SimConfig config_;
   const model::FaultSchedule& faults_;
   environment::WindModel* wind_;
   sensors::Imu* imu_;
+  FlightRules rules_;  // after config_: it holds a reference to it
 
   std::int64_t n_ = 0;
   std::int64_t k_ = 0;
@@ -58,6 +58,7 @@ class Stepper {
   model::MultirotorPlant::StepInput step_input_;
   sensors::ImuSample imu_sample_;
   bool effectiveness_changed_ = false;
+  double next_fault_change_s_ = 0.0;
   Status status_ = Status::kRunning;
   std::string message_;
 };
