@@ -41,6 +41,23 @@ TEST(RunCli, WritesLogMetricsScenarioAndEveryFigure) {
   for (const char* f : kRunFigures) expect_valid_figure(d.path() / "out" / "figures" / f);
 }
 
+// A hexarotor's figures draw its six rotors: one speed panel each, and six effectiveness curves.
+TEST(RunCli, HexarotorFiguresHaveAPanelForEachOfItsSixRotors) {
+  TempDir d("run_hexa_figs");
+  const CliResult r = run_cli("run" + kShortFault + "--set vehicle=" + ROTORFTC_SOURCE_DIR +
+                              "/vehicles/hexa_x.yaml --out " + d / "out");
+  ASSERT_LE(r.exit_code, 1) << r.output;  // figures are written whether or not gnuplot runs
+  const fs::path figs = d.path() / "out" / "figures";
+  const std::string gp = read_file(figs / "rotors.gp");
+  for (int i = 1; i <= 6; ++i)
+    EXPECT_NE(gp.find("rotor " + std::to_string(i) + " (rpm)"), std::string::npos) << i;
+  EXPECT_EQ(gp.find("rotor 7 (rpm)"), std::string::npos);
+  const std::string csv = read_file(figs / "rotors.csv");
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find("omega6_cmd_rpm"), std::string::npos);
+  const std::string eff = read_file(figs / "effectiveness.csv");
+  EXPECT_NE(eff.substr(0, eff.find('\n')).find("effectiveness6"), std::string::npos);
+}
+
 TEST(RunCli, WithoutGnuplotKeepsTheDataAndSaysHowToInstallIt) {
   TempDir d("run_nognuplot");
   ::setenv("ROTORFTC_GNUPLOT", "/nonexistent/gnuplot", 1);  // inherited by the child process

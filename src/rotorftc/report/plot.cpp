@@ -284,7 +284,14 @@ std::optional<Pending> rotors_figure(const RunContext& ctx) {
   std::vector<Panel> panels;
   const auto limit = ctx.info.limits.rotor_speed_max_rpm;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (int i = 1; i <= 4; ++i) {
+  // One panel per rotor of the log (omega1_rpm, omega2_rpm, ...); a log without any gets the
+  // quadrotor's four, whose missing columns are reported.
+  int n_rotors = 0;
+  constexpr int kMaxLogRotors = 8;  // rotorftc logs at most kMaxRotors rotors
+  while (n_rotors < kMaxLogRotors && ctx.log.has("omega" + std::to_string(n_rotors + 1) + "_rpm"))
+    ++n_rotors;
+  if (n_rotors == 0) n_rotors = 4;
+  for (int i = 1; i <= n_rotors; ++i) {
     const std::string w = "omega" + std::to_string(i);
     auto p = make_panel(d, "rotor " + std::to_string(i) + " (rpm)",
                         {{w + "_rpm", w + "_rpm", "speed", 1.0, detail::kMeasured},
@@ -308,8 +315,9 @@ std::optional<Pending> rotors_figure(const RunContext& ctx) {
     const double pad = 0.05 * (hi - lo);
     for (auto& p : panels) p.yrange = std::make_pair(lo - pad, hi + pad);
   }
+  const std::string n = std::to_string(n_rotors);
   return finish_time_figure(ctx, d, "rotors", "rotor speeds", std::move(panels),
-                            "omega1..4_rpm, omega1..4_cmd_rpm");
+                            "omega1.." + n + "_rpm, omega1.." + n + "_cmd_rpm");
 }
 
 std::optional<Pending> moments_figure(const RunContext& ctx) {
