@@ -24,8 +24,12 @@ function(rotorftc_module)
     # Position-independent, so the static libraries also link into the Python module (python/)
     # and into a user's shared libraries. The sanitizer build has no Python module and keeps
     # its flags as they were.
+    # -fno-semantic-interposition: with -fPIC the compiler must assume any global function may
+    # be replaced at load time, so it stops inlining them inside their own file (the step loop
+    # lost ~5%); no rotorftc symbol is meant to be interposed.
     if(NOT ROTORFTC_SANITIZE)
       set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+      target_compile_options(${target} PRIVATE -fno-semantic-interposition)
     endif()
     target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                                 $<INSTALL_INTERFACE:include>)

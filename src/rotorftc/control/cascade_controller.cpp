@@ -45,9 +45,7 @@ void CascadeController::reset(const ControllerObservation& obs) {
 
 RotorVector CascadeController::update(const ControllerObservation& in) {
   const TrajectoryPoint& ref = in.ref;
-  const bool ok = math::all_finite(in.p_W_m, in.v_W_mps, in.euler_rad, in.gyro_B_radps, ref.p_W_m,
-                                   ref.v_W_mps, ref.a_W_mps2, ref.yaw_rad, ref.yaw_rate_radps) &&
-                  (!in.has_rotor_speed || math::all_finite(in.rotor_speed_rpm));
+  const bool ok = observation_finite(in);
   input_valid_ = ok;
   if (!ok) return last_cmd_rpm_;  // hold the last command, state untouched
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rotorftc/control/trajectory.hpp"
+#include "rotorftc/math/finite.hpp"
 #include "rotorftc/math/types.hpp"
 
 namespace rotorftc::control {
@@ -51,11 +52,9 @@ struct ControllerEvent {
 /// controller holds its last command otherwise.
 inline bool observation_finite(const ControllerObservation& in) {
   const TrajectoryPoint& ref = in.ref;
-  return in.p_W_m.allFinite() && in.v_W_mps.allFinite() && in.euler_rad.allFinite() &&
-         in.q_WB.coeffs().allFinite() && in.gyro_B_radps.allFinite() &&
-         (!in.has_rotor_speed || in.rotor_speed_rpm.allFinite()) && ref.p_W_m.allFinite() &&
-         ref.v_W_mps.allFinite() && ref.a_W_mps2.allFinite() && std::isfinite(ref.yaw_rad) &&
-         std::isfinite(ref.yaw_rate_radps);
+  return math::all_finite(in.p_W_m, in.v_W_mps, in.euler_rad, in.q_WB, in.gyro_B_radps, ref.p_W_m,
+                          ref.v_W_mps, ref.a_W_mps2, ref.yaw_rad, ref.yaw_rate_radps) &&
+         (!in.has_rotor_speed || math::all_finite(in.rotor_speed_rpm));
 }
 
 class Controller {
