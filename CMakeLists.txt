@@ -18,6 +18,7 @@ else()
 endif()
 option(ROTORFTC_BUILD_TESTS "Build the unit and integration tests" ${rotorftc_top_level})
 option(ROTORFTC_BUILD_BENCH "Build the Google Benchmark suite" ${rotorftc_top_level})
+option(ROTORFTC_PIC "Position-independent libraries (needed by the Python module and by a user's shared libraries)" ON)
 set(ROTORFTC_EXCLUDE "" CACHE STRING "Modules (and their test folders) to leave out, for development")
 
 include(GNUInstallDirs)
@@ -49,6 +50,10 @@ else()
 endif()
 option(ROTORFTC_BUILD_PYTHON "Build the Python module (needs pybind11)" ${rotorftc_python_default})
 if(ROTORFTC_BUILD_PYTHON)
+  if(NOT ROTORFTC_PIC)
+    message(FATAL_ERROR "ROTORFTC_BUILD_PYTHON needs ROTORFTC_PIC=ON (the module links the "
+            "libraries into a shared object)")
+  endif()
   if(NOT pybind11_FOUND)
     message(FATAL_ERROR "ROTORFTC_BUILD_PYTHON is ON but pybind11 was not found for "
             "${Python3_EXECUTABLE}: run `bash scripts/setup.sh` (installs python3-pybind11)")

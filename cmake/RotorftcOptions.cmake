@@ -27,7 +27,7 @@ function(rotorftc_module)
     # -fno-semantic-interposition: with -fPIC the compiler must assume any global function may
     # be replaced at load time, so it stops inlining them inside their own file (the step loop
     # lost ~5%); no rotorftc symbol is meant to be interposed.
-    if(NOT ROTORFTC_SANITIZE)
+    if(ROTORFTC_PIC AND NOT ROTORFTC_SANITIZE)
       set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
       target_compile_options(${target} PRIVATE -fno-semantic-interposition)
     endif()
