@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <regex>
 #include <sstream>
 
 #include "cli_helpers.hpp"
@@ -17,19 +16,27 @@ namespace fs = std::filesystem;
 bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
 
 // The page width of a PDF's first /MediaBox [x0 y0 x1 y1], in points (-1 when there is none).
+// (Parsed by hand: GCC 12's -Wmaybe-uninitialized fires inside libstdc++'s <regex> at -O1, which
+// the sanitizer build uses with -Werror.)
 double media_box_width(const std::string& pdf) {
-  static const std::regex box(
-      R"(/MediaBox\s*\[\s*([-0-9.]+)\s+([-0-9.]+)\s+([-0-9.]+)\s+([-0-9.]+))");
-  std::smatch m;
-  if (!std::regex_search(pdf, m, box)) return -1.0;
-  return std::stod(m[3].str()) - std::stod(m[1].str());
+  const auto at = pdf.find("/MediaBox");
+  if (at == std::string::npos) return -1.0;
+  const auto open = pdf.find('[', at);
+  if (open == std::string::npos) return -1.0;
+  std::istringstream in(pdf.substr(open + 1, 200));
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  if (!(in >> x0 >> y0 >> x1 >> y1)) return -1.0;
+  return x1 - x0;
 }
 
 // The printed font size the script sets (font_pt = N), -1 when absent.
 double script_font_pt(const std::string& gp) {
-  static const std::regex font(R"(exists\("font_pt"\)\) font_pt = ([0-9.]+))");
-  std::smatch m;
-  return std::regex_search(gp, m, font) ? std::stod(m[1].str()) : -1.0;
+  const std::string key = "exists(\"font_pt\")) font_pt = ";
+  const auto at = gp.find(key);
+  if (at == std::string::npos) return -1.0;
+  std::istringstream in(gp.substr(at + key.size(), 32));
+  double v = -1.0;
+  return (in >> v) ? v : -1.0;
 }
 
 // A 3 s flight of the paper's fault scenario with `sets`, no figures yet.

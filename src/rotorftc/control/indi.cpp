@@ -1,6 +1,5 @@
 #include "rotorftc/control/indi.hpp"
 
-#include <cmath>
 
 namespace rotorftc::control {
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "rotorftc/control/detail/require.hpp"
 #include "rotorftc/math/rotation.hpp"

@@ -1,7 +1,6 @@
 #include "rotorftc/io/csv_log.hpp"
 
 #include <charconv>
-#include <cmath>
 
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/math/rotation.hpp"

@@ -1,6 +1,5 @@
 #include "rotorftc/io/output_dir.hpp"
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 

@@ -1,7 +1,6 @@
 #include "rotorftc/io/yaml_util.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/text/text_file.hpp"

@@ -2,10 +2,8 @@
 
 #include "rotorftc/text/text_file.hpp"
 
-#include <charconv>
 #include <fstream>
 #include <stdexcept>
-#include <system_error>
 
 namespace rotorftc::report {
 namespace {

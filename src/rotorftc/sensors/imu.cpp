@@ -4,8 +4,6 @@
 #include "rotorftc/math/require.hpp"
 
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
 
 namespace rotorftc::sensors {
 namespace {

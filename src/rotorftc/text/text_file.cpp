@@ -1,8 +1,8 @@
 #include "rotorftc/text/text_file.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 #include <filesystem>
 

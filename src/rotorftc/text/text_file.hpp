@@ -1,6 +1,5 @@
 #pragma once
 // Reading small user text files (CSV command tables, YAML) with clear errors.
-#include <charconv>
 #include <string>
 #include <string_view>
 #include <vector>

@@ -1,6 +1,5 @@
 #include "rotorftc/control/ftc/airframe.hpp"
 
-#include <cmath>
 
 #include "rotorftc/control/detail/require.hpp"
 #include "rotorftc/model/airframe.hpp"
