@@ -592,7 +592,8 @@ void md_by_loss(std::ostream& md, const Groups& g) {
 
 void md_worst(std::ostream& md, const fs::path& dir, const DirInfo& info, const Columns& cols,
               const std::vector<Worst>& worst) {
-  md << "\n## Worst cases\n\nFailures first (errors, then diverged or crashed, then not recovered; "
+  md << "\n## Worst cases\n\nFailures first (errors, then flights that did not complete (diverged, "
+        "crashed, lost_control), then not recovered; "
         "at the smallest loss "
         "first), then the largest position RMSE. Each command flies the run alone, with its log "
         "and figures.\n\n";
