@@ -22,6 +22,10 @@ for group in calm_mrac turbulent_mrac calm_indi; do
     cp "$out/comparison/$group/$fig.png" "$dest/${group}_$fig.png"
   done
 done
+for fig in success_vs_fault rmse_vs_fault; do
+  cp "$out/comparison/seeds/$fig.png" "$dest/seeds_$fig.png"
+done
+cp "$out/seeds.csv" "$dest/seeds.csv"
 cp "$out/summary.md" "$dest/summary.md"
 cp "$out/summary.csv" "$dest/summary.csv"
 # The key-figures table of summary.md goes into the README between its summary markers.

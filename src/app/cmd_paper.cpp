@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "rotorftc/campaign/parallel.hpp"
+#include "rotorftc/campaign/xy_plot.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/report/plot.hpp"
@@ -27,6 +28,7 @@ struct PaperOptions {
   std::string out;
   std::string scenarios;  // folder of scenario files
   unsigned jobs = 0;
+  unsigned seeds = 20;  // flights per run: the scenario's seed and the next seeds - 1
   bool force = false;
   bool no_plot = false;
   std::vector<std::string> sets;
@@ -65,22 +67,205 @@ std::string num(double v, int digits) {
   return b;
 }
 
-std::string key_table(const std::vector<Job>& jobs, const std::vector<RunDirResult>& results) {
+/// Mean, smallest and largest of the finite values of a metric over one run's seeds.
+struct Spread {
+  double mean = std::nan(""), lo = std::nan(""), hi = std::nan("");
+  int n = 0;
+};
+
+Spread spread(const std::vector<double>& values) {
+  Spread s;
+  double sum = 0.0;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    sum += v;
+    s.lo = s.n == 0 ? v : std::min(s.lo, v);
+    s.hi = s.n == 0 ? v : std::max(s.hi, v);
+    ++s.n;
+  }
+  if (s.n > 0) s.mean = sum / s.n;
+  return s;
+}
+
+/// "mean [lo, hi]" ("mean" alone for one value, "-" for none).
+std::string spread_cell(const Spread& s, int digits) {
+  if (s.n == 0) return "-";
+  const std::string mean = num(s.mean, digits), lo = num(s.lo, digits), hi = num(s.hi, digits);
+  if (s.n == 1 || lo == hi) return mean;
+  return mean + " [" + lo + ", " + hi + "]";
+}
+
+/// Every seed's metrics of one run (index 0: the flight with its log and figures in runs/).
+using SeedMetrics = std::vector<scenario::Metrics>;
+
+bool completed(const scenario::Metrics& m) { return m.status == "completed"; }
+
+/// "20/20 completed", or "14/20 completed; 6 crashed at 11.6-17.9 s".
+std::string status_cell(const SeedMetrics& seeds) {
+  std::size_t ok = 0;
+  std::vector<std::string> others;  // the other statuses in order of first appearance
+  for (const auto& m : seeds) {
+    if (completed(m)) {
+      ++ok;
+    } else if (std::find(others.begin(), others.end(), m.status) == others.end()) {
+      others.push_back(m.status);
+    }
+  }
+  std::string cell = std::to_string(ok) + "/" + std::to_string(seeds.size()) + " completed";
+  for (const auto& status : others) {
+    std::vector<double> times;
+    for (const auto& m : seeds)
+      if (m.status == status) times.push_back(m.status_time_s);
+    const Spread t = spread(times);
+    const std::string lo = num(t.lo, 1), hi = num(t.hi, 1);
+    cell += "; " + std::to_string(times.size()) + " " + status + " at " +
+            (lo == hi ? lo : lo + "-" + hi) + " s";
+  }
+  return cell;
+}
+
+/// One metric over the completed flights of a run.
+template <class Get>
+Spread over_completed(const SeedMetrics& seeds, Get get) {
+  std::vector<double> v;
+  for (const auto& m : seeds)
+    if (completed(m)) v.push_back(get(m));
+  return spread(v);
+}
+
+std::string key_table(const std::vector<Job>& jobs, const std::vector<SeedMetrics>& seeds) {
   std::ostringstream os;
   os << "| run | status | position RMSE (m) | RMSE after fault (m) | max error after fault (m) | "
         "rotor 1 max (rpm) | rotor 1 saturated (%) | recovery (s) | attitude RMSE (rad) |\n"
      << "|:---|:---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const scenario::Metrics& m = results[i].output.metrics;
-    std::string status = m.status;
-    if (m.status != "completed") status += " at " + num(m.status_time_s, 1) + " s";
-    os << "| " << jobs[i].name << " | " << status << " | " << num(m.position_rmse_m, 4) << " | "
-       << num(m.position_rmse_after_fault_m, 4) << " | "
-       << num(m.max_position_error_after_fault_m, 3) << " | " << num(m.rotor_speed_max_rpm[0], 0)
-       << " | " << num(100.0 * m.rotor_saturation_fraction[0], 1) << " | "
-       << num(m.recovery_time_s, 2) << " | " << num(m.attitude_rmse_rad, 4) << " |\n";
+    const SeedMetrics& s = seeds[i];
+    using M = scenario::Metrics;
+    os << "| " << jobs[i].name << " | " << status_cell(s) << " | "
+       << spread_cell(over_completed(s, [](const M& m) { return m.position_rmse_m; }), 4) << " | "
+       << spread_cell(over_completed(s, [](const M& m) { return m.position_rmse_after_fault_m; }),
+                      4)
+       << " | "
+       << spread_cell(
+              over_completed(s, [](const M& m) { return m.max_position_error_after_fault_m; }), 3)
+       << " | "
+       << spread_cell(over_completed(s, [](const M& m) { return m.rotor_speed_max_rpm[0]; }), 0)
+       << " | "
+       << spread_cell(over_completed(
+                          s, [](const M& m) { return 100.0 * m.rotor_saturation_fraction[0]; }),
+                      1)
+       << " | "
+       << spread_cell(over_completed(s, [](const M& m) { return m.recovery_time_s; }), 2) << " | "
+       << spread_cell(over_completed(s, [](const M& m) { return m.attitude_rmse_rad; }), 4)
+       << " |\n";
   }
   return os.str();
+}
+
+/// A CSV cell: shortest round-trip text, empty for a value that does not apply (NaN).
+std::string csv_number(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+/// seeds.csv: one row per flight of every run and seed.
+std::string seeds_csv(const std::vector<Job>& jobs, const std::vector<SeedMetrics>& seeds) {
+  std::ostringstream os;
+  os << "run,seed,status,status_time_s,position_rmse_m,position_rmse_after_fault_m,"
+        "max_position_error_after_fault_m,max_altitude_loss_m,recovery_time_s,"
+        "rotor_speed_max_rpm_1,attitude_rmse_rad\n";
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    for (std::size_t k = 0; k < seeds[i].size(); ++k) {
+      const scenario::Metrics& m = seeds[i][k];
+      os << jobs[i].name << "," << (jobs[i].scenario.seed + k) << "," << m.status << ","
+         << csv_number(m.status_time_s) << "," << csv_number(m.position_rmse_m) << ","
+         << csv_number(m.position_rmse_after_fault_m) << ","
+         << csv_number(m.max_position_error_after_fault_m) << ","
+         << csv_number(m.max_altitude_loss_m) << "," << csv_number(m.recovery_time_s) << ","
+         << csv_number(m.rotor_speed_max_rpm[0]) << "," << csv_number(m.attitude_rmse_rad)
+         << "\n";
+    }
+  return os.str();
+}
+
+/// The largest step loss of a scenario's faults, in percent (0: healthy).
+double fault_percent(const scenario::Scenario& s) {
+  double loss = 0.0;
+  for (const auto& f : s.faults) loss = std::max(loss, f.loss);
+  return 100.0 * loss;
+}
+
+/// comparison/seeds/: success rate and RMSE after the fault (mean and range over the completed
+/// flights) against the fault level, one curve per wind and controller.
+std::vector<std::string> seed_figures(const std::vector<Job>& jobs,
+                                      const std::vector<SeedMetrics>& seeds,
+                                      const std::vector<std::string>& groups,
+                                      const std::vector<std::string>& titles,
+                                      const fs::path& folder, bool render) {
+  std::vector<double> levels;
+  for (const auto& j : jobs) levels.push_back(fault_percent(j.scenario));
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  std::ostringstream csv;
+  csv << "loss_pct";
+  for (const auto& g : groups)
+    csv << "," << g << "_success_pct," << g << "_rmse_mean_m," << g << "_rmse_min_m," << g
+        << "_rmse_max_m";
+  csv << "\n";
+  for (double level : levels) {
+    csv << csv_number(level);
+    for (const auto& g : groups) {
+      const SeedMetrics* run = nullptr;
+      for (std::size_t i = 0; i < jobs.size(); ++i)
+        if (jobs[i].group == g && fault_percent(jobs[i].scenario) == level) run = &seeds[i];
+      if (run == nullptr) {
+        csv << ",,,,";
+        continue;
+      }
+      std::size_t ok = 0;
+      for (const auto& m : *run) ok += completed(m);
+      // Healthy runs have no after-fault RMSE: their whole-flight RMSE stands in at 0%.
+      const Spread r = over_completed(*run, [](const scenario::Metrics& m) {
+        return m.has_fault() ? m.position_rmse_after_fault_m : m.position_rmse_m;
+      });
+      csv << "," << csv_number(100.0 * static_cast<double>(ok) / static_cast<double>(run->size()))
+          << "," << csv_number(r.mean) << "," << csv_number(r.lo) << "," << csv_number(r.hi);
+    }
+    csv << "\n";
+  }
+  fs::create_directories(folder);
+  io::write_text_file_atomic((folder / "by_fault.csv").string(), csv.str());
+
+  const std::size_t n = seeds.empty() ? 0 : seeds.front().size();
+  campaign::XyFigure success{"success_vs_fault",
+                             "Flights completed against the loss of rotor 1 (" +
+                                 std::to_string(n) + " seeds each)",
+                             "loss of rotor 1 (%)",
+                             "completed (%)",
+                             "by_fault.csv",
+                             "loss_pct",
+                             {},
+                             false,
+                             0.0,
+                             105.0};
+  campaign::XyFigure rmse{"rmse_vs_fault",
+                          "Position RMSE after the fault (healthy: whole flight), mean and range "
+                          "over the completed flights",
+                          "loss of rotor 1 (%)",
+                          "RMSE (m)",
+                          "by_fault.csv",
+                          "loss_pct",
+                          {},
+                          true};
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    success.curves.push_back({groups[g] + "_success_pct", titles[g], "", ""});
+    rmse.curves.push_back({groups[g] + "_rmse_mean_m", titles[g], groups[g] + "_rmse_min_m",
+                           groups[g] + "_rmse_max_m"});
+  }
+  return campaign::write_figures({success, rmse}, folder, render);
 }
 
 int run_paper(const PaperOptions& o) {
@@ -124,8 +309,8 @@ int run_paper(const PaperOptions& o) {
   const unsigned n_jobs = o.jobs > 0 ? o.jobs : campaign::default_jobs();
   std::printf(
       "paper: %zu runs (%zu scenario files x calm/turbulent x INDI+MRAC/INDI alone) on %u "
-      "threads\n",
-      jobs.size(), files.size(), n_jobs);
+      "threads, each over %u seeds\n",
+      jobs.size(), files.size(), n_jobs, o.seeds);
   std::fflush(stdout);
   std::vector<RunDirResult> results(jobs.size());
   std::mutex print_mutex;
@@ -142,45 +327,85 @@ int run_paper(const PaperOptions& o) {
     std::fflush(stdout);
   });
 
+  // The same runs over more seeds (turbulence and IMU noise): metrics only, in memory.
+  std::vector<SeedMetrics> seeds(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    seeds[i].resize(o.seeds);
+    seeds[i][0] = results[i].output.metrics;
+  }
+  if (o.seeds > 1) {
+    const std::size_t extra = jobs.size() * (o.seeds - 1);
+    std::printf("paper: %zu more flights, seeds %llu to %llu of every run (metrics only)\n", extra,
+                static_cast<unsigned long long>(jobs.front().scenario.seed + 1),
+                static_cast<unsigned long long>(jobs.front().scenario.seed + o.seeds - 1));
+    std::fflush(stdout);
+    campaign::parallel_for(extra, n_jobs, [&](std::size_t k) {
+      const std::size_t i = k / (o.seeds - 1), seed_index = k % (o.seeds - 1) + 1;
+      scenario::Scenario sc = jobs[i].scenario;
+      sc.seed += seed_index;
+      sc.log_rate_hz = 0.0;
+      seeds[i][seed_index] = scenario::run_scenario(sc).metrics;
+    });
+  }
+  io::write_text_file_atomic((out / "seeds.csv").string(), seeds_csv(jobs, seeds));
+
   // Summary table, in job order.
   report::MetricsList list;
   for (const auto& j : jobs) list.emplace_back(j.name, out / "runs" / j.name / "metrics.json");
   report::write_summary(list, out / "summary.csv", out / "summary.md");
 
   // Comparison figures across fault levels, one set per wind and controller.
+  std::vector<std::string> groups, titles;
+  for (const auto& v : variants) {
+    groups.push_back(std::string(v.wind) + "_" + v.controller);
+    titles.push_back(
+        std::string(v.wind == std::string("calm") ? "calm air" : "Dryden turbulence") +
+        (v.controller == std::string("mrac") ? ", INDI + MRAC" : ", INDI alone"));
+  }
   if (!o.no_plot) {
-    for (const auto& v : variants) {
-      const std::string group = std::string(v.wind) + "_" + v.controller;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
       report::RunList runs;
       for (const auto& j : jobs)
-        if (j.group == group) runs.emplace_back(j.label, out / "runs" / j.name);
-      const std::string title =
-          std::string(v.wind == std::string("calm") ? "calm air" : "Dryden turbulence") +
-          (v.controller == std::string("mrac") ? ", INDI + MRAC" : ", INDI alone");
+        if (j.group == groups[g]) runs.emplace_back(j.label, out / "runs" / j.name);
       const report::PlotResult p =
-          report::plot_comparison(runs, out / "comparison" / group, title, figures);
+          report::plot_comparison(runs, out / "comparison" / groups[g], titles[g], figures);
       for (const auto& e : p.errors) std::printf("comparison figures: %s\n", e.c_str());
     }
   }
+  for (const auto& e :
+       seed_figures(jobs, seeds, groups, titles, out / "comparison" / "seeds", !o.no_plot))
+    std::printf("seed figures: %s\n", e.c_str());
 
-  // summary.md: the key figures first (also printed), then every metric.
-  const std::string table = key_table(jobs, results);
+  // summary.md: the key figures over every seed first (also printed), then every metric of the
+  // first seed's flights.
+  const std::string table = key_table(jobs, seeds);
   std::string full;
   {
     std::ifstream md(out / "summary.md");
     full.assign(std::istreambuf_iterator<char>(md), {});
   }
+  const std::string seed_words =
+      o.seeds == 1 ? std::string("one seed")
+                   : std::to_string(o.seeds) + " seeds (" + std::to_string(jobs.front().scenario.seed) +
+                         " to " + std::to_string(jobs.front().scenario.seed + o.seeds - 1) + ")";
   io::write_text_file_atomic(
       (out / "summary.md").string(),
-      "# rotorftc paper: summary\n\nKey figures (all metrics below and in summary.csv; "
-      "RMSE after the fault runs from the onset to the end; '-' = no fault or not recovered):\n\n" +
-          table + "\n## All metrics\n\n" + full);
+      "# rotorftc paper: summary\n\nKey figures over " + seed_words +
+          " of turbulence and IMU noise per run: mean [smallest, largest] over the flights that "
+          "completed (every flight is a row of seeds.csv). RMSE after the fault runs from the "
+          "onset to the end; '-' = no fault, not recovered, or no flight completed.\n\n" +
+          table + "\n## All metrics of the first seed's flights (runs/)\n\n" + full);
   std::printf("\n%s\n", table.c_str());
-  std::printf("wrote %s (runs/, comparison/, summary.md, summary.csv)\n", o.out.c_str());
-  std::size_t failed = 0;
-  for (const auto& r : results) failed += r.output.result.status != sim::Status::kCompleted;
+  std::printf("wrote %s (runs/, comparison/, summary.md, summary.csv, seeds.csv)\n",
+              o.out.c_str());
+  std::size_t failed = 0, flights = 0;
+  for (const auto& run : seeds)
+    for (const auto& m : run) {
+      failed += !completed(m);
+      ++flights;
+    }
   if (failed)
-    std::printf("%zu of %zu runs did not complete (see summary.md)\n", failed, results.size());
+    std::printf("%zu of %zu flights did not complete (see summary.md)\n", failed, flights);
   return 0;
 }
 
@@ -195,6 +420,10 @@ void add_paper_command(CLI::App& app, Runner& run) {
   c->add_option("--out", o->out, "output directory")->required();
   c->add_option("--scenarios", o->scenarios, "folder of scenario files (default: scenarios/paper)");
   c->add_option("--jobs,-j", o->jobs, "threads (default: all cores)");
+  c->add_option("--seeds", o->seeds,
+                "flights per run, with the scenario's seed and the next ones; the first has "
+                "its log and figures, all are in summary.md and seeds.csv (default 20)")
+      ->check(CLI::Range(1u, 10000u));
   c->add_option("--set", o->sets, "override a key in every scenario: key.path=value (repeatable)");
   c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
   c->add_flag("--no-plot", o->no_plot, "metrics and summary only, no figures");

@@ -2,7 +2,11 @@
 // and output directories that are never overwritten without --force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <iomanip>
+#include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "../report/report_test_util.hpp"
@@ -145,6 +149,81 @@ TEST(PaperCli, WritesRunsComparisonsAndASummaryThatMatchesTheMetricsFiles) {
         expect_valid_figure(d.path() / "out" / "comparison" / g / f);
     expect_valid_figure(d.path() / "out" / "runs" / "fault30_calm_mrac" / "figures" / "rotors");
   }
+}
+
+// --seeds N flies every run with the scenario's seed and the next N - 1: seeds.csv has a row per
+// flight, each seed's row equals a separate `rotorftc run --set seed=k`, turbulence makes the
+// seeds differ, and summary.md reports the mean and range of those rows.
+TEST(PaperCli, SeedsFlyEveryRunOverConsecutiveSeedsAndTheSummaryIsTheirStatistic) {
+  TempDir d("paper_seeds");
+  write_small_paper(d);
+  const CliResult r = run_cli("paper --no-plot --seeds 3 --scenarios " + d / "paper" +
+                              " --jobs 2 --out " + d / "out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream csv(read_file(d.path() / "out" / "seeds.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string_view> header = io::split(line, ',');
+  auto column = [&](std::string_view name) {
+    for (std::size_t c = 0; c < header.size(); ++c)
+      if (header[c] == name) return c;
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  const std::size_t c_run = column("run"), c_seed = column("seed"), c_rmse = column("position_rmse_m");
+  std::map<std::string, std::vector<double>> rmse;  // run -> RMSE by seed 1, 2, 3
+  while (std::getline(csv, line)) {
+    const std::vector<std::string_view> cells = io::split(line, ',');
+    ASSERT_EQ(cells.size(), header.size()) << line;
+    const std::string run(cells[c_run]);
+    EXPECT_EQ(std::stoi(std::string(cells[c_seed])), static_cast<int>(rmse[run].size()) + 1)
+        << line;
+    rmse[run].push_back(as_double(cells[c_rmse]));
+  }
+  ASSERT_EQ(rmse.size(), 4u);
+  for (const auto& [run, values] : rmse) ASSERT_EQ(values.size(), 3u) << run;
+
+  // Seed 3 of the turbulent INDI + MRAC run, flown on its own by `rotorftc run`.
+  const CliResult alone = run_cli(
+      "run " + (d.path() / "paper" / "fault30.yaml").string() +
+      " --no-plot --set wind.dryden.enabled=true --set seed=3 --out " + d / "alone");
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  const auto m = nlohmann::json::parse(read_file(d.path() / "alone" / "metrics.json"));
+  EXPECT_EQ(rmse["fault30_turbulent_mrac"][2], m["position_rmse_m"].get<double>());
+  // Seed 1 is the flight whose directory is under runs/.
+  const auto first = nlohmann::json::parse(
+      read_file(d.path() / "out" / "runs" / "fault30_turbulent_mrac" / "metrics.json"));
+  EXPECT_EQ(rmse["fault30_turbulent_mrac"][0], first["position_rmse_m"].get<double>());
+  // Turbulence differs between seeds.
+  const auto& t = rmse["fault30_turbulent_indi"];
+  EXPECT_NE(t[0], t[1]);
+  EXPECT_NE(t[1], t[2]);
+
+  // summary.md: "3/3 completed" and the mean [min, max] of the rows, to the table's 4 decimals.
+  const std::string md = read_file(d.path() / "out" / "summary.md");
+  const std::size_t row = md.find("| fault30_turbulent_indi |");
+  ASSERT_NE(row, std::string::npos) << md;
+  const std::string table_row = md.substr(row, md.find('\n', row) - row);
+  EXPECT_NE(table_row.find("3/3 completed"), std::string::npos) << table_row;
+  auto fixed4 = [](double v) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(4) << v;
+    return os.str();
+  };
+  const double mean = (t[0] + t[1] + t[2]) / 3.0;
+  const std::string expected = fixed4(mean) + " [" + fixed4(*std::min_element(t.begin(), t.end())) +
+                               ", " + fixed4(*std::max_element(t.begin(), t.end())) + "]";
+  EXPECT_NE(table_row.find(expected), std::string::npos) << table_row << "\nexpected " << expected;
+}
+
+TEST(PaperCli, RejectsZeroSeedsAsUsage) {
+  TempDir d("paper_seeds0");
+  write_small_paper(d);
+  const CliResult r = run_cli("paper --no-plot --seeds 0 --scenarios " + d / "paper" +
+                              " --out " + d / "out");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--seeds"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d.path() / "out"));
 }
 
 TEST(PaperCli, RefusesAnExistingDirectoryWithoutForceAndLosesNothing) {
