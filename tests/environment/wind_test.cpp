@@ -630,6 +630,84 @@ void expect_rejected(const WindParams& wp, const std::string& message_start) {
   }
 }
 
+// --- logarithmic mean-wind profile ----------------------------------------------------------
+
+// MIL-F-8785C / MIL-HDBK-1797: u(h) = W20 ln(h / z0) / ln(20 ft / z0), z0 = 0.15 ft (Category C).
+// By hand at h = 2 m: ln(2 / 0.04572) = 3.77834, ln(6.096 / 0.04572) = 4.89284, ratio 0.772219,
+// so W20 = 15 m/s gives 11.583 m/s.
+TEST(LogProfile, GivesW20AtTwentyFeetAndTheHandValueAtTwoMetres) {
+  const double z0 = 0.15 * kFt;
+  EXPECT_NEAR(log_profile_speed(15.0, 20.0 * kFt, z0), 15.0, 1e-12);
+  EXPECT_NEAR(log_profile_speed(15.0, 2.0, z0), 11.583, 1e-3);
+  EXPECT_NEAR(log_profile_speed(15.0, 2.0, 2.0 * kFt), 15.0 * std::log(2.0 / 0.6096) /
+                                                            std::log(20.0 / 2.0), 1e-12);
+  // Nothing at or below the roughness length (or at a NaN height); held above 1000 ft.
+  EXPECT_EQ(log_profile_speed(15.0, z0, z0), 0.0);
+  EXPECT_EQ(log_profile_speed(15.0, -3.0, z0), 0.0);
+  EXPECT_EQ(log_profile_speed(15.0, std::nan(""), z0), 0.0);
+  EXPECT_EQ(log_profile_speed(15.0, 2000.0, z0), log_profile_speed(15.0, 1000.0 * kFt, z0));
+  // It grows with height below 1000 ft.
+  double last = 0.0;
+  for (double h = 0.1; h < 300.0; h *= 1.5) {
+    const double u = log_profile_speed(15.0, h, z0);
+    EXPECT_GT(u, last) << h;
+    last = u;
+  }
+}
+
+WindParams log_profile_wind(double direction_rad) {
+  WindParams wp;
+  wp.profile = MeanWindProfile::kLog;
+  wp.log_profile.direction_rad = direction_rad;
+  wp.dryden = enabled_dryden();
+  return wp;
+}
+
+TEST(LogProfile, CalmAirGetsTheProfileMeanAlongItsDirectionAndFollowsHeight) {
+  WindParams wp = log_profile_wind(kPi / 2.0);  // towards east
+  wp.dryden.enabled = false;
+  WindModel model(wp, kSeed);
+  const Vec3 at2 = model.step(kDt, Vec3(0, 0, -2.0), Vec3::Zero());
+  EXPECT_NEAR(at2.x(), 0.0, 1e-12);
+  EXPECT_NEAR(at2.y(), 11.583, 1e-3);
+  EXPECT_EQ(at2.z(), 0.0);
+  const Vec3 at20ft = model.step(kDt, Vec3(0, 0, -20.0 * kFt), Vec3::Zero());
+  EXPECT_NEAR(at20ft.y(), 15.0, 1e-12);
+  EXPECT_EQ(model.mean_W_mps(), at20ft);
+}
+
+// The gusts of a vehicle hovering in the profile's mean wind are those of the same constant mean
+// wind: the shaping filters run at the airspeed the mean wind gives (11.6 m/s), not at the
+// 1 m/s floor of still air.
+TEST(LogProfile, TurbulenceUsesTheMeanWindAirspeedAndAxes) {
+  const Vec3 p(0, 0, -2.0);
+  const Series profile = run(log_profile_wind(kPi / 2.0), kSeed, kDt, kShortRun, p, Vec3::Zero());
+  WindParams constant;
+  constant.mean_W_mps = Vec3(0.0, log_profile_speed(15.0, 2.0, 0.15 * kFt), 0.0);
+  constant.dryden = enabled_dryden();
+  const Series same = run(constant, kSeed, kDt, kShortRun, p, Vec3::Zero());
+  WindParams still;
+  still.dryden = enabled_dryden();
+  const Series floor = run(still, kSeed, kDt, kShortRun, p, Vec3::Zero());
+  double differs = 0.0;
+  for (std::size_t i = 0; i < profile.n.size(); ++i) {
+    ASSERT_NEAR(profile.n[i], same.n[i], 1e-9) << i;
+    ASSERT_NEAR(profile.e[i], same.e[i], 1e-9) << i;
+    ASSERT_NEAR(profile.d[i], same.d[i], 1e-9) << i;
+    differs = std::max(differs, std::abs(profile.d[i] - floor.d[i]));
+  }
+  EXPECT_GT(differs, 0.01);  // still air at the floor gives other gusts
+}
+
+TEST(LogProfile, ValidationRefusesAConstantMeanBesideTheProfile) {
+  WindParams wp = log_profile_wind(0.0);
+  wp.mean_W_mps = Vec3(3.0, 0.0, 0.0);
+  expect_rejected(wp, "mean_mps = 3: expected [0, 0, 0] with profile log");
+  wp = log_profile_wind(0.0);
+  wp.log_profile.roughness_length_m = 0.0;
+  expect_rejected(wp, "log_profile.roughness_length_m = 0: expected");
+}
+
 TEST(WindParams, DefaultsAreValid) {
   EXPECT_NO_THROW(WindParams().validate());
   EXPECT_NO_THROW(enabled_dryden().validate());

@@ -94,10 +94,18 @@ void DrydenParams::validate() const {
           "one of 2e-1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6 (MIL-F-8785C Fig. 7 rows)");
 }
 
+double log_profile_speed(double w20_mps, double height_m, double roughness_length_m) {
+  const double h = std::min(height_m, kLowTopFt * kFtToM);
+  if (!(h > roughness_length_m)) return 0.0;  // also NaN heights
+  return w20_mps * std::log(h / roughness_length_m) / std::log(20.0 * kFtToM / roughness_length_m);
+}
+
 void WindParams::validate() const {
   param::check_fields(*this);
   const double speed = mean_W_mps.norm();
   require(speed <= 100, "mean_mps", speed, "a wind speed |mean| <= 100 m/s");
+  require(profile == MeanWindProfile::kConstant || speed == 0.0, "mean_mps", speed,
+          "[0, 0, 0] with profile log (the profile gives the mean wind)");
   param::with_prefix("dryden.", [&] { dryden.validate(); });
 }
 
@@ -156,7 +164,13 @@ WindModel::WindModel(const WindParams& params, std::uint64_t seed) : params_(par
   params_.validate();
   const Vec3& m = params_.mean_W_mps;
   const double horizontal = std::hypot(m.x(), m.y());
-  if (horizontal > kMinMeanForAxes) e_u_W_ = Vec3(m.x() / horizontal, m.y() / horizontal, 0.0);
+  if (params_.profile == MeanWindProfile::kLog) {
+    const double a = params_.log_profile.direction_rad;
+    e_u_W_ = Vec3(std::cos(a), std::sin(a), 0.0);
+  } else if (horizontal > kMinMeanForAxes) {
+    e_u_W_ = Vec3(m.x() / horizontal, m.y() / horizontal, 0.0);
+  }
+  mean_W_ = params_.mean_W_mps;
   e_v_W_ = Vec3(-e_u_W_.y(), e_u_W_.x(), 0.0);
   update_threshold_s_ = (1.0 / params_.dryden.sample_rate_hz) * (1.0 - 1e-9);
   reset(seed);
@@ -170,18 +184,30 @@ void WindModel::reset(std::uint64_t seed) {
   state_w_[0] = state_w_[1] = 0.0;
   time_since_update_s_ = 0.0;
   scales_valid_ = false;
+  mean_valid_ = false;
   initialised_ = false;
 }
 
+void WindModel::refresh_mean(const Vec3& p_W_m) {
+  const double height_m = params_.dryden.ground_altitude_m - p_W_m.z();
+  if (mean_valid_ && std::abs(height_m - mean_height_m_) <= kRescaleHeightM) return;
+  mean_W_ = log_profile_speed(params_.dryden.w20_mps, height_m,
+                              params_.log_profile.roughness_length_m) *
+            e_u_W_;
+  mean_height_m_ = height_m;
+  mean_valid_ = std::isfinite(height_m);
+}
+
 Vec3 WindModel::step(double dt_s, const Vec3& p_W_m, const Vec3& v_W_mps) {
-  if (!params_.dryden.enabled) return params_.mean_W_mps;
+  if (params_.profile == MeanWindProfile::kLog) refresh_mean(p_W_m);
+  if (!params_.dryden.enabled) return mean_W_;
   if (dt_s > 0.0) time_since_update_s_ += dt_s;  // negative or NaN steps do not advance time
   if (!initialised_) {
     initialise(p_W_m);
   } else if (time_since_update_s_ >= update_threshold_s_) {
     update(time_since_update_s_, p_W_m, v_W_mps);
   }
-  return params_.mean_W_mps + turbulence_W_;
+  return mean_W_ + turbulence_W_;
 }
 
 void WindModel::refresh_scales(double height_m) {
@@ -214,7 +240,7 @@ void WindModel::update(double step_s, const Vec3& p_W_m, const Vec3& v_W_mps) {
     refresh_scales(height_m);
 
   // Air-relative speed w.r.t. the mean wind, floored (as V -> 0 the gusts freeze).
-  double airspeed = (v_W_mps - params_.mean_W_mps).norm();
+  double airspeed = (v_W_mps - mean_W_).norm();
   if (!(airspeed >= params_.dryden.min_airspeed_mps)) airspeed = params_.dryden.min_airspeed_mps;
   const double distance_m = step_s * airspeed;
 

@@ -40,14 +40,49 @@ struct DrydenParams {
   void validate() const;
 };
 
+/// How the mean wind is given: as a constant vector (wind.mean_mps), or by the logarithmic
+/// profile of MIL-F-8785C / MIL-HDBK-1797 from the Dryden block's W20 (docs/environment.md).
+enum class MeanWindProfile { kConstant, kLog };
+
+/// The logarithmic profile: a horizontal mean wind of W20 ln(h / z0) / ln(20 ft / z0) at height h
+/// above ground, blowing towards `direction_rad`.
+struct LogProfileParams {
+  double direction_rad = 0.0;                // heading the air moves towards (0: north)
+  double roughness_length_m = 0.04572;  // z0 = 0.15 ft: MIL-F-8785C, Category C phases
+
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    v.number("direction_rad", &LogProfileParams::direction_rad, "rad",
+             Range::closed(-10, 10),
+             "heading the mean wind blows towards (0: north, pi/2: east)");
+    v.number("roughness_length_m", &LogProfileParams::roughness_length_m, "m",
+             Range::open(0, 6.096),
+             "surface roughness length z0; 0.0457 m (0.15 ft) for terminal flight phases "
+             "(MIL-F-8785C Category C), 0.61 m (2 ft) otherwise");
+  }
+};
+
+/// Mean-wind speed of the logarithmic profile at height_m above ground (m/s): 0 at and below
+/// z0, W20 at 20 ft, held above 1000 ft (the low-altitude region the profile belongs to).
+double log_profile_speed(double w20_mps, double height_m, double roughness_length_m);
+
 struct WindParams {
   Vec3 mean_W_mps = Vec3::Zero();  // constant mean wind, NED (m/s): the air's velocity
+  MeanWindProfile profile = MeanWindProfile::kConstant;
+  LogProfileParams log_profile;
   DrydenParams dryden;
 
   template <class V>
   static void fields(V& v) {
     v.vec3("mean_mps", &WindParams::mean_W_mps, "m/s", param::Range::closed(-100, 100),
-           "constant mean wind, NED (the air's velocity); |mean| <= 100 m/s");
+           "constant mean wind, NED (the air's velocity); |mean| <= 100 m/s; "
+           "[0, 0, 0] with profile log");
+    v.enumeration("profile", &WindParams::profile,
+                  {{"constant", MeanWindProfile::kConstant}, {"log", MeanWindProfile::kLog}},
+                  "mean wind: constant (mean_mps), or log, the MIL-F-8785C logarithmic profile "
+                  "of dryden.w20_mps at the vehicle's height");
+    v.section("log_profile", &WindParams::log_profile);
     v.section("dryden", &WindParams::dryden);
   }
   void validate() const;
@@ -89,6 +124,8 @@ class WindModel {
 
   /// Turbulence part of the last step's wind, NED (m/s).
   const Vec3& turbulence_W_mps() const { return turbulence_W_; }
+  /// Mean part of the last step's wind, NED (m/s).
+  const Vec3& mean_W_mps() const { return mean_W_; }
   const WindParams& params() const { return params_; }
 
  private:
@@ -97,8 +134,12 @@ class WindModel {
   void refresh_scales(double height_m);
   void advance_pair(double* z, double h);
   void compose_output();
+  void refresh_mean(const Vec3& p_W_m);
 
   WindParams params_;
+  Vec3 mean_W_ = Vec3::Zero();         // mean wind at the vehicle (NED, m/s)
+  double mean_height_m_ = 0.0;         // height the log profile's mean was computed at
+  bool mean_valid_ = false;
   math::Rng rng_;
   Vec3 turbulence_W_ = Vec3::Zero();
   Vec3 e_u_W_ = Vec3::UnitX();  // turbulence axes in NED: u along the mean wind, horizontal
