@@ -33,7 +33,7 @@ int run_campaign_cli(const CampaignCliOptions& o) {
   co.keep_logs = campaign::parse_keep_logs(o.keep_logs);
   const campaign::CampaignSpec spec = campaign::load_campaign(o.file);
   co.out_dir = o.out;
-  co.jobs = o.jobs > 0 ? o.jobs : campaign::default_jobs();
+  co.jobs = campaign::checked_jobs(o.jobs);
   co.resume = o.resume;
   co.force = o.force;
   co.plot = !o.no_plot;
@@ -50,9 +50,10 @@ int run_campaign_cli(const CampaignCliOptions& o) {
       co.shard.count > 1 ? (", shard " + co.shard.text()).c_str() : "", co.jobs);
   std::fflush(stdout);
   const campaign::CampaignResult r = campaign::run_campaign(spec, co);
-  std::printf("flew %lld runs in %s (%.1f runs/s)", static_cast<long long>(r.flown),
-              campaign::format_duration(r.wall_s).c_str(),
-              r.wall_s > 0 ? static_cast<double>(r.flown) / r.wall_s : 0.0);
+  std::printf("flew %lld runs in %s (%.1f runs/s; %s in all with the summary)",
+              static_cast<long long>(r.flown), campaign::format_duration(r.fly_s).c_str(),
+              r.fly_s > 0 ? static_cast<double>(r.flown) / r.fly_s : 0.0,
+              campaign::format_duration(r.wall_s).c_str());
   if (r.resumed > 0) std::printf("; %lld were already done", static_cast<long long>(r.resumed));
   if (r.dropped > 0)
     std::printf(" (%lld incomplete rows dropped)", static_cast<long long>(r.dropped));
@@ -78,7 +79,8 @@ void add_campaign_command(CLI::App& app, Runner& run) {
                                    "writes runs.csv, summary.md, figures/");
   c->add_option("campaign", o->file, "campaign YAML file (docs/campaigns.md)")->required();
   c->add_option("--out", o->out, "output directory")->required();
-  c->add_option("--jobs,-j", o->jobs, "threads (default: all cores)");
+  c->add_option("--jobs,-j", o->jobs,
+                "threads (default: all cores; at most 4 x the hardware threads)");
   auto* resume = c->add_flag("--resume", o->resume,
                              "finish the runs missing from --out/runs.csv (same campaign)");
   c->add_flag("--force", o->force, "start over in an existing, non-empty output directory")

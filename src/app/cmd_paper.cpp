@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "rotorftc/text/format.hpp"
 #include "commands.hpp"
 #include "rotorftc/campaign/parallel.hpp"
 #include "rotorftc/text/error.hpp"
@@ -29,6 +30,7 @@ struct PaperOptions {
   unsigned jobs = 0;
   bool force = false;
   bool no_plot = false;
+  bool allow_large_log = false;
   std::vector<std::string> sets;
   FigureStyleCli figures;
 };
@@ -60,9 +62,7 @@ int fault_order(const std::string& stem) {
 /// Fixed-point text with `digits` decimals; "-" for absent (negative or non-finite) values.
 std::string num(double v, int digits) {
   if (!std::isfinite(v) || v < 0) return "-";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
+  return io::fixed_text(v, digits);
 }
 
 std::string key_table(const std::vector<Job>& jobs, const std::vector<RunDirResult>& results) {
@@ -118,10 +118,15 @@ int run_paper(const PaperOptions& o) {
       jobs.push_back(std::move(j));
     }
 
-  const report::PlotOptions figures = o.figures.options();
-  io::prepare_output_dir(o.out, o.force);
-  const fs::path out(o.out);
-  const unsigned n_jobs = o.jobs > 0 ? o.jobs : campaign::default_jobs();
+  report::PlotOptions figures = o.figures.options();
+  const unsigned n_jobs = campaign::checked_jobs(o.jobs);
+  for (const auto& j : jobs) check_run_log_size(j.scenario, o.allow_large_log);
+  // Everything is written into a staging directory beside --out and put in place at the end:
+  // a failed or killed run leaves --out as it was.
+  io::StagedDir staged(o.out, o.force);
+  const fs::path out(staged.path());
+  figures.staging_dir = staged.path();
+  figures.final_dir = staged.final_path();
   std::printf(
       "paper: %zu runs (%zu scenario files x calm/turbulent x INDI+MRAC/INDI alone) on %u "
       "threads\n",
@@ -132,7 +137,9 @@ int run_paper(const PaperOptions& o) {
   std::size_t done = 0;
   campaign::parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
     const fs::path dir = out / "runs" / jobs[i].name;
-    fs::create_directories(dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) io::throw_io_error(dir.string(), "cannot create the directory", ec.value());
     results[i] = run_into_dir(jobs[i].scenario, dir.string(), !o.no_plot, figures);
     std::lock_guard<std::mutex> lock(print_mutex);
     ++done;
@@ -175,6 +182,7 @@ int run_paper(const PaperOptions& o) {
       "# rotorftc paper: summary\n\nKey figures (all metrics below and in summary.csv; "
       "RMSE after the fault runs from the onset to the end; '-' = no fault or not recovered):\n\n" +
           table + "\n## All metrics\n\n" + full);
+  staged.commit();
   std::printf("\n%s\n", table.c_str());
   std::printf("wrote %s (runs/, comparison/, summary.md, summary.csv)\n", o.out.c_str());
   std::size_t failed = 0;
@@ -194,10 +202,14 @@ void add_paper_command(CLI::App& app, Runner& run) {
       "INDI + MRAC and INDI alone");
   c->add_option("--out", o->out, "output directory")->required();
   c->add_option("--scenarios", o->scenarios, "folder of scenario files (default: scenarios/paper)");
-  c->add_option("--jobs,-j", o->jobs, "threads (default: all cores)");
+  c->add_option("--jobs,-j", o->jobs,
+                "threads (default: all cores; at most 4 x the hardware threads)");
   c->add_option("--set", o->sets, "override a key in every scenario: key.path=value (repeatable)");
-  c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
+  c->add_flag("--force", o->force,
+              "replace what rotorftc wrote in an existing, non-empty output directory");
   c->add_flag("--no-plot", o->no_plot, "metrics and summary only, no figures");
+  c->add_flag("--allow-large-log", o->allow_large_log,
+              "write logs larger than 2 GB (refused otherwise, before any run)");
   o->figures.add_to(c);
   c->callback([o, &run]() { run = [o]() { return run_paper(*o); }; });
 }

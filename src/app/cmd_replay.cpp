@@ -14,6 +14,7 @@
 #include "rotorftc/text/text_file.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 #include "rotorftc/math/random.hpp"
+#include "rotorftc/text/format.hpp"
 
 namespace rotorftc::app {
 namespace {
@@ -30,7 +31,12 @@ struct ReplayOptions {
   std::vector<double> wind{0.0, 0.0, 0.0};
   double turbulence_w20_mps = NAN;
   std::uint64_t seed = 1;
+  double crash_altitude_m = -100.0;
+  double max_inverted_s = 2.0;
+  bool allow_large_log = false;
 };
+
+constexpr double kMaxReplayDurationS = 86400.0;  // a day of flight; batteries last minutes
 
 /// "ROTOR:LOSS@TIME", e.g. "1:0.5@10" = rotor 1 loses 50% at t = 10 s.
 model::FaultEvent parse_fault(const std::string& spec, int n_rotors) {
@@ -76,6 +82,20 @@ int run_replay(const ReplayOptions& o) {
     throw io::InputError(o.commands +
                          ": the last row is at t = " + std::to_string(table.t_s.back()) +
                          " s, so the replay would be empty; give --duration S");
+  if (cfg.duration_s > kMaxReplayDurationS)
+    throw io::InputError(
+        (std::isnan(o.duration_s) ? o.commands + ": the last row is at t = " +
+                                        io::shortest_text(table.t_s.back()) + " s"
+                                  : "--duration " + io::shortest_text(o.duration_s)) +
+        ": a replay runs at most " + io::shortest_text(kMaxReplayDurationS) +
+        " s (one day); give a shorter --duration");
+  cfg.crash_altitude_m = o.crash_altitude_m;
+  cfg.max_inverted_s = o.max_inverted_s;
+  if (!(o.max_inverted_s > 0))
+    throw io::InputError("--max-inverted " + io::shortest_text(o.max_inverted_s) +
+                         ": expected a time > 0 s (inf: never lost_control)");
+  if (std::isnan(o.crash_altitude_m))
+    throw io::InputError("--crash-altitude: expected a number (m; -inf: never crashed)");
   try {
     cfg.validate();
   } catch (const std::invalid_argument& e) {
@@ -98,8 +118,15 @@ int run_replay(const ReplayOptions& o) {
   }
 
   const model::MultirotorPlant plant(vehicle);
-  io::prepare_output_dir(o.out, o.force);
-  const std::filesystem::path dir(o.out);
+  io::check_log_size(
+      io::estimated_log_bytes(cfg.duration_s, o.log_rate_hz,
+                              io::plant_columns(plant.n_rotors()).size()),
+      o.allow_large_log,
+      "replay of " + io::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
+          io::shortest_text(o.log_rate_hz));
+  // Written into a staging directory beside --out and put in place whole at the end.
+  io::StagedDir staged(o.out, o.force);
+  const std::filesystem::path dir(staged.path());
 
   environment::WindModel wind(
       wind_params,
@@ -111,9 +138,11 @@ int run_replay(const ReplayOptions& o) {
 
   std::unique_ptr<io::CsvLog> log;
   if (o.log_rate_hz > 0)
-    log = std::make_unique<io::CsvLog>((dir / "log.csv").string(), o.log_rate_hz, plant);
+    log = std::make_unique<io::CsvLog>((dir / "log.csv").string(), o.log_rate_hz, plant, nullptr,
+                                       cfg.dt_s);
   const auto t0 = std::chrono::steady_clock::now();
   const sim::RunResult res = sim.run(initial, source, log.get());
+  if (log) log->close();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json j;
@@ -128,6 +157,10 @@ int run_replay(const ReplayOptions& o) {
   j["duration_s"] = cfg.duration_s;
   j["log_rows"] = log ? log->rows() : 0;
   j["seed"] = o.seed;
+  j["crash_altitude_m"] = std::isfinite(cfg.crash_altitude_m) ? nlohmann::json(cfg.crash_altitude_m)
+                                                              : nlohmann::json(nullptr);
+  j["max_inverted_s"] =
+      std::isfinite(cfg.max_inverted_s) ? nlohmann::json(cfg.max_inverted_s) : nlohmann::json(nullptr);
   j["fault_onset_s"] = std::isfinite(faults.first_onset_s())
                            ? nlohmann::json(faults.first_onset_s())
                            : nlohmann::json(nullptr);
@@ -145,6 +178,7 @@ int run_replay(const ReplayOptions& o) {
                  {"moment_z_max_Nm", af.moment_max_Nm()[2]}};
   j["wall_time_s"] = wall;
   io::write_text_file_atomic((dir / "summary.json").string(), j.dump(2) + "\n");
+  staged.commit();
   std::printf("replay %s: %s at t = %.3f s (%lld steps, %.3f s wall); wrote %s\n",
               o.commands.c_str(), sim::to_string(res.status), res.end_time_s,
               static_cast<long long>(res.steps), wall, o.out.c_str());
@@ -169,8 +203,17 @@ void add_replay_command(CLI::App& app, Runner& run) {
   c->add_option("--turbulence", o->turbulence_w20_mps,
                 "enable Dryden turbulence with this W20 (m/s)");
   c->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  c->add_option("--crash-altitude", o->crash_altitude_m,
+                "crashed when the altitude (-z, 0 at the start) drops below this (m)")
+      ->capture_default_str();
+  c->add_option("--max-inverted", o->max_inverted_s,
+                "lost_control once upside down this long in total, or at the end (s)")
+      ->capture_default_str();
   c->add_option("--out", o->out, "output directory")->required();
-  c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
+  c->add_flag("--force", o->force,
+              "replace what rotorftc wrote in an existing, non-empty output directory");
+  c->add_flag("--allow-large-log", o->allow_large_log,
+              "write a log.csv larger than 2 GB (refused otherwise, before the replay)");
   c->callback([o, &run]() { run = [o]() { return run_replay(*o); }; });
 }
 

@@ -1,5 +1,6 @@
 // rotorftc run: one closed-loop flight of a scenario; rotorftc plot: redraw a run's figures.
 #include <cstdio>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "rotorftc/text/error.hpp"
@@ -16,6 +17,7 @@ struct RunCliOptions {
   std::string out;
   bool force = false;
   bool no_plot = false;
+  bool allow_large_log = false;
   FigureStyleCli figures;
 };
 
@@ -24,13 +26,47 @@ int print_plot_messages(const std::vector<std::string>& msgs) {
   return msgs.empty() ? 0 : 1;
 }
 
+// `rotorftc plot DIR`: the figures are drawn into a staging folder beside DIR/figures (or
+// DIR/figures/paper) and put in place whole; a symlinked figures folder is refused.
+std::vector<std::string> plot_into_place(const std::string& dir, report::PlotOptions figures) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::absolute(fs::path(dir)).lexically_normal();
+  std::error_code ec;
+  if (fs::is_symlink(root / "figures", ec))
+    throw io::InputError(io::located((root / "figures").string(), 0,
+                                     "is a symbolic link: rotorftc never writes through one"));
+  const bool paper = figures.style == report::FigureStyle::kPaper;
+  const fs::path target = paper ? root / "figures" / "paper" : root / "figures";
+  if (paper) fs::create_directories(root / "figures", ec);
+  // plot_run reads DIR and writes into the stage, which stands in for the figures folder; the
+  // old folder's paper/ (figures of the other style) is carried over.
+  io::StagedDir stage(target.string(), true, io::StagedDir::Kind::kFigures);
+  figures.output_dir = stage.path();
+  figures.staging_dir = stage.path();
+  figures.final_dir = target;
+  std::vector<std::string> messages = plot_run_dir(dir, figures);
+  stage.commit();
+  return messages;
+}
+
 int run_run(const RunCliOptions& o) {
   const scenario::Scenario s = o.scenario.empty() ? scenario::default_scenario(o.sets)
                                                   : scenario::load_scenario(o.scenario, o.sets);
-  io::prepare_output_dir(o.out, o.force);
-  const report::PlotOptions figures = o.figures.options();
-  const RunDirResult r = run_into_dir(s, o.out, !o.no_plot, figures);
+  report::PlotOptions figures = o.figures.options();
+  check_run_log_size(s, o.allow_large_log);
+  // Everything is written into a staging directory beside --out and put in place at the end:
+  // a failed or killed run leaves --out as it was.
+  io::StagedDir out(o.out, o.force);
+  RunDirResult r = run_into_dir(s, out.path(), false, figures);
   std::printf("%s (%.2f s wall)\n", describe_run(s.name, r.output.metrics).c_str(), r.wall_s);
+  if (!o.no_plot && s.log_rate_hz > 0) {
+    std::printf("drawing figures with gnuplot (about 10 s; --no-plot skips them)...\n");
+    std::fflush(stdout);
+    figures.staging_dir = out.path();
+    figures.final_dir = out.final_path();
+    r.plot_messages = plot_run_dir(out.path(), figures);
+  }
+  out.commit();
   print_plot_messages(r.plot_messages);
   std::printf("wrote %s\n", o.out.c_str());
   if (r.output.result.status != sim::Status::kCompleted)
@@ -52,6 +88,8 @@ void add_run_command(CLI::App& app, Runner& run) {
   c->add_option("--out", o->out, "output directory")->required();
   c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
   c->add_flag("--no-plot", o->no_plot, "do not draw figures");
+  c->add_flag("--allow-large-log", o->allow_large_log,
+              "write a log.csv larger than 2 GB (refused otherwise, before the run)");
   o->figures.add_to(c);
   c->callback([o, &run]() { run = [o]() { return run_run(*o); }; });
 
@@ -77,11 +115,13 @@ void add_run_command(CLI::App& app, Runner& run) {
     run = [po]() {
       const report::PlotOptions figures = po->figures.options();
       try {
-        const int rc = print_plot_messages(plot_run_dir(po->dir, figures));
+        const int rc = print_plot_messages(plot_into_place(po->dir, figures));
         if (rc == 0)
           std::printf("wrote %s/figures%s\n", po->dir.c_str(),
                       figures.style == report::FigureStyle::kPaper ? "/paper" : "");
         return rc;
+      } catch (const io::IoError&) {
+        throw;  // exit 4
       } catch (const std::runtime_error& e) {
         throw io::InputError(e.what());
       }

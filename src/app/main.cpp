@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "rotorftc/text/atomic_file.hpp"
 #include "rotorftc/text/error.hpp"
 
 int main(int argc, char** argv) {
@@ -26,6 +27,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : 0;
+  } catch (const rotorftc::io::IoError& e) {  // an output could not be written: exit 4
+    std::fprintf(stderr, "rotorftc: I/O error: %s\n", e.what());
+    return rotorftc::io::kExitIoError;
   } catch (const rotorftc::io::InputError& e) {
     std::fprintf(stderr, "rotorftc: error: %s\n", e.what());
     return 2;

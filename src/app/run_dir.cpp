@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "rotorftc/text/format.hpp"
+#include "rotorftc/io/csv_log.hpp"
 #include "rotorftc/io/output_dir.hpp"
+#include "rotorftc/scenario/controllers.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/report/plot.hpp"
 #include "rotorftc/scenario/run_dir.hpp"
@@ -20,6 +23,18 @@ RunDirResult run_into_dir(const scenario::Scenario& s, const std::string& dir, b
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (plot && s.log_rate_hz > 0) r.plot_messages = plot_run_dir(dir, figures);
   return r;
+}
+
+void check_run_log_size(const scenario::Scenario& s, bool allow, double runs) {
+  if (!(s.log_rate_hz > 0)) return;
+  const model::MultirotorPlant plant(scenario::true_vehicle(s));
+  // The plant's columns and the controller's telemetry (at most a few dozen).
+  const std::size_t columns =
+      io::plant_columns(plant.n_rotors()).size() + scenario::make_controller(s, s.vehicle)->telemetry_names().size();
+  io::check_log_size(runs * io::estimated_log_bytes(s.duration_s, s.log_rate_hz, columns), allow,
+                     "scenario '" + s.name + "' (duration_s = " + io::shortest_text(s.duration_s) +
+                         " s, log.rate_hz = " + io::shortest_text(s.log_rate_hz) + " Hz" +
+                         (runs > 1 ? ", " + io::shortest_text(runs) + " logs" : std::string()) + ")");
 }
 
 std::vector<std::string> plot_run_dir(const std::string& dir, const report::PlotOptions& figures) {
@@ -50,11 +65,7 @@ report::PlotOptions FigureStyleCli::options() const {
 }
 
 std::string describe_run(const std::string& name, const scenario::Metrics& m) {
-  auto fixed = [](double v, int digits) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return std::string(buf);
-  };
+  auto fixed = [](double v, int digits) { return io::fixed_text(v, digits); };
   std::string out = name + ": " + m.status + " at t = " + fixed(m.status_time_s, 2) +
                     " s; position RMSE " + fixed(m.position_rmse_m, 4) + " m";
   if (m.has_fault())

@@ -14,9 +14,14 @@ struct RunDirResult {
   std::vector<std::string> plot_messages;  // gnuplot missing or failed
 };
 
-/// The directory must exist. Plots when `plot` (messages are returned, not printed).
+/// The directory must exist (a staging directory, io::StagedDir). Plots when `plot` (messages
+/// are returned, not printed).
 RunDirResult run_into_dir(const scenario::Scenario& s, const std::string& dir, bool plot,
                           const report::PlotOptions& figures = {});
+
+/// Refuses (io::InputError, exit 2) a run whose log would exceed io::kMaxLogBytes unless
+/// `allow` (--allow-large-log). `runs`: how many such logs are written.
+void check_run_log_size(const scenario::Scenario& s, bool allow, double runs = 1.0);
 
 /// Draws the figures of a run directory; returns what to tell the user (empty when all went well).
 std::vector<std::string> plot_run_dir(const std::string& dir,

@@ -281,10 +281,14 @@ TEST_F(CampaignCli, SummaryListsWorstCasesWithACommandThatRerunsThem) {
   ASSERT_NE(at, std::string::npos) << md;
   const std::string cmd =
       md.substr(at + std::string("rotorftc ").size(), md.find('\n', at) - at - 9);
-  // Rerun the worst case alone; its metrics equal its row (same seed, same values).
+  // The command is relative to the campaign directory (which can be moved with its base
+  // scenario): no absolute path in it.
+  EXPECT_EQ(cmd.find(ROTORFTC_SOURCE_DIR), std::string::npos) << cmd;
+  EXPECT_EQ(cmd.find(out("whole")), std::string::npos) << cmd;
+  // Rerun the worst case alone from there; its metrics equal its row (same seed, same values).
   const std::string rerun =
       cmd.substr(0, cmd.find(" --out ")) + " --out " + out("rerun") + " --no-plot";
-  const CliResult r = run_cli(rerun);
+  const CliResult r = run_cli_in(out("whole"), rerun);
   ASSERT_TRUE(fs::exists(fs::path(out("rerun")) / "metrics.json")) << rerun << "\n" << r.output;
   const std::string metrics = read_file(fs::path(out("rerun")) / "metrics.json");
   const auto seed_at = cmd.find("seed=");
@@ -358,6 +362,89 @@ TEST_F(CampaignCli, BadInputGivesOneClearErrorAndWritesNothing) {
   const CliResult r = campaign_cli(file() + " --out " + out("whole"));
   EXPECT_NE(r.exit_code, 0);
   EXPECT_EQ(runs("whole"), whole());
+}
+
+// Two processes on one campaign directory: the second (a resume, or a merge reading it) is
+// refused at once with exit 2 and the holder's pid, instead of both exiting 0 while runs.csv
+// loses the rows the rewrite by rename sent to an unlinked file.
+TEST_F(CampaignCli, ASecondProcessOnALockedDirectoryIsRefusedNamingTheHolder) {
+  write_text(dir_.path() / "long.yaml", campaign_head() +
+                                            "seeds: 40\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n"
+                                            "  wind.dryden.enabled: [false, true]\n");
+  const std::string long_file = dir_ / "long.yaml";
+  const std::string exe = ROTORFTC_CLI, o = out("locked");
+  std::vector<std::string> args = {exe,      "campaign", long_file, "--out",    o,
+                                   "--jobs", "1",        "--quiet", "--no-plot"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         lines(read_file(fs::path(o) / "runs.csv")).size() < 2)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const auto t0 = std::chrono::steady_clock::now();
+  const CliResult resume = campaign_cli(long_file + " --out " + o + " --resume");
+  const CliResult merge = run_cli("merge " + o + " --out " + out("merged_locked") + " --no-plot");
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  int status = 0;
+  const bool still_running = ::waitpid(pid, &status, WNOHANG) == 0;
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(still_running) << "the first campaign ended before the second process started";
+  for (const CliResult* r : {&resume, &merge}) {
+    EXPECT_EQ(r->exit_code, 2) << r->output;
+    EXPECT_NE(r->output.find("in use by another rotorftc process"), std::string::npos)
+        << r->output;
+    EXPECT_NE(r->output.find("pid " + std::to_string(pid)), std::string::npos) << r->output;
+    EXPECT_NE(r->output.find("campaign " + long_file), std::string::npos) << r->output;
+  }
+  EXPECT_LT(waited, 10.0);  // refused at once, not after waiting for the holder
+  // Once the holder is gone the lock is free: the resume finishes the campaign.
+  const CliResult after = campaign_cli(long_file + " --out " + o + " --resume");
+  EXPECT_EQ(after.exit_code, 0) << after.output;
+  EXPECT_EQ(lines(runs("locked")).size(), 1u + 3 * 2 * 40);
+}
+
+// A fault that starts after the flight ends: its after-fault metrics are empty cells in runs.csv
+// and absent from the means, never -1.
+TEST_F(CampaignCli, AFaultAfterTheEndGivesEmptyCellsNeverMinusOne) {
+  write_text(dir_.path() / "late.yaml",
+             "name: late\nbase: " + base_scenario() + "\nseed: 3\nset:\n  duration_s: " +
+                 kFlightS + "\n  faults.0.t_start_s: 100\ngrid:\n  faults.0.loss: [0.3, 0.5]\n");
+  const CliResult r = campaign_cli(dir_ / "late.yaml" + " --out " + out("late"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* c : {"position_rmse_after_fault_m", "max_position_error_after_fault_m",
+                        "recovery_time_s"})
+    for (const auto& v : column(fs::path(out("late")) / "runs.csv", c)) EXPECT_EQ(v, "") << c;
+  const std::string md = read_file(fs::path(out("late")) / "summary.md");
+  EXPECT_EQ(md.find("-1 "), std::string::npos) << md;
+  EXPECT_EQ(md.find("| -1"), std::string::npos) << md;
+}
+
+TEST_F(CampaignCli, MergeRefusesACampaignFileWithZeroRuns) {
+  whole();
+  const fs::path yaml = fs::path(out("whole")) / "campaign.yaml";
+  std::string text = read_file(yaml);
+  const auto at = text.find("\nruns: ");
+  ASSERT_NE(at, std::string::npos) << text;
+  text = text.substr(0, at) + "\nruns: 0" + text.substr(text.find('\n', at + 1));
+  write_text(yaml, text);
+  const CliResult r = run_cli("merge " + out("whole") + " --out " + out("merged0") + " --no-plot");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("runs = 0"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(fs::path(out("merged0")) / "runs.csv"));
+}
+
+TEST_F(CampaignCli, JobsAboveFourTimesTheHardwareThreadsAreRefused) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const CliResult r =
+      campaign_cli(file() + " --out " + out("jobs") + " --jobs " + std::to_string(4 * hw + 1));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("at most " + std::to_string(4 * hw)), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out("jobs")));
 }
 
 }  // namespace

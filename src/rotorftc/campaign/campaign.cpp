@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/campaign/sampler.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/text/text_file.hpp"
@@ -156,10 +157,8 @@ std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(count); ++i) {
       // from + i step, rounded to 12 significant digits so 0.01 steps give 0.03, not
       // 0.030000000000000002.
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.12g", from + static_cast<double>(i) * step);
       double v = 0.0;
-      io::parse_finite_double(buf, &v);
+      io::parse_finite_double(io::general_text(from + static_cast<double>(i) * step, 12), &v);
       values.push_back(number_text(v));
     }
   } else {
@@ -570,9 +569,10 @@ std::string campaign_id(const std::string& identity) {
     h ^= ch;
     h *= 0x100000001b3ULL;
   }
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  static const char* const kHex = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = kHex[h & 0xf];
+  return out;
 }
 
 }  // namespace rotorftc::campaign

@@ -1,7 +1,19 @@
 #include "rotorftc/campaign/campaign_dir.hpp"
 
-#include <cstdio>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <iomanip>
+#include <sstream>
+
+#include "rotorftc/text/atomic_file.hpp"
+
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/yaml_util.hpp"
 
@@ -59,12 +71,96 @@ DirInfo read_dir_info(const std::filesystem::path& dir) {
   return d;
 }
 
+namespace {
+
+// This process's command line, arguments separated by spaces (Linux /proc; "rotorftc" elsewhere).
+std::string own_command_line() {
+  std::string all;
+  const int fd = ::open("/proc/self/cmdline", O_RDONLY | O_CLOEXEC);
+  if (fd >= 0) {
+    std::string chunk(4096, '\0');
+    for (ssize_t n; (n = ::read(fd, chunk.data(), chunk.size())) > 0 && all.size() < 8192;)
+      all.append(chunk.data(), static_cast<std::size_t>(n));
+    ::close(fd);
+  }
+  while (!all.empty() && all.back() == '\0') all.pop_back();
+  for (char& c : all)
+    if (c == '\0' || c == '\n') c = ' ';
+  if (all.size() > 2000) all = all.substr(0, 2000) + "...";
+  return all.empty() ? std::string("rotorftc") : all;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::ostringstream os;
+  os << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  return os.str();
+}
+
+// "pid 123 on host h, started 2026-01-01T00:00:00Z: rotorftc campaign ..."
+std::string describe_holder(int fd) {
+  std::string text(4096, '\0');
+  const ssize_t n = ::pread(fd, text.data(), text.size(), 0);
+  text.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+  std::string pid, host, started, command;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find(": ");
+    if (colon == std::string::npos) continue;
+    const std::string key = line.substr(0, colon), value = line.substr(colon + 2);
+    if (key == "pid") pid = value;
+    if (key == "host") host = value;
+    if (key == "started") started = value;
+    if (key == "command") command = value;
+  }
+  if (pid.empty()) return "another process (its lock file names no holder yet)";
+  return "pid " + pid + " on host " + host + ", started " + started + ": " + command;
+}
+
+}  // namespace
+
+DirLock::DirLock(const std::filesystem::path& dir, Mode mode) {
+  const std::string file = (dir / kLockFile).string();
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd_ < 0 && mode == Mode::kShared) return;  // a read-only input
+  if (fd_ < 0) io::throw_io_error(file, "cannot open the lock file", errno);
+  const int op = (mode == Mode::kExclusive ? LOCK_EX : LOCK_SH) | LOCK_NB;
+  while (::flock(fd_, op) != 0) {
+    if (errno == EINTR) continue;
+    const int err = errno;
+    const std::string holder = err == EWOULDBLOCK ? describe_holder(fd_) : std::string();
+    ::close(fd_);
+    fd_ = -1;
+    if (err != EWOULDBLOCK) io::throw_io_error(file, "cannot lock", err);
+    throw io::InputError(io::located(dir.string(), 0,
+                                     "in use by another rotorftc process (" + holder +
+                                         "); wait for it to finish or choose another directory"));
+  }
+  if (mode == Mode::kShared) return;
+  const std::string text = "pid: " + std::to_string(::getpid()) + "\nhost: " + io::host_name() +
+                           "\nstarted: " + utc_now() + "\ncommand: " + own_command_line() + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, text.data(), text.size(), 0) !=
+                                      static_cast<ssize_t>(text.size()))
+    io::throw_io_error(file, "cannot write the lock file", errno);
+}
+
+DirLock::~DirLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock; the file stays (removing it would race)
+}
+
+bool empty_but_lock(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().filename() != kLockFile) return false;
+  return true;
+}
+
 std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index,
                               std::int64_t runs) {
   const int digits = static_cast<int>(std::to_string(std::max<std::int64_t>(runs - 1, 0)).size());
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%0*lld", digits, static_cast<long long>(index));
-  return dir / kRunDirs / buf;
+  return dir / kRunDirs / io::zero_padded(static_cast<long long>(index), digits);
 }
 
 }  // namespace rotorftc::campaign

@@ -15,6 +15,7 @@ inline constexpr const char* kRunsFile = "runs.csv";
 inline constexpr const char* kSummaryFile = "summary.md";
 inline constexpr const char* kFiguresDir = "figures";
 inline constexpr const char* kRunDirs = "runs";
+inline constexpr const char* kLockFile = ".rotorftc.lock";
 
 /// Runs index, index + count, index + 2 count, ... (0 <= index < count).
 struct Shard {
@@ -45,6 +46,26 @@ struct DirInfo {
 std::string campaign_file_text(const CampaignSpec& c, const Shard& shard);
 /// Reads DIR/campaign.yaml. Throws io::InputError naming the file when missing or malformed.
 DirInfo read_dir_info(const std::filesystem::path& dir);
+
+/// An advisory lock (flock(2)) on DIR/.rotorftc.lock for the life of the object. kExclusive (a
+/// campaign, a resume, merge's --out) writes the holder into the file: pid, host, start time
+/// and command line. A directory already locked is refused at once: io::InputError (exit 2)
+/// naming the holder. kShared (merge's inputs) conflicts only with an exclusive holder; an input
+/// directory that cannot hold a lock file (read-only) is read unlocked.
+class DirLock {
+ public:
+  enum class Mode { kExclusive, kShared };
+  DirLock(const std::filesystem::path& dir, Mode mode);
+  ~DirLock();
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Whether DIR holds nothing but its lock file.
+bool empty_but_lock(const std::filesystem::path& dir);
 
 /// Folder of a kept run log: DIR/runs/<index, zero-padded to the digits of runs - 1>.
 std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index,

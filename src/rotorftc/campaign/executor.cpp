@@ -59,19 +59,36 @@ class RowWriter {
   int fd_ = -1;
 };
 
+// --force over an old campaign: its outputs move into a hidden folder (campaign.yaml first, so
+// that an interrupted --force never leaves a directory that resumes into a mixture), which is
+// then removed.
 void remove_outputs(const fs::path& dir) {
-  for (const char* name : {kRunsFile, kSummaryFile, kFiguresDir, kRunDirs})
-    fs::remove_all(dir / name);
+  const fs::path trash = dir / (".rotorftc-staging-" + io::unique_suffix());
+  std::error_code ec;
+  fs::create_directory(trash, ec);
+  if (ec) io::throw_io_error(trash.string(), "cannot create a folder", ec.value());
+  for (const char* name : {kCampaignFile, kRunsFile, kSummaryFile, kFiguresDir, kRunDirs}) {
+    fs::rename(dir / name, trash / name, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+      io::throw_io_error((dir / name).string(), "cannot be removed", ec.value());
+  }
+  fs::remove_all(trash, ec);
 }
 
 // Flies one run into a kept run directory: scenario.yaml, log.csv, metrics.json.
+// The directory is staged (io::StagedDir) and put in place whole.
 scenario::Metrics fly_with_log(const CampaignSpec& c, scenario::Scenario s, const RunSpec& r,
                                const fs::path& dir) {
-  fs::create_directories(dir);
+  std::error_code ec;
+  fs::create_directories(dir.parent_path(), ec);
+  if (ec) io::throw_io_error(dir.parent_path().string(), "cannot create the folder", ec.value());
   s.name = c.name + "_" + std::to_string(r.index);
   if (!(s.log_rate_hz > 0))
     s.log_rate_hz = c.base.log_rate_hz > 0 ? c.base.log_rate_hz : kDefaultLogRateHz;
-  return scenario::fly_into_dir(s, dir.string()).metrics;
+  io::StagedDir staged(dir.string(), true);  // a run re-flown on --resume replaces its old one
+  const scenario::Metrics m = scenario::fly_into_dir(s, staged.path()).metrics;
+  staged.commit();
+  return m;
 }
 
 bool success(const scenario::Metrics& m) { return m.status == "completed" && m.recovered; }
@@ -112,6 +129,10 @@ bool prepare_campaign_dir(const fs::path& dir, const std::string& id,
                           const std::vector<std::string>& header, const CampaignOptions& o) {
   std::error_code ec;
   const bool has_campaign = fs::is_regular_file(dir / kCampaignFile, ec);
+  if (fs::is_symlink(dir, ec))
+    throw io::InputError(io::located(o.out_dir, 0,
+                                     "is a symbolic link: rotorftc never writes through one; give "
+                                     "the directory it points to"));
   bool resuming = false;
   if (o.resume && has_campaign) {
     const DirInfo info = read_dir_info(dir);
@@ -130,14 +151,17 @@ bool prepare_campaign_dir(const fs::path& dir, const std::string& id,
       throw io::InputError(io::located((dir / kRunsFile).string(), 1,
                                        "the header differs from this campaign's columns"));
     resuming = true;
-  } else if (o.resume && fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+  } else if (o.resume && fs::exists(dir, ec) && !empty_but_lock(dir)) {
     throw io::InputError(io::located(
         o.out_dir, 0, "--resume: no campaign.yaml here, and the directory is not empty"));
   } else if (!o.resume) {
-    io::prepare_output_dir(o.out_dir, o.force);
-    if (has_campaign) remove_outputs(dir);  // --force over an old campaign: start over
+    if (!o.force && fs::exists(dir, ec) && !empty_but_lock(dir))
+      throw io::InputError(io::located(o.out_dir, 0,
+                                       "output directory exists and is not empty; choose another "
+                                       "--out or pass --force to replace what rotorftc wrote "
+                                       "there"));
+    if (has_campaign || o.force) remove_outputs(dir);  // --force: start over
   }
-  fs::create_directories(dir);
   return resuming;
 }
 
@@ -150,21 +174,18 @@ std::vector<bool> start_runs_file(const fs::path& dir, const CampaignSpec& c,
   std::vector<bool> done(static_cast<std::size_t>(runs), false);
   const fs::path runs_csv = dir / kRunsFile;
   if (resuming && fs::exists(runs_csv)) {
-    const fs::path tmp = runs_csv.string() + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      out << io::join_csv(header);
-      std::size_t dropped = 0;
-      scan_runs_file(runs_csv, header, runs, &done, &dropped, nullptr,
-                     [&](std::int64_t index, const std::string& line) {
-                       if (!o.shard.contains(index)) return;
-                       out << line;
-                       ++result->resumed;
-                     });
-      result->dropped = static_cast<std::int64_t>(dropped);
-      if (!out) throw io::InputError(io::located(tmp.string(), 0, "write failed"));
-    }
-    fs::rename(tmp, runs_csv);
+    // Rewritten by rename under the directory's lock: no other process appends meanwhile.
+    io::AtomicFile out(runs_csv.string());
+    out.write(io::join_csv(header));
+    std::size_t dropped = 0;
+    scan_runs_file(runs_csv, header, runs, &done, &dropped, nullptr,
+                   [&](std::int64_t index, const std::string& line) {
+                     if (!o.shard.contains(index)) return;
+                     out.write(line);
+                     ++result->resumed;
+                   });
+    result->dropped = static_cast<std::int64_t>(dropped);
+    out.commit();
   } else {
     io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
     io::write_text_file_atomic(runs_csv.string(), io::join_csv(header));
@@ -206,6 +227,23 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   const std::vector<std::string> header = runs_header(c.varied_keys());
   CampaignResult result;
   result.shard_runs = o.shard.size(runs);
+  // Nothing is created in a directory that is not ours: a non-empty one without campaign.yaml
+  // is refused before the lock file is made.
+  std::error_code ec;
+  if (!o.force && fs::exists(dir, ec) && !fs::is_regular_file(dir / kCampaignFile, ec) &&
+      !empty_but_lock(dir) && !fs::is_symlink(dir, ec))
+    throw io::InputError(io::located(
+        o.out_dir, 0,
+        std::string(o.resume ? "--resume: no campaign.yaml here, and the directory is not empty"
+                             : "output directory exists and is not empty; choose another --out "
+                               "or pass --force to replace what rotorftc wrote there")));
+  if (fs::is_symlink(dir, ec))
+    throw io::InputError(io::located(o.out_dir, 0,
+                                     "is a symbolic link: rotorftc never writes through one; give "
+                                     "the directory it points to"));
+  fs::create_directories(dir, ec);
+  if (ec) io::throw_io_error(o.out_dir, "cannot create the directory", ec.value());
+  const DirLock dir_lock(dir, DirLock::Mode::kExclusive);  // held to the end: one per dir
   const bool resuming = prepare_campaign_dir(dir, campaign_id(identity_yaml(c)), header, o);
   const std::vector<bool> done = start_runs_file(dir, c, header, resuming, o, &result);
 
@@ -214,6 +252,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   // rethrown.
   const fs::path runs_csv = dir / kRunsFile;
   RowWriter writer(runs_csv);
+  const auto t_fly = std::chrono::steady_clock::now();
   std::mutex mutex;
   Progress progress(result.shard_runs, result.resumed, o.progress);
   std::int64_t flown = 0, errors = 0;
@@ -231,6 +270,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
     progress.tick();
   });
   progress.finish();
+  result.fly_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fly).count();
   result.flown = flown;
   result.errors = errors;
 

@@ -35,7 +35,8 @@ struct CampaignResult {
   std::int64_t flown = 0;       // flown by this call
   std::int64_t errors = 0;      // of those, status "error" (the run threw)
   std::int64_t dropped = 0;     // incomplete rows dropped from runs.csv on resume
-  double wall_s = 0.0;
+  double wall_s = 0.0;  // the whole command
+  double fly_s = 0.0;   // flying the runs (the rate the command prints is flown / fly_s)
   std::vector<std::string> messages;  // summary and figure notes
 };
 

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "rotorftc/campaign/campaign_dir.hpp"
 #include "rotorftc/campaign/runs_table.hpp"
@@ -10,6 +11,7 @@
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/text/text_file.hpp"
+#include "rotorftc/text/atomic_file.hpp"
 
 namespace rotorftc::campaign {
 namespace {
@@ -27,7 +29,12 @@ std::string as_whole(const std::string& text, const std::string& file) {
 MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::string& out_dir,
                             bool force, bool plot) {
   if (inputs.empty()) throw io::InputError("merge: expected at least one campaign directory");
-  // ---- check every input before writing
+  // ---- check every input before writing; inputs are locked shared (a campaign still writing
+  // one holds it exclusively), --out exclusively
+  std::vector<std::unique_ptr<DirLock>> locks;
+  for (const auto& in : inputs)
+    if (std::filesystem::is_directory(in))
+      locks.push_back(std::make_unique<DirLock>(in, DirLock::Mode::kShared));
   std::vector<DirInfo> infos;
   for (const auto& in : inputs) {
     infos.push_back(read_dir_info(in));
@@ -40,6 +47,10 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
       throw io::InputError(in + ": an input cannot also be the --out directory");
   }
   const std::int64_t runs = infos.front().runs;
+  if (runs < 1)
+    throw io::InputError(io::located((fs::path(inputs.front()) / kCampaignFile).string(), 0,
+                                     "runs = " + std::to_string(runs) +
+                                         ": expected a whole number of runs >= 1"));
   const auto header = read_header(fs::path(inputs.front()) / kRunsFile);
   if (header.empty())
     throw io::InputError(
@@ -63,24 +74,40 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
     }
   }
   // ---- write
-  io::prepare_output_dir(out_dir, force);
+  {
+    std::error_code ec;
+    if (fs::is_symlink(out_dir, ec))
+      throw io::InputError(io::located(out_dir, 0,
+                                       "is a symbolic link: rotorftc never writes through one"));
+    if (!force && fs::exists(out_dir, ec) && !empty_but_lock(out_dir))
+      throw io::InputError(io::located(out_dir, 0,
+                                       "output directory exists and is not empty; choose another "
+                                       "--out or pass --force to replace what rotorftc wrote "
+                                       "there"));
+    fs::create_directories(out_dir, ec);
+    if (ec) io::throw_io_error(out_dir, "cannot create the directory", ec.value());
+  }
+  locks.push_back(std::make_unique<DirLock>(out_dir, DirLock::Mode::kExclusive));
   const fs::path out(out_dir);
-  for (const char* name : {kRunsFile, kSummaryFile, kFiguresDir, kRunDirs})
-    fs::remove_all(out / name);
+  {
+    // campaign.yaml first: an interrupted merge never leaves a directory that looks whole
+    std::error_code ec;
+    for (const char* name : {kCampaignFile, kRunsFile, kSummaryFile, kFiguresDir, kRunDirs})
+      fs::remove_all(out / name, ec);
+  }
   const std::string first_yaml = (fs::path(inputs.front()) / kCampaignFile).string();
-  io::write_text_file_atomic((out / kCampaignFile).string(),
-                             as_whole(io::read_text_file(first_yaml), first_yaml));
+  const std::string whole_yaml = as_whole(io::read_text_file(first_yaml), first_yaml);
   MergeResult r;
   r.runs = runs;
   {
-    std::ofstream o(out / kRunsFile, std::ios::binary | std::ios::trunc);
-    o << io::join_csv(header);
+    io::AtomicFile o((out / kRunsFile).string());
+    o.write(io::join_csv(header));
     for (const auto& in : inputs) {
       std::size_t dropped = 0;
       r.merged += scan_runs_file(fs::path(in) / kRunsFile, header, runs, &done, &dropped, nullptr,
-                                 [&](std::int64_t, const std::string& line) { o << line; });
+                                 [&](std::int64_t, const std::string& line) { o.write(line); });
     }
-    if (!o) throw io::InputError(io::located((out / kRunsFile).string(), 0, "write failed"));
+    o.commit();
   }
   for (const auto& in : inputs) {
     const fs::path logs = fs::path(in) / kRunDirs;
@@ -96,6 +123,7 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
       ++r.missing;
       if (r.missing_first.size() < 20) r.missing_first.push_back(i);
     }
+  io::write_text_file_atomic((out / kCampaignFile).string(), whole_yaml);
   SummaryOptions so;
   so.plot = plot;
   r.messages = write_summary(out, so).messages;

@@ -1,5 +1,6 @@
 #include "rotorftc/campaign/progress.hpp"
 
+#include "rotorftc/text/format.hpp"
 #include <unistd.h>
 
 #include <cmath>
@@ -15,16 +16,10 @@ constexpr int kBarWidth = 30;
 std::string format_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const long t = std::lround(s);
-  char buf[32];
-  if (s < 9.95)
-    std::snprintf(buf, sizeof buf, "%.1fs", s);
-  else if (t >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else if (t >= 60)
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%lds", t);
-  return buf;
+  if (s < 9.95) return io::fixed_text(s, 1) + "s";
+  if (t >= 3600) return std::to_string(t / 3600) + "h" + io::zero_padded((t / 60) % 60, 2) + "m";
+  if (t >= 60) return std::to_string(t / 60) + "m" + io::zero_padded(t % 60, 2) + "s";
+  return std::to_string(t) + "s";
 }
 
 Progress::Progress(std::int64_t total, std::int64_t already, bool enabled, std::FILE* out)
@@ -59,19 +54,22 @@ void Progress::draw(bool final) {
   const double left = rate > 0 ? static_cast<double>(total_ - finished) / rate : std::nan("");
   const double frac =
       total_ > 0 ? static_cast<double>(finished) / static_cast<double>(total_) : 1.0;
+  // The final line gives no rate: the command prints the one rate of the campaign.
+  const std::string rate_text = final ? std::string() : io::fixed_text(rate, 1) + " runs/s, ";
   if (tty_) {
-    char bar[kBarWidth + 1];
     const int fill = static_cast<int>(frac * kBarWidth);
-    for (int i = 0; i < kBarWidth; ++i) bar[i] = i < fill ? '#' : '-';
-    bar[kBarWidth] = '\0';
-    std::fprintf(out_, "\r[%s] %lld/%lld runs  %.1f runs/s  %s %s\033[K", bar,
-                 static_cast<long long>(finished), static_cast<long long>(total_), rate,
-                 final ? "took" : "left", format_duration(final ? elapsed : left).c_str());
+    std::string bar(kBarWidth, '-');
+    for (int i = 0; i < fill && i < kBarWidth; ++i) bar[static_cast<std::size_t>(i)] = '#';
+    std::fprintf(out_, "\r[%s] %lld/%lld runs  %s%s %s\033[K", bar.c_str(),
+                 static_cast<long long>(finished), static_cast<long long>(total_),
+                 rate_text.c_str(), final ? "took" : "left",
+                 format_duration(final ? elapsed : left).c_str());
     if (final) std::fputc('\n', out_);
   } else {
-    std::fprintf(out_, "campaign: %lld/%lld runs (%.0f%%), %.1f runs/s, %s %s\n",
+    std::fprintf(out_, "campaign: %lld/%lld runs (%.0f%%), %s%s %s\n",
                  static_cast<long long>(finished), static_cast<long long>(total_), 100.0 * frac,
-                 rate, final ? "took" : "left", format_duration(final ? elapsed : left).c_str());
+                 rate_text.c_str(), final ? "took" : "left",
+                 format_duration(final ? elapsed : left).c_str());
   }
   std::fflush(out_);
 }

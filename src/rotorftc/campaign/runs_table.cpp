@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "rotorftc/campaign/sampler.hpp"
+#include "rotorftc/text/atomic_file.hpp"
 #include "rotorftc/text/error.hpp"
 
 namespace rotorftc::campaign {
@@ -196,21 +197,18 @@ void sort_runs_file(const std::filesystem::path& path) {
   if (sorted) return;
   std::stable_sort(entries.begin(), entries.end(),
                    [](const Entry& a, const Entry& b) { return a.index < b.index; });
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw io::InputError(io::located(tmp.string(), 0, "cannot be written"));
-    out << header << '\n';
-    in.clear();
-    for (const auto& e : entries) {
-      in.seekg(static_cast<std::streamoff>(e.offset));
-      std::getline(in, line);
-      out << line << '\n';
-    }
-    out.flush();
-    if (!out) throw io::InputError(io::located(tmp.string(), 0, "write failed"));
+  // Rewritten by rename: callers hold the directory's lock (DirLock), so no other process
+  // appends meanwhile. Written whole or not at all (io::IoError).
+  io::AtomicFile out(path.string());
+  out.write(header + '\n');
+  in.clear();
+  for (const auto& e : entries) {
+    in.seekg(static_cast<std::streamoff>(e.offset));
+    std::getline(in, line);
+    out.write(line + '\n');
   }
-  std::filesystem::rename(tmp, path);
+  if (!in) throw io::InputError(io::located(path.string(), 0, "changed while being sorted"));
+  out.commit();
 }
 
 }  // namespace rotorftc::campaign

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/math/random.hpp"
 #include "rotorftc/scenario/keys.hpp"
 
@@ -20,9 +21,7 @@ std::uint64_t campaign_master(std::uint64_t campaign_seed) {
 }  // namespace
 
 std::string number_text(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
+  return io::shortest_text(v);
 }
 
 std::uint64_t max_scenario_seed() {

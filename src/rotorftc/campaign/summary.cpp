@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/campaign/campaign_dir.hpp"
 #include "rotorftc/campaign/executor.hpp"
 #include "rotorftc/campaign/runs_table.hpp"
@@ -101,6 +102,8 @@ struct Row {
     const double a = num(f[c.rmse_fault]);
     return std::isfinite(a) ? a : num(f[c.rmse]);
   }
+  // Whether rmse() is the RMSE after the fault (else over the whole flight: no fault in it).
+  bool rmse_after_fault() const { return std::isfinite(num(f[c.rmse_fault])); }
 };
 
 struct Agg {
@@ -130,19 +133,15 @@ struct Agg {
 enum class Fmt { kG4, kG6, kF1 };
 std::string fmt(double v, Fmt f = Fmt::kG4) {
   if (!std::isfinite(v)) return "";
-  char buf[64];
   switch (f) {
     case Fmt::kG4:
-      std::snprintf(buf, sizeof buf, "%.4g", v);
-      break;
+      return io::general_text(v, 4);
     case Fmt::kG6:
-      std::snprintf(buf, sizeof buf, "%.6g", v);
-      break;
+      return io::general_text(v, 6);
     case Fmt::kF1:
-      std::snprintf(buf, sizeof buf, "%.1f", v);
       break;
   }
-  return buf;
+  return io::fixed_text(v, 1);
 }
 
 // Reads runs.csv row by row.
@@ -236,6 +235,7 @@ using CurveKey = std::pair<std::string, std::string>;  // condition, rotor
 struct Worst {
   Class cls;
   double loss, rmse;
+  bool rmse_after_fault;
   std::int64_t index;
   std::vector<std::string> f;
 };
@@ -262,7 +262,7 @@ Groups group_runs(const fs::path& runs_csv, const Columns& cols, std::size_t n_f
     const double l = bins.loss(r.loss());
     g.by_loss[curve][l].add(r);
     g.by_onset[{curve, bins.onset(r.onset())}][l].add(r);
-    Worst w{r.cls(), r.loss(), r.rmse(), row_index(r.get(cols.index) + ","), r.f};
+    Worst w{r.cls(), r.loss(), r.rmse(), r.rmse_after_fault(), row_index(r.get(cols.index) + ","), r.f};
     if (g.worst.size() < n_worst || worse(w, g.worst.back())) {
       g.worst.push_back(std::move(w));
       std::sort(g.worst.begin(), g.worst.end(), worse);
@@ -304,7 +304,7 @@ std::string curve_title(const CurveKey& c) {
 
 void write_by_loss_csv(const fs::path& figdir, const std::vector<CurveKey>& curves,
                        const std::set<double>& all_losses, const Groups& g) {
-  std::ofstream o(figdir / "by_loss.csv", std::ios::trunc);
+  std::ostringstream o;
   o << "loss";
   for (std::size_t k = 0; k < curves.size(); ++k)
     o << ",success_" << k << ",rmse_mean_" << k << ",rmse_min_" << k << ",rmse_max_" << k
@@ -326,11 +326,12 @@ void write_by_loss_csv(const fs::path& figdir, const std::vector<CurveKey>& curv
     }
     o << "\n";
   }
+  io::write_text_file_atomic((figdir / "by_loss.csv").string(), o.str());
 }
 
 void write_envelope_csv(const fs::path& figdir, const std::vector<CurveKey>& curves,
                         const std::set<double>& all_onsets, const std::vector<Env>& envelope) {
-  std::ofstream o(figdir / "envelope.csv", std::ios::trunc);
+  std::ostringstream o;
   o << "onset_s";
   for (std::size_t k = 0; k < curves.size(); ++k) o << ",recovered_" << k << ",any_" << k;
   o << "\n";
@@ -346,6 +347,7 @@ void write_envelope_csv(const fs::path& figdir, const std::vector<CurveKey>& cur
     }
     o << "\n";
   }
+  io::write_text_file_atomic((figdir / "envelope.csv").string(), o.str());
 }
 
 std::vector<XyFigure> loss_figures(const DirInfo& info, const std::vector<CurveKey>& curves) {
@@ -415,7 +417,7 @@ std::vector<XyFigure> write_summary_figures(const fs::path& figdir, const DirInf
                                             const Groups& g, const std::vector<Env>& envelope,
                                             std::int64_t rows, const SummaryOptions& options,
                                             std::vector<std::string>* messages) {
-  fs::create_directories(figdir);
+  io::create_output_folder(figdir);
   std::vector<CurveKey> curves;
   for (const auto& [c, _] : g.by_loss) curves.push_back(c);
   std::set<double> all_losses;
@@ -434,9 +436,10 @@ std::vector<XyFigure> write_summary_figures(const fs::path& figdir, const DirInf
   *messages = write_figures(figures, figdir, options.plot);
   if (options.paper) {
     const fs::path paper_dir = figdir / "paper";
-    fs::create_directories(paper_dir);
+    io::create_output_folder(paper_dir);
     for (const char* data : {"by_loss.csv", "envelope.csv"})
-      fs::copy_file(figdir / data, paper_dir / data, fs::copy_options::overwrite_existing);
+      io::write_text_file_atomic((paper_dir / data).string(),
+                                 io::read_text_file((figdir / data).string()));
     std::vector<XyPaperText> text;
     for (const auto& f : figures) text.push_back(paper_text(f, rows));
     const auto more = write_paper_figures(figures, text, paper_dir, options.plot);
@@ -595,9 +598,11 @@ void md_worst(std::ostream& md, const fs::path& dir, const DirInfo& info, const 
   md << "\n## Worst cases\n\nFailures first (errors, then flights that did not complete (diverged, "
         "crashed, lost_control), then not recovered; "
         "at the smallest loss "
-        "first), then the largest position RMSE. Each command flies the run alone, with its log "
-        "and figures.\n\n";
+        "first), then the largest position RMSE (after the fault, where the flight has one). Each "
+        "command flies the run alone, with its log and figures; run it from this directory (the "
+        "paths are relative to it).\n\n";
   const fs::path abs_dir = fs::absolute(dir).lexically_normal();
+  const fs::path base = fs::path(info.base).lexically_relative(abs_dir);
   for (const auto& w : worst) {
     md << "- run " << w.index << ":";
     std::vector<std::string> sets = info.sets;
@@ -611,10 +616,13 @@ void md_worst(std::ostream& md, const fs::path& dir, const DirInfo& info, const 
        << " s";
     if (w.f[cols.status] == "completed")
       md << (w.f[cols.recovered] == "true" ? ", recovered" : ", not recovered");
-    if (std::isfinite(w.rmse)) md << ", position RMSE " << fmt(w.rmse) << " m";
+    if (std::isfinite(w.rmse))
+      md << (w.rmse_after_fault ? ", position RMSE after the fault " : ", position RMSE ")
+         << fmt(w.rmse) << " m";
     if (!w.f[cols.message].empty()) md << " (" << w.f[cols.message] << ")";
     md << "\n\n  ```\n  "
-       << rerun_command(info.base, sets, (abs_dir / "rerun" / std::to_string(w.index)).string())
+       << rerun_command(base.empty() ? info.base : base.string(), sets,
+                        (fs::path("rerun") / std::to_string(w.index)).string())
        << "\n  ```\n";
   }
 }

@@ -1,5 +1,7 @@
 #include "rotorftc/campaign/xy_plot.hpp"
 
+#include "rotorftc/text/atomic_file.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -166,9 +168,7 @@ std::vector<std::string> write_figures(const std::vector<XyFigure>& figures,
                                        const std::filesystem::path& folder, bool render) {
   std::vector<std::string> messages;
   for (const auto& f : figures) {
-    std::ofstream out(folder / (f.name + ".gp"), std::ios::trunc);
-    out << xy_script(f, folder);
-    if (!out) messages.push_back((folder / (f.name + ".gp")).string() + ": cannot be written");
+    io::write_text_file_atomic((folder / (f.name + ".gp")).string(), xy_script(f, folder));
   }
   if (!render || figures.empty()) return messages;
   return render_figures(figures, folder, std::move(messages));
@@ -180,9 +180,8 @@ std::vector<std::string> write_paper_figures(const std::vector<XyFigure>& figure
   std::vector<std::string> messages;
   for (std::size_t k = 0; k < figures.size(); ++k) {
     const auto& f = figures[k];
-    std::ofstream out(folder / (f.name + ".gp"), std::ios::trunc);
-    out << xy_paper_script(f, k < text.size() ? text[k] : XyPaperText{}, folder);
-    if (!out) messages.push_back((folder / (f.name + ".gp")).string() + ": cannot be written");
+    io::write_text_file_atomic((folder / (f.name + ".gp")).string(),
+                               xy_paper_script(f, k < text.size() ? text[k] : XyPaperText{}, folder));
   }
   if (!render || figures.empty()) return messages;
   return render_figures(figures, folder, std::move(messages));

@@ -66,12 +66,14 @@ struct MracParams {
              "projection bound of theta_hat (rad/s^2 per rad/s)");
     v.number("sigma_max_radps2", &MracParams::sigma_max_radps2, "rad/s^2", Range::open(0, 1e6),
              "projection bound of sigma_hat");
-    v.number("omega_min", &MracParams::omega_min, "", Range::open(0, 1e3),
-             "omega_L (dimensionless; the sign of omega is known)");
-    v.number("omega_max", &MracParams::omega_max, "", Range::open(0, 1e3),
-             "omega_U (dimensionless), above omega_min");
-    v.number("omega_init", &MracParams::omega_init, "", Range::open(0, 1e3),
-             "initial omega_hat (dimensionless), in [omega_min, omega_max]");
+    // omega_hat, the control effectiveness estimate, is a pure number: unit 1 everywhere (keys,
+    // log columns omega_hat_*, figures).
+    v.number("omega_min", &MracParams::omega_min, "1", Range::open(0, 1e3),
+             "omega_L, lower bound of omega_hat (the sign of omega is known)");
+    v.number("omega_max", &MracParams::omega_max, "1", Range::open(0, 1e3),
+             "omega_U, upper bound of omega_hat, above omega_min");
+    v.number("omega_init", &MracParams::omega_init, "1", Range::open(0, 1e3),
+             "initial omega_hat, in [omega_min, omega_max]");
     v.number("projection_tolerance", &MracParams::projection_tolerance, "", Range::open(0, 1e3),
              "epsilon of Eq. 24");
   }

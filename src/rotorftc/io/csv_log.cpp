@@ -43,11 +43,13 @@ void fill_plant_columns(const model::MultirotorPlant& plant, const sim::StepCont
 }
 
 CsvLog::CsvLog(const std::string& path, double rate_hz, const model::MultirotorPlant& plant,
-               const ExtraColumns* extra)
-    : path_(path), period_s_(1.0 / rate_hz), plant_(plant), extra_(extra) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (file_ == nullptr) throw InputError(located(path, 0, "cannot be opened for writing"));
-  std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
+               const ExtraColumns* extra, double dt_s)
+    : file_(std::make_unique<AtomicFile>(path)),
+      path_(path),
+      dt_s_(dt_s),
+      period_s_(1.0 / rate_hz),
+      plant_(plant),
+      extra_(extra) {
   std::vector<std::string> names = plant_columns(plant.n_rotors());
   n_plant_ = names.size();
   if (extra_ != nullptr) {
@@ -60,18 +62,19 @@ CsvLog::CsvLog(const std::string& path, double rate_hz, const model::MultirotorP
     header += names[k];
   }
   header += '\n';
-  std::fwrite(header.data(), 1, header.size(), file_);
+  file_->write(header);
   values_.assign(names.size(), 0.0);
   line_.assign(names.size() * 32 + 2, '\0');
 }
 
-CsvLog::~CsvLog() {
-  if (file_ != nullptr) std::fclose(file_);
-}
+CsvLog::~CsvLog() = default;
+
+void CsvLog::close() { file_->commit(); }
 
 void CsvLog::write_row(const sim::StepContext& ctx) {
   fill_plant_columns(plant_, ctx, values_.data());
   if (extra_ != nullptr) extra_->fill(ctx, values_.data() + n_plant_);
+  if (dt_s_ > 0) values_[0] = sim::step_time_s(ctx.step, dt_s_);
   char* p = line_.data();
   char* end = line_.data() + line_.size();
   for (std::size_t k = 0; k < values_.size(); ++k) {
@@ -80,7 +83,7 @@ void CsvLog::write_row(const sim::StepContext& ctx) {
     p = r.ptr;
   }
   *p++ = '\n';
-  std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), file_);
+  file_->write(line_.data(), static_cast<std::size_t>(p - line_.data()));  // errors: close()
   ++rows_;
 }
 
@@ -92,8 +95,6 @@ void CsvLog::on_step(const sim::StepContext& ctx) {
   }
 }
 
-void CsvLog::on_end(double, sim::Status) {
-  if (file_ != nullptr) std::fflush(file_);
-}
+void CsvLog::on_end(double, sim::Status) {}
 
 }  // namespace rotorftc::io

@@ -1,5 +1,7 @@
 #include "rotorftc/report/figure_script.hpp"
 
+#include "rotorftc/text/atomic_file.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -384,24 +386,26 @@ bool DataTable::has(std::string_view name) const {
 
 void write_data_csv(const std::filesystem::path& file, const DataTable& table,
                     std::size_t max_rows) {
-  std::ofstream out(file, std::ios::trunc);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write the figure data");
-  for (std::size_t c = 0; c < table.names.size(); ++c) out << (c ? "," : "") << table.names[c];
-  out << '\n';
+  io::AtomicFile out(file.string());  // throws io::IoError naming the file and the OS error
+  for (std::size_t c = 0; c < table.names.size(); ++c) {
+    if (c) out.write(",");
+    out.write(table.names[c]);
+  }
+  out.write("\n");
   const std::size_t n = table.rows();
   const std::size_t stride = (max_rows == 0 || n <= max_rows) ? 1 : (n + max_rows - 1) / max_rows;
   char buf[64];
   auto write_row = [&](std::size_t r) {
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       const auto res = std::to_chars(buf, buf + sizeof buf, table.columns[c][r]);
-      if (c) out << ',';
-      out.write(buf, res.ptr - buf);
+      if (c) out.write(",");
+      out.write(buf, static_cast<std::size_t>(res.ptr - buf));
     }
-    out << '\n';
+    out.write("\n");
   };
   for (std::size_t r = 0; r < n; r += stride) write_row(r);
   if (n > 0 && (n - 1) % stride != 0) write_row(n - 1);
-  if (!out) throw std::runtime_error(file.string() + ": error while writing the figure data");
+  out.commit();
 }
 
 std::string gp_quote(std::string_view text) {

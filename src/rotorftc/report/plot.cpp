@@ -9,11 +9,13 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/report/figure_script.hpp"
 #include "rotorftc/report/gnuplot.hpp"
 #include "rotorftc/report/log_table.hpp"
 #include "rotorftc/report/run_info.hpp"
 #include "rotorftc/report/run_labels.hpp"
+#include "rotorftc/text/atomic_file.hpp"
 
 namespace rotorftc::report {
 namespace {
@@ -49,9 +51,7 @@ std::pair<double, double> finite_range(const std::vector<double>& v) {
 }
 
 std::string fmt_limit(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+  return io::general_text(v, 4);
 }
 
 // One figure's data table, filled from log columns by name.
@@ -565,6 +565,11 @@ detail::ScriptSettings settings_for(const PlotOptions& o, const std::filesystem:
   s.svg = o.svg;
   s.font = o.font;
   s.folder = folder;
+  // Drawn inside a staging directory that is then renamed: the scripts name the final folder.
+  if (!o.staging_dir.empty()) {
+    const auto rel = folder.lexically_relative(o.staging_dir);
+    if (!rel.empty() && *rel.begin() != "..") s.folder = (o.final_dir / rel).lexically_normal();
+  }
   s.paper = o.style == FigureStyle::kPaper;
   s.paper_single = o.paper_width != PaperWidth::kDouble;
   s.paper_double = o.paper_width != PaperWidth::kSingle;
@@ -583,9 +588,7 @@ std::string trim_text(std::string s) {
 }
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error(file.string() + ": cannot write the gnuplot script");
+  io::write_text_file_atomic(file.string(), text);  // throws io::IoError
 }
 
 // Writes each figure's data and script into folder, then renders them with gnuplot if found.
@@ -686,8 +689,10 @@ PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& opt
   log.require(kTime);
   const auto info = read_run_info(run_dir);
   const auto folder =
-      style_folder(std::filesystem::absolute(run_dir / "figures").lexically_normal(), options);
-  std::filesystem::create_directories(folder);
+      !options.output_dir.empty()
+          ? std::filesystem::absolute(options.output_dir).lexically_normal()
+          : style_folder(std::filesystem::absolute(run_dir / "figures").lexically_normal(), options);
+  io::create_output_folder(folder);
 
   PlotResult result;
   auto [t0, t1] = time_span(log);
@@ -891,7 +896,7 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     figures.push_back(Pending{s.name, detail::time_figure_script(fig, settings), {}});
   }
   // The per-run data go with the first figure; every comparison script reads them.
-  std::filesystem::create_directories(folder);
+  io::create_output_folder(folder);
   if (!figures.empty()) {
     for (auto& r : loaded) figures.front().data.emplace_back(r.file, std::move(r.table));
   }

@@ -36,6 +36,12 @@ struct PlotOptions {
   FigureStyle style = FigureStyle::kDefault;  // kPaper ignores the size, formats and font above
   PaperWidth paper_width = PaperWidth::kBoth;
   int paper_font_pt = 8;  // printed text size of paper figures (titles too)
+  /// Figures drawn inside a staging directory (absolute) that is then renamed to final_dir
+  /// (absolute): the scripts name the final folder. Empty: drawn in place.
+  std::filesystem::path staging_dir;
+  /// plot_run: write the figures here instead of run_dir/figures (or figures/paper).
+  std::filesystem::path output_dir;
+  std::filesystem::path final_dir;
 
   /// Throws std::invalid_argument naming the field and value (size <= 0, no format).
   void validate() const;

@@ -1,5 +1,6 @@
 #include "rotorftc/report/run_labels.hpp"
 
+#include "rotorftc/text/format.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -10,9 +11,7 @@ namespace rotorftc::report {
 namespace {
 
 std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+  return io::general_text(v, 4);
 }
 
 template <class T>
@@ -92,9 +91,7 @@ std::string describe_air(const YAML::Node& w) {
 }  // namespace
 
 std::string percent_text(double fraction) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g%%", 100.0 * fraction);
-  return buf;
+  return io::general_text(100.0 * fraction, 3) + "%";
 }
 
 std::string RunLabels::summary() const {

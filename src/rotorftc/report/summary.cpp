@@ -1,8 +1,11 @@
 #include "rotorftc/report/summary.hpp"
 
+#include "rotorftc/text/atomic_file.hpp"
+#include "rotorftc/text/format.hpp"
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -30,18 +33,14 @@ std::string exact(const Json& v) {
   if (v.is_number_unsigned()) return std::to_string(v.get<std::uint64_t>());
   if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
   if (v.is_number_float()) {
-    char buf[64];
-    const auto res = std::to_chars(buf, buf + sizeof buf, v.get<double>());
-    return std::string(buf, res.ptr);
+    return io::shortest_text(v.get<double>());
   }
   return v.get<std::string>();
 }
 
 std::string rounded(const Json& v) {
   if (v.is_number_float()) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
-    return buf;
+    return io::general_text(v.get<double>(), 4);
   }
   return exact(v);
 }
@@ -121,16 +120,16 @@ Table flatten_all(const std::vector<Json>& docs) {
   return t;
 }
 
-std::ofstream open_output(const std::filesystem::path& file) {
-  if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file, std::ios::trunc);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write the summary");
-  return out;
+// Written whole or not at all (io::AtomicFile; throws io::IoError naming the file).
+void write_output(const std::filesystem::path& file, const std::string& text) {
+  std::error_code ec;
+  if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path(), ec);
+  io::write_text_file_atomic(file.string(), text);
 }
 
 void write_csv(const MetricsList& metrics_files, const Table& t,
                const std::filesystem::path& csv_out) {
-  std::ofstream csv = open_output(csv_out);
+  std::ostringstream csv;
   csv << "name";
   for (const auto& c : t.columns) csv << ',' << csv_field(c);
   csv << '\n';
@@ -139,7 +138,7 @@ void write_csv(const MetricsList& metrics_files, const Table& t,
     for (const auto& c : t.columns) csv << ',' << csv_field(t.cell(r, c, true));
     csv << '\n';
   }
-  if (!csv) throw std::runtime_error(csv_out.string() + ": error while writing the summary");
+  write_output(csv_out, csv.str());
 }
 
 // A column is right-aligned when every value in it is a number (or null).
@@ -153,7 +152,7 @@ bool numeric_column(const Table& t, const std::string& c) {
 
 void write_markdown(const MetricsList& metrics_files, const Table& t,
                     const std::filesystem::path& md_out) {
-  std::ofstream md = open_output(md_out);
+  std::ostringstream md;
   md << "| name |";
   for (const auto& c : t.columns) md << ' ' << md_cell(c) << " |";
   md << "\n|:---|";
@@ -164,7 +163,7 @@ void write_markdown(const MetricsList& metrics_files, const Table& t,
     for (const auto& c : t.columns) md << ' ' << md_cell(t.cell(r, c, false)) << " |";
     md << '\n';
   }
-  if (!md) throw std::runtime_error(md_out.string() + ": error while writing the summary");
+  write_output(md_out, md.str());
 }
 
 }  // namespace

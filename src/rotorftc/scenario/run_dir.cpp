@@ -3,6 +3,7 @@
 #include <charconv>
 #include <filesystem>
 
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 
@@ -11,12 +12,10 @@ namespace rotorftc::scenario {
 std::string events_csv(const std::vector<control::ControllerEvent>& events) {
   std::string out = "t_s,kind,detail\n";
   for (const auto& e : events) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, e.t_s);
     std::string detail = e.detail;
     for (char& c : detail)
       if (c == ',' || c == '\n') c = ';';
-    out += std::string(buf, r.ptr) + "," + e.kind + "," + detail + "\n";
+    out += io::shortest_text(e.t_s) + "," + e.kind + "," + detail + "\n";
   }
   return out;
 }

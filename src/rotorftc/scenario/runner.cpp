@@ -138,12 +138,13 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
   TelemetryColumns columns(*controller);
   std::unique_ptr<io::CsvLog> log;
   if (!options.log_path.empty() && s.log_rate_hz > 0) {
-    log = std::make_unique<io::CsvLog>(options.log_path, s.log_rate_hz, plant, &columns);
+    log = std::make_unique<io::CsvLog>(options.log_path, s.log_rate_hz, plant, &columns, s.dt_s);
     observers.add(log.get());
   }
   sim::Simulation simulation(plant, cfg, faults, &wind, &imu);
   RunOutput out;
   out.result = simulation.run(initial, source, &observers);
+  if (log) log->close();  // throws io::IoError if the log could not be written whole
   metrics.set_reason(out.result.message);
   out.metrics = metrics.metrics();
   out.events = source.events();

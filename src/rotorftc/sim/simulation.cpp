@@ -190,7 +190,7 @@ RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& sou
   const bool ran_to_end = res.status == Status::kRunning;
   if (ran_to_end) res.status = rules.at_end(x.data(), &why);
   res.steps = k;
-  res.end_time_s = static_cast<double>(k) * dt;
+  res.end_time_s = step_time_s(k, dt);
   if (res.status != Status::kCompleted) res.message = why;
   if (observer != nullptr) {
     // The final state, with the last step's input (it is not integrated further).

@@ -37,6 +37,16 @@ struct SimConfig {
   std::int64_t num_steps() const;
 };
 
+/// The time of step k, k dt, as printed: k / (1/dt) when 1/dt is a whole number of steps per
+/// second (1/dt = 1000 for dt = 1 ms), so that step 28900 is 28.9 and not 28.900000000000002
+/// (28900 * 0.001); k * dt otherwise. Used for log times and end times, not inside the step loop.
+inline double step_time_s(std::int64_t k, double dt) {
+  const double per_s = 1.0 / dt;
+  const double whole = static_cast<double>(static_cast<std::int64_t>(per_s + 0.5));
+  if (whole >= 1.0 && whole * dt == 1.0) return static_cast<double>(k) / whole;
+  return static_cast<double>(k) * dt;
+}
+
 /// The rules that end a flight, applied after every physics step by Simulation::run and by
 /// Stepper alike (one implementation): a non-finite state or a speed, rate or distance past its
 /// limit is diverged, an altitude below the ground crashed, and time upside down beyond

@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/text/text_file.hpp"
@@ -319,9 +320,7 @@ json encode_column(const std::vector<double>& v, const std::vector<std::size_t>&
 }
 
 std::string fmt(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return io::fixed_text(v, decimals);
 }
 
 }  // namespace
