@@ -283,7 +283,9 @@ TEST_F(CampaignCli, SummaryListsWorstCasesWithACommandThatRerunsThem) {
       md.substr(at + std::string("rotorftc ").size(), md.find('\n', at) - at - 9);
   // The command is relative to the campaign directory (which can be moved with its base
   // scenario): no absolute path in it.
-  EXPECT_EQ(cmd.find(ROTORFTC_SOURCE_DIR), std::string::npos) << cmd;
+  ASSERT_EQ(cmd.rfind("run ", 0), 0u) << cmd;
+  EXPECT_NE(cmd[4], '/') << cmd;  // the base scenario, relative
+  EXPECT_NE(cmd.find(" --out rerun/"), std::string::npos) << cmd;
   EXPECT_EQ(cmd.find(out("whole")), std::string::npos) << cmd;
   // Rerun the worst case alone from there; its metrics equal its row (same seed, same values).
   const std::string rerun =
