@@ -16,6 +16,7 @@
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/report/plot.hpp"
+#include "rotorftc/report/run_labels.hpp"
 #include "rotorftc/report/summary.hpp"
 #include "run_dir.hpp"
 
@@ -160,7 +161,13 @@ int run_paper(const PaperOptions& o) {
       const std::string group = std::string(v.wind) + "_" + v.controller;
       report::RunList runs;
       for (const auto& j : jobs)
-        if (j.group == group) runs.emplace_back(j.label, out / "runs" / j.name);
+        if (j.group == group) {
+          // With --set the file's name may no longer say what flew: add the fault as flown.
+          const std::string flown = report::read_run_labels(out / "runs" / j.name).fault_short;
+          runs.emplace_back(o.sets.empty() || flown.empty() ? j.label
+                                                            : j.label + " (" + flown + ")",
+                            out / "runs" / j.name);
+        }
       const std::string title =
           std::string(v.wind == std::string("calm") ? "calm air" : "Dryden turbulence") +
           (v.controller == std::string("mrac") ? ", INDI + MRAC" : ", INDI alone");

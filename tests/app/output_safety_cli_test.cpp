@@ -317,6 +317,82 @@ TEST(OutputSafety, JobsAboveFourTimesTheHardwareThreadsAreRefused) {
   EXPECT_FALSE(fs::exists(d.path() / "out"));
 }
 
+// ---- statuses, limits and titles checked by trying them -------------------------------------
+
+TEST(OutputSafety, ATumblingFlightIsLostControlNotCompleted) {
+  TempDir d("tumble");
+  // Rotor 1 lost, the ground removed: the cascade cannot hold the quad, which turns over.
+  const CliResult r = run_cli("run " + scenario("paper/fault40.yaml") +
+                              " --no-plot --set faults.0.loss=1 --set sim.crash_altitude_m=-1e9 "
+                              "--set duration_s=20 --set log.rate_hz=0 --out " + d / "out");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const json m = read_json(d.path() / "out" / "metrics.json");
+  EXPECT_EQ(m.at("status"), "lost_control");
+  EXPECT_GT(m.at("max_tilt_rad").get<double>(), M_PI / 2);  // past the horizon
+}
+
+TEST(OutputSafety, MoreThanSixtyFourWaypointsAreRefusedAtOnceAndSixtyFourRerun) {
+  TempDir d("waypoints");
+  auto list = [](int n) {
+    std::string l = "[";
+    for (int i = 0; i < n; ++i) {
+      if (i > 0) l.push_back(',');
+      l.append("{position_m: [").append(std::to_string(i)).append(",0,-1]}");
+    }
+    l.push_back(']');
+    return l;
+  };
+  const std::string head =
+      "run --no-plot --set trajectory.type=waypoints --set duration_s=1 --set ";
+  const CliResult many =
+      run_cli(head + "'trajectory.waypoints.points=" + list(65) + "' --out " + d / "many");
+  EXPECT_EQ(many.exit_code, 2) << many.output;
+  EXPECT_NE(many.output.find("65 items: expected at most 64"), std::string::npos);
+  EXPECT_FALSE(fs::exists(d.path() / "many"));
+  std::string sets;
+  for (int i = 0; i <= 64; ++i)
+    sets += " --set 'trajectory.waypoints.points." + std::to_string(i) + ".position_m=[" +
+            std::to_string(i) + ",0,-1]'";
+  const CliResult one_by_one =
+      run_cli("run --no-plot --set trajectory.type=waypoints --set duration_s=1" + sets +
+              " --out " + d / "one_by_one");
+  EXPECT_EQ(one_by_one.exit_code, 2) << one_by_one.output;
+  EXPECT_NE(one_by_one.output.find("points.64"), std::string::npos) << one_by_one.output;
+  ASSERT_EQ(run_cli(head + "'trajectory.waypoints.points=" + list(64) + "' --out " + d / "ok")
+                .exit_code,
+            0);
+  const CliResult again = run_cli("run " + d / "ok/scenario.yaml" + " --no-plot --out " + d / "again");
+  EXPECT_EQ(again.exit_code, 0) << again.output;  // the written scenario.yaml is accepted
+}
+
+TEST(OutputSafety, FigureTitlesSayTheFaultAsFlownWithSet) {
+  TempDir d("titles");
+  const CliResult r = run_cli("run " + scenario("paper/fault40.yaml") +
+                              " --set faults.0.loss=0.45 --set duration_s=" + kShort +
+                              " --set faults.0.t_start_s=1 --out " + d / "out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("drawing figures"), std::string::npos) << r.output;  // says so
+  const std::string gp = read_file(d.path() / "out" / "figures" / "rates.gp");
+  EXPECT_NE(gp.find("fault40 (45% loss): body rates"), std::string::npos) << gp.substr(0, 2000);
+  EXPECT_EQ(gp.find("40% loss"), std::string::npos);
+  // The scripts name the directory they are in, not the staging directory they were drawn in.
+  EXPECT_EQ(gp.find(".rotorftc-staging-"), std::string::npos);
+}
+
+TEST(OutputSafety, TheReadmeReplayExampleRunsAsWritten) {
+  const std::string readme = read_file(fs::path(ROTORFTC_SOURCE_DIR) / "README.md");
+  const auto at = readme.find("rotorftc replay ");
+  ASSERT_NE(at, std::string::npos);
+  std::string line = readme.substr(at + 9, readme.find('\n', at) - at - 9);
+  const auto out = line.find(" --out ");
+  ASSERT_NE(out, std::string::npos) << line;
+  TempDir d("readme_replay");
+  line = line.substr(0, out) + " --out " + d / "out";
+  const CliResult r = run_cli_in(ROTORFTC_SOURCE_DIR, line);
+  EXPECT_EQ(r.exit_code, 0) << line << "\n" << r.output;
+  EXPECT_EQ(read_json(d.path() / "out" / "summary.json").at("status"), "completed");
+}
+
 // ---- portable run directories ----------------------------------------------------------------
 
 TEST(OutputSafety, AMovedRunDirectoryRerunsByteIdentically) {

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <thread>
 #include <filesystem>
@@ -447,6 +448,31 @@ TEST_F(CampaignCli, JobsAboveFourTimesTheHardwareThreadsAreRefused) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("at most " + std::to_string(4 * hw)), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out("jobs")));
+}
+
+// When the system cannot start the threads asked for (here: a 2 GB default thread stack under a
+// 3 GB address-space limit, so pthread_create fails with EAGAIN after a thread or two), the
+// campaign says so and finishes on the threads it has, with the runs of a one-thread campaign,
+// instead of std::terminate ("terminate called without an active exception").
+TEST_F(CampaignCli, ThreadsThatCannotBeCreatedAreReportedNotFatal) {
+#ifdef ROTORFTC_SANITIZE
+  GTEST_SKIP() << "ASan reserves terabytes of address space: no RLIMIT_AS under the sanitizer";
+#endif
+  const unsigned jobs = std::min(8u, 4 * std::max(1u, std::thread::hardware_concurrency()));
+  const std::string cmd = "ulimit -s 2000000; ulimit -v 3000000; " + std::string(ROTORFTC_CLI) +
+                          " campaign " + file() + " --out " + out("threads") + " --jobs " +
+                          std::to_string(jobs) + " --quiet --no-plot 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string output;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p) != nullptr) output += buf.data();
+  const int status = pclose(p);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << output;
+  EXPECT_EQ(output.find("terminate"), std::string::npos) << output;
+  EXPECT_NE(output.find("could start only"), std::string::npos) << output;
+  EXPECT_EQ(runs("threads"), whole());
 }
 
 }  // namespace

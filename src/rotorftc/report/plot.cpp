@@ -134,9 +134,15 @@ struct RunContext {
   std::vector<VLine> events;
   double t0 = 0.0, t1 = 0.0;
   std::vector<std::string>* warnings;
-  RunLabels labels;  // paper style: the run in words
+  RunLabels labels;  // the run in words, from its scenario.yaml (so --set shows)
 
   bool paper() const { return settings.paper; }
+  /// The default style's name of the run: the scenario name and its fault as flown (a run of
+  /// fault40.yaml with --set faults.0.loss=0.45 is "fault40 (45% loss)").
+  std::string screen_name() const {
+    return labels.fault_short.empty() ? info.scenario
+                                      : info.scenario + " (" + labels.fault_short + ")";
+  }
   /// The default style's text, or the paper style's.
   std::string pick(const std::string& screen, const std::string& paper_text) const {
     return paper() ? paper_text : screen;
@@ -223,7 +229,7 @@ std::optional<Pending> finish_time_figure(const RunContext& ctx, FigureData& d,
     fig.title = capitalized(subject);
     fig.subtitle = ctx.labels.summary().empty() ? ctx.info.scenario : ctx.labels.summary();
   } else {
-    fig.title = ctx.info.scenario + ": " + subject;
+    fig.title = ctx.screen_name() + ": " + subject;
   }
   fig.panels = std::move(panels);
   fig.events = ctx.events;
@@ -510,7 +516,7 @@ std::optional<Pending> path3d_figure(const RunContext& ctx) {
   FigureData d(ctx.log, "path3d", ctx.warnings);
   PathFigure fig;
   fig.name = "path3d";
-  fig.title = ctx.pick(ctx.info.scenario + ": 3D path", "3D path");
+  fig.title = ctx.pick(ctx.screen_name() + ": 3D path", "3D path");
   if (ctx.paper())
     fig.subtitle = ctx.labels.summary().empty() ? ctx.info.scenario : ctx.labels.summary();
   // East on x, north on y, altitude up: a right-handed (ENU) frame, so the view from above is a
@@ -704,7 +710,7 @@ PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& opt
       *info.status_time_s <= t1 + 2.0 * row_s)
     t1 = *info.status_time_s;
   RunContext ctx{log, info, settings_for(options, folder), {}, t0, t1, &result.warnings, {}};
-  if (ctx.paper()) ctx.labels = read_run_labels(run_dir);
+  ctx.labels = read_run_labels(run_dir);
   ctx.events = events_in_span(info, t0, t1, &result.warnings);
 
   std::vector<Pending> figures;
