@@ -9,6 +9,7 @@
 #include "rotorftc/campaign/merge.hpp"
 #include "rotorftc/campaign/progress.hpp"
 #include "rotorftc/text/error.hpp"
+#include "run_dir.hpp"
 
 namespace rotorftc::app {
 namespace {
@@ -24,6 +25,7 @@ struct CampaignCliOptions {
   std::string shard = "0/1";
   std::string keep_logs = "none";
   std::string style = "default";
+  bool allow_large_log = false;
 };
 
 int run_campaign_cli(const CampaignCliOptions& o) {
@@ -32,6 +34,16 @@ int run_campaign_cli(const CampaignCliOptions& o) {
   co.shard = campaign::parse_shard(o.shard);
   co.keep_logs = campaign::parse_keep_logs(o.keep_logs);
   const campaign::CampaignSpec spec = campaign::load_campaign(o.file);
+  if (co.keep_logs != campaign::KeepLogs::kNone) {
+    // Kept logs: the base scenario's log (100 Hz when it logs nothing), once per run that may be
+    // kept (every run with --keep-logs all; one with failures, as a lower bound).
+    scenario::Scenario logged = spec.base;
+    if (!(logged.log_rate_hz > 0)) logged.log_rate_hz = 100.0;
+    check_run_log_size(logged, o.allow_large_log,
+                       co.keep_logs == campaign::KeepLogs::kAll
+                           ? static_cast<double>(spec.runs())
+                           : 1.0);
+  }
   co.out_dir = o.out;
   co.jobs = campaign::checked_jobs(o.jobs);
   co.resume = o.resume;
@@ -92,6 +104,8 @@ void add_campaign_command(CLI::App& app, Runner& run) {
   c->add_flag("--no-plot", o->no_plot,
               "summary without rendering figures (scripts and data are written)");
   c->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
+  c->add_flag("--allow-large-log", o->allow_large_log,
+              "keep logs larger than 2 GB in all (refused otherwise, before any run)");
   c->add_option("--style", o->style,
                 "default, or paper: also vector PDFs at 3.5 in and 7.16 in width, 8 pt text, "
                 "into figures/paper/")

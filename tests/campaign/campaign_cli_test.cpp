@@ -475,5 +475,38 @@ TEST_F(CampaignCli, ThreadsThatCannotBeCreatedAreReportedNotFatal) {
   EXPECT_EQ(runs("threads"), whole());
 }
 
+// runs.csv on a disk that fills up (RLIMIT_FSIZE: write(2) fails with EFBIG past 10 KiB, after
+// campaign.yaml, 7 KiB, and before runs.csv's last rows): exit 4 naming runs.csv and the OS
+// error, not exit 0 with rows missing.
+TEST_F(CampaignCli, AFullDiskExitsFourNamingRunsCsv) {
+  write_text(dir_.path() / "long.yaml", campaign_head() +
+                                            "seeds: 6\ngrid:\n  faults.0.loss: [0.0, 0.5, 0.97]\n"
+                                            "  wind.dryden.enabled: [false, true]\n");
+  const std::string cmd = "trap '' XFSZ; ulimit -f 20; exec " + std::string(ROTORFTC_CLI) +
+                          " campaign " + (dir_ / "long.yaml") + " --out " + out("full") +
+                          " --jobs 1 --quiet --no-plot 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string output;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p) != nullptr) output += buf.data();
+  const int status = pclose(p);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 4) << output;
+  EXPECT_NE(output.find("runs.csv"), std::string::npos) << output;
+  EXPECT_NE(output.find("File too large"), std::string::npos) << output;
+}
+
+TEST_F(CampaignCli, KeptLogsOverTwoGigabytesInAllAreRefusedBeforeAnyRun) {
+  write_text(dir_.path() / "long_logs.yaml",
+             "name: t\nbase: " + base_scenario() +
+                 "\nseed: 3\nset:\n  duration_s: 100000\ngrid:\n  faults.0.loss: [0.0, 0.5]\n");
+  const CliResult r = campaign_cli(dir_ / "long_logs.yaml" + " --out " + out("long_logs") +
+                                   " --keep-logs all");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--allow-large-log"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out("long_logs")));
+}
+
 }  // namespace
 }  // namespace rotorftc::testing

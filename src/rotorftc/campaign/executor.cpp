@@ -32,10 +32,8 @@ constexpr double kDefaultLogRateHz = 100.0;  // kept logs when the base scenario
 class RowWriter {
  public:
   explicit RowWriter(const fs::path& path) : path_(path.string()) {
-    fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0)
-      throw io::InputError(
-          io::located(path_, 0, std::string("cannot be opened: ") + std::strerror(errno)));
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ < 0) io::throw_io_error(path_, "cannot be opened for appending", errno);
   }
   ~RowWriter() {
     if (fd_ >= 0) ::close(fd_);
@@ -47,9 +45,7 @@ class RowWriter {
     while (off < row.size()) {
       const ssize_t n = ::write(fd_, row.data() + off, row.size() - off);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0)
-        throw io::InputError(
-            io::located(path_, 0, std::string("write failed: ") + std::strerror(errno)));
+      if (n <= 0) io::throw_io_error(path_, "write failed", n < 0 ? errno : ENOSPC);
       off += static_cast<std::size_t>(n);
     }
   }

@@ -112,9 +112,12 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
   for (const auto& in : inputs) {
     const fs::path logs = fs::path(in) / kRunDirs;
     if (fs::is_directory(logs)) {
-      fs::create_directories(out / kRunDirs);
-      fs::copy(logs, out / kRunDirs,
-               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      std::error_code ec;
+      fs::create_directories(out / kRunDirs, ec);
+      if (!ec)
+        fs::copy(logs, out / kRunDirs,
+                 fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+      if (ec) io::throw_io_error((out / kRunDirs).string(), "cannot copy the kept logs", ec.value());
     }
   }
   sort_runs_file(out / kRunsFile);
