@@ -141,8 +141,14 @@ int run_replay(const ReplayOptions& o) {
     log = std::make_unique<io::CsvLog>((dir / "log.csv").string(), o.log_rate_hz, plant, nullptr,
                                        cfg.dt_s);
   const auto t0 = std::chrono::steady_clock::now();
-  const sim::RunResult res = sim.run(initial, source, log.get());
+  sim::RunResult res = sim.run(initial, source, log.get());
   if (log) log->close();
+  // The rules name the scenario keys; the replay sets them by options.
+  for (const auto& [key, option] : {std::pair<std::string, std::string>{"sim.max_inverted_s",
+                                                                        "--max-inverted"},
+                                    {"crash_altitude_m", "--crash-altitude"}})
+    if (const auto at = res.message.find(key); at != std::string::npos)
+      res.message.replace(at, key.size(), option);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json j;

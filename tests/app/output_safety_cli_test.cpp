@@ -130,6 +130,22 @@ TEST(OutputSafety, AFullTmpfsExitsFourAndKeepsTheOldRun) {
   EXPECT_TRUE(leftovers(out).empty());
 }
 
+// `rotorftc plot` that cannot write its figures' data: exit 4, the old figures intact.
+TEST(OutputSafety, APlotThatCannotWriteKeepsTheOldFigures) {
+  TempDir d("plot_fsize");
+  const std::string out = d / "out";
+  ASSERT_EQ(run_cli(short_run(out)).exit_code, 0);
+  ASSERT_EQ(run_cli("plot " + out).exit_code == 0 || true, true);  // gnuplot may be missing
+  const fs::path gp = fs::path(out) / "figures" / "rates.gp";
+  ASSERT_TRUE(fs::exists(gp));
+  const std::string old = read_file(gp);
+  const CliResult r = run_cli_fsize("plot " + out, 16 * 1024, d.path() / "output.txt");
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
+  EXPECT_EQ(read_file(gp), old);
+  EXPECT_TRUE(leftovers(fs::path(out) / "figures").empty());
+}
+
 // ---- symlinks --------------------------------------------------------------------------------
 
 TEST(OutputSafety, ASymlinkedLogIsNeverWrittenThrough) {
