@@ -10,12 +10,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "rotorftc/text/format.hpp"
+#include "rotorftc/text/text_file.hpp"
 #include "commands.hpp"
 #include "rotorftc/campaign/parallel.hpp"
 #include "rotorftc/campaign/xy_plot.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/report/plot.hpp"
+#include "rotorftc/report/run_labels.hpp"
 #include "rotorftc/report/summary.hpp"
 #include "run_dir.hpp"
 
@@ -31,6 +34,7 @@ struct PaperOptions {
   unsigned seeds = 20;  // flights per run: the scenario's seed and the next seeds - 1
   bool force = false;
   bool no_plot = false;
+  bool allow_large_log = false;
   std::vector<std::string> sets;
   FigureStyleCli figures;
 };
@@ -62,9 +66,7 @@ int fault_order(const std::string& stem) {
 /// Fixed-point text with `digits` decimals; "-" for absent (negative or non-finite) values.
 std::string num(double v, int digits) {
   if (!std::isfinite(v) || v < 0) return "-";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
+  return io::fixed_text(v, digits);
 }
 
 /// Mean, smallest and largest of the finite values of a metric over one run's seeds.
@@ -163,13 +165,7 @@ std::string key_table(const std::vector<Job>& jobs, const std::vector<SeedMetric
 }
 
 /// A CSV cell: shortest round-trip text, empty for a value that does not apply (NaN).
-std::string csv_number(double v) {
-  if (!std::isfinite(v)) return "";
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
+std::string csv_number(double v) { return std::isfinite(v) ? io::shortest_text(v) : ""; }
 
 /// seeds.csv: one row per flight of every run and seed.
 std::string seeds_csv(const std::vector<Job>& jobs, const std::vector<SeedMetrics>& seeds) {
@@ -303,10 +299,15 @@ int run_paper(const PaperOptions& o) {
       jobs.push_back(std::move(j));
     }
 
-  const report::PlotOptions figures = o.figures.options();
-  io::prepare_output_dir(o.out, o.force);
-  const fs::path out(o.out);
-  const unsigned n_jobs = o.jobs > 0 ? o.jobs : campaign::default_jobs();
+  report::PlotOptions figures = o.figures.options();
+  const unsigned n_jobs = campaign::checked_jobs(o.jobs);
+  for (const auto& j : jobs) check_run_log_size(j.scenario, o.allow_large_log);
+  // Everything is written into a staging directory beside --out and put in place at the end:
+  // a failed or killed run leaves --out as it was.
+  io::StagedDir staged(o.out, o.force);
+  const fs::path out(staged.path());
+  figures.staging_dir = staged.path();
+  figures.final_dir = staged.final_path();
   std::printf(
       "paper: %zu runs (%zu scenario files x calm/turbulent x INDI+MRAC/INDI alone) on %u "
       "threads, each over %u seeds\n",
@@ -317,7 +318,9 @@ int run_paper(const PaperOptions& o) {
   std::size_t done = 0;
   campaign::parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
     const fs::path dir = out / "runs" / jobs[i].name;
-    fs::create_directories(dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) io::throw_io_error(dir.string(), "cannot create the directory", ec.value());
     results[i] = run_into_dir(jobs[i].scenario, dir.string(), !o.no_plot, figures);
     std::lock_guard<std::mutex> lock(print_mutex);
     ++done;
@@ -366,7 +369,13 @@ int run_paper(const PaperOptions& o) {
     for (std::size_t g = 0; g < groups.size(); ++g) {
       report::RunList runs;
       for (const auto& j : jobs)
-        if (j.group == groups[g]) runs.emplace_back(j.label, out / "runs" / j.name);
+        if (j.group == groups[g]) {
+          // With --set the file's name may no longer say what flew: add the fault as flown.
+          const std::string flown = report::read_run_labels(out / "runs" / j.name).fault_short;
+          runs.emplace_back(o.sets.empty() || flown.empty() ? j.label
+                                                            : j.label + " (" + flown + ")",
+                            out / "runs" / j.name);
+        }
       const report::PlotResult p =
           report::plot_comparison(runs, out / "comparison" / groups[g], titles[g], figures);
       for (const auto& e : p.errors) std::printf("comparison figures: %s\n", e.c_str());
@@ -379,11 +388,7 @@ int run_paper(const PaperOptions& o) {
   // summary.md: the key figures over every seed first (also printed), then every metric of the
   // first seed's flights.
   const std::string table = key_table(jobs, seeds);
-  std::string full;
-  {
-    std::ifstream md(out / "summary.md");
-    full.assign(std::istreambuf_iterator<char>(md), {});
-  }
+  const std::string full = io::read_text_file((out / "summary.md").string());
   const std::string seed_words =
       o.seeds == 1 ? std::string("one seed")
                    : std::to_string(o.seeds) + " seeds (" + std::to_string(jobs.front().scenario.seed) +
@@ -395,6 +400,7 @@ int run_paper(const PaperOptions& o) {
           "completed (every flight is a row of seeds.csv). RMSE after the fault runs from the "
           "onset to the end; '-' = no fault, not recovered, or no flight completed.\n\n" +
           table + "\n## All metrics of the first seed's flights (runs/)\n\n" + full);
+  staged.commit();
   std::printf("\n%s\n", table.c_str());
   std::printf("wrote %s (runs/, comparison/, summary.md, summary.csv, seeds.csv)\n",
               o.out.c_str());
@@ -419,14 +425,18 @@ void add_paper_command(CLI::App& app, Runner& run) {
       "INDI + MRAC and INDI alone");
   c->add_option("--out", o->out, "output directory")->required();
   c->add_option("--scenarios", o->scenarios, "folder of scenario files (default: scenarios/paper)");
-  c->add_option("--jobs,-j", o->jobs, "threads (default: all cores)");
+  c->add_option("--jobs,-j", o->jobs,
+                "threads (default: all cores; at most 4 x the hardware threads)");
   c->add_option("--seeds", o->seeds,
                 "flights per run, with the scenario's seed and the next ones; the first has "
                 "its log and figures, all are in summary.md and seeds.csv (default 20)")
       ->check(CLI::Range(1u, 10000u));
   c->add_option("--set", o->sets, "override a key in every scenario: key.path=value (repeatable)");
-  c->add_flag("--force", o->force, "write into an existing, non-empty output directory");
+  c->add_flag("--force", o->force,
+              "replace what rotorftc wrote in an existing, non-empty output directory");
   c->add_flag("--no-plot", o->no_plot, "metrics and summary only, no figures");
+  c->add_flag("--allow-large-log", o->allow_large_log,
+              "write logs larger than 2 GB (refused otherwise, before any run)");
   o->figures.add_to(c);
   c->callback([o, &run]() { run = [o]() { return run_paper(*o); }; });
 }

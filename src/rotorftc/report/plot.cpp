@@ -9,11 +9,13 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/report/figure_script.hpp"
 #include "rotorftc/report/gnuplot.hpp"
 #include "rotorftc/report/log_table.hpp"
 #include "rotorftc/report/run_info.hpp"
 #include "rotorftc/report/run_labels.hpp"
+#include "rotorftc/text/atomic_file.hpp"
 
 namespace rotorftc::report {
 namespace {
@@ -49,9 +51,7 @@ std::pair<double, double> finite_range(const std::vector<double>& v) {
 }
 
 std::string fmt_limit(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+  return io::general_text(v, 4);
 }
 
 // One figure's data table, filled from log columns by name.
@@ -134,9 +134,15 @@ struct RunContext {
   std::vector<VLine> events;
   double t0 = 0.0, t1 = 0.0;
   std::vector<std::string>* warnings;
-  RunLabels labels;  // paper style: the run in words
+  RunLabels labels;  // the run in words, from its scenario.yaml (so --set shows)
 
   bool paper() const { return settings.paper; }
+  /// The default style's name of the run: the scenario name and its fault as flown (a run of
+  /// fault40.yaml with --set faults.0.loss=0.45 is "fault40 (45% loss)").
+  std::string screen_name() const {
+    return labels.fault_short.empty() ? info.scenario
+                                      : info.scenario + " (" + labels.fault_short + ")";
+  }
   /// The default style's text, or the paper style's.
   std::string pick(const std::string& screen, const std::string& paper_text) const {
     return paper() ? paper_text : screen;
@@ -223,7 +229,7 @@ std::optional<Pending> finish_time_figure(const RunContext& ctx, FigureData& d,
     fig.title = capitalized(subject);
     fig.subtitle = ctx.labels.summary().empty() ? ctx.info.scenario : ctx.labels.summary();
   } else {
-    fig.title = ctx.info.scenario + ": " + subject;
+    fig.title = ctx.screen_name() + ": " + subject;
   }
   fig.panels = std::move(panels);
   fig.events = ctx.events;
@@ -510,7 +516,7 @@ std::optional<Pending> path3d_figure(const RunContext& ctx) {
   FigureData d(ctx.log, "path3d", ctx.warnings);
   PathFigure fig;
   fig.name = "path3d";
-  fig.title = ctx.pick(ctx.info.scenario + ": 3D path", "3D path");
+  fig.title = ctx.pick(ctx.screen_name() + ": 3D path", "3D path");
   if (ctx.paper())
     fig.subtitle = ctx.labels.summary().empty() ? ctx.info.scenario : ctx.labels.summary();
   // East on x, north on y, altitude up: a right-handed (ENU) frame, so the view from above is a
@@ -565,6 +571,11 @@ detail::ScriptSettings settings_for(const PlotOptions& o, const std::filesystem:
   s.svg = o.svg;
   s.font = o.font;
   s.folder = folder;
+  // Drawn inside a staging directory that is then renamed: the scripts name the final folder.
+  if (!o.staging_dir.empty()) {
+    const auto rel = folder.lexically_relative(o.staging_dir);
+    if (!rel.empty() && *rel.begin() != "..") s.folder = (o.final_dir / rel).lexically_normal();
+  }
   s.paper = o.style == FigureStyle::kPaper;
   s.paper_single = o.paper_width != PaperWidth::kDouble;
   s.paper_double = o.paper_width != PaperWidth::kSingle;
@@ -583,9 +594,7 @@ std::string trim_text(std::string s) {
 }
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error(file.string() + ": cannot write the gnuplot script");
+  io::write_text_file_atomic(file.string(), text);  // throws io::IoError
 }
 
 // Writes each figure's data and script into folder, then renders them with gnuplot if found.
@@ -686,8 +695,10 @@ PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& opt
   log.require(kTime);
   const auto info = read_run_info(run_dir);
   const auto folder =
-      style_folder(std::filesystem::absolute(run_dir / "figures").lexically_normal(), options);
-  std::filesystem::create_directories(folder);
+      !options.output_dir.empty()
+          ? std::filesystem::absolute(options.output_dir).lexically_normal()
+          : style_folder(std::filesystem::absolute(run_dir / "figures").lexically_normal(), options);
+  io::create_output_folder(folder);
 
   PlotResult result;
   auto [t0, t1] = time_span(log);
@@ -699,7 +710,7 @@ PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& opt
       *info.status_time_s <= t1 + 2.0 * row_s)
     t1 = *info.status_time_s;
   RunContext ctx{log, info, settings_for(options, folder), {}, t0, t1, &result.warnings, {}};
-  if (ctx.paper()) ctx.labels = read_run_labels(run_dir);
+  ctx.labels = read_run_labels(run_dir);
   ctx.events = events_in_span(info, t0, t1, &result.warnings);
 
   std::vector<Pending> figures;
@@ -891,7 +902,7 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     figures.push_back(Pending{s.name, detail::time_figure_script(fig, settings), {}});
   }
   // The per-run data go with the first figure; every comparison script reads them.
-  std::filesystem::create_directories(folder);
+  io::create_output_folder(folder);
   if (!figures.empty()) {
     for (auto& r : loaded) figures.front().data.emplace_back(r.file, std::move(r.table));
   }
