@@ -106,6 +106,30 @@ BENCHMARK(BM_ClosedLoopStep)->Unit(benchmark::kMillisecond);
 void BM_ClosedLoopStepHexa(benchmark::State& st) { closed_loop(st, "hexa_x"); }
 BENCHMARK(BM_ClosedLoopStepHexa)->Unit(benchmark::kMillisecond);
 
+// The fault-tolerant controller ftc_indi through the same path, in turbulence, 20 s so that the
+// fault at t = 10 s and its reconfiguration are inside the flight: 50% loss of rotor 1 on the
+// paper's helix, and the complete loss of rotor 1 on the helix raised to 10 m
+// (scenarios/ftc/complete_loss.yaml).
+void ftc_flight(benchmark::State& st, const std::string& file, const std::string& loss) {
+  const scenario::Scenario s = scenario::load_scenario(
+      std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/" + file,
+      {"controller.type=ftc_indi", "wind.dryden.enabled=true", "log.rate_hz=0", "duration_s=20",
+       "faults.0.loss=" + loss});
+  std::int64_t steps = 0;
+  for (auto _ : st) {
+    const scenario::RunOutput out = scenario::run_scenario(s);
+    steps += out.result.steps;
+    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
+  }
+  step_counters(st, steps);
+}
+void BM_ClosedLoopStepFtc(benchmark::State& st) { ftc_flight(st, "paper/fault50.yaml", "0.5"); }
+BENCHMARK(BM_ClosedLoopStepFtc)->Unit(benchmark::kMillisecond);
+void BM_ClosedLoopStepFtcCompleteLoss(benchmark::State& st) {
+  ftc_flight(st, "ftc/complete_loss.yaml", "1");
+}
+BENCHMARK(BM_ClosedLoopStepFtcCompleteLoss)->Unit(benchmark::kMillisecond);
+
 // scenarios/paper/fault50.yaml as it is (40 s, calm air) through run_scenario, log.rate_hz = 0.
 void BM_PaperScenario40s(benchmark::State& st) {
   const scenario::Scenario s = scenario::load_scenario(paper_file(), {"log.rate_hz=0"});

@@ -25,8 +25,11 @@ struct LossCase {
 class FtcPartial : public ::testing::TestWithParam<LossCase> {};
 
 // 30, 50 and 70 %: detected and isolated within 0.25 s, estimated within 0.05, tracked within
-// 10 cm (15 cm at 70 %) from the onset. Up to 50 % the yaw-balanced thrust (4 b e Omega_max^2 >=
-// 15.78 N) carries the 15.7 N weight and yaw is held; at 70 % (9.5 N) the vehicle must spin.
+// 10 cm (15 cm at 70 %) from the onset. At 30 % the yaw-balanced thrust (4 b e Omega_max^2 =
+// 22.1 N) carries the 15.7 N weight with room for yaw (ACAI with yaw 0.13 N m, above the 0.03
+// margin) and yaw is held; at 50 % the moments can still be balanced at hover (15.78 N) but the
+// yaw authority left about hover (ACAI 0.0017) is below the margin, and at 70 % (9.5 N) there is
+// none: the vehicle spins.
 TEST_P(FtcPartial, DetectIsolateEstimateAndTrack) {
   const LossCase c = GetParam();
   const Flight f = fly("paper/fault50.yaml", {rotor_key(c.rotor), loss_key(c.loss)});
@@ -41,8 +44,8 @@ TEST_P(FtcPartial, DetectIsolateEstimateAndTrack) {
                 i == c.rotor ? 1.0 - c.loss : 1.0, 0.05)
         << i;
   EXPECT_LT(m.position_rmse_after_fault_m, c.loss <= 0.5 ? 0.10 : 0.15);
-  EXPECT_EQ(f.final_mode, c.loss <= 0.5 ? FtcMode::kFaultHoldYaw : FtcMode::kReducedAttitude);
-  if (c.loss > 0.5) {
+  EXPECT_EQ(f.final_mode, c.loss < 0.45 ? FtcMode::kFaultHoldYaw : FtcMode::kReducedAttitude);
+  if (c.loss > 0.45) {
     EXPECT_TRUE(f.has_event("mode_switch", "reduced"));
   }
 }

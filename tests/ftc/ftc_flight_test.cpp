@@ -28,8 +28,10 @@ TEST(FtcFlight, HealthyHelixWithinFiveCentimetres) {
 }
 
 // 50 % on rotor 1: detected and isolated within 0.25 s, estimated within 0.05, tracked within
-// 10 cm from the onset; the yaw-balanced thrust (4 b 0.5 Omega_max^2 = 15.8 N) still carries the
-// 15.7 N weight, so yaw is held.
+// 10 cm from the onset. The yaw-balanced thrust (4 b 0.5 Omega_max^2 = 15.78 N) still carries the
+// 15.70 N weight, but the yaw authority left about hover (ACAI with yaw 0.0017 N m, `rotorftc
+// controllability vehicles/s500.yaml --fault 1:0.5`) is below the margin the flight needs
+// (0.03), so yaw is given up and the vehicle spins.
 TEST(FtcFlight, FiftyPercentDetectedEstimatedAndTracked) {
   const Flight f = fly("paper/fault50.yaml", {});
   const scenario::Metrics& m = f.out.metrics;
@@ -42,7 +44,8 @@ TEST(FtcFlight, FiftyPercentDetectedEstimatedAndTracked) {
     EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)], i == 0 ? 0.5 : 1.0, 0.05)
         << i;
   EXPECT_LT(m.position_rmse_after_fault_m, 0.10);
-  EXPECT_EQ(f.final_mode, FtcMode::kFaultHoldYaw);
+  EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);
+  EXPECT_TRUE(f.has_event("mode_switch", "ACAI with yaw"));
   // The new metrics agree with the probe's own reckoning from the state and the trajectory.
   EXPECT_NEAR(m.max_altitude_loss_m, f.probe->sink_m, 1e-9);
   EXPECT_NEAR(m.position_rmse_settled_m, f.probe->settled_rmse_m(), 1e-9);
@@ -80,10 +83,10 @@ TEST(FtcFlight, BadKeyNamesTheFullKey) {
   }
   try {
     (void)scenario::load_scenario(kScenarios + "ftc/complete_loss.yaml",
-                                  {"controller.ftc.hold_yaw_min_ratio=1.2"});
-    FAIL() << "accepted hold_yaw_min_ratio above hold_yaw_return_ratio";
+                                  {"controller.ftc.yaw_acai_margin=0.1"});
+    FAIL() << "accepted yaw_acai_margin above yaw_acai_return";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.ftc.hold_yaw_min_ratio"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("controller.ftc.yaw_acai_margin"), std::string::npos)
         << e.what();
   }
 }

@@ -214,35 +214,61 @@ TEST(FtcHexa, FdiIsolatesTheRightRotorOfSix) {
   }
 }
 
-TEST(FtcHexa, ControllerHoversAndReconfiguresWithoutSpinning) {
-  const FtcAirframe a = hexa();
-  FtcIndiParams params;
-  params.fdi.estimation_time_constant_s = 50.0;  // the static observation below says "no fault"
-  FtcIndiController c(a, params);
-  ControllerObservation o;
-  o.p_W_m = Vec3(0, 0, -2);
-  o.ref.p_W_m = o.p_W_m;
-  o.accel_B_mps2 = Vec3(0, 0, -9.81);
-  o.rotor_speed_rpm = RotorVector::Constant(6, std::sqrt(1.6 * 9.81 / (6.0 * kB)));
-  o.has_rotor_speed = true;
-  c.reset(o);
-  RotorVector cmd;
-  for (int k = 0; k < 50; ++k) cmd = c.update(o);
-  ASSERT_EQ(cmd.size(), 6);
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(cmd[i], o.rotor_speed_rpm[i], 3.0);
-  // A lost rotor: the hexarotor keeps hover with yaw balanced (thrust_held above m g), so the
-  // controller stays in fault_hold_yaw and stops the lost rotor.
-  c.declare_fault(0.1, 2, 0.0);
-  for (int k = 0; k < 5; ++k) cmd = c.update(o);
-  EXPECT_EQ(c.status().mode, FtcMode::kFaultHoldYaw);
-  EXPECT_GT(c.status().thrust_held_N, 1.6 * 9.81);
-  EXPECT_EQ(cmd[2], 0.0);
-  // What is asked of the others still gives m g with the moments balanced.
-  Wrench U = Wrench::Zero();
-  for (int i = 0; i < 6; ++i) U += a.B.col(i) * ((i == 2 ? 0.0 : 1.0) * cmd[i] * cmd[i]);
-  EXPECT_NEAR(U[0], c.status().thrust_cmd_N, 0.05);
-  EXPECT_NEAR(U[1], c.status().moment_cmd_Nm.x(), 0.01);
-  EXPECT_NEAR(U[2], c.status().moment_cmd_Nm.y(), 0.01);
+// The alternating (PNPNPN) hexarotor above hovers; with a rotor lost the hover wrench lies on the
+// boundary of what the five others can give (ACAI with yaw exactly 0, Du et al. 2015), so the
+// controller gives yaw up after mode_persistence_s; it still stops the lost rotor and gives the
+// commanded thrust, roll and pitch moments. The same airframe spun P P N N P N (Du et al.;
+// McKay et al.) keeps more than the margin of authority with rotor 1 lost (ACAI > 0.1), so yaw
+// stays held.
+FtcAirframe hexa_spun(const char* spins) {
+  FtcAirframe a = hexa();
+  for (int i = 0; i < 6; ++i) {
+    const double s = spins[i] == 'P' ? 1.0 : -1.0;
+    a.B(3, i) = std::abs(a.B(3, i)) * s;
+    a.spin[i] = s;
+  }
+  return a;
+}
+
+TEST(FtcHexa, ControllerGivesUpYawOnPnpnpnAndKeepsItOnPpnnpn) {
+  for (const char* spins : {"PNPNPN", "PPNNPN"}) {
+    SCOPED_TRACE(spins);
+    const FtcAirframe a = hexa_spun(spins);
+    FtcIndiParams params;
+    params.fdi.estimation_time_constant_s = 50.0;  // the static observation below says "no fault"
+    FtcIndiController c(a, params);
+    ControllerObservation o;
+    o.p_W_m = Vec3(0, 0, -2);
+    o.ref.p_W_m = o.p_W_m;
+    o.accel_B_mps2 = Vec3(0, 0, -9.81);
+    o.rotor_speed_rpm = RotorVector::Constant(6, std::sqrt(1.6 * 9.81 / (6.0 * kB)));
+    o.has_rotor_speed = true;
+    c.reset(o);
+    RotorVector cmd;
+    for (int k = 0; k < 50; ++k) cmd = c.update(o);
+    ASSERT_EQ(cmd.size(), 6);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(cmd[i], o.rotor_speed_rpm[i], 3.0);
+    EXPECT_GT(c.status().acai_with_yaw, params.yaw_acai_return);  // healthy
+    const bool alternating = std::string(spins) == "PNPNPN";
+    const int lost = alternating ? 2 : 0;
+    c.declare_fault(0.1, lost, 0.0);
+    for (int k = 0; k < 30; ++k) cmd = c.update(o);  // 60 ms > mode_persistence_s
+    if (alternating) {
+      EXPECT_NEAR(c.status().acai_with_yaw, 0.0, 1e-9);
+      EXPECT_EQ(c.status().mode, FtcMode::kReducedAttitude);
+    } else {
+      EXPECT_GT(c.status().acai_with_yaw, 0.1);
+      EXPECT_EQ(c.status().mode, FtcMode::kFaultHoldYaw);
+    }
+    EXPECT_GT(c.status().acai_without_yaw, 0.5);  // thrust, roll and pitch keep their authority
+    EXPECT_EQ(cmd[lost], 0.0);
+    // What is asked of the others still gives the thrust and the roll and pitch moments.
+    Wrench U = Wrench::Zero();
+    for (int i = 0; i < 6; ++i) U += a.B.col(i) * ((i == lost ? 0.0 : 1.0) * cmd[i] * cmd[i]);
+    EXPECT_NEAR(U[0], c.status().thrust_cmd_N, 0.05);
+    EXPECT_NEAR(U[1], c.status().moment_cmd_Nm.x(), 0.01);
+    EXPECT_NEAR(U[2], c.status().moment_cmd_Nm.y(), 0.01);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -382,13 +408,15 @@ TEST(FtcController, ModeSwitchIsAnEventWithAReason) {
   ASSERT_TRUE(c.pop_event(&e));
   EXPECT_STREQ(e.kind, "mode_switch");
   EXPECT_NE(std::string(e.detail).find("-> fault_hold_yaw"), std::string::npos);
-  // The reduced-attitude condition (yaw-balanced thrust 0 N < 0.98 m g) must hold for 40 ms.
+  // The reduced-attitude condition (ACAI with yaw of the estimate below yaw_acai_margin: rotor 3
+  // lost, so it is negative) must hold for 40 ms.
   int k = 1;
   for (; k < 100 && !c.pop_event(&e); ++k) (void)c.update(hover_obs(0.002 * (k + 1)));
   EXPECT_EQ(k, 20);
   EXPECT_STREQ(e.kind, "mode_switch");
   EXPECT_NE(std::string(e.detail).find("reduced_attitude"), std::string::npos);
-  EXPECT_NE(std::string(e.detail).find("N <"), std::string::npos);  // the thrust that decided
+  EXPECT_NE(std::string(e.detail).find("ACAI with yaw -"), std::string::npos);  // what decided
+  EXPECT_LT(c.status().acai_with_yaw, 0.0);
   EXPECT_FALSE(c.pop_event(&e));
   EXPECT_TRUE(std::isnan(c.attitude_cmd_rad().z()));  // yaw given up
   const auto names = c.telemetry_names();
@@ -413,13 +441,13 @@ TEST(FtcController, NonFiniteInputHoldsTheLastCommand) {
 
 TEST(FtcParams, ErrorsNameTheKey) {
   FtcIndiParams p;
-  p.hold_yaw_min_ratio = 2.0;
+  p.yaw_acai_margin = 1.0;  // above yaw_acai_return
   try {
     p.validate();
     FAIL();
   } catch (const std::invalid_argument& e) {
     // Keys relative to controller.ftc. (the scenario loader prefixes them).
-    EXPECT_EQ(std::string(e.what()).rfind("hold_yaw_min_ratio = 2", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("yaw_acai_margin = 1", 0), 0u) << e.what();
   }
   FtcIndiParams q;
   q.fdi.detection_threshold = 0.0;  // the range (0, 1) is open at 0

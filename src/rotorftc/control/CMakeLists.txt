@@ -3,4 +3,4 @@ rotorftc_module(NAME control
           allocation.cpp cascade_controller.cpp trajectory.cpp ndi_controller.cpp pid_controller.cpp
           ftc/airframe.cpp ftc/wls_allocator.cpp ftc/fault_monitor.cpp ftc/spin_equilibrium.cpp
           ftc/ftc_indi_controller.cpp
-  DEPS rotorftc::model)
+  DEPS rotorftc::model rotorftc::analysis)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "rotorftc/analysis/controllability.hpp"
 #include "rotorftc/control/detail/require.hpp"
 #include "rotorftc/math/finite.hpp"
 #include "rotorftc/math/rotation.hpp"
@@ -46,8 +47,8 @@ void FtcIndiParams::validate() const {
   param::check_fields(*this);
   detail::require(rate_hz > 0 && std::isfinite(rate_hz), "rate_hz", rate_hz,
                   "a positive rate (controller.rate_hz)");
-  detail::require(hold_yaw_min_ratio < hold_yaw_return_ratio, "hold_yaw_min_ratio",
-                  hold_yaw_min_ratio, "below hold_yaw_return_ratio");
+  detail::require(yaw_acai_margin < yaw_acai_return, "yaw_acai_margin", yaw_acai_margin,
+                  "below yaw_acai_return");
   param::with_prefix("fdi.", [&] { fdi.validate(dt_s()); });
 }
 
@@ -62,6 +63,7 @@ FtcIndiController::FtcIndiController(const FtcAirframe& airframe, const FtcIndiP
       alloc_(airframe, params.allocation),
       probe_(airframe, params.allocation) {
   w2max_ = a_.speed_max_rpm.cwiseProduct(a_.speed_max_rpm);
+  u_acai_ = RotorVector::Zero(a_.n_rotors);
   actuator_decay_ = std::exp(-a_.motor_bandwidth_radps * dt_s_);
   ControllerObservation obs;
   reset(obs);
@@ -105,6 +107,18 @@ void FtcIndiController::refresh_availability() {
   const Wrench big(2.0 * tmax, 0.0, 0.0, 0.0);
   status_.thrust_held_N = probe_.allocate(big, Wrench(1.0, 300.0, 300.0, 300.0), ones).wrench[0];
   status_.thrust_free_N = probe_.allocate(big, Wrench(1.0, 300.0, 300.0, 0.0), ones).wrench[0];
+  // ACAI at hover, as `rotorftc controllability` computes it (u = Omega^2 in [0, e_i
+  // Omega_max_i^2], G = [m g, 0, 0, 0]), for the estimate; a rotor the controller treats as lost
+  // (and stops) counts as lost. Allocation-free (fixed-capacity Eigen types); the inputs are
+  // finite and non-negative, so it does not throw.
+  for (int i = 0; i < n; ++i) {
+    const double e = e_used_[i];
+    u_acai_[i] = (std::isfinite(e) && e >= params_.fdi.lost_threshold ? std::min(e, 1.0) : 0.0) *
+                 w2max_[i];
+  }
+  const Wrench G(a_.mass_kg * a_.gravity_mps2, 0.0, 0.0, 0.0);
+  status_.acai_with_yaw = analysis::acai(a_.B, u_acai_, G);
+  status_.acai_without_yaw = analysis::acai_without_yaw(a_.B, u_acai_, G);
 }
 
 void FtcIndiController::push_event(double t_s, const char* kind, const char* detail) {
@@ -175,23 +189,26 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
     alloc_.set_effectiveness(e_hat);
   }
 
-  // 2. Mode.
-  const double mg = a_.mass_kg * a_.gravity_mps2;
+  // 2. Mode: yaw is given up when the estimated effectiveness leaves less control authority
+  // about hover (ACAI with yaw) than the flight needs (yaw_acai_margin), for mode_persistence_s.
   if (fs.n_isolated > 0) {
     const int need = std::max(1, static_cast<int>(std::lround(params_.mode_persistence_s / dt_s_)));
-    const bool want_reduced = status_.thrust_held_N < params_.hold_yaw_min_ratio * mg;
-    const bool want_return = status_.thrust_held_N > params_.hold_yaw_return_ratio * mg;
+    const bool want_reduced = status_.acai_with_yaw < params_.yaw_acai_margin;
+    const bool want_return = status_.acai_with_yaw > params_.yaw_acai_return;
     reduce_count_ = want_reduced ? reduce_count_ + 1 : 0;
     return_count_ = want_return ? return_count_ + 1 : 0;
     if (status_.mode == FtcMode::kNominal)
-      set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "fault isolated, yaw-balanced thrust suffices");
+      set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "fault isolated");
     if (status_.mode != FtcMode::kReducedAttitude && reduce_count_ >= need) {
       char buf[96];
-      std::snprintf(buf, sizeof(buf), "yaw-balanced thrust %.2f N < %.2f m g",
-                    status_.thrust_held_N, params_.hold_yaw_min_ratio);
+      std::snprintf(buf, sizeof(buf), "ACAI with yaw %.4g < %.4g (yaw-balanced thrust %.2f N)",
+                    status_.acai_with_yaw, params_.yaw_acai_margin, status_.thrust_held_N);
       set_mode(obs.t_s, FtcMode::kReducedAttitude, buf);
     } else if (status_.mode == FtcMode::kReducedAttitude && return_count_ >= need) {
-      set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "yaw-balanced thrust recovered");
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "ACAI with yaw %.4g > %.4g", status_.acai_with_yaw,
+                    params_.yaw_acai_return);
+      set_mode(obs.t_s, FtcMode::kFaultHoldYaw, buf);
     }
   }
   const bool reduced = status_.mode == FtcMode::kReducedAttitude;
@@ -356,7 +373,7 @@ std::vector<std::string> FtcIndiController::telemetry_names() const {
                         "res_q_radps2", "res_r_radps2",  "res_thrust_mps2", "n_tilt_rad",
                         "spin_radps",   "thrust_cmd_N",  "thrust_limit_N",  "p_cmd_radps",
                         "q_cmd_radps",  "r_cmd_radps",   "mx_cmd_Nm",       "my_cmd_Nm",
-                        "mz_cmd_Nm"};
+                        "mz_cmd_Nm",    "acai_yaw",      "acai_no_yaw"};
   for (const char* r : rest) names.emplace_back(r);
   return names;
 }
@@ -379,6 +396,8 @@ void FtcIndiController::write_telemetry(double* o) const {
   o[k++] = status_.thrust_limit_N;
   for (int i = 0; i < 3; ++i) o[k++] = status_.rate_cmd_radps[i];
   for (int i = 0; i < 3; ++i) o[k++] = status_.moment_cmd_Nm[i];
+  o[k++] = status_.acai_with_yaw;
+  o[k++] = status_.acai_without_yaw;
 }
 
 FaultDiagnosis FtcIndiController::diagnosis() const {

@@ -6,9 +6,10 @@
 //   loop -> INDI with the estimated effectiveness -> WLS allocation (roll/pitch > thrust > yaw)
 //   -> rotor speeds.  A FaultMonitor (bank of single-rotor residuals) detects, isolates and
 //   estimates a rotor's loss; the estimate goes into the allocation, the INDI actuator moment and
-//   the thrust limit of the position loop. When the estimate leaves no thrust for hover with the
-//   yaw moment balanced, the controller gives yaw up: the vehicle spins about n_B, the spinning
-//   equilibrium of the failed rotor (SpinEquilibrium) sets n_B.
+//   the thrust limit of the position loop. When the available control authority index with yaw
+//   (ACAI, Du et al. 2015: analysis::acai, the computation of `rotorftc controllability`) of the
+//   estimated effectiveness falls below a margin, the controller gives yaw up: the vehicle spins
+//   about n_B, the spinning equilibrium of the failed rotor (SpinEquilibrium) sets n_B.
 #include <array>
 
 #include "rotorftc/control/controller.hpp"
@@ -78,8 +79,14 @@ struct FtcIndiParams {
   SpinDesign spin;
   bool spin_schedule = true;            // tilt n_B as the spin builds up (else at once)
   double spin_schedule_exponent = 2.0;  // n_B blend lambda = (spin / spin_eq)^exponent
-  double hold_yaw_min_ratio = 0.98;     // yaw-balanced thrust / m g below this: reduced attitude
-  double hold_yaw_return_ratio = 1.15;  // ... above this again: back to holding yaw
+  // Giving up yaw: ACAI with yaw (N and N m, the wrench space [T, Mx, My, Mz] of Du et al.) of
+  // the estimated effectiveness, rotors below fdi.lost_threshold counted as lost. Below
+  // yaw_acai_margin: reduced attitude; above yaw_acai_return again: yaw held. The margin is the
+  // yaw moment the heading loop asks for in healthy flight (|Mz| 95th percentile 0.026 N m, 99th
+  // 0.035, calm and in Dryden turbulence; docs/ftc.md): less authority than that about hover and
+  // the heading cannot be held against what the flight needs.
+  double yaw_acai_margin = 0.03;
+  double yaw_acai_return = 0.06;
   double mode_persistence_s = 0.04;  // a switch condition must hold this long (estimator transient)
   double thrust_margin = 0.05;       // fraction of available thrust kept for attitude
   // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
@@ -135,10 +142,11 @@ struct FtcIndiParams {
               "tilt the thrust axis towards the spinning equilibrium as the spin builds up");
     v.number("spin_schedule_exponent", &P::spin_schedule_exponent, "", Range::open(0, 20),
              "blend (spin / equilibrium spin)^exponent of the thrust axis");
-    v.number("hold_yaw_min_ratio", &P::hold_yaw_min_ratio, "", Range::open(0, kInf),
-             "yaw-balanced thrust / m g below this: give yaw up (below hold_yaw_return_ratio)");
-    v.number("hold_yaw_return_ratio", &P::hold_yaw_return_ratio, "", Range::open(0, kInf),
-             "yaw-balanced thrust / m g above this: hold yaw again");
+    v.number("yaw_acai_margin", &P::yaw_acai_margin, "N m", Range::closed_open(0, kInf),
+             "ACAI with yaw (Du et al.; rotorftc controllability) of the estimated effectiveness "
+             "below this: give yaw up (below yaw_acai_return)");
+    v.number("yaw_acai_return", &P::yaw_acai_return, "N m", Range::open(0, kInf),
+             "ACAI with yaw of the estimate above this: hold yaw again");
     v.number("mode_persistence_s", &P::mode_persistence_s, "s", Range::closed_open(0, 10),
              "a mode-switch condition must hold this long");
     v.number("thrust_margin", &P::thrust_margin, "", Range::closed_open(0, 0.5),
@@ -165,6 +173,10 @@ struct FtcIndiStatus {
   double thrust_limit_N = 0.0;  // vertical limit given to the position loop
   double thrust_held_N = 0.0;   // largest thrust with all moments zero (estimate)
   double thrust_free_N = 0.0;   // largest thrust with roll/pitch zero, yaw free
+  // ACAI (Du et al.) of the estimated effectiveness at hover, rotors below fdi.lost_threshold
+  // counted as lost: with yaw ([T, Mx, My, Mz]) decides the mode; without yaw ([T, Mx, My]).
+  double acai_with_yaw = 0.0;
+  double acai_without_yaw = 0.0;
   Vec3 rate_cmd_radps = Vec3::Zero();
   Vec3 moment_cmd_Nm = Vec3::Zero();
   Vec3 euler_cmd_rad = Vec3::Zero();
@@ -191,6 +203,9 @@ class FtcIndiController final : public Controller {
   void declare_fault(double t_s, int i, double e) { monitor_.declare(t_s, i, e); }
 
   const FtcIndiStatus& status() const { return status_; }
+  /// The estimate the thrust limits and ACAI were last computed from (refreshed when the
+  /// monitor's estimate moves by more than 2e-3 on any rotor).
+  const RotorVector& effectiveness_in_use() const { return e_used_; }
   const FaultMonitor& monitor() const { return monitor_; }
   const WlsAllocator& allocator() const { return alloc_; }
   const FtcIndiParams& params() const { return params_; }
@@ -207,7 +222,7 @@ class FtcIndiController final : public Controller {
   bool dual_ = false;
   FaultMonitor monitor_;
   WlsAllocator alloc_, probe_;
-  RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_;
+  RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_, u_acai_;
   double actuator_decay_;
   double e_solved_ = -1.0;
   int reduce_count_ = 0, return_count_ = 0;
