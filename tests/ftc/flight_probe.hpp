@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rotorftc/control/ftc/ftc_indi_controller.hpp"
+#include "rotorftc/math/rotation.hpp"
 #include "rotorftc/scenario/controllers.hpp"
 #include "rotorftc/scenario/runner.hpp"
 #include "rotorftc/scenario/scenario.hpp"
@@ -37,6 +38,9 @@ class Probe final : public sim::Observer {
     if (ctx.t_s >= onset_s_ + settle_s_) {
       sum_e2 += (p - ref.p_W_m).squaredNorm();
       ++n_settled;
+      const double yaw = math::euler_from_quat(ctx.state.q_WB).z();
+      max_yaw_error_settled_rad =
+          std::max(max_yaw_error_settled_rad, std::abs(math::wrap_pi(ref.yaw_rad - yaw)));
     }
     final_error_m = (p - ref.p_W_m).norm();
     if (ctx.t_s >= late_from_s_) {
@@ -76,6 +80,7 @@ class Probe final : public sim::Observer {
   double late_mean(double sum) const { return sum / std::max(n_late, 1.0); }
 
   double sink_m = 0.0, sum_e2 = 0.0, n_settled = 0.0, final_error_m = 0.0;
+  double max_yaw_error_settled_rad = 0.0;  // heading error from onset + settle to the end
   std::vector<double> late_rpm;
   double spin_sum = 0.0, tilt_sum = 0.0, n_late = 0.0;
   double yaw_rotor_sum = 0.0, yaw_drag_sum = 0.0, vertical_thrust_sum = 0.0;

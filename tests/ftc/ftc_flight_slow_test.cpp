@@ -137,18 +137,56 @@ TEST(FtcFlightSlow, SpinningHoverBalancesYawAndWeight) {
   EXPECT_LT(p.late_rpm_mean(0), 1.0);            // the lost rotor is stopped
 }
 
-// Six rotors (vehicles/hexa_x.yaml): the controller is built from the vehicle's own layout; one
-// rotor lost on the helix at 10 m is detected, isolated and flown out.
-TEST(FtcFlightSlow, HexarotorLosesOneRotor) {
-  const Flight f = fly("ftc/complete_loss.yaml",
-                       {"vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/hexa_x.yaml"});
+// Hexarotors, complete loss of each rotor at t = 10 s on the paper's helix (2 m up; a hexarotor
+// sinks a few cm), no prior knowledge. Whether yaw can be kept is Du et al.'s controllability
+// (`rotorftc controllability VEHICLE --each-rotor`): PPNNPN (vehicles/hexa_ppnnpn.yaml) keeps it
+// after losing rotor 1, 2, 3 or 4 (ACAI 0.208 / 0.111 / 0.111 / 0.208 N m) and not 5 or 6
+// (-0.061); PNPNPN (vehicles/hexa_x.yaml) after no single loss (0). Targets: with yaw kept, RMSE
+// from the onset <= 10 cm and the heading held (within 0.1 rad from onset + 5 s); with yaw given
+// up, the flight completes with RMSE from the onset <= 15 cm.
+struct HexaCase {
+  const char* vehicle;
+  int rotor;  // 0-based
+  bool keeps_yaw;
+};
+
+class FtcHexaLoss : public ::testing::TestWithParam<HexaCase> {};
+
+TEST_P(FtcHexaLoss, CompleteLossOfEachRotor) {
+  const HexaCase c = GetParam();
+  const Flight f = fly("paper/fault50.yaml",
+                       {"vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/" + c.vehicle,
+                        rotor_key(c.rotor), "faults.0.loss=1"});
   const scenario::Metrics& m = f.out.metrics;
-  ASSERT_TRUE(f.completed()) << m.status_reason;
+  ASSERT_TRUE(f.completed()) << m.status << ": " << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, c.rotor);
+  EXPECT_LT(m.detection_delay_s, 0.05);
   ASSERT_EQ(m.effectiveness_estimate.size(), 6u);
-  EXPECT_EQ(m.detected_rotor, 0);
-  EXPECT_NEAR(m.effectiveness_estimate[0], 0.0, 0.05);
-  EXPECT_LT(m.position_rmse_settled_m, 0.15);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)], i == c.rotor ? 0.0 : 1.0,
+                0.05)
+        << i;
+  if (c.keeps_yaw) {
+    EXPECT_EQ(f.final_mode, FtcMode::kFaultHoldYaw);
+    EXPECT_FALSE(f.has_event("mode_switch", "reduced"));
+    EXPECT_LT(m.position_rmse_after_fault_m, 0.10);
+    EXPECT_LT(f.probe->max_yaw_error_settled_rad, 0.1);
+  } else {
+    EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);
+    EXPECT_TRUE(f.has_event("mode_switch", "ACAI with yaw"));
+    EXPECT_LT(m.position_rmse_after_fault_m, 0.15);
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Vehicles, FtcHexaLoss,
+    ::testing::Values(HexaCase{"hexa_ppnnpn.yaml", 0, true}, HexaCase{"hexa_ppnnpn.yaml", 1, true},
+                      HexaCase{"hexa_ppnnpn.yaml", 2, true}, HexaCase{"hexa_ppnnpn.yaml", 3, true},
+                      HexaCase{"hexa_ppnnpn.yaml", 4, false},
+                      HexaCase{"hexa_ppnnpn.yaml", 5, false}, HexaCase{"hexa_x.yaml", 0, false},
+                      HexaCase{"hexa_x.yaml", 1, false}, HexaCase{"hexa_x.yaml", 2, false},
+                      HexaCase{"hexa_x.yaml", 3, false}, HexaCase{"hexa_x.yaml", 4, false},
+                      HexaCase{"hexa_x.yaml", 5, false}));
 
 // Upset recovery (Sun et al., ICRA 2020): rotor 1 lost from the start, the vehicle released at
 // 20 attitudes spread over the sphere of thrust-axis directions (a Fibonacci lattice, from
