@@ -83,6 +83,41 @@ TEST_P(FtcSevere, CompleteLossRaised) {
 
 INSTANTIATE_TEST_SUITE_P(Rotors, FtcSevere, ::testing::Values(0, 1, 2, 3));
 
+// The quad X (vehicles/s500_x.yaml: the S500's rotors on the diagonals, PX4 numbering) with the
+// rotors' reaction torque on (J_T dOmega/dt about z_B, which the "+" S500 leaves out): the same
+// single-rotor targets. 50 %: RMSE from the onset <= 10 cm; 70 %: <= 15 cm (paper's helix);
+// 90 % and 100 % on the helix raised to 10 m: settled RMSE <= 15 cm, altitude loss <= 1.5 m and
+// 3 m; every flight completes and a complete loss is detected within 0.05 s.
+class FtcQuadX : public ::testing::TestWithParam<LossCase> {};
+
+TEST_P(FtcQuadX, SingleRotorTargetsWithReactionTorque) {
+  const LossCase c = GetParam();
+  const std::string vehicle = "vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/s500_x.yaml";
+  const bool raised = c.loss > 0.8;
+  const Flight f = fly(raised ? "ftc/complete_loss.yaml" : "paper/fault50.yaml",
+                       {vehicle, rotor_key(c.rotor), loss_key(c.loss)});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.scenario.vehicle.rotor_reaction_torque);
+  ASSERT_TRUE(f.completed()) << m.status << ": " << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, c.rotor);
+  EXPECT_LT(m.detection_delay_s, c.loss >= 1.0 ? 0.05 : 0.25);
+  EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(c.rotor)], 1.0 - c.loss, 0.05);
+  if (!raised) {
+    EXPECT_LT(m.position_rmse_after_fault_m, c.loss <= 0.5 ? 0.10 : 0.15);
+  } else {
+    EXPECT_LT(m.position_rmse_settled_m, 0.15);
+    EXPECT_LT(m.max_altitude_loss_m, c.loss >= 1.0 ? 3.0 : 1.5);
+  }
+  EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);  // ACAI with yaw < 0.03 from 46 % on
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rotors, FtcQuadX,
+    ::testing::Values(LossCase{0, 0.5}, LossCase{1, 0.5}, LossCase{2, 0.5}, LossCase{3, 0.5},
+                      LossCase{0, 0.7}, LossCase{1, 0.7}, LossCase{2, 0.7}, LossCase{3, 0.7},
+                      LossCase{0, 0.9}, LossCase{1, 0.9}, LossCase{2, 0.9}, LossCase{3, 0.9},
+                      LossCase{0, 1.0}, LossCase{1, 1.0}, LossCase{2, 1.0}, LossCase{3, 1.0}));
+
 // No false alarm in Dryden turbulence (W20 = 15 m/s) with the IMU noise on, healthy helix, 60 s.
 TEST(FtcFlightSlow, NoFalseAlarmInTurbulence) {
   for (const char* seed : {"seed=1", "seed=2"}) {
