@@ -25,8 +25,11 @@ struct LossCase {
 class FtcPartial : public ::testing::TestWithParam<LossCase> {};
 
 // 30, 50 and 70 %: detected and isolated within 0.25 s, estimated within 0.05, tracked within
-// 10 cm (15 cm at 70 %) from the onset. Up to 50 % the yaw-balanced thrust (4 b e Omega_max^2 >=
-// 15.78 N) carries the 15.7 N weight and yaw is held; at 70 % (9.5 N) the vehicle must spin.
+// 10 cm (15 cm at 70 %) from the onset. At 30 % the yaw-balanced thrust (4 b e Omega_max^2 =
+// 22.1 N) carries the 15.7 N weight with room for yaw (ACAI with yaw 0.13 N m, above the 0.03
+// margin) and yaw is held; at 50 % the moments can still be balanced at hover (15.78 N) but the
+// yaw authority left about hover (ACAI 0.0017) is below the margin, and at 70 % (9.5 N) there is
+// none: the vehicle spins.
 TEST_P(FtcPartial, DetectIsolateEstimateAndTrack) {
   const LossCase c = GetParam();
   const Flight f = fly("paper/fault50.yaml", {rotor_key(c.rotor), loss_key(c.loss)});
@@ -41,8 +44,8 @@ TEST_P(FtcPartial, DetectIsolateEstimateAndTrack) {
                 i == c.rotor ? 1.0 - c.loss : 1.0, 0.05)
         << i;
   EXPECT_LT(m.position_rmse_after_fault_m, c.loss <= 0.5 ? 0.10 : 0.15);
-  EXPECT_EQ(f.final_mode, c.loss <= 0.5 ? FtcMode::kFaultHoldYaw : FtcMode::kReducedAttitude);
-  if (c.loss > 0.5) {
+  EXPECT_EQ(f.final_mode, c.loss < 0.45 ? FtcMode::kFaultHoldYaw : FtcMode::kReducedAttitude);
+  if (c.loss > 0.45) {
     EXPECT_TRUE(f.has_event("mode_switch", "reduced"));
   }
 }
@@ -79,6 +82,41 @@ TEST_P(FtcSevere, CompleteLossRaised) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Rotors, FtcSevere, ::testing::Values(0, 1, 2, 3));
+
+// The quad X (vehicles/s500_x.yaml: the S500's rotors on the diagonals, PX4 numbering) with the
+// rotors' reaction torque on (J_T dOmega/dt about z_B, which the "+" S500 leaves out): the same
+// single-rotor targets. 50 %: RMSE from the onset <= 10 cm; 70 %: <= 15 cm (paper's helix);
+// 90 % and 100 % on the helix raised to 10 m: settled RMSE <= 15 cm, altitude loss <= 1.5 m and
+// 3 m; every flight completes and a complete loss is detected within 0.05 s.
+class FtcQuadX : public ::testing::TestWithParam<LossCase> {};
+
+TEST_P(FtcQuadX, SingleRotorTargetsWithReactionTorque) {
+  const LossCase c = GetParam();
+  const std::string vehicle = "vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/s500_x.yaml";
+  const bool raised = c.loss > 0.8;
+  const Flight f = fly(raised ? "ftc/complete_loss.yaml" : "paper/fault50.yaml",
+                       {vehicle, rotor_key(c.rotor), loss_key(c.loss)});
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.scenario.vehicle.rotor_reaction_torque);
+  ASSERT_TRUE(f.completed()) << m.status << ": " << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, c.rotor);
+  EXPECT_LT(m.detection_delay_s, c.loss >= 1.0 ? 0.05 : 0.25);
+  EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(c.rotor)], 1.0 - c.loss, 0.05);
+  if (!raised) {
+    EXPECT_LT(m.position_rmse_after_fault_m, c.loss <= 0.5 ? 0.10 : 0.15);
+  } else {
+    EXPECT_LT(m.position_rmse_settled_m, 0.15);
+    EXPECT_LT(m.max_altitude_loss_m, c.loss >= 1.0 ? 3.0 : 1.5);
+  }
+  EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);  // ACAI with yaw < 0.03 from 46 % on
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rotors, FtcQuadX,
+    ::testing::Values(LossCase{0, 0.5}, LossCase{1, 0.5}, LossCase{2, 0.5}, LossCase{3, 0.5},
+                      LossCase{0, 0.7}, LossCase{1, 0.7}, LossCase{2, 0.7}, LossCase{3, 0.7},
+                      LossCase{0, 0.9}, LossCase{1, 0.9}, LossCase{2, 0.9}, LossCase{3, 0.9},
+                      LossCase{0, 1.0}, LossCase{1, 1.0}, LossCase{2, 1.0}, LossCase{3, 1.0}));
 
 // No false alarm in Dryden turbulence (W20 = 15 m/s) with the IMU noise on, healthy helix, 60 s.
 TEST(FtcFlightSlow, NoFalseAlarmInTurbulence) {
@@ -134,18 +172,56 @@ TEST(FtcFlightSlow, SpinningHoverBalancesYawAndWeight) {
   EXPECT_LT(p.late_rpm_mean(0), 1.0);            // the lost rotor is stopped
 }
 
-// Six rotors (vehicles/hexa_x.yaml): the controller is built from the vehicle's own layout; one
-// rotor lost on the helix at 10 m is detected, isolated and flown out.
-TEST(FtcFlightSlow, HexarotorLosesOneRotor) {
-  const Flight f = fly("ftc/complete_loss.yaml",
-                       {"vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/hexa_x.yaml"});
+// Hexarotors, complete loss of each rotor at t = 10 s on the paper's helix (2 m up; a hexarotor
+// sinks a few cm), no prior knowledge. Whether yaw can be kept is Du et al.'s controllability
+// (`rotorftc controllability VEHICLE --each-rotor`): PPNNPN (vehicles/hexa_ppnnpn.yaml) keeps it
+// after losing rotor 1, 2, 3 or 4 (ACAI 0.208 / 0.111 / 0.111 / 0.208 N m) and not 5 or 6
+// (-0.061); PNPNPN (vehicles/hexa_x.yaml) after no single loss (0). Targets: with yaw kept, RMSE
+// from the onset <= 10 cm and the heading held (within 0.1 rad from onset + 5 s); with yaw given
+// up, the flight completes with RMSE from the onset <= 15 cm.
+struct HexaCase {
+  const char* vehicle;
+  int rotor;  // 0-based
+  bool keeps_yaw;
+};
+
+class FtcHexaLoss : public ::testing::TestWithParam<HexaCase> {};
+
+TEST_P(FtcHexaLoss, CompleteLossOfEachRotor) {
+  const HexaCase c = GetParam();
+  const Flight f = fly("paper/fault50.yaml",
+                       {"vehicle=" + std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/" + c.vehicle,
+                        rotor_key(c.rotor), "faults.0.loss=1"});
   const scenario::Metrics& m = f.out.metrics;
-  ASSERT_TRUE(f.completed()) << m.status_reason;
+  ASSERT_TRUE(f.completed()) << m.status << ": " << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, c.rotor);
+  EXPECT_LT(m.detection_delay_s, 0.05);
   ASSERT_EQ(m.effectiveness_estimate.size(), 6u);
-  EXPECT_EQ(m.detected_rotor, 0);
-  EXPECT_NEAR(m.effectiveness_estimate[0], 0.0, 0.05);
-  EXPECT_LT(m.position_rmse_settled_m, 0.15);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(m.effectiveness_estimate[static_cast<std::size_t>(i)], i == c.rotor ? 0.0 : 1.0,
+                0.05)
+        << i;
+  if (c.keeps_yaw) {
+    EXPECT_EQ(f.final_mode, FtcMode::kFaultHoldYaw);
+    EXPECT_FALSE(f.has_event("mode_switch", "reduced"));
+    EXPECT_LT(m.position_rmse_after_fault_m, 0.10);
+    EXPECT_LT(f.probe->max_yaw_error_settled_rad, 0.1);
+  } else {
+    EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);
+    EXPECT_TRUE(f.has_event("mode_switch", "ACAI with yaw"));
+    EXPECT_LT(m.position_rmse_after_fault_m, 0.15);
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Vehicles, FtcHexaLoss,
+    ::testing::Values(HexaCase{"hexa_ppnnpn.yaml", 0, true}, HexaCase{"hexa_ppnnpn.yaml", 1, true},
+                      HexaCase{"hexa_ppnnpn.yaml", 2, true}, HexaCase{"hexa_ppnnpn.yaml", 3, true},
+                      HexaCase{"hexa_ppnnpn.yaml", 4, false},
+                      HexaCase{"hexa_ppnnpn.yaml", 5, false}, HexaCase{"hexa_x.yaml", 0, false},
+                      HexaCase{"hexa_x.yaml", 1, false}, HexaCase{"hexa_x.yaml", 2, false},
+                      HexaCase{"hexa_x.yaml", 3, false}, HexaCase{"hexa_x.yaml", 4, false},
+                      HexaCase{"hexa_x.yaml", 5, false}));
 
 // Upset recovery (Sun et al., ICRA 2020): rotor 1 lost from the start, the vehicle released at
 // 20 attitudes spread over the sphere of thrust-axis directions (a Fibonacci lattice, from
