@@ -16,6 +16,7 @@
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/report/plot.hpp"
 #include "rotorftc/report/summary.hpp"
+#include "rotorftc/text/text_file.hpp"
 #include "run_dir.hpp"
 
 namespace rotorftc::app {
@@ -54,7 +55,14 @@ struct Job {
 // Orders healthy, fault20, fault40, ... by the number in the name.
 int fault_order(const std::string& stem) {
   const auto d = stem.find_first_of("0123456789");
-  return d == std::string::npos ? 0 : std::stoi(stem.substr(d));
+  if (d == std::string::npos) return 0;
+  const auto e = stem.find_first_not_of("0123456789", d);
+  int v = 0;
+  // Beyond int: sorted last (a name, not a number the table can order).
+  return io::parse_integer(std::string_view(stem).substr(d, e == std::string::npos ? e : e - d),
+                           &v, 0, 1'000'000)
+             ? v
+             : 1'000'001;
 }
 
 /// Fixed-point text with `digits` decimals; "-" for absent (negative or non-finite) values.
@@ -85,12 +93,18 @@ std::string key_table(const std::vector<Job>& jobs, const std::vector<RunDirResu
 
 int run_paper(const PaperOptions& o) {
   const std::string folder = o.scenarios.empty() ? default_scenario_dir() : o.scenarios;
-  if (!fs::is_directory(folder))
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
     throw io::InputError(
         folder + ": no such scenario folder, expected the paper's scenarios (scenarios/paper)");
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(folder))
-    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".yaml") {
+      // The file name becomes the run's name in JSON and Markdown: UTF-8 only.
+      io::require_utf8(it->path().stem().string(), it->path().string() + ": the scenario name");
+      files.push_back(it->path());
+    }
+  if (ec) throw io::InputError(folder + ": cannot be listed: " + ec.message());
   if (files.empty()) throw io::InputError(folder + ": no .yaml scenario files");
   std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
     const int fa = fault_order(a.stem().string()), fb = fault_order(b.stem().string());

@@ -42,10 +42,13 @@ model::FaultEvent parse_fault(const std::string& spec, int n_rotors) {
                          std::to_string(n_rotors) + ", loss 0..1, time in s)");
   };
   if (colon == std::string::npos || at == std::string::npos || at < colon) return bad("malformed");
-  double rotor = 0, loss = 0, t = 0;
-  if (!io::parse_finite_double(spec.substr(0, colon), &rotor) || rotor != std::floor(rotor))
+  double loss = 0, t = 0;
+  // Checked integer parsing (std::from_chars): a huge rotor number is an error, not an overflow.
+  long long rotor = 0;
+  const std::string_view rotor_text = io::trim(std::string_view(spec).substr(0, colon));
+  if (rotor_text.empty() || rotor_text.find_first_not_of("+-0123456789") != std::string::npos)
     return bad("rotor is not an integer");
-  if (rotor < 1 || rotor > n_rotors)
+  if (!io::parse_integer(rotor_text, &rotor, 1LL, static_cast<long long>(n_rotors)))
     return bad("rotor = " + spec.substr(0, colon) + ": expected a rotor number from 1 to " +
                std::to_string(n_rotors) + " (the vehicle's rotors)");
   if (!io::parse_finite_double(spec.substr(colon + 1, at - colon - 1), &loss))

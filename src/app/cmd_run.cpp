@@ -55,11 +55,16 @@ void add_run_command(CLI::App& app, Runner& run) {
   o->figures.add_to(c);
   c->callback([o, &run]() { run = [o]() { return run_run(*o); }; });
 
+  auto keys_json = std::make_shared<bool>(false);
   CLI::App* k = app.add_subcommand(
-      "keys", "Print every scenario key with its unit, default and range (Markdown)");
-  k->callback([&run]() {
-    run = []() {
-      std::fputs(scenario::key_reference_markdown().c_str(), stdout);
+      "keys", "Print every scenario key with its unit, default and range (Markdown, or --json)");
+  k->add_flag("--json", *keys_json,
+              "machine-readable JSON: key, type, unit, default, range, choices, description");
+  k->callback([keys_json, &run]() {
+    run = [keys_json]() {
+      std::fputs((*keys_json ? scenario::key_reference_json() : scenario::key_reference_markdown())
+                     .c_str(),
+                 stdout);
       return 0;
     };
   });

@@ -6,3 +6,5 @@ rotorftc_test(NAME controllability_cli_test SOURCES controllability_cli_test.cpp
 add_dependencies(controllability_cli_test rotorftc)
 rotorftc_test(NAME plot_style_cli_test SOURCES plot_style_cli_test.cpp LABELS cli)
 add_dependencies(plot_style_cli_test rotorftc)
+rotorftc_test(NAME hostile_input_cli_test SOURCES hostile_input_cli_test.cpp DEPS nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(hostile_input_cli_test rotorftc)

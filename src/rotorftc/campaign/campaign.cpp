@@ -113,7 +113,7 @@ void flatten_sets(const YAML::Node& n, const std::string& prefix, const std::str
                   std::vector<std::pair<std::string, long>>* out_key_line,
                   std::vector<std::string>* out) {
   for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = io::read_key(kv.first, file);
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     int index = -1;
     bool is_list = false;
@@ -135,7 +135,7 @@ std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key
     for (const auto& v : n) values.push_back(flow_text(v));
   } else if (n.IsMap() && n["from"] && n["to"] && n["step"]) {
     for (const auto& kv : n) {
-      const std::string f = kv.first.as<std::string>();
+      const std::string f = io::read_key(kv.first, file);
       if (f != "from" && f != "to" && f != "step")
         fail(file, io::line_of(kv.first),
              "grid: " + key + ": unknown field '" + f + "' (expected from, to, step)");
@@ -193,7 +193,7 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
          what + " = " + io::describe(n) +
              ": expected one of {uniform: [lo, hi]}, {normal: {mean: m, sd: s}}, {integer: [lo, "
              "hi]}, {choice: [a, b, ...]}");
-  const std::string dist = n.begin()->first.as<std::string>();
+  const std::string dist = io::read_key(n.begin()->first, file);
   const YAML::Node arg = n.begin()->second;
   const bool numeric = spec.kind == param::Kind::kNumber;
   const bool integral =
@@ -225,7 +225,7 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
       fail(file, k.line,
            what + ".normal = " + io::describe(arg) + ": expected {mean: m, sd: s[, lo: a, hi: b]}");
     for (const auto& kv : arg) {
-      const std::string f = kv.first.as<std::string>();
+      const std::string f = io::read_key(kv.first, file);
       if (f != "mean" && f != "sd" && f != "lo" && f != "hi")
         fail(file, io::line_of(kv.first),
              what + ".normal: unknown field '" + f + "' (expected mean, sd, lo, hi)");
@@ -301,7 +301,7 @@ void check_top_level_keys(const YAML::Node& root, const std::string& file) {
   static const std::set<std::string> known = {"name", "description", "base", "set",
                                               "seed", "seeds",       "grid", "sample"};
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = io::read_key(kv.first, file);
     if (!known.count(key))
       fail(file, io::line_of(kv.first),
            "unknown campaign key '" + key +
@@ -319,9 +319,11 @@ void read_header(const YAML::Node& root, const std::string& file, CampaignSpec* 
   const fs::path bp =
       fs::path(base).is_relative() ? fs::path(file).parent_path() / base : fs::path(base);
   c->base_path = fs::absolute(bp).lexically_normal().string();
-  if (!fs::is_regular_file(c->base_path))
+  std::error_code ec;
+  if (!fs::is_regular_file(c->base_path, ec))
     fail(file, io::line_of(root["base"]),
-         "base = '" + base + "': no such scenario file (" + c->base_path + ")");
+         "base = '" + base + "': no such scenario file (" + c->base_path +
+             (ec ? ": " + ec.message() : std::string()) + ")");
   if (root["seed"]) {
     const YAML::Node n = root["seed"];
     try {
@@ -385,7 +387,7 @@ void read_grid(const YAML::Node& g, const std::string& file, VariedKeys* varied,
   double size = 1.0;
   for (const auto& kv : g) {
     GridAxis a;
-    a.key = kv.first.as<std::string>();
+    a.key = io::read_key(kv.first, file);
     a.line = io::line_of(kv.first);
     varied->add(a.key, a.line, "grid");
     a.values = grid_values(kv.second, a.key, file);
@@ -408,7 +410,7 @@ void read_sample(const YAML::Node& s, const std::string& file, VariedKeys* varie
   const long line = io::line_of(s);
   if (!s.IsMap()) fail(file, line, "sample: expected {samples: N, keys: {key: distribution, ...}}");
   for (const auto& kv : s) {
-    const std::string f = kv.first.as<std::string>();
+    const std::string f = io::read_key(kv.first, file);
     if (f != "samples" && f != "keys")
       fail(file, io::line_of(kv.first),
            "sample: unknown field '" + f + "' (expected samples, keys)");
@@ -421,7 +423,7 @@ void read_sample(const YAML::Node& s, const std::string& file, VariedKeys* varie
     fail(file, keys ? io::line_of(keys) : line,
          "sample: keys: expected a mapping of key: distribution");
   for (const auto& kv : keys) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = io::read_key(kv.first, file);
     const long kline = io::line_of(kv.first);
     varied->add(key, kline, "sample");
     const scenario::KeySpec& spec = require_key(c->base, key, "0", file, kline, "sample");

@@ -4,6 +4,7 @@
 
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/yaml_util.hpp"
+#include "rotorftc/text/text_file.hpp"
 
 namespace rotorftc::campaign {
 
@@ -20,8 +21,8 @@ Shard parse_shard(const std::string& text) {
   if (a.find_first_not_of("0123456789") != std::string::npos ||
       b.find_first_not_of("0123456789") != std::string::npos || a.size() > 8 || b.size() > 8)
     return fail();
-  Shard s{std::stoll(a), std::stoll(b)};
-  if (s.count < 1 || s.index >= s.count) return fail();
+  Shard s;
+  if (!io::parse_integer(a, &s.index, std::int64_t{0}) || !io::parse_integer(b, &s.count, std::int64_t{1}) || s.index >= s.count) return fail();
   return s;
 }
 
@@ -56,6 +57,11 @@ DirInfo read_dir_info(const std::filesystem::path& dir) {
   } catch (const std::exception& e) {
     throw io::InputError(io::located(file, 0, std::string("malformed campaign file: ") + e.what()));
   }
+  if (d.runs < 1 || d.runs > kMaxRuns)  // checked before anything is sized by it
+    throw io::InputError(io::located(file, io::line_of(root["runs"]),
+                                     "runs = " + std::to_string(d.runs) +
+                                         ": expected a whole number in [1, " +
+                                         std::to_string(kMaxRuns) + "]"));
   return d;
 }
 

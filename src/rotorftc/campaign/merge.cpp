@@ -36,7 +36,9 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
                                        "another campaign than " + inputs.front() + " (id " +
                                            infos.back().id + " versus " + infos.front().id +
                                            "): only shards of one campaign merge"));
-    if (fs::weakly_canonical(in) == fs::weakly_canonical(out_dir))
+    std::error_code ec_in, ec_out;
+    const fs::path cin = fs::weakly_canonical(in, ec_in), cout = fs::weakly_canonical(out_dir, ec_out);
+    if (!ec_in && !ec_out && cin == cout)
       throw io::InputError(in + ": an input cannot also be the --out directory");
   }
   const std::int64_t runs = infos.front().runs;

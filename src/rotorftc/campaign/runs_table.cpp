@@ -8,6 +8,7 @@
 
 #include "rotorftc/campaign/sampler.hpp"
 #include "rotorftc/text/error.hpp"
+#include "rotorftc/text/text_file.hpp"
 
 namespace rotorftc::campaign {
 
@@ -112,9 +113,12 @@ std::string error_row(const RunSpec& r, std::size_t n_varied, const std::string&
 }
 
 std::vector<std::string> read_header(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return {};
+  io::LineReader in(path.string(), io::kMaxRunsLineBytes, io::kMaxRunsCsvBytes);
   std::string line;
-  if (!in || !std::getline(in, line) || in.eof()) return {};
+  bool terminated = false;
+  if (!in.next(&line, &terminated) || !terminated) return {};
   return io::split_csv(line);
 }
 
@@ -139,10 +143,10 @@ std::int64_t scan_runs_file(const std::filesystem::path& path,
                             std::vector<bool>* done, std::size_t* dropped,
                             std::vector<std::int64_t>* repeated,
                             const std::function<void(std::int64_t, const std::string&)>& append) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::InputError(io::located(path.string(), 0, "cannot be read"));
+  io::LineReader in(path.string(), io::kMaxRunsLineBytes, io::kMaxRunsCsvBytes);
   std::string line;
-  if (!std::getline(in, line) || in.eof()) {
+  bool terminated = false;
+  if (!in.next(&line, &terminated) || !terminated) {
     if (!line.empty()) ++*dropped;
     return 0;  // empty, or the header itself cut short
   }
@@ -152,8 +156,8 @@ std::int64_t scan_runs_file(const std::filesystem::path& path,
         "the header differs from this campaign's runs.csv columns (another campaign?)"));
   std::int64_t kept = 0;
   const std::size_t fields = expected_header.size();
-  while (std::getline(in, line)) {
-    if (in.eof()) {  // no newline: a row cut short by an interruption
+  while (in.next(&line, &terminated)) {
+    if (!terminated) {  // no newline: a row cut short by an interruption
       if (!line.empty()) ++*dropped;
       break;
     }

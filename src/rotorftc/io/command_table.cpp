@@ -9,21 +9,36 @@
 namespace rotorftc::io {
 
 CommandTable load_command_table(const std::string& path, int n_rotors) {
-  const std::string text = read_text_file(path);
-  const std::vector<std::string_view> lines = split(text, '\n');
+  const std::string text = read_text_file(path, kMaxCsvBytes);
+  // Lines one at a time (no index of every line: a file of newlines stays within its cap).
+  std::string_view rest = text;
+  bool more = true;
+  long lineno = 0;
+  auto next_line = [&](std::string_view* out) {
+    if (!more) return false;
+    const auto nl = rest.find('\n');
+    *out = rest.substr(0, nl);
+    if (nl == std::string_view::npos)
+      more = false;
+    else
+      rest.remove_prefix(nl + 1);
+    ++lineno;
+    return true;
+  };
   std::vector<std::string> kColumns = {"t_s"};
   for (int i = 1; i <= n_rotors; ++i) kColumns.push_back("omega" + std::to_string(i) + "_cmd_rpm");
   std::string expected_header;
   for (const auto& c : kColumns) expected_header += (expected_header.empty() ? "" : ",") + c;
 
   // Header: first non-blank line.
-  std::size_t li = 0;
-  while (li < lines.size() && trim(lines[li]).empty()) ++li;
-  if (li == lines.size())
+  std::string_view header_text;
+  bool found = false;
+  while (!found && next_line(&header_text)) found = !trim(header_text).empty();
+  if (!found)
     throw InputError(located(
         path, 0, "empty file, expected the header " + expected_header + " and at least one row"));
-  const long header_line = static_cast<long>(li) + 1;
-  const auto header = split(lines[li], ',');
+  const long header_line = lineno;
+  const auto header = split(header_text, ',');
   std::vector<int> col(kColumns.size(), -1);
   for (std::size_t c = 0; c < header.size(); ++c) {
     const std::string_view name = trim(header[c]);
@@ -39,17 +54,17 @@ CommandTable load_command_table(const std::string& path, int n_rotors) {
   for (std::size_t k = 0; k < kColumns.size(); ++k) {
     if (col[k] < 0) {
       std::ostringstream os;
-      os << "missing column '" << kColumns[k] << "' in the header '" << trim(lines[li])
+      os << "missing column '" << kColumns[k] << "' in the header '" << trim(header_text)
          << "', expected " << expected_header << " (the vehicle has " << n_rotors << " rotors)";
       throw InputError(located(path, header_line, os.str()));
     }
   }
 
   CommandTable table;
-  for (++li; li < lines.size(); ++li) {
-    const std::string_view line = trim(lines[li]);
+  std::string_view raw;
+  while (next_line(&raw)) {
+    const std::string_view line = trim(raw);
     if (line.empty()) continue;
-    const long lineno = static_cast<long>(li) + 1;
     const auto fields = split(line, ',');
     if (fields.size() != header.size()) {
       std::ostringstream os;

@@ -71,6 +71,11 @@ bool read_bool(const YAML::Node& n, const std::string& file, const std::string& 
   fail_at(n, file, key, "true or false");
 }
 
+std::string read_key(const YAML::Node& k, const std::string& file) {
+  if (!k.IsScalar()) fail_at(k, file, "(key)", "a plain key name");
+  return k.Scalar();
+}
+
 std::string read_string(const YAML::Node& n, const std::string& file, const std::string& key) {
   if (!n.IsScalar()) fail_at(n, file, key, "a string");
   return n.Scalar();

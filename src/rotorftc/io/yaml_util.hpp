@@ -27,6 +27,10 @@ bool read_bool(const YAML::Node& n, const std::string& file, const std::string& 
 std::string read_string(const YAML::Node& n, const std::string& file, const std::string& key);
 Vec3 read_vec3(const YAML::Node& n, const std::string& file, const std::string& key);
 
+/// Text of a mapping key; throws InputError "file:line: (key) = ...: expected a plain key name"
+/// for a complex key (a list or a mapping used as a key, `? [a, b]: 1`).
+std::string read_key(const YAML::Node& key, const std::string& file);
+
 [[noreturn]] void fail_at(const YAML::Node& n, const std::string& file, const std::string& key,
                           const std::string& expected);
 

@@ -16,12 +16,14 @@
 //
 // This header knows nothing of YAML or files: FieldTable<Root> is the flattened list of fields
 // of a root struct with type-erased accessors; io/schema_yaml.hpp binds it to YAML.
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <string>
 #include <utility>
 #include <vector>
@@ -358,7 +360,10 @@ const Field<Root>* FieldTable<Root>::find(const std::string& path, int* index) c
     const std::string idx = path.substr(prefix.size(), path.size() - prefix.size() - suffix.size());
     if (idx.empty() || idx.size() > 4 || idx.find_first_not_of("0123456789") != std::string::npos)
       continue;
-    *index = std::stoi(idx);
+    int i = 0;
+    const auto [ptr, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), i);
+    if (ec != std::errc() || ptr != idx.data() + idx.size()) continue;
+    *index = i;
     return &f;
   }
   return nullptr;

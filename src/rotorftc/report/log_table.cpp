@@ -18,17 +18,20 @@ using io::trim;
 }  // namespace
 
 LogTable LogTable::read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) {
+  // Bounded reads (docs/cli.md, "Input limits"): a log larger than kMaxCsvBytes, a line longer
+  // than 1 MiB or an endless file is refused with io::InputError.
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
     throw std::runtime_error(
         file.string() + ": cannot open (expected a CSV log with a header line and numeric rows)");
-  }
+  io::LineReader in(file.string(), io::kMiB, io::kMaxCsvBytes);
   LogTable table;
   table.file_ = file;
   std::string line;
   std::size_t line_no = 0;
   bool have_header = false;
-  while (std::getline(in, line)) {
+  bool terminated = false;
+  while (in.next(&line, &terminated)) {
     ++line_no;
     const std::string_view text = trim(line);
     if (text.empty()) continue;

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <vector>
 
+#include "rotorftc/text/error.hpp"
+#include "rotorftc/text/text_file.hpp"
+
 namespace rotorftc::report {
 namespace {
 
@@ -113,8 +116,10 @@ RunLabels read_run_labels(const std::filesystem::path& run_dir) {
   if (!std::filesystem::is_regular_file(file, ec)) return labels;
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
+    root = YAML::Load(io::read_text_file(file.string()));
   } catch (const YAML::Exception&) {
+    return labels;
+  } catch (const io::InputError&) {
     return labels;
   }
   if (!root.IsMap()) return labels;

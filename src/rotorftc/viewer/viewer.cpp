@@ -69,7 +69,7 @@ std::string rotor_col(const char* prefix, std::size_t k, const char* suffix) {
 Log read_log(const std::string& path) {
   Log log;
   log.path = path;
-  const std::string text = io::read_text_file(path);
+  const std::string text = io::read_text_file(path, io::kMaxCsvBytes);
   const std::vector<std::string_view> lines = io::split(text, '\n');
   if (lines.empty() || io::trim(lines[0]).empty())
     throw InputError(located(path, 1,
@@ -99,9 +99,10 @@ Log read_log(const std::string& path) {
     if (name.rfind("omega", 0) == 0 && name.size() > 9 &&
         name.compare(name.size() - 4, 4, "_rpm") == 0 && name.find("_cmd") == std::string::npos) {
       const std::string digits = name.substr(5, name.size() - 9);
+      unsigned long rotor = 0;
       if (!digits.empty() &&
           std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-          std::stoul(digits) > log.rotors)
+          (!io::parse_integer(digits, &rotor) || rotor > log.rotors))
         throw InputError(located(path, 1,
                                  "column '" + name + "' without omega" +
                                      std::to_string(log.rotors + 1) +
@@ -274,7 +275,7 @@ struct Event {
 
 std::vector<Event> read_events(const std::string& path) {
   std::vector<Event> out;
-  const std::string text = io::read_text_file(path);
+  const std::string text = io::read_text_file(path, io::kMaxCsvBytes);
   const auto lines = io::split(text, '\n');
   const auto header = io::split(lines[0], ',');
   if (header.size() < 2 || io::trim(header[0]) != "t_s" || io::trim(header[1]) != "kind")
