@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ROTORFTC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets under fuzz/ (clang only; scripts/fuzz.sh builds them in build-fuzz/).
+option(ROTORFTC_FUZZ "Build the libFuzzer targets (clang; every library with ASan and UBSan)" OFF)
+if(ROTORFTC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "ROTORFTC_FUZZ needs clang (libFuzzer): configure with "
+          "-DCMAKE_CXX_COMPILER=clang++, or run scripts/fuzz.sh")
+endif()
 # Tests and benchmarks only when rotorftc is the top-level project (not under add_subdirectory).
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(rotorftc_top_level ON)
@@ -66,6 +72,11 @@ if(ROTORFTC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(ROTORFTC_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 if(ROTORFTC_BUILD_BENCH)

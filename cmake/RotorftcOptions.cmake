@@ -14,6 +14,17 @@ if(ROTORFTC_SANITIZE)
   target_compile_definitions(rotorftc_options INTERFACE ROTORFTC_SANITIZE=1)
 endif()
 
+if(ROTORFTC_FUZZ)
+  # Coverage instrumentation for libFuzzer in every library, and the sanitizers the fuzz targets
+  # report through (fuzz/CMakeLists.txt links -fsanitize=fuzzer into each target). Warnings
+  # stay on but are not errors here: -Werror is the g++ builds' job, clang warns differently.
+  target_compile_options(rotorftc_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    -Wno-error)
+  target_link_options(rotorftc_options INTERFACE -fsanitize=address,undefined)
+  target_compile_definitions(rotorftc_options INTERFACE ROTORFTC_SANITIZE=1)
+endif()
+
 # rotorftc_module(NAME <name> [SOURCES ...] [DEPS ...])
 # One library target per folder under src/rotorftc, headers included as "rotorftc/<name>/x.hpp".
 function(rotorftc_module)

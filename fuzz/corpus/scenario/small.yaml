@@ -1,0 +1,3 @@
+duration_s: 5
+log:
+  rate_hz: 0

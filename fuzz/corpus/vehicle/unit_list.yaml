@@ -1,0 +1,1 @@
+mass_kg: {value: 1, unit: [kg]}
