@@ -221,7 +221,7 @@ TEST(PaperCli, RejectsZeroSeedsAsUsage) {
   write_small_paper(d);
   const CliResult r = run_cli("paper --no-plot --seeds 0 --scenarios " + d / "paper" +
                               " --out " + d / "out");
-  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--seeds"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d.path() / "out"));
 }
