@@ -332,9 +332,9 @@ int run_paper(const PaperOptions& o) {
   std::size_t done = 0;
   campaign::parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
     const fs::path dir = out / "runs" / jobs[i].name;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) io::throw_io_error(dir.string(), "cannot create the directory", ec.value());
+    std::error_code dir_ec;
+    fs::create_directories(dir, dir_ec);
+    if (dir_ec) io::throw_io_error(dir.string(), "cannot create the directory", dir_ec.value());
     results[i] = run_into_dir(jobs[i].scenario, dir.string(), !o.no_plot, figures);
     std::lock_guard<std::mutex> lock(print_mutex);
     ++done;

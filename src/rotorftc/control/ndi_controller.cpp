@@ -22,10 +22,7 @@ NdiRateController::NdiRateController(const NdiParams& params, const model::Vehic
       airframe_(vehicle),
       motor_gain_(vehicle.motor_gain),
       spin_momentum_(airframe_.spin() * (vehicle.rotor_inertia_kgm2 * kRpmToRadps)),
-      actuator_decay_((-dt_s * airframe_.motor_bandwidth_radps()).array().exp().matrix()),
-      reaction_coeff_(spin_momentum_.cwiseProduct(
-          ((1.0 - actuator_decay_.array()) / dt_s).matrix())),
-      reaction_on_(params_.reaction_torque && vehicle.rotor_reaction_torque) {
+      actuator_decay_((-dt_s * airframe_.motor_bandwidth_radps()).array().exp().matrix()) {
   // Rounding of the allocator's inverse is ~1e-15 of the moments; anything above 1e-9 of the
   // largest moment is a real shortfall.
   tolerance_Nm_ = 1e-9 * airframe_.moment_max_Nm().cwiseMax(1e-12);
@@ -43,13 +40,6 @@ void NdiRateController::reset(const RotorVector& rotor_rpm) {
 Vec3 NdiRateController::rotor_momentum(const RotorVector& rpm) const {
   // Counter-clockwise seen from above (s_i = +1) spins about -z_B (FRD).
   return Vec3(0.0, 0.0, -spin_momentum_.dot(rpm));
-}
-
-double NdiRateController::reaction_yaw_Nm(const RotorVector& rotor_cmd_rpm) const {
-  if (!reaction_on_) return 0.0;
-  // A counter-clockwise rotor (s_i = +1) spun up turns the body clockwise seen from above:
-  // +s_i J_T dOmega_i/dt about z_B (down), as in the plant.
-  return reaction_coeff_.dot(motor_gain_ * rotor_cmd_rpm - status_.rotor_model_rpm);
 }
 
 Vec3 NdiRateController::moment_for(const Vec3& nu, const Vec3& w, const RotorVector& rpm) const {
@@ -129,22 +119,9 @@ RotorVector NdiController::update(const ControllerObservation& in) {
   const Vec3 R = attitude_.update(in.euler_rad, sp.euler_cmd_rad, sp.euler_rate_ff_radps);
   const Vec3 M = rate_.update(in.gyro_B_radps, R, in.rotor_speed_rpm, in.has_rotor_speed);
   const double thrust = AvailableThrust::thrust_command_N(position_, sp.thrust_N);
-  const double yaw_error = attitude_.status().euler_error_rad[2];
-  RotorVector cmd = allocator_.allocate(thrust, M, yaw_error);
-  double reaction = 0.0;
-  if (rate_.inverts_reaction()) {
-    // The yaw moment is drag plus the spin-up reaction of the commanded change: take the
-    // reaction of the first allocation off the yaw command and allocate again (one fixed-point
-    // step; docs/baselines.md measures it).
-    Vec3 M_drag = M;
-    M_drag.z() -= rate_.reaction_yaw_Nm(cmd);
-    cmd = allocator_.allocate(thrust, M_drag, yaw_error);
-    reaction = rate_.reaction_yaw_Nm(cmd);
-  }
+  const RotorVector cmd = allocator_.allocate(thrust, M, attitude_.status().euler_error_rad[2]);
   const AllocationStatus& as = allocator_.status();
-  Vec3 allocated = as.wrench_allocated.tail<3>();
-  allocated.z() += reaction;
-  rate_.commit(cmd, allocated);
+  rate_.commit(cmd, as.wrench_allocated.tail<3>());
   thrust_available_.update(as.thrust_available_N);
   last_cmd_rpm_ = cmd;
   p_ref_W_m_ = in.ref.p_W_m;

@@ -36,7 +36,6 @@ struct NdiParams {
   bool gyroscopic = true;       // omega x H of the spinning rotors
   bool rotational_drag = true;  // k_rot omega|omega| of the model
   bool use_measured_rotor_speed = true;
-  bool reaction_torque = true;  // invert s_i J_T dOmega_i/dt when the model has it
 
   template <class V>
   static void fields(V& v) {
@@ -56,9 +55,6 @@ struct NdiParams {
     v.boolean("use_measured_rotor_speed", &P::use_measured_rotor_speed,
               "H from measured rotor speeds when sensors.measured_rotor_speed is on (else the "
               "rotor model)");
-    v.boolean("reaction_torque", &P::reaction_torque,
-              "invert the rotors' spin-up reaction torque s_i J_T dOmega_i/dt about z when the "
-              "vehicle model has it (rotor_reaction_torque)");
   }
   /// Field ranges plus K dt < 1 (the rate loop must be slower than the controller).
   void validate(double dt_s) const;
@@ -97,13 +93,6 @@ class NdiRateController {
                   const RotorVector& rotor_rpm) const;
   /// The rotors' angular momentum in the body frame (N m s): -J_T sum s_i Omega_i e_z.
   Vec3 rotor_momentum(const RotorVector& rotor_rpm) const;
-  /// Whether the model has the spin-up reaction torque and the law inverts it.
-  bool inverts_reaction() const { return reaction_coeff_.size() > 0 && reaction_on_; }
-  /// The yaw reaction torque (N m) the rotors give over the next control step if commanded
-  /// rotor_cmd_rpm now: sum s_i J_T (Omega_i(t + dt) - Omega_i(t)) / dt of the rotor model
-  /// (the mean spin-up over the step, exact for the first-order lag), from the rotor speeds of
-  /// the last update (measured or modelled). 0 when not inverted.
-  double reaction_yaw_Nm(const RotorVector& rotor_cmd_rpm) const;
 
   const NdiStatus& status() const { return status_; }
   const NdiParams& params() const { return params_; }
@@ -118,8 +107,6 @@ class NdiRateController {
   double motor_gain_;
   RotorVector spin_momentum_;  // s_i J_T (2 pi / 60) per rotor
   RotorVector actuator_decay_;
-  RotorVector reaction_coeff_;  // s_i J_T (2 pi / 60) (1 - decay_i) / dt (N m per rpm)
-  bool reaction_on_ = false;
   RotorVector rotor_model_rpm_;
   Vec3 integral_ = Vec3::Zero();
   Vec3 last_error_ = Vec3::Zero();
