@@ -16,8 +16,9 @@ struct CliResult {
   std::string output;  // stdout and stderr
 };
 
-inline CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(ROTORFTC_CLI) + " " + args + " 2>&1";
+/// Runs a shell command line and collects its output (stdout and stderr) and exit code.
+inline CliResult run_command(const std::string& command_line) {
+  const std::string cmd = command_line + " 2>&1";
   CliResult r{-1, {}};
   FILE* p = popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -28,17 +29,13 @@ inline CliResult run_cli(const std::string& args) {
   return r;
 }
 
+inline CliResult run_cli(const std::string& args) {
+  return run_command(std::string(ROTORFTC_CLI) + " " + args);
+}
+
 /// The CLI run from the working directory `dir`.
 inline CliResult run_cli_in(const std::string& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir + "' && " + std::string(ROTORFTC_CLI) + " " + args + " 2>&1";
-  CliResult r{-1, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return run_command("cd '" + dir + "' && " + std::string(ROTORFTC_CLI) + " " + args);
 }
 
 inline std::string read_file(const std::filesystem::path& p) {

@@ -23,15 +23,7 @@ namespace fs = std::filesystem;
 
 // Runs a whole shell command line (pipes, redirections) with the CLI as $R.
 CliResult run_shell(const std::string& script) {
-  const std::string cmd = "R='" + std::string(ROTORFTC_CLI) + "'; " + script + " 2>&1";
-  CliResult r{-1, {}};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return run_command("R='" + std::string(ROTORFTC_CLI) + "'; " + script);
 }
 
 double seconds_of(const std::function<CliResult()>& f, CliResult* out) {

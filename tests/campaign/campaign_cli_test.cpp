@@ -461,15 +461,11 @@ TEST_F(CampaignCli, ThreadsThatCannotBeCreatedAreReportedNotFatal) {
   const unsigned jobs = std::min(8u, 4 * std::max(1u, std::thread::hardware_concurrency()));
   const std::string cmd = "ulimit -s 2000000; ulimit -v 3000000; " + std::string(ROTORFTC_CLI) +
                           " campaign " + file() + " --out " + out("threads") + " --jobs " +
-                          std::to_string(jobs) + " --quiet --no-plot 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string output;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) output += buf.data();
-  const int status = pclose(p);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 0) << output;
+                          std::to_string(jobs) + " --quiet --no-plot";
+  const CliResult r = run_command(cmd);
+  const std::string& output = r.output;
+  ASSERT_NE(r.exit_code, -1) << "not started or did not exit: " << output;
+  EXPECT_EQ(r.exit_code, 0) << output;
   EXPECT_EQ(output.find("terminate"), std::string::npos) << output;
   EXPECT_NE(output.find("could start only"), std::string::npos) << output;
   EXPECT_EQ(runs("threads"), whole());
@@ -484,15 +480,11 @@ TEST_F(CampaignCli, AFullDiskExitsFourNamingRunsCsv) {
                                             "  wind.dryden.enabled: [false, true]\n");
   const std::string cmd = "trap '' XFSZ; ulimit -f 20; exec " + std::string(ROTORFTC_CLI) +
                           " campaign " + (dir_ / "long.yaml") + " --out " + out("full") +
-                          " --jobs 1 --quiet --no-plot 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string output;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) output += buf.data();
-  const int status = pclose(p);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 4) << output;
+                          " --jobs 1 --quiet --no-plot";
+  const CliResult r = run_command(cmd);
+  const std::string& output = r.output;
+  ASSERT_NE(r.exit_code, -1) << "not started or did not exit: " << output;
+  EXPECT_EQ(r.exit_code, 4) << output;
   EXPECT_NE(output.find("runs.csv"), std::string::npos) << output;
   EXPECT_NE(output.find("File too large"), std::string::npos) << output;
 }
