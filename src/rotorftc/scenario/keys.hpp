@@ -21,5 +21,8 @@ const KeySpec* find_key(const std::string& path, int* index);
 
 /// Default of a key as YAML text (list items: a default item's).
 std::string default_text(const KeySpec& k);
+/// Gives `s` one item in k's list when k belongs to a list that is empty by default; returns the
+/// index to read k at (0 in a list, -1 outside one).
+int add_default_item(const KeySpec& k, Scenario& s);
 
 }  // namespace rotorftc::scenario

@@ -32,12 +32,7 @@ nlohmann::ordered_json finite_or_null(double v) {
 
 nlohmann::ordered_json default_value(const KeySpec& k) {
   Scenario s;
-  int index = -1;
-  if (k.in_list()) {
-    const auto& l = scenario_keys().lists[k.list];
-    if (l.size(s) == 0) l.resize(s, 1);
-    index = 0;
-  }
+  const int index = add_default_item(k, s);
   switch (k.kind) {
     case param::Kind::kNumber:
       return finite_or_null(k.number(s, index));
