@@ -4,6 +4,7 @@
 // io::InputError; a scenario that loads writes a scenario.yaml (to_yaml) that loads again to the
 // same text.
 #include "fuzz_support.hpp"
+#include "scenario_round_trip.hpp"
 #include "rotorftc/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -11,14 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const fuzz::fs::path file = fuzz::scratch_dir() / "scenarios" / "paper" / "input.yaml";
   fuzz::write_input(file, data, size);
   fuzz::expect_parse_or_input_error([&] {
-    const scenario::Scenario s = scenario::load_scenario(file.string());
-    const std::string yaml = scenario::to_yaml(s);
-    const fuzz::fs::path again = fuzz::scratch_dir() / "resolved.yaml";
-    fuzz::write_input(again, reinterpret_cast<const std::uint8_t*>(yaml.data()), yaml.size());
-    fuzz::expect_no_throw("loading the written scenario.yaml", [&] {
-      if (scenario::to_yaml(scenario::load_scenario(again.string())) != yaml)
-        throw std::runtime_error("scenario.yaml does not read back to the same scenario");
-    });
+    fuzz::expect_yaml_round_trip(scenario::load_scenario(file.string()));
   });
   return 0;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
+#include "scenario_round_trip.hpp"
 #include "rotorftc/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -27,14 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (const auto at = a.find("=vehicles/"); at != std::string::npos)
       a.replace(at + 1, 9, vehicles);
   fuzz::expect_parse_or_input_error([&] {
-    const scenario::Scenario s = scenario::default_scenario(sets);
-    const std::string yaml = scenario::to_yaml(s);
-    const fuzz::fs::path again = fuzz::scratch_dir() / "resolved.yaml";
-    fuzz::write_input(again, reinterpret_cast<const std::uint8_t*>(yaml.data()), yaml.size());
-    fuzz::expect_no_throw("loading the written scenario.yaml", [&] {
-      if (scenario::to_yaml(scenario::load_scenario(again.string())) != yaml)
-        throw std::runtime_error("scenario.yaml does not read back to the same scenario");
-    });
+    fuzz::expect_yaml_round_trip(scenario::default_scenario(sets));
   });
   return 0;
 }
