@@ -3,14 +3,14 @@
 #     PYTHONPATH=build/python /usr/bin/python3 -c "import rotorftc"
 # works from the build tree; `cmake --install` puts the same files under
 # lib/python3/dist-packages/rotorftc (ROTORFTC_PYTHON_INSTALL_DIR).
-if(NOT TARGET rotorftc_scenario OR NOT TARGET rotorftc_report)
-  message(STATUS "rotorftc: Python module skipped (scenario or report left out by ROTORFTC_EXCLUDE)")
+if(NOT TARGET rotorftc_scenario OR NOT TARGET rotorftc_report OR NOT TARGET rotorftc_campaign)
+  message(STATUS "rotorftc: Python module skipped (scenario, report or campaign left out by ROTORFTC_EXCLUDE)")
   return()
 endif()
 set(py_out ${PROJECT_BINARY_DIR}/python/rotorftc)
 
 pybind11_add_module(rotorftc_python MODULE src/module.cpp)
-target_link_libraries(rotorftc_python PRIVATE rotorftc_scenario rotorftc_report rotorftc_options)
+target_link_libraries(rotorftc_python PRIVATE rotorftc_scenario rotorftc_report rotorftc_campaign rotorftc_options)
 set_target_properties(rotorftc_python PROPERTIES
   OUTPUT_NAME _rotorftc
   LIBRARY_OUTPUT_DIRECTORY ${py_out})

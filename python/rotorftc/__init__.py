@@ -12,7 +12,6 @@ from __future__ import annotations
 import csv
 import json
 import os
-import subprocess
 import tempfile
 from typing import Any, Mapping, Optional, Sequence, Union
 
@@ -30,6 +29,7 @@ __all__ = [
     "keys",
     "load_scenario",
     "campaign",
+    "load_campaign",
     "draw_faults",
 ]
 
@@ -211,38 +211,106 @@ class Simulation:
 
 
 class BatchSimulation:
-    """n independent flights of one scenario stepped together, on `threads` threads (default:
-    every core) with the GIL released. Flight i is exactly Simulation(scenario) reset with
-    seed = seeds[i] (and its fault, when given): the numbers are bit-identical.
+    """n independent flights stepped together, on `threads` threads (default: every core) with
+    the GIL released. The numbers are bit-identical to n Simulations of the same scenarios and
+    seeds, for any number of threads.
 
-    reset(seed=None, faults=None, indices=None) -> (obs, done)
-        seed: base seed (default: the scenario's); flight i gets seed + i.
-        faults: None (the scenario's faults) or a dict of arrays, one entry per flight reset:
-            rotor (1-based, as in scenario files; 0 keeps the scenario's faults), loss, t_start_s.
-        indices: the flights to reset (default: all); others keep flying.
+    Three ways to make one:
+    - BatchSimulation(scenario, n): n flights of one scenario; flight i has seed
+      scenario.seed + i and the scenario's faults (or those given to reset).
+    - BatchSimulation(scenario, n, sample={key: distribution, ...}): flight i flies the scenario
+      with its own seed and its own values of the sampled keys, drawn from the ranges with the
+      campaign file's `sample:` syntax (docs/campaigns.md), e.g.
+          sample={"faults.0.rotor": {"integer": [1, 4]},
+                  "faults.0.loss": {"uniform": [0.3, 1.0]},
+                  "faults.0.t_start_s": {"uniform": [0.5, 2.0]}}
+      Flight i is run i of the campaign {base: the scenario, seed: the scenario's seed,
+      sample: {samples: 10^7, keys: sample}}: the same draws as `rotorftc campaign` makes.
+    - BatchSimulation.from_campaign(path, n=None): flight i is run i of a campaign file (grid,
+      samples, seeds), n defaulting to all its runs.
+    In the last two, scenario_of(i) is flight i's whole scenario and run_overrides(i) the --set
+    list that turns the base into it; every run must keep the base's sim.dt_s,
+    controller.rate_hz and rotor count (the flights step together).
+
+    reset(seed=None, faults=None, indices=None, runs=None) -> (obs, done)
+        indices: the flights to reset (default: all); the others keep flying.
+        seed: one scenario: flight i gets seed + i (default: the scenario's seed). From a
+            campaign or sample=: the campaign seed, from which every run's seed and sampled
+            values derive (default: the one it was made with).
+        runs: from a campaign or sample=: the run each reset flight takes (default: its index),
+            e.g. runs = indices + k * n for episode k.
+        faults: None (each flight's own faults) or a dict of arrays, one entry per flight reset:
+            rotor (1-based, as in scenario files; 0 keeps the flight's own faults), loss, t_start_s.
     step(rotor_cmd_rpm) -> (obs, done): commands of shape (n, n_rotors); flights that are done
     stay where they stopped. obs: the Simulation's arrays with a leading axis n, plus status
     (0 running, 1 completed, 2 diverged, 3 crashed)."""
 
     def __init__(self, scenario: ScenarioLike = None, n: int = 1, threads: Optional[int] = None,
-                 overrides: Optional[Mapping[str, Any]] = None):
-        self.scenario = load_scenario(scenario, overrides)
-        self._b = _core.BatchSimulation(self.scenario, int(n), threads)
-        self.n: int = self._b.n
-        self.n_rotors: int = self._b.n_rotors
-        self.threads: int = self._b.threads
-        self.dt_s: float = self._b.dt_s
-        self.physics_dt_s: float = self._b.physics_dt_s
-        self.control_decimation: int = self._b.control_decimation
-        self.vehicle: dict = self.scenario.vehicle
-        self.seeds = np.asarray(self.scenario.seed + np.arange(self.n), dtype=np.uint64)
+                 overrides: Optional[Mapping[str, Any]] = None,
+                 sample: Optional[Mapping[str, Any]] = None):
+        base = load_scenario(scenario, overrides)
+        if sample is None:
+            self._setup(base, _core.BatchSimulation(base, int(n), threads), None)
+            return
+        if not isinstance(sample, Mapping) or not sample:
+            raise TypeError("sample: expected a dict of scenario key -> distribution, as in a "
+                            "campaign's sample.keys (docs/campaigns.md)")
+        with tempfile.TemporaryDirectory(prefix="rotorftc_batch_") as tmp:
+            base_path = os.path.join(tmp, "scenario.yaml")
+            with open(base_path, "w", encoding="utf-8") as f:
+                f.write(base.to_yaml())
+            path = os.path.join(tmp, "sample.yaml")
+            with open(path, "w", encoding="utf-8") as f:
+                json.dump({"name": base.name or "batch", "base": base_path, "seed": int(base.seed),
+                           "sample": {"samples": _MAX_RUNS, "keys": dict(sample)}}, f,
+                          default=_json_default)
+            try:
+                spec = _core.load_campaign(path)
+                core = _core.BatchSimulation(spec, int(n), threads)
+            except InputError as e:
+                raise InputError(_relabel(str(e), path, "BatchSimulation(sample=...)")) from None
+            except ValueError as e:
+                raise ValueError(_relabel(str(e), path, "BatchSimulation(sample=...)")) from None
+        self._setup(base, core, spec)
+
+    @classmethod
+    def from_campaign(cls, path: Union[str, os.PathLike], n: Optional[int] = None,
+                      threads: Optional[int] = None) -> "BatchSimulation":
+        """Flight i is run i of the campaign file (its scenario and seed); n: all runs."""
+        spec = _core.load_campaign(os.fspath(path))
+        self = cls.__new__(cls)
+        self._setup(spec.base, _core.BatchSimulation(spec, int(spec.runs if n is None else n),
+                                                     threads), spec)
+        return self
+
+    def _setup(self, scenario, core, spec):
+        self.scenario = scenario
+        self._b = core
+        self._spec = spec
+        self.n: int = core.n
+        self.n_rotors: int = core.n_rotors
+        self.threads: int = core.threads
+        self.dt_s: float = core.dt_s
+        self.physics_dt_s: float = core.physics_dt_s
+        self.control_decimation: int = core.control_decimation
+        self.vehicle: dict = scenario.vehicle
+        #: From a campaign or sample=: the campaign seed of the last reset.
+        self.campaign_seed: Optional[int] = None if spec is None else int(core.campaign_seed)
+        #: Each flight's scenario seed (turbulence, IMU noise).
+        if spec is None:
+            self.seeds = np.asarray(scenario.seed + np.arange(self.n), dtype=np.uint64)
+        else:
+            self.seeds = np.asarray([core.scenario_of(i).seed for i in range(self.n)],
+                                    dtype=np.uint64)
+
+    @property
+    def campaign_runs(self) -> Optional[int]:
+        """Runs of the campaign behind the batch (None for one scenario)."""
+        return None if self._spec is None else int(self._b.campaign_runs)
 
     def reset(self, seed: Optional[int] = None, faults: Optional[Mapping[str, Any]] = None,
-              indices: Optional[Sequence[int]] = None):
+              indices: Optional[Sequence[int]] = None, runs: Optional[Sequence[int]] = None):
         idx = np.arange(self.n) if indices is None else np.asarray(indices, dtype=np.int64)
-        base = self.scenario.seed if seed is None else int(seed)
-        seeds = (base + idx).astype(np.uint64)
-        self.seeds[idx] = seeds
         m = len(idx)
         if faults is None:
             rotor = np.full(m, -1)
@@ -253,9 +321,26 @@ class BatchSimulation:
             loss = np.broadcast_to(np.asarray(faults.get("loss", 0.0), dtype=np.float64), (m,))
             onset = np.broadcast_to(np.asarray(faults.get("t_start_s", 0.0), dtype=np.float64),
                                     (m,))
-        return self._b.reset([int(i) for i in idx], [int(s) for s in seeds],
-                             [int(r) for r in rotor], [float(x) for x in loss],
-                             [float(x) for x in onset])
+        rotor = [int(r) for r in rotor]
+        loss = [float(x) for x in loss]
+        onset = [float(x) for x in onset]
+        if self._spec is None:
+            if runs is not None:
+                raise ValueError("BatchSimulation.reset: runs are given only to a batch made "
+                                 "from a campaign (BatchSimulation.from_campaign or sample=)")
+            base = self.scenario.seed if seed is None else int(seed)
+            seeds = (base + idx).astype(np.uint64)
+            self.seeds[idx] = seeds
+            return self._b.reset([int(i) for i in idx], [int(s) for s in seeds], rotor, loss,
+                                 onset)
+        run_idx = idx if runs is None else np.broadcast_to(np.asarray(runs, dtype=np.int64), (m,))
+        cseed = int(self._spec.seed) if seed is None else int(seed)
+        out = self._b.reset_runs([int(i) for i in idx], [int(r) for r in run_idx], cseed, rotor,
+                                 loss, onset)
+        self.campaign_seed = cseed
+        for i in idx:
+            self.seeds[i] = self._b.scenario_of(int(i)).seed
+        return out
 
     def step(self, rotor_cmd_rpm):
         return self._b.step(np.ascontiguousarray(rotor_cmd_rpm, dtype=np.float64))
@@ -263,6 +348,29 @@ class BatchSimulation:
     def messages(self) -> list:
         """Why each flight stopped ("" while running or when completed)."""
         return list(self._b.messages())
+
+    def scenario_of(self, i: int) -> Scenario:
+        """Flight i's whole scenario (Simulation(b.scenario_of(i)) flies it alone)."""
+        return self._b.scenario_of(int(i))
+
+    def run_of(self, i: int) -> int:
+        """From a campaign or sample=: the run flight i flies."""
+        return int(self._b.run_of(int(i)))
+
+    def run_overrides(self, i: int) -> list:
+        """From a campaign or sample=: the --set list (key=value) that turns the base scenario
+        into flight i's, its seed included; for a campaign file,
+        `rotorftc run BASE --set ...` flies the same run."""
+        return list(self._b.run_overrides(int(i)))
+
+
+_MAX_RUNS = 10_000_000  # campaign::kMaxRuns
+
+
+def _relabel(message: str, path: str, label: str) -> str:
+    """A campaign message about a generated file, said of what the user passed."""
+    import re
+    return re.sub("^" + re.escape(path) + r"(:\d+)?: ", label + ": ", message).replace(path, label)
 
 
 def draw_faults(n: int, n_rotors: int = 4, loss=(0.0, 0.5), t_start_s=(0.0, 0.0),
@@ -294,35 +402,36 @@ def data_dir() -> str:
 
 
 def campaign(path: Union[str, os.PathLike], out: Union[str, os.PathLike],
-             jobs: Optional[int] = None, force: bool = False, plot: bool = False,
-             quiet: bool = True) -> dict:
-    """Runs a campaign file with the `rotorftc campaign` binary into `out`; returns
-    {"out": out, "runs": list of dicts, one per row of runs.csv}. Raises InputError with the
-    CLI's message when the campaign is refused; runs that failed have status "error"."""
-    cmd = [cli_path(), "campaign", os.fspath(path), "--out", os.fspath(out)]
-    if jobs is not None:
-        cmd += ["--jobs", str(int(jobs))]
-    if force:
-        cmd.append("--force")
-    if not plot:
-        cmd.append("--no-plot")
-    if quiet:
-        cmd.append("--quiet")
-    p = subprocess.run(cmd, capture_output=True, text=True)
+             jobs: Optional[int] = None, force: bool = False, resume: bool = False,
+             plot: bool = False, quiet: bool = True, shard: str = "0/1",
+             keep_logs: str = "none", style: str = "default",
+             allow_large_log: bool = False) -> dict:
+    """Flies a campaign file into `out`, in this process, as `rotorftc campaign` does (the same
+    checks, runs.csv, summary.md, and figures when plot=True; the options are the CLI's).
+
+    Returns {"out", "runs" (one dict per row of runs.csv), "flown", "resumed", "errors",
+    "dropped", "shard_runs", "wall_s", "fly_s", "messages"}. A refused campaign raises InputError
+    with the CLI's message, before anything is written; runs that failed have status "error"
+    (counted in "errors"). Ctrl-C (KeyboardInterrupt) lets the runs in flight finish and keeps
+    every row written: campaign(..., resume=True) finishes it."""
+    try:
+        r = _core.run_campaign(os.fspath(path), os.fspath(out), int(jobs or 0), bool(resume),
+                               bool(force), bool(plot), not quiet, str(shard), str(keep_logs),
+                               str(style), bool(allow_large_log))
+    except KeyboardInterrupt:
+        raise KeyboardInterrupt(
+            f"campaign {os.fspath(path)} interrupted; the finished runs are in "
+            f"{os.path.join(os.fspath(out), 'runs.csv')}, and "
+            f"rotorftc.campaign(..., resume=True) flies the rest") from None
     runs_csv = os.path.join(os.fspath(out), "runs.csv")
-    if p.returncode != 0:
-        prefix = "rotorftc: error: "
-        errors = [l[len(prefix):] for l in p.stderr.splitlines() if l.startswith(prefix)]
-        if errors:
-            raise InputError(errors[0])
-        if not os.path.exists(runs_csv):
-            raise RuntimeError(f"rotorftc campaign failed: {p.stderr.strip()}")
-        # Otherwise some runs failed with an error: their rows say so (status "error").
-    runs = []
-    if os.path.exists(runs_csv):
-        with open(runs_csv, newline="", encoding="utf-8") as f:
-            runs = list(csv.DictReader(f))
-    return {"out": os.fspath(out), "runs": runs}
+    with open(runs_csv, newline="", encoding="utf-8") as f:
+        runs = list(csv.DictReader(f))
+    return {"out": os.fspath(out), "runs": runs, **dict(r)}
+
+
+def load_campaign(path: Union[str, os.PathLike]):
+    """A checked campaign file (name, seed, seeds, samples, runs, varied_keys, base)."""
+    return _core.load_campaign(os.fspath(path))
 
 
 from . import envs  # noqa: E402,F401  (rotorftc.envs; it uses the classes above)

@@ -2,9 +2,12 @@
 
 RotorFailureEnv: hold a hover point while one rotor loses part of its effectiveness at a random
 time. Gymnasium is optional (it is not packaged by Debian): without it the classes work the
-same, with `observation_space` and `action_space` given as the small `Box` below; with it they
-subclass gymnasium.Env / gymnasium.vector.VectorEnv, use gymnasium.spaces.Box, and are
-registered as "rotorftc/RotorFailure-v0".
+same, with `observation_space` and `action_space` given as the small `Box` below; with it
+RotorFailureEnv subclasses gymnasium.Env, both use gymnasium.spaces.Box, and RotorFailureEnv is
+registered as "rotorftc/RotorFailure-v0" (gymnasium.make works). VectorRotorFailureEnv follows
+gymnasium's vector API (num_envs, single_*_space, autoreset) without subclassing VectorEnv,
+whose constructor differs between gymnasium versions. tests/python/test_gymnasium_path.py runs
+this path against a stand-in gymnasium package.
 
 Per episode (reset): the fault's rotor is drawn uniformly from 1..n, its loss uniformly from
 `loss_range`, its onset uniformly from `onset_range_s`; the flight's seed (turbulence, IMU

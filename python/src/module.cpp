@@ -7,11 +7,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -21,6 +23,11 @@
 
 #include "flight.hpp"
 #include "inner_loops.hpp"
+#include "rotorftc/campaign/campaign.hpp"
+#include "rotorftc/campaign/campaign_dir.hpp"
+#include "rotorftc/campaign/executor.hpp"
+#include "rotorftc/campaign/parallel.hpp"
+#include "rotorftc/campaign/sampler.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/report/log_table.hpp"
@@ -385,19 +392,35 @@ class WorkPool {
 
 class PyBatch {
  public:
+  /// n flights of one scenario; flight i has seed s.seed + i.
   PyBatch(const scenario::Scenario& s, int n, std::optional<int> threads)
       : shared_(std::make_unique<FlightShared>(s)), n_(n) {
-    if (n < 1)
-      throw py::value_error("BatchSimulation: n = " + std::to_string(n) +
-                            ": expected at least one flight");
-    const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    threads_ = std::clamp(threads.value_or(hw), 1, n);
-    pool_.start(threads_ - 1);
-    flights_.reserve(static_cast<std::size_t>(n));
+    start(n, threads);
     for (int i = 0; i < n; ++i) {
       flights_.push_back(std::make_unique<Flight>(*shared_));
       flights_.back()->reset(s.seed + static_cast<std::uint64_t>(i));
     }
+  }
+
+  /// Campaign mode: flight i is run i of the campaign (its scenario: the base, `set:`, its grid
+  /// and sampled values, its seed), exactly what `rotorftc run BASE --set <run_overrides(i)>`
+  /// flies. The flights step together, so every run must keep the base's time step, control
+  /// rate and rotor count.
+  PyBatch(const campaign::CampaignSpec& c, int n, std::optional<int> threads)
+      : shared_(std::make_unique<FlightShared>(c.base)), n_(n), campaign_(c) {
+    if (n > c.runs())
+      throw py::value_error("BatchSimulation: n = " + std::to_string(n) + ": the campaign " +
+                            c.file + " has only " + std::to_string(c.runs()) + " runs");
+    start(n, threads);
+    own_.resize(static_cast<std::size_t>(n));
+    run_of_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) flights_.push_back(nullptr);
+    std::vector<int> idx(static_cast<std::size_t>(n));
+    std::vector<std::int64_t> runs(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) idx[static_cast<std::size_t>(i)] = i, runs[static_cast<std::size_t>(i)] = i;
+    const std::vector<int> none(static_cast<std::size_t>(n), -1);
+    const std::vector<double> zeros(static_cast<std::size_t>(n), 0.0);
+    assign_runs(idx, runs, c.seed, none, zeros, zeros);
   }
 
   /// Resets the flights at `indices` with the given seeds and (optionally) one fault each
@@ -425,6 +448,41 @@ class PyBatch {
     }
     return observe([](int) {});
   }
+
+  /// Campaign mode: the flights at `indices` become the campaign's runs `runs` (0-based), with
+  /// the campaign seed `campaign_seed` (every run's seed and sampled values derive from it), and
+  /// optionally one fault each instead of the run's (rotor 0-based; rotor < 0: the run's).
+  py::tuple reset_runs(const std::vector<int>& indices, const std::vector<std::int64_t>& runs,
+                       std::uint64_t campaign_seed, const std::vector<int>& fault_rotor,
+                       const std::vector<double>& fault_loss,
+                       const std::vector<double>& fault_t_start_s) {
+    if (!campaign_)
+      throw py::value_error("BatchSimulation.reset: runs are given only to a batch made from a "
+                            "campaign (BatchSimulation.from_campaign or sample=)");
+    assign_runs(indices, runs, campaign_seed, fault_rotor, fault_loss, fault_t_start_s);
+    return observe([](int) {});
+  }
+
+  /// Campaign mode: the --set overrides of flight i's run (base sets, varied values, seed).
+  std::vector<std::string> run_overrides(int i) const {
+    check_campaign_flight(i, "run_overrides");
+    return campaign::run_overrides(*campaign_,
+                                   campaign::run_spec(*campaign_, run_of_[static_cast<std::size_t>(i)]));
+  }
+  /// Campaign mode: the run flight i flies, and its scenario.
+  std::int64_t run_of(int i) const {
+    check_campaign_flight(i, "run_of");
+    return run_of_[static_cast<std::size_t>(i)];
+  }
+  const scenario::Scenario& scenario_of(int i) const {
+    if (i < 0 || i >= n_)
+      throw py::index_error("BatchSimulation.scenario_of: flight " + std::to_string(i) +
+                            " out of range [0, " + std::to_string(n_) + ")");
+    return flights_[static_cast<std::size_t>(i)]->shared().s;
+  }
+  bool from_campaign() const { return campaign_.has_value(); }
+  std::int64_t campaign_runs() const { return campaign_ ? campaign_->runs() : 0; }
+  std::uint64_t campaign_seed() const { return campaign_ ? campaign_->seed : 0; }
 
   py::tuple step(const py::handle& commands) {
     const int nr = n_rotors();
@@ -455,6 +513,101 @@ class PyBatch {
   }
 
  private:
+  void start(int n, std::optional<int> threads) {
+    if (n < 1)
+      throw py::value_error("BatchSimulation: n = " + std::to_string(n) +
+                            ": expected at least one flight");
+    const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads_ = std::clamp(threads.value_or(hw), 1, n);
+    pool_.start(threads_ - 1);
+    flights_.reserve(static_cast<std::size_t>(n));
+  }
+
+  void check_campaign_flight(int i, const char* what) const {
+    if (!campaign_)
+      throw py::value_error(std::string("BatchSimulation.") + what +
+                            ": only for a batch made from a campaign");
+    if (i < 0 || i >= n_)
+      throw py::index_error(std::string("BatchSimulation.") + what + ": flight " +
+                            std::to_string(i) + " out of range [0, " + std::to_string(n_) + ")");
+  }
+
+  /// Builds flight indices[j] from run runs[j] of the campaign (seed campaign_seed). Everything
+  /// is checked and built first; the flights change only when every one succeeded.
+  void assign_runs(const std::vector<int>& indices, const std::vector<std::int64_t>& runs,
+                   std::uint64_t campaign_seed, const std::vector<int>& fault_rotor,
+                   const std::vector<double>& fault_loss,
+                   const std::vector<double>& fault_t_start_s) {
+    const std::size_t m = indices.size();
+    if (runs.size() != m || fault_rotor.size() != m || fault_loss.size() != m ||
+        fault_t_start_s.size() != m)
+      throw py::value_error("BatchSimulation.reset: indices, runs and faults differ in length");
+    campaign::CampaignSpec c = *campaign_;
+    c.seed = campaign_seed;
+    for (std::size_t j = 0; j < m; ++j) {
+      if (indices[j] < 0 || indices[j] >= n_)
+        throw py::index_error("BatchSimulation.reset: flight " + std::to_string(indices[j]) +
+                              " out of range [0, " + std::to_string(n_) + ")");
+      if (runs[j] < 0 || runs[j] >= c.runs())
+        throw py::index_error("BatchSimulation.reset: run " + std::to_string(runs[j]) +
+                              " out of range [0, " + std::to_string(c.runs()) + ")");
+    }
+    // The scenarios and plants are built on the pool's threads (about 0.5 ms each); the first
+    // failure in index order is the one reported, whatever the threads did.
+    std::vector<std::unique_ptr<FlightShared>> shared(m);
+    std::vector<std::unique_ptr<Flight>> flights(m);
+    std::vector<std::exception_ptr> errors(m);
+    const auto build = [&](std::size_t j) {
+      shared[j] = std::make_unique<FlightShared>(
+          campaign::make_scenario(c, campaign::run_spec(c, runs[j])));
+      const FlightShared& f = *shared[j];
+      const FlightShared& b = *shared_;
+      if (f.cfg.dt_s != b.cfg.dt_s || f.cfg.control_decimation != b.cfg.control_decimation ||
+          f.plant.n_rotors() != b.plant.n_rotors())
+        throw py::value_error(
+            "BatchSimulation: run " + std::to_string(runs[j]) + " of " + c.file +
+            " has sim.dt_s = " + campaign::number_text(f.cfg.dt_s) + " s, " +
+            std::to_string(f.cfg.control_decimation) + " physics steps per control step and " +
+            std::to_string(f.plant.n_rotors()) + " rotors; the base has " +
+            campaign::number_text(b.cfg.dt_s) + " s, " +
+            std::to_string(b.cfg.control_decimation) + " and " +
+            std::to_string(b.plant.n_rotors()) +
+            ": the flights of a batch step together, so vary neither sim.dt_s, "
+            "controller.rate_hz nor the vehicle's rotors");
+      flights[j] = std::make_unique<Flight>(f);
+      std::optional<FaultOverride> fo;
+      if (fault_rotor[j] >= 0)
+        fo = FaultOverride{fault_rotor[j], fault_loss[j], fault_t_start_s[j]};
+      try {
+        flights[j]->reset(f.s.seed, fo);
+      } catch (const std::invalid_argument& e) {
+        throw py::value_error(std::string("BatchSimulation.reset: fault of flight ") +
+                              std::to_string(indices[j]) + ": " + e.what());
+      }
+    };
+    {
+      py::gil_scoped_release release;
+      pool_.run(static_cast<int>(m), [&](int lo, int hi) {
+        for (int j = lo; j < hi; ++j) {
+          try {
+            build(static_cast<std::size_t>(j));
+          } catch (...) {
+            errors[static_cast<std::size_t>(j)] = std::current_exception();
+          }
+        }
+      });
+    }
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+    campaign_->seed = campaign_seed;
+    for (std::size_t j = 0; j < m; ++j) {
+      const auto i = static_cast<std::size_t>(indices[j]);
+      flights_[i] = std::move(flights[j]);  // the old flight goes before the scenario it flew
+      own_[i] = std::move(shared[j]);
+      run_of_[i] = runs[j];
+    }
+  }
+
   template <class Fn>
   void parallel(Fn&& fn) {
     pool_.run(n_, [&](int lo, int hi) {
@@ -522,12 +675,93 @@ class PyBatch {
     return py::make_tuple(obs, done);
   }
 
-  std::unique_ptr<FlightShared> shared_;
+  std::unique_ptr<FlightShared> shared_;  // the scenario (campaign mode: the base, for checks)
   int n_;
   int threads_ = 1;
-  std::vector<std::unique_ptr<Flight>> flights_;
+  std::optional<campaign::CampaignSpec> campaign_;
+  std::vector<std::unique_ptr<FlightShared>> own_;  // campaign mode: each flight's run
+  std::vector<std::int64_t> run_of_;
+  std::vector<std::unique_ptr<Flight>> flights_;  // after own_: destroyed first
   WorkPool pool_;
 };
+
+// ------------------------------------------------------------------------------------------
+// Campaigns in this process: what `rotorftc campaign` does, with Ctrl-C stopping it cleanly.
+
+py::dict run_campaign(const std::string& path, const std::string& out, unsigned jobs, bool resume,
+                      bool force, bool plot, bool progress, const std::string& shard,
+                      const std::string& keep_logs, const std::string& style,
+                      bool allow_large_log) {
+  // Everything is checked before anything is written, in the CLI's order and words.
+  if (resume && force)
+    throw io::InputError("--resume and --force exclude each other (resume finishes a campaign, "
+                         "force starts it over)");
+  campaign::CampaignOptions co;
+  co.shard = campaign::parse_shard(shard);
+  co.keep_logs = campaign::parse_keep_logs(keep_logs);
+  const campaign::CampaignSpec spec = campaign::load_campaign(path);
+  campaign::check_kept_log_size(spec, co.keep_logs, allow_large_log);
+  co.out_dir = out;
+  co.jobs = campaign::checked_jobs(jobs);
+  co.resume = resume;
+  co.force = force;
+  co.plot = plot;
+  co.progress = progress;
+  if (style != "default" && style != "paper")
+    throw io::InputError("--style " + style + ": expected default or paper");
+  co.paper_figures = style == "paper";
+
+  // The campaign flies on its own thread; this one waits with the GIL released and looks for
+  // signals every 50 ms. Ctrl-C (KeyboardInterrupt) lets the runs in flight finish, keeps every
+  // written row, and raises: resume=True finishes the campaign.
+  std::atomic<bool> cancel{false};
+  co.cancel = &cancel;
+  campaign::CampaignResult r;
+  std::exception_ptr error;
+  bool interrupted = false;
+  {
+    std::mutex mutex;
+    std::condition_variable cv;
+    bool finished = false;
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        r = campaign::run_campaign(spec, co);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+      cv.notify_all();
+    });
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; })) {
+      if (interrupted) continue;
+      lock.unlock();
+      {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) interrupted = true;  // the Python error stays set
+      }
+      if (interrupted) cancel = true;
+      lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+  }
+  if (interrupted) throw py::error_already_set();
+  if (error) std::rethrow_exception(error);
+  py::dict d;
+  d["shard_runs"] = r.shard_runs;
+  d["resumed"] = r.resumed;
+  d["flown"] = r.flown;
+  d["errors"] = r.errors;
+  d["dropped"] = r.dropped;
+  d["wall_s"] = r.wall_s;
+  d["fly_s"] = r.fly_s;
+  d["messages"] = r.messages;
+  d["cancelled"] = r.cancelled;
+  return d;
+}
 
 }  // namespace
 }  // namespace rotorftc::python
@@ -585,10 +819,34 @@ PYBIND11_MODULE(_rotorftc, m) {
       .def_property_readonly("t_s", &PySimulation::t_s)
       .def_property_readonly("scenario", &PySimulation::scenario);
 
+  py::class_<campaign::CampaignSpec>(m, "CampaignSpec")
+      .def_readonly("file", &campaign::CampaignSpec::file)
+      .def_readonly("name", &campaign::CampaignSpec::name)
+      .def_readonly("base_path", &campaign::CampaignSpec::base_path)
+      .def_readonly("seed", &campaign::CampaignSpec::seed)
+      .def_readonly("seeds", &campaign::CampaignSpec::seeds)
+      .def_readonly("samples", &campaign::CampaignSpec::samples)
+      .def_readonly("base", &campaign::CampaignSpec::base)
+      .def_property_readonly("runs", &campaign::CampaignSpec::runs)
+      .def_property_readonly("varied_keys", &campaign::CampaignSpec::varied_keys);
+  m.def("load_campaign", &campaign::load_campaign, py::arg("path"));
+  m.def("run_campaign", &run_campaign, py::arg("path"), py::arg("out"), py::arg("jobs"),
+        py::arg("resume"), py::arg("force"), py::arg("plot"), py::arg("progress"),
+        py::arg("shard"), py::arg("keep_logs"), py::arg("style"), py::arg("allow_large_log"));
+
   py::class_<PyBatch>(m, "BatchSimulation")
       .def(py::init<const scenario::Scenario&, int, std::optional<int>>(), py::arg("scenario"),
            py::arg("n"), py::arg("threads") = py::none())
+      .def(py::init<const campaign::CampaignSpec&, int, std::optional<int>>(),
+           py::arg("campaign"), py::arg("n"), py::arg("threads") = py::none())
       .def("reset", &PyBatch::reset)
+      .def("reset_runs", &PyBatch::reset_runs)
+      .def("run_overrides", &PyBatch::run_overrides, py::arg("i"))
+      .def("run_of", &PyBatch::run_of, py::arg("i"))
+      .def("scenario_of", &PyBatch::scenario_of, py::arg("i"))
+      .def_property_readonly("from_campaign", &PyBatch::from_campaign)
+      .def_property_readonly("campaign_runs", &PyBatch::campaign_runs)
+      .def_property_readonly("campaign_seed", &PyBatch::campaign_seed)
       .def("step", &PyBatch::step, py::arg("rotor_cmd_rpm"))
       .def("messages", &PyBatch::messages)
       .def_property_readonly("n", &PyBatch::n)

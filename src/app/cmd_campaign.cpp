@@ -34,16 +34,7 @@ int run_campaign_cli(const CampaignCliOptions& o) {
   co.shard = campaign::parse_shard(o.shard);
   co.keep_logs = campaign::parse_keep_logs(o.keep_logs);
   const campaign::CampaignSpec spec = campaign::load_campaign(o.file);
-  if (co.keep_logs != campaign::KeepLogs::kNone) {
-    // Kept logs: the base scenario's log (100 Hz when it logs nothing), once per run that may be
-    // kept (every run with --keep-logs all; one with failures, as a lower bound).
-    scenario::Scenario logged = spec.base;
-    if (!(logged.log_rate_hz > 0)) logged.log_rate_hz = 100.0;
-    check_run_log_size(logged, o.allow_large_log,
-                       co.keep_logs == campaign::KeepLogs::kAll
-                           ? static_cast<double>(spec.runs())
-                           : 1.0);
-  }
+  campaign::check_kept_log_size(spec, co.keep_logs, o.allow_large_log);
   co.out_dir = o.out;
   co.jobs = campaign::checked_jobs(o.jobs);
   co.resume = o.resume;

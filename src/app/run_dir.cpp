@@ -25,18 +25,6 @@ RunDirResult run_into_dir(const scenario::Scenario& s, const std::string& dir, b
   return r;
 }
 
-void check_run_log_size(const scenario::Scenario& s, bool allow, double runs) {
-  if (!(s.log_rate_hz > 0)) return;
-  const model::MultirotorPlant plant(scenario::true_vehicle(s));
-  // The plant's columns and the controller's telemetry (at most a few dozen).
-  const std::size_t columns =
-      io::plant_columns(plant.n_rotors()).size() + scenario::make_controller(s, s.vehicle)->telemetry_names().size();
-  io::check_log_size(runs * io::estimated_log_bytes(s.duration_s, s.log_rate_hz, columns), allow,
-                     "scenario '" + s.name + "' (duration_s = " + io::shortest_text(s.duration_s) +
-                         " s, log.rate_hz = " + io::shortest_text(s.log_rate_hz) + " Hz" +
-                         (runs > 1 ? ", " + io::shortest_text(runs) + " logs" : std::string()) + ")");
-}
-
 std::vector<std::string> plot_run_dir(const std::string& dir, const report::PlotOptions& figures) {
   return report::plot_run(dir, figures).errors;
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "rotorftc/report/plot.hpp"
+#include "rotorftc/scenario/run_dir.hpp"
 #include "rotorftc/scenario/runner.hpp"
 
 namespace rotorftc::app {
@@ -19,9 +20,7 @@ struct RunDirResult {
 RunDirResult run_into_dir(const scenario::Scenario& s, const std::string& dir, bool plot,
                           const report::PlotOptions& figures = {});
 
-/// Refuses (io::InputError, exit 2) a run whose log would exceed io::kMaxLogBytes unless
-/// `allow` (--allow-large-log). `runs`: how many such logs are written.
-void check_run_log_size(const scenario::Scenario& s, bool allow, double runs = 1.0);
+using scenario::check_run_log_size;
 
 /// Draws the figures of a run directory; returns what to tell the user (empty when all went well).
 std::vector<std::string> plot_run_dir(const std::string& dir,

@@ -216,6 +216,14 @@ std::string fly_run(const CampaignSpec& c, const RunSpec& r, const fs::path& dir
 
 }  // namespace
 
+void check_kept_log_size(const CampaignSpec& c, KeepLogs keep_logs, bool allow) {
+  if (keep_logs == KeepLogs::kNone) return;
+  scenario::Scenario logged = c.base;
+  if (!(logged.log_rate_hz > 0)) logged.log_rate_hz = 100.0;
+  scenario::check_run_log_size(logged, allow,
+                               keep_logs == KeepLogs::kAll ? static_cast<double>(c.runs()) : 1.0);
+}
+
 CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(o.out_dir);
@@ -257,6 +265,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   parallel_for(static_cast<std::size_t>(slots), std::max(1u, o.jobs), [&](std::size_t j) {
     const std::int64_t index = o.shard.index + static_cast<std::int64_t>(j) * o.shard.count;
     if (index >= runs || done[static_cast<std::size_t>(index)]) return;
+    if (o.cancel != nullptr && o.cancel->load(std::memory_order_relaxed)) return;
     bool is_error = false;
     const std::string row = fly_run(c, run_spec(c, index), dir, o, &is_error);
     std::lock_guard<std::mutex> lock(mutex);
@@ -269,6 +278,13 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   result.fly_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fly).count();
   result.flown = flown;
   result.errors = errors;
+  if (o.cancel != nullptr && o.cancel->load() &&
+      result.flown + result.resumed < result.shard_runs) {
+    // Stopped early: the rows written so far stay (appended, unsorted: resume reads them).
+    result.cancelled = true;
+    result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  }
 
   // Sorted runs.csv, summary, figures.
   sort_runs_file(runs_csv);

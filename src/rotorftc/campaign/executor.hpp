@@ -1,6 +1,7 @@
 #pragma once
 // Flying a campaign into an output directory: runs in parallel, one runs.csv row per finished
 // run (appended as runs finish, sorted by index at the end), resume, shards, kept logs, summary.
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +28,11 @@ struct CampaignOptions {
   bool progress = true;  // progress on stderr
   bool plot = true;      // figures (gnuplot) with the summary
   bool paper_figures = false;  // also the paper-style figures (--style paper)
+  /// Set from another thread to stop: no new run starts, the runs in flight finish and their
+  /// rows are written, and run_campaign returns with `cancelled` (no sort, no summary), so
+  /// resume finishes the campaign. Null: never cancelled (the CLI; Ctrl-C kills it, resume
+  /// works the same).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct CampaignResult {
@@ -38,7 +44,13 @@ struct CampaignResult {
   double wall_s = 0.0;  // the whole command
   double fly_s = 0.0;   // flying the runs (the rate the command prints is flown / fly_s)
   std::vector<std::string> messages;  // summary and figure notes
+  bool cancelled = false;             // stopped by CampaignOptions::cancel before the end
 };
+
+/// Refuses (io::InputError) kept logs larger than io::kMaxLogBytes in all unless `allow`
+/// (--allow-large-log): the base scenario's log (100 Hz when it logs nothing), once per run that
+/// may be kept (every run with kAll; one with kFailures, as a lower bound).
+void check_kept_log_size(const CampaignSpec& c, KeepLogs keep_logs, bool allow);
 
 /// Checks the output directory (resume identity, --force) before writing anything, then flies
 /// every run of the shard not yet in runs.csv. Throws io::InputError for bad directories.
