@@ -1,4 +1,4 @@
-rotorftc_test(NAME campaign_test SOURCES campaign_spec_test.cpp sampler_test.cpp runs_table_test.cpp
+rotorftc_test(NAME campaign_test SOURCES campaign_spec_test.cpp sampler_test.cpp runs_table_test.cpp executor_test.cpp
   DEPS rotorftc::campaign LABELS unit)
 rotorftc_test(NAME campaign_cli_test SOURCES campaign_cli_test.cpp DEPS rotorftc::campaign LABELS cli)
 target_include_directories(campaign_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
