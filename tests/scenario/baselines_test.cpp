@@ -5,6 +5,7 @@
 // Targets (issue 10): the healthy helix in calm air within 10 cm RMSE and the 40% rotor-1 loss
 // within 15 cm RMSE after the fault, for every controller; the hover speed of the S500 is
 // sqrt(m g / 4 b) = 4408 rpm, the hexarotors' sqrt(m g / 6 b).
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <tuple>
@@ -258,6 +259,44 @@ TEST(ModelError, EveryKeyReachesEveryControllersModel) {
         EXPECT_EQ(diff, 0.0) << type << " " << key;
       else
         EXPECT_GT(diff, 1e-6) << type << " " << key;
+    }
+  }
+}
+
+TEST(Telemetry, EveryControllerWritesExactlyTheColumnsItNames) {
+  // Every slot named is written with a finite number, nothing past them; names are unique; the
+  // controllers with a position loop share their 13 leading columns, and those hold the
+  // reference and the commands the controller reports elsewhere.
+  const std::vector<std::string> leading = {
+      "x_ref_m",     "y_ref_m",      "z_ref_m",  "phi_cmd_rad", "theta_cmd_rad",
+      "psi_cmd_rad", "p_cmd_radps",  "q_cmd_radps", "r_cmd_radps", "thrust_cmd_N",
+      "mx_cmd_Nm",   "my_cmd_Nm",    "mz_cmd_Nm"};
+  constexpr double kUnwritten = -123456.789;
+  for (const auto& type : controller_type_names()) {
+    const Scenario s = default_scenario({"controller.type=" + type});
+    auto c = make_controller(s, s.vehicle);
+    auto obs = observations();
+    control::ControllerObservation start = obs.front();
+    start.rotor_speed_rpm = model::Airframe(s.vehicle).hover_speed_rpm(s.vehicle.mass_kg * 9.81);
+    start.has_rotor_speed = true;
+    c->reset(start);
+    for (const auto& o : obs) c->update(o);
+    const std::vector<std::string> names = c->telemetry_names();
+    ASSERT_FALSE(names.empty()) << type;
+    std::vector<double> v(names.size() + 8, kUnwritten);
+    c->write_telemetry(v.data());
+    for (std::size_t i = 0; i < names.size(); ++i)
+      EXPECT_TRUE(std::isfinite(v[i]) && v[i] != kUnwritten) << type << " " << names[i];
+    for (std::size_t i = names.size(); i < v.size(); ++i) EXPECT_EQ(v[i], kUnwritten) << type;
+    std::vector<std::string> sorted = names;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << type;
+    if (type == "ftc_indi") continue;  // its own layout (docs/ftc.md)
+    ASSERT_GE(names.size(), leading.size()) << type;
+    EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 13), leading) << type;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(v[static_cast<std::size_t>(k)], obs.back().ref.p_W_m[k]) << type;
+      EXPECT_EQ(v[static_cast<std::size_t>(3 + k)], c->attitude_cmd_rad()[k]) << type;
     }
   }
 }

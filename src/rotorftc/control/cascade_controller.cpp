@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rotorftc/control/detail/cascade_telemetry.hpp"
 #include "rotorftc/control/detail/require.hpp"
 #include "rotorftc/math/finite.hpp"
 
@@ -77,20 +78,7 @@ RotorVector CascadeController::update(const ControllerObservation& in) {
 }
 
 std::vector<std::string> CascadeController::telemetry_names() const {
-  return {"x_ref_m",
-          "y_ref_m",
-          "z_ref_m",
-          "phi_cmd_rad",
-          "theta_cmd_rad",
-          "psi_cmd_rad",
-          "p_cmd_radps",
-          "q_cmd_radps",
-          "r_cmd_radps",
-          "thrust_cmd_N",
-          "mx_cmd_Nm",
-          "my_cmd_Nm",
-          "mz_cmd_Nm",
-          "xm_p_radps",
+  return detail::cascade_telemetry_names({"xm_p_radps",
           "xm_q_radps",
           "xm_r_radps",
           "xhat_p_radps",
@@ -113,29 +101,22 @@ std::vector<std::string> CascadeController::telemetry_names() const {
           "sigma_hat_r_radps2",
           "omega_hat_p",
           "omega_hat_q",
-          "omega_hat_r"};
+          "omega_hat_r"});
 }
 
 void CascadeController::write_telemetry(double* o) const {
   const MracStatus& ms = mrac_.status();
   const Wrench& U = allocator_.status().wrench_limited;
-  int i = 0;
-  auto put3 = [&](const Vec3& v) {
-    for (int k = 0; k < 3; ++k) o[i++] = v[k];
-  };
-  put3(p_ref_W_m_);
-  put3(euler_cmd_rad_);
-  put3(rate_cmd_radps_);
-  o[i++] = U[0];
-  put3(U.tail<3>());
-  put3(ms.xm_radps);
-  put3(ms.xhat_radps);
-  put3(indi_.status().xdot_f_radps2);
-  put3(ms.v_radps2);
-  put3(ms.u_ad_radps2);
-  put3(ms.theta_hat_1ps);
-  put3(ms.sigma_hat_radps2);
-  put3(ms.omega_hat);
+  detail::TelemetryWriter w(o);
+  detail::put_cascade_telemetry(w, p_ref_W_m_, euler_cmd_rad_, rate_cmd_radps_, U);
+  w.put3(ms.xm_radps);
+  w.put3(ms.xhat_radps);
+  w.put3(indi_.status().xdot_f_radps2);
+  w.put3(ms.v_radps2);
+  w.put3(ms.u_ad_radps2);
+  w.put3(ms.theta_hat_1ps);
+  w.put3(ms.sigma_hat_radps2);
+  w.put3(ms.omega_hat);
 }
 
 }  // namespace rotorftc::control

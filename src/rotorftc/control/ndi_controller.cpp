@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rotorftc/control/detail/cascade_telemetry.hpp"
 #include "rotorftc/control/detail/require.hpp"
 
 namespace rotorftc::control {
@@ -131,30 +132,21 @@ RotorVector NdiController::update(const ControllerObservation& in) {
 }
 
 std::vector<std::string> NdiController::telemetry_names() const {
-  return {
-      "x_ref_m",         "y_ref_m",         "z_ref_m",         "phi_cmd_rad",     "theta_cmd_rad",
-      "psi_cmd_rad",     "p_cmd_radps",     "q_cmd_radps",     "r_cmd_radps",     "thrust_cmd_N",
-      "mx_cmd_Nm",       "my_cmd_Nm",       "mz_cmd_Nm",       "nu_p_radps2",     "nu_q_radps2",
-      "nu_r_radps2",     "nu_int_p_radps2", "nu_int_q_radps2", "nu_int_r_radps2", "m_coupling_x_Nm",
-      "m_coupling_y_Nm", "m_coupling_z_Nm", "moment_sat_x",    "moment_sat_y",    "moment_sat_z"};
+  return detail::cascade_telemetry_names(
+      {"nu_p_radps2", "nu_q_radps2", "nu_r_radps2", "nu_int_p_radps2", "nu_int_q_radps2",
+       "nu_int_r_radps2", "m_coupling_x_Nm", "m_coupling_y_Nm", "m_coupling_z_Nm", "moment_sat_x",
+       "moment_sat_y", "moment_sat_z"});
 }
 
 void NdiController::write_telemetry(double* o) const {
   const NdiStatus& ns = rate_.status();
   const Wrench& U = allocator_.status().wrench_limited;
-  int i = 0;
-  auto put3 = [&](const Vec3& v) {
-    for (int k = 0; k < 3; ++k) o[i++] = v[k];
-  };
-  put3(p_ref_W_m_);
-  put3(euler_cmd_rad_);
-  put3(rate_cmd_radps_);
-  o[i++] = U[0];
-  put3(U.tail<3>());
-  put3(ns.nu_radps2);
-  put3(ns.integral_radps2);
-  put3(ns.moment_coupling_Nm);
-  for (int k = 0; k < 3; ++k) o[i++] = ns.saturation.sign(k);
+  detail::TelemetryWriter w(o);
+  detail::put_cascade_telemetry(w, p_ref_W_m_, euler_cmd_rad_, rate_cmd_radps_, U);
+  w.put3(ns.nu_radps2);
+  w.put3(ns.integral_radps2);
+  w.put3(ns.moment_coupling_Nm);
+  for (int k = 0; k < 3; ++k) w.put(ns.saturation.sign(k));
 }
 
 }  // namespace rotorftc::control

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rotorftc/control/detail/cascade_telemetry.hpp"
 #include "rotorftc/control/detail/require.hpp"
 #include "rotorftc/math/rotation.hpp"
 
@@ -148,31 +149,21 @@ RotorVector PidController::update(const ControllerObservation& in) {
 }
 
 std::vector<std::string> PidController::telemetry_names() const {
-  return {"x_ref_m",           "y_ref_m",           "z_ref_m",           "phi_cmd_rad",
-          "theta_cmd_rad",     "psi_cmd_rad",       "p_cmd_radps",       "q_cmd_radps",
-          "r_cmd_radps",       "thrust_cmd_N",      "mx_cmd_Nm",         "my_cmd_Nm",
-          "mz_cmd_Nm",         "att_err_x",         "att_err_y",         "att_err_z",
-          "rate_int_p_radps2", "rate_int_q_radps2", "rate_int_r_radps2", "pdot_f_radps2",
-          "qdot_f_radps2",     "rdot_f_radps2",     "moment_sat_x",      "moment_sat_y",
-          "moment_sat_z"};
+  return detail::cascade_telemetry_names(
+      {"att_err_x", "att_err_y", "att_err_z", "rate_int_p_radps2", "rate_int_q_radps2",
+       "rate_int_r_radps2", "pdot_f_radps2", "qdot_f_radps2", "rdot_f_radps2", "moment_sat_x",
+       "moment_sat_y", "moment_sat_z"});
 }
 
 void PidController::write_telemetry(double* o) const {
   const RatePidStatus& rs = rate_.status();
   const Wrench& U = allocator_.status().wrench_limited;
-  int i = 0;
-  auto put3 = [&](const Vec3& v) {
-    for (int k = 0; k < 3; ++k) o[i++] = v[k];
-  };
-  put3(p_ref_W_m_);
-  put3(euler_cmd_rad_);
-  put3(rate_cmd_radps_);
-  o[i++] = U[0];
-  put3(U.tail<3>());
-  put3(attitude_.status().error_B);
-  put3(rs.integral_radps2);
-  put3(rs.accel_f_radps2);
-  for (int k = 0; k < 3; ++k) o[i++] = rs.saturation.sign(k);
+  detail::TelemetryWriter w(o);
+  detail::put_cascade_telemetry(w, p_ref_W_m_, euler_cmd_rad_, rate_cmd_radps_, U);
+  w.put3(attitude_.status().error_B);
+  w.put3(rs.integral_radps2);
+  w.put3(rs.accel_f_radps2);
+  for (int k = 0; k < 3; ++k) w.put(rs.saturation.sign(k));
 }
 
 }  // namespace rotorftc::control
