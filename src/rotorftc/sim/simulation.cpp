@@ -128,7 +128,6 @@ RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& sou
   const double dt = config_.dt_s;
   const std::int64_t n = config_.num_steps();
   const int decim = config_.control_decimation;
-  const double dt_ctrl = dt * decim;
   const model::Airframe& airframe = plant_.airframe();
   const int n_rotors = plant_.n_rotors();
 
@@ -146,27 +145,15 @@ RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& sou
   input.effectiveness = RotorVector::Ones(n_rotors);
   model::MultirotorPlant::StepInput step_input;
   std::string why;
-  double next_fault_change_s = -std::numeric_limits<double>::infinity();
+  StepEnvironment world(plant_, config_, faults_, wind_, imu_);
   FlightRules rules(config_);
 
   std::int64_t k = 0;
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
     const bool control_step = (k % decim) == 0;
-    // The schedule is evaluated only where it can change (onsets, ends, ramps, intermittent
-    // faults): between those times the effectiveness is the same number.
-    bool effectiveness_changed = false;
-    if (t >= next_fault_change_s) {
-      effectiveness_changed = faults_.update_effectiveness(t, &input.effectiveness);
-      next_fault_change_s = faults_.next_change_s(t);
-    }
-    input.wind_W_mps =
-        wind_ != nullptr ? wind_->step(dt, state.p_W_m, state.v_W_mps) : Vec3::Zero();
+    const bool effectiveness_changed = world.begin(k, control_step, state, &input, &imu);
     if (control_step) {
-      if (imu_ != nullptr)
-        imu = imu_->sample(state.omega_B_radps, plant_.specific_force_B(state, input), dt_ctrl);
-      else
-        imu = {state.omega_B_radps, plant_.specific_force_B(state, input)};
       // The one place a rotor command is saturated: the motors cannot do more.
       input.rotor_cmd_rpm = airframe.saturate(source.command(Observation{t, state, imu}));
     }

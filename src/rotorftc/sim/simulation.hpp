@@ -82,6 +82,52 @@ class CommandSource {
   virtual RotorVector command(const Observation& obs) = 0;
 };
 
+/// What the world does at the start of physics step k, before the command, applied by
+/// Simulation::run and by Stepper alike (one implementation): the fault schedule's
+/// effectiveness, evaluated only where it can change (onsets, ends, ramps, intermittent faults;
+/// in between it is the same number), the wind at the vehicle, and at a control step the IMU
+/// sample the command source sees.
+class StepEnvironment {
+ public:
+  /// wind and imu may be null (calm air, perfect sensors); the references must outlive it.
+  StepEnvironment(const model::MultirotorPlant& plant, const SimConfig& config,
+                  const model::FaultSchedule& faults, environment::WindModel* wind,
+                  sensors::Imu* imu)
+      : plant_(plant), config_(config), faults_(faults), wind_(wind), imu_(imu) {}
+  /// For a flight that starts at step 0.
+  void reset() { next_fault_change_s_ = -std::numeric_limits<double>::infinity(); }
+  /// Sets input->effectiveness and input->wind_W_mps for step k at `state`, and *imu when
+  /// `control_step`. Returns whether the effectiveness changed.
+  bool begin(std::int64_t k, bool control_step, const model::PlantState& state,
+             model::PlantInput* input, sensors::ImuSample* imu) {
+    const double dt = config_.dt_s;
+    const double t = static_cast<double>(k) * dt;
+    bool changed = false;
+    if (t >= next_fault_change_s_) {
+      changed = faults_.update_effectiveness(t, &input->effectiveness);
+      next_fault_change_s_ = faults_.next_change_s(t);
+    }
+    input->wind_W_mps =
+        wind_ != nullptr ? wind_->step(dt, state.p_W_m, state.v_W_mps) : Vec3::Zero();
+    if (control_step) {
+      if (imu_ != nullptr)
+        *imu = imu_->sample(state.omega_B_radps, plant_.specific_force_B(state, *input),
+                            dt * config_.control_decimation);
+      else
+        *imu = {state.omega_B_radps, plant_.specific_force_B(state, *input)};
+    }
+    return changed;
+  }
+
+ private:
+  const model::MultirotorPlant& plant_;
+  const SimConfig& config_;
+  const model::FaultSchedule& faults_;
+  environment::WindModel* wind_;
+  sensors::Imu* imu_;
+  double next_fault_change_s_ = -std::numeric_limits<double>::infinity();
+};
+
 /// Everything known at the start of physics step k (time t_k), before integration.
 struct StepContext {
   std::int64_t step;

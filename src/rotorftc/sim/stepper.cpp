@@ -1,6 +1,5 @@
 #include "rotorftc/sim/stepper.hpp"
 
-#include <limits>
 #include <stdexcept>
 
 namespace rotorftc::sim {
@@ -8,7 +7,10 @@ namespace rotorftc::sim {
 Stepper::Stepper(const model::MultirotorPlant& plant, const SimConfig& config,
                  const model::FaultSchedule& faults, environment::WindModel* wind,
                  sensors::Imu* imu)
-    : plant_(plant), config_(config), faults_(faults), wind_(wind), imu_(imu), rules_(config_) {
+    : plant_(plant),
+      config_(config),
+      world_(plant_, config_, faults, wind, imu),
+      rules_(config_) {
   config_.validate();
 }
 
@@ -31,29 +33,13 @@ void Stepper::reset(const model::PlantState& initial) {
   status_ = Status::kRunning;
   message_.clear();
   rules_.reset();
-  next_fault_change_s_ = -std::numeric_limits<double>::infinity();
+  world_.reset();
   begin_step();
 }
 
 void Stepper::begin_step() {
-  const double dt = config_.dt_s;
-  const double t = static_cast<double>(k_) * dt;
-  // As run(): the schedule is evaluated only where it can change.
-  effectiveness_changed_ = false;
-  if (t >= next_fault_change_s_) {
-    effectiveness_changed_ = faults_.update_effectiveness(t, &input_.effectiveness);
-    next_fault_change_s_ = faults_.next_change_s(t);
-  }
-  input_.wind_W_mps =
-      wind_ != nullptr ? wind_->step(dt, state_.p_W_m, state_.v_W_mps) : Vec3::Zero();
-  if ((k_ % config_.control_decimation) == 0) {
-    const double dt_ctrl = dt * config_.control_decimation;
-    if (imu_ != nullptr)
-      imu_sample_ =
-          imu_->sample(state_.omega_B_radps, plant_.specific_force_B(state_, input_), dt_ctrl);
-    else
-      imu_sample_ = {state_.omega_B_radps, plant_.specific_force_B(state_, input_)};
-  }
+  effectiveness_changed_ = world_.begin(k_, (k_ % config_.control_decimation) == 0, state_,
+                                        &input_, &imu_sample_);
 }
 
 Status Stepper::step(const RotorVector& cmd_rpm) {

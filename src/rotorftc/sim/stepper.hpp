@@ -39,16 +39,13 @@ class Stepper {
   const model::MultirotorPlant& plant() const { return plant_; }
 
  private:
-  /// What run() does at the start of physics step k_ before the command: faults, wind, and at a
-  /// control step the IMU sample.
+  /// The start of physics step k_ before the command (StepEnvironment, as in run()).
   void begin_step();
 
   const model::MultirotorPlant& plant_;
   SimConfig config_;
-  const model::FaultSchedule& faults_;
-  environment::WindModel* wind_;
-  sensors::Imu* imu_;
-  FlightRules rules_;  // after config_: it holds a reference to it
+  StepEnvironment world_;  // after config_: both hold a reference to it
+  FlightRules rules_;
 
   std::int64_t n_ = 0;
   std::int64_t k_ = 0;
@@ -58,7 +55,6 @@ class Stepper {
   model::MultirotorPlant::StepInput step_input_;
   sensors::ImuSample imu_sample_;
   bool effectiveness_changed_ = false;
-  double next_fault_change_s_ = 0.0;
   Status status_ = Status::kRunning;
   std::string message_;
 };
