@@ -409,10 +409,15 @@ TEST(FtcController, ModeSwitchIsAnEventWithAReason) {
   EXPECT_STREQ(e.kind, "mode_switch");
   EXPECT_NE(std::string(e.detail).find("-> fault_hold_yaw"), std::string::npos);
   // The reduced-attitude condition (ACAI with yaw of the estimate below yaw_acai_margin: rotor 3
-  // lost, so it is negative) must hold for 40 ms.
+  // lost, so it is negative) must hold for mode_persistence_s (20 steps), each step counting
+  // (margin - ACAI) / margin steps when that exceeds 1: a complete loss leaves no doubt.
   int k = 1;
   for (; k < 100 && !c.pop_event(&e); ++k) (void)c.update(hover_obs(0.002 * (k + 1)));
-  EXPECT_EQ(k, 20);
+  const double steps = p.mode_persistence_s * p.rate_hz;
+  const double severity = (p.yaw_acai_margin - c.status().acai_with_yaw) / p.yaw_acai_margin;
+  EXPECT_GT(severity, 5.0);  // S500, rotor 3 lost: ACAI -0.32 N m against 0.03
+  EXPECT_EQ(k, static_cast<int>(std::ceil(steps / severity - 1e-9)));
+  EXPECT_LT(k, steps);
   EXPECT_STREQ(e.kind, "mode_switch");
   EXPECT_NE(std::string(e.detail).find("reduced_attitude"), std::string::npos);
   EXPECT_NE(std::string(e.detail).find("ACAI with yaw -"), std::string::npos);  // what decided
@@ -426,6 +431,27 @@ TEST(FtcController, ModeSwitchIsAnEventWithAReason) {
   c.write_telemetry(tel.data());
   EXPECT_EQ(tel[0], 2.0);
   EXPECT_EQ(tel[3], c.monitor().effectiveness()[2]);  // eff_hat3
+}
+
+// A marginal estimate (50 % on rotor 3: ACAI with yaw between 0 and the margin, docs/ftc.md)
+// waits the whole mode_persistence_s (40 ms, 20 steps) before yaw is given up.
+TEST(FtcController, MarginalAuthorityWaitsTheFullModePersistence) {
+  FtcIndiParams p;
+  p.fdi.estimation_time_constant_s = 50.0;
+  p.fdi.max_faults = 1;
+  FtcIndiController c(ftc_airframe(kVehicle), p);
+  c.reset(hover_obs(0));
+  c.declare_fault(0.0, 2, 0.5);
+  ControllerEvent e;
+  (void)c.update(hover_obs(0.002));
+  ASSERT_TRUE(c.pop_event(&e));
+  EXPECT_NE(std::string(e.detail).find("-> fault_hold_yaw"), std::string::npos);
+  EXPECT_GE(c.status().acai_with_yaw, 0.0);
+  EXPECT_LT(c.status().acai_with_yaw, p.yaw_acai_margin);
+  int k = 1;
+  for (; k < 100 && !c.pop_event(&e); ++k) (void)c.update(hover_obs(0.002 * (k + 1)));
+  EXPECT_EQ(k, static_cast<int>(std::lround(p.mode_persistence_s * p.rate_hz)));
+  EXPECT_NE(std::string(e.detail).find("reduced_attitude"), std::string::npos);
 }
 
 TEST(FtcController, NonFiniteInputHoldsTheLastCommand) {

@@ -92,7 +92,8 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
   last_cmd_ = rpm;
   actuator_rpm_ = rpm;
   e_solved_ = -1.0;
-  reduce_count_ = return_count_ = 0;
+  reduce_steps_ = 0.0;
+  return_count_ = 0;
   status_ = FtcIndiStatus{};
   status_.equilibrium.rotor_rpm = RotorVector::Zero(n);
   ev_head_ = ev_count_ = 0;
@@ -191,15 +192,24 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
 
   // 2. Mode: yaw is given up when the estimated effectiveness leaves less control authority
   // about hover (ACAI with yaw) than the flight needs (yaw_acai_margin), for mode_persistence_s.
+  // The persistence guards a marginal decision against the estimate's transient and noise; the
+  // further the ACAI is below the margin, the less doubt: each step below the margin counts
+  // max(1, (margin - ACAI) / margin) steps, so an ACAI at or above zero waits the full
+  // persistence and a complete loss (ACAI -0.32 N m on the S500 against a 0.03 margin) far less
+  // (the switch 34 ms after the detection instead of 58 ms). Taking back yaw (above
+  // yaw_acai_return) waits the plain persistence.
   if (fs.n_isolated > 0) {
     const int need = std::max(1, static_cast<int>(std::lround(params_.mode_persistence_s / dt_s_)));
-    const bool want_reduced = status_.acai_with_yaw < params_.yaw_acai_margin;
+    const double margin = params_.yaw_acai_margin;
+    const bool want_reduced = status_.acai_with_yaw < margin;
     const bool want_return = status_.acai_with_yaw > params_.yaw_acai_return;
-    reduce_count_ = want_reduced ? reduce_count_ + 1 : 0;
+    const double severity =
+        margin > 0.0 ? std::max(1.0, (margin - status_.acai_with_yaw) / margin) : 1.0;
+    reduce_steps_ = want_reduced ? reduce_steps_ + severity : 0.0;
     return_count_ = want_return ? return_count_ + 1 : 0;
     if (status_.mode == FtcMode::kNominal)
       set_mode(obs.t_s, FtcMode::kFaultHoldYaw, "fault isolated");
-    if (status_.mode != FtcMode::kReducedAttitude && reduce_count_ >= need) {
+    if (status_.mode != FtcMode::kReducedAttitude && reduce_steps_ >= need) {
       char buf[96];
       std::snprintf(buf, sizeof(buf), "ACAI with yaw %.4g < %.4g (yaw-balanced thrust %.2f N)",
                     status_.acai_with_yaw, params_.yaw_acai_margin, status_.thrust_held_N);

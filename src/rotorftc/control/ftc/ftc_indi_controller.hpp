@@ -87,7 +87,9 @@ struct FtcIndiParams {
   // the heading cannot be held against what the flight needs.
   double yaw_acai_margin = 0.03;
   double yaw_acai_return = 0.06;
-  double mode_persistence_s = 0.04;  // a switch condition must hold this long (estimator transient)
+  // A switch condition must hold this long (estimator transient); giving yaw up, a step counts
+  // more the further the ACAI is below the margin: max(1, (margin - ACAI) / margin) steps.
+  double mode_persistence_s = 0.04;
   double thrust_margin = 0.05;       // fraction of available thrust kept for attitude
   // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
   // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
@@ -225,7 +227,8 @@ class FtcIndiController final : public Controller {
   RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_, u_acai_;
   double actuator_decay_;
   double e_solved_ = -1.0;
-  int reduce_count_ = 0, return_count_ = 0;
+  double reduce_steps_ = 0.0;  // steps below the yaw margin, each weighted by the ACAI deficit
+  int return_count_ = 0;
   Vec3 assist_radps_ = Vec3::Zero();
   double thrust_eq_max_N_ = 0.0;
   FtcIndiStatus status_;
