@@ -90,7 +90,7 @@ struct FtcIndiParams {
   // A switch condition must hold this long (estimator transient); giving yaw up, a step counts
   // more the further the ACAI is below the margin: max(1, (margin - ACAI) / margin) steps.
   double mode_persistence_s = 0.04;
-  double thrust_margin = 0.05;       // fraction of available thrust kept for attitude
+  double thrust_margin = 0.05;  // fraction of available thrust kept for attitude
   // Reduced attitude: thrust limit = equilibrium thrust scaled until the busiest rotor reaches
   // this fraction of its maximum speed (headroom for the roll/pitch moments while spinning).
   double reduced_speed_headroom = 0.97;
