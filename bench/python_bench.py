@@ -12,6 +12,7 @@
 """
 import argparse
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -60,17 +61,23 @@ def single(seconds):
     return calls * round(s.dt_s / s.physics_dt_s) / wall
 
 
-def run_vs_cli(cli):
+def run_vs_cli(cli, repeats=9):
+    """Median wall time of rotorftc.run and of `rotorftc run --no-plot` on the 40 s paper
+    scenario (log at 100 Hz), flown alternately `repeats` times each: one flight takes well
+    under 0.1 s, so a single pair is at the mercy of the scheduler."""
     path = os.path.join(ROOT, "scenarios/paper/fault50.yaml")
-    t0 = time.perf_counter()
-    rotorftc.run(path)
-    py = time.perf_counter() - t0
+    rotorftc.run(path)  # warm: the first call pays for imports and page faults
+    py, c = [], []
     with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        subprocess.run([cli, "run", path, "--out", tmp, "--force", "--no-plot"], check=True,
-                       capture_output=True)
-        c = time.perf_counter() - t0
-    return py, c
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            rotorftc.run(path)
+            py.append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            subprocess.run([cli, "run", path, "--out", tmp, "--force", "--no-plot"], check=True,
+                           capture_output=True)
+            c.append(time.perf_counter() - t0)
+    return statistics.median(py), statistics.median(c), (min(py), max(py)), (min(c), max(c))
 
 
 def main():
@@ -91,8 +98,10 @@ def main():
           f"{per_cpu1 / 1e6:.2f} M per CPU-second")
     print(f"Simulation (one flight, one step() per control step): {single(a.seconds / 2) / 1e3:.1f} k physics steps/s")
     if os.path.exists(cli):
-        py, c = run_vs_cli(cli)
-        print(f"run(paper fault50, 40 s, log 100 Hz): {py:.2f} s; CLI --no-plot: {c:.2f} s; ratio {py / c:.2f}")
+        py, c, py_range, c_range = run_vs_cli(cli)
+        print(f"run(paper fault50, 40 s, log 100 Hz), median of 9: {py * 1e3:.1f} ms "
+              f"[{py_range[0] * 1e3:.1f}, {py_range[1] * 1e3:.1f}]; CLI --no-plot: {c * 1e3:.1f} ms "
+              f"[{c_range[0] * 1e3:.1f}, {c_range[1] * 1e3:.1f}]; ratio {py / c:.2f}")
     return 0
 
 
