@@ -417,7 +417,8 @@ class PyBatch {
     for (int i = 0; i < n; ++i) flights_.push_back(nullptr);
     std::vector<int> idx(static_cast<std::size_t>(n));
     std::vector<std::int64_t> runs(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) idx[static_cast<std::size_t>(i)] = i, runs[static_cast<std::size_t>(i)] = i;
+    for (int i = 0; i < n; ++i)
+      idx[static_cast<std::size_t>(i)] = i, runs[static_cast<std::size_t>(i)] = i;
     const std::vector<int> none(static_cast<std::size_t>(n), -1);
     const std::vector<double> zeros(static_cast<std::size_t>(n), 0.0);
     assign_runs(idx, runs, c.seed, none, zeros, zeros);
@@ -457,8 +458,9 @@ class PyBatch {
                        const std::vector<double>& fault_loss,
                        const std::vector<double>& fault_t_start_s) {
     if (!campaign_)
-      throw py::value_error("BatchSimulation.reset: runs are given only to a batch made from a "
-                            "campaign (BatchSimulation.from_campaign or sample=)");
+      throw py::value_error(
+          "BatchSimulation.reset: runs are given only to a batch made from a "
+          "campaign (BatchSimulation.from_campaign or sample=)");
     assign_runs(indices, runs, campaign_seed, fault_rotor, fault_loss, fault_t_start_s);
     return observe([](int) {});
   }
@@ -466,8 +468,8 @@ class PyBatch {
   /// Campaign mode: the --set overrides of flight i's run (base sets, varied values, seed).
   std::vector<std::string> run_overrides(int i) const {
     check_campaign_flight(i, "run_overrides");
-    return campaign::run_overrides(*campaign_,
-                                   campaign::run_spec(*campaign_, run_of_[static_cast<std::size_t>(i)]));
+    return campaign::run_overrides(
+        *campaign_, campaign::run_spec(*campaign_, run_of_[static_cast<std::size_t>(i)]));
   }
   /// Campaign mode: the run flight i flies, and its scenario.
   std::int64_t run_of(int i) const {
@@ -569,9 +571,8 @@ class PyBatch {
             " has sim.dt_s = " + campaign::number_text(f.cfg.dt_s) + " s, " +
             std::to_string(f.cfg.control_decimation) + " physics steps per control step and " +
             std::to_string(f.plant.n_rotors()) + " rotors; the base has " +
-            campaign::number_text(b.cfg.dt_s) + " s, " +
-            std::to_string(b.cfg.control_decimation) + " and " +
-            std::to_string(b.plant.n_rotors()) +
+            campaign::number_text(b.cfg.dt_s) + " s, " + std::to_string(b.cfg.control_decimation) +
+            " and " + std::to_string(b.plant.n_rotors()) +
             ": the flights of a batch step together, so vary neither sim.dt_s, "
             "controller.rate_hz nor the vehicle's rotors");
       flights[j] = std::make_unique<Flight>(f);
@@ -694,8 +695,9 @@ py::dict run_campaign(const std::string& path, const std::string& out, unsigned 
                       bool allow_large_log) {
   // Everything is checked before anything is written, in the CLI's order and words.
   if (resume && force)
-    throw io::InputError("--resume and --force exclude each other (resume finishes a campaign, "
-                         "force starts it over)");
+    throw io::InputError(
+        "--resume and --force exclude each other (resume finishes a campaign, "
+        "force starts it over)");
   campaign::CampaignOptions co;
   co.shard = campaign::parse_shard(shard);
   co.keep_logs = campaign::parse_keep_logs(keep_logs);
@@ -831,14 +833,14 @@ PYBIND11_MODULE(_rotorftc, m) {
       .def_property_readonly("varied_keys", &campaign::CampaignSpec::varied_keys);
   m.def("load_campaign", &campaign::load_campaign, py::arg("path"));
   m.def("run_campaign", &run_campaign, py::arg("path"), py::arg("out"), py::arg("jobs"),
-        py::arg("resume"), py::arg("force"), py::arg("plot"), py::arg("progress"),
-        py::arg("shard"), py::arg("keep_logs"), py::arg("style"), py::arg("allow_large_log"));
+        py::arg("resume"), py::arg("force"), py::arg("plot"), py::arg("progress"), py::arg("shard"),
+        py::arg("keep_logs"), py::arg("style"), py::arg("allow_large_log"));
 
   py::class_<PyBatch>(m, "BatchSimulation")
       .def(py::init<const scenario::Scenario&, int, std::optional<int>>(), py::arg("scenario"),
            py::arg("n"), py::arg("threads") = py::none())
-      .def(py::init<const campaign::CampaignSpec&, int, std::optional<int>>(),
-           py::arg("campaign"), py::arg("n"), py::arg("threads") = py::none())
+      .def(py::init<const campaign::CampaignSpec&, int, std::optional<int>>(), py::arg("campaign"),
+           py::arg("n"), py::arg("threads") = py::none())
       .def("reset", &PyBatch::reset)
       .def("reset_runs", &PyBatch::reset_runs)
       .def("run_overrides", &PyBatch::run_overrides, py::arg("i"))

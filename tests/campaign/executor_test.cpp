@@ -80,7 +80,8 @@ TEST(CampaignExecutor, CancelledPartWayKeepsItsRowsAndResumesIntoTheStraightCamp
   EXPECT_EQ(rest.resumed, kept);
   EXPECT_EQ(rest.flown, c.runs() - kept);
   campaign::run_campaign(c, options(d.path() / "straight"));
-  EXPECT_EQ(read_file(d.path() / "cut" / "runs.csv"), read_file(d.path() / "straight" / "runs.csv"));
+  EXPECT_EQ(read_file(d.path() / "cut" / "runs.csv"),
+            read_file(d.path() / "straight" / "runs.csv"));
 }
 
 }  // namespace

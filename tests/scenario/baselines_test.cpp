@@ -268,9 +268,9 @@ TEST(Telemetry, EveryControllerWritesExactlyTheColumnsItNames) {
   // controllers with a position loop share their 13 leading columns, and those hold the
   // reference and the commands the controller reports elsewhere.
   const std::vector<std::string> leading = {
-      "x_ref_m",     "y_ref_m",      "z_ref_m",  "phi_cmd_rad", "theta_cmd_rad",
-      "psi_cmd_rad", "p_cmd_radps",  "q_cmd_radps", "r_cmd_radps", "thrust_cmd_N",
-      "mx_cmd_Nm",   "my_cmd_Nm",    "mz_cmd_Nm"};
+      "x_ref_m",     "y_ref_m",     "z_ref_m",     "phi_cmd_rad", "theta_cmd_rad",
+      "psi_cmd_rad", "p_cmd_radps", "q_cmd_radps", "r_cmd_radps", "thrust_cmd_N",
+      "mx_cmd_Nm",   "my_cmd_Nm",   "mz_cmd_Nm"};
   constexpr double kUnwritten = -123456.789;
   for (const auto& type : controller_type_names()) {
     const Scenario s = default_scenario({"controller.type=" + type});

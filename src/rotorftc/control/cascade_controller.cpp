@@ -78,30 +78,13 @@ RotorVector CascadeController::update(const ControllerObservation& in) {
 }
 
 std::vector<std::string> CascadeController::telemetry_names() const {
-  return detail::cascade_telemetry_names({"xm_p_radps",
-          "xm_q_radps",
-          "xm_r_radps",
-          "xhat_p_radps",
-          "xhat_q_radps",
-          "xhat_r_radps",
-          "xdot_f_p_radps2",
-          "xdot_f_q_radps2",
-          "xdot_f_r_radps2",
-          "v_p_radps2",
-          "v_q_radps2",
-          "v_r_radps2",
-          "u_ad_p_radps2",
-          "u_ad_q_radps2",
-          "u_ad_r_radps2",
-          "theta_hat_p_1ps",
-          "theta_hat_q_1ps",
-          "theta_hat_r_1ps",
-          "sigma_hat_p_radps2",
-          "sigma_hat_q_radps2",
-          "sigma_hat_r_radps2",
-          "omega_hat_p",
-          "omega_hat_q",
-          "omega_hat_r"});
+  return detail::cascade_telemetry_names(
+      {"xm_p_radps",         "xm_q_radps",      "xm_r_radps",         "xhat_p_radps",
+       "xhat_q_radps",       "xhat_r_radps",    "xdot_f_p_radps2",    "xdot_f_q_radps2",
+       "xdot_f_r_radps2",    "v_p_radps2",      "v_q_radps2",         "v_r_radps2",
+       "u_ad_p_radps2",      "u_ad_q_radps2",   "u_ad_r_radps2",      "theta_hat_p_1ps",
+       "theta_hat_q_1ps",    "theta_hat_r_1ps", "sigma_hat_p_radps2", "sigma_hat_q_radps2",
+       "sigma_hat_r_radps2", "omega_hat_p",     "omega_hat_q",        "omega_hat_r"});
 }
 
 void CascadeController::write_telemetry(double* o) const {

@@ -132,10 +132,10 @@ RotorVector NdiController::update(const ControllerObservation& in) {
 }
 
 std::vector<std::string> NdiController::telemetry_names() const {
-  return detail::cascade_telemetry_names(
-      {"nu_p_radps2", "nu_q_radps2", "nu_r_radps2", "nu_int_p_radps2", "nu_int_q_radps2",
-       "nu_int_r_radps2", "m_coupling_x_Nm", "m_coupling_y_Nm", "m_coupling_z_Nm", "moment_sat_x",
-       "moment_sat_y", "moment_sat_z"});
+  return detail::cascade_telemetry_names({"nu_p_radps2", "nu_q_radps2", "nu_r_radps2",
+                                          "nu_int_p_radps2", "nu_int_q_radps2", "nu_int_r_radps2",
+                                          "m_coupling_x_Nm", "m_coupling_y_Nm", "m_coupling_z_Nm",
+                                          "moment_sat_x", "moment_sat_y", "moment_sat_z"});
 }
 
 void NdiController::write_telemetry(double* o) const {

@@ -7,10 +7,7 @@ namespace rotorftc::sim {
 Stepper::Stepper(const model::MultirotorPlant& plant, const SimConfig& config,
                  const model::FaultSchedule& faults, environment::WindModel* wind,
                  sensors::Imu* imu)
-    : plant_(plant),
-      config_(config),
-      world_(plant_, config_, faults, wind, imu),
-      rules_(config_) {
+    : plant_(plant), config_(config), world_(plant_, config_, faults, wind, imu), rules_(config_) {
   config_.validate();
 }
 
@@ -38,8 +35,8 @@ void Stepper::reset(const model::PlantState& initial) {
 }
 
 void Stepper::begin_step() {
-  effectiveness_changed_ = world_.begin(k_, (k_ % config_.control_decimation) == 0, state_,
-                                        &input_, &imu_sample_);
+  effectiveness_changed_ =
+      world_.begin(k_, (k_ % config_.control_decimation) == 0, state_, &input_, &imu_sample_);
 }
 
 Status Stepper::step(const RotorVector& cmd_rpm) {

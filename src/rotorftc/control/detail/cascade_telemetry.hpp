@@ -28,9 +28,9 @@ class TelemetryWriter {
 
 /// The 13 leading column names; `rest` (the controller's own) follow them.
 inline std::vector<std::string> cascade_telemetry_names(std::vector<std::string> rest) {
-  std::vector<std::string> n = {"x_ref_m",     "y_ref_m",       "z_ref_m",     "phi_cmd_rad",
-                                "theta_cmd_rad", "psi_cmd_rad", "p_cmd_radps", "q_cmd_radps",
-                                "r_cmd_radps", "thrust_cmd_N",  "mx_cmd_Nm",   "my_cmd_Nm",
+  std::vector<std::string> n = {"x_ref_m",       "y_ref_m",      "z_ref_m",     "phi_cmd_rad",
+                                "theta_cmd_rad", "psi_cmd_rad",  "p_cmd_radps", "q_cmd_radps",
+                                "r_cmd_radps",   "thrust_cmd_N", "mx_cmd_Nm",   "my_cmd_Nm",
                                 "mz_cmd_Nm"};
   n.insert(n.end(), rest.begin(), rest.end());
   return n;
