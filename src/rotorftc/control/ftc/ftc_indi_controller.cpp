@@ -94,6 +94,7 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
   e_solved_ = -1.0;
   reduce_steps_ = 0.0;
   return_count_ = 0;
+  severe_until_s_ = -1.0;
   status_ = FtcIndiStatus{};
   status_.equilibrium.rotor_rpm = RotorVector::Zero(n);
   ev_head_ = ev_count_ = 0;
@@ -317,7 +318,16 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   status_.rate_cmd_radps = w_cmd;
 
   // 6. Rate loop and INDI with the estimated effectiveness.
-  const Vec3 nu = params_.rate_gain_1ps.cwiseProduct(w_cmd - w);
+  const FaultMonitorParams& fdi = params_.fdi;
+  if (fs.new_fault >= 0 || (fs.candidate >= 0 && fs.candidate_de <= -params_.suspect_loss &&
+                            fs.candidate_explained >= fdi.explained_min &&
+                            fs.residual_norm >= fdi.residual_floor_radps2))
+    severe_until_s_ = obs.t_s + params_.severe_hold_s;
+  bool severe = reduced || obs.t_s < severe_until_s_;
+  for (int k = 0; k < fs.n_isolated && !severe; ++k)
+    severe = e_hat[fs.isolated[k]] < params_.severe_effectiveness;
+  const Vec3& k_rate = severe ? params_.rate_gain_1ps : params_.held_rate_gain_1ps;
+  const Vec3 nu = k_rate.cwiseProduct(w_cmd - w);
   Wrench act = Wrench::Zero();
   const RotorVector& w2f = monitor_.w2_f();
   for (int i = 0; i < n; ++i) act += a_.B.col(i) * (e_hat[i] * w2f[i]);

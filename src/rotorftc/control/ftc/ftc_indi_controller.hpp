@@ -61,7 +61,19 @@ struct FtcIndiParams {
   double yaw_gain_1ps = 3.0;
   double tilt_rate_limit_radps = 4.0;  // |omega_cmd| perpendicular to n_B
   double yaw_rate_limit_radps = 1.5;
-  Vec3 rate_gain_1ps{60.0, 60.0, 8.0};  // nu = K (omega_cmd - omega)
+  // Rate loop nu = K (omega_cmd - omega), K scheduled on the fault: rate_gain_1ps while
+  // spinning, while an isolated rotor's estimated effectiveness is below severe_effectiveness,
+  // and for severe_hold_s after the monitor suspects a fault (its best single-rotor fit loses
+  // more than suspect_loss and explains the residual, before the detection's threshold and
+  // persistence) or isolates one: a complete loss gets the high gain within milliseconds, long
+  // before the estimate has converged or the mode gives yaw up. held_rate_gain_1ps otherwise
+  // (healthy, and a milder fault once its estimate has settled), the cascade's gain, which keeps
+  // phase margin for a late gyro and an actuator model that leads the rotors (docs/ftc.md 7).
+  Vec3 rate_gain_1ps{60.0, 60.0, 8.0};
+  Vec3 held_rate_gain_1ps{30.0, 30.0, 8.0};
+  double severe_effectiveness = 0.5;
+  double suspect_loss = 0.05;
+  double severe_hold_s = 0.015;
   // INDI form: true, M = I nu - D(omega, Omega) - I r_M: the modelled Euler and gyroscopic terms
   // D inverted at the current state, only the filtered residual r_M incremented (no filter delay
   // on the spin coupling); false, M = M_f + I (nu - wdot_f) (Smeur et al.).
@@ -122,7 +134,19 @@ struct FtcIndiParams {
     v.number("yaw_rate_limit_radps", &P::yaw_rate_limit_radps, "rad/s", Range::open(0, kInf),
              "limit of the yaw-rate command");
     v.vec3("rate_gain_1ps", &P::rate_gain_1ps, "1/s", Range::open(0, 1e3),
-           "rate loop P gains: angular acceleration command per rad/s of rate error");
+           "rate loop P gains: angular acceleration command per rad/s of rate error (while "
+           "spinning, severe_hold_s after a suspected or isolated fault, or an isolated rotor's "
+           "estimate below severe_effectiveness)");
+    v.vec3("held_rate_gain_1ps", &P::held_rate_gain_1ps, "1/s", Range::open(0, 1e3),
+           "rate loop P gains otherwise: healthy, or a milder fault with yaw held");
+    v.number("severe_effectiveness", &P::severe_effectiveness, "", Range::closed(0, 1),
+             "an isolated rotor's estimated effectiveness below this: rate_gain_1ps before the "
+             "mode gives yaw up");
+    v.number("suspect_loss", &P::suspect_loss, "", Range::open(0, 1),
+             "the monitor's best single-rotor fit losing more than this (residual above the "
+             "floor, explained): rate_gain_1ps for severe_hold_s");
+    v.number("severe_hold_s", &P::severe_hold_s, "s", Range::closed_open(0, 10),
+             "rate_gain_1ps this long after a suspected or isolated fault");
     v.boolean("indi_model_terms", &P::indi_model_terms,
               "INDI inverts the modelled Euler and gyroscopic terms at the current state (else "
               "the incremental form M_f + I (nu - wdot_f))");
@@ -229,6 +253,7 @@ class FtcIndiController final : public Controller {
   double e_solved_ = -1.0;
   double reduce_steps_ = 0.0;  // steps below the yaw margin, each weighted by the ACAI deficit
   int return_count_ = 0;
+  double severe_until_s_ = -1.0;  // rate_gain_1ps until then (suspected or new fault)
   Vec3 assist_radps_ = Vec3::Zero();
   double thrust_eq_max_N_ = 0.0;
   FtcIndiStatus status_;
