@@ -7,6 +7,7 @@
 // sqrt(m g / 4 b) = 4408 rpm, the hexarotors' sqrt(m g / 6 b).
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -230,13 +231,20 @@ std::vector<control::ControllerObservation> observations() {
   return obs;
 }
 
-std::vector<RotorVector> commands_of(const Scenario& s) {
+/// The scenario's controller, reset at the first of `obs` with the rotors at hover speed.
+std::unique_ptr<control::Controller> started_controller(
+    const Scenario& s, const std::vector<control::ControllerObservation>& obs) {
   auto c = make_controller(s, s.vehicle);
-  auto obs = observations();
   control::ControllerObservation start = obs.front();
   start.rotor_speed_rpm = model::Airframe(s.vehicle).hover_speed_rpm(s.vehicle.mass_kg * 9.81);
   start.has_rotor_speed = true;
   c->reset(start);
+  return c;
+}
+
+std::vector<RotorVector> commands_of(const Scenario& s) {
+  const auto obs = observations();
+  auto c = started_controller(s, obs);
   std::vector<RotorVector> out;
   for (const auto& o : obs) out.push_back(c->update(o));
   return out;
@@ -274,12 +282,8 @@ TEST(Telemetry, EveryControllerWritesExactlyTheColumnsItNames) {
   constexpr double kUnwritten = -123456.789;
   for (const auto& type : controller_type_names()) {
     const Scenario s = default_scenario({"controller.type=" + type});
-    auto c = make_controller(s, s.vehicle);
-    auto obs = observations();
-    control::ControllerObservation start = obs.front();
-    start.rotor_speed_rpm = model::Airframe(s.vehicle).hover_speed_rpm(s.vehicle.mass_kg * 9.81);
-    start.has_rotor_speed = true;
-    c->reset(start);
+    const auto obs = observations();
+    auto c = started_controller(s, obs);
     for (const auto& o : obs) c->update(o);
     const std::vector<std::string> names = c->telemetry_names();
     ASSERT_FALSE(names.empty()) << type;
