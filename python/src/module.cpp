@@ -438,14 +438,8 @@ class PyBatch {
       if (i < 0 || i >= n_)
         throw py::index_error("BatchSimulation.reset: flight " + std::to_string(i) +
                               " out of range [0, " + std::to_string(n_) + ")");
-      std::optional<FaultOverride> f;
-      if (fault_rotor[j] >= 0) f = FaultOverride{fault_rotor[j], fault_loss[j], fault_t_start_s[j]};
-      try {
-        flights_[static_cast<std::size_t>(i)]->reset(seeds[j], f);
-      } catch (const std::invalid_argument& e) {
-        throw py::value_error(std::string("BatchSimulation.reset: fault of flight ") +
-                              std::to_string(i) + ": " + e.what());
-      }
+      reset_flight(*flights_[static_cast<std::size_t>(i)], i, seeds[j], fault_rotor[j],
+                   fault_loss[j], fault_t_start_s[j]);
     }
     return observe([](int) {});
   }
@@ -525,6 +519,20 @@ class PyBatch {
     flights_.reserve(static_cast<std::size_t>(n));
   }
 
+  /// Resets flight `index` with `seed` and, when rotor >= 0 (0-based), that one fault instead of
+  /// its own; a bad fault is a ValueError naming the flight.
+  static void reset_flight(Flight& f, int index, std::uint64_t seed, int rotor, double loss,
+                           double t_start_s) {
+    std::optional<FaultOverride> fo;
+    if (rotor >= 0) fo = FaultOverride{rotor, loss, t_start_s};
+    try {
+      f.reset(seed, fo);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(std::string("BatchSimulation.reset: fault of flight ") +
+                            std::to_string(index) + ": " + e.what());
+    }
+  }
+
   void check_campaign_flight(int i, const char* what) const {
     if (!campaign_)
       throw py::value_error(std::string("BatchSimulation.") + what +
@@ -576,15 +584,8 @@ class PyBatch {
             ": the flights of a batch step together, so vary neither sim.dt_s, "
             "controller.rate_hz nor the vehicle's rotors");
       flights[j] = std::make_unique<Flight>(f);
-      std::optional<FaultOverride> fo;
-      if (fault_rotor[j] >= 0)
-        fo = FaultOverride{fault_rotor[j], fault_loss[j], fault_t_start_s[j]};
-      try {
-        flights[j]->reset(f.s.seed, fo);
-      } catch (const std::invalid_argument& e) {
-        throw py::value_error(std::string("BatchSimulation.reset: fault of flight ") +
-                              std::to_string(indices[j]) + ": " + e.what());
-      }
+      reset_flight(*flights[j], indices[j], f.s.seed, fault_rotor[j], fault_loss[j],
+                   fault_t_start_s[j]);
     };
     {
       py::gil_scoped_release release;
