@@ -4,7 +4,7 @@
 # targets of the input parsers for their short budget (clang, build-fuzz/; docs/cli.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh all
 bash scripts/build.sh release
 (cd build && ctest --output-on-failure -j"$(nproc)")
 bash scripts/build.sh sanitize
