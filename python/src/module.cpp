@@ -27,6 +27,7 @@
 #include "rotorftc/campaign/campaign_dir.hpp"
 #include "rotorftc/campaign/executor.hpp"
 #include "rotorftc/campaign/parallel.hpp"
+#include "rotorftc/campaign/work_pool.hpp"
 #include "rotorftc/campaign/sampler.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/model/airframe.hpp"
@@ -298,97 +299,7 @@ class PySimulation {
 // ------------------------------------------------------------------------------------------
 // BatchSimulation: n flights of one scenario, stepped together on threads, GIL released.
 
-/// Persistent worker threads. run(n, fn) splits [0, n) into one contiguous range per thread
-/// (the calling thread takes the first), so that a flight stays on the same core from call to
-/// call (its few kB stay in that core's cache); a thread that finishes its range takes 16-item
-/// chunks from the others', so a worker the OS schedules late (the machine may be busy) costs
-/// only its share. Which thread flies which flight never changes the numbers: flights share
-/// nothing mutable.
-class WorkPool {
- public:
-  WorkPool() = default;
-  WorkPool(const WorkPool&) = delete;
-  WorkPool& operator=(const WorkPool&) = delete;
-  ~WorkPool() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    for (auto& t : threads_) t.join();
-  }
-  void start(int workers) {
-    ranges_ = std::vector<Range>(static_cast<std::size_t>(workers + 1));
-    for (int t = 1; t <= workers; ++t) threads_.emplace_back([this, t] { loop(t); });
-  }
-  void run(int n, const std::function<void(int, int)>& fn) {
-    const int parts = static_cast<int>(ranges_.size());
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      for (int r = 0; r < parts; ++r) {
-        auto& g = ranges_[static_cast<std::size_t>(r)];
-        g.next.store(static_cast<int>(static_cast<long long>(n) * r / parts));
-        g.end = static_cast<int>(static_cast<long long>(n) * (r + 1) / parts);
-      }
-      job_ = &fn;
-      ++generation_;
-    }
-    wake_.notify_all();
-    work(fn, 0);
-    std::unique_lock<std::mutex> lock(m_);
-    idle_.wait(lock, [this] { return active_ == 0; });
-    job_ = nullptr;
-  }
-
- private:
-  static constexpr int kChunk = 16;
-  struct Range {
-    alignas(64) std::atomic<int> next{0};
-    int end = 0;
-  };
-  void work(const std::function<void(int, int)>& fn, int self) {
-    const int parts = static_cast<int>(ranges_.size());
-    for (int k = 0; k < parts; ++k) {
-      Range& g = ranges_[static_cast<std::size_t>((self + k) % parts)];
-      for (int lo; (lo = g.next.fetch_add(kChunk)) < g.end;) fn(lo, std::min(g.end, lo + kChunk));
-    }
-  }
-  bool finished() const {
-    for (const auto& g : ranges_)
-      if (g.next.load() < g.end) return false;
-    return true;
-  }
-  void loop(int self) {
-    std::uint64_t seen = 0;
-    for (;;) {
-      const std::function<void(int, int)>* job = nullptr;
-      {
-        std::unique_lock<std::mutex> lock(m_);
-        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-        if (stop_) return;
-        seen = generation_;
-        if (job_ == nullptr || finished()) continue;  // done without us
-        job = job_;
-        ++active_;
-      }
-      work(*job, self);
-      {
-        std::lock_guard<std::mutex> lock(m_);
-        --active_;
-      }
-      idle_.notify_all();
-    }
-  }
-
-  std::vector<std::thread> threads_;
-  std::vector<Range> ranges_ = std::vector<Range>(1);
-  std::mutex m_;
-  std::condition_variable wake_, idle_;
-  const std::function<void(int, int)>* job_ = nullptr;
-  std::uint64_t generation_ = 0;
-  int active_ = 0;
-  bool stop_ = false;
-};
+using campaign::WorkPool;  // persistent threads, src/rotorftc/campaign/work_pool.hpp
 
 class PyBatch {
  public:
@@ -515,7 +426,7 @@ class PyBatch {
                             ": expected at least one flight");
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads_ = std::clamp(threads.value_or(hw), 1, n);
-    pool_.start(threads_ - 1);
+    threads_ = 1 + pool_.start(threads_ - 1);
     flights_.reserve(static_cast<std::size_t>(n));
   }
 
