@@ -72,12 +72,8 @@ model::FaultEvent parse_fault(const std::string& spec, int n_rotors) {
   return e;
 }
 
-int run_replay(const ReplayOptions& o) {
-  const model::VehicleParams vehicle = io::load_vehicle_file(o.vehicle);
-  const io::CommandTable table = io::load_command_table(o.commands, vehicle.n_rotors());
-  model::FaultSchedule faults(vehicle.n_rotors());
-  for (const auto& f : o.faults) faults.add(parse_fault(f, vehicle.n_rotors()));
-
+/// The simulation settings of a replay, checked: every message names the option.
+sim::SimConfig replay_config(const ReplayOptions& o, const io::CommandTable& table) {
   sim::SimConfig cfg;
   cfg.dt_s = o.dt_s;
   cfg.duration_s = std::isnan(o.duration_s) ? table.t_s.back() : o.duration_s;
@@ -87,9 +83,9 @@ int run_replay(const ReplayOptions& o) {
                          " s, so the replay would be empty; give --duration S");
   if (cfg.duration_s > kMaxReplayDurationS)
     throw io::InputError(
-        (std::isnan(o.duration_s) ? o.commands + ": the last row is at t = " +
-                                        io::shortest_text(table.t_s.back()) + " s"
-                                  : "--duration " + io::shortest_text(o.duration_s)) +
+        (std::isnan(o.duration_s)
+             ? o.commands + ": the last row is at t = " + io::shortest_text(table.t_s.back()) + " s"
+             : "--duration " + io::shortest_text(o.duration_s)) +
         ": a replay runs at most " + io::shortest_text(kMaxReplayDurationS) +
         " s (one day); give a shorter --duration");
   cfg.crash_altitude_m = o.crash_altitude_m;
@@ -107,7 +103,10 @@ int run_replay(const ReplayOptions& o) {
   if (!(o.log_rate_hz >= 0 && std::isfinite(o.log_rate_hz)))
     throw io::InputError("--log-rate-hz = " + std::to_string(o.log_rate_hz) +
                          ": expected a rate >= 0 Hz (0 = no log)");
+  return cfg;
+}
 
+environment::WindParams replay_wind(const ReplayOptions& o) {
   environment::WindParams wind_params;
   wind_params.mean_W_mps = Vec3(o.wind[0], o.wind[1], o.wind[2]);
   if (!std::isnan(o.turbulence_w20_mps)) {
@@ -119,14 +118,61 @@ int run_replay(const ReplayOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw io::InputError(std::string("--wind/--turbulence: ") + e.what());
   }
+  return wind_params;
+}
+
+nlohmann::json json_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+/// summary.json of a replay.
+nlohmann::json replay_summary(const ReplayOptions& o, const sim::SimConfig& cfg,
+                              const sim::RunResult& res, const model::FaultSchedule& faults,
+                              const model::Airframe& af, long log_rows, double wall) {
+  nlohmann::json j;
+  j["command"] = "replay";
+  j["commands_file"] = o.commands;
+  j["vehicle_file"] = o.vehicle;
+  j["status"] = sim::to_string(res.status);
+  j["status_time_s"] = res.end_time_s;
+  if (!res.message.empty()) j["status_reason"] = res.message;
+  j["steps"] = res.steps;
+  j["dt_s"] = cfg.dt_s;
+  j["duration_s"] = cfg.duration_s;
+  j["log_rows"] = log_rows;
+  j["seed"] = o.seed;
+  j["crash_altitude_m"] = json_or_null(cfg.crash_altitude_m);
+  j["max_inverted_s"] = json_or_null(cfg.max_inverted_s);
+  j["fault_onset_s"] = json_or_null(faults.first_onset_s());
+  const auto& s = res.final_state;
+  j["final"] = {{"position_m", {s.p_W_m.x(), s.p_W_m.y(), s.p_W_m.z()}},
+                {"velocity_mps", {s.v_W_mps.x(), s.v_W_mps.y(), s.v_W_mps.z()}},
+                {"rotor_speed_rpm",
+                 std::vector<double>(s.rotor_speed_rpm.data(),
+                                     s.rotor_speed_rpm.data() + s.rotor_speed_rpm.size())}};
+  j["n_rotors"] = af.n_rotors();
+  j["limits"] = {{"rotor_speed_max_rpm", af.speed_max_rpm().maxCoeff()},
+                 {"thrust_max_N", af.thrust_max_N()},
+                 {"moment_xy_max_Nm", std::min(af.moment_max_Nm()[0], af.moment_max_Nm()[1])},
+                 {"moment_z_max_Nm", af.moment_max_Nm()[2]}};
+  j["wall_time_s"] = wall;
+  return j;
+}
+
+int run_replay(const ReplayOptions& o) {
+  const model::VehicleParams vehicle = io::load_vehicle_file(o.vehicle);
+  const io::CommandTable table = io::load_command_table(o.commands, vehicle.n_rotors());
+  model::FaultSchedule faults(vehicle.n_rotors());
+  for (const auto& f : o.faults) faults.add(parse_fault(f, vehicle.n_rotors()));
+  const sim::SimConfig cfg = replay_config(o, table);
+  const environment::WindParams wind_params = replay_wind(o);
 
   const model::MultirotorPlant plant(vehicle);
-  io::check_log_size(
-      io::estimated_log_bytes(cfg.duration_s, o.log_rate_hz,
-                              io::plant_columns(plant.n_rotors()).size()),
-      o.allow_large_log,
-      "replay of " + io::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
-          io::shortest_text(o.log_rate_hz));
+  io::check_log_size(io::estimated_log_bytes(cfg.duration_s, o.log_rate_hz,
+                                             io::plant_columns(plant.n_rotors()).size()),
+                     o.allow_large_log,
+                     "replay of " + io::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
+                         io::shortest_text(o.log_rate_hz));
   // Written into a staging directory beside --out and put in place whole at the end.
   io::StagedDir staged(o.out, o.force);
   const std::filesystem::path dir(staged.path());
@@ -147,45 +193,15 @@ int run_replay(const ReplayOptions& o) {
   sim::RunResult res = sim.run(initial, source, log.get());
   if (log) log->close();
   // The rules name the scenario keys; the replay sets them by options.
-  for (const auto& [key, option] : {std::pair<std::string, std::string>{"sim.max_inverted_s",
-                                                                        "--max-inverted"},
-                                    {"crash_altitude_m", "--crash-altitude"}})
+  for (const auto& [key, option] :
+       {std::pair<std::string, std::string>{"sim.max_inverted_s", "--max-inverted"},
+        {"crash_altitude_m", "--crash-altitude"}})
     if (const auto at = res.message.find(key); at != std::string::npos)
       res.message.replace(at, key.size(), option);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  nlohmann::json j;
-  j["command"] = "replay";
-  j["commands_file"] = o.commands;
-  j["vehicle_file"] = o.vehicle;
-  j["status"] = sim::to_string(res.status);
-  j["status_time_s"] = res.end_time_s;
-  if (!res.message.empty()) j["status_reason"] = res.message;
-  j["steps"] = res.steps;
-  j["dt_s"] = cfg.dt_s;
-  j["duration_s"] = cfg.duration_s;
-  j["log_rows"] = log ? log->rows() : 0;
-  j["seed"] = o.seed;
-  j["crash_altitude_m"] = std::isfinite(cfg.crash_altitude_m) ? nlohmann::json(cfg.crash_altitude_m)
-                                                              : nlohmann::json(nullptr);
-  j["max_inverted_s"] =
-      std::isfinite(cfg.max_inverted_s) ? nlohmann::json(cfg.max_inverted_s) : nlohmann::json(nullptr);
-  j["fault_onset_s"] = std::isfinite(faults.first_onset_s())
-                           ? nlohmann::json(faults.first_onset_s())
-                           : nlohmann::json(nullptr);
-  const auto& s = res.final_state;
-  j["final"] = {{"position_m", {s.p_W_m.x(), s.p_W_m.y(), s.p_W_m.z()}},
-                {"velocity_mps", {s.v_W_mps.x(), s.v_W_mps.y(), s.v_W_mps.z()}},
-                {"rotor_speed_rpm",
-                 std::vector<double>(s.rotor_speed_rpm.data(),
-                                     s.rotor_speed_rpm.data() + s.rotor_speed_rpm.size())}};
-  const model::Airframe& af = plant.airframe();
-  j["n_rotors"] = af.n_rotors();
-  j["limits"] = {{"rotor_speed_max_rpm", af.speed_max_rpm().maxCoeff()},
-                 {"thrust_max_N", af.thrust_max_N()},
-                 {"moment_xy_max_Nm", std::min(af.moment_max_Nm()[0], af.moment_max_Nm()[1])},
-                 {"moment_z_max_Nm", af.moment_max_Nm()[2]}};
-  j["wall_time_s"] = wall;
+  const nlohmann::json j = replay_summary(o, cfg, res, faults, plant.airframe(),
+                                          log ? static_cast<long>(log->rows()) : 0L, wall);
   io::write_text_file_atomic((dir / "summary.json").string(), j.dump(2) + "\n");
   staged.commit();
   std::printf("replay %s: %s at t = %.3f s (%lld steps, %.3f s wall); wrote %s\n",

@@ -67,16 +67,14 @@ std::string rotor_col(const char* prefix, std::size_t k, const char* suffix) {
   return prefix + std::to_string(k) + suffix;
 }
 
-Log read_log(const std::string& path) {
-  Log log;
-  log.path = path;
-  const std::string text = io::read_text_file(path, io::kMaxCsvBytes);
-  const std::vector<std::string_view> lines = io::split(text, '\n');
-  if (lines.empty() || io::trim(lines[0]).empty())
+/// The header of log.csv: column names, their index, the rotor count (omega1..N_rpm, no gap).
+void read_log_header(Log& log, std::string_view header) {
+  const std::string& path = log.path;
+  if (io::trim(header).empty())
     throw InputError(located(path, 1,
                              "empty header line; expected the log.csv column names "
                              "(t_s,x_m,y_m,z_m,...,omega1_rpm,...)"));
-  for (std::string_view h : io::split(lines[0], ',')) {
+  for (std::string_view h : io::split(header, ',')) {
     const std::string name(io::trim(h));
     if (name.empty())
       throw InputError(located(path, 1,
@@ -111,7 +109,10 @@ Log read_log(const std::string& path) {
                                      "omegaN_rpm with no gap"));
     }
   }
+}
 
+/// The columns the page uses, in its order, with the quantum each is stored at.
+std::vector<Wanted> wanted_columns(const Log& log) {
   std::vector<Wanted> wanted = {{"t_s", 1e-4},    {"x_m", 1e-4},     {"y_m", 1e-4},
                                 {"z_m", 1e-4},    {"phi_rad", 1e-5}, {"theta_rad", 1e-5},
                                 {"psi_rad", 1e-5}};
@@ -127,16 +128,30 @@ Log read_log(const std::string& path) {
   for (const char* c : {"x_ref_m", "y_ref_m", "z_ref_m"}) wanted.push_back({c, 1e-4});
   for (const char* c : {"phi_cmd_rad", "theta_cmd_rad", "psi_cmd_rad"}) wanted.push_back({c, 1e-5});
   wanted.push_back({"ftc_mode", 1.0});
+  return wanted;
+}
 
-  std::vector<std::size_t> src;  // header position of each kept column
-  for (const auto& w : wanted) {
-    const auto it = log.index.find(w.name);
-    if (it == log.index.end()) continue;
-    log.kept.emplace(w.name, src.size());
-    src.push_back(it->second);
+/// One data row's kept columns into `row`; false when a value is a non-finite word (a diverged
+/// flight's last rows), a throw when it is not a number.
+bool read_log_row(const Log& log, const std::vector<std::size_t>& src,
+                  const std::vector<std::string_view>& f, long lineno, std::vector<double>* row) {
+  bool finite = true;
+  for (std::size_t c = 0; c < src.size(); ++c) {
+    if (io::parse_finite_double(f[src[c]], &(*row)[c])) continue;
+    if (is_non_finite_word(f[src[c]])) {
+      finite = false;
+      continue;
+    }
+    throw InputError(located(log.path, lineno,
+                             "column '" + log.names[src[c]] + "' = '" +
+                                 std::string(io::trim(f[src[c]])) + "': expected a number"));
   }
-  log.cols.resize(src.size());
+  return finite;
+}
 
+void read_log_rows(Log& log, const std::vector<std::string_view>& lines,
+                   const std::vector<std::size_t>& src) {
+  const std::string& path = log.path;
   const std::size_t t_col = log.kept.at("t_s");
   double t_prev = -INFINITY;
   for (std::size_t li = 1; li < lines.size(); ++li) {
@@ -149,18 +164,7 @@ Log read_log(const std::string& path) {
                                std::to_string(f.size()) + " fields, expected " +
                                    std::to_string(log.names.size()) + " (one per header column)"));
     std::vector<double> row(src.size());
-    bool finite = true;
-    for (std::size_t c = 0; c < src.size(); ++c) {
-      if (io::parse_finite_double(f[src[c]], &row[c])) continue;
-      if (is_non_finite_word(f[src[c]])) {
-        finite = false;
-        continue;
-      }
-      throw InputError(located(path, lineno,
-                               "column '" + log.names[src[c]] + "' = '" +
-                                   std::string(io::trim(f[src[c]])) + "': expected a number"));
-    }
-    if (!finite) {
+    if (!read_log_row(log, src, f, lineno, &row)) {
       // A diverged flight's last rows: the page ends at the last finite one.
       log.truncated_at_s = row[t_col];
       break;
@@ -177,6 +181,23 @@ Log read_log(const std::string& path) {
     throw InputError(located(path, 2,
                              "no data rows (with finite values); expected at least one "
                              "row after the header"));
+}
+
+Log read_log(const std::string& path) {
+  Log log;
+  log.path = path;
+  const std::string text = io::read_text_file(path, io::kMaxCsvBytes);
+  const std::vector<std::string_view> lines = io::split(text, '\n');
+  read_log_header(log, lines.empty() ? std::string_view() : lines[0]);
+  std::vector<std::size_t> src;  // header position of each kept column
+  for (const auto& w : wanted_columns(log)) {
+    const auto it = log.index.find(w.name);
+    if (it == log.index.end()) continue;
+    log.kept.emplace(w.name, src.size());
+    src.push_back(it->second);
+  }
+  log.cols.resize(src.size());
+  read_log_rows(log, lines, src);
   return log;
 }
 
@@ -320,13 +341,9 @@ json encode_column(const std::vector<double>& v, const std::vector<std::size_t>&
   return {{"scale", scale}, {"v", std::move(arr)}};
 }
 
-std::string fmt(double v, int decimals) {
-  return io::fixed_text(v, decimals);
-}
+std::string fmt(double v, int decimals) { return io::fixed_text(v, decimals); }
 
-}  // namespace
-
-json flight_data(const std::string& run_dir) {
+fs::path checked_run_dir(const std::string& run_dir) {
   std::error_code ec;
   if (!fs::is_directory(run_dir, ec))
     throw InputError(located(run_dir, 0,
@@ -335,97 +352,113 @@ json flight_data(const std::string& run_dir) {
                                  : "no such directory; expected a run directory written by "
                                    "rotorftc run or replay (with log.csv)"));
   const fs::path dir(run_dir);
-  const std::string log_path = (dir / "log.csv").string();
-  if (!fs::exists(log_path, ec))
-    throw InputError(located(log_path, 0,
+  if (!fs::exists(dir / "log.csv", ec))
+    throw InputError(located((dir / "log.csv").string(), 0,
                              "no such file; expected the flight log of the run "
                              "directory (written when the log rate is > 0)"));
-  const Log log = read_log(log_path);
-  std::vector<std::string> notes;
+  return dir;
+}
 
+/// vehicle.yaml's rotors, or a drawn layout (with a note) when the run directory has none.
+Layout run_layout(const fs::path& dir, std::size_t rotors, std::vector<std::string>& notes) {
+  std::error_code ec;
   const std::string vehicle_path = (dir / "vehicle.yaml").string();
-  Layout layout;
-  if (fs::exists(vehicle_path, ec)) {
-    layout = read_vehicle(vehicle_path, log.rotors);
-  } else {
-    layout = fallback_layout(log.rotors);
-    notes.push_back(log.rotors == 4
-                        ? "no vehicle.yaml in the run directory: rotors drawn in the \"+\" layout "
-                          "(1 right, 2 left, 3 front, 4 rear) on a 0.25 m circle"
-                        : "no vehicle.yaml in the run directory: " + std::to_string(log.rotors) +
-                              " rotors drawn evenly on a 0.25 m circle, rotor 1 at the front");
-  }
+  if (fs::exists(vehicle_path, ec)) return read_vehicle(vehicle_path, rotors);
+  notes.push_back(rotors == 4
+                      ? "no vehicle.yaml in the run directory: rotors drawn in the \"+\" layout "
+                        "(1 right, 2 left, 3 front, 4 rear) on a 0.25 m circle"
+                      : "no vehicle.yaml in the run directory: " + std::to_string(rotors) +
+                            " rotors drawn evenly on a 0.25 m circle, rotor 1 at the front");
+  return fallback_layout(rotors);
+}
 
-  // metrics.json (run) or summary.json (replay).
-  json metrics = json::object();
-  std::string metrics_path;
+/// metrics.json (run) or summary.json (replay), with what kind of run wrote it and its status.
+struct RunMetrics {
+  json j = json::object();
+  std::string path;
+  std::string source_kind = "log";
+  std::string status;
+};
+
+RunMetrics run_metrics(const fs::path& dir, std::vector<std::string>& notes) {
+  std::error_code ec;
+  RunMetrics m;
   for (const char* name : {"metrics.json", "summary.json"}) {
     const std::string p = (dir / name).string();
     if (fs::exists(p, ec)) {
-      metrics = read_json_file(p);
-      metrics_path = p;
+      m.j = read_json_file(p);
+      m.path = p;
       break;
     }
   }
-  if (!metrics.is_object()) throw InputError(located(metrics_path, 0, "expected a JSON object"));
-  std::string source_kind = "log";
-  if (metrics.contains("command") && metrics["command"].is_string())
-    source_kind = metrics["command"].get<std::string>();
-  else if (fs::path(metrics_path).filename() == "metrics.json")
-    source_kind = "run";
-  if (metrics_path.empty())
+  if (!m.j.is_object()) throw InputError(located(m.path, 0, "expected a JSON object"));
+  if (m.j.contains("command") && m.j["command"].is_string())
+    m.source_kind = m.j["command"].get<std::string>();
+  else if (fs::path(m.path).filename() == "metrics.json")
+    m.source_kind = "run";
+  if (m.path.empty())
     notes.push_back("no metrics.json or summary.json: fault onset taken from the log");
-  std::string status;
-  if (metrics.contains("status") && metrics["status"].is_string())
-    status = metrics["status"].get<std::string>();
+  if (m.j.contains("status") && m.j["status"].is_string())
+    m.status = m.j["status"].get<std::string>();
+  return m;
+}
 
-  // Events: the file's, then what the metrics and the log say when the file does not.
+/// Which rotors fail and by how much (the largest loss in the log), and when the first loss is.
+std::string fault_detail(const Log& log, std::optional<double>* first_loss_t) {
+  std::string detail;
+  for (std::size_t k = 1; k <= log.rotors; ++k) {
+    const std::string name = rotor_col("fault", k, "");
+    if (!log.has(name)) continue;
+    const auto& f = log.col(name);
+    const double worst = *std::max_element(f.begin(), f.end());
+    if (worst <= 0.0) continue;
+    if (!detail.empty()) detail += ", ";
+    detail += "rotor " + std::to_string(k) + " up to " + fmt(100.0 * worst, 0) + "% loss";
+    for (std::size_t i = 0; i < log.rows; ++i)
+      if (f[i] > 0.0) {
+        const double t = log.col("t_s")[i];
+        if (!*first_loss_t || t < **first_loss_t) *first_loss_t = t;
+        break;
+      }
+  }
+  return detail;
+}
+
+/// Events: events.csv's, then what the metrics and the log say when the file does not.
+std::vector<Event> run_events(const fs::path& dir, const Log& log, const RunMetrics& m) {
+  std::error_code ec;
   std::vector<Event> events;
   const std::string events_path = (dir / "events.csv").string();
   if (fs::exists(events_path, ec)) events = read_events(events_path);
   const auto has_kind = [&](const char* k) {
     return std::any_of(events.begin(), events.end(), [&](const Event& e) { return e.kind == k; });
   };
-  std::optional<double> onset = json_number(metrics, "fault_onset_s", metrics_path);
-  // Which rotors fail, and by how much (the largest loss in the log).
-  std::string fault_detail;
+  std::optional<double> onset = json_number(m.j, "fault_onset_s", m.path);
   std::optional<double> first_loss_t;
-  for (std::size_t k = 1; k <= log.rotors; ++k) {
-    const std::string name = rotor_col("fault", k, "");
-    if (!log.has(name)) continue;
-    const auto& f = log.col(name);
-    const double worst = *std::max_element(f.begin(), f.end());
-    if (worst > 0.0) {
-      if (!fault_detail.empty()) fault_detail += ", ";
-      fault_detail += "rotor " + std::to_string(k) + " up to " + fmt(100.0 * worst, 0) + "% loss";
-      for (std::size_t i = 0; i < log.rows; ++i)
-        if (f[i] > 0.0) {
-          const double t = log.col("t_s")[i];
-          if (!first_loss_t || t < *first_loss_t) first_loss_t = t;
-          break;
-        }
-    }
-  }
-  if (!onset && !metrics.contains("fault_onset_s")) onset = first_loss_t;
-  if (onset && !has_kind("fault_onset")) events.push_back({*onset, "fault_onset", fault_detail});
-  const std::optional<double> delay = json_number(metrics, "detection_delay_s", metrics_path);
+  const std::string detail = fault_detail(log, &first_loss_t);
+  if (!onset && !m.j.contains("fault_onset_s")) onset = first_loss_t;
+  if (onset && !has_kind("fault_onset")) events.push_back({*onset, "fault_onset", detail});
+  const std::optional<double> delay = json_number(m.j, "detection_delay_s", m.path);
   if (onset && delay && !has_kind("fault_detected")) {
-    std::string detail;
-    if (metrics.contains("detected_rotor") && metrics["detected_rotor"].is_number_integer())
-      detail = "rotor " + std::to_string(metrics["detected_rotor"].get<long>());
-    events.push_back({*onset + *delay, "fault_detected", detail});
+    std::string who;
+    if (m.j.contains("detected_rotor") && m.j["detected_rotor"].is_number_integer())
+      who = "rotor " + std::to_string(m.j["detected_rotor"].get<long>());
+    events.push_back({*onset + *delay, "fault_detected", who});
   }
   if (log.has("ftc_mode") && !has_kind("mode_switch")) {
-    const auto& m = log.col("ftc_mode");
+    const auto& mode = log.col("ftc_mode");
     for (std::size_t i = 1; i < log.rows; ++i)
-      if (m[i] != m[i - 1])
-        events.push_back(
-            {log.col("t_s")[i], "mode_switch", "mode " + fmt(m[i - 1], 0) + " -> " + fmt(m[i], 0)});
+      if (mode[i] != mode[i - 1])
+        events.push_back({log.col("t_s")[i], "mode_switch",
+                          "mode " + fmt(mode[i - 1], 0) + " -> " + fmt(mode[i], 0)});
   }
   std::stable_sort(events.begin(), events.end(),
                    [](const Event& a, const Event& b) { return a.t_s < b.t_s; });
+  return events;
+}
 
-  // Rows to embed: all of them up to kMaxEmbeddedRows, else every stride-th (and the last).
+/// Rows to embed: all of them up to kMaxEmbeddedRows, else every stride-th (and the last).
+std::vector<std::size_t> embedded_rows(const Log& log, std::vector<std::string>& notes) {
   std::vector<std::size_t> rows;
   const std::size_t stride = (log.rows + kMaxEmbeddedRows - 1) / kMaxEmbeddedRows;
   for (std::size_t i = 0; i < log.rows; i += stride) rows.push_back(i);
@@ -436,8 +469,11 @@ json flight_data(const std::string& run_dir) {
   if (log.truncated_at_s)
     notes.push_back("the log ends in non-finite values at t = " + fmt(*log.truncated_at_s, 3) +
                     " s; shown up to the last finite row");
+  return rows;
+}
 
-  // Colour scale of the rotors: the vehicle's speed range, else the log's.
+/// Colour scale of the rotors: the vehicle's speed range, else the log's.
+std::pair<double, double> rpm_range(const Log& log, const Layout& layout, const RunMetrics& m) {
   double lo = INFINITY, hi = -INFINITY;
   for (std::size_t k = 1; k <= log.rotors; ++k)
     for (double v : log.col(rotor_col("omega", k, "_rpm"))) {
@@ -447,30 +483,19 @@ json flight_data(const std::string& run_dir) {
   if (layout.rpm_min) lo = *layout.rpm_min;
   if (layout.rpm_max)
     hi = *layout.rpm_max;
-  else if (metrics.contains("limits") && metrics["limits"].is_object())
-    if (const auto m = json_number(metrics["limits"], "rotor_speed_max_rpm", metrics_path)) hi = *m;
+  else if (m.j.contains("limits") && m.j["limits"].is_object())
+    if (const auto top = json_number(m.j["limits"], "rotor_speed_max_rpm", m.path)) hi = *top;
   if (!(hi > lo)) hi = lo + 1.0;
+  return {lo, hi};
+}
 
-  json jevents = json::array();
-  for (const auto& e : events)
-    jevents.push_back({{"t_s", e.t_s}, {"kind", e.kind}, {"detail", e.detail}});
-  json meta = {
-      {"run_name", fs::absolute(dir).lexically_normal().filename().empty()
-                       ? fs::absolute(dir).lexically_normal().parent_path().filename().string()
-                       : fs::absolute(dir).lexically_normal().filename().string()},
-      {"source_kind", source_kind},
-      {"status", status},
-      {"rotor_count", log.rotors},
-      {"rotors", layout.rotors},
-      {"layout_from_file", layout.from_file},
-      {"vehicle_name", layout.name},
-      {"rpm_min", lo},
-      {"rpm_max", hi},
-      {"log_rows", log.rows},
-      {"embedded_rows", rows.size()},
-      {"events", jevents},
-      {"notes", notes},
-  };
+std::string run_name(const fs::path& dir) {
+  const fs::path abs = fs::absolute(dir).lexically_normal();
+  return abs.filename().empty() ? abs.parent_path().filename().string() : abs.filename().string();
+}
+
+/// The kept log columns, delta-coded at their quantum, on the embedded rows.
+json embedded_columns(const Log& log, const std::vector<std::size_t>& rows) {
   json columns = json::object();
   for (const auto& [name, pos] : log.kept) {
     (void)pos;
@@ -485,8 +510,42 @@ json flight_data(const std::string& run_dir) {
       scale = 1.0;
     columns[name] = encode_column(log.col(name), rows, scale);
   }
-  return {
-      {"format", "rotorftc-view-1"}, {"meta", std::move(meta)}, {"columns", std::move(columns)}};
+  return columns;
+}
+
+}  // namespace
+
+json flight_data(const std::string& run_dir) {
+  const fs::path dir = checked_run_dir(run_dir);
+  const Log log = read_log((dir / "log.csv").string());
+  std::vector<std::string> notes;
+  const Layout layout = run_layout(dir, log.rotors, notes);
+  const RunMetrics metrics = run_metrics(dir, notes);
+  const std::vector<Event> events = run_events(dir, log, metrics);
+  const std::vector<std::size_t> rows = embedded_rows(log, notes);
+  const auto [lo, hi] = rpm_range(log, layout, metrics);
+
+  json jevents = json::array();
+  for (const auto& e : events)
+    jevents.push_back({{"t_s", e.t_s}, {"kind", e.kind}, {"detail", e.detail}});
+  json meta = {
+      {"run_name", run_name(dir)},
+      {"source_kind", metrics.source_kind},
+      {"status", metrics.status},
+      {"rotor_count", log.rotors},
+      {"rotors", layout.rotors},
+      {"layout_from_file", layout.from_file},
+      {"vehicle_name", layout.name},
+      {"rpm_min", lo},
+      {"rpm_max", hi},
+      {"log_rows", log.rows},
+      {"embedded_rows", rows.size()},
+      {"events", jevents},
+      {"notes", notes},
+  };
+  return {{"format", "rotorftc-view-1"},
+          {"meta", std::move(meta)},
+          {"columns", embedded_columns(log, rows)}};
 }
 
 std::string render_page(const json& data) {
