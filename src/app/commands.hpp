@@ -15,5 +15,6 @@ void add_campaign_command(CLI::App& app, Runner& run);
 void add_merge_command(CLI::App& app, Runner& run);
 void add_view_command(CLI::App& app, Runner& run);
 void add_controllability_command(CLI::App& app, Runner& run);
+void add_vehicle_command(CLI::App& app, Runner& run);
 
 }  // namespace rotorftc::app

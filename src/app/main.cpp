@@ -133,6 +133,9 @@ void add_examples(CLI::App& app) {
          "  rotorftc keys            (Markdown: the table of docs/scenarios.md)\n"
          "  rotorftc keys --json     (for programs)");
   footer("view", "  rotorftc view out/fault40\n  rotorftc view out/fault40 --out /tmp/f40.html");
+  footer("vehicle",
+         "  rotorftc vehicle from-px4 examples/px4/x500.params --keys examples/px4/x500_keys.yaml "
+         "--out x500.yaml");
   footer("controllability",
          "  rotorftc controllability vehicles/s500.yaml --each-rotor\n"
          "  rotorftc controllability vehicles/hexa_x.yaml --fault 1:1 --json");
@@ -160,6 +163,7 @@ int main(int argc, char** argv) {
   rotorftc::app::add_merge_command(app, run);
   rotorftc::app::add_view_command(app, run);
   rotorftc::app::add_controllability_command(app, run);
+  rotorftc::app::add_vehicle_command(app, run);
   add_examples(app);
   try {
     // Names and paths end up in JSON and Markdown: every argument must be UTF-8.

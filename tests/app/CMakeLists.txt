@@ -10,3 +10,5 @@ rotorftc_test(NAME output_safety_cli_test SOURCES output_safety_cli_test.cpp DEP
 add_dependencies(output_safety_cli_test rotorftc)
 rotorftc_test(NAME hostile_input_cli_test SOURCES hostile_input_cli_test.cpp DEPS nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(hostile_input_cli_test rotorftc)
+rotorftc_test(NAME vehicle_cli_test SOURCES vehicle_cli_test.cpp DEPS rotorftc::io nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(vehicle_cli_test rotorftc)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "rotorftc/text/error.hpp"
+#include "rotorftc/text/text_file.hpp"
 #include "rotorftc/io/yaml_util.hpp"
 
 namespace rotorftc::io {
@@ -122,6 +123,12 @@ model::VehicleParams load_vehicle_file(const std::string& path) {
 }
 
 std::string vehicle_yaml(const model::VehicleParams& p, const std::string& provenance) {
+  return vehicle_yaml(p, [&](const std::string&) { return provenance; });
+}
+
+std::string vehicle_yaml(const model::VehicleParams& p,
+                         const std::function<std::string(const std::string&)>& provenance_of,
+                         const std::string& header) {
   const YAML::Node tree = to_yaml_tree(table(), p);
   YAML::Node out(YAML::NodeType::Map);
   for (const auto& kv : tree) {
@@ -134,12 +141,14 @@ std::string vehicle_yaml(const model::VehicleParams& p, const std::string& prove
     entry["value"] = kv.second;
     const std::string* unit = declared_unit(key);
     entry["unit"] = unit == nullptr || unit->empty() ? std::string("1") : *unit;
-    entry["provenance"] = provenance;
+    entry["provenance"] = provenance_of(key);
     out[key] = entry;
   }
   YAML::Emitter e;
   e << out;
-  return std::string("# Vehicle written by rotorftc (resolved, by value).\n") + e.c_str() + "\n";
+  std::string text;
+  for (std::string_view line : split(header, '\n')) text += "# " + std::string(line) + "\n";
+  return text + e.c_str() + "\n";
 }
 
 }  // namespace rotorftc::io

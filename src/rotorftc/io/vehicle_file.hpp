@@ -3,6 +3,7 @@
 // fields()), each either a plain value or {value, unit, provenance}; the unit, when given, must
 // be the declared one. Rotor geometry is the `rotors:` list. Unknown keys are rejected. A file in
 // the old form (`arm_length_m`, no `rotors:`) is rejected with the rotors block to paste.
+#include <functional>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -30,5 +31,10 @@ void validate_vehicle(const model::VehicleParams& p, const std::string& prefix,
 /// The vehicle as a vehicle file (value/unit/provenance form, shortest round-trip numbers), so a
 /// run directory holds its vehicle by value.
 std::string vehicle_yaml(const model::VehicleParams& p, const std::string& provenance);
+/// The same with each top-level key's provenance from `provenance_of(key)`.
+std::string vehicle_yaml(
+    const model::VehicleParams& p,
+    const std::function<std::string(const std::string&)>& provenance_of,
+    const std::string& header = "Vehicle written by rotorftc (resolved, by value).");
 
 }  // namespace rotorftc::io
