@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import json
+import operator
 import os
 import tempfile
 from typing import Any, Mapping, Optional, Sequence, Union
@@ -52,6 +53,25 @@ def _value_text(v: Any) -> str:
     if isinstance(v, np.ndarray):
         v = v.tolist()
     return json.dumps(v)
+
+
+def _integer(value: Any, what: str, lo: int, hi: Optional[int], hint: str = "") -> int:
+    """An integer in [lo, hi] (bool and fractions refused): ValueError naming `what` otherwise.
+    Checked here so that nothing wraps (a seed of -1 is not 2^64 - 1) or is cut (1.7 is not 1)."""
+    if isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{what} = {value!r}: expected an integer")
+    try:
+        v = operator.index(value)
+    except TypeError:
+        raise TypeError(f"{what} = {value!r}: expected an integer") from None
+    if v < lo or (hi is not None and v > hi):
+        expected = f"from {lo} to {hi}" if hi is not None else f">= {lo}"
+        raise ValueError(f"{what} = {v}: expected an integer {expected}{hint}")
+    return v
+
+
+#: The largest scenario seed (the `seed` key's range; docs/scenarios.md).
+MAX_SEED: int = int(_core.MAX_SEED)
 
 
 def _overrides(overrides: Optional[Mapping[str, Any]]) -> list:
@@ -179,6 +199,8 @@ class Simulation:
         self.vehicle: dict = self.scenario.vehicle
 
     def reset(self, seed: Optional[int] = None) -> dict:
+        if seed is not None:
+            seed = _integer(seed, "Simulation.reset: seed", 0, MAX_SEED)
         return self._sim.reset(seed)
 
     def step(self, rotor_cmd_rpm: Sequence[float]):
@@ -240,7 +262,8 @@ class BatchSimulation:
         runs: from a campaign or sample=: the run each reset flight takes (default: its index),
             e.g. runs = indices + k * n for episode k.
         faults: None (each flight's own faults) or a dict of arrays, one entry per flight reset:
-            rotor (1-based, as in scenario files; 0 keeps the flight's own faults), loss, t_start_s.
+            rotor (1 to n_rotors, as in scenario files; anything else is refused), loss,
+            t_start_s.
     step(rotor_cmd_rpm) -> (obs, done): commands of shape (n, n_rotors); flights that are done
     stay where they stopped. obs: the Simulation's arrays with a leading axis n, plus status
     (0 running, 1 completed, 2 diverged, 3 crashed)."""
@@ -249,8 +272,12 @@ class BatchSimulation:
                  overrides: Optional[Mapping[str, Any]] = None,
                  sample: Optional[Mapping[str, Any]] = None):
         base = load_scenario(scenario, overrides)
+        n = _integer(n, "BatchSimulation: n", 1, 2**31 - 1)
+        if threads is not None:
+            threads = _integer(threads, "BatchSimulation: threads", 1, 2**31 - 1,
+                               " (None: one per core; more than the cores are capped)")
         if sample is None:
-            self._setup(base, _core.BatchSimulation(base, int(n), threads), None)
+            self._setup(base, _core.BatchSimulation(base, n, threads), None)
             return
         if not isinstance(sample, Mapping) or not sample:
             raise TypeError("sample: expected a dict of scenario key -> distribution, as in a "
@@ -266,7 +293,7 @@ class BatchSimulation:
                           default=_json_default)
             try:
                 spec = _core.load_campaign(path)
-                core = _core.BatchSimulation(spec, int(n), threads)
+                core = _core.BatchSimulation(spec, n, threads)
             except InputError as e:
                 raise InputError(_relabel(str(e), path, "BatchSimulation(sample=...)")) from None
             except ValueError as e:
@@ -278,9 +305,13 @@ class BatchSimulation:
                       threads: Optional[int] = None) -> "BatchSimulation":
         """Flight i is run i of the campaign file (its scenario and seed); n: all runs."""
         spec = _core.load_campaign(os.fspath(path))
+        n = _integer(spec.runs if n is None else n, "BatchSimulation.from_campaign: n", 1,
+                     2**31 - 1)
+        if threads is not None:
+            threads = _integer(threads, "BatchSimulation.from_campaign: threads", 1, 2**31 - 1,
+                               " (None: one per core; more than the cores are capped)")
         self = cls.__new__(cls)
-        self._setup(spec.base, _core.BatchSimulation(spec, int(spec.runs if n is None else n),
-                                                     threads), spec)
+        self._setup(spec.base, _core.BatchSimulation(spec, n, threads), spec)
         return self
 
     def _setup(self, scenario, core, spec):
@@ -313,11 +344,11 @@ class BatchSimulation:
         idx = np.arange(self.n) if indices is None else np.asarray(indices, dtype=np.int64)
         m = len(idx)
         if faults is None:
-            rotor = np.full(m, -1)
+            rotor = np.full(m, -1)  # -1: each flight's own faults
             loss = np.zeros(m)
             onset = np.zeros(m)
         else:
-            rotor = np.broadcast_to(np.asarray(faults.get("rotor", 0), dtype=np.int64), (m,)) - 1
+            rotor = self._fault_rotors(faults, idx) - 1
             loss = np.broadcast_to(np.asarray(faults.get("loss", 0.0), dtype=np.float64), (m,))
             onset = np.broadcast_to(np.asarray(faults.get("t_start_s", 0.0), dtype=np.float64),
                                     (m,))
@@ -328,19 +359,38 @@ class BatchSimulation:
             if runs is not None:
                 raise ValueError("BatchSimulation.reset: runs are given only to a batch made "
                                  "from a campaign (BatchSimulation.from_campaign or sample=)")
-            base = self.scenario.seed if seed is None else int(seed)
+            base = self.scenario.seed if seed is None else _integer(
+                seed, "BatchSimulation.reset: seed", 0, MAX_SEED - (int(idx.max()) if m else 0),
+                f" (flight i has seed + i, at most {MAX_SEED})")
             seeds = (base + idx).astype(np.uint64)
             self.seeds[idx] = seeds
             return self._b.reset([int(i) for i in idx], [int(s) for s in seeds], rotor, loss,
                                  onset)
         run_idx = idx if runs is None else np.broadcast_to(np.asarray(runs, dtype=np.int64), (m,))
-        cseed = int(self._spec.seed) if seed is None else int(seed)
+        cseed = int(self._spec.seed) if seed is None else _integer(
+            seed, "BatchSimulation.reset: seed (the campaign seed)", 0, 2**64 - 1)
         out = self._b.reset_runs([int(i) for i in idx], [int(r) for r in run_idx], cseed, rotor,
                                  loss, onset)
         self.campaign_seed = cseed
         for i in idx:
             self.seeds[i] = self._b.scenario_of(int(i)).seed
         return out
+
+    def _fault_rotors(self, faults: Mapping[str, Any], idx: np.ndarray) -> np.ndarray:
+        """faults["rotor"] for the flights `idx`: whole numbers from 1 to n_rotors, else
+        ValueError naming the first bad one (0 or -1 is no rotor, not "no fault")."""
+        if "rotor" not in faults:
+            raise ValueError("BatchSimulation.reset: faults: expected a 'rotor' entry (1 to "
+                             f"{self.n_rotors}; faults=None keeps each flight's own faults)")
+        given = np.broadcast_to(np.asarray(faults["rotor"]), (len(idx),))
+        r = given.astype(np.float64) if given.dtype.kind in "iuf" else np.full(len(idx), np.nan)
+        bad = ~((r >= 1) & (r <= self.n_rotors) & (r == np.floor(r)))
+        if bad.any():
+            j = int(np.argmax(bad))
+            raise ValueError(f"BatchSimulation.reset: faults['rotor'][{j}] = {given[j]!r} "
+                             f"(flight {int(idx[j])}): expected a rotor number from 1 to "
+                             f"{self.n_rotors} (faults=None keeps each flight's own faults)")
+        return r.astype(np.int64)
 
     def step(self, rotor_cmd_rpm):
         return self._b.step(np.ascontiguousarray(rotor_cmd_rpm, dtype=np.float64))
@@ -378,6 +428,9 @@ def draw_faults(n: int, n_rotors: int = 4, loss=(0.0, 0.5), t_start_s=(0.0, 0.0)
     """n single-rotor faults for BatchSimulation.reset(faults=...): rotor uniform in
     1..n_rotors, loss uniform in `loss`, onset uniform in `t_start_s` (a number: fixed), from
     numpy's default_rng(seed)."""
+    n_rotors = _integer(n_rotors, "draw_faults: n_rotors", 1, 2**31 - 1)
+    if seed is not None:
+        seed = _integer(seed, "draw_faults: seed", 0, None)
     rng = np.random.default_rng(seed)
     lo, hi = (loss, loss) if np.isscalar(loss) else loss
     t0, t1 = (t_start_s, t_start_s) if np.isscalar(t_start_s) else t_start_s

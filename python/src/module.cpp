@@ -5,6 +5,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <malloc.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -14,6 +18,7 @@
 #include <mutex>
 #include <cstring>
 #include <exception>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -28,6 +33,7 @@
 #include "rotorftc/campaign/executor.hpp"
 #include "rotorftc/campaign/parallel.hpp"
 #include "rotorftc/campaign/sampler.hpp"
+#include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/report/log_table.hpp"
@@ -37,6 +43,8 @@
 #include "rotorftc/scenario/runner.hpp"
 #include "rotorftc/scenario/scenario.hpp"
 #include "rotorftc/text/error.hpp"
+#include "rotorftc/text/format.hpp"
+#include "rotorftc/text/text_file.hpp"
 
 namespace py = pybind11;
 
@@ -390,11 +398,66 @@ class WorkPool {
   bool stop_ = false;
 };
 
+/// Bytes one flight of a batch takes: what a probe Flight allocates (glibc's count of heap bytes
+/// in use, mallinfo2; at least the object's size), in campaign mode with its own scenario and
+/// plant, plus its rows of the observation and command arrays.
+double bytes_per_flight(const FlightShared& shared, bool own_scenario) {
+  const auto in_use = [] { return static_cast<double>(::mallinfo2().uordblks); };
+  double measured = 0.0;
+  {
+    const double before = in_use();
+    const auto probe = std::make_unique<Flight>(shared);
+    const auto own = own_scenario ? std::make_unique<FlightShared>(shared.s) : nullptr;
+    measured = in_use() - before;
+  }
+  const double object = static_cast<double>(sizeof(Flight)) +
+                        (own_scenario ? static_cast<double>(sizeof(FlightShared)) : 0.0);
+  const int nr = shared.plant.n_rotors();
+  const double rows = static_cast<double>((1 + 7 * 3 + 4 + 3 * nr) * sizeof(double) + sizeof(bool) +
+                                          sizeof(int) + 3 * sizeof(void*));
+  return std::max(measured, object) + rows;
+}
+
+/// The memory this process may still take (bytes): MemAvailable, lowered by its cgroup's limit
+/// (cgroup v2 memory.max - memory.current) and by RLIMIT_AS; infinite when none is known.
+double available_memory_bytes() {
+  double avail = std::numeric_limits<double>::infinity();
+  const auto first_word = [](const std::string& path) {
+    std::ifstream f(path);
+    std::string w;
+    f >> w;
+    return w;
+  };
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key, unit; meminfo >> key;) {
+    double kb = 0.0;
+    meminfo >> kb;
+    std::getline(meminfo, unit);
+    if (key == "MemAvailable:") avail = kb * 1024.0;
+  }
+  std::ifstream cg("/proc/self/cgroup");
+  for (std::string line; std::getline(cg, line);)
+    if (line.rfind("0::", 0) == 0) {
+      const std::string dir = "/sys/fs/cgroup" + line.substr(3);
+      double max = 0.0, current = 0.0;
+      if (io::parse_finite_double(first_word(dir + "/memory.max"), &max) &&
+          io::parse_finite_double(first_word(dir + "/memory.current"), &current))
+        avail = std::min(avail, max - current);
+    }
+  rlimit rl{};
+  double pages = 0.0;
+  if (::getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY &&
+      io::parse_finite_double(first_word("/proc/self/statm"), &pages))
+    avail = std::min(avail, static_cast<double>(rl.rlim_cur) -
+                                pages * static_cast<double>(::sysconf(_SC_PAGESIZE)));
+  return std::max(avail, 0.0);
+}
+
 class PyBatch {
  public:
   /// n flights of one scenario; flight i has seed s.seed + i.
-  PyBatch(const scenario::Scenario& s, int n, std::optional<int> threads)
-      : shared_(std::make_unique<FlightShared>(s)), n_(n) {
+  PyBatch(const scenario::Scenario& s, long long n, std::optional<long long> threads)
+      : shared_(std::make_unique<FlightShared>(s)), n_(checked_n(n, *shared_, false)) {
     start(n, threads);
     for (int i = 0; i < n; ++i) {
       flights_.push_back(std::make_unique<Flight>(*shared_));
@@ -406,8 +469,10 @@ class PyBatch {
   /// and sampled values, its seed), exactly what `rotorftc run BASE --set <run_overrides(i)>`
   /// flies. The flights step together, so every run must keep the base's time step, control
   /// rate and rotor count.
-  PyBatch(const campaign::CampaignSpec& c, int n, std::optional<int> threads)
-      : shared_(std::make_unique<FlightShared>(c.base)), n_(n), campaign_(c) {
+  PyBatch(const campaign::CampaignSpec& c, long long n, std::optional<long long> threads)
+      : shared_(std::make_unique<FlightShared>(c.base)),
+        n_(checked_n(std::min<long long>(n, c.runs()), *shared_, true)),
+        campaign_(c) {
     if (n > c.runs())
       throw py::value_error("BatchSimulation: n = " + std::to_string(n) + ": the campaign " +
                             c.file + " has only " + std::to_string(c.runs()) + " runs");
@@ -509,12 +574,34 @@ class PyBatch {
   }
 
  private:
-  void start(int n, std::optional<int> threads) {
+  /// n flights, refused (ValueError) before any is allocated when it is below 1 or when they
+  /// would not fit in the memory this process can have (a probe flight is measured).
+  static int checked_n(long long n, const FlightShared& shared, bool own_scenarios) {
     if (n < 1)
       throw py::value_error("BatchSimulation: n = " + std::to_string(n) +
                             ": expected at least one flight");
+    const double each = bytes_per_flight(shared, own_scenarios);
+    const double available = available_memory_bytes();
+    const double need = static_cast<double>(n) * each;
+    if (n > std::numeric_limits<int>::max() || need > available)
+      throw py::value_error("BatchSimulation: n = " + std::to_string(n) +
+                            ": the flights need about " + io::fixed_text(need / 1e9, 1) +
+                            " GB of memory (" + io::fixed_text(each / 1e3, 1) +
+                            " kB each), more than the " + io::fixed_text(available / 1e9, 1) +
+                            " GB available; use at most " +
+                            std::to_string(static_cast<long long>(std::min(
+                                available / each, double{std::numeric_limits<int>::max()}))) +
+                            " flights per batch");
+    return static_cast<int>(n);
+  }
+
+  void start(long long n, std::optional<long long> threads) {
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    threads_ = std::clamp(threads.value_or(hw), 1, n);
+    if (threads && *threads < 1)
+      throw py::value_error("BatchSimulation: threads = " + std::to_string(*threads) +
+                            ": expected at least 1 (None: one per core)");
+    // More threads than cores (or flights) only add switching: capped at both.
+    threads_ = static_cast<int>(std::min<long long>({threads.value_or(hw), hw, n}));
     pool_.start(threads_ - 1);
     flights_.reserve(static_cast<std::size_t>(n));
   }
@@ -523,6 +610,11 @@ class PyBatch {
   /// its own; a bad fault is a ValueError naming the flight.
   static void reset_flight(Flight& f, int index, std::uint64_t seed, int rotor, double loss,
                            double t_start_s) {
+    if (rotor < -1 || rotor >= f.shared().plant.n_rotors())  // -1: the flight's own faults
+      throw py::value_error("BatchSimulation.reset: fault of flight " + std::to_string(index) +
+                            ": rotor " + std::to_string(rotor + 1) +
+                            ": expected a rotor number from 1 to " +
+                            std::to_string(f.shared().plant.n_rotors()));
     std::optional<FaultOverride> fo;
     if (rotor >= 0) fo = FaultOverride{rotor, loss, t_start_s};
     try {
@@ -704,6 +796,7 @@ py::dict run_campaign(const std::string& path, const std::string& out, unsigned 
   co.keep_logs = campaign::parse_keep_logs(keep_logs);
   const campaign::CampaignSpec spec = campaign::load_campaign(path);
   campaign::check_kept_log_size(spec, co.keep_logs, allow_large_log);
+  io::check_output_path(out);
   co.out_dir = out;
   co.jobs = campaign::checked_jobs(jobs);
   co.resume = resume;
@@ -833,15 +926,16 @@ PYBIND11_MODULE(_rotorftc, m) {
       .def_property_readonly("runs", &campaign::CampaignSpec::runs)
       .def_property_readonly("varied_keys", &campaign::CampaignSpec::varied_keys);
   m.def("load_campaign", &campaign::load_campaign, py::arg("path"));
+  m.attr("MAX_SEED") = campaign::max_scenario_seed();  // the largest scenario seed
   m.def("run_campaign", &run_campaign, py::arg("path"), py::arg("out"), py::arg("jobs"),
         py::arg("resume"), py::arg("force"), py::arg("plot"), py::arg("progress"), py::arg("shard"),
         py::arg("keep_logs"), py::arg("style"), py::arg("allow_large_log"));
 
   py::class_<PyBatch>(m, "BatchSimulation")
-      .def(py::init<const scenario::Scenario&, int, std::optional<int>>(), py::arg("scenario"),
-           py::arg("n"), py::arg("threads") = py::none())
-      .def(py::init<const campaign::CampaignSpec&, int, std::optional<int>>(), py::arg("campaign"),
-           py::arg("n"), py::arg("threads") = py::none())
+      .def(py::init<const scenario::Scenario&, long long, std::optional<long long>>(),
+           py::arg("scenario"), py::arg("n"), py::arg("threads") = py::none())
+      .def(py::init<const campaign::CampaignSpec&, long long, std::optional<long long>>(),
+           py::arg("campaign"), py::arg("n"), py::arg("threads") = py::none())
       .def("reset", &PyBatch::reset)
       .def("reset_runs", &PyBatch::reset_runs)
       .def("run_overrides", &PyBatch::run_overrides, py::arg("i"))

@@ -8,6 +8,7 @@
 #include "rotorftc/campaign/executor.hpp"
 #include "rotorftc/campaign/merge.hpp"
 #include "rotorftc/campaign/progress.hpp"
+#include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/text/error.hpp"
 #include "run_dir.hpp"
 
@@ -35,6 +36,7 @@ int run_campaign_cli(const CampaignCliOptions& o) {
   co.keep_logs = campaign::parse_keep_logs(o.keep_logs);
   const campaign::CampaignSpec spec = campaign::load_campaign(o.file);
   campaign::check_kept_log_size(spec, co.keep_logs, o.allow_large_log);
+  io::check_output_path(o.out);  // a regular file is bad input (2), as for run and paper
   co.out_dir = o.out;
   co.jobs = campaign::checked_jobs(o.jobs);
   co.resume = o.resume;
@@ -120,6 +122,7 @@ void add_merge_command(CLI::App& app, Runner& run) {
   m->add_flag("--no-plot", o->no_plot, "summary without rendering figures");
   m->callback([o, &run]() {
     run = [o]() {
+      io::check_output_path(o->out);
       const campaign::MergeResult r =
           campaign::merge_campaigns(o->dirs, o->out, o->force, !o->no_plot);
       std::printf("merged %zu directories: %lld of %lld runs\n", o->dirs.size(),

@@ -104,6 +104,13 @@ int run_replay(const ReplayOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw io::InputError(std::string("--duration/--dt: ") + e.what());
   }
+  if (cfg.num_steps() < 1)  // nothing would be flown
+    throw io::InputError(
+        (std::isnan(o.duration_s)
+             ? o.commands + ": the last row is at t = " + io::shortest_text(table.t_s.back()) + " s"
+             : "--duration " + io::shortest_text(o.duration_s)) +
+        ": shorter than one physics step; expected at least --dt = " + io::shortest_text(cfg.dt_s) +
+        " s");
   if (!(o.log_rate_hz >= 0 && std::isfinite(o.log_rate_hz)))
     throw io::InputError("--log-rate-hz = " + std::to_string(o.log_rate_hz) +
                          ": expected a rate >= 0 Hz (0 = no log)");
@@ -121,12 +128,11 @@ int run_replay(const ReplayOptions& o) {
   }
 
   const model::MultirotorPlant plant(vehicle);
-  io::check_log_size(
-      io::estimated_log_bytes(cfg.duration_s, o.log_rate_hz,
-                              io::plant_columns(plant.n_rotors()).size()),
-      o.allow_large_log,
-      "replay of " + io::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
-          io::shortest_text(o.log_rate_hz));
+  io::check_log_size(io::estimated_log_bytes(cfg.duration_s, o.log_rate_hz,
+                                             io::plant_columns(plant.n_rotors()).size(), cfg.dt_s),
+                     o.allow_large_log,
+                     "replay of " + io::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
+                         io::shortest_text(o.log_rate_hz));
   // Written into a staging directory beside --out and put in place whole at the end.
   io::StagedDir staged(o.out, o.force);
   const std::filesystem::path dir(staged.path());

@@ -1,6 +1,7 @@
 // rotorftc run: one closed-loop flight of a scenario; rotorftc plot: redraw a run's figures.
 #include <cstdio>
 #include <filesystem>
+#include <system_error>
 
 #include "commands.hpp"
 #include "rotorftc/text/error.hpp"
@@ -127,6 +128,8 @@ void add_run_command(CLI::App& app, Runner& run) {
         return rc;
       } catch (const io::IoError&) {
         throw;  // exit 4
+      } catch (const std::system_error&) {
+        throw;  // a file system error (std::filesystem, streams): exit 4
       } catch (const std::runtime_error& e) {
         throw io::InputError(e.what());
       }

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "rotorftc/report/gnuplot.hpp"
 #include "rotorftc/text/atomic_file.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/text/text_file.hpp"
@@ -141,6 +142,8 @@ void add_examples(CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // SIGTERM, SIGINT and SIGHUP kill the gnuplot children first (none is left as an orphan).
+  rotorftc::report::kill_children_on_termination_signals();
   CLI::App app{"rotorftc: fault-tolerant flight control of multirotors (INDI + robust MRAC)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "rotorftc 0.1.0");

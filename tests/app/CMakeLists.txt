@@ -10,3 +10,7 @@ rotorftc_test(NAME output_safety_cli_test SOURCES output_safety_cli_test.cpp DEP
 add_dependencies(output_safety_cli_test rotorftc)
 rotorftc_test(NAME hostile_input_cli_test SOURCES hostile_input_cli_test.cpp DEPS nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(hostile_input_cli_test rotorftc)
+rotorftc_test(NAME staging_cli_test SOURCES staging_cli_test.cpp LABELS cli)
+add_dependencies(staging_cli_test rotorftc)
+rotorftc_test(NAME accepted_inputs_cli_test SOURCES accepted_inputs_cli_test.cpp LABELS cli)
+add_dependencies(accepted_inputs_cli_test rotorftc)

@@ -208,8 +208,11 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
            what + ": integer needs a number or integer key (this one is " + spec.type_text() +
                "; use choice)");
     std::tie(k.lo, k.hi) = read_bounds(arg, file, what + "." + dist);
-    if (!std::isfinite(k.lo) || !std::isfinite(k.hi) || !(k.hi >= k.lo) ||
-        (k.dist == Distribution::kUniform && k.hi == k.lo))
+    if (!std::isfinite(k.lo) || !std::isfinite(k.hi))
+      fail(file, k.line,
+           what + "." + dist + " = [" + number_text(k.lo) + ", " + number_text(k.hi) +
+               "]: a bound is not finite; expected finite bounds lo <= hi");
+    if (!(k.hi >= k.lo) || (k.dist == Distribution::kUniform && k.hi == k.lo))
       fail(file, k.line,
            what + "." + dist + ": empty range [" + number_text(k.lo) + ", " + number_text(k.hi) +
                "]");

@@ -1,5 +1,5 @@
 #pragma once
-// Finding and running gnuplot as a child process (posix_spawn, no shell), stderr captured.
+// Finding and running gnuplot as a child process (fork and exec, no shell), stderr captured.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -28,7 +28,15 @@ struct GnuplotRun {
 };
 
 /// Runs `gnuplot script` with stdin and stdout on /dev/null; returns its exit code and stderr.
+/// The child dies with the process that started it, however that ends (PR_SET_PDEATHSIG,
+/// SIGKILL included).
 GnuplotRun run_gnuplot(const std::filesystem::path& executable,
                        const std::filesystem::path& script);
+
+/// Handlers for SIGTERM, SIGINT and SIGHUP that kill (SIGKILL) and reap every gnuplot this
+/// process is running and then end the process by the same signal, so that none is left
+/// running or unreaped after it. The CLI installs them first thing; a program embedding the
+/// library (the Python module) keeps its own handlers.
+void kill_children_on_termination_signals();
 
 }  // namespace rotorftc::report

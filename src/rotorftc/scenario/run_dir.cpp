@@ -46,11 +46,11 @@ void check_run_log_size(const Scenario& s, bool allow, double runs) {
   // The plant's columns and the controller's telemetry (at most a few dozen).
   const std::size_t columns = io::plant_columns(plant.n_rotors()).size() +
                               make_controller(s, s.vehicle)->telemetry_names().size();
-  io::check_log_size(runs * io::estimated_log_bytes(s.duration_s, s.log_rate_hz, columns), allow,
-                     "scenario '" + s.name + "' (duration_s = " + io::shortest_text(s.duration_s) +
-                         " s, log.rate_hz = " + io::shortest_text(s.log_rate_hz) + " Hz" +
-                         (runs > 1 ? ", " + io::shortest_text(runs) + " logs" : std::string()) +
-                         ")");
+  io::check_log_size(
+      runs * io::estimated_log_bytes(s.duration_s, s.log_rate_hz, columns, s.dt_s), allow,
+      "scenario '" + s.name + "' (duration_s = " + io::shortest_text(s.duration_s) +
+          " s, log.rate_hz = " + io::shortest_text(s.log_rate_hz) + " Hz" +
+          (runs > 1 ? ", " + io::shortest_text(runs) + " logs" : std::string()) + ")");
 }
 
 }  // namespace rotorftc::scenario

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "rotorftc/text/error.hpp"
+#include "rotorftc/text/format.hpp"
 #include "rotorftc/text/text_file.hpp"
 #include "rotorftc/io/vehicle_file.hpp"
 #include "rotorftc/io/yaml_util.hpp"
@@ -134,6 +135,14 @@ void Scenario::validate(const std::string& origin) const {
   cfg.control_decimation = control_decimation();
   cfg.crash_altitude_m = crash_altitude_m;
   checked(*this, "sim.", origin, [&] { cfg.validate(); });
+  if (cfg.num_steps() < cfg.control_decimation)  // no controller step: nothing flown to report
+    throw io::InputError(where(*this, "duration_s", origin) +
+                         ": duration_s = " + io::shortest_text(duration_s) +
+                         " s: too short for one controller step; expected at least one "
+                         "controller period, " +
+                         io::shortest_text(controller.dt_s()) +
+                         " s (controller.rate_hz = " + io::shortest_text(controller.rate_hz) +
+                         " Hz, sim.dt_s = " + io::shortest_text(dt_s) + " s)");
   checked(*this, "controller.", origin, [&] { controller.validate(); });
   if (controller_type == "ftc_indi")
     checked(*this, "controller.ftc.", origin, [&] {

@@ -516,11 +516,7 @@ std::string render_page(const json& data) {
 std::string write_view(const std::string& run_dir, const std::string& out_file) {
   const std::string page = render_page(flight_data(run_dir));
   const std::string out = out_file.empty() ? (fs::path(run_dir) / "view.html").string() : out_file;
-  try {
-    io::write_text_file_atomic(out, page);
-  } catch (const std::exception& e) {
-    throw InputError(located(out, 0, std::string("cannot write the page: ") + e.what()));
-  }
+  io::write_text_file_atomic(out, page);  // a failure to write is an io::IoError (exit 4)
   return out;
 }
 
