@@ -12,3 +12,7 @@ rotorftc_test(NAME hostile_input_cli_test SOURCES hostile_input_cli_test.cpp DEP
 add_dependencies(hostile_input_cli_test rotorftc)
 rotorftc_test(NAME vehicle_cli_test SOURCES vehicle_cli_test.cpp DEPS rotorftc::io nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(vehicle_cli_test rotorftc)
+rotorftc_test(NAME staging_cli_test SOURCES staging_cli_test.cpp LABELS cli)
+add_dependencies(staging_cli_test rotorftc)
+rotorftc_test(NAME accepted_inputs_cli_test SOURCES accepted_inputs_cli_test.cpp LABELS cli)
+add_dependencies(accepted_inputs_cli_test rotorftc)
