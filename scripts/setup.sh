@@ -2,7 +2,7 @@
 # Installs what rotorftc needs from Debian's packages, skipping what is already there.
 set -euo pipefail
 packages=(cmake ninja-build g++ clang libclang-rt-dev fonts-dejavu-core libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-          libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox ghostscript slurm-wlm munge iproute2 chromium
+          libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox ghostscript cmark slurm-wlm munge iproute2 chromium
           python3 python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest)
 # Node.js and npm build the viewer page (web/); a machine may already have a newer Node.js with its own npm.
 { command -v node && command -v npm; } >/dev/null || packages+=(nodejs npm)

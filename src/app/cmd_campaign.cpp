@@ -46,7 +46,7 @@ int run_campaign_cli(const CampaignCliOptions& o) {
   co.paper_figures = o.style == "paper";
   std::printf(
       "campaign %s: %lld runs (%lld grid points x %lld samples x %lld seeds)%s on %u threads\n",
-      spec.name.c_str(), static_cast<long long>(spec.runs()),
+      campaign::display_text(spec.name).c_str(), static_cast<long long>(spec.runs()),
       static_cast<long long>(spec.grid_size()),
       static_cast<long long>(std::max<std::int64_t>(spec.samples, 1)),
       static_cast<long long>(spec.seeds),
@@ -61,8 +61,8 @@ int run_campaign_cli(const CampaignCliOptions& o) {
   if (r.dropped > 0)
     std::printf(" (%lld incomplete rows dropped)", static_cast<long long>(r.dropped));
   std::printf("\n");
-  for (const auto& m : r.messages) std::printf("figures: %s\n", m.c_str());
-  std::printf("wrote %s (runs.csv, summary.md, figures/)\n", o.out.c_str());
+  for (const auto& m : r.messages) std::printf("figures: %s\n", campaign::display_text(m).c_str());
+  std::printf("wrote %s (runs.csv, summary.md, figures/)\n", campaign::display_text(o.out).c_str());
   if (r.errors > 0) {
     std::fprintf(stderr,
                  "rotorftc: %lld runs failed with an error (status \"error\" in runs.csv)\n",
@@ -124,15 +124,17 @@ void add_merge_command(CLI::App& app, Runner& run) {
           campaign::merge_campaigns(o->dirs, o->out, o->force, !o->no_plot);
       std::printf("merged %zu directories: %lld of %lld runs\n", o->dirs.size(),
                   static_cast<long long>(r.merged), static_cast<long long>(r.runs));
-      for (const auto& msg : r.messages) std::printf("figures: %s\n", msg.c_str());
-      std::printf("wrote %s (runs.csv, summary.md, figures/)\n", o->out.c_str());
+      for (const auto& msg : r.messages)
+        std::printf("figures: %s\n", campaign::display_text(msg).c_str());
+      std::printf("wrote %s (runs.csv, summary.md, figures/)\n",
+                  campaign::display_text(o->out).c_str());
       if (r.missing > 0) {
         std::fprintf(stderr, "rotorftc: %lld runs are in no input (first:",
                      static_cast<long long>(r.missing));
         for (const auto i : r.missing_first)
           std::fprintf(stderr, " %lld", static_cast<long long>(i));
         std::fprintf(stderr, "); fly them with rotorftc campaign CAMPAIGN.yaml --out %s --resume\n",
-                     o->out.c_str());
+                     campaign::display_text(o->out).c_str());
         return 1;
       }
       return 0;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "rotorftc/text/csv.hpp"
 #include "rotorftc/text/format.hpp"
 #include "rotorftc/text/text_file.hpp"
 #include "commands.hpp"
@@ -175,24 +176,29 @@ std::string key_table(const std::vector<Job>& jobs, const std::vector<SeedMetric
 /// A CSV cell: shortest round-trip text, empty for a value that does not apply (NaN).
 std::string csv_number(double v) { return std::isfinite(v) ? io::shortest_text(v) : ""; }
 
-/// seeds.csv: one row per flight of every run and seed.
+/// seeds.csv: one row per flight of every run and seed: run, seed, then the metric columns of
+/// runs.csv (scenario::metric_columns; one per rotor of the largest vehicle), and message.
 std::string seeds_csv(const std::vector<Job>& jobs, const std::vector<SeedMetrics>& seeds) {
-  std::ostringstream os;
-  os << "run,seed,status,status_time_s,position_rmse_m,position_rmse_after_fault_m,"
-        "max_position_error_after_fault_m,max_altitude_loss_m,recovery_time_s,"
-        "rotor_speed_max_rpm_1,attitude_rmse_rad\n";
+  int rotors = 1;
+  for (const auto& j : jobs) rotors = std::max(rotors, j.scenario.vehicle.n_rotors());
+  std::vector<std::string> header = {"run", "seed"};
+  const auto cols = scenario::metric_columns(rotors);
+  header.insert(header.end(), cols.begin(), cols.end());
+  header.push_back("message");
+  std::string out = io::join_csv(header);
   for (std::size_t i = 0; i < jobs.size(); ++i)
     for (std::size_t k = 0; k < seeds[i].size(); ++k) {
       const scenario::Metrics& m = seeds[i][k];
-      os << jobs[i].name << "," << (jobs[i].scenario.seed + k) << "," << m.status << ","
-         << csv_number(m.status_time_s) << "," << csv_number(m.position_rmse_m) << ","
-         << csv_number(m.position_rmse_after_fault_m) << ","
-         << csv_number(m.max_position_error_after_fault_m) << ","
-         << csv_number(m.max_altitude_loss_m) << "," << csv_number(m.recovery_time_s) << ","
-         << csv_number(m.rotor_speed_max_rpm[0]) << "," << csv_number(m.attitude_rmse_rad)
-         << "\n";
+      std::vector<std::string> row = {jobs[i].name, std::to_string(jobs[i].scenario.seed + k)};
+      const auto cells = scenario::metric_cells(m, rotors);
+      row.insert(row.end(), cells.begin(), cells.end());
+      std::string why = m.status_reason;
+      for (auto& ch : why)
+        if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+      row.push_back(why);
+      out += io::join_csv(row);
     }
-  return os.str();
+  return out;
 }
 
 /// The largest step loss of a scenario's faults, in percent (0: healthy).

@@ -4,3 +4,6 @@ rotorftc_test(NAME campaign_cli_test SOURCES campaign_cli_test.cpp DEPS rotorftc
 target_include_directories(campaign_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
 target_include_directories(campaign_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
 add_dependencies(campaign_cli_test rotorftc)
+rotorftc_test(NAME campaign_outputs_test SOURCES campaign_outputs_test.cpp DEPS rotorftc::campaign LABELS cli)
+target_include_directories(campaign_outputs_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+add_dependencies(campaign_outputs_test rotorftc)

@@ -27,6 +27,18 @@ constexpr std::int64_t kMaxGridValues = 1'000'000;
   throw io::InputError(io::located(file, line, message));
 }
 
+// Campaign texts (name, set, grid and choice values) go into runs.csv rows, campaign.yaml,
+// summary.md and terminal lines: refused when they hold a control character (C0, DEL or C1)
+// or bytes that are not UTF-8 (docs/campaigns.md, "Names and values").
+void check_text(const std::string& file, long line, const std::string& what,
+                const std::string& text) {
+  const std::string bad = text_problem(text);
+  if (!bad.empty())
+    fail(file, line,
+         what + " = \"" + display_text(text) + "\": " + bad +
+             "; campaign names and values are printable UTF-8 text without control characters");
+}
+
 std::string flow_text(const YAML::Node& n) {
   if (n.IsScalar()) return n.Scalar();
   YAML::Emitter e;
@@ -124,6 +136,7 @@ void flatten_sets(const YAML::Node& n, const std::string& prefix, const std::str
       continue;
     }
     out->push_back(path + "=" + flow_text(kv.second));
+    check_text(file, io::line_of(kv.first), "set: " + path, out->back().substr(path.size() + 1));
     out_key_line->emplace_back(path, io::line_of(kv.first));
   }
 }
@@ -133,7 +146,10 @@ std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key
   std::vector<std::string> values;
   const long line = io::line_of(n);
   if (n.IsSequence()) {
-    for (const auto& v : n) values.push_back(flow_text(v));
+    for (const auto& v : n) {
+      values.push_back(flow_text(v));
+      check_text(file, io::line_of(v), "grid: " + key, values.back());
+    }
   } else if (n.IsMap() && n["from"] && n["to"] && n["step"]) {
     for (const auto& kv : n) {
       const std::string f = io::read_key(kv.first, file);
@@ -247,7 +263,10 @@ SampledKey read_sampled(const std::string& key, const YAML::Node& n, const scena
     k.dist = Distribution::kChoice;
     if (!arg.IsSequence())
       fail(file, k.line, what + ".choice = " + io::describe(arg) + ": expected a list [a, b, ...]");
-    for (const auto& v : arg) k.choices.push_back(flow_text(v));
+    for (const auto& v : arg) {
+      k.choices.push_back(flow_text(v));
+      check_text(file, io::line_of(v), what + ".choice", k.choices.back());
+    }
     if (k.choices.empty()) fail(file, k.line, what + ".choice: empty list");
   } else {
     fail(file, k.line,
@@ -312,6 +331,7 @@ void check_top_level_keys(const YAML::Node& root, const std::string& file) {
 void read_header(const YAML::Node& root, const std::string& file, CampaignSpec* c) {
   c->name =
       root["name"] ? io::read_string(root["name"], file, "name") : fs::path(file).stem().string();
+  check_text(file, root["name"] ? io::line_of(root["name"]) : 0, "name", c->name);
   if (!root["base"])
     fail(file, 0, "base: missing: expected the base scenario file (relative to the campaign file)");
   const std::string base = io::read_string(root["base"], file, "base");
@@ -359,6 +379,16 @@ void read_base(const YAML::Node& root, const std::string& file, CampaignSpec* c)
   validate_at(c->base, file, root["set"] ? io::line_of(root["set"]) : 0, "set");
 }
 
+// The rotor columns runs.csv needs for a run with this scenario, and the content hash of a
+// vehicle file a varied `vehicle` value names (the identity covers what the runs fly).
+void note_vehicle(const std::string& key, const scenario::Scenario& s, CampaignSpec* c) {
+  c->rotor_columns = std::max(c->rotor_columns, s.vehicle.n_rotors());
+  if (key != "vehicle" || s.vehicle_file.empty()) return;
+  for (const auto& [f, h] : c->vehicle_files)
+    if (f == s.vehicle_file) return;
+  c->vehicle_files.emplace_back(s.vehicle_file, campaign_id(io::read_text_file(s.vehicle_file)));
+}
+
 // A key may be varied once, and never the per-run seed.
 class VariedKeys {
  public:
@@ -394,6 +424,7 @@ void read_grid(const YAML::Node& g, const std::string& file, VariedKeys* varied,
     for (const auto& v : a.values) {
       scenario::Scenario copy = c->base;
       apply(copy, a.key, v, file, a.line, "grid");
+      note_vehicle(a.key, copy, c);
     }
     size *= static_cast<double>(a.values.size());
     if (size > static_cast<double>(kMaxRuns))
@@ -431,6 +462,7 @@ void read_sample(const YAML::Node& s, const std::string& file, VariedKeys* varie
     for (const auto& v : probe_values(k)) {
       scenario::Scenario copy = c->base;
       apply(copy, key, v, file, kline, "sample");
+      note_vehicle(key, copy, c);
     }
     c->sampled.push_back(std::move(k));
   }
@@ -469,6 +501,7 @@ CampaignSpec load_campaign(const std::string& path) {
   check_top_level_keys(root, path);
   read_header(root, path, &c);
   read_base(root, path, &c);
+  c.rotor_columns = c.base.vehicle.n_rotors();
   VariedKeys varied(path);
   if (root["grid"]) read_grid(root["grid"], path, &varied, &c);
   if (root["sample"]) read_sample(root["sample"], path, &varied, &c);
@@ -560,9 +593,62 @@ std::string identity_yaml(const CampaignSpec& c) {
   }
   e << YAML::EndSeq;
   e << YAML::Key << "runs" << YAML::Value << c.runs();
+  e << YAML::Key << "rotor_columns" << YAML::Value << c.rotor_columns;
+  e << YAML::Key << "vehicle_files" << YAML::Value << YAML::BeginSeq;
+  for (const auto& [f, h] : c.vehicle_files)
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "file" << YAML::Value << YAML::DoubleQuoted
+      << f << YAML::Key << "fnv1a" << YAML::Value << h << YAML::EndMap;
+  e << YAML::EndSeq;
   e << YAML::Key << "base_scenario" << YAML::Value << YAML::Literal << scenario::to_yaml(c.base);
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
+}
+
+std::string text_problem(const std::string& text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char b = p[i];
+    if (b < 0x20 || b == 0x7f) return "a control character at byte " + std::to_string(i + 1);
+    if (b < 0x80) {
+      ++i;
+      continue;
+    }
+    const std::size_t len = b >= 0xf0 && b < 0xf5   ? 4
+                            : b >= 0xe0             ? 3
+                            : b >= 0xc2 && b < 0xe0 ? 2
+                                                    : 0;
+    bool ok = len > 0 && b < 0xf5 && i + len <= n;
+    for (std::size_t k = 1; ok && k < len; ++k) ok = (p[i + k] & 0xc0) == 0x80;
+    if (ok && len == 3 && b == 0xe0) ok = p[i + 1] >= 0xa0;  // overlong
+    if (ok && len == 3 && b == 0xed) ok = p[i + 1] < 0xa0;   // surrogates
+    if (ok && len == 4 && b == 0xf0) ok = p[i + 1] >= 0x90;  // overlong
+    if (ok && len == 4 && b == 0xf4) ok = p[i + 1] < 0x90;   // beyond U+10FFFF
+    if (!ok) return "not UTF-8 at byte " + std::to_string(i + 1);
+    if (len == 2 && b == 0xc2 && p[i + 1] < 0xa0)
+      return "a control character (C1) at byte " + std::to_string(i + 1);
+    i += len;
+  }
+  return "";
+}
+
+std::string display_text(const std::string& text) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out;
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char b = p[i];
+    const bool c1 = b == 0xc2 && i + 1 < text.size() && p[i + 1] >= 0x80 && p[i + 1] < 0xa0;
+    if (b < 0x20 || b == 0x7f || c1) {
+      const unsigned char v = c1 ? p[++i] : b;
+      out += c1 ? "\\u00" : "\\x";
+      out += kHex[v >> 4];
+      out += kHex[v & 0xf];
+    } else {
+      out += static_cast<char>(b);
+    }
+  }
+  return out;
 }
 
 std::string campaign_id(const std::string& identity) {

@@ -5,6 +5,7 @@
 // File format and semantics: docs/campaigns.md.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotorftc/scenario/scenario.hpp"
@@ -44,6 +45,12 @@ struct CampaignSpec {
   std::int64_t samples = 0;  // random points per grid point; 0: no random sampling
   std::vector<SampledKey> sampled;
   scenario::Scenario base;  // the base scenario with base_sets applied, validated
+  /// Rotor columns of runs.csv: the most rotors of any run's vehicle (the base's, and every
+  /// `vehicle` value of the grid or a choice).
+  int rotor_columns = 4;
+  /// Every vehicle file a `vehicle` value of the grid or a choice names, with its content's
+  /// FNV-1a hash (what the identity holds of files outside the base scenario).
+  std::vector<std::pair<std::string, std::string>> vehicle_files;
 
   std::int64_t grid_size() const;  // product of the axes' sizes (1 without a grid)
   std::int64_t points() const;     // grid_size() * max(samples, 1)
@@ -77,8 +84,18 @@ std::vector<std::string> run_overrides(const CampaignSpec& c, const RunSpec& r);
 scenario::Scenario make_scenario(const CampaignSpec& c, const RunSpec& r);
 
 /// The resolved campaign as YAML without its shard (what resume and merge compare), and its id
-/// (64-bit FNV-1a of that text, in hex).
+/// (64-bit FNV-1a of that text, in hex). It holds everything that decides the runs and their
+/// rows: name, base (path and resolved scenario), set, seed, seeds, the grid values, the
+/// distributions, samples, runs, rotor_columns, and the content hash of every vehicle file a
+/// `vehicle` value names.
 std::string identity_yaml(const CampaignSpec& c);
 std::string campaign_id(const std::string& identity);
+
+/// Why `text` may not be a campaign name or value: "" when it is printable UTF-8 without
+/// control characters (C0, DEL, C1), else what is wrong and where.
+std::string text_problem(const std::string& text);
+/// `text` for a terminal line or message: control characters (C0, DEL, C1) as \xHH or \u00HH;
+/// everything else as it is.
+std::string display_text(const std::string& text);
 
 }  // namespace rotorftc::campaign

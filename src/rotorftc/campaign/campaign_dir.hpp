@@ -40,11 +40,17 @@ struct DirInfo {
   std::string base;               // base scenario (absolute)
   std::vector<std::string> sets;  // base overrides
   std::int64_t runs = 0;          // runs of the whole campaign
+  /// The run layout read back from the identity (seed, seeds, grid, samples, distributions,
+  /// rotor_columns; no base scenario): run_spec(layout, i) and runs_header(layout) are what the
+  /// campaign that wrote the directory gives. layout.runs() == runs.
+  CampaignSpec layout;
 };
 
 /// Text of campaign.yaml for this campaign and shard.
 std::string campaign_file_text(const CampaignSpec& c, const Shard& shard);
-/// Reads DIR/campaign.yaml. Throws io::InputError naming the file when missing or malformed.
+/// Reads DIR/campaign.yaml. Throws io::InputError naming the file when missing or malformed, or
+/// when its id is not the hash of what follows its shard line (the file was edited), or its
+/// runs disagree with its grid, samples and seeds.
 DirInfo read_dir_info(const std::filesystem::path& dir);
 
 /// An advisory lock (flock(2)) on DIR/.rotorftc.lock for the life of the object. kExclusive (a
@@ -64,8 +70,14 @@ class DirLock {
   int fd_ = -1;
 };
 
-/// Whether DIR holds nothing but its lock file.
+/// Whether DIR holds nothing but its lock file and rotorftc's temporaries (regular files named
+/// io::kTempPrefix*, left by a killed process).
 bool empty_but_lock(const std::filesystem::path& dir);
+
+/// Removes rotorftc's temporaries (regular files named io::kTempPrefix*, never through a link)
+/// from DIR, DIR/figures and DIR/figures/paper: what a killed campaign, merge or summary left.
+/// Call only while holding DIR's exclusive lock (every writer there holds it, so none is live).
+void remove_stale_temporaries(const std::filesystem::path& dir);
 
 /// Folder of a kept run log: DIR/runs/<index, zero-padded to the digits of runs - 1>.
 std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index,

@@ -174,7 +174,7 @@ std::vector<bool> start_runs_file(const fs::path& dir, const CampaignSpec& c,
     io::AtomicFile out(runs_csv.string());
     out.write(io::join_csv(header));
     std::size_t dropped = 0;
-    scan_runs_file(runs_csv, header, runs, &done, &dropped, nullptr,
+    scan_runs_file(runs_csv, c, &done, &dropped, nullptr,
                    [&](std::int64_t index, const std::string& line) {
                      if (!o.shard.contains(index)) return;
                      out.write(line);
@@ -207,10 +207,10 @@ std::string fly_run(const CampaignSpec& c, const RunSpec& r, const fs::path& dir
         fly_with_log(c, s, r, run_dir(dir, r.index, runs));
     }
     *is_error = false;
-    return format_row(r, s, m);
+    return format_row(r, s, m, c.rotor_columns);
   } catch (const std::exception& e) {
     *is_error = true;
-    return error_row(r, c.varied_keys().size(), e.what());
+    return error_row(r, c.varied_keys().size(), c.rotor_columns, e.what());
   }
 }
 
@@ -228,7 +228,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(o.out_dir);
   const std::int64_t runs = c.runs();
-  const std::vector<std::string> header = runs_header(c.varied_keys());
+  const std::vector<std::string> header = runs_header(c);
   CampaignResult result;
   result.shard_runs = o.shard.size(runs);
   // Nothing is created in a directory that is not ours: a non-empty one without campaign.yaml
@@ -248,6 +248,7 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   fs::create_directories(dir, ec);
   if (ec) io::throw_io_error(o.out_dir, "cannot create the directory", ec.value());
   const DirLock dir_lock(dir, DirLock::Mode::kExclusive);  // held to the end: one per dir
+  remove_stale_temporaries(dir);  // of a killed campaign: only we write here now
   const bool resuming = prepare_campaign_dir(dir, campaign_id(identity_yaml(c)), header, o);
   const std::vector<bool> done = start_runs_file(dir, c, header, resuming, o, &result);
 

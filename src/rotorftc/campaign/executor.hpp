@@ -25,8 +25,8 @@ struct CampaignOptions {
   bool force = false;   // start over in an existing directory
   KeepLogs keep_logs = KeepLogs::kNone;
   Shard shard;
-  bool progress = true;  // progress on stderr
-  bool plot = true;      // figures (gnuplot) with the summary
+  bool progress = true;        // progress on stderr
+  bool plot = true;            // figures (gnuplot) with the summary
   bool paper_figures = false;  // also the paper-style figures (--style paper)
   /// Set from another thread to stop: no new run starts, the runs in flight finish and their
   /// rows are written, and run_campaign returns with `cancelled` (no sort, no summary), so
@@ -41,8 +41,8 @@ struct CampaignResult {
   std::int64_t flown = 0;       // flown by this call
   std::int64_t errors = 0;      // of those, status "error" (the run threw)
   std::int64_t dropped = 0;     // incomplete rows dropped from runs.csv on resume
-  double wall_s = 0.0;  // the whole command
-  double fly_s = 0.0;   // flying the runs (the rate the command prints is flown / fly_s)
+  double wall_s = 0.0;          // the whole command
+  double fly_s = 0.0;           // flying the runs (the rate the command prints is flown / fly_s)
   std::vector<std::string> messages;  // summary and figure notes
   bool cancelled = false;             // stopped by CampaignOptions::cancel before the end
 };

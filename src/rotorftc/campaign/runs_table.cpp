@@ -19,13 +19,11 @@ namespace {
 const std::vector<std::string> kLeading = {"index", "point", "replicate", "seed"};
 const std::vector<std::string> kDerived = {"fault_rotor", "fault_loss", "turbulence"};
 
-std::string opt(double v, bool present) {
-  return present && std::isfinite(v) ? number_text(v) : std::string();
-}
-
+// Messages (status reasons, error texts) on one line: line breaks and other control
+// characters become spaces, so every row stays one line.
 std::string one_line(std::string s) {
   for (auto& ch : s)
-    if (ch == '\n' || ch == '\r') ch = ' ';
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
   return s;
 }
 
@@ -39,78 +37,83 @@ void add_leading(std::vector<std::string>& f, const RunSpec& r) {
 
 }  // namespace
 
-const std::vector<std::string>& metric_columns() {
-  static const std::vector<std::string> cols = [] {
-    std::vector<std::string> c = {"status",
-                                  "status_time_s",
-                                  "fault_onset_s",
-                                  "position_rmse_m",
-                                  "position_rmse_after_fault_m",
-                                  "max_position_error_m",
-                                  "max_position_error_after_fault_m",
-                                  "max_altitude_loss_m",
-                                  "position_rmse_settled_m",
-                                  "attitude_rmse_rad",
-                                  "yaw_rmse_rad",
-                                  "max_tilt_rad"};
-    for (const char* name :
-         {"rotor_speed_max_rpm_", "rotor_speed_mean_rpm_", "rotor_saturation_fraction_"})
-      for (int i = 1; i <= 4; ++i) c.push_back(name + std::to_string(i));
-    for (const char* name : {"recovered", "recovery_time_s", "control_steps", "message"})
-      c.push_back(name);
-    return c;
-  }();
-  return cols;
+std::vector<std::string> result_columns(int rotor_columns) {
+  std::vector<std::string> c = kDerived;
+  const auto m = scenario::metric_columns(rotor_columns);
+  c.insert(c.end(), m.begin(), m.end());
+  c.push_back("message");
+  return c;
 }
 
-std::vector<std::string> runs_header(const std::vector<std::string>& varied_keys) {
+std::vector<std::string> runs_header(const std::vector<std::string>& varied_keys,
+                                     int rotor_columns) {
   std::vector<std::string> h = kLeading;
   h.insert(h.end(), varied_keys.begin(), varied_keys.end());
-  h.insert(h.end(), kDerived.begin(), kDerived.end());
-  h.insert(h.end(), metric_columns().begin(), metric_columns().end());
+  const auto rest = result_columns(rotor_columns);
+  h.insert(h.end(), rest.begin(), rest.end());
   return h;
 }
 
-std::string format_row(const RunSpec& r, const scenario::Scenario& s, const scenario::Metrics& m) {
+std::vector<std::string> runs_header(const CampaignSpec& c) {
+  return runs_header(c.varied_keys(), c.rotor_columns);
+}
+
+std::string format_row(const RunSpec& r, const scenario::Scenario& s, const scenario::Metrics& m,
+                       int rotor_columns) {
   std::vector<std::string> f;
-  f.reserve(kLeading.size() + r.values.size() + kDerived.size() + metric_columns().size());
   add_leading(f, r);
   const bool has_fault = !s.faults.empty();
   f.push_back(has_fault ? std::to_string(s.faults.front().rotor + 1) : "");
   f.push_back(has_fault ? number_text(s.faults.front().loss) : "");
   f.push_back(s.wind.dryden.enabled ? "true" : "false");
-  const bool fault = m.fault_onset_s >= 0;
-  f.push_back(m.status);
-  f.push_back(number_text(m.status_time_s));
-  f.push_back(opt(m.fault_onset_s, fault));
-  f.push_back(number_text(m.position_rmse_m));
-  f.push_back(opt(m.position_rmse_after_fault_m, fault));
-  f.push_back(number_text(m.max_position_error_m));
-  f.push_back(opt(m.max_position_error_after_fault_m, fault));
-  f.push_back(opt(m.max_altitude_loss_m, fault));
-  f.push_back(opt(m.position_rmse_settled_m, fault));
-  f.push_back(number_text(m.attitude_rmse_rad));
-  f.push_back(number_text(m.yaw_rmse_rad));
-  f.push_back(number_text(m.max_tilt_rad));
-  for (const auto* a :
-       {&m.rotor_speed_max_rpm, &m.rotor_speed_mean_rpm, &m.rotor_saturation_fraction})
-    for (const double v : *a) f.push_back(number_text(v));
-  f.push_back(m.recovered ? "true" : "false");
-  f.push_back(opt(m.recovery_time_s, fault));
-  f.push_back(std::to_string(m.control_steps));
+  const auto cells = scenario::metric_cells(m, rotor_columns);
+  f.insert(f.end(), cells.begin(), cells.end());
   f.push_back(one_line(m.status_reason));
   return io::join_csv(f);
 }
 
-std::string error_row(const RunSpec& r, std::size_t n_varied, const std::string& message) {
+std::string error_row(const RunSpec& r, std::size_t n_varied, int rotor_columns,
+                      const std::string& message) {
   std::vector<std::string> f;
   add_leading(f, r);
   f.resize(kLeading.size() + n_varied);
-  f.resize(f.size() + kDerived.size());
-  f.push_back("error");
-  f.resize(f.size() + metric_columns().size() - 2);
-  f.push_back(one_line(message));
+  const auto rest = result_columns(rotor_columns);
+  const std::size_t start = f.size();
+  f.resize(start + rest.size());
+  f[start + static_cast<std::size_t>(std::find(rest.begin(), rest.end(), "status") -
+                                     rest.begin())] = "error";
+  f.back() = one_line(message);
   return io::join_csv(f);
+}
+
+bool known_row_status(const std::string& status) {
+  const auto& all = scenario::flight_statuses();
+  return status == "error" || std::find(all.begin(), all.end(), status) != all.end();
+}
+
+bool row_matches_index(const std::vector<std::string>& f, const CampaignSpec& c, std::int64_t index,
+                       std::size_t header_size, std::string* why) {
+  auto fail = [&](const std::string& w) {
+    *why = w;
+    return false;
+  };
+  if (f.size() != header_size)
+    return fail(std::to_string(f.size()) + " fields, expected " + std::to_string(header_size));
+  if (f[0] != std::to_string(index)) return fail("index '" + f[0] + "' is not in canonical form");
+  const RunSpec r = run_spec(c, index);
+  if (f[1] != std::to_string(r.point) || f[2] != std::to_string(r.replicate) ||
+      f[3] != std::to_string(r.seed))
+    return fail("run " + std::to_string(index) + " has point " + std::to_string(r.point) +
+                ", replicate " + std::to_string(r.replicate) + " and seed " +
+                std::to_string(r.seed) + ", the row says " + f[1] + ", " + f[2] + " and " + f[3]);
+  const auto keys = c.varied_keys();
+  for (std::size_t i = 0; i < r.values.size(); ++i)
+    if (f[kLeading.size() + i] != r.values[i])
+      return fail("run " + std::to_string(index) + " has " + keys[i] + " = " + r.values[i] +
+                  ", the row says " + f[kLeading.size() + i]);
+  const std::size_t status = kLeading.size() + r.values.size() + kDerived.size();
+  if (!known_row_status(f[status])) return fail("unknown status '" + f[status] + "'");
+  return true;
 }
 
 std::vector<std::string> read_header(const std::filesystem::path& path) {
@@ -139,11 +142,13 @@ std::string row_field(std::string_view line, std::size_t field) {
   return field < f.size() ? f[field] : std::string();
 }
 
-std::int64_t scan_runs_file(const std::filesystem::path& path,
-                            const std::vector<std::string>& expected_header, std::int64_t runs,
+std::int64_t scan_runs_file(const std::filesystem::path& path, const CampaignSpec& c,
                             std::vector<bool>* done, std::size_t* dropped,
                             std::vector<std::int64_t>* repeated,
-                            const std::function<void(std::int64_t, const std::string&)>& append) {
+                            const std::function<void(std::int64_t, const std::string&)>& append,
+                            std::string* first_bad) {
+  const std::vector<std::string> expected_header = runs_header(c);
+  const std::int64_t runs = c.runs();
   io::LineReader in(path.string(), io::kMaxRunsLineBytes, io::kMaxRunsCsvBytes);
   std::string line;
   bool terminated = false;
@@ -151,30 +156,43 @@ std::int64_t scan_runs_file(const std::filesystem::path& path,
     if (!line.empty()) ++*dropped;
     return 0;  // empty, or the header itself cut short
   }
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   if (io::split_csv(line) != expected_header)
     throw io::InputError(io::located(
         path.string(), 1,
         "the header differs from this campaign's runs.csv columns (another campaign?)"));
   std::int64_t kept = 0;
-  const std::size_t fields = expected_header.size();
+  long line_no = 1;
+  auto drop = [&](const std::string& why) {
+    ++*dropped;
+    if (first_bad != nullptr && first_bad->empty())
+      *first_bad = "line " + std::to_string(line_no) + ": " + why;
+  };
   while (in.next(&line, &terminated)) {
+    ++line_no;
     if (!terminated) {  // no newline: a row cut short by an interruption
-      if (!line.empty()) ++*dropped;
+      if (!line.empty()) drop("cut short (no newline)");
       break;
     }
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::int64_t index = row_index(line);
-    if (index < 0 || index >= runs || io::split_csv(line).size() != fields) {
-      ++*dropped;
+    if (index < 0 || index >= runs) {
+      drop("no index of this campaign's " + std::to_string(runs) + " runs");
+      continue;
+    }
+    const std::vector<std::string> fields = io::split_csv(line);
+    std::string why;
+    if (!row_matches_index(fields, c, index, expected_header.size(), &why)) {
+      drop(why);
       continue;
     }
     if ((*done)[static_cast<std::size_t>(index)]) {
-      ++*dropped;
+      drop("run " + std::to_string(index) + " repeated");
       if (repeated != nullptr) repeated->push_back(index);
       continue;
     }
     (*done)[static_cast<std::size_t>(index)] = true;
-    line += '\n';
-    append(index, line);
+    append(index, io::join_csv(fields));
     ++kept;
   }
   return kept;

@@ -20,10 +20,16 @@
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/text/text_file.hpp"
+#include "rotorftc/report/summary.hpp"
+#include "rotorftc/scenario/metrics.hpp"
 #include "rotorftc/viewer/viewer.hpp"
 
 namespace rotorftc::campaign {
 namespace {
+
+using report::md_code;
+using report::md_fence;
+using report::md_text;
 
 namespace fs = std::filesystem;
 
@@ -41,9 +47,10 @@ struct Columns {
   std::size_t first_key, n_keys;
   std::size_t controller = kNone;  // a controller.type column (a grid or sample key), if any
   std::vector<std::string> keys;
+  std::vector<std::string> header;
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
-  explicit Columns(const std::vector<std::string>& h, const std::string& file) {
+  explicit Columns(const std::vector<std::string>& h, const std::string& file) : header(h) {
     auto at = [&](const char* name) {
       const auto it = std::find(h.begin(), h.end(), name);
       if (it == h.end())
@@ -179,7 +186,56 @@ struct Binner {
 // ---- pass 1: counts, distinct losses and onsets, missing runs
 // ------------------------------------
 
+// One declared metric (scenario::metric_specs(), combined over runs by its spread) over the
+// completed runs: its columns in runs.csv (one per rotor for a per-rotor metric, reduced per
+// run as declared) and the running mean, min and max.
+struct MetricStat {
+  const scenario::MetricSpec* spec;
+  std::vector<std::size_t> columns;
+  std::int64_t n = 0;
+  double sum = 0, lo = std::numeric_limits<double>::infinity(),
+         hi = -std::numeric_limits<double>::infinity();
+  void add(const std::vector<std::string>& f) {
+    double v = std::nan("");
+    int k = 0;
+    for (const std::size_t c : columns) {
+      const double x = num(f[c]);
+      if (!std::isfinite(x)) continue;
+      ++k;
+      if (spec->over_rotors == scenario::OverRotors::kMax)
+        v = k == 1 ? x : std::max(v, x);
+      else
+        v = k == 1 ? x : v + x;  // sum; a mean below
+    }
+    if (k == 0) return;
+    if (spec->over_rotors == scenario::OverRotors::kMean) v /= k;
+    ++n;
+    sum += v;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+};
+
+std::vector<MetricStat> metric_stats(const std::vector<std::string>& h) {
+  std::vector<MetricStat> out;
+  for (const auto& m : scenario::metric_specs()) {
+    if (!m.tables || m.over_runs != scenario::OverRuns::kSpread) continue;
+    MetricStat st{&m, {}};
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      const bool per_rotor =
+          m.type == scenario::MetricType::kPerRotor && h[i].rfind(m.name + "_", 0) == 0 &&
+          h[i].find_first_not_of("0123456789", m.name.size() + 1) == std::string::npos &&
+          h[i].size() > m.name.size() + 1;
+      if (per_rotor || (m.type != scenario::MetricType::kPerRotor && h[i] == m.name))
+        st.columns.push_back(i);
+    }
+    if (!st.columns.empty()) out.push_back(std::move(st));
+  }
+  return out;
+}
+
 struct Counts {
+  std::vector<MetricStat> metrics;  // over the completed runs
   std::map<std::string, std::int64_t> by_status;
   Binner losses{kMaxExactLosses}, onsets{kMaxExactOnsets};
   std::int64_t success = 0;
@@ -189,10 +245,13 @@ struct Counts {
 Counts count_runs(const fs::path& runs_csv, const Columns& cols, std::size_t n_fields,
                   const DirInfo& info, SummaryResult* result) {
   Counts c;
+  c.metrics = metric_stats(cols.header);
   std::vector<bool> seen(static_cast<std::size_t>(std::max<std::int64_t>(info.runs, 0)), false);
   for_each_row(runs_csv, cols, n_fields, [&](const Row& r) {
     ++result->rows;
     ++c.by_status[r.get(cols.status)];
+    if (r.get(cols.status) == "completed")
+      for (auto& m : c.metrics) m.add(r.f);
     c.success += r.cls() == kSuccess;
     c.losses.see(r.loss());
     c.onsets.see(r.onset());
@@ -262,7 +321,8 @@ Groups group_runs(const fs::path& runs_csv, const Columns& cols, std::size_t n_f
     const double l = bins.loss(r.loss());
     g.by_loss[curve][l].add(r);
     g.by_onset[{curve, bins.onset(r.onset())}][l].add(r);
-    Worst w{r.cls(), r.loss(), r.rmse(), r.rmse_after_fault(), row_index(r.get(cols.index) + ","), r.f};
+    Worst w{r.cls(), r.loss(), r.rmse(), r.rmse_after_fault(), row_index(r.get(cols.index) + ","),
+            r.f};
     if (g.worst.size() < n_worst || worse(w, g.worst.back())) {
       g.worst.push_back(std::move(w));
       std::sort(g.worst.begin(), g.worst.end(), worse);
@@ -478,7 +538,8 @@ std::vector<KeptRun> kept_log_views(const fs::path& dir, const SummaryOptions& o
   std::error_code ec;
   if (!fs::is_directory(runs, ec)) return kept;
   for (const auto& e : fs::directory_iterator(runs, ec))
-    if (e.is_directory() && fs::exists(e.path() / "log.csv"))
+    if (e.is_directory() && !e.is_symlink() && fs::exists(e.path() / "log.csv") &&
+        e.path().filename().string().find_first_not_of("0123456789") == std::string::npos)
       kept.push_back({e.path().filename().string(), "", false});
   std::sort(kept.begin(), kept.end(),
             [](const KeptRun& a, const KeptRun& b) { return a.name < b.name; });
@@ -515,9 +576,11 @@ void md_kept_logs(std::ostream& md, const fs::path& dir, const std::vector<KeptR
       md << "[run " << k.name << "](" << run << "/view.html)";
     else
       md << "run " << k.name;
-    if (!k.status.empty()) md << ": " << k.status;
-    md << "; log `" << run << "/log.csv`";
-    if (!k.view) md << "; view: `rotorftc view " << (dir / kRunDirs / k.name).string() << "`";
+    if (!k.status.empty()) md << ": " << md_text(k.status);
+    md << "; log " << md_code(run + "/log.csv");
+    if (!k.view)
+      md << "; view: "
+         << md_code("rotorftc view " + shell_quote((dir / kRunDirs / k.name).string()));
     md << "\n";
   }
 }
@@ -531,11 +594,11 @@ double share(std::int64_t n, std::int64_t rows) {
 
 void md_overview(std::ostream& md, const fs::path& dir, const DirInfo& info, const Counts& counts,
                  const SummaryResult& result) {
-  md << "# Campaign " << info.name << "\n\n"
-     << "Base scenario `" << info.base << "`";
+  md << "# Campaign " << md_text(info.name) << "\n\n"
+     << "Base scenario " << md_code(info.base);
   if (!info.sets.empty()) {
     md << " with";
-    for (const auto& s : info.sets) md << " `" << s << "`";
+    for (const auto& s : info.sets) md << " " << md_code(s);
   }
   md << "; " << info.runs << " runs";
   if (info.shard.count > 1)
@@ -545,9 +608,11 @@ void md_overview(std::ostream& md, const fs::path& dir, const DirInfo& info, con
   if (result.missing > 0) {
     md << ", **" << result.missing << " missing** (first:";
     for (const auto i : counts.missing) md << " " << i;
-    md << "; finish them with `rotorftc campaign " << info.source << " --out " << dir.string()
-       << " --resume" << (info.shard.count > 1 ? " --shard " + info.shard.text() : std::string())
-       << "`)";
+    md << "; finish them with "
+       << md_code("rotorftc campaign " + shell_quote(info.source) + " --out " +
+                  shell_quote(dir.string()) + " --resume" +
+                  (info.shard.count > 1 ? " --shard " + info.shard.text() : std::string()))
+       << ")";
   }
   md << ".\n\nA run **succeeds** when the flight completed and, with a fault, recovered: the RMS "
         "position error "
@@ -556,7 +621,8 @@ void md_overview(std::ostream& md, const fs::path& dir, const DirInfo& info, con
         "the end.\n\n";
   md << "| status | runs | share |\n|---|---:|---:|\n";
   for (const auto& [s, n] : counts.by_status)
-    md << "| " << s << " | " << n << " | " << fmt(share(n, result.rows), Fmt::kF1) << "% |\n";
+    md << "| " << md_text(s) << " | " << n << " | " << fmt(share(n, result.rows), Fmt::kF1)
+       << "% |\n";
   md << "| **succeeded** | " << counts.success << " | "
      << fmt(share(counts.success, result.rows), Fmt::kF1) << "% |\n\n";
 }
@@ -572,7 +638,8 @@ void md_envelope(std::ostream& md, const std::vector<Env>& envelope, const Count
         "success |\n|---|---|---:|---:|---:|\n";
   for (const auto& e : envelope) {
     if (e.curve.second == "none") continue;
-    md << "| " << e.curve.first << " | " << e.curve.second << " | " << fmt(e.onset) << " | "
+    md << "| " << md_text(e.curve.first) << " | " << md_text(e.curve.second) << " | "
+       << fmt(e.onset) << " | "
        << (std::isfinite(e.recovered) ? fmt(e.recovered) : std::string("none")) << " | "
        << (std::isfinite(e.any) ? fmt(e.any) : std::string("none")) << " |\n";
   }
@@ -587,8 +654,8 @@ void md_by_loss(std::ostream& md, const Groups& g) {
      << "|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& [c, m] : g.by_loss)
     for (const auto& [l, a] : m)
-      md << "| " << c.first << " | " << c.second << " | " << fmt(l) << " | " << a.n << " | "
-         << fmt(a.rate(), Fmt::kF1) << "% | " << fmt(a.mean()) << " | "
+      md << "| " << md_text(c.first) << " | " << md_text(c.second) << " | " << fmt(l) << " | "
+         << a.n << " | " << fmt(a.rate(), Fmt::kF1) << "% | " << fmt(a.mean()) << " | "
          << fmt(a.completed ? a.lo : std::nan("")) << " | "
          << fmt(a.completed ? a.hi : std::nan("")) << " |\n";
 }
@@ -607,23 +674,42 @@ void md_worst(std::ostream& md, const fs::path& dir, const DirInfo& info, const 
     md << "- run " << w.index << ":";
     std::vector<std::string> sets = info.sets;
     for (std::size_t k = 0; k < cols.n_keys; ++k) {
-      md << " " << cols.keys[k] << " = " << w.f[cols.first_key + k]
+      md << " " << md_text(cols.keys[k]) << " = " << md_text(w.f[cols.first_key + k])
          << (k + 1 < cols.n_keys ? "," : "");
       sets.push_back(cols.keys[k] + "=" + w.f[cols.first_key + k]);
     }
     sets.push_back("seed=" + w.f[cols.seed]);
-    md << (cols.n_keys ? ";" : "") << " **" << w.f[cols.status] << "** at t = " << w.f[cols.time]
-       << " s";
+    md << (cols.n_keys ? ";" : "") << " **" << md_text(w.f[cols.status])
+       << "** at t = " << md_text(w.f[cols.time]) << " s";
     if (w.f[cols.status] == "completed")
       md << (w.f[cols.recovered] == "true" ? ", recovered" : ", not recovered");
     if (std::isfinite(w.rmse))
       md << (w.rmse_after_fault ? ", position RMSE after the fault " : ", position RMSE ")
          << fmt(w.rmse) << " m";
-    if (!w.f[cols.message].empty()) md << " (" << w.f[cols.message] << ")";
-    md << "\n\n  ```\n  "
-       << rerun_command(base.empty() ? info.base : base.string(), sets,
-                        (fs::path("rerun") / std::to_string(w.index)).string())
-       << "\n  ```\n";
+    if (!w.f[cols.message].empty()) md << " (" << md_text(w.f[cols.message]) << ")";
+    std::string cmd = rerun_command(base.empty() ? info.base : base.string(), sets,
+                                    (fs::path("rerun") / std::to_string(w.index)).string());
+    for (auto& ch : cmd)  // one line in the code block
+      if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+    const std::string fence = md_fence(cmd);
+    md << "\n\n  " << fence << "\n  " << cmd << "\n  " << fence << "\n";
+  }
+}
+
+void md_metrics(std::ostream& md, const Counts& counts) {
+  if (counts.metrics.empty()) return;
+  md << "\n## Metrics of the completed runs\n\nEvery metric runs.csv holds that combines over "
+        "runs (docs/file-formats.md, metrics.json): mean, smallest and largest over the "
+        "completed runs that have it; a per-rotor metric is first reduced over the rotors of "
+        "each run (the largest rotor's, or the rotors' mean).\n\n"
+     << "| metric | unit | runs | mean | min | max |\n|---|---|---:|---:|---:|---:|\n";
+  for (const auto& m : counts.metrics) {
+    std::string name = m.spec->name;
+    if (m.spec->over_rotors == scenario::OverRotors::kMax) name += " (largest rotor)";
+    if (m.spec->over_rotors == scenario::OverRotors::kMean) name += " (mean of the rotors)";
+    md << "| " << md_text(name) << " | " << md_text(m.spec->unit) << " | " << m.n << " | "
+       << fmt(m.n ? m.sum / static_cast<double>(m.n) : std::nan("")) << " | "
+       << fmt(m.n ? m.lo : std::nan("")) << " | " << fmt(m.n ? m.hi : std::nan("")) << " |\n";
   }
 }
 
@@ -632,13 +718,13 @@ void md_figures(std::ostream& md, const std::vector<XyFigure>& figures,
   md << "\n## Figures\n\n";
   for (const auto& f : figures)
     md << "- `figures/" << f.name << ".png` (`.svg`, data `" << f.data_file << "`, script `"
-       << f.name << ".gp`): " << f.title << "\n";
+       << f.name << ".gp`): " << md_text(f.title) << "\n";
   if (paper && !figures.empty())
     md << "\nPaper style (`--style paper`): `figures/paper/<name>_single.pdf` (3.5 in) and "
           "`_double.pdf` (7.16 in), scripts `figures/paper/<name>.gp`.\n";
   if (!messages.empty()) {
     md << "\nFigures not drawn:\n";
-    for (const auto& m : messages) md << "- " << m << "\n";
+    for (const auto& m : messages) md << "- " << md_text(m) << "\n";
   }
 }
 
@@ -665,6 +751,7 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
   md_envelope(md, envelope, counts);
   md_by_loss(md, groups);
   md_worst(md, dir, info, cols, groups.worst);
+  md_metrics(md, counts);
   md_kept_logs(md, dir, kept);
   md_figures(md, figures, result.messages, options.paper);
   io::write_text_file_atomic((dir / kSummaryFile).string(), md.str());

@@ -16,11 +16,19 @@ constexpr const char* kColors[] = {"#0072BD", "#D95319", "#EDB120", "#7E2F8E",
                                    "#77AC30", "#4DBEEE", "#A2142F", "#000000"};
 constexpr int kNumColors = 8;
 
+// Text in a script comment: one line (a line break would end the comment and start a command).
+std::string comment_text(const std::string& text) {
+  std::string out = text;
+  for (auto& ch : out)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  return out;
+}
+
 }  // namespace
 
 std::string xy_script(const XyFigure& fig, const std::filesystem::path& folder) {
   std::ostringstream o;
-  o << "# rotorftc campaign figure '" << fig.name << "': " << fig.title << "\n"
+  o << "# rotorftc campaign figure '" << fig.name << "': " << comment_text(fig.title) << "\n"
     << "# Written by rotorftc campaign. Rerun from any folder:  gnuplot "
     << (folder / (fig.name + ".gp")).string() << "\n# It reads " << fig.data_file
     << " beside this script and writes " << fig.name << ".png / " << fig.name
@@ -80,7 +88,8 @@ std::string xy_paper_script(const XyFigure& fig, const XyPaperText& text,
   using report::detail::gp_quote;
   const std::string title = text.title.empty() ? fig.title : text.title;
   std::ostringstream o;
-  o << "# rotorftc campaign figure '" << fig.name << "' (paper style): " << title << "\n"
+  o << "# rotorftc campaign figure '" << fig.name << "' (paper style): " << comment_text(title)
+    << "\n"
     << "# Written by rotorftc campaign --style paper. Rerun from any folder:  gnuplot "
     << (folder / (fig.name + ".gp")).string() << "\n# It reads " << fig.data_file
     << " beside this script and writes " << fig.name << "_single.pdf (3.5 in wide) and " << fig.name
@@ -180,8 +189,9 @@ std::vector<std::string> write_paper_figures(const std::vector<XyFigure>& figure
   std::vector<std::string> messages;
   for (std::size_t k = 0; k < figures.size(); ++k) {
     const auto& f = figures[k];
-    io::write_text_file_atomic((folder / (f.name + ".gp")).string(),
-                               xy_paper_script(f, k < text.size() ? text[k] : XyPaperText{}, folder));
+    io::write_text_file_atomic(
+        (folder / (f.name + ".gp")).string(),
+        xy_paper_script(f, k < text.size() ? text[k] : XyPaperText{}, folder));
   }
   if (!render || figures.empty()) return messages;
   return render_figures(figures, folder, std::move(messages));

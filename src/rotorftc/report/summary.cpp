@@ -2,7 +2,10 @@
 
 #include "rotorftc/text/atomic_file.hpp"
 #include "rotorftc/text/format.hpp"
+#include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -57,17 +60,19 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-std::string md_cell(const std::string& s) {
-  std::string out;
+std::string md_cell(const std::string& s) { return md_text(s); }
+
+std::size_t longest_backtick_run(const std::string& s) {
+  std::size_t best = 0, run = 0;
   for (const char c : s) {
-    if (c == '|')
-      out += "\\|";
-    else if (c == '\n' || c == '\r')
-      out += ' ';
-    else
-      out += c;
+    run = c == '`' ? run + 1 : 0;
+    best = std::max(best, run);
   }
-  return out;
+  return best;
+}
+
+bool is_word(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || static_cast<unsigned char>(c) >= 0x80;
 }
 
 using Row = std::map<std::string, const Json*>;
@@ -167,6 +172,40 @@ void write_markdown(const MetricsList& metrics_files, const Table& t,
 }
 
 }  // namespace
+
+std::string md_text(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += ' ';
+      continue;
+    }
+    bool escape = std::strchr("\\`*[]<>&|!~", c) != nullptr;
+    if (c == '_') {  // intraword underscores open no emphasis (CommonMark): left as they are
+      const bool inside =
+          i > 0 && i + 1 < text.size() && is_word(text[i - 1]) && is_word(text[i + 1]);
+      escape = !inside;
+    }
+    if (escape) out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string md_code(const std::string& text) {
+  std::string body = text;
+  for (auto& c : body)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  const std::string ticks(longest_backtick_run(body) + 1, '`');
+  const bool pad = !body.empty() && (body.front() == '`' || body.back() == '`' ||
+                                     (body.front() == ' ' && body.back() == ' '));
+  return ticks + (pad ? " " : "") + body + (pad ? " " : "") + ticks;
+}
+
+std::string md_fence(const std::string& text) {
+  return std::string(std::max<std::size_t>(3, longest_backtick_run(text) + 1), '`');
+}
 
 void write_summary(const MetricsList& metrics_files, const std::filesystem::path& csv_out,
                    const std::filesystem::path& md_out) {

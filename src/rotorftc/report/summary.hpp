@@ -7,6 +7,17 @@
 
 namespace rotorftc::report {
 
+/// `text` for Markdown (CommonMark) inline text: every character that could start markup or
+/// raw HTML (backslash, backtick, * [ ] < > & | ! ~ and an underscore that is not inside a
+/// word) is backslash-escaped, line breaks and other control characters become spaces. Rendered,
+/// it is the text itself and creates no element.
+std::string md_text(const std::string& text);
+/// `text` as a Markdown code span: delimited by more backticks than any run in it (CommonMark),
+/// control characters as spaces; rendered as <code> holding exactly the text.
+std::string md_code(const std::string& text);
+/// A fence for a code block holding `text`: more backticks than any run in it, at least three.
+std::string md_fence(const std::string& text);
+
 /// A list of (name, metrics.json path).
 using MetricsList = std::vector<std::pair<std::string, std::filesystem::path>>;
 

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "rotorftc/math/rotation.hpp"
+#include "rotorftc/text/format.hpp"
+#include <stdexcept>
 
 namespace rotorftc::scenario {
 
@@ -119,35 +121,247 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
       d.effectiveness_estimate.data() + d.effectiveness_estimate.size());
 }
 
+namespace {
+
+MetricSpec text(const char* name, const char* doc, MetricType t, OverRuns over,
+                std::string Metrics::*member) {
+  MetricSpec m{name, "", doc, t, over};
+  m.text = member;
+  m.tables = t == MetricType::kText;
+  return m;
+}
+MetricSpec number(const char* name, const char* unit, const char* doc, bool optional,
+                  double Metrics::*member, OverRuns over = OverRuns::kSpread) {
+  MetricSpec m{name, unit, doc, optional ? MetricType::kOptionalNumber : MetricType::kNumber, over};
+  m.number = member;
+  return m;
+}
+MetricSpec per_rotor(const char* name, const char* unit, const char* doc, OverRotors rotors,
+                     std::vector<double> Metrics::*member) {
+  MetricSpec m{name, unit, doc, MetricType::kPerRotor, OverRuns::kSpread, rotors};
+  m.per_rotor = member;
+  return m;
+}
+
+void add_recovery_and_diagnosis(std::vector<MetricSpec>& v);
+
+// The flight metrics, in metrics.json order.
+std::vector<MetricSpec> make_specs() {
+  using M = Metrics;
+  std::vector<MetricSpec> v;
+  v.push_back(text("status",
+                   "completed, diverged (non-finite state or speed/rate/distance guards), crashed "
+                   "(altitude below `sim.crash_altitude_m`) or lost_control (upside down for more "
+                   "than `sim.max_inverted_s` in total, or at the end: a tumbling vehicle never "
+                   "counts as completed)",
+                   MetricType::kText, OverRuns::kCountByValue, &M::status));
+  v.push_back(number("status_time_s", "s", "when the run ended", false, &M::status_time_s,
+                     OverRuns::kNone));
+  v.push_back(text("status_reason",
+                   "why it stopped early (left out when it did not; runs.csv: `message`)",
+                   MetricType::kOptionalText, OverRuns::kNone, &M::status_reason));
+  v.push_back(number("fault_onset_s", "s", "first fault onset (null: no fault)", true,
+                     &M::fault_onset_s, OverRuns::kNone));
+  v.push_back(number("position_rmse_m", "m", "RMS of abs(p - p_ref) after `metrics.settle_time_s`",
+                     false, &M::position_rmse_m));
+  v.push_back(number("position_rmse_after_fault_m", "m",
+                     "the same from the fault onset to the end (null: no fault, or it starts after "
+                     "the flight ends)",
+                     true, &M::position_rmse_after_fault_m));
+  v.push_back(number("max_position_error_m", "m", "largest abs(p - p_ref)", false,
+                     &M::max_position_error_m));
+  v.push_back(number("max_position_error_after_fault_m", "m",
+                     "largest abs(p - p_ref) from the fault onset on (null: no fault)", true,
+                     &M::max_position_error_after_fault_m));
+  v.push_back(number("max_altitude_loss_m", "m",
+                     "largest distance below the reference altitude after the onset (null: no "
+                     "fault)",
+                     true, &M::max_altitude_loss_m));
+  v.push_back(number("position_rmse_settled_m", "m",
+                     "RMS position error from `metrics.settle_after_fault_s` (default 5 s) after "
+                     "the onset to the end (null: no fault, or the flight ended before)",
+                     true, &M::position_rmse_settled_m));
+  v.push_back(number("attitude_rmse_rad", "rad",
+                     "RMS of the norm of (Euler command - Euler), yaw wrapped", false,
+                     &M::attitude_rmse_rad));
+  v.push_back(number("yaw_rmse_rad", "rad", "RMS yaw error", false, &M::yaw_rmse_rad));
+  v.push_back(number("max_tilt_rad", "rad", "largest angle between body z and vertical", false,
+                     &M::max_tilt_rad));
+  v.push_back(per_rotor("rotor_speed_max_rpm", "rpm", "per rotor: its largest speed",
+                        OverRotors::kMax, &M::rotor_speed_max_rpm));
+  v.push_back(per_rotor("rotor_speed_mean_rpm", "rpm", "per rotor: its mean speed",
+                        OverRotors::kMean, &M::rotor_speed_mean_rpm));
+  v.push_back(per_rotor("rotor_saturation_fraction", "1",
+                        "per rotor: the fraction of controller steps its command sat at a speed "
+                        "limit (within 0.5 rpm)",
+                        OverRotors::kMax, &M::rotor_saturation_fraction));
+  add_recovery_and_diagnosis(v);
+  return v;
+}
+
+// The recovery, the step count and the controller's diagnosis (metrics.json only).
+void add_recovery_and_diagnosis(std::vector<MetricSpec>& v) {
+  using M = Metrics;
+  MetricSpec rec{"recovered", "",
+                 "after the fault, the RMS position error over a sliding "
+                 "`metrics.recovery_window_s` (default 1 s) ended inside `metrics.recovery_band_m` "
+                 "(default 0.1 m), and the flight completed. The window keeps turbulence's brief "
+                 "excursions from counting as a lost vehicle",
+                 MetricType::kBool, OverRuns::kShareTrue};
+  rec.flag = &M::recovered;
+  v.push_back(rec);
+  v.push_back(number("recovery_time_s", "s",
+                     "from the onset to the last time the windowed RMS error was outside the band "
+                     "(0: never; null: no fault or not recovered)",
+                     true, &M::recovery_time_s));
+  MetricSpec steps{"control_steps", "", "controller steps in the run", MetricType::kCount,
+                   OverRuns::kNone};
+  steps.count = &M::control_steps;
+  v.push_back(steps);
+  MetricSpec det{"detected_rotor", "",
+                 "the rotor the controller isolated, 1-based (null: none, or a controller without "
+                 "detection; metrics.json only)",
+                 MetricType::kRotorIndex, OverRuns::kNone};
+  det.index = &M::detected_rotor;
+  det.tables = false;
+  v.push_back(det);
+  MetricSpec delay = number("detection_delay_s", "s",
+                            "the controller's first detection minus the true onset (null: none; "
+                            "metrics.json only)",
+                            true, &M::detection_delay_s, OverRuns::kNone);
+  delay.tables = false;
+  v.push_back(delay);
+  MetricSpec eff{"effectiveness_estimate", "1",
+                 "the controller's final estimate, one per rotor (null: not estimated; "
+                 "metrics.json only)",
+                 MetricType::kOptionalPerRotor, OverRuns::kNone};
+  eff.per_rotor = &M::effectiveness_estimate;
+  eff.tables = false;
+  v.push_back(eff);
+}
+
+std::string cell_number(double v) { return std::isfinite(v) ? io::shortest_text(v) : ""; }
+
+}  // namespace
+
+const std::vector<std::string>& flight_statuses() {
+  static const std::vector<std::string> all = {
+      sim::to_string(sim::Status::kCompleted), sim::to_string(sim::Status::kDiverged),
+      sim::to_string(sim::Status::kCrashed), sim::to_string(sim::Status::kLostControl)};
+  return all;
+}
+
+const std::vector<MetricSpec>& metric_specs() {
+  static const std::vector<MetricSpec> specs = make_specs();
+  return specs;
+}
+
+const MetricSpec* find_metric(const std::string& name) {
+  for (const auto& m : metric_specs())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::vector<std::string> metric_columns(int rotor_columns) {
+  std::vector<std::string> cols;
+  for (const auto& m : metric_specs()) {
+    if (!m.tables) continue;
+    if (m.type == MetricType::kPerRotor) {
+      for (int i = 1; i <= rotor_columns; ++i) cols.push_back(m.name + "_" + std::to_string(i));
+    } else {
+      cols.push_back(m.name);
+    }
+  }
+  return cols;
+}
+
+std::vector<std::string> metric_cells(const Metrics& m, int rotor_columns) {
+  std::vector<std::string> cells;
+  for (const auto& s : metric_specs()) {
+    if (!s.tables) continue;
+    switch (s.type) {
+      case MetricType::kText:
+      case MetricType::kOptionalText:
+        cells.push_back(m.*s.text);
+        break;
+      case MetricType::kNumber:
+        cells.push_back(io::shortest_text(m.*s.number));
+        break;
+      case MetricType::kOptionalNumber:
+        cells.push_back(cell_number(m.*s.number));
+        break;
+      case MetricType::kBool:
+        cells.push_back(m.*s.flag ? "true" : "false");
+        break;
+      case MetricType::kCount:
+        cells.push_back(std::to_string(m.*s.count));
+        break;
+      case MetricType::kRotorIndex:
+        cells.push_back(m.*s.index >= 0 ? std::to_string(m.*s.index + 1) : "");
+        break;
+      case MetricType::kPerRotor:
+      case MetricType::kOptionalPerRotor: {
+        const std::vector<double>& v = m.*s.per_rotor;
+        if (v.size() > static_cast<std::size_t>(std::max(rotor_columns, 0)))
+          throw std::invalid_argument(s.name + ": " + std::to_string(v.size()) +
+                                      " rotors, more than the table's " +
+                                      std::to_string(rotor_columns) + " rotor columns");
+        for (int i = 0; i < rotor_columns; ++i)
+          cells.push_back(static_cast<std::size_t>(i) < v.size()
+                              ? io::shortest_text(v[static_cast<std::size_t>(i)])
+                              : std::string());
+        break;
+      }
+    }
+  }
+  return cells;
+}
+
+namespace {
+
+nlohmann::json json_value(const Metrics& m, const MetricSpec& s) {
+  using nlohmann::json;
+  switch (s.type) {
+    case MetricType::kText:
+    case MetricType::kOptionalText:
+      return m.*s.text;
+    case MetricType::kNumber:
+      return m.*s.number;
+    case MetricType::kOptionalNumber:
+      return std::isfinite(m.*s.number) ? json(m.*s.number) : json(nullptr);
+    case MetricType::kBool:
+      return m.*s.flag;
+    case MetricType::kCount:
+      return m.*s.count;
+    case MetricType::kRotorIndex:
+      return m.*s.index >= 0 ? json(m.*s.index + 1) : json(nullptr);
+    case MetricType::kPerRotor:
+      return m.*s.per_rotor;
+    case MetricType::kOptionalPerRotor:
+      return (m.*s.per_rotor).empty() ? json(nullptr) : json(m.*s.per_rotor);
+  }
+  return nullptr;
+}
+
+// Keys of metrics.json that are not metrics: who flew, and the vehicle's limits for the figures.
+constexpr const char* kContextRows[][3] = {
+    {"scenario", "", "scenario name (first key)"},
+    {"n_rotors", "", "the vehicle's rotor count (after the metrics)"},
+    {"limits", "",
+     "rotor_speed_max_rpm, thrust_max_N, moment_x/y/z_max_Nm and moment_xy_max_Nm (Eq. 9-10 "
+     "generalised), for the figures"}};
+
+}  // namespace
+
 std::string metrics_json(const Metrics& m, const std::string& scenario_name,
                          const model::Airframe& airframe) {
   using nlohmann::json;
-  auto opt = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   json j;
   j["scenario"] = scenario_name;
-  j["status"] = m.status;
-  j["status_time_s"] = m.status_time_s;
-  if (!m.status_reason.empty()) j["status_reason"] = m.status_reason;
-  j["fault_onset_s"] = opt(m.fault_onset_s);
-  j["position_rmse_m"] = m.position_rmse_m;
-  j["position_rmse_after_fault_m"] = opt(m.position_rmse_after_fault_m);
-  j["max_position_error_m"] = m.max_position_error_m;
-  j["max_position_error_after_fault_m"] = opt(m.max_position_error_after_fault_m);
-  j["max_altitude_loss_m"] = opt(m.max_altitude_loss_m);
-  j["position_rmse_settled_m"] = opt(m.position_rmse_settled_m);
-  j["attitude_rmse_rad"] = m.attitude_rmse_rad;
-  j["yaw_rmse_rad"] = m.yaw_rmse_rad;
-  j["max_tilt_rad"] = m.max_tilt_rad;
-  j["rotor_speed_max_rpm"] = m.rotor_speed_max_rpm;
-  j["rotor_speed_mean_rpm"] = m.rotor_speed_mean_rpm;
-  j["rotor_saturation_fraction"] = m.rotor_saturation_fraction;
-  j["recovered"] = m.recovered;
-  j["recovery_time_s"] = opt(m.recovery_time_s);
-  j["control_steps"] = m.control_steps;
-  j["detected_rotor"] = m.detected_rotor >= 0 ? json(m.detected_rotor + 1) : json(nullptr);
-  j["detection_delay_s"] = opt(m.detection_delay_s);
-  j["effectiveness_estimate"] =
-      m.effectiveness_estimate.empty() ? json(nullptr) : json(m.effectiveness_estimate);
+  for (const auto& s : metric_specs()) {
+    if (s.type == MetricType::kOptionalText && (m.*s.text).empty()) continue;
+    j[s.name] = json_value(m, s);
+  }
   j["n_rotors"] = airframe.n_rotors();
   const RotorVector& smax = airframe.speed_max_rpm();
   j["limits"] = {
@@ -158,6 +372,46 @@ std::string metrics_json(const Metrics& m, const std::string& scenario_name,
       {"moment_y_max_Nm", airframe.moment_max_Nm()[1]},
       {"moment_z_max_Nm", airframe.moment_max_Nm()[2]}};
   return j.dump(2) + "\n";
+}
+
+std::string metrics_doc_markdown() {
+  auto over = [](const MetricSpec& s) -> std::string {
+    std::string runs;
+    switch (s.over_runs) {
+      case OverRuns::kCountByValue:
+        runs = "counted by value";
+        break;
+      case OverRuns::kShareTrue:
+        runs = "share of true";
+        break;
+      case OverRuns::kSpread:
+        runs = "mean, min, max over completed runs";
+        break;
+      case OverRuns::kNone:
+        runs = "";
+        break;
+    }
+    if (s.over_rotors == OverRotors::kMax) runs += "; largest rotor";
+    if (s.over_rotors == OverRotors::kMean) runs += "; mean of the rotors";
+    return runs;
+  };
+  auto columns = [](const MetricSpec& s) -> std::string {
+    if (!s.tables) return "";
+    if (s.type == MetricType::kPerRotor) return s.name + "_1 .. " + s.name + "_N";
+    return s.name;
+  };
+  std::string t =
+      "| key | unit | meaning | runs.csv, seeds.csv | over runs; over rotors "
+      "|\n|---|---|---|---|---|\n";
+  auto row = [&t](const std::string& a, const std::string& b, const std::string& c,
+                  const std::string& d, const std::string& e) {
+    t += "| " + a + " | " + b + " | " + c + " | " + d + " | " + e + " |\n";
+  };
+  row(kContextRows[0][0], kContextRows[0][1], kContextRows[0][2], "", "");
+  for (const auto& s : metric_specs()) row(s.name, s.unit, s.doc, columns(s), over(s));
+  for (int i = 1; i < 3; ++i)
+    row(kContextRows[i][0], kContextRows[i][1], kContextRows[i][2], "", "");
+  return t;
 }
 
 }  // namespace rotorftc::scenario

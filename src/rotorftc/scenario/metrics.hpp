@@ -15,8 +15,12 @@ namespace rotorftc::scenario {
 
 inline constexpr double kNotApplicable = std::numeric_limits<double>::quiet_NaN();
 
+/// The statuses a finished flight ends with (sim::to_string of sim::Status), in the order the
+/// docs list them; runs.csv adds "error" (the run threw before or while flying).
+const std::vector<std::string>& flight_statuses();
+
 struct Metrics {
-  std::string status = "running";  // completed | diverged | crashed
+  std::string status = "running";  // one of flight_statuses()
   double status_time_s = 0.0;
   std::string status_reason;
   double fault_onset_s = kNotApplicable;
@@ -84,8 +88,66 @@ class MetricsAccumulator final : public sim::Observer {
   double window_sum_ = 0.0;
 };
 
+// ---- The declaration of the outputs ---------------------------------------------------------
+// Every metric is declared once, in metric_specs(): its name, unit, meaning, type and how it is
+// aggregated. metrics.json (metrics_json), the metric columns of runs.csv and seeds.csv
+// (metric_columns, metric_cells), the campaign summary's metric table and the metrics.json table
+// of docs/file-formats.md (metrics_doc_markdown; a test keeps the file equal) all come from it.
+
+enum class MetricType {
+  kText,            // a string (status)
+  kOptionalText,    // a string, left out of metrics.json when empty (status_reason)
+  kNumber,          // a double, always written
+  kOptionalNumber,  // a double; NaN (does not apply) is null in JSON, an empty cell in CSV
+  kBool,
+  kCount,             // a whole number (long)
+  kRotorIndex,        // 0-based in memory, 1-based in files; -1 is null
+  kPerRotor,          // one double per rotor: JSON array; CSV columns NAME_1 .. NAME_N
+  kOptionalPerRotor,  // the same, null when empty (not estimated)
+};
+
+/// How a metric is combined over several flights (the seeds or runs of a point or campaign).
+enum class OverRuns {
+  kCountByValue,  // runs counted by value (status)
+  kShareTrue,     // the share of runs where it is true (recovered)
+  kSpread,        // mean, smallest and largest over the completed runs (NaN left out)
+  kNone,          // not combined (bookkeeping, diagnosis)
+};
+/// How a per-rotor metric is reduced to one number per flight (campaign summary).
+enum class OverRotors { kNone, kMax, kMean };
+
+struct MetricSpec {
+  std::string name, unit, doc;
+  MetricType type;
+  OverRuns over_runs = OverRuns::kNone;
+  OverRotors over_rotors = OverRotors::kNone;
+  bool tables = true;  // also a column of runs.csv and seeds.csv (false: metrics.json only)
+  std::string Metrics::*text = nullptr;
+  double Metrics::*number = nullptr;
+  bool Metrics::*flag = nullptr;
+  long Metrics::*count = nullptr;
+  int Metrics::*index = nullptr;
+  std::vector<double> Metrics::*per_rotor = nullptr;
+};
+
+/// The metrics, in the order of metrics.json.
+const std::vector<MetricSpec>& metric_specs();
+/// The spec named `name` (a metric, not a column): null when there is none.
+const MetricSpec* find_metric(const std::string& name);
+
+/// The CSV column names of the metrics with `tables`, per-rotor ones as NAME_1 .. NAME_N for N
+/// = rotor_columns.
+std::vector<std::string> metric_columns(int rotor_columns);
+/// The cells of those columns for one flight (numbers in shortest round-trip form, NaN and
+/// absent rotors empty). Throws std::invalid_argument when the flight has more rotors than
+/// rotor_columns.
+std::vector<std::string> metric_cells(const Metrics& m, int rotor_columns);
+
 /// metrics.json text, with the limits and scenario name the figures use.
 std::string metrics_json(const Metrics& m, const std::string& scenario_name,
                          const model::Airframe& airframe);
+
+/// The metrics.json table of docs/file-formats.md (Markdown, a trailing newline).
+std::string metrics_doc_markdown();
 
 }  // namespace rotorftc::scenario

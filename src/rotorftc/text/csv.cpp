@@ -37,7 +37,7 @@ std::string join_csv(const std::vector<std::string>& fields) {
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (i) line += ',';
     const std::string& v = fields[i];
-    if (v.find_first_of(",\"") != std::string::npos) {
+    if (v.find_first_of(",\"\r\n") != std::string::npos) {  // RFC 4180: quoted
       line += '"';
       for (const char ch : v) line += ch == '"' ? std::string("\"\"") : std::string(1, ch);
       line += '"';

@@ -7,10 +7,13 @@
 
 namespace rotorftc::io {
 
-/// Splits one CSV line (no trailing newline; a trailing CR is dropped) into fields, RFC 4180
-/// quotes removed.
+/// Splits one CSV record (no trailing newline; CRs outside quotes are dropped) into fields, RFC
+/// 4180 quotes removed; a quoted field may hold commas, doubled quotes and line breaks.
 std::vector<std::string> split_csv(std::string_view line);
-/// Joins fields into a line (quoting where needed), with a trailing newline.
+/// Joins fields into a record, with a trailing newline: a field holding a comma, quote, CR or
+/// LF is quoted (RFC 4180), quotes doubled; split_csv of the record without its newline gives
+/// the fields back. (rotorftc's own tables hold no line breaks: their readers go line by line;
+/// docs/campaigns.md, "Names and values".)
 std::string join_csv(const std::vector<std::string>& fields);
 
 }  // namespace rotorftc::io
