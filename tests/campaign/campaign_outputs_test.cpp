@@ -327,6 +327,29 @@ TEST(CampaignOutputs, MergeOnAFullDiskLeavesADirectoryARerunAccepts) {
   EXPECT_NE(again.output.find("36 of 36 runs"), std::string::npos) << again.output;
 }
 
+// The identity covers what decides the runs beyond the campaign file: the content of a vehicle
+// file that a grid value names (on main an edited vehicle file kept the id, so shards flown
+// before and after the edit merged).
+TEST(CampaignIdentity, AVehicleFileAGridValueNamesIsPartOfTheId) {
+  TempDir d("outputs_identity_vehicle");
+  const std::string s500 = read_file(std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/s500.yaml");
+  write_file(d.path() / "a.yaml", s500);
+  write_file(d.path() / "b.yaml", s500);
+  write_text(d.path() / "c.yaml", "name: v\nbase: " + base_scenario() + "\ngrid:\n  vehicle: [" +
+                                      d / "a.yaml" + ", " + d / "b.yaml" + "]\n");
+  auto id = [&] {
+    return campaign::campaign_id(campaign::identity_yaml(campaign::load_campaign(d / "c.yaml")));
+  };
+  const std::string before = id();
+  EXPECT_EQ(id(), before);
+  const auto at = s500.find("value: 1.");  // the mass, 1.xx kg
+  ASSERT_NE(at, std::string::npos);
+  std::string heavier = s500;
+  heavier.replace(at, 9, "value: 2.");
+  write_file(d.path() / "b.yaml", heavier);
+  EXPECT_NE(id(), before);
+}
+
 // ---- the declaration ---------------------------------------------------------------------------
 
 TEST(MetricDeclaration, MetricsJsonHoldsExactlyTheDeclaredMetrics) {
