@@ -10,7 +10,7 @@ set -euo pipefail
 mode="${1:-all}"
 main=(cmake ninja-build g++ fonts-dejavu-core libeigen3-dev libyaml-cpp-dev libcli11-dev
       nlohmann-json3-dev gnuplot-nox)
-extra=(clang libclang-rt-dev libgtest-dev libgmock-dev libbenchmark-dev ghostscript slurm-wlm
+extra=(clang libclang-rt-dev libgtest-dev libgmock-dev libbenchmark-dev ghostscript cmark slurm-wlm
        munge iproute2 chromium strace python3 python3-dev python3-pybind11 pybind11-dev
        python3-numpy python3-pytest)
 case "$mode" in
