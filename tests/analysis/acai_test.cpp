@@ -612,5 +612,46 @@ TEST(KalmanRank, DoubleIntegratorsAndUncontrolledModes) {
   EXPECT_THROW((void)kalman_rank(A, Eigen::MatrixXd::Zero(3, 1)), std::invalid_argument);
 }
 
+// ============================================================================ canted rotors
+// vehicles/hexa_canted.yaml: hexa_x with rotor i tilted about its arm by alpha_i = s_i 15 deg,
+// axis a_i = sin(alpha_i) t_i - cos(alpha_i) z (t_i the tangent). Tilting alternately as the
+// spins alternate scales hexa_x's rows: thrust by cos 15, roll and pitch by
+// (R cos 15 - k sin 15) / R, yaw by (R sin 15 + k cos 15) / k (k = d / b). A row scaling maps the
+// attainable set linearly and keeps the hover wrench on its ray, so a hover on the boundary (ACAI
+// exactly 0 after any single loss of PNPNPN) stays on it; only the healthy margins change.
+std::vector<RotorGeometry> hexa_canted() {
+  std::vector<RotorGeometry> r = hexa(kPNPNPN);
+  for (int i = 0; i < 6; ++i) {
+    const double az = (30.0 + 60.0 * i) * kDeg,
+                 al = kPNPNPN[static_cast<std::size_t>(i)] * 15.0 * kDeg;
+    r[static_cast<std::size_t>(i)].axis =
+        Vec3(-std::sin(al) * std::sin(az), std::sin(al) * std::cos(az), -std::cos(al));
+  }
+  return r;
+}
+
+TEST(Canted, AlternatingTiltScalesTheRowsOfPnpnpn) {
+  const ThrustMap flat = thrust_map(hexa(kPNPNPN)), canted = thrust_map(hexa_canted());
+  const double c = std::cos(15.0 * kDeg), s = std::sin(15.0 * kDeg);
+  const double scale[4] = {c, (kHexR * c - kHexK * s) / kHexR, (kHexR * c - kHexK * s) / kHexR,
+                           (kHexR * s + kHexK * c) / kHexK};
+  for (int i = 0; i < 6; ++i)
+    for (int r = 0; r < 4; ++r)
+      EXPECT_NEAR(canted.per_thrust(r, i), scale[r] * flat.per_thrust(r, i), 1e-15) << r << i;
+}
+
+TEST(Canted, EverySingleLossKeepsAcaiWithYawAtZeroAsPnpnpn) {
+  const ControllabilityReport healthy = analyse(hexa_canted(), ones(6), hexa_airframe());
+  // The tilt multiplies the yaw authority by 5.15: the healthy index grows (yaw was the limit).
+  EXPECT_GT(healthy.acai_with_yaw,
+            4.0 * analyse(hexa(kPNPNPN), ones(6), hexa_airframe()).acai_with_yaw);
+  for (int i = 1; i <= 6; ++i) {
+    const ControllabilityReport r = analyse(hexa_canted(), lost(6, i), hexa_airframe());
+    EXPECT_EQ(r.acai_with_yaw, 0.0) << i;
+    EXPECT_FALSE(r.controllable_with_yaw) << i;
+    EXPECT_GT(r.acai_without_yaw, 1.0) << i;
+  }
+}
+
 }  // namespace
 }  // namespace rotorftc::analysis

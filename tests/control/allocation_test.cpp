@@ -1,5 +1,10 @@
 #include "rotorftc/control/allocation.hpp"
 
+#include <memory>
+#include <vector>
+
+#include "rotorftc/control/ftc/wls_allocator.hpp"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -197,6 +202,61 @@ TEST(Allocation, AnEstimatedLostRotorIsNotCommandedAndTheRestGiveTheWrench) {
   EXPECT_NEAR(U[0], 12.0, 1e-8);
   EXPECT_NEAR(U[1], 0.05, 1e-9);
   EXPECT_NEAR(U[2], 0.02, 1e-9);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The one allocation interface (control::ControlAllocator) and its two implementations: both
+// give a feasible wrench, both treat a lost rotor as a zeroed column, both follow new limits.
+std::vector<std::unique_ptr<ControlAllocator>> both(const model::Airframe& af) {
+  std::vector<std::unique_ptr<ControlAllocator>> v;
+  v.push_back(std::make_unique<Allocator>(AllocationParams{}, af));
+  v.push_back(std::make_unique<ftc::WlsAllocator>(af, ftc::WlsParams{}));
+  return v;
+}
+
+TEST(AllocationInterface, BothImplementationsGiveAFeasibleWrench) {
+  const model::Airframe af(testing::ring_vehicle(6, 0.275));
+  const Wrench want(14.0, 0.05, -0.04, 0.01);
+  for (auto& a : both(af)) {
+    ASSERT_EQ(a->n_rotors(), 6);
+    const RotorVector cmd = a->allocate(want);
+    const Wrench U = af.wrench(cmd);  // the model's own wrench of the commands
+    // WLS trades a little of every axis for its regularisation (eps = 1e-4).
+    EXPECT_NEAR(U[0], want[0], 2e-3);
+    for (int k = 1; k < 4; ++k) EXPECT_NEAR(U[k], want[k], 2e-4) << k;
+    EXPECT_NEAR((a->allocated_wrench() - U).norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(AllocationInterface, ALostRotorIsAZeroedColumnInBoth) {
+  const model::Airframe af(testing::ring_vehicle(6, 0.275));
+  RotorVector e = RotorVector::Ones(6);
+  e[1] = 0.0;
+  for (auto& a : both(af)) {
+    a->set_effectiveness(e);
+    const RotorVector cmd = a->allocate(Wrench(12.0, 0.05, 0.02, 0.0));
+    // Whatever rotor 2 is commanded, it gives nothing: the others carry the wrench.
+    const Wrench U = af.wrench(cmd, e);
+    EXPECT_NEAR(U[0], 12.0, 2e-3);
+    EXPECT_NEAR(U[1], 0.05, 2e-4);
+    EXPECT_NEAR(U[2], 0.02, 2e-4);
+    EXPECT_NEAR((a->allocated_wrench() - U).norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(AllocationInterface, NewLimitsBoundTheCommands) {
+  const model::Airframe af(testing::ring_vehicle(6, 0.275));
+  for (auto& a : both(af)) {
+    a->set_limits(RotorVector::Constant(6, 1000.0), RotorVector::Constant(6, 4000.0));
+    const RotorVector cmd = a->allocate(Wrench(1e3, 0.0, 0.0, 0.0));  // far more than fits
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_LE(cmd[i], 4000.0 * (1 + 1e-12)) << i;
+      EXPECT_GE(cmd[i], 1000.0 * (1 - 1e-12)) << i;
+    }
+    EXPECT_NEAR(cmd.minCoeff(), 4000.0, 1e-6);  // all at the new maximum
+    EXPECT_THROW(a->set_limits(RotorVector::Constant(6, 10.0), RotorVector::Constant(6, 5.0)),
+                 std::invalid_argument);
+  }
 }
 
 }  // namespace

@@ -21,24 +21,24 @@ constexpr double kB = 7.89 / (6250.0 * 6250.0);  // b (N/rpm^2), paper Sec. 2e
 constexpr double kL = 0.243;                     // arm (m)
 constexpr double kW2max = 6250.0 * 6250.0;
 
-TEST(FtcAirframe, PlusGeometryGivesThePaperEq7) {
-  const FtcAirframe a = ftc_airframe(kVehicle);
-  ASSERT_EQ(a.n_rotors, 4);
+TEST(FtcModel, PlusGeometryGivesThePaperEq7) {
+  const model::Airframe a(kVehicle);
+  ASSERT_EQ(a.n_rotors(), 4);
   // Eq. 7 by hand: column i is [b, -y_i b, x_i b, s_i d] for rotor 1 right (+y, ccw), 2 left
   // (ccw), 3 front (+x, cw), 4 rear (cw).
   const double d = kVehicle.torque_coeff_Nm_per_rpm2;
   const double K[4][4] = {
       {kB, kB, kB, kB}, {-kL * kB, kL * kB, 0, 0}, {0, 0, kL * kB, -kL * kB}, {d, d, -d, -d}};
   for (int i = 0; i < 4; ++i)
-    for (int r = 0; r < 4; ++r) EXPECT_NEAR(a.B(r, i), K[r][i], 1e-20) << r << "," << i;
-  EXPECT_NEAR(a.rotor_position_m(0).y(), kL, 1e-12);
-  EXPECT_NEAR(a.rotor_position_m(2).x(), kL, 1e-12);
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(a.B()(r, i), K[r][i], 1e-20) << r << "," << i;
+  EXPECT_NEAR(a.position_m(0).y(), kL, 1e-12);
+  EXPECT_NEAR(a.position_m(2).x(), kL, 1e-12);
   EXPECT_EQ(opposite_rotor(a, 0), 1);
   EXPECT_EQ(opposite_rotor(a, 3), 2);
 }
 
 TEST(FtcWls, FeasibleWrenchIsReproduced) {
-  const FtcAirframe a = ftc_airframe(kVehicle);
+  const model::Airframe a(kVehicle);
   WlsAllocator w(a, WlsParams{});
   const Wrench U(16.0, 0.2, -0.3, 0.05);
   const WlsResult& r = w.allocate(U, WlsParams{}.weights(), RotorVector::Constant(4, 0.5));
@@ -49,7 +49,7 @@ TEST(FtcWls, FeasibleWrenchIsReproduced) {
 }
 
 TEST(FtcWls, BoundsHoldForRandomWrenches) {
-  const FtcAirframe a = ftc_airframe(kVehicle);
+  const model::Airframe a(kVehicle);
   WlsAllocator w(a, WlsParams{});
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> T(0, 40), M(-3, 3), Z(-0.6, 0.6), E(0, 1);
@@ -71,7 +71,7 @@ TEST(FtcWls, BoundsHoldForRandomWrenches) {
 // (Mx = 0 forces e1 w1 = w2, Mz = 0 then w3 + w4 = 2 e1 w1). Asked for 20 N, the allocation must
 // keep roll and pitch, exceed that ceiling and give up yaw instead.
 TEST(FtcWls, FiftyPercentGivesUpYawBeforeThrustAndRollPitch) {
-  const FtcAirframe a = ftc_airframe(kVehicle);
+  const model::Airframe a(kVehicle);
   WlsAllocator w(a, WlsParams{});
   RotorVector e = RotorVector::Ones(4);
   e[0] = 0.5;
@@ -105,7 +105,7 @@ struct Synthetic {
 Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double duration,
                         std::uint64_t seed) {
   const model::MultirotorPlant plant(kVehicle);
-  const FtcAirframe a = ftc_airframe(kVehicle);
+  const model::Airframe a(kVehicle);
   const double dt = 2e-3;
   FaultMonitor mon(a, FaultMonitorParams{}, dt);
   std::mt19937 rng(static_cast<unsigned>(seed));
@@ -115,7 +115,7 @@ Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double dur
   mon.reset(Vec3::Zero(), RotorVector(s.rotor_speed_rpm), -9.81);
   Synthetic out;
   model::PlantInput in;
-  const Eigen::Matrix4d B_inv = Eigen::Matrix4d(a.B).inverse();  // healthy, square
+  const Eigen::Matrix4d B_inv = Eigen::Matrix4d(a.B()).inverse();  // healthy, square
   for (int k = 0; k * dt < duration; ++k) {
     const double t = k * dt;
     // A naive "pilot" that knows nothing of the fault: healthy mixer, attitude PD and a
@@ -175,19 +175,23 @@ TEST(FtcFdi, SyntheticPlantNoFaultNoAlarm) {
 
 // ---------------------------------------------------------------------------------------------
 // Any layout: a hexarotor built from geometry (hubs at 60 deg steps, alternating spin).
-FtcAirframe hexa() {
-  Vec3 pos[6];
-  double spin[6];
+// Spins as P (ccw) / N (cw) per rotor; the S500's b, d, limits, mass and inertia.
+model::VehicleParams hexa_vehicle(const char* spins = "PNPNPN") {
+  model::VehicleParams v = kVehicle;
+  v.rotors.assign(6, model::RotorSpec{});
   for (int i = 0; i < 6; ++i) {
     const double a = kPi / 3.0 * i;
-    pos[i] = Vec3(0.3 * std::cos(a), 0.3 * std::sin(a), 0.0);
-    spin[i] = (i % 2 == 0) ? 1.0 : -1.0;
+    v.rotors[static_cast<std::size_t>(i)].position_m =
+        Vec3(0.3 * std::cos(a), 0.3 * std::sin(a), 0.0);
+    v.rotors[static_cast<std::size_t>(i)].spin =
+        spins[i] == 'P' ? model::Spin::kCcw : model::Spin::kCw;
   }
-  return airframe_from_geometry(kVehicle, pos, spin, 6);
+  return v;
 }
+model::Airframe hexa() { return model::Airframe(hexa_vehicle()); }
 
 TEST(FtcHexa, FdiIsolatesTheRightRotorOfSix) {
-  const FtcAirframe a = hexa();
+  const model::Airframe a = hexa();
   const double dt = 2e-3;
   for (int j = 0; j < 6; ++j) {
     FaultMonitor mon(a, FaultMonitorParams{}, dt);
@@ -203,8 +207,8 @@ TEST(FtcHexa, FdiIsolatesTheRightRotorOfSix) {
     int detected = -1;
     for (int k = 0; k < 100; ++k) {
       Wrench U = Wrench::Zero();
-      for (int i = 0; i < 6; ++i) U += a.B.col(i) * (e[i] * w);
-      const Vec3 wdot = U.tail<3>().cwiseQuotient(a.inertia_kgm2);
+      for (int i = 0; i < 6; ++i) U += a.B().col(i) * (e[i] * w);
+      const Vec3 wdot = U.tail<3>().cwiseQuotient(a.body().inertia_kgm2);
       omega += dt * wdot;
       mon.update(k * dt, omega, Vec3(0, 0, -U[0] / 1.6), rpm);
       if (mon.status().new_fault >= 0 && detected < 0) detected = mon.status().new_fault;
@@ -220,23 +224,13 @@ TEST(FtcHexa, FdiIsolatesTheRightRotorOfSix) {
 // commanded thrust, roll and pitch moments. The same airframe spun P P N N P N (Du et al.;
 // McKay et al.) keeps more than the margin of authority with rotor 1 lost (ACAI > 0.1), so yaw
 // stays held.
-FtcAirframe hexa_spun(const char* spins) {
-  FtcAirframe a = hexa();
-  for (int i = 0; i < 6; ++i) {
-    const double s = spins[i] == 'P' ? 1.0 : -1.0;
-    a.B(3, i) = std::abs(a.B(3, i)) * s;
-    a.spin[i] = s;
-  }
-  return a;
-}
-
 TEST(FtcHexa, ControllerGivesUpYawOnPnpnpnAndKeepsItOnPpnnpn) {
   for (const char* spins : {"PNPNPN", "PPNNPN"}) {
     SCOPED_TRACE(spins);
-    const FtcAirframe a = hexa_spun(spins);
+    const model::Airframe a(hexa_vehicle(spins));
     FtcIndiParams params;
     params.fdi.estimation_time_constant_s = 50.0;  // the static observation below says "no fault"
-    FtcIndiController c(a, params);
+    FtcIndiController c(hexa_vehicle(spins), params);
     ControllerObservation o;
     o.p_W_m = Vec3(0, 0, -2);
     o.ref.p_W_m = o.p_W_m;
@@ -264,7 +258,7 @@ TEST(FtcHexa, ControllerGivesUpYawOnPnpnpnAndKeepsItOnPpnnpn) {
     EXPECT_EQ(cmd[lost], 0.0);
     // What is asked of the others still gives the thrust and the roll and pitch moments.
     Wrench U = Wrench::Zero();
-    for (int i = 0; i < 6; ++i) U += a.B.col(i) * ((i == lost ? 0.0 : 1.0) * cmd[i] * cmd[i]);
+    for (int i = 0; i < 6; ++i) U += a.B().col(i) * ((i == lost ? 0.0 : 1.0) * cmd[i] * cmd[i]);
     EXPECT_NEAR(U[0], c.status().thrust_cmd_N, 0.05);
     EXPECT_NEAR(U[1], c.status().moment_cmd_Nm.x(), 0.01);
     EXPECT_NEAR(U[2], c.status().moment_cmd_Nm.y(), 0.01);
@@ -311,7 +305,7 @@ Hand hand_equilibrium(double rho) {
 }
 
 TEST(FtcSpin, SolverMatchesTheHandComputation) {
-  const FtcAirframe a = ftc_airframe(kVehicle);
+  const model::Airframe a(kVehicle);
   for (double rho : {0.743, 0.5, 0.3}) {
     const Hand h = hand_equilibrium(rho);
     RotorVector e = RotorVector::Ones(4);
@@ -337,7 +331,7 @@ TEST(FtcSpin, SolverMatchesTheHandComputation) {
 }
 
 TEST(FtcSpin, MirrorRotorsGiveMirrorEquilibria) {
-  const FtcAirframe a = ftc_airframe(kVehicle);
+  const model::Airframe a(kVehicle);
   SpinEquilibrium s[4];
   for (int i = 0; i < 4; ++i) {
     RotorVector e = RotorVector::Ones(4);
@@ -367,7 +361,7 @@ ControllerObservation hover_obs(double t) {
 }
 
 TEST(FtcController, HoverEquilibriumHoldsHoverSpeed) {
-  FtcIndiController c(ftc_airframe(kVehicle), FtcIndiParams{});
+  FtcIndiController c(kVehicle, FtcIndiParams{});
   c.reset(hover_obs(0));
   RotorVector cmd;
   for (int k = 0; k < 100; ++k) cmd = c.update(hover_obs(k * c.dt_s()));
@@ -377,7 +371,7 @@ TEST(FtcController, HoverEquilibriumHoldsHoverSpeed) {
 }
 
 TEST(FtcController, UpdateAllocatesNothing) {
-  FtcIndiController c(ftc_airframe(kVehicle), FtcIndiParams{});
+  FtcIndiController c(kVehicle, FtcIndiParams{});
   c.reset(hover_obs(0));
   c.declare_fault(0.0, 0, 0.0);  // exercise the reduced-attitude path too
   std::vector<double> tel(c.telemetry_names().size());
@@ -400,7 +394,7 @@ TEST(FtcController, ModeSwitchIsAnEventWithAReason) {
   FtcIndiParams p;
   p.fdi.estimation_time_constant_s = 50.0;  // the static observation says "no fault"
   p.fdi.max_faults = 1;                     // ... and would look like a second one
-  FtcIndiController c(ftc_airframe(kVehicle), p);
+  FtcIndiController c(kVehicle, p);
   c.reset(hover_obs(0));
   c.declare_fault(0.0, 2, 0.0);
   ControllerEvent e;
@@ -439,7 +433,7 @@ TEST(FtcController, MarginalAuthorityWaitsTheFullModePersistence) {
   FtcIndiParams p;
   p.fdi.estimation_time_constant_s = 50.0;
   p.fdi.max_faults = 1;
-  FtcIndiController c(ftc_airframe(kVehicle), p);
+  FtcIndiController c(kVehicle, p);
   c.reset(hover_obs(0));
   c.declare_fault(0.0, 2, 0.5);
   ControllerEvent e;
@@ -455,7 +449,7 @@ TEST(FtcController, MarginalAuthorityWaitsTheFullModePersistence) {
 }
 
 TEST(FtcController, NonFiniteInputHoldsTheLastCommand) {
-  FtcIndiController c(ftc_airframe(kVehicle), FtcIndiParams{});
+  FtcIndiController c(kVehicle, FtcIndiParams{});
   c.reset(hover_obs(0));
   const RotorVector a = c.update(hover_obs(0.002));
   ControllerObservation bad = hover_obs(0.004);

@@ -46,9 +46,10 @@ TEST(Airframe, PlusLayoutEffectivenessIsThePapersEq7) {
 }
 
 TEST(Airframe, MomentsMatchCrossProductsOfTheRotorPositions) {
-  // r x F with F = (0, 0, -T_i), plus the yaw reaction: a counter-clockwise rotor (seen from
-  // above, i.e. about -z_B) pushes the body about +z_B.
-  for (const char* name : {"s500", "s500_x", "hexa_x", "hexa_ppnnpn"}) {
+  // r x F with F = T_i a_i (a_i = (0, 0, -1) unless the file tilts the rotor), plus the drag
+  // reaction along the axis: a counter-clockwise rotor (seen from above, i.e. about -z_B)
+  // pushes the body about +z_B, -d Omega^2 a.
+  for (const char* name : {"s500", "s500_x", "hexa_x", "hexa_ppnnpn", "hexa_canted"}) {
     const VehicleParams p = load(name);
     const Airframe a(p);
     RotorVector speeds(p.n_rotors());
@@ -59,9 +60,10 @@ TEST(Airframe, MomentsMatchCrossProductsOfTheRotorPositions) {
       const RotorSpec& r = p.rotors[static_cast<std::size_t>(i)];
       const double Ti = p.thrust_coeff_N_per_rpm2 * speeds[i] * speeds[i];
       const double Qi = p.torque_coeff_Nm_per_rpm2 * speeds[i] * speeds[i];
-      T += Ti;
-      M += r.position_m.cross(Vec3(0, 0, -Ti));
-      M.z() += (r.spin == Spin::kCcw ? 1.0 : -1.0) * Qi;
+      const Vec3 ax = r.axis.normalized();
+      T += -ax.z() * Ti;
+      M += r.position_m.cross(Ti * ax);
+      M += -(r.spin == Spin::kCcw ? 1.0 : -1.0) * Qi * ax;
     }
     const Wrench U = a.wrench(speeds);
     EXPECT_NEAR(U[0], T, 1e-9) << name;
@@ -92,17 +94,21 @@ TEST(Airframe, QuadXHasPx4NumberingAndSqrt2LargerRollAuthority) {
 TEST(Airframe, HoverSpeedsOfEveryShippedVehicle) {
   // Symmetric layouts with sum x_i = sum y_i = sum s_i = 0: the thrust row is orthogonal to the
   // moment rows, so the minimum-norm hover is Omega_i = sqrt(m g / (n b)) on every rotor.
+  // The canted hexarotor's rotors lift with b cos 15 deg each.
   struct Case {
     const char* name;
     int n;
-    double m, b;
+    double m, b, tilt_deg;
   };
-  for (const Case& c : {Case{"s500", 4, 1.6, 2.019840e-7}, Case{"s500_x", 4, 1.6, 2.019840e-7},
-                        Case{"hexa_x", 6, 2.0, 1.25e-7}, Case{"hexa_ppnnpn", 6, 2.0, 1.25e-7}}) {
+  for (const Case& c :
+       {Case{"s500", 4, 1.6, 2.019840e-7, 0}, Case{"s500_x", 4, 1.6, 2.019840e-7, 0},
+        Case{"hexa_x", 6, 2.0, 1.25e-7, 0}, Case{"hexa_ppnnpn", 6, 2.0, 1.25e-7, 0},
+        Case{"hexa_canted", 6, 2.0, 1.25e-7, 15}}) {
     const VehicleParams p = load(c.name);
     ASSERT_EQ(p.n_rotors(), c.n) << c.name;
     const RotorVector h = Airframe(p).hover_speed_rpm(p.mass_kg * p.gravity_mps2);
-    const double expected = std::sqrt(c.m * kG / (c.n * c.b));
+    const double expected =
+        std::sqrt(c.m * kG / (c.n * c.b * std::cos(c.tilt_deg * 3.14159265358979323846 / 180)));
     for (int i = 0; i < c.n; ++i) EXPECT_NEAR(h[i], expected, 1e-6) << c.name << " rotor " << i + 1;
   }
   // Hand values: S500 4408 rpm (the paper's "near 4400"), hexarotor 5114.7 rpm (64% of 8000).
@@ -114,8 +120,8 @@ TEST(Airframe, HexaLayoutsPutRotorIAt30Plus60iDegreesWithTheirSpinStrings) {
   // Rotor i at azimuth 30 + 60 (i - 1) deg from the nose, clockwise from above (towards +y).
   const char* spins_x = "PNPNPN";
   const char* spins_ppnnpn = "PPNNPN";
-  for (auto [name, spins] :
-       {std::pair{"hexa_x", spins_x}, std::pair{"hexa_ppnnpn", spins_ppnnpn}}) {
+  for (auto [name, spins] : {std::pair{"hexa_x", spins_x}, std::pair{"hexa_ppnnpn", spins_ppnnpn},
+                             std::pair{"hexa_canted", spins_x}}) {
     const VehicleParams p = load(name);
     for (int i = 0; i < 6; ++i) {
       const double az = (30.0 + 60.0 * i) * 3.14159265358979323846 / 180.0;

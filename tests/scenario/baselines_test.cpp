@@ -4,7 +4,9 @@
 //
 // Targets (issue 10): the healthy helix in calm air within 10 cm RMSE and the 40% rotor-1 loss
 // within 15 cm RMSE after the fault, for every controller; the hover speed of the S500 is
-// sqrt(m g / 4 b) = 4408 rpm, the hexarotors' sqrt(m g / 6 b).
+// sqrt(m g / 4 b) = 4408 rpm, the hexarotors' sqrt(m g / 6 b), the canted hexarotor's
+// sqrt(m g / (6 b cos 15 deg)). The healthy helix is flown on every shipped vehicle by the
+// baselines and by the paper's indi and ftc_indi.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -60,8 +62,14 @@ Flight fly(const std::string& file, std::vector<std::string> sets) {
   Flight f;
   f.metrics = run_scenario(s, ro).metrics;
   f.mean_rpm = probe.mean();
+  // Every rotor lifts b_i times the cosine of its tilt (its axis's -z component).
   const model::VehicleParams& v = s.vehicle;
-  f.hover_rpm = std::sqrt(v.mass_kg * v.gravity_mps2 / (v.n_rotors() * v.thrust_coeff_N_per_rpm2));
+  double lift = 0.0;
+  for (int i = 0; i < v.n_rotors(); ++i) {
+    const Vec3& a = v.rotors[static_cast<std::size_t>(i)].axis;
+    lift += v.thrust_coeff(i) * -a.z() / a.norm();
+  }
+  f.hover_rpm = std::sqrt(v.mass_kg * v.gravity_mps2 / lift);
   return f;
 }
 
@@ -81,9 +89,9 @@ TEST_P(BaselineHealthy, HelixInCalmAirWithinTenCentimetresNearHoverSpeed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vehicles, BaselineHealthy,
-                         ::testing::Combine(::testing::Values("pid", "ndi"),
+                         ::testing::Combine(::testing::Values("pid", "ndi", "indi", "ftc_indi"),
                                             ::testing::Values("s500", "s500_x", "hexa_x",
-                                                              "hexa_ppnnpn")),
+                                                              "hexa_ppnnpn", "hexa_canted")),
                          [](const ::testing::TestParamInfo<TypeVehicle>& i) {
                            return std::get<0>(i.param) + "_" + std::get<1>(i.param);
                          });

@@ -213,8 +213,18 @@ ThrustMap thrust_map(std::span<const RotorGeometry> rotors) {
           ": expected a finite value >= 0");
     if (!(r.speed_max_rpm > 0.0) || !std::isfinite(r.speed_max_rpm))
       bad(key + "speed_max_rpm = " + num(r.speed_max_rpm) + ": expected a finite value > 0");
-    map.per_thrust.col(i) << 1.0, -r.position_m.y(), r.position_m.x(),
-        r.spin * r.torque_coeff_Nm_per_rpm2 / r.thrust_coeff_N_per_rpm2;
+    const double n_axis = r.axis.norm();
+    if (!r.axis.allFinite() || !(n_axis > 0.0) || !(r.axis.z() < 0.0))
+      bad(key + "axis: expected a finite thrust direction with an upward component (z < 0)");
+    if (r.axis == Vec3(0.0, 0.0, -1.0)) {
+      map.per_thrust.col(i) << 1.0, -r.position_m.y(), r.position_m.x(),
+          r.spin * r.torque_coeff_Nm_per_rpm2 / r.thrust_coeff_N_per_rpm2;
+    } else {
+      const Vec3 a = r.axis / n_axis;
+      const double k = r.torque_coeff_Nm_per_rpm2 / r.thrust_coeff_N_per_rpm2;
+      map.per_thrust(0, i) = -a.z();
+      map.per_thrust.col(i).tail<3>() = r.position_m.cross(a) - (r.spin * k) * a;
+    }
     map.thrust_max_N(i) = r.thrust_coeff_N_per_rpm2 * r.speed_max_rpm * r.speed_max_rpm;
   }
   return map;

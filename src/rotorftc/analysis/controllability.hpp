@@ -32,12 +32,15 @@ struct RotorGeometry {
   double thrust_coeff_N_per_rpm2 = 0.0;   // b_i > 0
   double torque_coeff_Nm_per_rpm2 = 0.0;  // d_i >= 0
   double speed_max_rpm = 0.0;             // Omega_max_i > 0
+  Vec3 axis{0.0, 0.0, -1.0};              // unit thrust direction, body FRD (up: -z)
 };
 
 /// B per unit of rotor thrust and the thrust limits of a layout.
 struct ThrustMap {
-  EffectivenessMatrix per_thrust;  // 4 x n, column i = [1, -y_i, x_i, s_i d_i / b_i]
-  RotorVector thrust_max_N;        // T_max_i = b_i Omega_max_i^2
+  // 4 x n, column i = [1, -y_i, x_i, s_i d_i / b_i] for an axial rotor; in general
+  // [-a_z, r_i x a_i - s_i (d_i / b_i) a_i] (model::Airframe's column over b_i).
+  EffectivenessMatrix per_thrust;
+  RotorVector thrust_max_N;  // T_max_i = b_i Omega_max_i^2
 };
 
 /// Builds B (per unit of thrust) and T_max from the geometry; throws std::invalid_argument naming

@@ -11,16 +11,27 @@ namespace rotorftc::control {
 
 Allocator::Allocator(const AllocationParams& params, const model::Airframe& airframe)
     : params_((params.validate(), params)), airframe_(airframe), n_(airframe.n_rotors()) {
-  for (int i = 0; i < n_; ++i) {
-    lo_[i] = airframe_.speed_min_rpm()[i] * airframe_.speed_min_rpm()[i];
-    hi_[i] = airframe_.speed_max_rpm()[i] * airframe_.speed_max_rpm()[i];
-  }
+  set_bounds();
   inv_yaw_budget_ = 1.0 / params_.yaw_error_budget_rad;
   status_.rotor_cmd_rpm = RotorVector::Zero(n_);
   set_effectiveness(RotorVector::Ones(n_));
 }
 
+void Allocator::set_bounds() {
+  for (int i = 0; i < n_; ++i) {
+    lo_[i] = airframe_.speed_min_rpm()[i] * airframe_.speed_min_rpm()[i];
+    hi_[i] = airframe_.speed_max_rpm()[i] * airframe_.speed_max_rpm()[i];
+  }
+}
+
+void Allocator::set_limits(const RotorVector& min_rpm, const RotorVector& max_rpm) {
+  airframe_.set_speed_limits(min_rpm, max_rpm);
+  set_bounds();
+  set_effectiveness(e_);  // P is unchanged, but keep one path
+}
+
 void Allocator::set_effectiveness(const RotorVector& e) {
+  e_ = e;
   B_eff_ = airframe_.B();
   for (int i = 0; i < n_; ++i) B_eff_.col(i) *= e[i];
   bool done = false;
@@ -54,7 +65,8 @@ void Allocator::thrust_interval(const Row& m, double* c_lo, double* c_hi) const 
   *c_hi = b;
 }
 
-RotorVector Allocator::allocate(double thrust_N, const Vec3& moment_Nm, double yaw_error_rad) {
+const RotorVector& Allocator::allocate_ref(double thrust_N, const Vec3& moment_Nm,
+                                           double yaw_error_rad) {
   switch (n_) {  // the common rotor counts with their loops unrolled
     case 4:
       return allocate_n<4>(thrust_N, moment_Nm, yaw_error_rad);

@@ -17,6 +17,7 @@
 // directions), written for per-rotor speed limits; docs/controller.md has the derivation.
 #include <array>
 
+#include "rotorftc/control/control_allocator.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/param/schema.hpp"
 
@@ -54,18 +55,30 @@ struct AllocationStatus {
   double thrust_shift_N = 0.0;      // kThrustLast, kYawLast: allocated minus commanded thrust
 };
 
-class Allocator {
+class Allocator final : public ControlAllocator {
  public:
   /// `airframe` is the controller's model of the rotors (copied).
   Allocator(const AllocationParams& params, const model::Airframe& airframe);
 
   /// The effectiveness the allocation assumes (default: every rotor healthy); recomputes P.
   /// Allocation-free; for an estimate that changes every step.
-  void set_effectiveness(const RotorVector& effectiveness);
+  void set_effectiveness(const RotorVector& effectiveness) override;
+  /// New speed limits: the rotor bounds and the Eq. 9-10 thrust and moment limits.
+  void set_limits(const RotorVector& min_rpm, const RotorVector& max_rpm) override;
+  /// The interface's allocate: [T, M] with the yaw error of set_yaw_error (kYawLast).
+  const RotorVector& allocate(const Wrench& wrench) override {
+    return allocate_ref(wrench[0], wrench.tail<3>(), yaw_error_rad_);
+  }
+  Wrench allocated_wrench() const override { return status_.wrench_allocated; }
+  int n_rotors() const override { return n_; }
+  /// Heading error (command minus measured, rad) the interface's allocate uses (kYawLast).
+  void set_yaw_error(double yaw_error_rad) { yaw_error_rad_ = yaw_error_rad; }
 
   /// Thrust (N) and body moment (N m) -> rotor speed commands (rpm). `yaw_error_rad` (command
   /// minus measured heading) is used by kYawLast only. Never throws.
-  RotorVector allocate(double thrust_N, const Vec3& moment_Nm, double yaw_error_rad = 0.0);
+  RotorVector allocate(double thrust_N, const Vec3& moment_Nm, double yaw_error_rad = 0.0) {
+    return allocate_ref(thrust_N, moment_Nm, yaw_error_rad);
+  }
 
   const AllocationStatus& status() const { return status_; }
   const model::Airframe& airframe() const { return airframe_; }
@@ -73,6 +86,8 @@ class Allocator {
 
  private:
   using Row = std::array<double, kMaxRotors>;
+  const RotorVector& allocate_ref(double thrust_N, const Vec3& moment_Nm, double yaw_error_rad);
+  void set_bounds();
   /// [max_i (lo_i - m_i) / t_i, min_i (hi_i - m_i) / t_i]: the thrusts at which m fits.
   template <int N>
   void thrust_interval(const Row& m, double* c_lo, double* c_hi) const;
@@ -89,6 +104,8 @@ class Allocator {
   Row t_{}, inv_t_{};       // thrust direction P e_T and its inverse (0 where t_i <= 0)
   Row pr_{}, pp_{}, py_{};  // P's roll, pitch and yaw columns
   double inv_yaw_budget_ = 1.0;
+  double yaw_error_rad_ = 0.0;
+  RotorVector e_;  // the effectiveness set last
   AllocationStatus status_;
 };
 

@@ -22,7 +22,6 @@ NdiRateController::NdiRateController(const NdiParams& params, const model::Vehic
       drag_rot_(vehicle.drag_rotational_Nms2),
       airframe_(vehicle),
       motor_gain_(vehicle.motor_gain),
-      spin_momentum_(airframe_.spin() * (vehicle.rotor_inertia_kgm2 * kRpmToRadps)),
       actuator_decay_((-dt_s * airframe_.motor_bandwidth_radps()).array().exp().matrix()) {
   // Rounding of the allocator's inverse is ~1e-15 of the moments; anything above 1e-9 of the
   // largest moment is a real shortfall.
@@ -39,16 +38,14 @@ void NdiRateController::reset(const RotorVector& rotor_rpm) {
 }
 
 Vec3 NdiRateController::rotor_momentum(const RotorVector& rpm) const {
-  // Counter-clockwise seen from above (s_i = +1) spins about -z_B (FRD).
-  return Vec3(0.0, 0.0, -spin_momentum_.dot(rpm));
+  return airframe_.rotor_momentum(rpm);  // along each rotor's axis (-z_B for axial rotors)
 }
 
 Vec3 NdiRateController::moment_for(const Vec3& nu, const Vec3& w, const RotorVector& rpm) const {
-  Vec3 h = inertia_.cwiseProduct(w);
-  if (params_.gyroscopic) h += rotor_momentum(rpm);
-  Vec3 m = inertia_.cwiseProduct(nu) + w.cross(h);
-  if (params_.rotational_drag) m += drag_rot_.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
-  return m;
+  // J nu = M + moment_balance(w, M = 0): the rotational dynamics solved for M.
+  const Vec3 h = params_.gyroscopic ? rotor_momentum(rpm) : Vec3::Zero();
+  const Vec3 k = params_.rotational_drag ? drag_rot_ : Vec3::Zero();
+  return inertia_.cwiseProduct(nu) - model::moment_balance(inertia_, k, w, Vec3::Zero(), h);
 }
 
 Vec3 NdiRateController::update(const Vec3& gyro, const Vec3& rate_cmd, const RotorVector& rotor,

@@ -91,7 +91,8 @@ class NdiRateController {
   /// rotors at `rotor_rpm`, by the model's Euler equations.
   Vec3 moment_for(const Vec3& nu_radps2, const Vec3& omega_B_radps,
                   const RotorVector& rotor_rpm) const;
-  /// The rotors' angular momentum in the body frame (N m s): -J_T sum s_i Omega_i e_z.
+  /// The rotors' angular momentum in the body frame (N m s): model::Airframe::rotor_momentum,
+  /// sum s_i J_T Omega_i a_i (-J_T sum s_i Omega_i e_z for axial rotors).
   Vec3 rotor_momentum(const RotorVector& rotor_rpm) const;
 
   const NdiStatus& status() const { return status_; }
@@ -105,7 +106,6 @@ class NdiRateController {
   Vec3 drag_rot_;
   model::Airframe airframe_;
   double motor_gain_;
-  RotorVector spin_momentum_;  // s_i J_T (2 pi / 60) per rotor
   RotorVector actuator_decay_;
   RotorVector rotor_model_rpm_;
   Vec3 integral_ = Vec3::Zero();

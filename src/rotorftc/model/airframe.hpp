@@ -1,16 +1,28 @@
 #pragma once
-// Rotor geometry -> effectiveness -> wrench. Built once from VehicleParams; per-rotor values live
-// in fixed-capacity vectors (kMaxRotors), so nothing here allocates after construction.
+// Rotor geometry -> effectiveness -> wrench: the one effectiveness model of the plant and of every
+// controller, after PX4's ActuatorEffectivenessRotors. Built once from VehicleParams; per-rotor
+// values live in fixed-capacity matrices (kMaxRotors), so nothing here allocates after
+// construction.
 //
-// Rotor i at r_i = (x_i, y_i, z_i) (FRD) with spin s_i (+1 ccw, -1 cw) and effectiveness e_i:
-//     T_i = e_i b_i Omega_i^2 along -z_B,  Q_i = e_i d_i Omega_i^2
-//     T = sum T_i,  Mx = sum -y_i T_i,  My = sum x_i T_i,  Mz = sum s_i Q_i
-// Column i of the effectiveness matrix B is [b_i, -y_i b_i, x_i b_i, s_i d_i] (per rpm^2), so
-// U = B diag(e) Omega^2. For the paper's "+" layout B is Eq. 7's K_Omega2U.
+// Rotor i at r_i (FRD) with unit thrust axis a_i (default -z_B), spin s_i (+1 ccw, -1 cw),
+// coefficients b_i, d_i and effectiveness e_i, at speed Omega_i (rpm):
+//     F_i = e_i b_i Omega_i^2 a_i                              (thrust)
+//     M_i = r_i x F_i - s_i e_i d_i Omega_i^2 a_i              (thrust moment + drag torque)
+//     h_i = s_i J_T (2 pi / 60) Omega_i a_i                    (angular momentum, N m s)
+// The wrench the controllers allocate is U = [T, Mx, My, Mz] with T = -F_z (thrust along -z_B):
+// column i of B is [-a_z b, M_i / Omega_i^2] (per rpm^2). The force across z_B (F_x, F_y; zero
+// unless a rotor is canted) is lateral_B(). With a_i = -z_B, column i is
+// [b_i, -y_i b_i, x_i b_i, s_i d_i]: for the paper's "+" layout B is Eq. 7's K_Omega2U.
 #include "rotorftc/math/types.hpp"
+#include "rotorftc/model/rigid_body.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
 
 namespace rotorftc::model {
+
+/// Body force across z_B [F_x, F_y] per rotor, per unit of Omega_i^2 (canted rotors).
+using LateralMatrix = Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::ColMajor, 2, kMaxRotors>;
+/// One body-frame 3-vector per rotor (axes, hub positions, angular momentum per rpm).
+using AxisMatrix = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxRotors>;
 
 class Airframe {
  public:
@@ -20,6 +32,27 @@ class Airframe {
   int n_rotors() const { return n_; }
   /// Wrench per Omega^2 (rpm^2) of each healthy rotor: 4 x n.
   const EffectivenessMatrix& B() const { return B_; }
+  /// Body force across z_B [F_x, F_y] per Omega^2 (rpm^2) of each healthy rotor: 2 x n, zero
+  /// unless a rotor's axis is tilted (has_lateral_force()).
+  const LateralMatrix& lateral_B() const { return lateral_; }
+  bool has_lateral_force() const { return lateral_force_; }
+  /// Every rotor thrusts along -z_B: the plant keeps the scalar forms of the axial model.
+  bool axial() const { return axial_; }
+  /// Rotor i's unit thrust axis and hub position (body FRD).
+  Vec3 axis(int i) const { return axes_.col(i); }
+  Vec3 position_m(int i) const { return positions_.col(i); }
+  /// Angular momentum per rpm of each rotor (N m s / rpm): column i is s_i J_T (2 pi / 60) a_i.
+  const AxisMatrix& momentum_per_rpm() const { return momentum_; }
+  /// The rotors' angular momentum h (N m s, body) at `speed_rpm`.
+  Vec3 rotor_momentum(const RotorVector& speed_rpm) const {
+    Vec3 h = Vec3::Zero();
+    for (int i = 0; i < n_; ++i) h += momentum_.col(i) * speed_rpm[i];
+    return h;
+  }
+  /// Mass, gravity, inertia and rotational drag of the vehicle (the rotational dynamics:
+  /// model/rigid_body.hpp).
+  const RigidBody& body() const { return body_; }
+  double rotor_inertia_kgm2() const { return rotor_inertia_; }
   /// U = B diag(e) Omega^2: wrench of rotors at `speed_rpm` with effectiveness `e`.
   Wrench wrench(const RotorVector& speed_rpm, const RotorVector& effectiveness) const {
     if (n_ == 4) {  // the quadrotor with fixed-size (SIMD) products; same numbers as the loop
@@ -40,6 +73,12 @@ class Airframe {
     for (int i = 0; i < n_; ++i) U.noalias() += B_.col(i) * (speed_rpm[i] * speed_rpm[i]);
     return U;
   }
+  /// Replaces the speed limits (rpm, per rotor) and recomputes thrust_max_N / moment_max_Nm.
+  /// Throws std::invalid_argument unless 0 <= min < max for every rotor.
+  void set_speed_limits(const RotorVector& min_rpm, const RotorVector& max_rpm);
+  /// The check of set_speed_limits for n rotors (std::invalid_argument "speed_limits...").
+  static void check_speed_limits(int n, const RotorVector& min_rpm, const RotorVector& max_rpm);
+
   /// Saturates rotor commands to each rotor's [min, max] (rpm).
   RotorVector saturate(const RotorVector& cmd_rpm) const {
     return cmd_rpm.cwiseMax(speed_min_rpm_).cwiseMin(speed_max_rpm_);
@@ -70,8 +109,15 @@ class Airframe {
   RotorVector constant(double v) const { return RotorVector::Constant(n_, v); }
 
  private:
+  void compute_bounds();
+
   int n_;
   EffectivenessMatrix B_;
+  LateralMatrix lateral_;
+  AxisMatrix axes_, positions_, momentum_;
+  bool lateral_force_ = false, axial_ = true;
+  RigidBody body_;
+  double rotor_inertia_ = 0.0;
   RotorVector speed_min_rpm_, speed_max_rpm_, spin_, omega0_;
   double thrust_max_N_ = 0.0;
   Vec3 moment_max_Nm_ = Vec3::Zero();

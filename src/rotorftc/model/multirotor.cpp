@@ -20,6 +20,7 @@ MultirotorPlant::MultirotorPlant(const VehicleParams& params)
     omega0_[i] = airframe_.motor_bandwidth_radps()[i];
     spin_gyro_[i] = airframe_.spin()[i] * jt;
     spin_reaction_[i] = params_.rotor_reaction_torque ? spin_gyro_[i] : 0.0;
+    momentum_.col(i) = airframe_.momentum_per_rpm().col(i);
   }
 }
 
@@ -28,8 +29,11 @@ MultirotorPlant::StepInput MultirotorPlant::prepare(const PlantInput& in) const 
   const int n = n_rotors();
   const bool healthy = in.effectiveness.size() == 0;
   const bool at_rest = in.rotor_cmd_rpm.size() == 0;
+  const bool lateral = airframe_.has_lateral_force();
   for (int i = 0; i < n; ++i) {
-    s.B_eff.col(i) = airframe_.B().col(i) * (healthy ? 1.0 : in.effectiveness[i]);
+    const double e = healthy ? 1.0 : in.effectiveness[i];
+    s.B_eff.col(i) = airframe_.B().col(i) * e;
+    if (lateral) s.lateral_eff.col(i) = airframe_.lateral_B().col(i) * e;
     s.target_rpm[i] = at_rest ? 0.0 : params_.motor_gain * in.rotor_cmd_rpm[i];
   }
   s.wind_W_mps = in.wind_W_mps;
@@ -60,15 +64,20 @@ StateVectorN<N> MultirotorPlant::derivative_n(const StateVectorN<N>& x, const St
   using Block = Eigen::Matrix<double, N, 1>;
   const Block rotor = x.template segment<N>(kRotor);
 
-  const Wrench U = in.B_eff.leftCols<N>() * rotor.cwiseProduct(rotor);  // Eq. 7 with Eq. 11
-  const Mat3 R_WB = q.toRotationMatrix();                               // unit-norm q assumed
+  const Block w2 = rotor.cwiseProduct(rotor);
+  const Wrench U = in.B_eff.leftCols<N>() * w2;  // Eq. 7 with Eq. 11
+  const Mat3 R_WB = q.toRotationMatrix();        // unit-norm q assumed
 
   StateVectorN<N> dx;
   dx[kPad] = 0.0;
-  // Eq. 1: gravity, thrust along -z_B, drag on the air-relative velocity.
+  // Eq. 1: gravity, thrust along -z_B (and across it from canted rotors), drag on the
+  // air-relative velocity.
   const Vec3 drag_W = -P.drag_translational_Nspm.cwiseProduct(v - in.wind_W_mps);
-  const Vec3 a_W =
-      Vec3(0.0, 0.0, P.gravity_mps2) - (U[0] / P.mass_kg) * R_WB.col(2) + drag_W / P.mass_kg;
+  Vec3 a_W = Vec3(0.0, 0.0, P.gravity_mps2) - (U[0] / P.mass_kg) * R_WB.col(2) + drag_W / P.mass_kg;
+  if (airframe_.has_lateral_force()) {
+    const Eigen::Vector2d F = in.lateral_eff.leftCols<N>() * w2;
+    a_W += (R_WB.col(0) * F[0] + R_WB.col(1) * F[1]) / P.mass_kg;
+  }
   dx.template segment<3>(kPosition) = v;
   dx.template segment<3>(kVelocity) = a_W;
 
@@ -85,16 +94,20 @@ StateVectorN<N> MultirotorPlant::derivative_n(const StateVectorN<N>& x, const St
   const Block rotor_dot = omega0_.head<N>().cwiseProduct(in.target_rpm.head<N>() - rotor);
   dx.template segment<N>(kRotor) = rotor_dot;
 
-  // Eq. 2 (corrected): Euler's equations, p|p| drag, rotor gyroscopics J_T Omega_r with
-  // Omega_r = (2 pi / 60) sum s_i Omega_i, and the optional spin-up reaction s_i J_T dOmega_i/dt.
-  const Vec3& I = P.inertia_kgm2;
-  const double h_r = spin_gyro_.head<N>().dot(rotor);  // J_T Omega_r (N m s)
-  const Vec3 drag_M = -P.drag_rotational_Nms2.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
-  const double reaction =
-      params_.rotor_reaction_torque ? spin_reaction_.head<N>().dot(rotor_dot) : 0.0;
-  dx[kRate] = ((I[1] - I[2]) * qr * r + U[1] + drag_M[0] + qr * h_r) * inv_inertia_[0];
-  dx[kRate + 1] = ((I[2] - I[0]) * p * r + U[2] + drag_M[1] - p * h_r) * inv_inertia_[1];
-  dx[kRate + 2] = ((I[0] - I[1]) * p * qr + U[3] + drag_M[2] + reaction) * inv_inertia_[2];
+  // Eq. 2 (corrected): Euler's equations with p|p| drag and the rotors' angular momentum
+  // h = J_T (2 pi / 60) sum s_i Omega_i a_i (model/rigid_body.hpp), plus the optional spin-up
+  // reaction -s_i J_T dOmega_i/dt a_i. Axial rotors: h = -J_T Omega_r z_B with
+  // Omega_r = (2 pi / 60) sum s_i Omega_i, the reaction about z_B only.
+  Vec3 h, reaction = Vec3::Zero();
+  if (airframe_.axial()) {
+    h = Vec3(0.0, 0.0, -spin_gyro_.head<N>().dot(rotor));  // -J_T Omega_r (N m s)
+    if (params_.rotor_reaction_torque) reaction[2] = spin_reaction_.head<N>().dot(rotor_dot);
+  } else {
+    h = momentum_.leftCols<N>() * rotor;
+    if (params_.rotor_reaction_torque) reaction = -(momentum_.leftCols<N>() * rotor_dot);
+  }
+  const Vec3 M = moment_balance(P.inertia_kgm2, P.drag_rotational_Nms2, w, U.tail<3>(), h);
+  dx.template segment<3>(kRate) = (M + reaction).cwiseProduct(inv_inertia_);
   return dx;
 }
 
@@ -105,13 +118,21 @@ template StateVectorN<6> MultirotorPlant::derivative_n<6>(const StateVectorN<6>&
 template StateVectorN<8> MultirotorPlant::derivative_n<8>(const StateVectorN<8>&,
                                                           const StepInput&) const;
 
+Vec3 MultirotorPlant::rotor_force_B(const RotorVector& speed, const RotorVector& e) const {
+  const Wrench U = e.size() == 0 ? airframe_.wrench(speed) : airframe_.wrench(speed, e);
+  Vec3 F(0.0, 0.0, -U[0]);
+  if (airframe_.has_lateral_force())
+    for (int i = 0; i < n_rotors(); ++i)
+      F.head<2>() +=
+          airframe_.lateral_B().col(i) * (speed[i] * speed[i] * (e.size() != 0 ? e[i] : 1.0));
+  return F;
+}
+
 Vec3 MultirotorPlant::specific_force_B(const PlantState& s, const PlantInput& in) const {
-  const Wrench U = in.effectiveness.size() == 0
-                       ? airframe_.wrench(s.rotor_speed_rpm)
-                       : airframe_.wrench(s.rotor_speed_rpm, in.effectiveness);
+  const Vec3 F = rotor_force_B(s.rotor_speed_rpm, in.effectiveness);
   const Vec3 drag_W = -params_.drag_translational_Nspm.cwiseProduct(s.v_W_mps - in.wind_W_mps);
   const Vec3 drag_B = s.q_WB.conjugate() * drag_W;
-  return Vec3(0.0, 0.0, -U[0] / params_.mass_kg) + drag_B / params_.mass_kg;
+  return F / params_.mass_kg + drag_B / params_.mass_kg;
 }
 
 PlantState MultirotorPlant::hover_state(const Vec3& p_W_m, double yaw_rad) const {

@@ -70,6 +70,8 @@ class MultirotorPlant {
   /// motor targets padded to kMaxRotors. Built once per step (RK4 evaluates four derivatives).
   struct StepInput {
     Eigen::Matrix<double, 4, kMaxRotors> B_eff = Eigen::Matrix<double, 4, kMaxRotors>::Zero();
+    // Force across z_B per Omega^2 with e (canted rotors; zero and unused for axial ones).
+    Eigen::Matrix<double, 2, kMaxRotors> lateral_eff = Eigen::Matrix<double, 2, kMaxRotors>::Zero();
     RotorBlock target_rpm = RotorBlock::Zero();  // K u_i
     Vec3 wind_W_mps = Vec3::Zero();
   };
@@ -94,6 +96,9 @@ class MultirotorPlant {
     return airframe_.wrench(rotor_speed_rpm, effectiveness);
   }
 
+  /// Body force of the rotors (N, FRD): [F_x, F_y, -T] (F_x, F_y nonzero for canted rotors).
+  Vec3 rotor_force_B(const RotorVector& rotor_speed_rpm, const RotorVector& effectiveness) const;
+
   /// Specific force (what an accelerometer senses) in the body frame (m/s^2).
   Vec3 specific_force_B(const PlantState& s, const PlantInput& in) const;
 
@@ -113,6 +118,9 @@ class MultirotorPlant {
   RotorBlock omega0_ = RotorBlock::Zero();         // motor bandwidth per rotor, 0 past n
   RotorBlock spin_reaction_ = RotorBlock::Zero();  // s_i J_T (2 pi / 60) if modelled, else 0
   RotorBlock spin_gyro_ = RotorBlock::Zero();      // s_i J_T (2 pi / 60): rotor angular momentum
+  // Angular momentum per rpm along each rotor's axis (Airframe::momentum_per_rpm), 0 past n:
+  // the general form of spin_gyro_ (which is its -z component) for canted rotors.
+  Eigen::Matrix<double, 3, kMaxRotors> momentum_ = Eigen::Matrix<double, 3, kMaxRotors>::Zero();
 };
 
 }  // namespace rotorftc::model

@@ -23,6 +23,18 @@ void VehicleParams::validate() const {
     param::fail("rotors", std::to_string(rotors.size()) + " items",
                 "1 to " + std::to_string(kMaxRotors) + " rotors");
   for (int i = 0; i < n_rotors(); ++i) {
+    const Vec3& a = rotors[static_cast<std::size_t>(i)].axis;
+    const double n = a.norm();
+    if (!(n >= 1e-6) || !(a.z() < -1e-6 * n)) {
+      std::string v = "[";  // (appended: GCC 12 warns falsely on "[" + ... chains)
+      for (int k = 0; k < 3; ++k) {
+        v += param::format_number(a[k]);
+        v += k < 2 ? ", " : "]";
+      }
+      param::fail("rotors." + std::to_string(i) + ".axis", v,
+                  n >= 1e-6 ? "a thrust direction with an upward component (z < 0 in body FRD)"
+                            : "a non-zero thrust direction (body FRD, e.g. [0, 0, -1])");
+    }
     if (!(speed_max_rpm(i) > speed_min_rpm(i)))
       param::fail("rotors." + std::to_string(i) + ".speed_max_rpm",
                   param::format_number(speed_max_rpm(i)),

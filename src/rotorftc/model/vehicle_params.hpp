@@ -13,15 +13,18 @@
 
 namespace rotorftc::model {
 
-/// Spin seen from above: counter-clockwise rotors have a +d Omega^2 yaw reaction about z_B (FRD).
+/// Spin seen along the thrust axis from above the rotor: counter-clockwise rotors have a drag
+/// reaction -d Omega^2 a (a the thrust axis; +d Omega^2 about z_B for a = -z_B).
 enum class Spin { kCcw = 1, kCw = -1 };
 
 inline constexpr double kInherit = std::numeric_limits<double>::quiet_NaN();
 
-/// One rotor: where its hub is and which way it spins; coefficients left NaN take the
-/// vehicle-wide value.
+/// One rotor: where its hub is, which way it thrusts and which way it spins (PX4's
+/// CA_ROTORi_PX/PY/PZ, AX/AY/AZ and the sign of KM); coefficients left NaN take the vehicle-wide
+/// value.
 struct RotorSpec {
-  Vec3 position_m = Vec3::Zero();  // hub position, body FRD (m)
+  Vec3 position_m = Vec3::Zero();    // hub position, body FRD (m)
+  Vec3 axis = Vec3(0.0, 0.0, -1.0);  // thrust direction, body FRD (normalised by the model)
   Spin spin = Spin::kCcw;
   double thrust_coeff_N_per_rpm2 = kInherit;
   double torque_coeff_Nm_per_rpm2 = kInherit;
@@ -33,6 +36,9 @@ struct RotorSpec {
   static void fields(V& v) {
     v.vec3("position_m", &RotorSpec::position_m, "m", param::Range::closed(-100, 100),
            "hub position in body FRD (x forward, y right, z down)");
+    v.vec3("axis", &RotorSpec::axis, "1", param::Range::closed(-1, 1),
+           "thrust direction in body FRD, as PX4's CA_ROTORi_AX/AY/AZ (normalised; default "
+           "[0, 0, -1], straight up; drag torque and angular momentum lie along it)");
     v.enumeration("spin", &RotorSpec::spin, {{"ccw", Spin::kCcw}, {"cw", Spin::kCw}},
                   "spin seen from above (ccw: +d Omega^2 yaw reaction)");
     v.optional_number("thrust_coeff_N_per_rpm2", &RotorSpec::thrust_coeff_N_per_rpm2, "N/rpm^2",
@@ -116,9 +122,16 @@ struct VehicleParams {
   double motor_bandwidth(int i) const {
     return pick(rotors[i].motor_bandwidth_radps, motor_bandwidth_radps);
   }
+  /// Rotor i's unit thrust direction (body FRD): its axis normalised ([0, 0, -1] unchanged).
+  Vec3 thrust_axis(int i) const {
+    const Vec3& a = rotors[i].axis;
+    const double n = a.norm();
+    return n == 1.0 ? a : Vec3(a / n);
+  }
 
   /// Field ranges (check_fields) plus the checks across fields: 1..8 rotors, each rotor's
-  /// speed range non-empty. Throws std::invalid_argument "key = value: expected ...".
+  /// speed range non-empty, each axis non-zero with an upward (z < 0) component. Throws
+  /// std::invalid_argument "key = value: expected ...".
   void validate() const;
 
  private:

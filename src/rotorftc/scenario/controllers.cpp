@@ -29,7 +29,7 @@ std::unique_ptr<control::Controller> make_ftc_indi(const Scenario& s,
                                                    const model::VehicleParams& m) {
   control::ftc::FtcIndiParams p = s.ftc;
   p.rate_hz = s.controller.rate_hz;
-  return std::make_unique<control::ftc::FtcIndiController>(control::ftc::ftc_airframe(m), p);
+  return std::make_unique<control::ftc::FtcIndiController>(m, p);
 }
 
 // The baselines fly the cascade's position loop, allocation and rate (controller.position.*,

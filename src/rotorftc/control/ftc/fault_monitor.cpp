@@ -14,9 +14,9 @@ void FaultMonitorParams::validate(double dt_s) const {
                   estimation_time_constant_s, "a time constant of at least one control step");
 }
 
-FaultMonitor::FaultMonitor(const FtcAirframe& airframe, const FaultMonitorParams& params,
+FaultMonitor::FaultMonitor(const model::Airframe& airframe, const FaultMonitorParams& params,
                            double dt_s)
-    : a_((airframe.validate(), airframe)),
+    : a_(airframe),
       params_((params.validate(dt_s), params)),
       dt_s_(dt_s),
       gyro_(params.filter, dt_s),
@@ -24,14 +24,14 @@ FaultMonitor::FaultMonitor(const FtcAirframe& airframe, const FaultMonitorParams
       dist_(params.filter, dt_s) {
   ad_ = gyro_.Ad();
   bd_ = gyro_.Bd();
-  inv_I_ = a_.inertia_kgm2.cwiseInverse();
+  inv_I_ = a_.body().inertia_kgm2.cwiseInverse();
   sqrt_wT_ = std::sqrt(params_.thrust_weight);
   gain_ = dt_s / params_.estimation_time_constant_s;
-  reset(Vec3::Zero(), RotorVector::Zero(a_.n_rotors), -a_.gravity_mps2);
+  reset(Vec3::Zero(), RotorVector::Zero(a_.n_rotors()), -a_.body().gravity_mps2);
 }
 
 void FaultMonitor::reset(const Vec3& gyro, const RotorVector& rpm, double az) {
-  const int n = a_.n_rotors;
+  const int n = a_.n_rotors();
   RotorVector r = rpm;
   if (r.size() != n) r = RotorVector::Zero(n);
   gyro_.reset(gyro);
@@ -52,26 +52,21 @@ bool FaultMonitor::is_isolated(int i) const {
 }
 
 void FaultMonitor::declare(double t_s, int i, double e) {
-  if (i < 0 || i >= a_.n_rotors || is_isolated(i) || status_.n_isolated >= kMaxRotors) return;
+  if (i < 0 || i >= a_.n_rotors() || is_isolated(i) || status_.n_isolated >= kMaxRotors) return;
   status_.isolated[status_.n_isolated++] = i;
   if (status_.first_detection_s < 0) status_.first_detection_s = t_s;
   e_hat_[i] = std::clamp(e, 0.0, 1.0);
 }
 
 Vec3 FaultMonitor::nonrotor_moment(const Vec3& w, const RotorVector& rpm) const {
-  const Vec3& I = a_.inertia_kgm2;
-  double omega_r = 0.0;
-  for (int i = 0; i < a_.n_rotors; ++i) omega_r += a_.spin[i] * rpm[i];
-  omega_r *= kRpmToRadps;
-  const double JT = a_.rotor_inertia_kgm2;
-  const Vec3 drag = a_.drag_rotational_Nms2.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
-  return Vec3((I[1] - I[2]) * w[1] * w[2] + JT * w[1] * omega_r - drag[0],
-              (I[2] - I[0]) * w[0] * w[2] - JT * w[0] * omega_r - drag[1],
-              (I[0] - I[1]) * w[0] * w[1] - drag[2]);
+  const model::RigidBody& b = a_.body();
+  return model::moment_balance(b.inertia_kgm2, b.drag_rotational_Nms2, w, Vec3::Zero(),
+                               a_.rotor_momentum(rpm));
 }
 
 void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const RotorVector& rpm) {
-  const int n = a_.n_rotors;
+  const int n = a_.n_rotors();
+  const double mass = a_.body().mass_kg;
   status_.new_fault = -1;
   status_.new_fault2 = -1;
   // C(s) on every signal (state is [y, ydot]; the new input held over the step).
@@ -86,9 +81,9 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   }
   // Residual in accelerations.
   Wrench pred = Wrench::Zero();
-  for (int i = 0; i < n; ++i) pred += a_.B.col(i) * (e_hat_[i] * w2_y_[i]);
+  for (int i = 0; i < n; ++i) pred += a_.B().col(i) * (e_hat_[i] * w2_y_[i]);
   Eigen::Vector4d r;
-  r[0] = sqrt_wT_ * (-accel_.y().z() - pred[0] / a_.mass_kg);
+  r[0] = sqrt_wT_ * (-accel_.y().z() - pred[0] / mass);
   r.tail<3>() = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y() + pred.tail<3>());
   const double rr = r.squaredNorm();
   status_.wdot_f_radps2 = gyro_.ydot();
@@ -101,10 +96,10 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   Eigen::Vector4d h[kMaxRotors];
   bool ok[kMaxRotors] = {};  // initialised: with -fPIC GCC 12 warns maybe-uninitialized
   for (int j = 0; j < n; ++j) {
-    const double w2max = a_.speed_max_rpm[j] * a_.speed_max_rpm[j];
+    const double w2max = a_.speed_max_rpm()[j] * a_.speed_max_rpm()[j];
     ok[j] = w2_y_[j] >= w2min_frac * w2max;  // a slow rotor tells nothing
-    h[j][0] = sqrt_wT_ * a_.B(0, j) * w2_y_[j] / a_.mass_kg;
-    h[j].tail<3>() = inv_I_.cwiseProduct(a_.B.col(j).tail<3>()) * w2_y_[j];
+    h[j][0] = sqrt_wT_ * a_.B()(0, j) * w2_y_[j] / mass;
+    h[j].tail<3>() = inv_I_.cwiseProduct(a_.B().col(j).tail<3>()) * w2_y_[j];
     ok[j] = ok[j] && h[j].squaredNorm() > 0.0;
   }
   // Estimation of the isolated rotors: joint least squares on the observable ones (1 or 2).

@@ -17,7 +17,7 @@
 // `persistence` samples in a row. Estimation afterwards: e_hat_j += (dt/tau) de_j for every
 // isolated rotor while it spins fast enough to be observable (joint least squares when two are).
 // When no single rotor explains r, pairs (j, k) are fitted the same way with two parameters.
-#include "rotorftc/control/ftc/airframe.hpp"
+#include "rotorftc/model/airframe.hpp"
 #include "rotorftc/control/second_order_filter.hpp"
 #include "rotorftc/param/schema.hpp"
 
@@ -84,7 +84,8 @@ struct FaultMonitorStatus {
 
 class FaultMonitor {
  public:
-  FaultMonitor(const FtcAirframe& airframe, const FaultMonitorParams& params, double dt_s);
+  /// `airframe`: the controller's model of the vehicle (effectiveness, limits, rigid body).
+  FaultMonitor(const model::Airframe& airframe, const FaultMonitorParams& params, double dt_s);
 
   /// Filters at rest at the given rates and rotor speeds; effectiveness 1; no fault.
   void reset(const Vec3& gyro_B_radps, const RotorVector& rotor_rpm, double gravity_accel_z);
@@ -104,11 +105,12 @@ class FaultMonitor {
   /// supervisor that knows the fault). Never throws; ignored when i is out of range or full.
   void declare(double t_s, int i, double e);
   const FaultMonitorParams& params() const { return params_; }
-  /// Modelled non-rotor moment (N m): Euler terms, rotor gyroscopics, rotational drag.
+  /// Modelled non-rotor moment (N m): Euler terms, rotor gyroscopics, rotational drag
+  /// (model::moment_balance with no applied moment).
   Vec3 nonrotor_moment(const Vec3& w, const RotorVector& rpm) const;
 
  private:
-  FtcAirframe a_;
+  model::Airframe a_;
   FaultMonitorParams params_;
   double dt_s_;
   SecondOrderFilter gyro_, accel_, dist_;

@@ -11,25 +11,6 @@
 #include "rotorftc/math/rotation.hpp"
 
 namespace rotorftc::control::ftc {
-namespace {
-
-// The position loop needs a VehicleParams: mass, gravity and a thrust bound equal to the
-// airframe's total (4 b Omega_max^2 with b chosen so).
-model::VehicleParams position_vehicle(const FtcAirframe& a) {
-  a.validate();
-  model::VehicleParams v;
-  v.mass_kg = a.mass_kg;
-  v.gravity_mps2 = a.gravity_mps2;
-  const double wmax = a.speed_max_rpm.maxCoeff();
-  double tmax = 0.0;
-  for (int i = 0; i < a.n_rotors; ++i) tmax += a.B(0, i) * a.speed_max_rpm[i] * a.speed_max_rpm[i];
-  v.rotor_speed_max_rpm = wmax;
-  v.thrust_coeff_N_per_rpm2 = tmax / (4.0 * wmax * wmax);
-  v.inertia_kgm2 = a.inertia_kgm2;
-  return v;
-}
-
-}  // namespace
 
 const char* to_string(FtcMode m) {
   switch (m) {
@@ -52,32 +33,34 @@ void FtcIndiParams::validate() const {
   param::with_prefix("fdi.", [&] { fdi.validate(dt_s()); });
 }
 
-FtcIndiController::FtcIndiController(const FtcAirframe& airframe, const FtcIndiParams& params)
-    : a_((airframe.validate(), airframe)),
+FtcIndiController::FtcIndiController(const model::VehicleParams& vehicle,
+                                     const FtcIndiParams& params)
+    : a_(vehicle),
       params_((params.validate(), params)),
       dt_s_(params.dt_s()),
-      position_(params.position, position_vehicle(airframe), params.dt_s()),
-      position_reduced_(params.position_reduced, position_vehicle(airframe), params.dt_s()),
-      position_dual_(params.position_dual, position_vehicle(airframe), params.dt_s()),
-      monitor_(airframe, params.fdi, params.dt_s()),
-      alloc_(airframe, params.allocation),
-      probe_(airframe, params.allocation) {
-  w2max_ = a_.speed_max_rpm.cwiseProduct(a_.speed_max_rpm);
-  u_acai_ = RotorVector::Zero(a_.n_rotors);
-  actuator_decay_ = std::exp(-a_.motor_bandwidth_radps * dt_s_);
+      position_(params.position, vehicle, params.dt_s()),
+      position_reduced_(params.position_reduced, vehicle, params.dt_s()),
+      position_dual_(params.position_dual, vehicle, params.dt_s()),
+      monitor_(a_, params.fdi, params.dt_s()),
+      alloc_(a_, params.allocation),
+      probe_(a_, params.allocation) {
+  w2max_ = a_.speed_max_rpm().cwiseProduct(a_.speed_max_rpm());
+  u_acai_ = RotorVector::Zero(a_.n_rotors());
+  // One actuator model for every rotor when speeds are not measured: the slowest rotor's.
+  actuator_decay_ = std::exp(-a_.motor_bandwidth_radps().minCoeff() * dt_s_);
   ControllerObservation obs;
   reset(obs);
 }
 
 void FtcIndiController::reset(const ControllerObservation& obs) {
-  const int n = a_.n_rotors;
+  const int n = a_.n_rotors();
   // Hover squares for the healthy airframe when no speeds are given.
   RotorVector rpm(n);
   if (obs.has_rotor_speed && obs.rotor_speed_rpm.size() == n) {
     rpm = obs.rotor_speed_rpm;
   } else {
-    const double tmax = (a_.B.row(0).transpose().cwiseProduct(w2max_)).sum();
-    const double u = std::clamp(a_.mass_kg * a_.gravity_mps2 / tmax, 0.0, 1.0);
+    const double tmax = (a_.B().row(0).transpose().cwiseProduct(w2max_)).sum();
+    const double u = std::clamp(a_.body().mass_kg * a_.body().gravity_mps2 / tmax, 0.0, 1.0);
     rpm = (w2max_ * u).cwiseSqrt();
   }
   position_.reset();
@@ -85,8 +68,9 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
   position_dual_.reset();
   dual_ = false;
   monitor_.reset(obs.gyro_B_radps, rpm,
-                 obs.accel_B_mps2.allFinite() && obs.accel_B_mps2.norm() > 0 ? obs.accel_B_mps2.z()
-                                                                             : -a_.gravity_mps2);
+                 obs.accel_B_mps2.allFinite() && obs.accel_B_mps2.norm() > 0
+                     ? obs.accel_B_mps2.z()
+                     : -a_.body().gravity_mps2);
   e_used_ = RotorVector::Ones(n);
   alloc_.set_effectiveness(e_used_);
   last_cmd_ = rpm;
@@ -102,9 +86,9 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
 }
 
 void FtcIndiController::refresh_availability() {
-  const int n = a_.n_rotors;
+  const int n = a_.n_rotors();
   probe_.set_effectiveness(e_used_);
-  const double tmax = (a_.B.row(0).transpose().cwiseProduct(w2max_)).sum();
+  const double tmax = (a_.B().row(0).transpose().cwiseProduct(w2max_)).sum();
   const RotorVector ones = RotorVector::Ones(n);
   const Wrench big(2.0 * tmax, 0.0, 0.0, 0.0);
   status_.thrust_held_N = probe_.allocate(big, Wrench(1.0, 300.0, 300.0, 300.0), ones).wrench[0];
@@ -115,12 +99,12 @@ void FtcIndiController::refresh_availability() {
   // finite and non-negative, so it does not throw.
   for (int i = 0; i < n; ++i) {
     const double e = e_used_[i];
-    u_acai_[i] = (std::isfinite(e) && e >= params_.fdi.lost_threshold ? std::min(e, 1.0) : 0.0) *
-                 w2max_[i];
+    u_acai_[i] =
+        (std::isfinite(e) && e >= params_.fdi.lost_threshold ? std::min(e, 1.0) : 0.0) * w2max_[i];
   }
-  const Wrench G(a_.mass_kg * a_.gravity_mps2, 0.0, 0.0, 0.0);
-  status_.acai_with_yaw = analysis::acai(a_.B, u_acai_, G);
-  status_.acai_without_yaw = analysis::acai_without_yaw(a_.B, u_acai_, G);
+  const Wrench G(a_.body().mass_kg * a_.body().gravity_mps2, 0.0, 0.0, 0.0);
+  status_.acai_with_yaw = analysis::acai(a_.B(), u_acai_, G);
+  status_.acai_without_yaw = analysis::acai_without_yaw(a_.B(), u_acai_, G);
 }
 
 void FtcIndiController::push_event(double t_s, const char* kind, const char* detail) {
@@ -156,7 +140,7 @@ void FtcIndiController::set_mode(double t_s, FtcMode m, const char* reason) {
 }
 
 RotorVector FtcIndiController::update(const ControllerObservation& obs) {
-  const int n = a_.n_rotors;
+  const int n = a_.n_rotors();
   const TrajectoryPoint& ref = obs.ref;
   const bool ok = math::all_finite(obs.p_W_m, obs.v_W_mps, obs.q_WB, obs.gyro_B_radps,
                                    obs.accel_B_mps2, obs.euler_rad, ref.p_W_m, ref.v_W_mps,
@@ -272,7 +256,7 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   if (reduced && params_.remove_coning && std::abs(spin) > params_.coning_min_spin_radps) {
     // Horizontal specific force of the thrust off the spin axis (last thrust command).
     const Vec3 off = R * (Vec3::UnitZ() - n_B * n_B.z());
-    Vec3 a_c = -(status_.thrust_cmd_N / a_.mass_kg) * off;
+    Vec3 a_c = -(status_.thrust_cmd_N / a_.body().mass_kg) * off;
     a_c.z() = 0.0;
     // The body spins about n_B; in the world that is about the vertical at rate spin * sign.
     const double Om = spin * (R * n_B).z();
@@ -287,9 +271,9 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   PositionPid& pos = dual ? position_dual_ : (reduced ? position_reduced_ : position_);
   pos.update(p_pos, v_pos, ref, status_.thrust_limit_N);
   const Vec3 a_ach = pos.status().accel_achievable_mps2;
-  const Vec3 f(-a_ach.x(), -a_ach.y(), a_.gravity_mps2 - a_ach.z());
+  const Vec3 f(-a_ach.x(), -a_ach.y(), a_.body().gravity_mps2 - a_ach.z());
   const double fn = std::max(f.norm(), 1e-6);
-  const double thrust_cmd = a_.mass_kg * fn / nz;
+  const double thrust_cmd = a_.body().mass_kg * fn / nz;
   status_.thrust_cmd_N = thrust_cmd;
   status_.p_ref_W_m = ref.p_W_m;
 
@@ -330,18 +314,19 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   const Vec3 nu = k_rate.cwiseProduct(w_cmd - w);
   Wrench act = Wrench::Zero();
   const RotorVector& w2f = monitor_.w2_f();
-  for (int i = 0; i < n; ++i) act += a_.B.col(i) * (e_hat[i] * w2f[i]);
-  const Vec3 M = params_.indi_model_terms
-                     ? Vec3(a_.inertia_kgm2.cwiseProduct(nu - fs.residual_moment_radps2) -
-                            monitor_.nonrotor_moment(w, rpm))
-                     : Vec3(act.tail<3>() + a_.inertia_kgm2.cwiseProduct(nu - monitor_.wdot_f()));
+  for (int i = 0; i < n; ++i) act += a_.B().col(i) * (e_hat[i] * w2f[i]);
+  const Vec3 M =
+      params_.indi_model_terms
+          ? Vec3(a_.body().inertia_kgm2.cwiseProduct(nu - fs.residual_moment_radps2) -
+                 monitor_.nonrotor_moment(w, rpm))
+          : Vec3(act.tail<3>() + a_.body().inertia_kgm2.cwiseProduct(nu - monitor_.wdot_f()));
   status_.moment_cmd_Nm = M;
 
   // 7. Allocation: roll/pitch > thrust > yaw; lost rotors preferred off.
   Wrench weights = params_.allocation.weights();
   if (reduced) weights[3] = params_.reduced_yaw_weight;
   double tsum = 0.0;
-  for (int i = 0; i < n; ++i) tsum += e_hat[i] * a_.B(0, i) * w2max_[i];
+  for (int i = 0; i < n; ++i) tsum += e_hat[i] * a_.B()(0, i) * w2max_[i];
   const double u_share = tsum > 0 ? std::clamp(thrust_cmd / tsum, 0.0, 1.0) : 0.0;
   RotorVector u_pref(n);
   for (int i = 0; i < n; ++i)
@@ -349,21 +334,20 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   const WlsResult& res = alloc_.allocate(Wrench(thrust_cmd, M.x(), M.y(), M.z()), weights, u_pref);
   RotorVector cmd = res.omega_cmd_rpm;
   for (int i = 0; i < n; ++i)
-    if (e_hat[i] < params_.fdi.lost_threshold) cmd[i] = a_.speed_min_rpm[i];
+    if (e_hat[i] < params_.fdi.lost_threshold) cmd[i] = a_.speed_min_rpm()[i];
   last_cmd_ = cmd;
   if (reduced && params_.coupling_assist) {
     // Deficit of the allocated roll/pitch acceleration, asked of the other axis next step:
     // nu minus what the allocated moment gives, (M_alloc + D)/I + r_M = nu - (M - M_alloc)/I.
     const Vec3 Mach = res.wrench.tail<3>();
-    const Vec3 deficit =
-        nu - (Mach - (M - a_.inertia_kgm2.cwiseProduct(nu))).cwiseQuotient(a_.inertia_kgm2);
-    double omega_r = 0.0;
-    for (int i = 0; i < n; ++i) omega_r += a_.spin[i] * rpm[i];
-    omega_r *= kRpmToRadps;
-    const Vec3& I = a_.inertia_kgm2;
-    const double JT = a_.rotor_inertia_kgm2;
-    const double cp = ((I[1] - I[2]) * w.z() + JT * omega_r) / I[0];  // p' per q
-    const double cq = ((I[2] - I[0]) * w.z() - JT * omega_r) / I[1];  // q' per p
+    const Vec3 deficit = nu - (Mach - (M - a_.body().inertia_kgm2.cwiseProduct(nu)))
+                                  .cwiseQuotient(a_.body().inertia_kgm2);
+    // How q drives p' and p drives q': the coupling terms of the rotational dynamics.
+    const model::RigidBody& body = a_.body();
+    const Mat3 D = model::moment_balance_jacobian(body.inertia_kgm2, body.drag_rotational_Nms2, w,
+                                                  a_.rotor_momentum(rpm));
+    const double cp = D(0, 1) / body.inertia_kgm2[0];  // p' per q
+    const double cq = D(1, 0) / body.inertia_kgm2[1];  // q' per p
     Vec3 target = Vec3::Zero();
     const double lim = params_.coupling_rate_limit_radps, cmin = params_.coupling_min_1ps;
     if (std::abs(cp) > cmin) target.y() = std::clamp(deficit.x() / cp, -lim, lim);
@@ -378,8 +362,8 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
 
   // 8. Commanded Euler angles for the metrics (NaN yaw once yaw is given up).
   const double yaw = reduced ? obs.euler_rad.z() : ref.yaw_rad;
-  const ThrustAttitude ta =
-      invert_thrust_attitude(a_ach, std::sin(yaw), std::cos(yaw), a_.mass_kg, a_.gravity_mps2);
+  const ThrustAttitude ta = invert_thrust_attitude(a_ach, std::sin(yaw), std::cos(yaw),
+                                                   a_.body().mass_kg, a_.body().gravity_mps2);
   status_.euler_cmd_rad =
       Vec3(ta.roll_rad, ta.pitch_rad, reduced ? std::numeric_limits<double>::quiet_NaN() : yaw);
   return cmd;
@@ -387,7 +371,7 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
 
 std::vector<std::string> FtcIndiController::telemetry_names() const {
   std::vector<std::string> names = {"ftc_mode"};
-  for (int i = 0; i < a_.n_rotors; ++i) names.push_back("eff_hat" + std::to_string(i + 1));
+  for (int i = 0; i < a_.n_rotors(); ++i) names.push_back("eff_hat" + std::to_string(i + 1));
   const char* rest[] = {"x_ref_m",      "y_ref_m",       "z_ref_m",         "fdi_candidate",
                         "fdi_de",       "fdi_explained", "fdi_residual",    "res_p_radps2",
                         "res_q_radps2", "res_r_radps2",  "res_thrust_mps2", "n_tilt_rad",
@@ -402,7 +386,7 @@ void FtcIndiController::write_telemetry(double* o) const {
   const FaultMonitorStatus& fs = monitor_.status();
   int k = 0;
   o[k++] = static_cast<double>(static_cast<int>(status_.mode));
-  for (int i = 0; i < a_.n_rotors; ++i) o[k++] = monitor_.effectiveness()[i];
+  for (int i = 0; i < a_.n_rotors(); ++i) o[k++] = monitor_.effectiveness()[i];
   for (int i = 0; i < 3; ++i) o[k++] = status_.p_ref_W_m[i];
   o[k++] = fs.candidate + 1;
   o[k++] = fs.candidate_de;

@@ -13,7 +13,6 @@
 #include <array>
 
 #include "rotorftc/control/controller.hpp"
-#include "rotorftc/control/ftc/airframe.hpp"
 #include "rotorftc/control/ftc/fault_monitor.hpp"
 #include "rotorftc/control/ftc/spin_equilibrium.hpp"
 #include "rotorftc/control/ftc/wls_allocator.hpp"
@@ -213,12 +212,14 @@ struct FtcIndiStatus {
 
 class FtcIndiController final : public Controller {
  public:
-  FtcIndiController(const FtcAirframe& airframe, const FtcIndiParams& params);
+  /// `vehicle` is the controller's model of the vehicle (model::Airframe: effectiveness, limits,
+  /// rigid body). Throws std::invalid_argument.
+  FtcIndiController(const model::VehicleParams& vehicle, const FtcIndiParams& params);
 
   void reset(const ControllerObservation& obs) override;
   RotorVector update(const ControllerObservation& obs) override;
   double dt_s() const override { return dt_s_; }
-  int n_rotors() const override { return a_.n_rotors; }
+  int n_rotors() const override { return a_.n_rotors(); }
   Vec3 attitude_cmd_rad() const override { return status_.euler_cmd_rad; }
   std::vector<std::string> telemetry_names() const override;
   void write_telemetry(double* out) const override;
@@ -241,7 +242,7 @@ class FtcIndiController final : public Controller {
   void refresh_availability();
   void set_mode(double t_s, FtcMode m, const char* reason);
 
-  FtcAirframe a_;
+  model::Airframe a_;
   FtcIndiParams params_;
   double dt_s_;
   PositionPid position_, position_reduced_, position_dual_;

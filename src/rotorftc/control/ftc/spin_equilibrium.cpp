@@ -7,13 +7,13 @@
 
 namespace rotorftc::control::ftc {
 
-int opposite_rotor(const FtcAirframe& a, int i) {
-  const Vec3 pi = a.rotor_position_m(i);
+int opposite_rotor(const model::Airframe& a, int i) {
+  const Vec3 pi = a.position_m(i);
   int best = -1;
   double best_c = 0.0;
-  for (int j = 0; j < a.n_rotors; ++j) {
+  for (int j = 0; j < a.n_rotors(); ++j) {
     if (j == i) continue;
-    const Vec3 pj = a.rotor_position_m(j);
+    const Vec3 pj = a.position_m(j);
     const double c = -pi.dot(pj) / (pi.norm() * pj.norm() + 1e-300);
     if (c > best_c) {
       best_c = c;
@@ -26,7 +26,7 @@ int opposite_rotor(const FtcAirframe& a, int i) {
 namespace {
 
 struct Ctx {
-  const FtcAirframe* a;
+  const model::Airframe* a;
   const RotorVector* e;
   int f, o, c0, c1;
   double rho, w_usable;
@@ -34,7 +34,7 @@ struct Ctx {
 
 // Rotor squares (rpm^2) for the cross square s (rpm^2).
 void squares(const Ctx& c, double s, RotorVector* w) {
-  w->setZero(c.a->n_rotors);
+  w->setZero(c.a->n_rotors());
   (*w)[c.c0] = s;
   (*w)[c.c1] = s;
   (*w)[c.o] = (*c.e)[c.o] > 1e-6 ? c.rho * s : 0.0;  // a lost opposite rotor is stopped
@@ -43,45 +43,43 @@ void squares(const Ctx& c, double s, RotorVector* w) {
 }
 
 Eigen::Vector4d equations(const Ctx& c, const Eigen::Vector4d& x, double s_scale) {
-  const FtcAirframe& a = *c.a;
+  const model::Airframe& a = *c.a;
   const Vec3 w(x[0], x[1], x[2]);
   RotorVector sq;
   squares(c, x[3] * s_scale, &sq);
   Wrench U = Wrench::Zero();
-  double omega_r = 0.0;
-  for (int i = 0; i < a.n_rotors; ++i) {
-    U += a.B.col(i) * ((*c.e)[i] * sq[i]);
-    omega_r += a.spin[i] * std::sqrt(std::max(sq[i], 0.0));
+  RotorVector rpm(a.n_rotors());
+  for (int i = 0; i < a.n_rotors(); ++i) {
+    U += a.B().col(i) * ((*c.e)[i] * sq[i]);
+    rpm[i] = std::sqrt(std::max(sq[i], 0.0));
   }
-  omega_r *= kRpmToRadps;
-  const Vec3& I = a.inertia_kgm2;
-  const double JT = a.rotor_inertia_kgm2;
-  const Vec3 drag = a.drag_rotational_Nms2.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
+  const model::RigidBody& b = a.body();
+  const Vec3 M = model::moment_balance(b.inertia_kgm2, b.drag_rotational_Nms2, w, U.tail<3>(),
+                                       a.rotor_momentum(rpm));
   Eigen::Vector4d F;
-  F[0] = U[1] + (I[1] - I[2]) * w[1] * w[2] + JT * w[1] * omega_r - drag[0];
-  F[1] = U[2] + (I[2] - I[0]) * w[0] * w[2] - JT * w[0] * omega_r - drag[1];
-  F[2] = U[3] + (I[0] - I[1]) * w[0] * w[1] - drag[2];
+  F.head<3>() = M;
   const double wn = std::max(w.norm(), 1e-9);
-  F[3] = (U[0] * std::abs(w[2]) / wn - a.mass_kg * a.gravity_mps2) / a.mass_kg * 0.01;
+  F[3] = (U[0] * std::abs(w[2]) / wn - a.body().mass_kg * a.body().gravity_mps2) /
+         a.body().mass_kg * 0.01;
   return F;
 }
 
 }  // namespace
 
-SpinEquilibrium solve_spin_equilibrium(const FtcAirframe& a, const RotorVector& e, int failed,
+SpinEquilibrium solve_spin_equilibrium(const model::Airframe& a, const RotorVector& e, int failed,
                                        const SpinDesign& d) {
   SpinEquilibrium out;
-  out.rotor_rpm = RotorVector::Zero(a.n_rotors);
-  if (a.n_rotors != 4 || failed < 0 || failed >= 4 || e.size() != 4) return out;
+  out.rotor_rpm = RotorVector::Zero(a.n_rotors());
+  if (a.n_rotors() != 4 || failed < 0 || failed >= 4 || e.size() != 4) return out;
   const int o = opposite_rotor(a, failed);
   if (o < 0) return out;
   int cr[2], k = 0;
   for (int i = 0; i < 4; ++i)
     if (i != failed && i != o) cr[k++] = i;
-  const double wmax = a.speed_max_rpm[failed] * a.speed_max_rpm[failed];
+  const double wmax = a.speed_max_rpm()[failed] * a.speed_max_rpm()[failed];
   Ctx c{&a,    &e,    failed,           o,
         cr[0], cr[1], d.opposite_ratio, wmax * d.failed_usable_fraction * d.failed_usable_fraction};
-  const double s_scale = a.speed_max_rpm[cr[0]] * a.speed_max_rpm[cr[0]];
+  const double s_scale = a.speed_max_rpm()[cr[0]] * a.speed_max_rpm()[cr[0]];
 
   // Initial guess: level thrust m g, spin from the yaw torque against the yaw drag.
   Eigen::Vector4d x;
@@ -89,10 +87,10 @@ SpinEquilibrium solve_spin_equilibrium(const FtcAirframe& a, const RotorVector& 
     RotorVector sq;
     squares(c, s_scale, &sq);
     Wrench U = Wrench::Zero();
-    for (int i = 0; i < 4; ++i) U += a.B.col(i) * (e[i] * sq[i]);
-    const double s0 = a.mass_kg * a.gravity_mps2 / U[0];  // fraction of s_scale
+    for (int i = 0; i < 4; ++i) U += a.B().col(i) * (e[i] * sq[i]);
+    const double s0 = a.body().mass_kg * a.body().gravity_mps2 / U[0];  // fraction of s_scale
     const double mz = U[3] * s0;
-    const double kz = std::max(a.drag_rotational_Nms2[2], 1e-9);
+    const double kz = std::max(a.body().drag_rotational_Nms2[2], 1e-9);
     const double r0 = (mz >= 0 ? 1.0 : -1.0) * std::sqrt(std::abs(mz) / kz);
     x << 0.0, 0.0, r0, s0;
   }
@@ -130,10 +128,10 @@ SpinEquilibrium solve_spin_equilibrium(const FtcAirframe& a, const RotorVector& 
   bool fits = x[3] > 0;
   for (int i = 0; i < 4; ++i) {
     out.rotor_rpm[i] = std::sqrt(std::max(sq[i], 0.0));
-    fits = fits && out.rotor_rpm[i] <= a.speed_max_rpm[i] * (1 + 1e-9);
+    fits = fits && out.rotor_rpm[i] <= a.speed_max_rpm()[i] * (1 + 1e-9);
   }
   Wrench U = Wrench::Zero();
-  for (int i = 0; i < 4; ++i) U += a.B.col(i) * (e[i] * sq[i]);
+  for (int i = 0; i < 4; ++i) U += a.B().col(i) * (e[i] * sq[i]);
   out.thrust_N = U[0];
   out.omega_B_radps = w;
   const double wn = w.norm();

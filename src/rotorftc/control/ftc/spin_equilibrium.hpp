@@ -11,7 +11,7 @@
 // carry the same square s, the rotor opposite the failed one (o) carries rho s, the failed rotor
 // (f) gives what it can up to the same effective thrust, e_f w_f = min(rho s, e_f w_usable).
 // Unknowns p, q, r, s; Newton's method with a central-difference Jacobian. Quad layouts only.
-#include "rotorftc/control/ftc/airframe.hpp"
+#include "rotorftc/model/airframe.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control::ftc {
@@ -44,11 +44,11 @@ struct SpinEquilibrium {
 };
 
 /// Rotor opposite rotor i (the one whose hub is most nearly at -position_i), -1 if none.
-int opposite_rotor(const FtcAirframe& a, int i);
+int opposite_rotor(const model::Airframe& a, int i);
 
 /// Solves the equilibrium for rotor `failed` with effectiveness e (vertical force m g).
 /// Allocation-free; never throws (ok = false when Newton fails or the layout is not a quad).
-SpinEquilibrium solve_spin_equilibrium(const FtcAirframe& a, const RotorVector& e, int failed,
+SpinEquilibrium solve_spin_equilibrium(const model::Airframe& a, const RotorVector& e, int failed,
                                        const SpinDesign& design);
 
 }  // namespace rotorftc::control::ftc

@@ -37,26 +37,32 @@ bool cholesky_solve(RotorMatrix& H, int k, double* x) {
 
 }  // namespace
 
-WlsAllocator::WlsAllocator(const FtcAirframe& a, const WlsParams& params)
-    : n_(a.n_rotors), params_(params) {
-  a.validate();
+WlsAllocator::WlsAllocator(const model::Airframe& a, const WlsParams& params)
+    : n_(a.n_rotors()), params_(params), B_(a.B()) {
   params_.validate();
-  row_scale_ = Wrench(1.0 / a.mass_kg, 1.0 / a.inertia_kgm2[0], 1.0 / a.inertia_kgm2[1],
-                      1.0 / a.inertia_kgm2[2]);
-  w2max_ = a.speed_max_rpm.cwiseProduct(a.speed_max_rpm);
+  weights_ = params_.weights();
+  const Vec3& I = a.body().inertia_kgm2;
+  row_scale_ = Wrench(1.0 / a.body().mass_kg, 1.0 / I[0], 1.0 / I[1], 1.0 / I[2]);
+  e_hat_ = RotorVector::Ones(n_);
+  u_ = RotorVector::Constant(n_, 0.5);
+  set_limits(a.speed_min_rpm(), a.speed_max_rpm());
+  res_.u = u_;
+  res_.omega_cmd_rpm = a.speed_max_rpm() * std::sqrt(0.5);
+  res_.wrench = wrench_of(u_);
+}
+
+void WlsAllocator::set_limits(const RotorVector& min_rpm, const RotorVector& max_rpm) {
+  model::Airframe::check_speed_limits(n_, min_rpm, max_rpm);
+  w2max_ = max_rpm.cwiseProduct(max_rpm);
   u_min_.resize(n_);
   for (int i = 0; i < n_; ++i) {
-    const double r = a.speed_min_rpm[i] / a.speed_max_rpm[i];
+    const double r = min_rpm[i] / max_rpm[i];
     u_min_[i] = r * r;
   }
   Bn_.resize(4, n_);
-  for (int i = 0; i < n_; ++i) Bn_.col(i) = row_scale_.cwiseProduct(a.B.col(i)) * w2max_[i];
+  for (int i = 0; i < n_; ++i) Bn_.col(i) = row_scale_.cwiseProduct(B_.col(i)) * w2max_[i];
   Be_ = Bn_;
-  e_hat_ = RotorVector::Ones(n_);
-  u_ = RotorVector::Constant(n_, 0.5);
-  res_.u = u_;
-  res_.omega_cmd_rpm = a.speed_max_rpm * std::sqrt(0.5);
-  res_.wrench = wrench_of(u_);
+  for (int i = 0; i < n_; ++i) Be_.col(i) = Bn_.col(i) * e_hat_[i];
 }
 
 void WlsAllocator::set_effectiveness(const RotorVector& e) {

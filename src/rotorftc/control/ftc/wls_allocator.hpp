@@ -9,7 +9,8 @@
 // diag(Omega_max^2): wrench rows in accelerations (m/s^2, rad/s^2), so the weights compare like
 // with like. Large weight ratios give priorities: roll/pitch > thrust > yaw by default, so yaw is
 // the first thing given up when the wrench does not fit. Fixed-size storage, allocation-free.
-#include "rotorftc/control/ftc/airframe.hpp"
+#include "rotorftc/control/control_allocator.hpp"
+#include "rotorftc/model/airframe.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control::ftc {
@@ -51,13 +52,26 @@ struct WlsResult {
   bool converged = false;
 };
 
-class WlsAllocator {
+class WlsAllocator final : public ControlAllocator {
  public:
-  WlsAllocator(const FtcAirframe& airframe, const WlsParams& params);
+  /// `airframe`: the controller's model (B, speed limits, mass and inertia for the row scaling).
+  WlsAllocator(const model::Airframe& airframe, const WlsParams& params);
 
-  /// Effectiveness estimate used in B_n (1 healthy, 0 lost).
-  void set_effectiveness(const RotorVector& e_hat);
+  /// Effectiveness estimate used in B_n (1 healthy, 0 lost), clamped to [0, 1].
+  void set_effectiveness(const RotorVector& e_hat) override;
   const RotorVector& effectiveness() const { return e_hat_; }
+  /// New speed limits (rpm): the normalisation Omega_max^2 and the lower bounds u_min.
+  void set_limits(const RotorVector& min_rpm, const RotorVector& max_rpm) override;
+  /// The interface's allocate: the weights of set_weights (default params().weights()) and the
+  /// preferred squares of set_preferred (default 0.5 for every rotor).
+  const RotorVector& allocate(const Wrench& wrench) override {
+    if (u_pref_.size() != n_) u_pref_ = RotorVector::Constant(n_, 0.5);
+    return allocate(wrench, weights_, u_pref_).omega_cmd_rpm;
+  }
+  Wrench allocated_wrench() const override { return res_.wrench; }
+  int n_rotors() const override { return n_; }
+  void set_weights(const Wrench& weights) { weights_ = weights; }
+  void set_preferred(const RotorVector& u_pref) { u_pref_ = u_pref; }
 
   /// Solve for the wrench (N, N m) with the given per-row weights (a zero weight drops the row).
   /// u_pref: preferred normalised squares (regularisation target); warm start from the last
@@ -74,6 +88,9 @@ class WlsAllocator {
  private:
   int n_;
   WlsParams params_;
+  EffectivenessMatrix B_;  // healthy, per rpm^2
+  Wrench weights_ = WlsParams{}.weights();
+  RotorVector u_pref_;
   Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxRotors> Bn_;  // healthy, normalised
   Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxRotors> Be_;  // with e_hat
   Wrench row_scale_;                                               // 1/m, 1/Ixx, 1/Iyy, 1/Izz
