@@ -12,6 +12,21 @@ PlantState unpack(const StateVector& x, int n_rotors) {
   return s;
 }
 
+namespace {
+
+// model::moment_balance (rigid_body.hpp) for rotor momentum h = (0, 0, hz), every rotor axial:
+// the same balance and the same numbers (the products of the zero h_x, h_y left out: they cost
+// a tenth of a physics step), (((e + M) - d) + g) per axis with g = (-q hz, p hz, 0).
+inline Vec3 moment_balance_axial(const Vec3& I, const Vec3& k, const Vec3& w, const Wrench& U,
+                                 double hz) {
+  const Vec3 d = k.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
+  return Vec3((((I[1] - I[2]) * w[1] * w[2] + U[1]) - d[0]) - w[1] * hz,
+              (((I[2] - I[0]) * w[0] * w[2] + U[2]) - d[1]) + w[0] * hz,
+              ((I[0] - I[1]) * w[0] * w[1] + U[3]) - d[2]);
+}
+
+}  // namespace
+
 MultirotorPlant::MultirotorPlant(const VehicleParams& params)
     : params_((params.validate(), params)), airframe_(params_) {
   inv_inertia_ = params_.inertia_kgm2.cwiseInverse();
@@ -98,16 +113,20 @@ StateVectorN<N> MultirotorPlant::derivative_n(const StateVectorN<N>& x, const St
   // h = J_T (2 pi / 60) sum s_i Omega_i a_i (model/rigid_body.hpp), plus the optional spin-up
   // reaction -s_i J_T dOmega_i/dt a_i. Axial rotors: h = -J_T Omega_r z_B with
   // Omega_r = (2 pi / 60) sum s_i Omega_i, the reaction about z_B only.
-  Vec3 h, reaction = Vec3::Zero();
   if (airframe_.axial()) {
-    h = Vec3(0.0, 0.0, -spin_gyro_.head<N>().dot(rotor));  // -J_T Omega_r (N m s)
-    if (params_.rotor_reaction_torque) reaction[2] = spin_reaction_.head<N>().dot(rotor_dot);
-  } else {
-    h = momentum_.leftCols<N>() * rotor;
-    if (params_.rotor_reaction_torque) reaction = -(momentum_.leftCols<N>() * rotor_dot);
+    const double hz = -spin_gyro_.head<N>().dot(rotor);  // -J_T Omega_r (N m s)
+    const double reaction =
+        params_.rotor_reaction_torque ? spin_reaction_.head<N>().dot(rotor_dot) : 0.0;
+    const Vec3 M = moment_balance_axial(P.inertia_kgm2, P.drag_rotational_Nms2, w, U, hz);
+    dx[kRate] = M[0] * inv_inertia_[0];
+    dx[kRate + 1] = M[1] * inv_inertia_[1];
+    dx[kRate + 2] = (M[2] + reaction) * inv_inertia_[2];
+    return dx;
   }
-  const Vec3 M = moment_balance(P.inertia_kgm2, P.drag_rotational_Nms2, w, U.tail<3>(), h);
-  dx.template segment<3>(kRate) = (M + reaction).cwiseProduct(inv_inertia_);
+  const Vec3 h = momentum_.leftCols<N>() * rotor;
+  Vec3 M = moment_balance(P.inertia_kgm2, P.drag_rotational_Nms2, w, U.tail<3>(), h);
+  if (params_.rotor_reaction_torque) M -= momentum_.leftCols<N>() * rotor_dot;
+  dx.template segment<3>(kRate) = M.cwiseProduct(inv_inertia_);
   return dx;
 }
 

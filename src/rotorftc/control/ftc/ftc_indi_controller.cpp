@@ -342,12 +342,24 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
     const Vec3 Mach = res.wrench.tail<3>();
     const Vec3 deficit = nu - (Mach - (M - a_.body().inertia_kgm2.cwiseProduct(nu)))
                                   .cwiseQuotient(a_.body().inertia_kgm2);
-    // How q drives p' and p drives q': the coupling terms of the rotational dynamics.
-    const model::RigidBody& body = a_.body();
-    const Mat3 D = model::moment_balance_jacobian(body.inertia_kgm2, body.drag_rotational_Nms2, w,
-                                                  a_.rotor_momentum(rpm));
-    const double cp = D(0, 1) / body.inertia_kgm2[0];  // p' per q
-    const double cq = D(1, 0) / body.inertia_kgm2[1];  // q' per p
+    // How q drives p' and p drives q': entries (0, 1) and (1, 0) of
+    // model::moment_balance_jacobian, written for axial rotors in the order the envelope's
+    // numbers were computed in (the jacobian itself for canted ones).
+    const Vec3& I = a_.body().inertia_kgm2;
+    double cp = 0.0, cq = 0.0;
+    if (a_.axial()) {
+      double omega_r = 0.0;
+      for (int i = 0; i < n; ++i) omega_r += a_.spin()[i] * rpm[i];
+      omega_r *= kRpmToRadps;
+      const double JT = a_.rotor_inertia_kgm2();
+      cp = ((I[1] - I[2]) * w.z() + JT * omega_r) / I[0];  // p' per q
+      cq = ((I[2] - I[0]) * w.z() - JT * omega_r) / I[1];  // q' per p
+    } else {
+      const Mat3 D = model::moment_balance_jacobian(I, a_.body().drag_rotational_Nms2, w,
+                                                    a_.rotor_momentum(rpm));
+      cp = D(0, 1) / I[0];
+      cq = D(1, 0) / I[1];
+    }
     Vec3 target = Vec3::Zero();
     const double lim = params_.coupling_rate_limit_radps, cmin = params_.coupling_min_1ps;
     if (std::abs(cp) > cmin) target.y() = std::clamp(deficit.x() / cp, -lim, lim);
