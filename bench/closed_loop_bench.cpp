@@ -77,10 +77,9 @@ void BM_MetricsControlStep(benchmark::State& st) {
   model::PlantState state = l.plant.hover_state(Vec3(0, 0, -2));
   model::PlantInput input;
   input.rotor_cmd_rpm = state.rotor_speed_rpm;
-  sensors::ImuSample imu;
   double t = 11.0;
   for (auto _ : st) {
-    m.on_step(sim::StepContext{0, t, state, input, imu, true});
+    m.on_step(sim::StepContext{0, t, state, input, true});
     t += 2e-3;
   }
   benchmark::DoNotOptimize(m.metrics());
@@ -111,10 +110,10 @@ BENCHMARK(BM_ClosedLoopStepHexa)->Unit(benchmark::kMillisecond);
 // paper's helix, and the complete loss of rotor 1 on the helix raised to 10 m
 // (scenarios/ftc/complete_loss.yaml).
 void ftc_flight(benchmark::State& st, const std::string& file, const std::string& loss) {
-  const scenario::Scenario s = scenario::load_scenario(
-      std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/" + file,
-      {"controller.type=ftc_indi", "wind.dryden.enabled=true", "log.rate_hz=0", "duration_s=20",
-       "faults.0.loss=" + loss});
+  const scenario::Scenario s =
+      scenario::load_scenario(std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/" + file,
+                              {"controller.type=ftc_indi", "wind.dryden.enabled=true",
+                               "log.rate_hz=0", "duration_s=20", "faults.0.loss=" + loss});
   std::int64_t steps = 0;
   for (auto _ : st) {
     const scenario::RunOutput out = scenario::run_scenario(s);

@@ -106,7 +106,8 @@ class Hold final : public sim::CommandSource {
   RotorVector u_;
 };
 
-// 60 s open loop at 1 kHz: engine, plant, turbulence, IMU, no observer.
+// 60 s open loop at 1 kHz: engine, plant, turbulence, no observer (an open-loop source reads
+// no sensors: the IMU is a stage of closed-loop flights, scenario::Flight).
 void BM_OpenLoopReplay60s(benchmark::State& st) {
   Plant p;
   p.s.faults.clear();
@@ -118,8 +119,7 @@ void BM_OpenLoopReplay60s(benchmark::State& st) {
   std::int64_t steps = 0;
   for (auto _ : st) {
     environment::WindModel wind(p.s.wind, 1);
-    sensors::Imu imu(p.s.imu, 1);
-    sim::Simulation sim(p.plant, cfg, faults, &wind, &imu);
+    sim::Simulation sim(p.plant, cfg, faults, &wind);
     Hold hold(p.plant.hover_state(Vec3(0, 0, -2)).rotor_speed_rpm);
     const sim::RunResult r = sim.run(p.plant.hover_state(Vec3(0, 0, -100)), hold, nullptr);
     steps += r.steps;

@@ -160,11 +160,12 @@ def keys_markdown() -> str:
 class Simulation:
     """One flight of a scenario, one control step per call: you give the rotor commands.
 
-    reset(seed=None) -> obs; step(rotor_cmd_rpm) -> (obs, done). The scenario's faults, wind and
-    IMU act as in run(); its controller does not fly (you are the controller). obs is a dict of
-    numpy arrays: t_s, position_m, velocity_mps, quaternion_wxyz, euler_rad, rates_radps,
-    rotor_speed_rpm, gyro_radps and accel_mps2 (the IMU sample), effectiveness (1 - loss per
-    rotor, the fault state) and wind_mps. dt_s is the control period (commands are held for
+    reset(seed=None) -> obs; step(rotor_cmd_rpm) -> (obs, done). The flight run() flies (the
+    same flight builder): initial state, flight rules (sim.*), faults, wind and sensors act as
+    in run(); its controller does not fly (you are the controller). obs is a dict of numpy
+    arrays: t_s, position_m, velocity_mps, quaternion_wxyz, euler_rad, rates_radps (the truth),
+    rotor_speed_rpm, gyro_radps and accel_mps2 (the IMU as a controller gets it: noise, the
+    gyro delay, gyro faults), effectiveness (1 - loss per rotor, the fault state) and wind_mps. dt_s is the control period (commands are held for
     dt_s / physics_dt_s physics steps)."""
 
     def __init__(self, scenario: ScenarioLike = None,
@@ -186,8 +187,10 @@ class Simulation:
 
     def step_attitude(self, thrust_N: float, euler_cmd_rad: Sequence[float]):
         """One control step flown by the scenario's inner loops (attitude P, robust MRAC --
-        off for controller.type indi --, INDI, allocation, with the controller.* gains) towards
-        a total thrust (N) and Euler angles [roll, pitch, yaw] (rad): your own outer loop."""
+        off for controller.type indi --, INDI, allocation, with the controller.* gains, built
+        from the controller's model with model_error.* and fed the flight's sensors and
+        estimate) towards a total thrust (N) and Euler angles [roll, pitch, yaw] (rad): your own
+        outer loop."""
         return self._sim.step_attitude(float(thrust_N), np.asarray(euler_cmd_rad, dtype=np.float64))
 
     def step_rates(self, thrust_N: float, rates_cmd_radps: Sequence[float]):
@@ -243,7 +246,7 @@ class BatchSimulation:
             rotor (1-based, as in scenario files; 0 keeps the flight's own faults), loss, t_start_s.
     step(rotor_cmd_rpm) -> (obs, done): commands of shape (n, n_rotors); flights that are done
     stay where they stopped. obs: the Simulation's arrays with a leading axis n, plus status
-    (0 running, 1 completed, 2 diverged, 3 crashed)."""
+    (0 running, 1 completed, 2 diverged, 3 crashed, 4 lost_control)."""
 
     def __init__(self, scenario: ScenarioLike = None, n: int = 1, threads: Optional[int] = None,
                  overrides: Optional[Mapping[str, Any]] = None,

@@ -22,8 +22,10 @@ one control period (the scenario's controller.rate_hz).
 
 Reward per step:  r = 1 - |e_p|^2 - 0.1 |v|^2 - 0.01 |omega|^2   (e_p in m, v in m/s, omega in
 rad/s): 1 for every step alive at the target, less for being away, moving, or spinning.
-terminated: the flight crashed or diverged, or |e_p| > max_position_error_m (then r = -10 on
-that step); truncated: the scenario's duration is over.
+terminated: the flight crashed, diverged or lost control (sim.max_inverted_s), or |e_p| >
+max_position_error_m (then r = -10 on that step); truncated: the scenario's duration is over.
+The flights are the flight builder's (scenario::FlightBuilder, through BatchSimulation): every
+key of the scenario acts as in `rotorftc run`.
 """
 from __future__ import annotations
 
@@ -178,7 +180,8 @@ class RotorFailureEnv(_Task, _EnvBase):
         self._last_action = a
         e_p = obs["position_m"] - self._target
         status = int(obs["status"])
-        lost = status in (2, 3) or float(np.linalg.norm(e_p)) > self.max_position_error_m
+        # diverged, crashed or lost_control (status >= 2), as the vector environment counts it
+        lost = status >= 2 or float(np.linalg.norm(e_p)) > self.max_position_error_m
         reward = REWARD_CRASH if lost else float(
             _reward(e_p, obs["velocity_mps"], obs["rates_radps"]))
         terminated = bool(lost)

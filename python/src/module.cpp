@@ -21,7 +21,6 @@
 #include <thread>
 #include <vector>
 
-#include "flight.hpp"
 #include "inner_loops.hpp"
 #include "rotorftc/campaign/campaign.hpp"
 #include "rotorftc/campaign/campaign_dir.hpp"
@@ -33,6 +32,7 @@
 #include "rotorftc/report/log_table.hpp"
 #include "rotorftc/scenario/keys.hpp"
 #include "rotorftc/scenario/metrics.hpp"
+#include "rotorftc/scenario/flight.hpp"
 #include "rotorftc/scenario/reference.hpp"
 #include "rotorftc/scenario/runner.hpp"
 #include "rotorftc/scenario/scenario.hpp"
@@ -223,7 +223,10 @@ py::dict read_log(const std::string& path) {
 // ------------------------------------------------------------------------------------------
 // Simulation: one flight, one control step per call.
 
-py::dict flight_obs(const sim::Stepper& st) {
+/// The flight's truth, its sensors' readings (gyro_radps, accel_mps2: the IMU as the controller
+/// gets it, delay included), the fault state and the wind.
+py::dict flight_obs(const scenario::Flight& f) {
+  const sim::Stepper& st = f.stepper();
   const auto& x = st.state();
   py::dict d;
   d["t_s"] = st.t_s();
@@ -233,8 +236,8 @@ py::dict flight_obs(const sim::Stepper& st) {
   d["euler_rad"] = vec3(math::euler_from_quat(x.q_WB));
   d["rates_radps"] = vec3(x.omega_B_radps);
   d["rotor_speed_rpm"] = rotor_array(x.rotor_speed_rpm);
-  d["gyro_radps"] = vec3(st.imu().gyro_B_radps);
-  d["accel_mps2"] = vec3(st.imu().accel_B_mps2);
+  d["gyro_radps"] = vec3(f.sensors().imu.gyro_B_radps);
+  d["accel_mps2"] = vec3(f.sensors().imu.accel_B_mps2);
   d["effectiveness"] = rotor_array(st.input().effectiveness);
   d["wind_mps"] = vec3(st.input().wind_W_mps);
   return d;
@@ -250,48 +253,46 @@ Vec3 to_vec3(const py::handle& h, const char* what) {
 class PySimulation {
  public:
   explicit PySimulation(const scenario::Scenario& s)
-      : shared_(std::make_unique<FlightShared>(s)), flight_(*shared_), inner_(s) {
+      : builder_(std::make_unique<scenario::FlightBuilder>(s)),
+        flight_(std::make_unique<scenario::Flight>(*builder_, scenario::Pilot::kCaller)),
+        inner_(*builder_) {
     reset(s.seed);
   }
   py::dict reset(std::optional<std::uint64_t> seed) {
-    flight_.reset(seed.value_or(shared_->s.seed));
-    const auto& st = flight_.stepper();
-    inner_.reset(st.imu().gyro_B_radps, st.state().rotor_speed_rpm);
-    return flight_obs(st);
+    flight_->reset(seed.value_or(builder_->scenario().seed));
+    inner_.reset(flight_->sensors().imu.gyro_B_radps, builder_->initial_state().rotor_speed_rpm);
+    return flight_obs(*flight_);
   }
   py::tuple step(const py::handle& cmd) {
     const RotorVector c = to_rotor_vector(cmd, n_rotors(), "step");
-    flight_.step(c);
-    return py::make_tuple(flight_obs(flight_.stepper()), flight_.stepper().done());
+    flight_->step(c);
+    return py::make_tuple(flight_obs(*flight_), flight_->done());
   }
   /// The scenario's inner loops (attitude, MRAC, INDI, allocation) fly the setpoint.
   py::tuple step_attitude(double thrust_N, const py::handle& euler_cmd) {
-    const auto& st = flight_.stepper();
-    const RotorVector c = inner_.attitude(
-        thrust_N, to_vec3(euler_cmd, "step_attitude: euler_cmd_rad"),
-        math::euler_from_quat(st.state().q_WB), st.imu().gyro_B_radps, st.state().rotor_speed_rpm);
-    flight_.step(c);
-    return py::make_tuple(flight_obs(st), st.done());
+    const RotorVector c =
+        inner_.attitude(thrust_N, to_vec3(euler_cmd, "step_attitude: euler_cmd_rad"), *flight_);
+    flight_->step(c);
+    return py::make_tuple(flight_obs(*flight_), flight_->done());
   }
   py::tuple step_rates(double thrust_N, const py::handle& rates_cmd) {
-    const auto& st = flight_.stepper();
-    const RotorVector c = inner_.rates(thrust_N, to_vec3(rates_cmd, "step_rates: rates_cmd_radps"),
-                                       st.imu().gyro_B_radps, st.state().rotor_speed_rpm);
-    flight_.step(c);
-    return py::make_tuple(flight_obs(st), st.done());
+    const RotorVector c =
+        inner_.rates(thrust_N, to_vec3(rates_cmd, "step_rates: rates_cmd_radps"), *flight_);
+    flight_->step(c);
+    return py::make_tuple(flight_obs(*flight_), flight_->done());
   }
-  py::dict observation() const { return flight_obs(flight_.stepper()); }
-  int n_rotors() const { return shared_->plant.n_rotors(); }
-  double dt_s() const { return shared_->cfg.dt_s * shared_->cfg.control_decimation; }
-  double physics_dt_s() const { return shared_->cfg.dt_s; }
-  std::string status() const { return sim::to_string(flight_.stepper().status()); }
-  std::string message() const { return flight_.stepper().message(); }
-  double t_s() const { return flight_.stepper().t_s(); }
-  const scenario::Scenario& scenario() const { return shared_->s; }
+  py::dict observation() const { return flight_obs(*flight_); }
+  int n_rotors() const { return builder_->plant().n_rotors(); }
+  double dt_s() const { return builder_->control_period_s(); }
+  double physics_dt_s() const { return builder_->sim_config().dt_s; }
+  std::string status() const { return sim::to_string(flight_->stepper().status()); }
+  std::string message() const { return flight_->stepper().message(); }
+  double t_s() const { return flight_->stepper().t_s(); }
+  const scenario::Scenario& scenario() const { return builder_->scenario(); }
 
  private:
-  std::unique_ptr<FlightShared> shared_;
-  Flight flight_;
+  std::unique_ptr<scenario::FlightBuilder> builder_;
+  std::unique_ptr<scenario::Flight> flight_;
   InnerLoops inner_;
 };
 
@@ -394,10 +395,10 @@ class PyBatch {
  public:
   /// n flights of one scenario; flight i has seed s.seed + i.
   PyBatch(const scenario::Scenario& s, int n, std::optional<int> threads)
-      : shared_(std::make_unique<FlightShared>(s)), n_(n) {
+      : shared_(std::make_unique<scenario::FlightBuilder>(s)), n_(n) {
     start(n, threads);
     for (int i = 0; i < n; ++i) {
-      flights_.push_back(std::make_unique<Flight>(*shared_));
+      flights_.push_back(std::make_unique<scenario::Flight>(*shared_, scenario::Pilot::kCaller));
       flights_.back()->reset(s.seed + static_cast<std::uint64_t>(i));
     }
   }
@@ -407,7 +408,7 @@ class PyBatch {
   /// flies. The flights step together, so every run must keep the base's time step, control
   /// rate and rotor count.
   PyBatch(const campaign::CampaignSpec& c, int n, std::optional<int> threads)
-      : shared_(std::make_unique<FlightShared>(c.base)), n_(n), campaign_(c) {
+      : shared_(std::make_unique<scenario::FlightBuilder>(c.base)), n_(n), campaign_(c) {
     if (n > c.runs())
       throw py::value_error("BatchSimulation: n = " + std::to_string(n) + ": the campaign " +
                             c.file + " has only " + std::to_string(c.runs()) + " runs");
@@ -474,7 +475,7 @@ class PyBatch {
     if (i < 0 || i >= n_)
       throw py::index_error("BatchSimulation.scenario_of: flight " + std::to_string(i) +
                             " out of range [0, " + std::to_string(n_) + ")");
-    return flights_[static_cast<std::size_t>(i)]->shared().s;
+    return flights_[static_cast<std::size_t>(i)]->builder().scenario();
   }
   bool from_campaign() const { return campaign_.has_value(); }
   std::int64_t campaign_runs() const { return campaign_ ? campaign_->runs() : 0; }
@@ -488,8 +489,8 @@ class PyBatch {
                             std::to_string(n_) + ", " + std::to_string(nr) + ") (rpm)");
     const double* c = cmd.data();
     return observe([&](int i) {
-      Flight& f = *flights_[static_cast<std::size_t>(i)];
-      if (f.stepper().done()) return;
+      scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
+      if (f.done()) return;
       RotorVector u(nr);
       for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
       f.step(u);
@@ -497,11 +498,11 @@ class PyBatch {
   }
 
   int n() const { return n_; }
-  int n_rotors() const { return shared_->plant.n_rotors(); }
+  int n_rotors() const { return shared_->plant().n_rotors(); }
   int threads() const { return threads_; }
-  double dt_s() const { return shared_->cfg.dt_s * shared_->cfg.control_decimation; }
-  double physics_dt_s() const { return shared_->cfg.dt_s; }
-  int control_decimation() const { return shared_->cfg.control_decimation; }
+  double dt_s() const { return shared_->control_period_s(); }
+  double physics_dt_s() const { return shared_->sim_config().dt_s; }
+  int control_decimation() const { return shared_->sim_config().control_decimation; }
   std::vector<std::string> messages() const {
     std::vector<std::string> m;
     for (const auto& f : flights_) m.push_back(f->stepper().message());
@@ -521,12 +522,14 @@ class PyBatch {
 
   /// Resets flight `index` with `seed` and, when rotor >= 0 (0-based), that one fault instead of
   /// its own; a bad fault is a ValueError naming the flight.
-  static void reset_flight(Flight& f, int index, std::uint64_t seed, int rotor, double loss,
-                           double t_start_s) {
-    std::optional<FaultOverride> fo;
-    if (rotor >= 0) fo = FaultOverride{rotor, loss, t_start_s};
+  static void reset_flight(scenario::Flight& f, int index, std::uint64_t seed, int rotor,
+                           double loss, double t_start_s) {
+    model::FaultEvent fault;
+    fault.rotor = rotor;
+    fault.loss = loss;
+    fault.t_start_s = t_start_s;
     try {
-      f.reset(seed, fo);
+      f.reset(seed, rotor >= 0 ? &fault : nullptr);
     } catch (const std::invalid_argument& e) {
       throw py::value_error(std::string("BatchSimulation.reset: fault of flight ") +
                             std::to_string(index) + ": " + e.what());
@@ -564,27 +567,29 @@ class PyBatch {
     }
     // The scenarios and plants are built on the pool's threads (about 0.5 ms each); the first
     // failure in index order is the one reported, whatever the threads did.
-    std::vector<std::unique_ptr<FlightShared>> shared(m);
-    std::vector<std::unique_ptr<Flight>> flights(m);
+    std::vector<std::unique_ptr<scenario::FlightBuilder>> shared(m);
+    std::vector<std::unique_ptr<scenario::Flight>> flights(m);
     std::vector<std::exception_ptr> errors(m);
     const auto build = [&](std::size_t j) {
-      shared[j] = std::make_unique<FlightShared>(
+      shared[j] = std::make_unique<scenario::FlightBuilder>(
           campaign::make_scenario(c, campaign::run_spec(c, runs[j])));
-      const FlightShared& f = *shared[j];
-      const FlightShared& b = *shared_;
-      if (f.cfg.dt_s != b.cfg.dt_s || f.cfg.control_decimation != b.cfg.control_decimation ||
-          f.plant.n_rotors() != b.plant.n_rotors())
+      const scenario::FlightBuilder& fb = *shared[j];
+      const scenario::FlightBuilder& bb = *shared_;
+      const sim::SimConfig& f = fb.sim_config();
+      const sim::SimConfig& b = bb.sim_config();
+      if (f.dt_s != b.dt_s || f.control_decimation != b.control_decimation ||
+          fb.plant().n_rotors() != bb.plant().n_rotors())
         throw py::value_error(
             "BatchSimulation: run " + std::to_string(runs[j]) + " of " + c.file +
-            " has sim.dt_s = " + campaign::number_text(f.cfg.dt_s) + " s, " +
-            std::to_string(f.cfg.control_decimation) + " physics steps per control step and " +
-            std::to_string(f.plant.n_rotors()) + " rotors; the base has " +
-            campaign::number_text(b.cfg.dt_s) + " s, " + std::to_string(b.cfg.control_decimation) +
-            " and " + std::to_string(b.plant.n_rotors()) +
+            " has sim.dt_s = " + campaign::number_text(f.dt_s) + " s, " +
+            std::to_string(f.control_decimation) + " physics steps per control step and " +
+            std::to_string(fb.plant().n_rotors()) + " rotors; the base has " +
+            campaign::number_text(b.dt_s) + " s, " + std::to_string(b.control_decimation) +
+            " and " + std::to_string(bb.plant().n_rotors()) +
             ": the flights of a batch step together, so vary neither sim.dt_s, "
             "controller.rate_hz nor the vehicle's rotors");
-      flights[j] = std::make_unique<Flight>(f);
-      reset_flight(*flights[j], indices[j], f.s.seed, fault_rotor[j], fault_loss[j],
+      flights[j] = std::make_unique<scenario::Flight>(fb, scenario::Pilot::kCaller);
+      reset_flight(*flights[j], indices[j], fb.scenario().seed, fault_rotor[j], fault_loss[j],
                    fault_t_start_s[j]);
     };
     {
@@ -638,7 +643,8 @@ class PyBatch {
       py::gil_scoped_release release;
       parallel([&](int i) {
         advance(i);
-        const sim::Stepper& st = flights_[static_cast<std::size_t>(i)]->stepper();
+        const scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
+        const sim::Stepper& st = f.stepper();
         const auto& x = st.state();
         pt[i] = st.t_s();
         const Vec3 e = math::euler_from_quat(x.q_WB);
@@ -647,8 +653,8 @@ class PyBatch {
           pv[3 * i + k] = x.v_W_mps[k];
           pe[3 * i + k] = e[k];
           pr[3 * i + k] = x.omega_B_radps[k];
-          pg[3 * i + k] = st.imu().gyro_B_radps[k];
-          pa[3 * i + k] = st.imu().accel_B_mps2[k];
+          pg[3 * i + k] = f.sensors().imu.gyro_B_radps[k];
+          pa[3 * i + k] = f.sensors().imu.accel_B_mps2[k];
         }
         pq[4 * i + 0] = x.q_WB.w();
         pq[4 * i + 1] = x.q_WB.x();
@@ -677,13 +683,13 @@ class PyBatch {
     return py::make_tuple(obs, done);
   }
 
-  std::unique_ptr<FlightShared> shared_;  // the scenario (campaign mode: the base, for checks)
+  std::unique_ptr<scenario::FlightBuilder> shared_;  // the scenario (campaign mode: the base)
   int n_;
   int threads_ = 1;
   std::optional<campaign::CampaignSpec> campaign_;
-  std::vector<std::unique_ptr<FlightShared>> own_;  // campaign mode: each flight's run
+  std::vector<std::unique_ptr<scenario::FlightBuilder>> own_;  // campaign mode: each run
   std::vector<std::int64_t> run_of_;
-  std::vector<std::unique_ptr<Flight>> flights_;  // after own_: destroyed first
+  std::vector<std::unique_ptr<scenario::Flight>> flights_;  // after own_: destroyed first
   WorkPool pool_;
 };
 

@@ -137,7 +137,7 @@ int run_replay(const ReplayOptions& o) {
   model::PlantState initial;
   initial.rotor_speed_rpm = plant.airframe().saturate(table.rotor_cmd_rpm.front());
   io::TableCommandSource source(table);
-  sim::Simulation sim(plant, cfg, faults, &wind, nullptr);
+  sim::Simulation sim(plant, cfg, faults, &wind);
 
   std::unique_ptr<io::CsvLog> log;
   if (o.log_rate_hz > 0)

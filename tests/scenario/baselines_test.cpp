@@ -305,45 +305,6 @@ TEST(Telemetry, EveryControllerWritesExactlyTheColumnsItNames) {
   }
 }
 
-/// Records the gyro rates it is given.
-class GyroSpy final : public control::Controller {
- public:
-  explicit GyroSpy(std::vector<Vec3>* seen) : seen_(seen) {}
-  void reset(const control::ControllerObservation&) override {}
-  RotorVector update(const control::ControllerObservation& o) override {
-    seen_->push_back(o.gyro_B_radps);
-    return RotorVector::Zero(4);
-  }
-  double dt_s() const override { return 0.002; }
-  int n_rotors() const override { return 4; }
-  Vec3 attitude_cmd_rad() const override { return Vec3::Zero(); }
-  std::vector<std::string> telemetry_names() const override { return {}; }
-  void write_telemetry(double*) const override {}
-
- private:
-  std::vector<Vec3>* seen_;
-};
-
-TEST(ModelError, GyroDelaySeesEachSampleExactlyKStepsLate) {
-  for (int k : {0, 1, 3, ModelErrorParams::kMaxGyroDelaySteps}) {
-    std::vector<Vec3> seen;
-    auto c = delay_gyro(std::make_unique<GyroSpy>(&seen), k);
-    control::ControllerObservation o;
-    o.gyro_B_radps = Vec3(-1, -1, -1);  // the sample at reset fills the delay line
-    c->reset(o);
-    for (int n = 0; n < 30; ++n) {
-      o.gyro_B_radps = Vec3(n, 2.0 * n, 3.0 * n);
-      o.p_W_m = Vec3(n, 0, 0);
-      c->update(o);
-    }
-    ASSERT_EQ(seen.size(), 30u);
-    for (int n = 0; n < 30; ++n) {
-      const Vec3 expected = n >= k ? Vec3(n - k, 2.0 * (n - k), 3.0 * (n - k)) : Vec3(-1, -1, -1);
-      EXPECT_EQ(seen[n], expected) << "delay " << k << " step " << n;
-    }
-  }
-}
-
 TEST(ModelError, KeysHaveNoErrorAsDefaultAndAreRangeChecked) {
   const Scenario s = default_scenario();
   EXPECT_TRUE(s.model_error.none());

@@ -38,11 +38,10 @@ Metrics fly(double onset_s, double settle_after_s, P p) {
   s.rotor_speed_rpm = RotorVector::Constant(4, 4408.0);
   model::PlantInput in;
   in.rotor_cmd_rpm = s.rotor_speed_rpm;
-  const sensors::ImuSample imu;
   for (int k = 0; k < 1000; ++k) {
     const double t = k / 100.0;  // exact at whole seconds
     s.p_W_m = p(t);
-    acc.on_step(sim::StepContext{k, t, s, in, imu, true});
+    acc.on_step(sim::StepContext{k, t, s, in, true});
   }
   acc.on_end(10.0, sim::Status::kCompleted);
   return acc.metrics();

@@ -1,1 +1,2 @@
 rotorftc_test(NAME imu_test SOURCES imu_test.cpp DEPS rotorftc::sensors LABELS sensors)
+rotorftc_test(NAME imu_sensor_test SOURCES imu_sensor_test.cpp DEPS rotorftc::sensors LABELS sensors)

@@ -1,5 +1,6 @@
 // Per-step work allocates nothing: count heap allocations around thousands of steps with
-// turbulence, noisy sensors, faults and the CSV log all on.
+// turbulence, faults and the CSV log all on (the closed loop with sensors, estimator, controller
+// and actuator: tests/scenario/flight_alloc_test.cpp).
 #include <gtest/gtest.h>
 
 #include "../support/ring_vehicle.hpp"
@@ -46,14 +47,13 @@ class WobbleSource final : public CommandSource {
   RotorVector command(const Observation& obs) override {
     RotorVector u = hover_;
     for (int i = 0; i < u.size(); ++i)
-      u[i] += 50.0 * std::sin(3.0 * obs.t_s + i) + 1e-3 * obs.imu.gyro_B_radps.norm();
+      u[i] += 50.0 * std::sin(3.0 * obs.t_s + i) + 1e-3 * obs.truth.omega_B_radps.norm();
     return u;
   }
 
  private:
   RotorVector hover_;
 };
-
 
 /// The layout the allocation test flies: phase 0 (rotor 1 on the nose), reaction torque on.
 model::VehicleParams ring_vehicle_reacting(int n) {
@@ -62,7 +62,7 @@ model::VehicleParams ring_vehicle_reacting(int n) {
 
 class StepsAllocateNothing : public ::testing::TestWithParam<int> {};
 
-TEST_P(StepsAllocateNothing, WithTurbulenceNoiseFaultsAndTheLogOn) {
+TEST_P(StepsAllocateNothing, WithTurbulenceFaultsAndTheLogOn) {
   const model::MultirotorPlant plant{ring_vehicle_reacting(GetParam())};
   ASSERT_EQ(plant.n_rotors(), GetParam());
   SimConfig cfg;
@@ -79,11 +79,7 @@ TEST_P(StepsAllocateNothing, WithTurbulenceNoiseFaultsAndTheLogOn) {
   wp.mean_W_mps = Vec3(2, 1, 0);
   wp.dryden.enabled = true;
   environment::WindModel wind(wp, 7);
-  sensors::ImuParams ip;
-  ip.gyro_noise_density_radps_rthz = 3e-3;
-  ip.accel_noise_density_mps2_rthz = 1e-2;
-  sensors::Imu imu(ip, 9);
-  Simulation sim(plant, cfg, faults, &wind, &imu);
+  Simulation sim(plant, cfg, faults, &wind);
   const auto path = std::filesystem::temp_directory_path() / "rotorftc_alloc_test_log.csv";
   io::CsvLog log(path.string(), 100.0, plant);
   CountingObserver obs(&log);

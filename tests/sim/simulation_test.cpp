@@ -41,7 +41,7 @@ TEST(Simulation, HoverStaysPutAndCompletes) {
   SimConfig cfg;
   cfg.duration_s = 5.0;
   model::FaultSchedule none(4);
-  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  Simulation sim(plant, cfg, none, nullptr);
   const model::PlantState s0 = plant.hover_state(Vec3(0, 0, -2));
   ConstantSource src(s0.rotor_speed_rpm);
   const RunResult r = sim.run(s0, src, nullptr);
@@ -56,7 +56,7 @@ TEST(Simulation, CommandSourceRunsEveryDecimationSteps) {
   cfg.duration_s = 0.1;
   cfg.control_decimation = 4;
   model::FaultSchedule none(4);
-  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  Simulation sim(plant, cfg, none, nullptr);
   const model::PlantState s0 = plant.hover_state(Vec3::Zero());
   ConstantSource src(s0.rotor_speed_rpm);
   sim.run(s0, src, nullptr);
@@ -73,7 +73,7 @@ TEST(Simulation, FaultOnsetIsSeenAtItsTime) {
   e.loss = 0.3;
   e.t_start_s = 0.01;
   faults.add(e);
-  Simulation sim(plant, cfg, faults, nullptr, nullptr);
+  Simulation sim(plant, cfg, faults, nullptr);
   const model::PlantState s0 = plant.hover_state(Vec3::Zero());
   ConstantSource src(s0.rotor_speed_rpm);
   Recorder rec;
@@ -90,7 +90,7 @@ TEST(Simulation, StopsAsCrashedBelowTheAltitudeFloor) {
   cfg.duration_s = 10.0;
   cfg.crash_altitude_m = 0.0;
   model::FaultSchedule none(4);
-  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  Simulation sim(plant, cfg, none, nullptr);
   model::PlantState s0;
   s0.p_W_m = Vec3(0, 0, -1.0);  // 1 m up, rotors off: falls
   ConstantSource src(RotorVector::Zero(4));
@@ -108,7 +108,7 @@ TEST(Simulation, StopsAsDivergedWhenRatesExceedTheGuard) {
   cfg.duration_s = 100.0;
   cfg.max_rate_radps = 20.0;  // rotational drag alone would stop the spin-up near 44 rad/s
   model::FaultSchedule none(4);
-  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  Simulation sim(plant, cfg, none, nullptr);
   ConstantSource src(rotorftc::testing::rv({6250, 0, 0, 0}));  // one rotor flat out: rolls up fast
   const RunResult r = sim.run(plant.hover_state(Vec3::Zero()), src, nullptr);
   EXPECT_EQ(r.status, Status::kDiverged);
@@ -142,7 +142,7 @@ TEST(Simulation, SaturatesRotorCommandsToTheLimitsOnce) {
   SimConfig cfg;
   cfg.duration_s = 0.01;
   model::FaultSchedule none(4);
-  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  Simulation sim(plant, cfg, none, nullptr);
   BeyondLimits src;
   RecordingObserver rec;
   sim.run(plant.hover_state(Vec3(0, 0, -50)), src, &rec);
@@ -162,7 +162,7 @@ TEST(Simulation, UpsideDownWithNoGroundIsLostControlAfterMaxInvertedTime) {
   cfg.duration_s = 10.0;
   cfg.max_inverted_s = 1.5;
   model::FaultSchedule none(4);
-  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  Simulation sim(plant, cfg, none, nullptr);
   model::PlantState s0 = plant.hover_state(Vec3(0, 0, -100));
   s0.q_WB = Quat(Eigen::AngleAxisd(kPi, Vec3::UnitX()));
   ConstantSource src(s0.rotor_speed_rpm);
@@ -184,7 +184,7 @@ TEST(Simulation, TumblingIsLostControlWhenTotalInvertedTimeExceedsTheLimit) {
   cfg.duration_s = 30.0;
   cfg.max_inverted_s = 1.9;
   model::FaultSchedule none(4);
-  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  Simulation sim(plant, cfg, none, nullptr);
   model::PlantState s0 = plant.hover_state(Vec3(0, 0, -1000));
   const double p = 2.0 * kPi;  // one turn per second: upside down from 0.25 s to 0.75 s of each
   s0.omega_B_radps = Vec3(p, 0.0, 0.0);
@@ -207,7 +207,7 @@ TEST(Simulation, EndingUpsideDownIsLostControlButATurnOverAndBackCompletes) {
   ConstantSource src(s0.rotor_speed_rpm);
   SimConfig cfg;
   cfg.duration_s = 0.5;
-  Simulation sim(plant, cfg, none, nullptr, nullptr);
+  Simulation sim(plant, cfg, none, nullptr);
   const RunResult r = sim.run(s0, src, nullptr);
   EXPECT_EQ(r.status, Status::kLostControl);
   EXPECT_NE(r.message.find("end of the flight"), std::string::npos) << r.message;
@@ -216,7 +216,7 @@ TEST(Simulation, EndingUpsideDownIsLostControlButATurnOverAndBackCompletes) {
   model::PlantState s1 = plant.hover_state(Vec3(0, 0, -100));
   s1.omega_B_radps = Vec3(2.0 * kPi, 0.0, 0.0);
   cfg.duration_s = 0.9;  // ends before the turn is complete: about 0.15 s from level, right side up
-  Simulation sim1(plant, cfg, none, nullptr, nullptr);
+  Simulation sim1(plant, cfg, none, nullptr);
   const RunResult r1 = sim1.run(s1, src, nullptr);
   EXPECT_EQ(r1.status, Status::kCompleted) << r1.message;
 }

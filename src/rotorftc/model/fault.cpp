@@ -39,7 +39,8 @@ FaultSchedule::FaultSchedule(int n_rotors) : n_rotors_(n_rotors) {
 
 void FaultSchedule::add(const FaultEvent& e) {
   e.validate();
-  if (e.rotor >= n_rotors_)
+  const bool on_rotor = e.target == FaultTarget::kRotorLoss || e.target == FaultTarget::kActuatorStuck;
+  if (on_rotor && e.rotor >= n_rotors_)
     param::fail(
         "rotor", std::to_string(e.rotor + 1),
         "a rotor number from 1 to " + std::to_string(n_rotors_) + " (the vehicle's rotors)");
@@ -53,7 +54,9 @@ void FaultSchedule::add(const FaultEvent& e) {
 
 RotorVector FaultSchedule::effectiveness(double t_s) const {
   RotorVector e = RotorVector::Ones(n_rotors_);
-  for (int i = 0; i < n_; ++i) e[events_[i].rotor] *= 1.0 - events_[i].loss_at(t_s);
+  for (int i = 0; i < n_; ++i)
+    if (events_[i].target == FaultTarget::kRotorLoss)
+      e[events_[i].rotor] *= 1.0 - events_[i].loss_at(t_s);
   return e;
 }
 
@@ -64,7 +67,9 @@ bool FaultSchedule::update_effectiveness(double t_s, RotorVector* e) const {
   }
   double next[kMaxRotors];
   for (int i = 0; i < n_rotors_; ++i) next[i] = 1.0;
-  for (int i = 0; i < n_; ++i) next[events_[i].rotor] *= 1.0 - events_[i].loss_at(t_s);
+  for (int i = 0; i < n_; ++i)
+    if (events_[i].target == FaultTarget::kRotorLoss)
+      next[events_[i].rotor] *= 1.0 - events_[i].loss_at(t_s);
   bool changed = false;
   for (int i = 0; i < n_rotors_; ++i) {
     changed = changed || next[i] != (*e)[i];
@@ -86,6 +91,7 @@ double FaultSchedule::next_change_s(double t_s) const {
   };
   for (int i = 0; i < n_; ++i) {
     const FaultEvent& e = events_[i];
+    if (e.target != FaultTarget::kRotorLoss) continue;  // the effectiveness does not change
     consider(e.t_start_s);
     consider(e.t_end_s);
     const bool active = t_s >= e.t_start_s && t_s < e.t_end_s;

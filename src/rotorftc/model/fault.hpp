@@ -1,6 +1,10 @@
 #pragma once
-// Rotor faults as data (Eq. 11-12): a loss of effectiveness f in [0, 1] scales a rotor's thrust and
-// torque alike, T_i = (1 - f_i) b Omega_i^2, Q_i = (1 - f_i) d Omega_i^2.
+// Faults as data. A fault event has a level f(t) in [0, 1] (step, ramp or intermittent) and a
+// target, the stage of the flight it acts on: a rotor's effectiveness (Eq. 11-12: thrust and
+// torque scaled alike, T_i = (1 - f_i) b Omega_i^2, Q_i = (1 - f_i) d Omega_i^2; the plant), an
+// actuator stuck in place (the motor's command blends to the one it had at the onset: the
+// actuator stage, sim/actuator.hpp) or a gyro axis biased or stuck (the sensor stage,
+// sensors/imu_sensor.hpp).
 #include <array>
 #include <limits>
 
@@ -15,8 +19,18 @@ enum class FaultKind {
   kIntermittent,  // f = loss during the first duty fraction of each period, 0 otherwise
 };
 
+enum class FaultTarget {
+  kRotorLoss,      // effectiveness 1 - f of the rotor (the plant)
+  kActuatorStuck,  // the rotor's command: (1 - f) u + f u_onset, lock-in-place (the actuator)
+  kGyroBias,       // the gyro axis reads f * bias_radps more (the sensor)
+  kGyroStuck,      // the gyro axis reads (1 - f) omega + f omega_onset (the sensor)
+};
+
 struct FaultEvent {
   int rotor = 0;  // rotor index 0..n-1 (rotor 1 of the paper is index 0)
+  FaultTarget target = FaultTarget::kRotorLoss;
+  int axis = 0;           // gyro faults: body axis 0..2 (x, y, z)
+  double bias_radps = 0;  // kGyroBias: the bias at f = 1 (rad/s)
   FaultKind kind = FaultKind::kStep;
   double t_start_s = 0.0;                                    // onset time t_f
   double t_end_s = std::numeric_limits<double>::infinity();  // fault clears at this time
@@ -38,13 +52,26 @@ struct FaultEvent {
     v.index1(
         "rotor", &FaultEvent::rotor, Range::closed(1, kMaxRotors),
         "rotor number, 1 to the vehicle's rotor count (s500: 1 right, 2 left, 3 front, 4 rear)");
+    v.enumeration("target", &FaultEvent::target,
+                  {{"rotor", FaultTarget::kRotorLoss},
+                   {"actuator", FaultTarget::kActuatorStuck},
+                   {"gyro_bias", FaultTarget::kGyroBias},
+                   {"gyro_stuck", FaultTarget::kGyroStuck}},
+                  "what fails: rotor (its effectiveness 1 - f), actuator (rotor's motor stuck: "
+                  "its command blends to the one at the onset by f), gyro_bias (axis reads f * "
+                  "bias_radps more), gyro_stuck (axis blends to its reading at the onset by f)");
+    v.index1("axis", &FaultEvent::axis, Range::closed(1, 3),
+             "gyro_bias, gyro_stuck: the body axis (1 x forward, 2 y right, 3 z down)");
+    v.number("bias_radps", &FaultEvent::bias_radps, "rad/s", Range::closed(-100, 100),
+             "gyro_bias: the bias at level f = 1 (the level is loss, ramped or intermittent)");
     v.enumeration("type", &FaultEvent::kind,
                   {{"step", FaultKind::kStep},
                    {"ramp", FaultKind::kRamp},
                    {"intermittent", FaultKind::kIntermittent}},
                   "step (Eq. 12), linear ramp, or intermittent on/off");
     v.number("loss", &FaultEvent::loss, "", Range::closed(0, 1),
-             "loss of effectiveness f (thrust and torque), 1 = rotor lost");
+             "fault level f: for a rotor its loss of effectiveness (thrust and torque), 1 = rotor "
+             "lost; for the other targets how far the fault has gone (1: fully)");
     v.number("t_start_s", &FaultEvent::t_start_s, "s", Range::closed(0, 1e6), "onset time t_f");
     v.number("t_end_s", &FaultEvent::t_end_s, "s", Range::open_closed(0, param::kInf),
              "the fault clears at this time (.inf: never)");
@@ -60,7 +87,8 @@ struct FaultEvent {
 };
 
 /// Up to kMaxEvents fault events (several rotors, or several events on one rotor). Events on the
-/// same rotor combine multiplicatively on the effectiveness: e = prod(1 - f_event).
+/// same rotor combine multiplicatively on the effectiveness: e = prod(1 - f_event). Only rotor
+/// events act on the effectiveness; the other targets are read by their stages.
 class FaultSchedule {
  public:
   static constexpr int kMaxEvents = 16;
@@ -83,7 +111,7 @@ class FaultSchedule {
   /// Per-rotor loss f_i at time t.
   RotorVector loss(double t_s) const { return RotorVector::Ones(n_rotors_) - effectiveness(t_s); }
   int n_rotors() const { return n_rotors_; }
-  /// Earliest onset among the events (infinity when there is none).
+  /// Earliest onset among the events of any target (infinity when there is none).
   double first_onset_s() const;
   /// The earliest time after t_s at which the effectiveness can differ from its value at t_s:
   /// the next onset, end or end of a ramp, or t_s itself while a ramp or an intermittent fault

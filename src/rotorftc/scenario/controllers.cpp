@@ -73,12 +73,11 @@ std::vector<std::string> controller_type_names() {
 
 std::unique_ptr<control::Controller> make_controller(const Scenario& s,
                                                      const model::VehicleParams& model) {
-  // The one place model error enters: the controller is built from the erroneous model and
-  // observes the gyro late; the plant never sees either (runner.cpp builds it from the vehicle).
+  // The one place the model error in the controller's model enters (the gyro delay is the IMU
+  // sensor stage's, stages.cpp); the plant never sees it (flight.cpp builds it from the vehicle).
   const model::VehicleParams believed = controller_model(s.model_error, model);
   for (const auto& e : controller_registry())
-    if (s.controller_type == e.name)
-      return delay_gyro(e.make(s, believed), s.model_error.gyro_delay_steps);
+    if (s.controller_type == e.name) return e.make(s, believed);
   throw std::invalid_argument("controller.type = " + s.controller_type + ": unknown controller");
 }
 

@@ -24,8 +24,8 @@ struct ControllerEntry {
 const std::vector<ControllerEntry>& controller_registry();
 
 /// The controller `s.controller_type` names (throws std::invalid_argument for an unknown one),
-/// built from controller_model(s.model_error, model) and seeing the gyro
-/// s.model_error.gyro_delay_steps control steps late (model_error.hpp).
+/// built from controller_model(s.model_error, model) (model_error.hpp; the gyro delay is the
+/// IMU sensor stage's).
 std::unique_ptr<control::Controller> make_controller(const Scenario& s,
                                                      const model::VehicleParams& model);
 

@@ -2,22 +2,21 @@
 // Model error the controller does not know about (`model_error.*`): the controller's model of the
 // vehicle is the true vehicle with these factors applied, and the controller may see the gyro a
 // whole number of control steps late. They act on what the controller is built from and what it
-// observes, never on the plant: make_controller (controllers.cpp) applies them for every
-// controller type, the runner builds the plant from the vehicle alone (true_vehicle).
+// observes, never on the plant: make_controller (controllers.cpp) builds every controller type
+// from controller_model(), the IMU sensor stage (sensors/imu_sensor.hpp, built in stages.cpp)
+// delivers the gyro gyro_delay_steps samples late, and the flight builder builds the plant from
+// the vehicle alone (true_vehicle). Python's Simulation.step_attitude / step_rates fly the same.
 //
 // Compare `uncertainty.*` (scenario.hpp), which scales the true plant against a fixed controller
 // model: model_error.inertia_scale = 0.5 is the controller believing half the true inertia with
 // the plant unchanged; uncertainty.inertia_scale = 2 is a plant twice as heavy in rotation.
-#include <memory>
-
-#include "rotorftc/control/controller.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::scenario {
 
 struct ModelErrorParams {
-  static constexpr int kMaxGyroDelaySteps = 20;
+  static constexpr int kMaxGyroDelaySteps = 20;  // sensors::ImuSensorConfig::kMaxDelaySamples
 
   double inertia_scale = 1.0;          // controller's [Ixx, Iyy, Izz] / true
   double mass_scale = 1.0;             // controller's mass / true
@@ -56,10 +55,5 @@ struct ModelErrorParams {
 /// as well as the vehicle-wide ones).
 model::VehicleParams controller_model(const ModelErrorParams& e,
                                       const model::VehicleParams& vehicle);
-
-/// `inner` seeing the gyro `steps` control steps late (the delay line starts full of the gyro
-/// sample given to reset()); `steps` = 0 returns `inner` itself. Allocation-free per step.
-std::unique_ptr<control::Controller> delay_gyro(std::unique_ptr<control::Controller> inner,
-                                                int steps);
 
 }  // namespace rotorftc::scenario

@@ -1,8 +1,9 @@
 #pragma once
-// Runs one scenario: builds the plant (the vehicle with the uncertainty.* scales), the controller
-// named by controller.type (on the vehicle with the model_error.* scales, model_error.hpp), the
-// trajectory, faults, wind and sensors, flies it
-// through sim::Simulation, and returns the metrics. Optional CSV log and events.
+// Runs one scenario: the flight builder (flight.hpp) builds the plant (the vehicle with the
+// uncertainty.* scales), the controller named by controller.type (on the vehicle with the
+// model_error.* scales, model_error.hpp), the trajectory, faults, wind, sensors, estimator and
+// actuator; the flight flies it on the one step loop and returns the metrics. Optional CSV log
+// and events.
 #include <memory>
 #include <string>
 #include <vector>

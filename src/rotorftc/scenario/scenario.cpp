@@ -148,7 +148,9 @@ void Scenario::validate(const std::string& origin) const {
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const std::string prefix = "faults." + std::to_string(i) + ".";
     checked(*this, prefix, origin, [&] { faults[i].validate(); });
-    if (faults[i].rotor >= vehicle.n_rotors())
+    const bool on_rotor = faults[i].target == model::FaultTarget::kRotorLoss ||
+                          faults[i].target == model::FaultTarget::kActuatorStuck;
+    if (on_rotor && faults[i].rotor >= vehicle.n_rotors())
       throw io::InputError(where(*this, prefix + "rotor", origin) + ": " + prefix +
                            "rotor = " + std::to_string(faults[i].rotor + 1) +
                            ": expected a rotor number from 1 to " +

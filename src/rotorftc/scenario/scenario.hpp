@@ -76,6 +76,9 @@ inline sensors::ImuParams default_imu() {
 
 /// Names of the controllers `controller.type` may select (the registry, controllers.hpp).
 std::vector<std::string> controller_type_names();
+/// Names of the estimators `estimator.type` and actuators `actuator.type` may select (stages.hpp).
+std::vector<std::string> estimator_type_names();
+std::vector<std::string> actuator_type_names();
 
 struct Scenario {
   std::string name = "unnamed";
@@ -97,15 +100,17 @@ struct Scenario {
   control::PidParams pid;             // pid's attitude and rate loops (controller.pid.*)
   ModelErrorParams model_error;       // the controller's model against the truth (model_error.*)
   TrajectorySpec trajectory;
-  Vec3 initial_offset_m = Vec3::Zero();  // initial position minus the trajectory's start
-  Vec3 initial_euler_rad = Vec3::Zero();  // initial roll, pitch, yaw on top of the start yaw
+  Vec3 initial_offset_m = Vec3::Zero();    // initial position minus the trajectory's start
+  Vec3 initial_euler_rad = Vec3::Zero();   // initial roll, pitch, yaw on top of the start yaw
   Vec3 initial_rate_radps = Vec3::Zero();  // initial body rates p, q, r
   std::vector<model::FaultEvent> faults;
   environment::WindParams wind;
   sensors::ImuParams imu =
       default_imu();                  // realistic MEMS noise with vibration (docs/environment.md)
   bool measured_rotor_speed = false;  // controller sees the rotor speeds (ESC telemetry)
-  double log_rate_hz = 100.0;         // 0 = no log
+  std::string estimator_type = "truth";  // the estimator stage (stages.hpp)
+  std::string actuator_type = "esc";     // the actuator stage (stages.hpp)
+  double log_rate_hz = 100.0;            // 0 = no log
   MetricsSpec metrics;
 
   // Bookkeeping of the loaders (not keys): vehicle_overrides as given, in order, re-applied
@@ -152,13 +157,20 @@ struct Scenario {
         "sensors.measured_rotor_speed", &S::measured_rotor_speed,
         "the controller reads the true rotor speeds (ESC telemetry) instead of its actuator model");
     v.section("sensors", &S::imu);
+    v.choice("estimator.type", &S::estimator_type, estimator_type_names(),
+             "the state estimator the controller flies on (truth: the true state; "
+             "docs/architecture.md)");
+    v.choice("actuator.type", &S::actuator_type, actuator_type_names(),
+             "the actuator stage between the controller and the motors (esc: each motor gets its "
+             "command, actuator faults act on it)");
     v.number("log.rate_hz", &S::log_rate_hz, "Hz", Range::closed(0, 1e6),
              "log rows per second; 0 = no log (metrics only)");
     v.section("metrics", &S::metrics);
     v.section("wind", &S::wind);
     v.section("trajectory", &S::trajectory);
     v.list("faults", &S::faults, static_cast<std::size_t>(model::FaultSchedule::kMaxEvents), "",
-           "rotor faults; each item takes the faults[] keys; default: none");
+           "faults of a rotor, an actuator or a gyro axis (faults[].target); each item takes the "
+           "faults[] keys; default: none");
     v.choice("controller.type", &S::controller_type, controller_type_names(),
              "the flight controller (docs/controller.md)");
     v.section("controller", &S::controller);

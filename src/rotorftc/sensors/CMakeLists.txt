@@ -1,1 +1,2 @@
-rotorftc_module(NAME sensors SOURCES imu.cpp DEPS rotorftc::math)
+rotorftc_module(NAME sensors SOURCES imu.cpp imu_sensor.cpp rotor_speed.cpp
+  DEPS rotorftc::math rotorftc::model)

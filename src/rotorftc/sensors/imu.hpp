@@ -1,5 +1,6 @@
 #pragma once
-// Inertial sensors: gyroscope and accelerometer with white noise and a constant bias.
+// Inertial sensors: gyroscope and accelerometer with white noise and a constant bias. The IMU
+// as a stage of the sensor chain (rate, delay, faults) is ImuSensor (imu_sensor.hpp).
 #include <cstdint>
 
 #include "rotorftc/math/random.hpp"

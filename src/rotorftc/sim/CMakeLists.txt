@@ -1,2 +1,2 @@
-rotorftc_module(NAME sim SOURCES simulation.cpp stepper.cpp
-  DEPS rotorftc::model rotorftc::environment rotorftc::sensors)
+rotorftc_module(NAME sim SOURCES simulation.cpp stepper.cpp actuator.cpp
+  DEPS rotorftc::model rotorftc::environment)

@@ -1,4 +1,5 @@
 #include "rotorftc/sim/simulation.hpp"
+#include "rotorftc/sim/stepper.hpp"
 #include "rotorftc/math/finite.hpp"
 #include "rotorftc/math/require.hpp"
 
@@ -54,9 +55,8 @@ bool is_inverted(const double* x) {
 }  // namespace
 
 Simulation::Simulation(const model::MultirotorPlant& plant, const SimConfig& config,
-                       const model::FaultSchedule& faults, environment::WindModel* wind,
-                       sensors::Imu* imu)
-    : plant_(plant), config_(config), faults_(faults), wind_(wind), imu_(imu) {
+                       const model::FaultSchedule& faults, environment::WindModel* wind)
+    : plant_(plant), config_(config), faults_(faults), wind_(wind) {
   config_.validate();
 }
 
@@ -112,80 +112,10 @@ Status FlightRules::limits(const double* x, int size, std::string* why) const {
 
 RunResult Simulation::run(const model::PlantState& initial, CommandSource& source,
                           Observer* observer) {
-  switch (plant_.n_rotors()) {
-    case 4:
-      return run_n<4>(initial, source, observer);
-    case 6:
-      return run_n<6>(initial, source, observer);
-    default:
-      return run_n<kMaxRotors>(initial, source, observer);
-  }
-}
-
-template <int N>
-RunResult Simulation::run_n(const model::PlantState& initial, CommandSource& source,
-                            Observer* observer) {
-  const double dt = config_.dt_s;
-  const std::int64_t n = config_.num_steps();
-  const int decim = config_.control_decimation;
-  const model::Airframe& airframe = plant_.airframe();
-  const int n_rotors = plant_.n_rotors();
-
-  RunResult res;
-  model::PlantState state = initial;
-  if (state.rotor_speed_rpm.size() == 0) state.rotor_speed_rpm = RotorVector::Zero(n_rotors);
-  if (state.rotor_speed_rpm.size() != n_rotors)
-    throw std::invalid_argument(
-        "initial rotor speeds: " + std::to_string(state.rotor_speed_rpm.size()) +
-        " values for a vehicle of " + std::to_string(n_rotors) + " rotors");
-  model::StateVectorN<N> x = model::pack_n<N>(state);
-  model::PlantInput input;
-  sensors::ImuSample imu{initial.omega_B_radps, Vec3(0.0, 0.0, -plant_.params().gravity_mps2)};
-  input.rotor_cmd_rpm = airframe.saturate(RotorVector::Zero(n_rotors));
-  input.effectiveness = RotorVector::Ones(n_rotors);
-  model::MultirotorPlant::StepInput step_input;
-  std::string why;
-  StepEnvironment world(plant_, config_, faults_, wind_, imu_);
-  FlightRules rules(config_);
-
-  std::int64_t k = 0;
-  for (; k < n; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    const bool control_step = (k % decim) == 0;
-    const bool effectiveness_changed = world.begin(k, control_step, state, &input, &imu);
-    if (control_step) {
-      // The one place a rotor command is saturated: the motors cannot do more.
-      input.rotor_cmd_rpm = airframe.saturate(source.command(Observation{t, state, imu}));
-    }
-    if (observer != nullptr) observer->on_step(StepContext{k, t, state, input, imu, control_step});
-
-    // The derivative's form of the input changes with the command (control steps) and the
-    // fault's effectiveness; in between only the wind moves.
-    if (control_step || k == 0 || effectiveness_changed) {
-      step_input = plant_.prepare(input);
-    } else {
-      step_input.wind_W_mps = input.wind_W_mps;
-    }
-    x = integrate_n<N>(plant_, config_.integrator, x, step_input, dt);
-    model::unpack_n<N>(x, n_rotors, &state);
-    res.status = rules.after_step(x.data(), static_cast<int>(x.size()), &why);
-    if (res.status != Status::kRunning) {
-      ++k;
-      break;
-    }
-  }
-  const bool ran_to_end = res.status == Status::kRunning;
-  if (ran_to_end) res.status = rules.at_end(x.data(), &why);
-  res.steps = k;
-  res.end_time_s = step_time_s(k, dt);
-  if (res.status != Status::kCompleted) res.message = why;
-  if (observer != nullptr) {
-    // The final state, with the last step's input (it is not integrated further).
-    if (ran_to_end) observer->on_step(StepContext{k, res.end_time_s, state, input, imu, false});
-    observer->on_end(res.end_time_s, res.status);
-  }
-  res.final_state = state;
-  return res;
+  Stepper stepper(plant_, config_, faults_, wind_);
+  stepper.reset(initial, observer);
+  while (!stepper.done()) stepper.step(source.command(Observation{stepper.t_s(), stepper.state()}));
+  return stepper.result();
 }
 
 }  // namespace rotorftc::sim

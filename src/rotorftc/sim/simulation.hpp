@@ -1,7 +1,8 @@
 #pragma once
-// The simulation engine: fixed-step integration of plant + rotors, a multi-rate loop (the command
-// source runs every `control_decimation` physics steps, its output held in between), faults,
-// wind and sensors, and a per-step status that stops a run cleanly.
+// The simulation engine's parts: the configuration, the rules that end a flight, the world
+// (faults, wind) at each physics step, observers, and an open-loop Simulation. The one step
+// loop is sim::Stepper (stepper.hpp): fixed-step integration of plant + rotors, multi-rate (a
+// command every `control_decimation` physics steps, held in between).
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -9,7 +10,6 @@
 #include "rotorftc/environment/wind.hpp"
 #include "rotorftc/model/fault.hpp"
 #include "rotorftc/model/multirotor.hpp"
-#include "rotorftc/sensors/imu.hpp"
 #include "rotorftc/sim/integrator.hpp"
 
 namespace rotorftc::sim {
@@ -47,10 +47,9 @@ inline double step_time_s(std::int64_t k, double dt) {
   return static_cast<double>(k) * dt;
 }
 
-/// The rules that end a flight, applied after every physics step by Simulation::run and by
-/// Stepper alike (one implementation): a non-finite state or a speed, rate or distance past its
-/// limit is diverged, an altitude below the ground crashed, and time upside down beyond
-/// max_inverted_s (or at the end) lost_control.
+/// The rules that end a flight, applied after every physics step by Stepper: a non-finite state or
+/// a speed, rate or distance past its limit is diverged, an altitude below the ground crashed, and
+/// time upside down beyond max_inverted_s (or at the end) lost_control.
 class FlightRules {
  public:
   explicit FlightRules(const SimConfig& config) : config_(config) {}
@@ -67,39 +66,36 @@ class FlightRules {
   double inverted_s_ = 0.0;  // time upside down so far
 };
 
-/// What a command source sees when it runs.
+/// What a command source sees when it runs (an open-loop source such as a recorded table; a
+/// closed-loop flight sees only its sensors and estimator: scenario::Flight).
 struct Observation {
   double t_s;
   const model::PlantState& truth;
-  const sensors::ImuSample& imu;
 };
 
-/// Produces rotor speed commands (rpm), one per rotor, e.g. a recorded table or a flight
-/// controller. The simulator saturates them to the rotor limits.
+/// Produces rotor speed commands (rpm), one per rotor, e.g. a recorded table. The simulator
+/// saturates them to the rotor limits.
 class CommandSource {
  public:
   virtual ~CommandSource() = default;
   virtual RotorVector command(const Observation& obs) = 0;
 };
 
-/// What the world does at the start of physics step k, before the command, applied by
-/// Simulation::run and by Stepper alike (one implementation): the fault schedule's
-/// effectiveness, evaluated only where it can change (onsets, ends, ramps, intermittent faults;
-/// in between it is the same number), the wind at the vehicle, and at a control step the IMU
-/// sample the command source sees.
-class StepEnvironment {
+/// What the world does at the start of physics step k, before the command (one
+/// implementation, used by Stepper): the fault schedule's effectiveness, evaluated only where
+/// it can change (onsets, ends, ramps, intermittent faults; in between it is the same number),
+/// and the wind at the vehicle. Sensors are not part of the world: they are a stage of the
+/// flight (sensors/sensor.hpp), sampled at control steps.
+class World {
  public:
-  /// wind and imu may be null (calm air, perfect sensors); the references must outlive it.
-  StepEnvironment(const model::MultirotorPlant& plant, const SimConfig& config,
-                  const model::FaultSchedule& faults, environment::WindModel* wind,
-                  sensors::Imu* imu)
-      : plant_(plant), config_(config), faults_(faults), wind_(wind), imu_(imu) {}
+  /// wind may be null (calm air); the references must outlive it.
+  World(const SimConfig& config, const model::FaultSchedule& faults, environment::WindModel* wind)
+      : config_(config), faults_(faults), wind_(wind) {}
   /// For a flight that starts at step 0.
   void reset() { next_fault_change_s_ = -std::numeric_limits<double>::infinity(); }
-  /// Sets input->effectiveness and input->wind_W_mps for step k at `state`, and *imu when
-  /// `control_step`. Returns whether the effectiveness changed.
-  bool begin(std::int64_t k, bool control_step, const model::PlantState& state,
-             model::PlantInput* input, sensors::ImuSample* imu) {
+  /// Sets input->effectiveness and input->wind_W_mps for step k at `state`. Returns whether the
+  /// effectiveness changed.
+  bool begin(std::int64_t k, const model::PlantState& state, model::PlantInput* input) {
     const double dt = config_.dt_s;
     const double t = static_cast<double>(k) * dt;
     bool changed = false;
@@ -109,22 +105,13 @@ class StepEnvironment {
     }
     input->wind_W_mps =
         wind_ != nullptr ? wind_->step(dt, state.p_W_m, state.v_W_mps) : Vec3::Zero();
-    if (control_step) {
-      if (imu_ != nullptr)
-        *imu = imu_->sample(state.omega_B_radps, plant_.specific_force_B(state, *input),
-                            dt * config_.control_decimation);
-      else
-        *imu = {state.omega_B_radps, plant_.specific_force_B(state, *input)};
-    }
     return changed;
   }
 
  private:
-  const model::MultirotorPlant& plant_;
   const SimConfig& config_;
   const model::FaultSchedule& faults_;
   environment::WindModel* wind_;
-  sensors::Imu* imu_;
   double next_fault_change_s_ = -std::numeric_limits<double>::infinity();
 };
 
@@ -134,8 +121,7 @@ struct StepContext {
   double t_s;
   const model::PlantState& state;
   const model::PlantInput& input;  // saturated rotor command, effectiveness, wind of this step
-  const sensors::ImuSample& imu;   // latest IMU sample
-  bool control_step;               // the command source ran at this step
+  bool control_step;               // a command was given at this step
 };
 
 /// Called at every physics step (and once more at the final time); logs and metrics hook here.
@@ -154,28 +140,25 @@ struct RunResult {
   model::PlantState final_state;
 };
 
+/// An open-loop run: a command source drives a sim::Stepper (the one step loop) from `initial`
+/// to the configured duration or until the status leaves kRunning. Closed-loop flights of a
+/// scenario are scenario::Flight (scenario/flight.hpp), on the same Stepper.
 class Simulation {
  public:
-  /// wind and imu may be null (calm air, perfect sensors). Validates the configuration.
+  /// wind may be null (calm air). Validates the configuration.
   Simulation(const model::MultirotorPlant& plant, const SimConfig& config,
-             const model::FaultSchedule& faults, environment::WindModel* wind, sensors::Imu* imu);
+             const model::FaultSchedule& faults, environment::WindModel* wind);
 
-  /// Runs from `initial` to the configured duration or until the status leaves kRunning.
   RunResult run(const model::PlantState& initial, CommandSource& source, Observer* observer);
 
   const SimConfig& config() const { return config_; }
   const model::MultirotorPlant& plant() const { return plant_; }
 
  private:
-  // The loop at a rotor block of N (4, 6 or 8, at least the rotor count).
-  template <int N>
-  RunResult run_n(const model::PlantState& initial, CommandSource& source, Observer* observer);
-
   const model::MultirotorPlant& plant_;
   SimConfig config_;
   const model::FaultSchedule& faults_;
   environment::WindModel* wind_;
-  sensors::Imu* imu_;
 };
 
 /// Forwards to up to four observers (e.g. a CSV log and a metrics accumulator).

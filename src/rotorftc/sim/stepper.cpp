@@ -5,14 +5,14 @@
 namespace rotorftc::sim {
 
 Stepper::Stepper(const model::MultirotorPlant& plant, const SimConfig& config,
-                 const model::FaultSchedule& faults, environment::WindModel* wind,
-                 sensors::Imu* imu)
-    : plant_(plant), config_(config), world_(plant_, config_, faults, wind, imu), rules_(config_) {
+                 const model::FaultSchedule& faults, environment::WindModel* wind)
+    : plant_(plant), config_(config), world_(config_, faults, wind), rules_(config_) {
   config_.validate();
 }
 
-void Stepper::reset(const model::PlantState& initial) {
+void Stepper::reset(const model::PlantState& initial, Observer* observer) {
   const int n_rotors = plant_.n_rotors();
+  observer_ = observer;
   n_ = config_.num_steps();
   k_ = 0;
   state_ = initial;
@@ -25,49 +25,91 @@ void Stepper::reset(const model::PlantState& initial) {
   input_ = model::PlantInput{};
   input_.rotor_cmd_rpm = plant_.airframe().saturate(RotorVector::Zero(n_rotors));
   input_.effectiveness = RotorVector::Ones(n_rotors);
-  imu_sample_ = {initial.omega_B_radps, Vec3(0.0, 0.0, -plant_.params().gravity_mps2)};
   step_input_ = model::MultirotorPlant::StepInput{};
   status_ = Status::kRunning;
   message_.clear();
   rules_.reset();
   world_.reset();
-  begin_step();
-}
-
-void Stepper::begin_step() {
-  effectiveness_changed_ =
-      world_.begin(k_, (k_ % config_.control_decimation) == 0, state_, &input_, &imu_sample_);
+  if (n_ == 0) {
+    finish();
+    return;
+  }
+  effectiveness_changed_ = world_.begin(0, state_, &input_);
 }
 
 Status Stepper::step(const RotorVector& cmd_rpm) {
   if (status_ != Status::kRunning) return status_;
-  if (k_ >= n_) {
-    status_ = rules_.at_end(x_.data(), &message_);
-    return status_;
+  input_.rotor_cmd_rpm = plant_.airframe().saturate(cmd_rpm);
+  // One switch per control period; the physics steps run at the vehicle's own rotor block.
+  switch (plant_.n_rotors()) {
+    case 4:
+      advance<4>();
+      break;
+    case 6:
+      advance<6>();
+      break;
+    default:
+      advance<kMaxRotors>();
+      break;
   }
+  return status_;
+}
+
+template <int N>
+void Stepper::advance() {
+  using X = model::StateVectorN<N>;
+  constexpr int kSize = model::kRotor + N;
+  const double dt = config_.dt_s;
   const int decim = config_.control_decimation;
   const int n_rotors = plant_.n_rotors();
-  input_.rotor_cmd_rpm = plant_.airframe().saturate(cmd_rpm);
+  const std::int64_t n = n_;
+  std::int64_t k = k_;  // locals in the loop: the observer's virtual call cannot alias them
+  X x = x_.template head<kSize>();
+  Status status = Status::kRunning;
   bool control_step = true;
   for (;;) {
-    if (control_step || k_ == 0 || effectiveness_changed_) {
+    const double t = static_cast<double>(k) * dt;
+    if (observer_ != nullptr) observer_->on_step(StepContext{k, t, state_, input_, control_step});
+    // The derivative's form of the input changes with the command (control steps) and the
+    // fault's effectiveness; in between only the wind moves.
+    if (control_step || k == 0 || effectiveness_changed_) {
       step_input_ = plant_.prepare(input_);
     } else {
       step_input_.wind_W_mps = input_.wind_W_mps;
     }
-    x_ = integrate(plant_, config_.integrator, x_, step_input_, config_.dt_s);
-    state_ = model::unpack(x_, n_rotors);
-    ++k_;
-    status_ = rules_.after_step(x_.data(), static_cast<int>(x_.size()), &message_);
-    if (status_ != Status::kRunning) return status_;
-    if (k_ >= n_) {
-      status_ = rules_.at_end(x_.data(), &message_);
-      return status_;
-    }
-    begin_step();
-    if ((k_ % decim) == 0) return status_;
+    x = integrate_n<N>(plant_, config_.integrator, x, step_input_, dt);
+    model::unpack_n<N>(x, n_rotors, &state_);
+    ++k;
+    status = rules_.after_step(x.data(), kSize, &message_);
+    if (status != Status::kRunning || k >= n) break;
+    effectiveness_changed_ = world_.begin(k, state_, &input_);
+    if ((k % decim) == 0) break;
     control_step = false;
   }
+  k_ = k;
+  status_ = status;
+  x_.template head<kSize>() = x;
+  if (status_ != Status::kRunning || k_ >= n_) finish();
+}
+
+void Stepper::finish() {
+  const bool ran_to_end = status_ == Status::kRunning;
+  if (ran_to_end) status_ = rules_.at_end(x_.data(), &message_);
+  if (observer_ == nullptr) return;
+  const double end_s = step_time_s(k_, config_.dt_s);
+  // The final state, with the last step's input (it is not integrated further).
+  if (ran_to_end) observer_->on_step(StepContext{k_, end_s, state_, input_, false});
+  observer_->on_end(end_s, status_);
+}
+
+RunResult Stepper::result() const {
+  RunResult r;
+  r.status = status_;
+  r.end_time_s = step_time_s(k_, config_.dt_s);
+  r.steps = k_;
+  if (status_ != Status::kCompleted) r.message = message_;
+  r.final_state = state_;
+  return r;
 }
 
 }  // namespace rotorftc::sim

@@ -1,8 +1,9 @@
 #pragma once
-// Simulation::run turned inside out: the caller gives one rotor command per control step and
-// reads the state back (the Python module's Simulation and BatchSimulation, a user's own outer
-// loop, learning environments). The order of operations per physics step is run()'s, so the
-// same commands give bit-identical states (tests/sim/stepper_test.cpp).
+// The one step loop of rotorftc. The caller gives one rotor command per control step and reads
+// the state back: scenario::Flight (every closed-loop flight: the CLI, campaigns, the Python
+// module, the bench), sim::Simulation (open-loop command sources such as a replayed table),
+// and a user's own outer loop. Per physics step: observers, the plant's input prepared where it
+// changed, integration, the flight rules, then the world (faults, wind) of the next step.
 #include <cstdint>
 #include <string>
 
@@ -12,19 +13,21 @@ namespace rotorftc::sim {
 
 class Stepper {
  public:
-  /// As Simulation: wind and imu may be null; the references must outlive the stepper.
+  /// wind may be null (calm air); the references must outlive the stepper. Validates the
+  /// configuration.
   Stepper(const model::MultirotorPlant& plant, const SimConfig& config,
-          const model::FaultSchedule& faults, environment::WindModel* wind, sensors::Imu* imu);
+          const model::FaultSchedule& faults, environment::WindModel* wind);
 
-  /// Starts a flight at `initial` (time 0) and prepares the first control step: faults, wind
-  /// and the IMU sample of step 0, i.e. what a command source sees at t = 0. The wind and IMU
-  /// models are not reseeded here (reset them before, for a new noise sequence).
-  void reset(const model::PlantState& initial);
+  /// Starts a flight at `initial` (time 0) and prepares the first control step: the faults and
+  /// the wind of step 0. The wind model is not reseeded here (reset it before, for a new
+  /// turbulence sequence). `observer` (may be null) sees every physics step of this flight,
+  /// once more at the final time when it runs to the end, and its end.
+  void reset(const model::PlantState& initial, Observer* observer = nullptr);
 
-  /// Holds `cmd_rpm` (saturated to the rotor limits) for one control period, i.e.
-  /// control_decimation physics steps, fewer when the flight ends or stops; then prepares the
-  /// next control step. Returns the status (kRunning while the flight goes on). After the
-  /// flight has ended, does nothing.
+  /// Holds `cmd_rpm` (saturated to the rotor limits: the one place a command is saturated) for
+  /// one control period, i.e. control_decimation physics steps, fewer when the flight ends or
+  /// stops; then prepares the next control step. Returns the status (kRunning while the flight
+  /// goes on). After the flight has ended, does nothing. Allocates nothing.
   Status step(const RotorVector& cmd_rpm);
 
   bool done() const { return status_ != Status::kRunning; }
@@ -33,27 +36,31 @@ class Stepper {
   double t_s() const { return static_cast<double>(k_) * config_.dt_s; }
   std::int64_t physics_steps() const { return k_; }
   const model::PlantState& state() const { return state_; }
-  const sensors::ImuSample& imu() const { return imu_sample_; }
   const model::PlantInput& input() const { return input_; }  // last command, effectiveness, wind
+  /// What an accelerometer senses now (body frame, m/s^2), with this step's wind and faults.
+  Vec3 specific_force_B() const { return plant_.specific_force_B(state_, input_); }
   const SimConfig& config() const { return config_; }
   const model::MultirotorPlant& plant() const { return plant_; }
+  /// The flight so far (status, end time, steps, message, state).
+  RunResult result() const;
 
  private:
-  /// The start of physics step k_ before the command (StepEnvironment, as in run()).
-  void begin_step();
+  template <int N>
+  void advance();  // one control period at a rotor block of N (4, 6 or 8, >= the rotor count)
+  void finish();   // the end of the flight: the end rule, the observer's last step and end
 
   const model::MultirotorPlant& plant_;
   SimConfig config_;
-  StepEnvironment world_;  // after config_: both hold a reference to it
+  World world_;  // after config_: both hold a reference to it
   FlightRules rules_;
+  Observer* observer_ = nullptr;
 
   std::int64_t n_ = 0;
   std::int64_t k_ = 0;
   model::PlantState state_;
-  model::StateVector x_;
+  model::StateVector x_;  // the first kRotor + N entries are integrated
   model::PlantInput input_;
   model::MultirotorPlant::StepInput step_input_;
-  sensors::ImuSample imu_sample_;
   bool effectiveness_changed_ = false;
   Status status_ = Status::kRunning;
   std::string message_;

@@ -1,0 +1,42 @@
+#pragma once
+// The estimator stage: plant truth -> sensors -> estimator -> controller -> actuator -> plant.
+// At every control step the estimator reads the sensors' time-stamped readings (SensorFrame)
+// and gives the state the controller flies on (StateEstimate). The registry of estimators is
+// scenario/stages.cpp (estimator.type); docs/architecture.md shows how to add one.
+#include "rotorftc/math/types.hpp"
+#include "rotorftc/model/multirotor.hpp"
+#include "rotorftc/sensors/sensor.hpp"
+
+namespace rotorftc::estimation {
+
+/// What the controller is told about the vehicle's state.
+struct StateEstimate {
+  double t_s = 0.0;                   // the time the estimate is for
+  Vec3 p_W_m = Vec3::Zero();          // position, NED (m)
+  Vec3 v_W_mps = Vec3::Zero();        // velocity, NED (m/s)
+  Quat q_WB = Quat::Identity();       // attitude, body FRD -> world NED
+  Vec3 euler_rad = Vec3::Zero();      // [phi, theta, psi] of q_WB
+  Vec3 omega_B_radps = Vec3::Zero();  // body rates (rad/s)
+};
+
+/// An estimator's input at one control step. `truth` is the plant's true state: only the
+/// `truth` estimator (a perfect one) reads it; an estimator that models one reads `sensors`.
+struct EstimatorInput {
+  double t_s;
+  const sensors::SensorFrame& sensors;
+  const model::PlantState& truth;
+};
+
+/// One estimator. update() is called at every control step (one virtual call per control step)
+/// and never throws or allocates.
+class Estimator {
+ public:
+  virtual ~Estimator() = default;
+  virtual const char* name() const = 0;
+  /// Starts a flight at the initial state (`in` at t = 0, the sensors just reset).
+  virtual void reset(const EstimatorInput& in, StateEstimate* out) = 0;
+  /// The estimate at in.t_s from the readings so far.
+  virtual void update(const EstimatorInput& in, StateEstimate* out) = 0;
+};
+
+}  // namespace rotorftc::estimation

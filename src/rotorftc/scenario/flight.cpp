@@ -1,0 +1,188 @@
+#include "rotorftc/scenario/flight.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/math/random.hpp"
+#include "rotorftc/math/rotation.hpp"
+#include "rotorftc/scenario/controllers.hpp"
+#include "rotorftc/scenario/stages.hpp"
+
+namespace rotorftc::scenario {
+namespace {
+
+/// The controller's telemetry as log columns.
+class TelemetryColumns final : public io::ExtraColumns {
+ public:
+  explicit TelemetryColumns(const control::Controller& c) : c_(c) {}
+  std::vector<std::string> names() const override { return c_.telemetry_names(); }
+  void fill(const sim::StepContext&, double* out) const override { c_.write_telemetry(out); }
+
+ private:
+  const control::Controller& c_;
+};
+
+model::PlantState start_state(const Scenario& s, const model::MultirotorPlant& plant,
+                              const control::Trajectory& traj) {
+  const control::TrajectoryPoint start = traj.evaluate(0.0);
+  model::PlantState x = plant.hover_state(start.p_W_m + s.initial_offset_m, start.yaw_rad);
+  if (s.initial_euler_rad != Vec3::Zero()) {
+    const Vec3 e = s.initial_euler_rad + Vec3(0.0, 0.0, start.yaw_rad);
+    x.q_WB = math::quat_from_euler(e);
+  }
+  x.omega_B_radps = s.initial_rate_radps;
+  return x;
+}
+
+}  // namespace
+
+sim::SimConfig sim_config(const Scenario& s) {
+  sim::SimConfig cfg;
+  cfg.dt_s = s.dt_s;
+  cfg.duration_s = s.duration_s;
+  cfg.integrator = s.integrator;
+  cfg.control_decimation = s.control_decimation();
+  cfg.crash_altitude_m = s.crash_altitude_m;
+  cfg.max_inverted_s = s.max_inverted_s;
+  return cfg;
+}
+
+FlightBuilder::FlightBuilder(const Scenario& s)
+    : s_(s),
+      plant_(true_vehicle(s)),  // the true plant may differ from the model (uncertainty.*)
+      cfg_(scenario::sim_config(s)),
+      trajectory_(make_trajectory(s)),
+      initial_(start_state(s_, plant_, *trajectory_)),
+      model_(scenario::controller_model(s.model_error, s.vehicle)) {
+  cfg_.validate();
+}
+
+std::unique_ptr<control::Controller> FlightBuilder::make_controller() const {
+  return scenario::make_controller(s_, s_.vehicle);  // applies model_error.* (controllers.cpp)
+}
+
+MetricsConfig FlightBuilder::metrics_config() const {
+  double onset = std::numeric_limits<double>::infinity();
+  for (const auto& f : s_.faults) onset = std::min(onset, f.t_start_s);
+  MetricsConfig mc;
+  mc.fault_onset_s = std::isfinite(onset) ? onset : kNotApplicable;
+  mc.recovery_band_m = s_.metrics.recovery_band_m;
+  mc.settle_time_s = s_.metrics.settle_time_s;
+  mc.settle_after_fault_s = s_.metrics.settle_after_fault_s;
+  mc.recovery_window_s = s_.metrics.recovery_window_s;
+  return mc;
+}
+
+Flight::Flight(const FlightBuilder& builder, Pilot pilot, control::Controller* controller)
+    : b_(builder),
+      faults_(builder.plant().n_rotors()),
+      wind_(builder.scenario().wind, 0),
+      sensors_(make_sensors({builder.scenario(), builder.control_period_s(), &faults_})),
+      estimator_(make_estimator({builder.scenario(), builder.control_period_s(), &faults_})),
+      actuator_(make_actuator({builder.scenario(), builder.control_period_s(), &faults_})),
+      stepper_(builder.plant(), builder.sim_config(), faults_, &wind_) {
+  if (pilot == Pilot::kController) {
+    if (controller == nullptr) own_ = builder.make_controller();
+    controller_ = controller != nullptr ? controller : own_.get();
+    events_.reserve(kMaxEvents);
+  }
+}
+
+void Flight::reset(std::uint64_t seed, const model::FaultEvent* fault, sim::Observer* observer) {
+  faults_.clear();
+  if (fault != nullptr) {
+    faults_.add(*fault);
+  } else {
+    for (const auto& f : b_.scenario().faults) faults_.add(f);
+  }
+  using math::Stream;
+  wind_.reset(math::derive_seed(seed, static_cast<std::uint64_t>(Stream::kTurbulence)));
+  stepper_.reset(b_.initial_state(), observer);
+  const model::PlantState& x = stepper_.state();
+  const Vec3 f = stepper_.specific_force_B();
+  frame_ = sensors::SensorFrame{};
+  for (auto& s : sensors_) s->reset(seed, sensors::Truth{0.0, x, f}, &frame_);
+  estimator_->reset({0.0, frame_, x}, &estimate_);
+  actuator_->reset();
+  events_.clear();
+  if (controller_ != nullptr) reset_controller();
+  if (!stepper_.done()) sense();
+}
+
+void Flight::reset_controller() {
+  // The controller starts from the estimator's initial estimate (its rates as the gyro; no
+  // accelerometer sample yet) and the initial rotor speeds, which it commanded.
+  obs_ = control::ControllerObservation{};
+  obs_.p_W_m = estimate_.p_W_m;
+  obs_.v_W_mps = estimate_.v_W_mps;
+  obs_.q_WB = estimate_.q_WB;
+  obs_.euler_rad = estimate_.euler_rad;
+  obs_.gyro_B_radps = estimate_.omega_B_radps;
+  obs_.rotor_speed_rpm = b_.initial_state().rotor_speed_rpm;
+  obs_.has_rotor_speed = true;
+  obs_.ref = b_.trajectory().evaluate(0.0);
+  controller_->reset(obs_);
+}
+
+void Flight::sense() {
+  const double t = stepper_.t_s();
+  const model::PlantState& x = stepper_.state();
+  const Vec3 f = stepper_.specific_force_B();
+  const sensors::Truth truth{t, x, f};
+  for (auto& s : sensors_) s->sample(truth, &frame_);
+  estimator_->update({t, frame_, x}, &estimate_);
+  // What the controller sees: the estimate and the sensors' readings, nothing else.
+  obs_.t_s = t;
+  obs_.p_W_m = estimate_.p_W_m;
+  obs_.v_W_mps = estimate_.v_W_mps;
+  obs_.q_WB = estimate_.q_WB;
+  obs_.euler_rad = estimate_.euler_rad;
+  obs_.gyro_B_radps = frame_.imu.gyro_B_radps;
+  obs_.accel_B_mps2 = frame_.imu.accel_B_mps2;
+  obs_.has_rotor_speed = frame_.has_rotor_speed;
+  if (frame_.has_rotor_speed) obs_.rotor_speed_rpm = frame_.rotor_speed_rpm;
+  obs_.ref = b_.trajectory().evaluate(t);
+}
+
+sim::Status Flight::fly() {
+  if (stepper_.done()) return stepper_.status();
+  const RotorVector cmd = controller_->update(obs_);
+  control::ControllerEvent e;
+  while (events_.size() < kMaxEvents && controller_->pop_event(&e)) events_.push_back(e);
+  return step(cmd);
+}
+
+sim::Status Flight::step(const RotorVector& cmd_rpm) {
+  if (stepper_.done()) return stepper_.status();
+  actuator_->apply(stepper_.t_s(), cmd_rpm, &cmd_);
+  const sim::Status status = stepper_.step(cmd_);
+  if (status == sim::Status::kRunning) sense();
+  return status;
+}
+
+RunOutput Flight::run(const RunOptions& options) {
+  const Scenario& s = b_.scenario();
+  MetricsAccumulator metrics(*controller_, obs_, b_.plant().airframe(), b_.metrics_config());
+  sim::ObserverList observers;
+  observers.add(&metrics);
+  observers.add(options.observer);
+  TelemetryColumns columns(*controller_);
+  std::unique_ptr<io::CsvLog> log;
+  if (!options.log_path.empty() && s.log_rate_hz > 0) {
+    log =
+        std::make_unique<io::CsvLog>(options.log_path, s.log_rate_hz, b_.plant(), &columns, s.dt_s);
+    observers.add(log.get());
+  }
+  reset(s.seed, nullptr, &observers);
+  while (!stepper_.done()) fly();
+  RunOutput out;
+  out.result = stepper_.result();
+  if (log) log->close();  // throws io::IoError if the log could not be written whole
+  metrics.set_reason(out.result.message);
+  out.metrics = metrics.metrics();
+  out.events = events_;
+  return out;
+}
+
+}  // namespace rotorftc::scenario
