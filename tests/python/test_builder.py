@@ -47,7 +47,8 @@ def test_cli_and_python_fly_the_same_flight(cli, tmp_path, path, extra):
     args = ["run", path, "--out", str(tmp_path / "cli"), "--no-plot"]
     for k, v in sets.items():
         args += ["--set", f"{k}={rotorftc._value_text(v)}"]
-    cli(*args)
+    p = cli(*args, check=False)  # a flight that crashes exits non-zero, its outputs written
+    assert (tmp_path / "cli" / "metrics.json").exists(), p.stderr
     with open(tmp_path / "cli" / "metrics.json") as f:
         metrics = json.load(f)
     log = rotorftc.read_log(tmp_path / "cli" / "log.csv")

@@ -252,8 +252,10 @@ std::vector<RotorVector> commands_of(const Scenario& s) {
 
 TEST(ModelError, EveryKeyReachesEveryControllersModel) {
   // Identical observations, one key off its default: the commands change, because each key is
-  // part of what every controller is built from. The exception is by design: pid has no
-  // actuator model, so the motor bandwidth cannot reach it.
+  // part of what every controller is built from. The exceptions are by design: pid has no
+  // actuator model, so the motor bandwidth cannot reach it; the gyro delay is the IMU sensor
+  // stage's (Flight.ControllerSeesTheGyroStageWithItsDelayNotTheTrueRates), so identical
+  // observations stay identical.
   for (const auto& type : controller_type_names()) {
     const Scenario exact = default_scenario({"controller.type=" + type});
     const std::vector<RotorVector> base = commands_of(exact);
@@ -263,8 +265,10 @@ TEST(ModelError, EveryKeyReachesEveryControllersModel) {
       double diff = 0;
       for (std::size_t k = 0; k < c.size(); ++k)
         diff = std::max(diff, (c[k] - base[k]).cwiseAbs().maxCoeff());
-      if (type == "pid" && key.find("motor_bandwidth") != std::string::npos)
-        EXPECT_EQ(diff, 0.0) << type << " " << key;
+      if ((type == "pid" && key.find("motor_bandwidth") != std::string::npos) ||
+          key.find("gyro_delay") != std::string::npos)
+        EXPECT_EQ(diff, 0.0) << type << " " << key;  // the delay is the IMU stage's, not the
+                                                     // controller's (flight_test.cpp)
       else
         EXPECT_GT(diff, 1e-6) << type << " " << key;
     }

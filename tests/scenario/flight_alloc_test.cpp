@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "rotorftc/scenario/controllers.hpp"
 #include "rotorftc/scenario/runner.hpp"
 
 #include "../support/allocation_counter.hpp"
@@ -12,12 +13,38 @@
 namespace rotorftc::scenario {
 namespace {
 
+/// The registry's controller, counting the allocations made inside its own update().
+class Counted final : public control::Controller {
+ public:
+  explicit Counted(std::unique_ptr<control::Controller> c) : c_(std::move(c)) {}
+  void reset(const control::ControllerObservation& o) override { c_->reset(o); }
+  RotorVector update(const control::ControllerObservation& o) override {
+    const long before = testing::allocations();
+    RotorVector u = c_->update(o);
+    if (o.t_s >= 1.0) inside += testing::allocations() - before;
+    return u;
+  }
+  double dt_s() const override { return c_->dt_s(); }
+  int n_rotors() const override { return c_->n_rotors(); }
+  Vec3 attitude_cmd_rad() const override { return c_->attitude_cmd_rad(); }
+  std::vector<std::string> telemetry_names() const override { return c_->telemetry_names(); }
+  void write_telemetry(double* out) const override { c_->write_telemetry(out); }
+  control::FaultDiagnosis diagnosis() const override { return c_->diagnosis(); }
+  bool pop_event(control::ControllerEvent* e) override { return c_->pop_event(e); }
+  long inside = 0;
+
+ private:
+  std::unique_ptr<control::Controller> c_;
+};
+
+/// Allocations from step 1000 to the last step (the end of a flight may allocate: metrics.json's
+/// effectiveness estimate is a vector filled once at on_end).
 class Counting final : public sim::Observer {
  public:
   void on_step(const sim::StepContext& c) override {
     if (c.step == 1000) start = testing::allocations();
+    end = testing::allocations();
   }
-  void on_end(double, sim::Status) override { end = testing::allocations(); }
   long start = -1, end = -1;
 };
 
@@ -31,13 +58,16 @@ TEST(FlightAllocations, NoneAfterTheFirstSecondForAnyController) {
          "t_start_s: 2.5, type: intermittent, period_s: 0.2}, {target: actuator, rotor: 2, "
          "loss: 0.2, t_start_s: 3}]"});
     Counting c;
+    Counted controller(make_controller(s, s.vehicle));
     RunOptions o;
     o.observer = &c;
+    o.controller = &controller;
     o.log_path = log.string();
     const RunOutput out = run_scenario(s, o);
     ASSERT_GE(c.start, 0) << type;
     EXPECT_EQ(c.end - c.start, 0) << type << ": heap allocations after step 1000 ("
                                   << sim::to_string(out.result.status) << ")";
+    EXPECT_EQ(controller.inside, 0) << type << ": of them inside the controller's update()";
   }
   std::filesystem::remove(log);
 }

@@ -73,8 +73,7 @@ TEST(Stepper, SameNumbersAsThePaddedIntegratorWrittenOut) {
       x = integrate(a.plant, a.cfg.integrator, x, a.plant.prepare(in), a.cfg.dt_s);
       s = model::unpack(x, 4);
     }
-    EXPECT_EQ(st.status(), Status::kCompleted);
-    EXPECT_EQ(st.physics_steps(), n);
+    EXPECT_EQ(st.physics_steps(), n);  // no stop (the open-loop law may end upside down)
     EXPECT_EQ(calls, (n + decim - 1) / decim) << "decimation " << decim;
     EXPECT_EQ(st.state().p_W_m, s.p_W_m) << "decimation " << decim;
     EXPECT_EQ(st.state().q_WB.coeffs(), s.q_WB.coeffs());
