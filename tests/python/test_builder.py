@@ -77,11 +77,14 @@ def test_cli_and_python_fly_the_same_flight(cli, tmp_path, path, extra):
             want = ([1.0 - log[f"fault{i}"][k] for i in range(1, n + 1)] if names is None
                     else [log[c][k] for c in names])
             assert same(obs[field], want), (field, k)
-        if k + 1 == rows:
+        # The last row of a completed flight is its final state; of a flight that stopped, the
+        # last control step, whose command ends it.
+        if k + 1 == rows and metrics["status"] == "completed":
             break
         cmd = [log[f"omega{i}_cmd_rpm"][k] for i in range(1, n + 1)]
         obs, done = sim.step(cmd)
     assert sim.status == metrics["status"]
+    assert obs["t_s"] == pytest.approx(metrics["status_time_s"], abs=1e-9)
 
 
 HOVER = {"trajectory.type": "hover", "duration_s": 3, "log.rate_hz": 0}
