@@ -260,8 +260,10 @@ std::vector<RotorVector> commands_of(const Scenario& s) {
 
 TEST(ModelError, EveryKeyReachesEveryControllersModel) {
   // Identical observations, one key off its default: the commands change, because each key is
-  // part of what every controller is built from. The exception is by design: pid has no
-  // actuator model, so the motor bandwidth cannot reach it.
+  // part of what every controller is built from. The exceptions are by design: pid has no
+  // actuator model, so the motor bandwidth cannot reach it; the gyro delay is the IMU sensor
+  // stage's (Flight.ControllerSeesTheGyroStageWithItsDelayNotTheTrueRates), so identical
+  // observations stay identical.
   for (const auto& type : controller_type_names()) {
     const Scenario exact = default_scenario({"controller.type=" + type});
     const std::vector<RotorVector> base = commands_of(exact);
@@ -271,8 +273,10 @@ TEST(ModelError, EveryKeyReachesEveryControllersModel) {
       double diff = 0;
       for (std::size_t k = 0; k < c.size(); ++k)
         diff = std::max(diff, (c[k] - base[k]).cwiseAbs().maxCoeff());
-      if (type == "pid" && key.find("motor_bandwidth") != std::string::npos)
-        EXPECT_EQ(diff, 0.0) << type << " " << key;
+      if ((type == "pid" && key.find("motor_bandwidth") != std::string::npos) ||
+          key.find("gyro_delay") != std::string::npos)
+        EXPECT_EQ(diff, 0.0) << type << " " << key;  // the delay is the IMU stage's, not the
+                                                     // controller's (flight_test.cpp)
       else
         EXPECT_GT(diff, 1e-6) << type << " " << key;
     }
@@ -309,45 +313,6 @@ TEST(Telemetry, EveryControllerWritesExactlyTheColumnsItNames) {
     for (int k = 0; k < 3; ++k) {
       EXPECT_EQ(v[static_cast<std::size_t>(k)], obs.back().ref.p_W_m[k]) << type;
       EXPECT_EQ(v[static_cast<std::size_t>(3 + k)], c->attitude_cmd_rad()[k]) << type;
-    }
-  }
-}
-
-/// Records the gyro rates it is given.
-class GyroSpy final : public control::Controller {
- public:
-  explicit GyroSpy(std::vector<Vec3>* seen) : seen_(seen) {}
-  void reset(const control::ControllerObservation&) override {}
-  RotorVector update(const control::ControllerObservation& o) override {
-    seen_->push_back(o.gyro_B_radps);
-    return RotorVector::Zero(4);
-  }
-  double dt_s() const override { return 0.002; }
-  int n_rotors() const override { return 4; }
-  Vec3 attitude_cmd_rad() const override { return Vec3::Zero(); }
-  std::vector<std::string> telemetry_names() const override { return {}; }
-  void write_telemetry(double*) const override {}
-
- private:
-  std::vector<Vec3>* seen_;
-};
-
-TEST(ModelError, GyroDelaySeesEachSampleExactlyKStepsLate) {
-  for (int k : {0, 1, 3, ModelErrorParams::kMaxGyroDelaySteps}) {
-    std::vector<Vec3> seen;
-    auto c = delay_gyro(std::make_unique<GyroSpy>(&seen), k);
-    control::ControllerObservation o;
-    o.gyro_B_radps = Vec3(-1, -1, -1);  // the sample at reset fills the delay line
-    c->reset(o);
-    for (int n = 0; n < 30; ++n) {
-      o.gyro_B_radps = Vec3(n, 2.0 * n, 3.0 * n);
-      o.p_W_m = Vec3(n, 0, 0);
-      c->update(o);
-    }
-    ASSERT_EQ(seen.size(), 30u);
-    for (int n = 0; n < 30; ++n) {
-      const Vec3 expected = n >= k ? Vec3(n - k, 2.0 * (n - k), 3.0 * (n - k)) : Vec3(-1, -1, -1);
-      EXPECT_EQ(seen[n], expected) << "delay " << k << " step " << n;
     }
   }
 }
