@@ -153,6 +153,23 @@ TEST(RemoveStagingDir, ASymlinkOrADirectoryWithoutTheMarkerIsLeftAlone) {
   EXPECT_EQ(read(fake / "log.csv"), "someone's");
 }
 
+TEST(RemoveTreeNoFollow, RemovesATreeButOnlyTheLinksInIt) {
+  TempDir d("tree");
+  const fs::path victim = make_victim(d.path());
+  const fs::path t = d.path() / "tree";
+  fs::create_directories(t / "a" / "b");
+  write(t / "a" / "b" / "f", "1");
+  fs::create_directory_symlink(victim, t / "a" / "link");
+  fs::create_symlink(victim / "keep.txt", t / "file_link");
+  EXPECT_TRUE(remove_tree_no_follow(t.string()));
+  EXPECT_FALSE(fs::exists(t));
+  expect_victim_intact(victim);
+  fs::create_directory_symlink(victim, d.path() / "top_link");
+  EXPECT_TRUE(remove_tree_no_follow((d.path() / "top_link").string()));
+  EXPECT_FALSE(fs::is_symlink(d.path() / "top_link"));
+  expect_victim_intact(victim);
+}
+
 // Rows are written at most once per physics step (CsvLog::on_step runs once per step): at a
 // rate above 1 / dt_s the log has duration / dt_s + 1 rows, whatever the rate asked for.
 TEST(LogSize, TheEstimateCountsAtMostOneRowPerPhysicsStep) {

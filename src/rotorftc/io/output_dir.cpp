@@ -314,6 +314,15 @@ bool remove_staging_dir(const std::string& path) {
   return parent && clear_staging(parent.get(), p.filename().string(), p.string());
 }
 
+bool remove_tree_no_follow(const std::string& path) {
+  fs::path p = fs::absolute(fs::path(path)).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  const Fd parent(::open(folder_of(p).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  struct stat st {};
+  if (!parent || ::fstat(parent.get(), &st) != 0) return false;
+  return remove_at(parent.get(), p.filename().string(), st.st_dev, 0);
+}
+
 StagedDir::StagedDir(std::string dir, bool force, Kind kind) : force_(force), kind_(kind) {
   check_output_dir(dir, force);
   fs::path p = fs::absolute(fs::path(dir)).lexically_normal();

@@ -79,6 +79,13 @@ inline constexpr const char* kStagingPrefix = ".rotorftc-staging-";
 /// warning is printed. True when it is gone.
 bool remove_staging_dir(const std::string& path);
 
+/// Removes `path` (a file, a link or a whole directory tree) without ever following a symbolic
+/// link: a link is unlinked itself, directories are opened with O_NOFOLLOW relative to their
+/// parent's descriptor, and nothing on another file system is touched. False when something
+/// stays. For what rotorftc made itself (fs::remove_all follows no link either, but walks by
+/// path names another process can swap).
+bool remove_tree_no_follow(const std::string& path);
+
 /// Estimated size in bytes of a CSV log of `columns` columns at `rate_hz` over `duration_s` with
 /// a physics step of `dt_s` (rows at t = 0 and every period, at most one per physics step: the
 /// rate is min(rate_hz, 1 / dt_s); 18 bytes per number, the shortest form of a typical value).
