@@ -320,3 +320,35 @@ TEST(Staging, OutOnARegularFileIsBadInputForEveryCommand) {
 
 }  // namespace
 }  // namespace rotorftc::testing
+
+namespace rotorftc::testing {
+namespace {
+
+// campaign --force and merge --force clear the outputs they wrote before; an output replaced by
+// a link to someone else's folder (runs/ -> the victim) is unlinked, never followed, and the
+// folder rotorftc moves them into carries its marker, so a kill leaves nothing a later run must
+// leave alone.
+TEST(Staging, CampaignAndMergeForceNeverRemoveThroughALink) {
+  TempDir d("force_link");
+  const fs::path victim = make_victim(d.path() / "v");
+  const std::string quick = std::string(ROTORFTC_SOURCE_DIR) + "/campaigns/quick.yaml";
+  const std::string out = (d.path() / "c").string();
+  ASSERT_EQ(run_cli("campaign " + quick + " --no-plot --out " + out).exit_code, 0);
+  fs::remove_all(fs::path(out) / "figures");
+  fs::create_directory_symlink(victim, fs::path(out) / "figures");
+  CliResult r = run_cli("campaign " + quick + " --no-plot --force --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const auto& f : kVictimFiles) EXPECT_EQ(read_file(victim / f), "x") << f;
+  EXPECT_TRUE(staging_in(out).empty()) << staging_in(out).front();
+
+  const std::string merged = (d.path() / "m").string();
+  ASSERT_EQ(run_cli("merge " + out + " --no-plot --out " + merged).exit_code, 0);
+  fs::remove_all(fs::path(merged) / "figures");
+  fs::create_directory_symlink(victim, fs::path(merged) / "figures");
+  r = run_cli("merge " + out + " --no-plot --force --out " + merged);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const auto& f : kVictimFiles) EXPECT_EQ(read_file(victim / f), "x") << f;
+}
+
+}  // namespace
+}  // namespace rotorftc::testing

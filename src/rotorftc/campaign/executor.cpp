@@ -63,12 +63,16 @@ void remove_outputs(const fs::path& dir) {
   std::error_code ec;
   fs::create_directory(trash, ec);
   if (ec) io::throw_io_error(trash.string(), "cannot create a folder", ec.value());
+  // The marker proves rotorftc made it: a kill before the removal leaves a folder that the next
+  // run beside it clears (io::remove_staging_dir), never one it must leave alone.
+  io::write_text_file_atomic((trash / io::kStagingMarker).string(),
+                             "campaign outputs moved aside by --force\n");
   for (const char* name : {kCampaignFile, kRunsFile, kSummaryFile, kFiguresDir, kRunDirs}) {
     fs::rename(dir / name, trash / name, ec);
     if (ec && ec != std::errc::no_such_file_or_directory)
       io::throw_io_error((dir / name).string(), "cannot be removed", ec.value());
   }
-  fs::remove_all(trash, ec);
+  io::remove_tree_no_follow(trash.string());  // never through a link, even one swapped in
 }
 
 // Flies one run into a kept run directory: scenario.yaml, log.csv, metrics.json.

@@ -84,9 +84,8 @@ void prepare_out(const std::string& out_dir, bool force) {
 }
 
 void remove_merge_outputs(const fs::path& out) {
-  std::error_code ec;
   for (const char* name : {kCampaignFile, kRunsFile, kSummaryFile, kFiguresDir, kRunDirs})
-    fs::remove_all(out / name, ec);
+    io::remove_tree_no_follow((out / name).string());  // a link is unlinked, never followed
 }
 
 // The merged directory: campaign.yaml first (an interrupted merge leaves a directory that
