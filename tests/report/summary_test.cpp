@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "report_test_util.hpp"
@@ -175,6 +178,46 @@ TEST_F(SummaryTest, MarkdownTableHasAHeaderAndOneRowPerRunWithRoundedNumbers) {
   EXPECT_NE(lines[3].find("| 6250 |"), std::string::npos) << lines[3];
   const auto pipes = [](const std::string& l) { return std::count(l.begin(), l.end(), '|'); };
   for (const auto& l : lines) EXPECT_EQ(pipes(l), pipes(lines[0])) << l;
+}
+
+// Markdown escaping: what could start markup or raw HTML is backslash-escaped, intraword
+// underscores (no emphasis in CommonMark) stay, line breaks become spaces; code spans take more
+// backticks than the text holds.
+TEST(MarkdownText, EscapesMarkupAndHtmlButKeepsPlainNames) {
+  EXPECT_EQ(md_text("fault50_calm_mrac 40% 0.25 [x](y) <b>&amp; *e* _u_ a|b `c` !~\\"),
+            "fault50_calm_mrac 40% 0.25 \\[x\\](y) \\<b\\>\\&amp; \\*e\\* \\_u\\_ "
+            "a\\|b \\`c\\` \\!\\~\\\\");
+  EXPECT_EQ(md_text("a\nb\x1b[1m"), "a b \\[1m");
+  EXPECT_EQ(md_code("plain"), "`plain`");
+  EXPECT_EQ(md_code("a `b` c"), "``a `b` c``");
+  EXPECT_EQ(md_code("`x"), "`` `x ``");
+  EXPECT_EQ(md_fence("a ``` b"), "````");
+}
+
+// summary.md of runs named with markup renders (cmark, raw HTML allowed) to no element but the
+// paragraphs cmark makes of table lines: the names are text.
+TEST(MarkdownText, SummaryOfHostileNamesRendersToNoElementItDidNotGenerate) {
+  if (std::system("command -v cmark > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "cmark is missing: scripts/setup.sh installs it";
+  TempDir dir("summary_markup");
+  const auto m = dir.path() / "m.json";
+  std::ofstream(m) << "{\"status\": \"<img src=x onerror=alert(1)>\", \"x\": 1}";
+  write_summary({{"</script><script>alert(2)</script>[x](javascript:alert(3))", m}},
+                dir.path() / "s.csv", dir.path() / "s.md");
+  const std::string html_file = (dir.path() / "s.html").string();
+  ASSERT_EQ(
+      std::system(("cmark --unsafe '" + (dir.path() / "s.md").string() + "' > '" + html_file + "'")
+                      .c_str()),
+      0);
+  const std::string html = read_text(html_file);
+  std::size_t tags = 0;
+  for (std::size_t at = html.find('<'); at != std::string::npos; at = html.find('<', at + 1)) {
+    const std::string tag = html.substr(at, html.find('>', at) - at + 1);
+    EXPECT_TRUE(tag == "<p>" || tag == "</p>") << tag << "\n" << html;
+    ++tags;
+  }
+  EXPECT_GT(tags, 0u);
+  EXPECT_NE(html.find("&lt;/script&gt;&lt;script&gt;alert(2)"), std::string::npos) << html;
 }
 
 TEST(SummaryErrors, MissingOrInvalidMetricsFileIsNamed) {
