@@ -59,7 +59,10 @@ int run_campaign_cli(const CampaignCliOptions& o) {
               campaign::format_duration(r.wall_s).c_str());
   if (r.resumed > 0) std::printf("; %lld were already done", static_cast<long long>(r.resumed));
   if (r.dropped > 0)
-    std::printf(" (%lld incomplete rows dropped)", static_cast<long long>(r.dropped));
+    std::printf(
+        " (%lld rows of runs.csv dropped: cut short, repeated or contradicting their "
+        "index; first %s)",
+        static_cast<long long>(r.dropped), campaign::display_text(r.first_dropped).c_str());
   std::printf("\n");
   for (const auto& m : r.messages) std::printf("figures: %s\n", campaign::display_text(m).c_str());
   std::printf("wrote %s (runs.csv, summary.md, figures/)\n", campaign::display_text(o.out).c_str());
@@ -124,6 +127,11 @@ void add_merge_command(CLI::App& app, Runner& run) {
           campaign::merge_campaigns(o->dirs, o->out, o->force, !o->no_plot);
       std::printf("merged %zu directories: %lld of %lld runs\n", o->dirs.size(),
                   static_cast<long long>(r.merged), static_cast<long long>(r.runs));
+      if (r.dropped > 0)
+        std::printf(
+            "dropped %lld rows of the inputs (cut short, repeated or contradicting their "
+            "index; first %s)\n",
+            static_cast<long long>(r.dropped), campaign::display_text(r.first_dropped).c_str());
       for (const auto& msg : r.messages)
         std::printf("figures: %s\n", campaign::display_text(msg).c_str());
       std::printf("wrote %s (runs.csv, summary.md, figures/)\n",

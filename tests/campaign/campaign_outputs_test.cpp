@@ -165,6 +165,9 @@ TEST(CampaignOutputs, ResumeFliesAgainTheRowsThatContradictTheirIndex) {
   const CliResult r = campaign_cli(d / "g.yaml" + " --out " + d / "o" + " --resume");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("flew 4 runs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("4 rows of runs.csv dropped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("line 2: run 0 has point 0, replicate 0 and seed"), std::string::npos)
+      << r.output;
   EXPECT_EQ(read_file(csv), whole);
 }
 

@@ -174,12 +174,14 @@ std::vector<bool> start_runs_file(const fs::path& dir, const CampaignSpec& c,
     io::AtomicFile out(runs_csv.string());
     out.write(io::join_csv(header));
     std::size_t dropped = 0;
-    scan_runs_file(runs_csv, c, &done, &dropped, nullptr,
-                   [&](std::int64_t index, const std::string& line) {
-                     if (!o.shard.contains(index)) return;
-                     out.write(line);
-                     ++result->resumed;
-                   });
+    scan_runs_file(
+        runs_csv, c, &done, &dropped, nullptr,
+        [&](std::int64_t index, const std::string& line) {
+          if (!o.shard.contains(index)) return;
+          out.write(line);
+          ++result->resumed;
+        },
+        &result->first_dropped);
     result->dropped = static_cast<std::int64_t>(dropped);
     out.commit();
   } else {

@@ -40,7 +40,9 @@ struct CampaignResult {
   std::int64_t resumed = 0;     // found finished in runs.csv
   std::int64_t flown = 0;       // flown by this call
   std::int64_t errors = 0;      // of those, status "error" (the run threw)
-  std::int64_t dropped = 0;     // incomplete rows dropped from runs.csv on resume
+  std::int64_t dropped = 0;     // rows dropped from runs.csv on resume (cut short, repeated,
+                                // contradicting their index)
+  std::string first_dropped;    // "line N: why" of the first one
   double wall_s = 0.0;          // the whole command
   double fly_s = 0.0;           // flying the runs (the rate the command prints is flown / fly_s)
   std::vector<std::string> messages;  // summary and figure notes

@@ -100,8 +100,13 @@ void write_merged(const std::vector<std::string>& inputs, const fs::path& out,
     o.write(io::join_csv(runs_header(layout)));
     for (const auto& in : inputs) {
       std::size_t dropped = 0;
-      r->merged += scan_runs_file(fs::path(in) / kRunsFile, layout, done, &dropped, nullptr,
-                                  [&](std::int64_t, const std::string& line) { o.write(line); });
+      std::string why;
+      r->merged += scan_runs_file(
+          fs::path(in) / kRunsFile, layout, done, &dropped, nullptr,
+          [&](std::int64_t, const std::string& line) { o.write(line); }, &why);
+      r->dropped += static_cast<std::int64_t>(dropped);
+      if (r->first_dropped.empty() && !why.empty())
+        r->first_dropped = (fs::path(in) / kRunsFile).string() + " " + why;
     }
     o.commit();
   }

@@ -13,6 +13,9 @@ struct MergeResult {
   std::int64_t missing = 0;                 // runs in no input
   std::vector<std::int64_t> missing_first;  // the first few missing indices
   std::vector<std::string> messages;        // summary notes (figures)
+  std::int64_t dropped = 0;                 // rows of the inputs not merged (cut short, repeated,
+                                            // contradicting their index)
+  std::string first_dropped;                // "INPUT/runs.csv line N: why" of the first one
 };
 
 /// Checks that every input is a campaign directory of the same campaign (same id) and that no
