@@ -77,7 +77,7 @@ scenario::Scenario load(const std::string& path, const std::vector<std::string>&
 }
 
 py::dict vehicle_info(const scenario::Scenario& s) {
-  // The controller's model of the vehicle (the scenario's, before the uncertainty scales).
+  // The controller's model of the vehicle (the scenario's vehicle, before model_error.*).
   const model::Airframe af(s.vehicle);
   const auto& B = af.B();
   Array b({static_cast<py::ssize_t>(4), static_cast<py::ssize_t>(B.cols())});

@@ -302,18 +302,48 @@ TEST(Scenario, RunsInParallelThreadsGiveTheSerialNumbers) {
   EXPECT_EQ(t2.position_rmse_m, serial.position_rmse_m);
 }
 
-TEST(Scenario, ModelErrorChangesThePlantNotTheController) {
-  // A heavier plant than the model: hover needs more thrust, so the rotors spin faster.
+TEST(Scenario, HeavierPlantThanTheModelIsStatedAsModelErrorOnAHeavierVehicle) {
+  // What uncertainty.mass_scale = 1.2 was: a plant 1.2 times the controller's model. Now the
+  // vehicle is 1.2 times heavier and the controller's model 1 / 1.2 of it: hover needs 1.2
+  // times the thrust, so the rotors spin sqrt(1.2) faster.
   const Metrics nominal =
       run_scenario(default_scenario({"duration_s=5", "log.rate_hz=0", "trajectory.type=hover"}))
           .metrics;
+  const double m = default_scenario().vehicle.mass_kg;
   const Metrics heavy =
       run_scenario(default_scenario({"duration_s=5", "log.rate_hz=0", "trajectory.type=hover",
-                                     "uncertainty.mass_scale=1.2"}))
+                                     "vehicle_overrides.mass_kg=" + std::to_string(1.2 * m),
+                                     "model_error.mass_scale=" + std::to_string(1.0 / 1.2)}))
           .metrics;
-  // sqrt(1.2) more speed for 1.2 times the weight.
   EXPECT_NEAR(heavy.rotor_speed_mean_rpm[0] / nominal.rotor_speed_mean_rpm[0], std::sqrt(1.2),
               0.01);
+}
+
+TEST(Scenario, UncertaintyKeysAreRefusedWithTheirModelErrorEquivalent) {
+  try {
+    default_scenario({"uncertainty.mass_scale=1.25"});
+    FAIL() << "uncertainty.mass_scale was accepted";
+  } catch (const io::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("uncertainty.mass_scale = 1.25"), std::string::npos) << what;
+    EXPECT_NE(what.find("model_error.mass_scale = 0.8"), std::string::npos) << what;
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "rotorftc_uncertainty_test";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "s.yaml").string();
+  {
+    std::ofstream f(file);
+    f << "name: x\nuncertainty:\n  inertia_scale: 2\n";
+  }
+  try {
+    load_scenario(file);
+    FAIL() << "an uncertainty block was accepted";
+  } catch (const io::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file + ":3: uncertainty.inertia_scale = 2"), std::string::npos) << what;
+    EXPECT_NE(what.find("model_error.inertia_scale = 0.5"), std::string::npos) << what;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -50,9 +50,6 @@ base_scenario: |
     integrator: rk4
     crash_altitude_m: 0
     max_inverted_s: 2
-  uncertainty:
-    mass_scale: 1
-    inertia_scale: 1
   initial:
     offset_m: [0, 0, 0]
     euler_rad: [0, 0, 0]

@@ -50,7 +50,7 @@ sim::SimConfig sim_config(const Scenario& s) {
 
 FlightBuilder::FlightBuilder(const Scenario& s)
     : s_(s),
-      plant_(true_vehicle(s)),  // the true plant may differ from the model (uncertainty.*)
+      plant_(true_vehicle(s)),  // the truth; the controller's model is model_ (model_error.*)
       cfg_(scenario::sim_config(s)),
       trajectory_(make_trajectory(s)),
       initial_(start_state(s_, plant_, *trajectory_)),

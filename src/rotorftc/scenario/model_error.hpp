@@ -7,9 +7,9 @@
 // delivers the gyro gyro_delay_steps samples late, and the flight builder builds the plant from
 // the vehicle alone (true_vehicle). Python's Simulation.step_attitude / step_rates fly the same.
 //
-// Compare `uncertainty.*` (scenario.hpp), which scales the true plant against a fixed controller
-// model: model_error.inertia_scale = 0.5 is the controller believing half the true inertia with
-// the plant unchanged; uncertainty.inertia_scale = 2 is a plant twice as heavy in rotation.
+// The one way to state model error: the former `uncertainty.*` keys ("true / model", scaling the
+// plant) are refused with the model_error key and value that give the same ratio
+// (scenario.cpp).
 #include "rotorftc/model/vehicle_params.hpp"
 #include "rotorftc/param/schema.hpp"
 

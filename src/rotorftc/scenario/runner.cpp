@@ -16,12 +16,7 @@ std::unique_ptr<control::Trajectory> make_trajectory(const Scenario& s) {
   return std::make_unique<control::HelixTrajectory>(s.trajectory.helix);
 }
 
-model::VehicleParams true_vehicle(const Scenario& s) {
-  model::VehicleParams truth = s.vehicle;
-  truth.mass_kg *= s.mass_scale;
-  truth.inertia_kgm2 *= s.inertia_scale;
-  return truth;
-}
+model::VehicleParams true_vehicle(const Scenario& s) { return s.vehicle; }
 
 RunOutput run_scenario(const Scenario& s, const RunOptions& options) {
   const FlightBuilder builder(s);

@@ -1,6 +1,6 @@
 #pragma once
-// Runs one scenario: the flight builder (flight.hpp) builds the plant (the vehicle with the
-// uncertainty.* scales), the controller named by controller.type (on the vehicle with the
+// Runs one scenario: the flight builder (flight.hpp) builds the plant (the vehicle), the
+// controller named by controller.type (on the vehicle with the
 // model_error.* scales, model_error.hpp), the trajectory, faults, wind, sensors, estimator and
 // actuator; the flight flies it on the one step loop and returns the metrics. Optional CSV log
 // and events.
@@ -34,7 +34,8 @@ RunOutput run_scenario(const Scenario& s, const RunOptions& options = {});
 /// The trajectory a scenario flies.
 std::unique_ptr<control::Trajectory> make_trajectory(const Scenario& s);
 
-/// The true plant's parameters: the scenario's vehicle with the uncertainty scales applied.
+/// The true plant's parameters: the scenario's vehicle (model error is the controller's model's,
+/// model_error.*).
 model::VehicleParams true_vehicle(const Scenario& s);
 
 }  // namespace rotorftc::scenario

@@ -74,6 +74,37 @@ void apply_yaml(Scenario& s, const std::string& file, const fs::path& base_dir,
   body(a);
 }
 
+/// `uncertainty.<key> = value` (true / model) is no longer a key: the message gives the
+/// model_error key (the controller's model / the truth) and value with the same ratio.
+[[noreturn]] void refuse_uncertainty(const std::string& where, const std::string& key,
+                                     const YAML::Node& n) {
+  const std::string name = key.substr(std::string("uncertainty.").size());
+  std::string text = n.IsScalar() ? n.Scalar() : flow_text(n);
+  std::string instead = "model_error." + name + " = 1 / " + text;
+  double v = 0.0;
+  if (n.IsScalar() && io::parse_finite_double(text, &v) && v > 0)
+    instead = "model_error." + name + " = " + param::format_number(1.0 / v);
+  throw io::InputError(where + ": " + key + " = " + text +
+                       ": no longer a key (it scaled the plant: true / the controller's model); "
+                       "model error is stated as the controller's model / the truth: " +
+                       instead + " (the plant then stays the vehicle's)");
+}
+
+/// Refuses an `uncertainty` block (or its keys) in a YAML mapping.
+void check_no_uncertainty(const YAML::Node& root, const std::string& file) {
+  const YAML::Node u = root.IsMap() ? root["uncertainty"] : YAML::Node();
+  if (!u.IsDefined()) return;
+  const auto where = [&](const YAML::Node& n) {
+    return io::Origin{file, n.Mark().line + 1}.where();
+  };
+  if (u.IsMap())
+    for (const auto& kv : u)
+      refuse_uncertainty(where(kv.first), "uncertainty." + kv.first.Scalar(), kv.second);
+  throw io::InputError(where(u) +
+                       ": uncertainty: no longer a key; model error is stated as the "
+                       "controller's model / the truth with model_error.* (docs/scenarios.md)");
+}
+
 void load_into(Scenario& s, const std::string& path, int depth, std::set<std::string>& chain) {
   if (depth > 8) throw io::InputError(path + ": base: more than 8 levels of inheritance");
   std::error_code ec;
@@ -87,6 +118,7 @@ void load_into(Scenario& s, const std::string& path, int depth, std::set<std::st
     const fs::path bp = fs::path(base).is_relative() ? dir / base : fs::path(base);
     load_into(s, bp.string(), depth + 1, chain);
   }
+  check_no_uncertainty(root, path);
   apply_yaml(s, path, dir, [&](io::SchemaApplier<Scenario>& a) { a.map("", root, {"base"}); });
 }
 
@@ -172,6 +204,12 @@ void apply_override(Scenario& s, const std::string& assignment, const std::strin
   const std::string text = assignment.substr(eq + 1);
   const std::string from = origin + " " + assignment;
   const YAML::Node n = io::load_yaml_string(text.empty() ? "''" : text, from);
+  if (path.rfind("uncertainty.", 0) == 0) refuse_uncertainty(from, path, n);
+  if (path == "uncertainty") {
+    YAML::Node root;
+    root["uncertainty"] = n;
+    check_no_uncertainty(root, from);
+  }
   apply_yaml(s, from, fs::current_path(),
              [&](io::SchemaApplier<Scenario>& a) { a.value(path, n, YAML::Node()); });
 }

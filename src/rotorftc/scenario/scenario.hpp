@@ -85,8 +85,6 @@ struct Scenario {
   std::string description;
   std::string vehicle_file;      // "" = built-in S500 (same as vehicles/s500.yaml)
   model::VehicleParams vehicle;  // the file's vehicle with vehicle_overrides applied
-  double mass_scale = 1.0;       // true plant mass / model mass (model error)
-  double inertia_scale = 1.0;    // true plant inertia / model inertia
   std::uint64_t seed = 1;
   double duration_s = 40.0;
   double dt_s = 1e-3;  // physics step
@@ -142,10 +140,6 @@ struct Scenario {
              "the run stops as lost_control once the vehicle has been upside down (body z axis "
              "above the horizon) this long in total; a flight that ends upside down is "
              "lost_control too (.inf: the rule is off, e.g. for open-loop studies)");
-    v.number("uncertainty.mass_scale", &S::mass_scale, "", Range::closed(0.1, 10),
-             "true mass / the controller's model mass");
-    v.number("uncertainty.inertia_scale", &S::inertia_scale, "", Range::closed(0.1, 10),
-             "true inertia / the controller's model inertia (all three axes)");
     v.vec3("initial.offset_m", &S::initial_offset_m, "m", Range::closed(-1e3, 1e3),
            "initial position minus the trajectory's start (NED)");
     v.vec3("initial.euler_rad", &S::initial_euler_rad, "rad", Range::closed(-kPi, kPi),
