@@ -8,13 +8,14 @@
 # build-fuzz/corpus/<target>/, crashes to build-fuzz/artifacts/.
 set(ROTORFTC_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs as a ctest test (label fuzz)")
 
-set(fuzz_targets scenario campaign vehicle command_csv runs_csv set)
+set(fuzz_targets scenario campaign vehicle command_csv runs_csv set px4_params)
 set(fuzz_deps_scenario rotorftc::scenario)
 set(fuzz_deps_set rotorftc::scenario)
 set(fuzz_deps_campaign rotorftc::campaign)
 set(fuzz_deps_vehicle rotorftc::io)
 set(fuzz_deps_command_csv rotorftc::io)
 set(fuzz_deps_runs_csv rotorftc::campaign)
+set(fuzz_deps_px4_params rotorftc::io)
 
 foreach(t ${fuzz_targets})
   add_executable(fuzz_${t} fuzz_${t}.cpp)

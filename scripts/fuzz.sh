@@ -7,11 +7,11 @@
 #                                (default 10), one after the other; new inputs go to
 #                                build-fuzz/corpus/<target>/, findings to build-fuzz/artifacts/
 #   scripts/fuzz.sh build        build only
-# Targets: scenario campaign vehicle command_csv runs_csv set. Exit status non-zero on a finding.
+# Targets: scenario campaign vehicle command_csv runs_csv set px4_params. Exit status non-zero on a finding.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-smoke}"
-all=(scenario campaign vehicle command_csv runs_csv set)
+all=(scenario campaign vehicle command_csv runs_csv set px4_params)
 command -v clang++ >/dev/null || {
   echo "fuzz: clang++ is missing: bash scripts/setup.sh installs clang (docs/dependencies.md)" >&2
   exit 2

@@ -152,7 +152,7 @@ std::string key_table(const std::vector<Job>& jobs, const std::vector<SeedMetric
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const SeedMetrics& s = seeds[i];
     using M = scenario::Metrics;
-    os << "| " << jobs[i].name << " | " << status_cell(s) << " | "
+    os << "| " << report::md_text(jobs[i].name) << " | " << status_cell(s) << " | "
        << spread_cell(over_completed(s, [](const M& m) { return m.position_rmse_m; }), 4) << " | "
        << spread_cell(over_completed(s, [](const M& m) { return m.position_rmse_after_fault_m; }),
                       4)

@@ -170,7 +170,8 @@ TEST(PaperCli, SeedsFlyEveryRunOverConsecutiveSeedsAndTheSummaryIsTheirStatistic
     ADD_FAILURE() << "no column " << name;
     return std::size_t{0};
   };
-  const std::size_t c_run = column("run"), c_seed = column("seed"), c_rmse = column("position_rmse_m");
+  const std::size_t c_run = column("run"), c_seed = column("seed"),
+                    c_rmse = column("position_rmse_m");
   std::map<std::string, std::vector<double>> rmse;  // run -> RMSE by seed 1, 2, 3
   while (std::getline(csv, line)) {
     const std::vector<std::string_view> cells = io::split(line, ',');
@@ -184,9 +185,9 @@ TEST(PaperCli, SeedsFlyEveryRunOverConsecutiveSeedsAndTheSummaryIsTheirStatistic
   for (const auto& [run, values] : rmse) ASSERT_EQ(values.size(), 3u) << run;
 
   // Seed 3 of the turbulent INDI + MRAC run, flown on its own by `rotorftc run`.
-  const CliResult alone = run_cli(
-      "run " + (d.path() / "paper" / "fault30.yaml").string() +
-      " --no-plot --set wind.dryden.enabled=true --set seed=3 --out " + d / "alone");
+  const CliResult alone =
+      run_cli("run " + (d.path() / "paper" / "fault30.yaml").string() +
+              " --no-plot --set wind.dryden.enabled=true --set seed=3 --out " + d / "alone");
   ASSERT_EQ(alone.exit_code, 0) << alone.output;
   const auto m = nlohmann::json::parse(read_file(d.path() / "alone" / "metrics.json"));
   EXPECT_EQ(rmse["fault30_turbulent_mrac"][2], m["position_rmse_m"].get<double>());
@@ -219,8 +220,8 @@ TEST(PaperCli, SeedsFlyEveryRunOverConsecutiveSeedsAndTheSummaryIsTheirStatistic
 TEST(PaperCli, RejectsZeroSeedsAsUsage) {
   TempDir d("paper_seeds0");
   write_small_paper(d);
-  const CliResult r = run_cli("paper --no-plot --seeds 0 --scenarios " + d / "paper" +
-                              " --out " + d / "out");
+  const CliResult r =
+      run_cli("paper --no-plot --seeds 0 --scenarios " + d / "paper" + " --out " + d / "out");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--seeds"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d.path() / "out"));
@@ -246,6 +247,29 @@ TEST(PaperCli, RejectsABadScenarioBeforeAnyRun) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("broken.yaml:1"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d.path() / "out"));
+}
+
+}  // namespace
+}  // namespace rotorftc::testing
+
+namespace rotorftc::testing {
+namespace {
+
+// A scenario file's name becomes a run's name in summary.md: Markdown and HTML in it are escaped
+// in every table (the key table cmd_paper writes and the table of every metric), so a renderer
+// shows the name and creates no element from it.
+TEST(PaperCli, ScenarioNamesWithMarkupAreEscapedInTheSummary) {
+  TempDir d("paper_markup");
+  fs::create_directories(d.path() / "paper");
+  write_file(d.path() / "paper" / "f*[a](javascript:x)<b>.yaml",
+             "name: m\nduration_s: 2\nfaults:\n  - {rotor: 1, loss: 0.3, t_start_s: 1}\n");
+  const CliResult r =
+      run_cli("paper --scenarios " + d / "paper" + " --seeds 1 --no-plot --out " + d / "out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_file(d.path() / "out" / "summary.md");
+  EXPECT_EQ(md.find("<b>"), std::string::npos) << md;
+  EXPECT_EQ(md.find("[a](javascript"), std::string::npos) << md;
+  EXPECT_NE(md.find("\\<b\\>"), std::string::npos) << md;
 }
 
 }  // namespace
