@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "cli_helpers.hpp"
@@ -98,6 +99,30 @@ TEST(Px4Vehicle, X500EffectivenessIsPx4sDefinitionWorkedByHand) {
   // SIM_GZ_EC_MIN = 150 rad/s is the idle speed.
   EXPECT_NEAR(af.speed_min_rpm()[0], 150.0 * 60.0 / (2.0 * M_PI), 1e-9);
   EXPECT_EQ(v.params.mass_kg, 2.0);
+}
+
+// A rotor tilted 15 degrees towards +x (CA_ROTOR0_AX = sin 15, AZ = -cos 15) at r = (0.1, 0.2, 0):
+// PX4's moment CT (r x a) - CT KM a with r x a = (0.2*(-c) - 0*0, 0*s - 0.1*(-c), 0.1*0 - 0.2*s)
+// = (-0.2 c, 0.1 c, -0.2 s), so M = CT (-0.2 c - KM s, 0.1 c, -0.2 s + KM c); the thrust along
+// -z is CT c. Worked out here, against rotorftc's B at full speed.
+TEST(Px4Vehicle, ATiltedRotorHasPx4sMomentAndThrustAlongItsAxis) {
+  const double s = std::sin(15.0 * M_PI / 180.0), c = std::cos(15.0 * M_PI / 180.0);
+  const double ct = 6.0, km = 0.02;
+  std::ostringstream p;
+  p.precision(17);
+  p << "1 1 CA_ROTOR_COUNT 1 6\n1 1 CA_ROTOR0_PX 0.1 9\n1 1 CA_ROTOR0_PY 0.2 9\n"
+    << "1 1 CA_ROTOR0_AX " << s << " 9\n1 1 CA_ROTOR0_AZ " << -c << " 9\n"
+    << "1 1 CA_ROTOR0_CT " << ct << " 9\n1 1 CA_ROTOR0_KM " << km << " 9\n";
+  const io::Px4Vehicle v = io::vehicle_from_px4(
+      io::parse_px4_params(p.str(), "t.params"), "t.params",
+      YAML::Load("{mass_kg: 0.3, inertia_kgm2: [0.001, 0.001, 0.002], rotor_speed_max_rpm: 8000}"),
+      "k.yaml", "");
+  const model::Airframe af(v.params);
+  const double w2 = 8000.0 * 8000.0;
+  const double expected[4] = {ct * c, ct * (-0.2 * c - km * s), ct * 0.1 * c,
+                              ct * (-0.2 * s + km * c)};
+  for (int row = 0; row < 4; ++row)
+    EXPECT_NEAR(af.B()(row, 0) * w2, expected[row], 1e-9) << "row " << row;
 }
 
 // Hover: four equal thrusts carry m g, so CT u^2 = m g / 4 and Omega_h = Omega_max sqrt(m g / 4
