@@ -15,19 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void expect_input_error(const CliResult& r, std::initializer_list<std::string> fragments) {
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
-  for (const auto& f : fragments)
-    EXPECT_NE(r.output.find(f), std::string::npos) << "missing '" << f << "' in: " << r.output;
-}
-
-std::string paper_scenario(const std::string& name) {
-  return std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/" + name;
-}
-
-const std::string kQuick = "duration_s: 1\nlog:\n  rate_hz: 0\n";
-
 // `duration_s: 2` then `duration_s: 3` flew one of them without a word: every YAML input (a
 // scenario, a vehicle file, a campaign, a --set value) refuses a key given twice, naming both
 // lines.

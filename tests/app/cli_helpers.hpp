@@ -1,11 +1,13 @@
 #pragma once
 // Helpers for tests that run the rotorftc executable.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 
@@ -70,5 +72,20 @@ class TempDir {
 inline std::string vehicle_path() {
   return std::string(ROTORFTC_SOURCE_DIR) + "/vehicles/s500.yaml";
 }
+
+/// Exit 2, no "internal error", every fragment in the message.
+inline void expect_input_error(const CliResult& r, std::initializer_list<std::string> fragments) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+  for (const auto& f : fragments)
+    EXPECT_NE(r.output.find(f), std::string::npos) << "missing '" << f << "' in: " << r.output;
+}
+
+inline std::string paper_scenario(const std::string& name) {
+  return std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/" + name;
+}
+
+/// A quick scenario: one second, no log.
+inline const std::string kQuick = "duration_s: 1\nlog:\n  rate_hz: 0\n";
 
 }  // namespace rotorftc::testing

@@ -32,21 +32,6 @@ double seconds_of(const std::function<CliResult()>& f, CliResult* out) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Exit 2, no "internal error", every fragment in the message.
-void expect_input_error(const CliResult& r, std::initializer_list<std::string> fragments) {
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
-  for (const auto& f : fragments)
-    EXPECT_NE(r.output.find(f), std::string::npos) << "missing '" << f << "' in: " << r.output;
-}
-
-std::string paper_scenario(const std::string& name) {
-  return std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/" + name;
-}
-
-// A quick scenario: one second, no log.
-const std::string kQuick = "duration_s: 1\nlog:\n  rate_hz: 0\n";
-
 // ---- usage errors: exit 2 with the unknown thing named
 
 TEST(UsageErrors, UnknownCommandIsNamedWithTheListOfCommands) {
@@ -153,9 +138,9 @@ TEST(HostileInput, NonUtf8ScenarioNameIsABadInputNotAnInternalError) {
                      {"s.yaml:1", "not valid UTF-8"});
   EXPECT_FALSE(fs::exists(d.path() / "o" / "metrics.json"));
   // The same name given with --set.
-  expect_input_error(run_shell("$R run --set \"name=$(printf '\\377')\" --no-plot --out " +
-                               d / "o3"),
-                     {"not valid UTF-8"});
+  expect_input_error(
+      run_shell("$R run --set \"name=$(printf '\\377')\" --no-plot --out " + d / "o3"),
+      {"not valid UTF-8"});
 }
 
 TEST(HostileInput, NonUtf8CampaignAndPaperNamesAreBadInput) {
@@ -184,8 +169,9 @@ TEST(HostileInput, ComplexYamlKeysAreBadInputInScenariosAndCampaigns) {
   write_file(d / "c2.yaml", "name: c\n" + base + "grid:\n  ? [x]\n  : [1]\n");
   expect_input_error(run_cli("campaign " + d / "c2.yaml" + " --out " + d / "c2"),
                      {"c2.yaml:4", "a plain key name"});
-  write_file(d / "c3.yaml", "name: c\n" + base +
-                                "sample:\n  samples: 2\n  keys:\n    faults.0.loss: {? [u]: [0, 1]}\n");
+  write_file(
+      d / "c3.yaml",
+      "name: c\n" + base + "sample:\n  samples: 2\n  keys:\n    faults.0.loss: {? [u]: [0, 1]}\n");
   expect_input_error(run_cli("campaign " + d / "c3.yaml" + " --out " + d / "c3"),
                      {"c3.yaml", "a plain key name"});
 }
@@ -217,14 +203,14 @@ TEST(HostileInput, ABaseThatIsASymlinkLoopIsBadInput) {
 TEST(HostileInput, AScenarioFromAPipeIsReadToItsEnd) {
   TempDir d("pipe");
   write_file(d / "s.yaml", "name: piped\n" + kQuick);
-  const CliResult r = run_shell("cat " + d / "s.yaml" + " | $R run /dev/stdin --no-plot --out " +
-                                d / "o");
+  const CliResult r =
+      run_shell("cat " + d / "s.yaml" + " | $R run /dev/stdin --no-plot --out " + d / "o");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("piped: completed"), std::string::npos) << r.output;
   // A named FIFO with a writer that comes and goes.
   ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0600), 0);
-  const CliResult f = run_shell("(sleep 1; cat " + d / "s.yaml" + " > " + d / "fifo" + ") & $R run " +
-                                d / "fifo" + " --no-plot --out " + d / "o2");
+  const CliResult f = run_shell("(sleep 1; cat " + d / "s.yaml" + " > " + d / "fifo" +
+                                ") & $R run " + d / "fifo" + " --no-plot --out " + d / "o2");
   EXPECT_EQ(f.exit_code, 0) << f.output;
   EXPECT_NE(f.output.find("piped: completed"), std::string::npos) << f.output;
 }
@@ -250,13 +236,18 @@ TEST(HostileInput, EndlessInputsAreRefusedQuicklyWithoutReadingThemWhole) {
   ASSERT_EQ(::mkfifo((d / "fifo").c_str(), 0600), 0);
   s = seconds_of(
       [&] {
-        return run_shell("(yes 'duration_s: 1' > " + d / "fifo" + " 2>/dev/null &) ; timeout 60 $R run " +
-                         d / "fifo" + " --no-plot --out " + d / "o2");
+        return run_shell("(yes 'duration_s: 1' > " + d / "fifo" +
+                         " 2>/dev/null &) ; timeout 60 $R run " + d / "fifo" + " --no-plot --out " +
+                         d / "o2");
       },
       &r);
   expect_input_error(r, {"fifo", "larger than the limit of 1 MiB"});
   EXPECT_LT(s, 30.0);
-  s = seconds_of([&] { return run_cli("replay /dev/zero --vehicle " + vehicle_path() + " --out " + d / "o3"); }, &r);
+  s = seconds_of(
+      [&] {
+        return run_cli("replay /dev/zero --vehicle " + vehicle_path() + " --out " + d / "o3");
+      },
+      &r);
   expect_input_error(r, {"/dev/zero", "binary content"});
   EXPECT_LT(s, 10.0);
 }
@@ -269,11 +260,16 @@ TEST(HostileInput, FilesPastTheCapAreRefusedAtOnceFromTheirSize) {
   write_file(d / "big.csv", "");
   fs::resize_file(d / "big.csv", (std::uintmax_t{512} << 20) + 1);
   CliResult r;
-  double s = seconds_of([&] { return run_cli("run " + d / "big.yaml" + " --no-plot --out " + d / "o"); },
-                        &r);
+  double s = seconds_of(
+      [&] { return run_cli("run " + d / "big.yaml" + " --no-plot --out " + d / "o"); }, &r);
   expect_input_error(r, {"big.yaml", "larger than the limit of 1 MiB"});
   EXPECT_LT(s, 5.0);
-  s = seconds_of([&] { return run_cli("replay " + d / "big.csv" + " --vehicle " + vehicle_path() + " --out " + d / "o2"); }, &r);
+  s = seconds_of(
+      [&] {
+        return run_cli("replay " + d / "big.csv" + " --vehicle " + vehicle_path() + " --out " +
+                       d / "o2");
+      },
+      &r);
   expect_input_error(r, {"big.csv", "larger than the limit of 512 MiB"});
   EXPECT_LT(s, 5.0);
   // Exactly at the cap is still read (and then judged as YAML).
@@ -290,8 +286,8 @@ TEST(HostileInput, AHugeFaultRotorNumberIsBadInputNotAnOverflow) {
   write_file(d / "cmd.csv",
              "t_s,omega1_cmd_rpm,omega2_cmd_rpm,omega3_cmd_rpm,omega4_cmd_rpm\n0,4400,4400,4400,"
              "4400\n1,4400,4400,4400,4400\n");
-  for (const char* rotor : {"99999999999999999999999", "9223372036854775808", "-9223372036854775809",
-                            "1e300", "2147483648", "0", "5", "1.0"}) {
+  for (const char* rotor : {"99999999999999999999999", "9223372036854775808",
+                            "-9223372036854775809", "1e300", "2147483648", "0", "5", "1.0"}) {
     const CliResult r = run_cli("replay " + d / "cmd.csv" + " --fault " + rotor +
                                 ":0.5@0.5 --vehicle " + vehicle_path() + " --out " + d / "o");
     expect_input_error(r, {"--fault", "rotor"});
@@ -324,9 +320,9 @@ TEST_F(CampaignDirInput, RunsCsvBeingADirectoryIsBadInputForMergeAndResume) {
   fs::create_directory(dir_.path() / "c" / "runs.csv");
   expect_input_error(run_cli("merge " + dir_ / "c" + " --out " + dir_ / "m"),
                      {"runs.csv", "is a directory"});
-  expect_input_error(run_cli("campaign " + dir_ / "c.yaml" + " --no-plot --resume --out " +
-                             dir_ / "c"),
-                     {"runs.csv", "is a directory"});
+  expect_input_error(
+      run_cli("campaign " + dir_ / "c.yaml" + " --no-plot --resume --out " + dir_ / "c"),
+      {"runs.csv", "is a directory"});
 }
 
 TEST_F(CampaignDirInput, ANegativeOrZeroRunCountIsBadInput) {

@@ -203,7 +203,6 @@ TEST(VehicleCli, FromPx4WritesTheFileAndNeverOverwritesWithoutForce) {
   auto r = run_cli("vehicle from-px4 " + kParams + " --keys " + kKeys + " --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("hover at 7233 rpm"), std::string::npos) << r.output;
-  const std::string first = read_file(out);
   write_file(out, "mine\n");
   r = run_cli("vehicle from-px4 " + kParams + " --keys " + kKeys + " --out " + out);
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -220,7 +219,6 @@ TEST(VehicleCli, FromPx4WritesTheFileAndNeverOverwritesWithoutForce) {
               " --out " + (d.path() / "y.yaml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(std::filesystem::exists(d.path() / "y.yaml"));
-  (void)first;
 }
 
 nlohmann::json fly(const std::string& vehicle, const std::string& sets, const TempDir& d,
