@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -230,16 +229,30 @@ TEST(CampaignOutputs, ControlCharactersInNamesAndValuesAreRefusedAndShownEscaped
   }
 }
 
-// Elements (tag names) and attributes of an HTML fragment.
+// Elements (tag names) and attributes of an HTML fragment: every '<', optional '/', a name of
+// letters, digits and '-', then the rest up to '>'. (Parsed by hand: GCC 12's
+// -Wmaybe-uninitialized fires inside libstdc++'s <regex> at -O1, which the sanitizer build uses
+// with -Werror; TextFiles.NoSourceIncludesRegex keeps it out.)
 struct Element {
   std::string tag, attributes;
 };
 std::vector<Element> elements(const std::string& html) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  const auto is_alpha = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); };
+  const auto is_name = [&](char c) { return is_alpha(c) || (c >= '0' && c <= '9') || c == '-'; };
   std::vector<Element> out;
-  const std::regex tag("<\\s*/?\\s*([A-Za-z][A-Za-z0-9-]*)([^>]*)>");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), tag); it != std::sregex_iterator();
-       ++it)
-    out.push_back({(*it)[1].str(), (*it)[2].str()});
+  for (std::size_t at = html.find('<'); at != std::string::npos; at = html.find('<', at + 1)) {
+    std::size_t i = at + 1;
+    while (i < html.size() && is_space(html[i])) ++i;
+    if (i < html.size() && html[i] == '/') ++i;
+    while (i < html.size() && is_space(html[i])) ++i;
+    if (i >= html.size() || !is_alpha(html[i])) continue;
+    const std::size_t name_begin = i;
+    while (i < html.size() && is_name(html[i])) ++i;
+    const std::size_t close = html.find('>', i);
+    if (close == std::string::npos) break;
+    out.push_back({html.substr(name_begin, i - name_begin), html.substr(i, close - i)});
+  }
   return out;
 }
 

@@ -160,5 +160,30 @@ TEST(LineReader, RefusesALineLongerThanItsCapAndAFileLongerThanItsCap) {
             std::string::npos);
 }
 
+
+// The sanitizer build compiles at -O1 with -Werror, where GCC 12 warns (-Wmaybe-uninitialized)
+// inside libstdc++'s <regex>: a file that includes it builds in release and breaks CI's second
+// configuration. This walks every C++ file of the tree so the release build catches it too.
+TEST(TextFiles, NoSourceIncludesRegex) {
+  const fs::path root = ROTORFTC_SOURCE_DIR;
+  int files = 0;
+  for (const char* dir : {"src", "tests", "bench", "fuzz", "python", "examples"}) {
+    if (!fs::exists(root / dir)) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root / dir)) {
+      const auto ext = entry.path().extension();
+      if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".hpp" && ext != ".h")) continue;
+      ++files;
+      std::ifstream in(entry.path());
+      std::string line;
+      for (int n = 1; std::getline(in, line); ++n) {
+        const auto hash = line.find_first_not_of(" \t");
+        if (hash == std::string::npos || line[hash] != '#') continue;
+        EXPECT_EQ(line.find("<regex>"), std::string::npos) << entry.path() << ":" << n;
+      }
+    }
+  }
+  EXPECT_GT(files, 100);  // the walk found the tree
+}
+
 }  // namespace
 }  // namespace rotorftc::io
