@@ -154,7 +154,7 @@ def run(scenario: ScenarioLike = None, overrides: Optional[Mapping[str, Any]] = 
     controller: None (the scenario's controller.type), a callable obs -> rotor commands (rpm),
     or an object with update(obs) (and optionally reset(obs)); it is called at
     controller.rate_hz with a dict (t_s, position_m, velocity_mps, quaternion_wxyz, euler_rad,
-    gyro_radps, accel_mps2, rotor_speed_rpm (None unless sensors.measured_rotor_speed),
+    gyro_radps, accel_mps2, rotor_speed_rpm (None unless sensors.rotor_speed.rate_hz > 0),
     ref_position_m, ref_velocity_mps, ref_acceleration_mps2, ref_yaw_rad, ref_yaw_rate_radps).
     log: read log.csv into Result.log (at the scenario's log.rate_hz)."""
     s = load_scenario(scenario, overrides)

@@ -378,10 +378,15 @@ TEST(MetricDeclaration, MetricsJsonHoldsExactlyTheDeclaredMetrics) {
   std::set<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.insert(k);
   std::set<std::string> declared = {"scenario", "n_rotors", "limits"};
-  for (const auto& m : scenario::metric_specs())
+  for (const auto& m : scenario::metric_specs()) {
+    if (m.omit_nan && std::isnan(out.metrics.*m.number)) continue;  // left out: does not apply
     if (m.type != scenario::MetricType::kOptionalText || !(out.metrics.*m.text).empty())
       declared.insert(m.name);
+  }
   EXPECT_EQ(keys, declared);
+  // On the true state with an IMU that never clipped, the estimation metrics are left out.
+  EXPECT_EQ(keys.count("estimate_position_rmse_m"), 0u);
+  EXPECT_EQ(keys.count("imu_clipped_fraction"), 0u);
   // A per-rotor metric: one entry per rotor, as many CSV cells as columns.
   EXPECT_EQ(j["rotor_speed_max_rpm"].size(), static_cast<std::size_t>(s.vehicle.n_rotors()));
   EXPECT_EQ(scenario::metric_cells(out.metrics, 8).size(), scenario::metric_columns(8).size());

@@ -43,11 +43,11 @@ def test_dict_scenario_equals_file():
 
 
 def test_overrides_of_every_kind():
-    s = rotorftc.load_scenario(None, {"duration_s": 2.5, "seed": 9, "sensors.measured_rotor_speed": True,
+    s = rotorftc.load_scenario(None, {"duration_s": 2.5, "seed": 9, "sensors.rotor_speed.rate_hz": 500,
                                       "initial.offset_m": [0.1, 0, 0], "trajectory.type": "hover"})
     assert s.duration_s == 2.5 and s.seed == 9
     y = s.to_yaml()
-    assert "measured_rotor_speed: true" in y
+    assert "rotor_speed:\n    rate_hz: 500" in y
 
 
 def test_keys_match_cli(cli):

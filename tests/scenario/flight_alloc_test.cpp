@@ -53,7 +53,7 @@ TEST(FlightAllocations, NoneAfterTheFirstSecondForAnyController) {
   for (const std::string& type : controller_type_names()) {
     const Scenario s = default_scenario(
         {"controller.type=" + type, "duration_s=4", "wind.dryden.enabled=true",
-         "model_error.gyro_delay_steps=2", "sensors.measured_rotor_speed=true",
+         "model_error.gyro_delay_steps=2", "sensors.rotor_speed.rate_hz=500",
          "faults=[{rotor: 1, loss: 0.3, t_start_s: 2}, {target: gyro_stuck, axis: 1, loss: 0.5, "
          "t_start_s: 2.5, type: intermittent, period_s: 0.2}, {target: actuator, rotor: 2, "
          "loss: 0.2, t_start_s: 3}]"});

@@ -22,7 +22,7 @@ TEST(Flight, CallerFlyingTheScenarioControllerIsRunScenarioBitForBit) {
     const Scenario s = load_scenario(
         kPaper, {std::string("controller.type=") + type, "duration_s=12", "log.rate_hz=0",
                  "wind.dryden.enabled=true", "model_error.gyro_delay_steps=2",
-                 "sensors.measured_rotor_speed=true"});
+                 "sensors.rotor_speed.rate_hz=500"});
     const RunOutput ref = run_scenario(s);
 
     const FlightBuilder b(s);
@@ -124,7 +124,7 @@ TEST(Flight, ControllerStartsFromTheInitialStateAndSeesNoTelemetryUnlessFitted) 
   EXPECT_NEAR(r.spy.at_reset.euler_rad[2], 0.3, 1e-12);
   for (const auto& o : r.spy.seen) EXPECT_FALSE(o.has_rotor_speed);
   Spied m;
-  fly_spied(&m, {"sensors.measured_rotor_speed=true"});
+  fly_spied(&m, {"sensors.rotor_speed.rate_hz=500"});
   for (std::size_t n = 0; n < m.spy.seen.size(); ++n) {
     ASSERT_TRUE(m.spy.seen[n].has_rotor_speed);
     EXPECT_EQ(m.spy.seen[n].rotor_speed_rpm, m.truth.states[n].rotor_speed_rpm);

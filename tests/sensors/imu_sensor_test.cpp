@@ -129,7 +129,9 @@ TEST(ImuSensor, ASlowerClockHoldsTheLastReadingBetweenSamples) {
 }
 
 TEST(RotorSpeedSensor, ReadsTheTrueSpeedsWithTheirTime) {
-  RotorSpeedSensor s;
+  RotorSpeedParams p;
+  p.rate_hz = 500;  // at the control rate, no noise, no delay: the truth of every step
+  RotorSpeedSensor s(p, 2e-3);
   model::PlantState x;
   x.rotor_speed_rpm = RotorVector::Constant(6, 4000.0);
   const Vec3 force = Vec3::Zero();

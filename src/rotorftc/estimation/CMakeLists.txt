@@ -1,1 +1,2 @@
-rotorftc_module(NAME estimation SOURCES truth.cpp DEPS rotorftc::sensors rotorftc::model)
+rotorftc_module(NAME estimation SOURCES truth.cpp ekf.cpp complementary.cpp
+  DEPS rotorftc::sensors rotorftc::model)

@@ -17,6 +17,10 @@ struct StateEstimate {
   Quat q_WB = Quat::Identity();       // attitude, body FRD -> world NED
   Vec3 euler_rad = Vec3::Zero();      // [phi, theta, psi] of q_WB
   Vec3 omega_B_radps = Vec3::Zero();  // body rates (rad/s)
+  // The IMU readings the controller flies on (its gyro and accelerometer inputs): the sensors'
+  // own for `truth`, corrected by the estimated biases for the filters.
+  Vec3 gyro_B_radps = Vec3::Zero();
+  Vec3 accel_B_mps2 = Vec3::Zero();
 };
 
 /// An estimator's input at one control step. `truth` is the plant's true state: only the

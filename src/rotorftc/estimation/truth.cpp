@@ -11,6 +11,8 @@ void TruthEstimator::update(const EstimatorInput& in, StateEstimate* out) {
   out->q_WB = in.truth.q_WB;
   out->euler_rad = math::euler_from_quat(in.truth.q_WB);
   out->omega_B_radps = in.truth.omega_B_radps;
+  out->gyro_B_radps = in.sensors.imu.gyro_B_radps;
+  out->accel_B_mps2 = in.sensors.imu.accel_B_mps2;
 }
 
 }  // namespace rotorftc::estimation

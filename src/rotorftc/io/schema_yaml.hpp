@@ -261,8 +261,11 @@ YAML::Node to_yaml_tree(const param::FieldTable<Root>& t, const Root& root) {
       chain.push_back(chain.back()[std::string(parts[i])]);
     chain.back()[std::string(parts.back())] = v;
   };
-  for (const auto& f : t.fields)
-    if (!f.in_list()) put(out, f.path, get_field(f, root, -1));
+  for (const auto& f : t.fields) {
+    if (f.in_list()) continue;
+    if (f.optional && std::isnan(f.number(const_cast<Root&>(root), -1))) continue;  // unset
+    put(out, f.path, get_field(f, root, -1));
+  }
   for (std::size_t li = 0; li < t.lists.size(); ++li) {
     const auto& l = t.lists[li];
     YAML::Node seq(YAML::NodeType::Sequence);

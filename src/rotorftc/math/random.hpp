@@ -78,6 +78,16 @@ class Rng {
 };
 
 /// Stream ids used with derive_seed, so that components never share random numbers.
-enum class Stream : std::uint64_t { kTurbulence = 1, kGyro = 2, kAccel = 3, kCampaign = 100 };
+enum class Stream : std::uint64_t {
+  kTurbulence = 1,
+  kGyro = 2,
+  kAccel = 3,
+  kGyroWalk = 4,     // gyro bias random walk
+  kAccelWalk = 5,    // accelerometer bias random walk
+  kPositionFix = 6,  // position / velocity fix noise
+  kMag = 7,          // magnetometer noise
+  kRotorSpeed = 8,   // rotor-speed telemetry noise
+  kCampaign = 100
+};
 
 }  // namespace rotorftc::math

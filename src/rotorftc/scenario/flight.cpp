@@ -1,5 +1,6 @@
 #include "rotorftc/scenario/flight.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -12,15 +13,39 @@
 namespace rotorftc::scenario {
 namespace {
 
-/// The controller's telemetry as log columns.
+/// The controller's telemetry as log columns and, when the controller flies on an estimate,
+/// the estimate it was given: est_x..est_z (m), est_vx..est_vz (m/s), est_roll, est_pitch,
+/// est_yaw (rad), est_att_err (rad: the angle between the estimated and true attitude).
 class TelemetryColumns final : public io::ExtraColumns {
  public:
-  explicit TelemetryColumns(const control::Controller& c) : c_(c) {}
-  std::vector<std::string> names() const override { return c_.telemetry_names(); }
-  void fill(const sim::StepContext&, double* out) const override { c_.write_telemetry(out); }
+  static constexpr int kEstimate = 10;
+  TelemetryColumns(const control::Controller& c, const estimation::StateEstimate* estimate)
+      : c_(c), estimate_(estimate), n_telemetry_(c.telemetry_names().size()) {}
+  std::vector<std::string> names() const override {
+    std::vector<std::string> n = c_.telemetry_names();
+    if (estimate_ != nullptr)
+      for (const char* e : {"est_x", "est_y", "est_z", "est_vx", "est_vy", "est_vz", "est_roll",
+                            "est_pitch", "est_yaw", "est_att_err"})
+        n.emplace_back(e);
+    return n;
+  }
+  void fill(const sim::StepContext& ctx, double* out) const override {
+    c_.write_telemetry(out);
+    if (estimate_ == nullptr) return;
+    double* e = out + n_telemetry_;
+    const estimation::StateEstimate& x = *estimate_;
+    for (int i = 0; i < 3; ++i) {
+      e[i] = x.p_W_m[i];
+      e[3 + i] = x.v_W_mps[i];
+      e[6 + i] = x.euler_rad[i];
+    }
+    e[9] = 2.0 * std::acos(std::min(1.0, std::fabs(x.q_WB.dot(ctx.state.q_WB))));
+  }
 
  private:
   const control::Controller& c_;
+  const estimation::StateEstimate* estimate_;
+  std::size_t n_telemetry_;
 };
 
 model::PlantState start_state(const Scenario& s, const model::MultirotorPlant& plant,
@@ -71,6 +96,7 @@ MetricsConfig FlightBuilder::metrics_config() const {
   mc.settle_time_s = s_.metrics.settle_time_s;
   mc.settle_after_fault_s = s_.metrics.settle_after_fault_s;
   mc.recovery_window_s = s_.metrics.recovery_window_s;
+  mc.estimated = s_.estimator_type != "truth";
   return mc;
 }
 
@@ -105,6 +131,7 @@ void Flight::reset(std::uint64_t seed, const model::FaultEvent* fault, sim::Obse
   for (auto& s : sensors_) s->reset(seed, sensors::Truth{0.0, x, f}, &frame_);
   estimator_->reset({0.0, frame_, x}, &estimate_);
   actuator_->reset();
+  actuator_->prime(x.rotor_speed_rpm);
   events_.clear();
   if (controller_ != nullptr) reset_controller();
   if (!stepper_.done()) sense();
@@ -138,8 +165,8 @@ void Flight::sense() {
   obs_.v_W_mps = estimate_.v_W_mps;
   obs_.q_WB = estimate_.q_WB;
   obs_.euler_rad = estimate_.euler_rad;
-  obs_.gyro_B_radps = frame_.imu.gyro_B_radps;
-  obs_.accel_B_mps2 = frame_.imu.accel_B_mps2;
+  obs_.gyro_B_radps = estimate_.gyro_B_radps;
+  obs_.accel_B_mps2 = estimate_.accel_B_mps2;
   obs_.has_rotor_speed = frame_.has_rotor_speed;
   if (frame_.has_rotor_speed) obs_.rotor_speed_rpm = frame_.rotor_speed_rpm;
   obs_.ref = b_.trajectory().evaluate(t);
@@ -164,10 +191,11 @@ sim::Status Flight::step(const RotorVector& cmd_rpm) {
 RunOutput Flight::run(const RunOptions& options) {
   const Scenario& s = b_.scenario();
   MetricsAccumulator metrics(*controller_, obs_, b_.plant().airframe(), b_.metrics_config());
+  metrics.track_sensors(&frame_);
   sim::ObserverList observers;
   observers.add(&metrics);
   observers.add(options.observer);
-  TelemetryColumns columns(*controller_);
+  TelemetryColumns columns(*controller_, s.estimator_type != "truth" ? &estimate_ : nullptr);
   std::unique_ptr<io::CsvLog> log;
   if (!options.log_path.empty() && s.log_rate_hz > 0) {
     log =

@@ -91,6 +91,8 @@ class Flight {
   /// The current control step's sensor readings and estimate, and what the controller sees.
   const sensors::SensorFrame& sensors() const { return frame_; }
   const estimation::StateEstimate& estimate() const { return estimate_; }
+  /// The estimator stage itself (e.g. a filter's covariance).
+  const estimation::Estimator& estimator() const { return *estimator_; }
   const control::ControllerObservation& observation() const { return obs_; }
   const std::vector<control::ControllerEvent>& events() const { return events_; }
 

@@ -34,7 +34,15 @@ void MetricsAccumulator::on_step(const sim::StepContext& ctx) {
   const model::PlantState& s = ctx.state;
   const double e2 = (s.p_W_m - obs_.ref.p_W_m).squaredNorm();
   const double e = std::sqrt(e2);
-  const Vec3& euler = obs_.euler_rad;  // of this state: the runner computed it for the controller
+  // The true attitude: the controller's (the runner computed it) unless it flies on an estimate.
+  const Vec3 euler = cfg_.estimated ? math::euler_from_quat(s.q_WB) : obs_.euler_rad;
+  if (cfg_.estimated) {
+    sum_est_p2_ += (s.p_W_m - obs_.p_W_m).squaredNorm();
+    sum_est_v2_ += (s.v_W_mps - obs_.v_W_mps).squaredNorm();
+    const double c = std::min(1.0, std::fabs(obs_.q_WB.dot(s.q_WB)));
+    const double angle = 2.0 * std::acos(c);
+    sum_est_att2_ += angle * angle;
+  }
   Vec3 de = controller_.attitude_cmd_rad() - euler;
   de[2] = math::wrap_pi(de[2]);
   for (int k = 0; k < 3; ++k)
@@ -93,6 +101,14 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
   m_.position_rmse_m = std::sqrt(sum_e2_ / static_cast<double>(std::max<long>(n_settled_, 1)));
   m_.attitude_rmse_rad = std::sqrt(sum_att2_ / n);
   m_.yaw_rmse_rad = std::sqrt(sum_yaw2_ / n);
+  if (cfg_.estimated) {
+    m_.estimate_position_rmse_m = std::sqrt(sum_est_p2_ / n);
+    m_.estimate_velocity_rmse_mps = std::sqrt(sum_est_v2_ / n);
+    m_.estimate_attitude_rmse_rad = std::sqrt(sum_est_att2_ / n);
+  }
+  if (frame_ != nullptr && frame_->imu_clipped_count > 0 && frame_->imu_count > 0)
+    m_.imu_clipped_fraction = static_cast<double>(frame_->imu_clipped_count) /
+                              static_cast<double>(frame_->imu_count);
   for (int i = 0; i < n_; ++i) {
     m_.rotor_speed_mean_rpm[static_cast<std::size_t>(i)] = sum_speed_[i] / n;
     m_.rotor_saturation_fraction[static_cast<std::size_t>(i)] = n_sat_[i] / n;
@@ -144,6 +160,7 @@ MetricSpec per_rotor(const char* name, const char* unit, const char* doc, OverRo
 }
 
 void add_recovery_and_diagnosis(std::vector<MetricSpec>& v);
+void add_estimation(std::vector<MetricSpec>& v);
 
 // The flight metrics, in metrics.json order.
 std::vector<MetricSpec> make_specs() {
@@ -196,7 +213,36 @@ std::vector<MetricSpec> make_specs() {
                         "limit (within 0.5 rpm)",
                         OverRotors::kMax, &M::rotor_saturation_fraction));
   add_recovery_and_diagnosis(v);
+  add_estimation(v);
   return v;
+}
+
+// What the controller was told against the truth, and the IMU's clipping (docs/sensing.md):
+// metrics.json only, and left out where they do not apply, so that the outputs of flights on
+// the true state whose IMU never clipped stay as they were.
+void add_estimation(std::vector<MetricSpec>& v) {
+  using M = Metrics;
+  const auto json_only = [&v](MetricSpec m) {
+    m.tables = false;
+    m.omit_nan = true;
+    v.push_back(m);
+  };
+  json_only(number("estimate_position_rmse_m", "m",
+                   "RMS of abs(p_estimate - p) at control steps: the estimate the controller flew "
+                   "on against the truth of the same step, so with its latency (left out for "
+                   "`estimator.type` truth; metrics.json only)",
+                   true, &M::estimate_position_rmse_m));
+  json_only(number("estimate_velocity_rmse_mps", "m/s",
+                   "the same for the velocity (metrics.json only)", true,
+                   &M::estimate_velocity_rmse_mps));
+  json_only(number("estimate_attitude_rmse_rad", "rad",
+                   "the same for the attitude, the angle of q_estimate^-1 q (metrics.json only)",
+                   true, &M::estimate_attitude_rmse_rad));
+  json_only(number("imu_clipped_fraction", "1",
+                   "the fraction of IMU samples with an axis at its range "
+                   "(`sensors.gyro.range_radps`, `sensors.accel.range_mps2`; left out when none "
+                   "clipped; metrics.json only)",
+                   true, &M::imu_clipped_fraction));
 }
 
 // The recovery, the step count and the controller's diagnosis (metrics.json only).
@@ -360,6 +406,7 @@ std::string metrics_json(const Metrics& m, const std::string& scenario_name,
   j["scenario"] = scenario_name;
   for (const auto& s : metric_specs()) {
     if (s.type == MetricType::kOptionalText && (m.*s.text).empty()) continue;
+    if (s.omit_nan && std::isnan(m.*s.number)) continue;
     j[s.name] = json_value(m, s);
   }
   j["n_rotors"] = airframe.n_rotors();

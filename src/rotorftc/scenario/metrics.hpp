@@ -9,6 +9,7 @@
 
 #include "rotorftc/control/controller.hpp"
 #include "rotorftc/model/airframe.hpp"
+#include "rotorftc/sensors/sensor.hpp"
 #include "rotorftc/sim/simulation.hpp"
 
 namespace rotorftc::scenario {
@@ -46,6 +47,12 @@ struct Metrics {
   int detected_rotor = -1;  // 0-based; -1: none
   double detection_delay_s = kNotApplicable;
   std::vector<double> effectiveness_estimate;  // empty: not estimated
+  // The estimate the controller flew on against the truth at the same control step (so with
+  // the estimate's latency); NaN (left out of metrics.json) for estimator.type truth.
+  double estimate_position_rmse_m = kNotApplicable;
+  double estimate_velocity_rmse_mps = kNotApplicable;
+  double estimate_attitude_rmse_rad = kNotApplicable;
+  double imu_clipped_fraction = kNotApplicable;  // IMU samples at the range; NaN: none clipped
 
   bool has_fault() const { return fault_onset_s == fault_onset_s; }  // not NaN
 };
@@ -58,6 +65,9 @@ struct MetricsConfig {
   /// The recovery test uses the RMS position error over this sliding window (0: the
   /// instantaneous error), so that turbulence's brief excursions are not "unrecovered".
   double recovery_window_s = 0.0;
+  /// The controller flies on an estimate (estimator.type other than truth): the estimation
+  /// errors are accumulated and the attitude metrics use the true attitude.
+  bool estimated = false;
 };
 
 /// Accumulates Metrics at control steps. `obs` is the observation the controller saw at the
@@ -71,6 +81,8 @@ class MetricsAccumulator final : public sim::Observer {
   void on_end(double t_s, sim::Status status) override;
   const Metrics& metrics() const { return m_; }
   void set_reason(const std::string& why) { m_.status_reason = why; }
+  /// The sensor frame whose IMU clipping counts go into imu_clipped_fraction (may be null).
+  void track_sensors(const sensors::SensorFrame* frame) { frame_ = frame; }
 
  private:
   const control::Controller& controller_;
@@ -86,6 +98,8 @@ class MetricsAccumulator final : public sim::Observer {
   std::vector<double> window_e2_;  // ring buffer of squared errors, sized once at set-up
   std::size_t window_head_ = 0, window_fill_ = 0;
   double window_sum_ = 0.0;
+  const sensors::SensorFrame* frame_ = nullptr;
+  double sum_est_p2_ = 0, sum_est_v2_ = 0, sum_est_att2_ = 0;
 };
 
 // ---- The declaration of the outputs ---------------------------------------------------------
@@ -122,6 +136,7 @@ struct MetricSpec {
   OverRuns over_runs = OverRuns::kNone;
   OverRotors over_rotors = OverRotors::kNone;
   bool tables = true;  // also a column of runs.csv and seeds.csv (false: metrics.json only)
+  bool omit_nan = false;  // a kOptionalNumber left out of metrics.json when NaN (not null)
   std::string Metrics::*text = nullptr;
   double Metrics::*number = nullptr;
   bool Metrics::*flag = nullptr;

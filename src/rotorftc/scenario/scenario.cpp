@@ -106,6 +106,31 @@ void check_no_uncertainty(const YAML::Node& root, const std::string& file) {
                        "controller's model / the truth with model_error.* (docs/scenarios.md)");
 }
 
+/// `sensors.measured_rotor_speed` is no longer a key: the message names the telemetry keys.
+[[noreturn]] void refuse_measured_rotor_speed(const std::string& where, const YAML::Node& n) {
+  const std::string text = n.IsScalar() ? n.Scalar() : flow_text(n);
+  throw io::InputError(
+      where + ": sensors.measured_rotor_speed = " + text +
+      ": no longer a key; rotor-speed telemetry is a sensor with its rate, delay and noise: "
+      "sensors.rotor_speed.rate_hz (Hz; 0: none, the default; at or above the control rate, "
+      "e.g. 500: every control step, as measured_rotor_speed: true did), "
+      "sensors.rotor_speed.delay_s (s) and sensors.rotor_speed.noise_rpm (rpm); docs/sensing.md");
+}
+
+/// Refuses sensors.measured_rotor_speed in a YAML mapping (nested or dotted).
+void check_no_measured_rotor_speed(const YAML::Node& root, const std::string& file) {
+  if (!root.IsMap()) return;
+  const auto where = [&](const YAML::Node& n) {
+    return io::Origin{file, n.Mark().line + 1}.where();
+  };
+  const YAML::Node dotted = root["sensors.measured_rotor_speed"];
+  if (dotted.IsDefined()) refuse_measured_rotor_speed(where(dotted), dotted);
+  const YAML::Node sensors = root["sensors"];
+  if (sensors.IsDefined() && sensors.IsMap() && sensors["measured_rotor_speed"].IsDefined())
+    refuse_measured_rotor_speed(where(sensors["measured_rotor_speed"]),
+                                sensors["measured_rotor_speed"]);
+}
+
 void load_into(Scenario& s, const std::string& path, int depth, std::set<std::string>& chain) {
   if (depth > 8) throw io::InputError(path + ": base: more than 8 levels of inheritance");
   std::error_code ec;
@@ -120,6 +145,7 @@ void load_into(Scenario& s, const std::string& path, int depth, std::set<std::st
     load_into(s, bp.string(), depth + 1, chain);
   }
   check_no_uncertainty(root, path);
+  check_no_measured_rotor_speed(root, path);
   apply_yaml(s, path, dir, [&](io::SchemaApplier<Scenario>& a) { a.map("", root, {"base"}); });
 }
 
@@ -144,6 +170,31 @@ void checked(const Scenario& s, const std::string& prefix, const std::string& or
     const std::string msg = prefix + e.what();
     throw io::InputError(where(s, msg.substr(0, msg.find_first_of(" [")), origin) + ": " + msg);
   }
+}
+
+/// The sensor chain against the control rate: an IMU no faster than the control steps it is
+/// read at, delays the delay lines hold.
+void validate_sensors(const Scenario& s, const std::string& origin) {
+  const double control_hz = s.controller.rate_hz;
+  const auto fail = [&](const std::string& key, double v, const std::string& expected) {
+    throw io::InputError(where(s, key, origin) + ": " + key + " = " + param::format_number(v) +
+                         ": expected " + expected);
+  };
+  if (s.imu.rate_hz > control_hz * (1.0 + 1e-9))
+    fail("sensors.imu.rate_hz", s.imu.rate_hz,
+         "at most the control rate, controller.rate_hz = " + param::format_number(control_hz) +
+             " Hz (the IMU is read at control steps), or 0 (every control step)");
+  const double imu_hz = s.imu.rate_hz > 0.0 ? s.imu.rate_hz : control_hz;
+  if (s.imu.delay_s * imu_hz > 500.0)
+    fail("sensors.imu.delay_s", s.imu.delay_s, "at most 500 IMU samples of delay");
+  if (s.rotor_speed.delay_s * std::min(s.rotor_speed.rate_hz, control_hz) > 500.0)
+    fail("sensors.rotor_speed.delay_s", s.rotor_speed.delay_s,
+         "at most 500 telemetry samples of delay");
+  const sensors::PositionFixParams fix = s.position_fix.resolved();
+  if (s.position_fix.fitted() && fix.delay_s * std::min(fix.rate_hz, control_hz) > 500.0)
+    fail("sensors.position.delay_s", fix.delay_s, "at most 500 fixes of delay");
+  if (s.actuator_delay_s * control_hz > 250.0 + 1e-6)
+    fail("actuator.delay_s", s.actuator_delay_s, "at most 250 control periods");
 }
 
 }  // namespace
@@ -198,6 +249,7 @@ void Scenario::validate(const std::string& origin) const {
                            std::to_string(vehicle.n_rotors()) + " (vehicle '" + vehicle.name +
                            "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
   }
+  validate_sensors(*this, origin);
   checked(*this, "wind.", origin, [&] { wind.validate(); });
   checked(*this, "trajectory.waypoints.", origin, [&] {
     if (trajectory.type == TrajectoryType::kWaypoints) trajectory.waypoints.validate();
@@ -214,6 +266,12 @@ void apply_override(Scenario& s, const std::string& assignment, const std::strin
   const std::string from = origin + " " + assignment;
   const YAML::Node n = io::load_yaml_string(text.empty() ? "''" : text, from);
   if (path.rfind("uncertainty.", 0) == 0) refuse_uncertainty(from, path, n);
+  if (path == "sensors.measured_rotor_speed") refuse_measured_rotor_speed(from, n);
+  if (path == "sensors") {
+    YAML::Node root;
+    root["sensors"] = n;
+    check_no_measured_rotor_speed(root, from);
+  }
   if (path == "uncertainty") {
     YAML::Node root;
     root["uncertainty"] = n;

@@ -18,7 +18,11 @@
 #include "rotorftc/model/fault.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
 #include "rotorftc/scenario/model_error.hpp"
+#include "rotorftc/estimation/params.hpp"
 #include "rotorftc/sensors/imu.hpp"
+#include "rotorftc/sensors/magnetometer.hpp"
+#include "rotorftc/sensors/position_fix.hpp"
+#include "rotorftc/sensors/rotor_speed.hpp"
 #include "rotorftc/sim/simulation.hpp"
 
 namespace rotorftc::scenario {
@@ -66,11 +70,14 @@ struct MetricsSpec {
 };
 
 /// Gyro 1e-3 rad/s/sqrt(Hz), accelerometer 2e-2 m/s^2/sqrt(Hz): MEMS datasheet noise (ICM-20602,
-/// BMI088) times a motor-vibration factor of about 5-20 (docs/environment.md).
+/// BMI088) times a motor-vibration factor of about 5-20 (docs/environment.md); ranges 2000 deg/s
+/// and 16 g, the datasheets' largest (docs/sensing.md).
 inline sensors::ImuParams default_imu() {
   sensors::ImuParams p;
   p.gyro_noise_density_radps_rthz = 1e-3;
   p.accel_noise_density_mps2_rthz = 2e-2;
+  p.gyro_range_radps = 34.9;
+  p.accel_range_mps2 = 156.9;
   return p;
 }
 
@@ -103,11 +110,14 @@ struct Scenario {
   Vec3 initial_rate_radps = Vec3::Zero();  // initial body rates p, q, r
   std::vector<model::FaultEvent> faults;
   environment::WindParams wind;
-  sensors::ImuParams imu =
-      default_imu();                  // realistic MEMS noise with vibration (docs/environment.md)
-  bool measured_rotor_speed = false;  // controller sees the rotor speeds (ESC telemetry)
-  std::string estimator_type = "truth";  // the estimator stage (stages.hpp)
-  std::string actuator_type = "esc";     // the actuator stage (stages.hpp)
+  sensors::ImuParams imu = default_imu();  // MEMS noise with vibration (docs/environment.md)
+  sensors::RotorSpeedParams rotor_speed;   // ESC telemetry (sensors.rotor_speed.*)
+  sensors::PositionFixParams position_fix;  // mocap / GPS (sensors.position.*)
+  sensors::MagParams mag;                   // magnetometer (sensors.mag.*)
+  std::string estimator_type = "truth";     // the estimator stage (stages.hpp)
+  estimation::EstimatorParams estimator;    // its settings (estimator.ekf.*, ...)
+  std::string actuator_type = "esc";        // the actuator stage (stages.hpp)
+  double actuator_delay_s = 0.0;            // controller -> ESC latency (actuator.delay_s)
   double log_rate_hz = 100.0;            // 0 = no log
   MetricsSpec metrics;
 
@@ -147,16 +157,22 @@ struct Scenario {
            "trajectory's start yaw ([pi, 0, 0]: upside down)");
     v.vec3("initial.rate_radps", &S::initial_rate_radps, "rad/s", Range::closed(-100, 100),
            "initial body rates p, q, r (FRD)");
-    v.boolean(
-        "sensors.measured_rotor_speed", &S::measured_rotor_speed,
-        "the controller reads the true rotor speeds (ESC telemetry) instead of its actuator model");
     v.section("sensors", &S::imu);
+    v.section("sensors.rotor_speed", &S::rotor_speed);
+    v.section("sensors.position", &S::position_fix);
+    v.section("sensors.mag", &S::mag);
     v.choice("estimator.type", &S::estimator_type, estimator_type_names(),
-             "the state estimator the controller flies on (truth: the true state; "
-             "docs/architecture.md)");
+             "the state estimator the controller flies on (truth: the true state; ekf: "
+             "error-state Kalman filter on the IMU with position fix and magnetometer; "
+             "complementary: attitude filter with lever-arm correction; docs/sensing.md)");
+    v.section("estimator", &S::estimator);
     v.choice("actuator.type", &S::actuator_type, actuator_type_names(),
              "the actuator stage between the controller and the motors (esc: each motor gets its "
              "command, actuator faults act on it)");
+    v.number("actuator.delay_s", &S::actuator_delay_s, "s", Range::closed(0, 0.5),
+             "latency from the controller to the ESCs, for every controller: a command reaches "
+             "the motors at the first control step at or after the delay (whole control "
+             "periods)");
     v.number("log.rate_hz", &S::log_rate_hz, "Hz", Range::closed(0, 1e6),
              "log rows per second; 0 = no log (metrics only)");
     v.section("metrics", &S::metrics);

@@ -1,9 +1,12 @@
 #pragma once
 // The IMU as a stage of the sensor chain (sensor.hpp): gyro and accelerometer sampled every
-// period_s (the control period) with the noise of sensors::Imu (sensors.gyro.*, sensors.accel.*),
-// the gyro delivered delay_samples samples late (model_error.gyro_delay_steps), and the gyro
-// faults of the schedule (faults[].target gyro_bias, gyro_stuck) acted out on their axes
-// before the delay (the sensor fails; the delay is in what carries its samples).
+// control period (or at sensors.imu.rate_hz) with the noise, bias walk and range of
+// sensors::Imu (sensors.gyro.*, sensors.accel.*), the accelerometer at sensors.imu.position_m
+// from the centre of mass (it senses omega x (omega x r) + omega_dot x r more; omega_dot is the
+// change of the true rate over the last control period), both delivered sensors.imu.delay_s
+// late, then the gyro delay_samples samples later still (model_error.gyro_delay_steps), and the
+// gyro faults of the schedule (faults[].target gyro_bias, gyro_stuck) acted out on their axes
+// before the delays (the sensor fails; the delay is in what carries its samples).
 #include <array>
 
 #include "rotorftc/model/fault.hpp"
@@ -13,8 +16,9 @@ namespace rotorftc::sensors {
 
 struct ImuSensorConfig {
   static constexpr int kMaxDelaySamples = 20;
-  ImuParams noise;
-  double period_s = 2e-3;  // one sample per period (and the noise's sampling interval)
+  static constexpr int kLineSlots = 512;  // sensors.imu.delay_s / sample period + 2 at most
+  ImuParams noise;          // with rate_hz, delay_s, position_m
+  double period_s = 2e-3;   // the control period: one sample per period unless noise.rate_hz
   int gyro_delay_samples = 0;
 };
 
@@ -29,10 +33,18 @@ class ImuSensor final : public Sensor {
 
  private:
   void apply_faults(double t_s, Vec3* gyro);
+  Vec3 lever_arm(const Truth& truth);  // omega x (omega x r) + omega_dot x r
+  void deliver(const ImuSample& s, double t_s, SensorFrame* frame);
 
   ImuSensorConfig config_;
+  double sample_period_s_;
   Imu imu_;
   SampleClock clock_;
+  bool has_lever_ = false;
+  Vec3 last_omega_ = Vec3::Zero();
+  double last_t_s_ = 0.0;
+  DelayLine<ImuSample, ImuSensorConfig::kLineSlots> imu_line_;
+  long delivered_seq_ = 0;
   const model::FaultSchedule* faults_;
   // Gyro faults of the schedule: event index, whether active, the axis value held at onset.
   std::array<int, model::FaultSchedule::kMaxEvents> gyro_events_{};

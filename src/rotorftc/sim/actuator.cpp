@@ -1,8 +1,30 @@
 #include "rotorftc/sim/actuator.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace rotorftc::sim {
 
+EscActuator::EscActuator(const model::FaultSchedule* faults, int delay_steps)
+    : delay_(delay_steps), faults_(faults) {
+  if (delay_steps < 0 || delay_steps > kMaxDelaySteps)
+    throw std::invalid_argument("actuator delay of " + std::to_string(delay_steps) +
+                                " control steps: expected 0 to " + std::to_string(kMaxDelaySteps));
+}
+
+int EscActuator::delay_steps(double delay_s, double period_s) {
+  return static_cast<int>(std::ceil(delay_s / period_s - 1e-6));
+}
+
+void EscActuator::prime(const RotorVector& rpm) {
+  for (int i = 0; i < delay_; ++i) line_[static_cast<std::size_t>(i)] = rpm;
+  head_ = 0;
+}
+
 void EscActuator::reset() {
+  for (int i = 0; i < delay_; ++i) line_[static_cast<std::size_t>(i)].resize(0);
+  head_ = 0;
   n_events_ = 0;
   if (faults_ != nullptr)
     for (int i = 0; i < faults_->size(); ++i)
@@ -12,7 +34,14 @@ void EscActuator::reset() {
 }
 
 void EscActuator::apply(double t_s, const RotorVector& cmd_rpm, RotorVector* out) {
-  *out = cmd_rpm;
+  if (delay_ == 0) {
+    *out = cmd_rpm;
+  } else {
+    auto& slot = line_[static_cast<std::size_t>(head_)];
+    *out = slot.size() == cmd_rpm.size() ? slot : cmd_rpm;  // unprimed: no earlier command
+    slot = cmd_rpm;
+    head_ = (head_ + 1) % delay_;
+  }
   for (int j = 0; j < n_events_; ++j) {
     const auto u = static_cast<std::size_t>(j);
     const model::FaultEvent& e = (*faults_)[events_[u]];

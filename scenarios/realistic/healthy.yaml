@@ -1,0 +1,29 @@
+# The realistic preset (docs/sensing.md): the paper's helix raised to 10 m, flown on what a real
+# vehicle senses. The controller reads the EKF's estimate (estimator.type ekf) from
+#  - an IMU 3 cm off the centre of mass (forward), 2000 deg/s and 16 g ranges (the defaults),
+#    delivered 2 ms late (one control period),
+#  - motion capture: position at 100 Hz, 1 mm noise, 10 ms late,
+#  - a magnetometer at 50 Hz,
+#  - ESC rotor-speed telemetry at 500 Hz (every control step), 2 ms late,
+# and its commands reach the motors 5 ms late (actuator.delay_s; whole control periods: 6 ms).
+base: ../paper/healthy.yaml
+name: realistic_healthy
+description: "Helix at 10 m, no fault, EKF + mocap, IMU 2 ms late and 3 cm off the CoM, 5 ms actuator delay"
+trajectory:
+  helix:
+    centre_m: [0, 0, -10]
+sensors:
+  imu:
+    delay_s: 0.002
+    position_m: [0.03, 0, 0]
+  position:
+    source: mocap
+  mag:
+    rate_hz: 50
+  rotor_speed:
+    rate_hz: 500
+    delay_s: 0.002
+estimator:
+  type: ekf
+actuator:
+  delay_s: 0.005

@@ -1,0 +1,116 @@
+// The estimators in the loop: the EKF is consistent (its normalised estimation error squared
+// inside the chi-square bounds over 20 seeds in a healthy hover), it recovers after a 2 s GPS
+// outage, and every controller flies on every estimator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "rotorftc/estimation/ekf.hpp"
+#include "rotorftc/scenario/flight.hpp"
+
+namespace rotorftc::scenario {
+namespace {
+
+/// The q quantile of chi-square with k degrees of freedom (Wilson and Hilferty 1931).
+double chi2_quantile(double k, double z) {
+  const double c = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - c + z * std::sqrt(c), 3.0);
+}
+
+const estimation::EkfEstimator& ekf_of(const Flight& f) {
+  return dynamic_cast<const estimation::EkfEstimator&>(f.estimator());
+}
+
+// 20 seeds of a 20 s hover on the EKF with motion capture (10 ms late) and a magnetometer. At
+// each sampled instant from 5 s on, the mean over the seeds of e' P^-1 e (e: position, velocity
+// and attitude error, 9 states) is, for a consistent filter, chi-square(20 * 9) / 20: inside
+// its 95% band at about 95% of the instants. A filter over- or under-confident by a factor 1.5
+// in variance leaves the band at nearly every instant.
+TEST(EkfConsistency, NeesInsideItsChiSquareBoundsOver20SeedsInAHealthyHover) {
+  const Scenario s = default_scenario(
+      {"trajectory.type=hover", "duration_s=20", "log.rate_hz=0", "estimator.type=ekf",
+       "sensors.position.source=mocap", "sensors.mag.rate_hz=50"});
+  const FlightBuilder b(s);
+  const int seeds = 20, every = 100;  // a sample every 0.2 s
+  std::vector<double> sum;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Flight f(b, Pilot::kController);
+    f.reset(static_cast<std::uint64_t>(seed));
+    std::size_t k = 0;
+    for (long step = 0; !f.done(); ++step) {
+      f.fly();
+      if (f.done() || step % every != 0 || f.stepper().t_s() < 5.0) continue;
+      const model::PlantState& x = f.stepper().state();
+      const auto& kf = ekf_of(f).filter();
+      const Eigen::Matrix<double, 9, 1> e =
+          estimation::ErrorStateKf::error9(kf.state(), x.p_W_m, x.v_W_mps, x.q_WB);
+      const Eigen::Matrix<double, 9, 9> P = kf.covariance().topLeftCorner<9, 9>();
+      if (sum.size() <= k) sum.push_back(0.0);
+      sum[k++] += e.dot(P.ldlt().solve(e));
+    }
+    ASSERT_EQ(f.stepper().status(), sim::Status::kCompleted) << seed;
+  }
+  const double lo = chi2_quantile(seeds * 9.0, -1.96) / seeds;
+  const double hi = chi2_quantile(seeds * 9.0, 1.96) / seeds;
+  int inside = 0;
+  double mean = 0.0;
+  for (double v : sum) {
+    inside += v / seeds >= lo && v / seeds <= hi;
+    mean += v / seeds / static_cast<double>(sum.size());
+  }
+  EXPECT_GE(inside, static_cast<int>(0.85 * static_cast<double>(sum.size())))
+      << "mean NEES " << mean << ", band [" << lo << ", " << hi << "]";
+  EXPECT_GT(mean, lo);
+  EXPECT_LT(mean, hi);
+}
+
+// GPS drops out for 2 s in a hover: the position uncertainty grows while it is out, and within
+// 3 s of its return the filter is back where it was (its uncertainty, and the error inside 3
+// sigma of it).
+TEST(EkfConsistency, RecoversAfterA2sGpsOutage) {
+  const Scenario s = default_scenario(
+      {"trajectory.type=hover", "duration_s=16", "log.rate_hz=0", "estimator.type=ekf",
+       "sensors.position.source=gps", "sensors.position.outage_start_s=8",
+       "sensors.position.outage_duration_s=2", "sensors.mag.rate_hz=50"});
+  const FlightBuilder b(s);
+  Flight f(b, Pilot::kController);
+  f.reset(3);
+  double sigma_before = 0, sigma_out = 0, sigma_after = 0, err_after = 0;
+  while (!f.done()) {
+    f.fly();
+    const double t = f.stepper().t_s();
+    const auto& kf = ekf_of(f).filter();
+    const double sigma = std::sqrt(kf.covariance()(0, 0));
+    if (std::fabs(t - 7.9) < 1e-6) sigma_before = sigma;
+    if (std::fabs(t - 10.05) < 1e-6) sigma_out = sigma;
+    if (std::fabs(t - 13.0) < 1e-6) {
+      sigma_after = sigma;
+      err_after = std::fabs(kf.state().p_W_m.x() - f.stepper().state().p_W_m.x());
+    }
+  }
+  ASSERT_EQ(f.stepper().status(), sim::Status::kCompleted);
+  EXPECT_GT(sigma_out, 2.0 * sigma_before);
+  EXPECT_LT(sigma_after, 1.5 * sigma_before);
+  EXPECT_LT(err_after, 3.0 * sigma_after);
+}
+
+// Every controller flies the helix on each estimator with motion capture: it completes, tracks
+// within 10 cm, and the estimate it flew on is within 2 cm of the truth.
+TEST(EstimatorInTheLoop, EveryControllerOnEveryEstimatorFliesTheHelix) {
+  for (const char* est : {"ekf", "complementary"})
+    for (const char* ctl : {"indi_mrac", "indi", "ftc_indi", "ndi", "pid"}) {
+      const Scenario s = default_scenario(
+          {"duration_s=15", "log.rate_hz=0", std::string("estimator.type=") + est,
+           std::string("controller.type=") + ctl, "sensors.position.source=mocap",
+           "sensors.mag.rate_hz=50", "trajectory.helix.centre_m=[0, 0, -10]"});
+      const RunOutput r = run_scenario(s);
+      EXPECT_EQ(r.metrics.status, "completed") << est << " " << ctl;
+      EXPECT_LT(r.metrics.position_rmse_m, 0.1) << est << " " << ctl;
+      EXPECT_LT(r.metrics.estimate_position_rmse_m, 0.02) << est << " " << ctl;
+      EXPECT_GT(r.metrics.estimate_position_rmse_m, 0.0) << est << " " << ctl;
+    }
+}
+
+}  // namespace
+}  // namespace rotorftc::scenario
