@@ -44,7 +44,11 @@ struct EkfParams {
 };
 
 struct ComplementaryParams {
-  double tilt_gain = 2.0;         // 1/s, accelerometer correction of roll and pitch
+  // 1/s, accelerometer correction of roll and pitch. Low: a multirotor's specific force is along
+  // its thrust, so the accelerometer's "gravity direction" is off by the tilt of every
+  // acceleration; at 2 /s the helix's 0.5 m/s^2 turn pulls the estimate to the thrust axis and
+  // the flight crashes (docs/sensing.md).
+  double tilt_gain = 0.1;
   double yaw_gain = 1.0;          // 1/s, magnetometer correction of yaw
   double bias_gain = 0.05;        // 1/s^2, integral (gyro bias) of the corrections
   double spin_rate_radps = 10.0;  // no accelerometer correction above this rate
