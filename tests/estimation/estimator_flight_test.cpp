@@ -117,3 +117,25 @@ TEST(EstimatorInTheLoop, EveryControllerOnEveryEstimatorFliesTheHelix) {
 
 }  // namespace
 }  // namespace rotorftc::scenario
+
+namespace rotorftc::scenario {
+namespace {
+
+// The bool this issue replaced is refused, from --set and from a file, naming the new keys.
+TEST(SensorKeys, MeasuredRotorSpeedIsRefusedWithTheTelemetryKeys) {
+  for (const char* set : {"sensors.measured_rotor_speed=true", "sensors={measured_rotor_speed: true}"}) {
+    try {
+      default_scenario({set});
+      FAIL() << "accepted " << set;
+    } catch (const io::InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("sensors.measured_rotor_speed"), std::string::npos) << m;
+      EXPECT_NE(m.find("sensors.rotor_speed.rate_hz"), std::string::npos) << m;
+      EXPECT_NE(m.find("sensors.rotor_speed.delay_s"), std::string::npos) << m;
+      EXPECT_NE(m.find("sensors.rotor_speed.noise_rpm"), std::string::npos) << m;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rotorftc::scenario
