@@ -18,9 +18,9 @@ void step_counts(benchmark::State& st, std::int64_t steps) {
 }
 
 void realistic(benchmark::State& st, const std::string& file) {
-  const scenario::Scenario s = scenario::load_scenario(
-      std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/realistic/" + file,
-      {"log.rate_hz=0", "duration_s=20"});
+  const scenario::Scenario s =
+      scenario::load_scenario(std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/realistic/" + file,
+                              {"log.rate_hz=0", "duration_s=20"});
   std::int64_t steps = 0;
   for (auto _ : st) {
     const scenario::RunOutput out = scenario::run_scenario(s);

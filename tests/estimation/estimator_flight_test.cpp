@@ -29,9 +29,9 @@ const estimation::EkfEstimator& ekf_of(const Flight& f) {
 // its 95% band at about 95% of the instants. A filter over- or under-confident by a factor 1.5
 // in variance leaves the band at nearly every instant.
 TEST(EkfConsistency, NeesInsideItsChiSquareBoundsOver20SeedsInAHealthyHover) {
-  const Scenario s = default_scenario(
-      {"trajectory.type=hover", "duration_s=20", "log.rate_hz=0", "estimator.type=ekf",
-       "sensors.position.source=mocap", "sensors.mag.rate_hz=50"});
+  const Scenario s = default_scenario({"trajectory.type=hover", "duration_s=20", "log.rate_hz=0",
+                                       "estimator.type=ekf", "sensors.position.source=mocap",
+                                       "sensors.mag.rate_hz=50"});
   const FlightBuilder b(s);
   const int seeds = 20, every = 100;  // a sample every 0.2 s
   std::vector<double> sum;
@@ -102,10 +102,10 @@ TEST(EkfConsistency, RecoversAfterA2sGpsOutage) {
 TEST(EstimatorInTheLoop, EveryControllerOnEveryEstimatorFliesTheHelix) {
   for (const char* est : {"ekf", "complementary"})
     for (const char* ctl : {"indi_mrac", "indi", "ftc_indi", "ndi", "pid"}) {
-      const Scenario s = default_scenario(
-          {"duration_s=15", "log.rate_hz=0", std::string("estimator.type=") + est,
-           std::string("controller.type=") + ctl, "sensors.position.source=mocap",
-           "sensors.mag.rate_hz=50", "trajectory.helix.centre_m=[0, 0, -10]"});
+      const Scenario s =
+          default_scenario({"duration_s=15", "log.rate_hz=0", std::string("estimator.type=") + est,
+                            std::string("controller.type=") + ctl, "sensors.position.source=mocap",
+                            "sensors.mag.rate_hz=50", "trajectory.helix.centre_m=[0, 0, -10]"});
       const RunOutput r = run_scenario(s);
       EXPECT_EQ(r.metrics.status, "completed") << est << " " << ctl;
       const bool ekf = std::string(est) == "ekf";
@@ -123,7 +123,8 @@ namespace {
 
 // The bool this issue replaced is refused, from --set and from a file, naming the new keys.
 TEST(SensorKeys, MeasuredRotorSpeedIsRefusedWithTheTelemetryKeys) {
-  for (const char* set : {"sensors.measured_rotor_speed=true", "sensors={measured_rotor_speed: true}"}) {
+  for (const char* set :
+       {"sensors.measured_rotor_speed=true", "sensors={measured_rotor_speed: true}"}) {
     try {
       default_scenario({set});
       FAIL() << "accepted " << set;

@@ -72,5 +72,31 @@ TEST(FlightAllocations, NoneAfterTheFirstSecondForAnyController) {
   std::filesystem::remove(log);
 }
 
+// The sensor chain and the estimators of issue 20 allocate nothing while flying either: every
+// sensor, both filters, the delay lines (IMU, telemetry, fix, actuator) and the EKF's replay.
+TEST(FlightAllocations, NoneAfterTheFirstSecondForAnyEstimatorAndSensor) {
+  const auto log = std::filesystem::temp_directory_path() / "rotorftc_flight_alloc_log2.csv";
+  for (const char* est : {"ekf", "complementary"})
+    for (const char* fix : {"mocap", "gps"}) {
+      const Scenario s = default_scenario(
+          {std::string("estimator.type=") + est, std::string("sensors.position.source=") + fix,
+           "controller.type=ftc_indi", "duration_s=4", "sensors.imu.delay_s=0.004",
+           "sensors.imu.position_m=[0.03, 0, 0]", "sensors.gyro.bias_walk_radps2_rthz=1e-4",
+           "sensors.mag.rate_hz=50", "sensors.rotor_speed.rate_hz=500",
+           "sensors.rotor_speed.delay_s=0.002", "sensors.rotor_speed.noise_rpm=5",
+           "actuator.delay_s=0.004", "sensors.position.outage_start_s=2",
+           "sensors.position.outage_duration_s=0.5", "trajectory.helix.centre_m=[0, 0, -10]"});
+      Counting c;
+      RunOptions o;
+      o.observer = &c;
+      o.log_path = log.string();
+      const RunOutput out = run_scenario(s, o);
+      ASSERT_GE(c.start, 0) << est << " " << fix;
+      EXPECT_EQ(c.end - c.start, 0) << est << " " << fix << ": heap allocations after step 1000 ("
+                                    << sim::to_string(out.result.status) << ")";
+    }
+  std::filesystem::remove(log);
+}
+
 }  // namespace
 }  // namespace rotorftc::scenario

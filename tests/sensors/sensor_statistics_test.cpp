@@ -61,7 +61,8 @@ TEST(SensorStatistics, BiasRandomWalkFromTheAllanDeviation) {
   for (int r = 0; r < runs; ++r) {
     Imu imu(p, static_cast<std::uint64_t>(100 + r));
     std::vector<double> g;
-    for (int i = 0; i < 50000; ++i) g.push_back(imu.sample(Vec3::Zero(), Vec3::Zero(), dt).gyro_B_radps.z());
+    for (int i = 0; i < 50000; ++i)
+      g.push_back(imu.sample(Vec3::Zero(), Vec3::Zero(), dt).gyro_B_radps.z());
     const int m = 500;  // tau = 1 s
     ratio_sum += allan_deviation(g, m, dt) / (K * std::sqrt(m * dt / 3.0));
   }

@@ -167,7 +167,6 @@ void EkfEstimator::update(const EstimatorInput& in, StateEstimate* out) {
       push(last_t_s_, g, a, dt);
     }
   }
-  int rewind = count_;  // the earliest step a measurement changed
   const auto apply_at = [&](double t_s, auto&& update) {
     const int k = find(t_s);
     Step& s = at(k);
@@ -176,7 +175,6 @@ void EkfEstimator::update(const EstimatorInput& in, StateEstimate* out) {
     s.x = kf_.state();
     s.P = kf_.covariance();
     replay_from(k);
-    rewind = std::min(rewind, k);
   };
   if (f.fix_count != fix_seen_ && f.has_fix) {
     fix_seen_ = f.fix_count;
@@ -188,11 +186,9 @@ void EkfEstimator::update(const EstimatorInput& in, StateEstimate* out) {
   }
   if (f.mag_count != mag_seen_ && f.has_mag) {
     mag_seen_ = f.mag_count;
-    apply_at(f.mag_t_s, [&] {
-      kf_.update_mag(f.mag_B_uT, mag_.field_W_uT, std::max(mag_.noise_uT, 1e-3));
-    });
+    apply_at(f.mag_t_s,
+             [&] { kf_.update_mag(f.mag_B_uT, mag_.field_W_uT, std::max(mag_.noise_uT, 1e-3)); });
   }
-  (void)rewind;
   write(f, out);
 }
 

@@ -3,7 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace rotorftc::sensors {
 namespace {
 
@@ -26,10 +25,9 @@ ImuSensor::ImuSensor(const ImuSensorConfig& config, const model::FaultSchedule* 
     throw std::invalid_argument("imu period_s = " + std::to_string(config_.period_s) +
                                 ": expected a positive sampling period (s)");
   if (sample_period_s_ < config_.period_s * (1.0 - 1e-9))
-    throw std::invalid_argument("imu.rate_hz = " + num(config_.noise.rate_hz) +
-                                ": expected at most the control rate, " +
-                                num(1.0 / config_.period_s) +
-                                " Hz (the IMU is read at control steps), or 0");
+    throw std::invalid_argument(
+        "imu.rate_hz = " + num(config_.noise.rate_hz) + ": expected at most the control rate, " +
+        num(1.0 / config_.period_s) + " Hz (the IMU is read at control steps), or 0");
   if (delay_slots(config_.noise.delay_s, sample_period_s_) > ImuSensorConfig::kLineSlots)
     throw std::invalid_argument("imu.delay_s = " + num(config_.noise.delay_s) +
                                 ": too long for the delay line at this rate (at most " +
@@ -120,8 +118,8 @@ void ImuSensor::sample(const Truth& truth, SensorFrame* frame) {
   if (clock_.due(truth.t_s)) {
     ImuSample s = has_lever_ ? imu_.sample(truth.state.omega_B_radps,
                                            truth.specific_force_B_mps2 + lever, sample_period_s_)
-                             : imu_.sample(truth.state.omega_B_radps,
-                                           truth.specific_force_B_mps2, sample_period_s_);
+                             : imu_.sample(truth.state.omega_B_radps, truth.specific_force_B_mps2,
+                                           sample_period_s_);
     if (n_gyro_events_ > 0) apply_faults(truth.t_s, &s.gyro_B_radps);
     if (!(config_.noise.delay_s > 0.0)) {
       deliver(s, truth.t_s, frame);

@@ -29,7 +29,8 @@ void PositionFixSensor::sample(const Truth& truth, SensorFrame* frame) {
                    t < p_.outage_start_s + p_.outage_duration_s;
   if (clock_.due(t) && !out) {
     Fix f{truth.state.p_W_m, truth.state.v_W_mps};
-    for (int i = 0; i < 3; ++i) f.p_W_m[i] += (i < 2 ? p_.noise_m : p_.noise_vertical_m) * rng_.normal();
+    for (int i = 0; i < 3; ++i)
+      f.p_W_m[i] += (i < 2 ? p_.noise_m : p_.noise_vertical_m) * rng_.normal();
     if (p_.velocity_noise_mps > 0.0)
       for (int i = 0; i < 3; ++i) f.v_W_mps[i] += p_.velocity_noise_mps * rng_.normal();
     line_.push(t, f);
