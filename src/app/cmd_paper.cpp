@@ -3,6 +3,7 @@
 // parallel; per-run directories, comparison figures across fault levels, a summary table.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -66,8 +67,8 @@ int fault_order(const std::string& stem) {
   const auto e = stem.find_first_not_of("0123456789", d);
   int v = 0;
   // Beyond int: sorted last (a name, not a number the table can order).
-  return io::parse_integer(std::string_view(stem).substr(d, e == std::string::npos ? e : e - d),
-                           &v, 0, 1'000'000)
+  return io::parse_integer(std::string_view(stem).substr(d, e == std::string::npos ? e : e - d), &v,
+                           0, 1'000'000)
              ? v
              : 1'000'001;
 }
@@ -162,12 +163,11 @@ std::string key_table(const std::vector<Job>& jobs, const std::vector<SeedMetric
        << " | "
        << spread_cell(over_completed(s, [](const M& m) { return m.rotor_speed_max_rpm[0]; }), 0)
        << " | "
-       << spread_cell(over_completed(
-                          s, [](const M& m) { return 100.0 * m.rotor_saturation_fraction[0]; }),
-                      1)
-       << " | "
-       << spread_cell(over_completed(s, [](const M& m) { return m.recovery_time_s; }), 2) << " | "
-       << spread_cell(over_completed(s, [](const M& m) { return m.attitude_rmse_rad; }), 4)
+       << spread_cell(
+              over_completed(s, [](const M& m) { return 100.0 * m.rotor_saturation_fraction[0]; }),
+              1)
+       << " | " << spread_cell(over_completed(s, [](const M& m) { return m.recovery_time_s; }), 2)
+       << " | " << spread_cell(over_completed(s, [](const M& m) { return m.attitude_rmse_rad; }), 4)
        << " |\n";
   }
   return os.str();
@@ -250,17 +250,17 @@ std::vector<std::string> seed_figures(const std::vector<Job>& jobs,
   io::write_text_file_atomic((folder / "by_fault.csv").string(), csv.str());
 
   const std::size_t n = seeds.empty() ? 0 : seeds.front().size();
-  campaign::XyFigure success{"success_vs_fault",
-                             "Flights completed against the loss of rotor 1 (" +
-                                 std::to_string(n) + " seeds each)",
-                             "loss of rotor 1 (%)",
-                             "completed (%)",
-                             "by_fault.csv",
-                             "loss_pct",
-                             {},
-                             false,
-                             0.0,
-                             105.0};
+  campaign::XyFigure success{
+      "success_vs_fault",
+      "Flights completed against the loss of rotor 1 (" + std::to_string(n) + " seeds each)",
+      "loss of rotor 1 (%)",
+      "completed (%)",
+      "by_fault.csv",
+      "loss_pct",
+      {},
+      false,
+      0.0,
+      105.0};
   campaign::XyFigure rmse{"rmse_vs_fault",
                           "Position RMSE after the fault (healthy: whole flight), mean and range "
                           "over the completed flights",
@@ -278,8 +278,8 @@ std::vector<std::string> seed_figures(const std::vector<Job>& jobs,
   return campaign::write_figures({success, rmse}, folder, render);
 }
 
-int run_paper(const PaperOptions& o) {
-  const std::string folder = o.scenarios.empty() ? default_scenario_dir() : o.scenarios;
+/// The .yaml files of the paper's scenario folder, healthy first, then by fault level.
+std::vector<fs::path> paper_scenario_files(const std::string& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec))
     throw io::InputError(
@@ -297,19 +297,27 @@ int run_paper(const PaperOptions& o) {
     const int fa = fault_order(a.stem().string()), fb = fault_order(b.stem().string());
     return fa != fb ? fa < fb : a < b;
   });
+  return files;
+}
 
-  const std::vector<Variant> variants = {
+const std::vector<Variant>& paper_variants() {
+  static const std::vector<Variant> variants = {
       {"calm", "mrac", {}},
       {"calm", "indi", {"controller.mrac.enabled=false"}},
       {"turbulent", "mrac", {"wind.dryden.enabled=true"}},
       {"turbulent", "indi", {"wind.dryden.enabled=true", "controller.mrac.enabled=false"}},
   };
-  // Load and validate everything before anything runs or is written.
+  return variants;
+}
+
+/// Every run (variant x file), loaded and validated before anything runs or is written.
+std::vector<Job> paper_jobs(const std::vector<fs::path>& files,
+                            const std::vector<std::string>& user_sets) {
   std::vector<Job> jobs;
-  for (const auto& v : variants)
+  for (const auto& v : paper_variants())
     for (const auto& f : files) {
       std::vector<std::string> sets = v.sets;
-      sets.insert(sets.end(), o.sets.begin(), o.sets.end());
+      sets.insert(sets.end(), user_sets.begin(), user_sets.end());
       Job j;
       j.label = f.stem().string();
       j.group = std::string(v.wind) + "_" + v.controller;
@@ -318,7 +326,103 @@ int run_paper(const PaperOptions& o) {
       j.scenario.name = j.name;
       jobs.push_back(std::move(j));
     }
+  return jobs;
+}
 
+/// The first seed of every run into runs/NAME/ (log, metrics, figures), in parallel.
+std::vector<RunDirResult> fly_run_dirs(const std::vector<Job>& jobs, const fs::path& out,
+                                       unsigned n_jobs, bool plot,
+                                       const report::PlotOptions& figures) {
+  std::vector<RunDirResult> results(jobs.size());
+  std::mutex print_mutex;
+  std::size_t done = 0;
+  campaign::parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
+    const fs::path dir = out / "runs" / jobs[i].name;
+    std::error_code dir_ec;
+    fs::create_directories(dir, dir_ec);
+    if (dir_ec) io::throw_io_error(dir.string(), "cannot create the directory", dir_ec.value());
+    results[i] = run_into_dir(jobs[i].scenario, dir.string(), plot, figures);
+    std::lock_guard<std::mutex> lock(print_mutex);
+    ++done;
+    std::printf("[%2zu/%zu] %s\n", done, jobs.size(),
+                describe_run(jobs[i].name, results[i].output.metrics).c_str());
+    for (const auto& m : results[i].plot_messages) std::printf("        figures: %s\n", m.c_str());
+    std::fflush(stdout);
+  });
+  return results;
+}
+
+/// The same runs over more seeds (turbulence and IMU noise): metrics only, in memory; index 0
+/// of every run is its run directory's flight.
+std::vector<SeedMetrics> fly_more_seeds(const std::vector<Job>& jobs,
+                                        const std::vector<RunDirResult>& first, unsigned seeds,
+                                        unsigned n_jobs) {
+  std::vector<SeedMetrics> out(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    out[i].resize(seeds);
+    out[i][0] = first[i].output.metrics;
+  }
+  if (seeds <= 1) return out;
+  const std::size_t extra = jobs.size() * (seeds - 1);
+  std::printf("paper: %zu more flights, seeds %llu to %llu of every run (metrics only)\n", extra,
+              static_cast<unsigned long long>(jobs.front().scenario.seed + 1),
+              static_cast<unsigned long long>(jobs.front().scenario.seed + seeds - 1));
+  std::fflush(stdout);
+  campaign::parallel_for(extra, n_jobs, [&](std::size_t k) {
+    const std::size_t i = k / (seeds - 1), seed_index = k % (seeds - 1) + 1;
+    scenario::Scenario sc = jobs[i].scenario;
+    sc.seed += seed_index;
+    sc.log_rate_hz = 0.0;
+    out[i][seed_index] = scenario::run_scenario(sc).metrics;
+  });
+  return out;
+}
+
+/// comparison/GROUP/: the runs of one wind and controller overlaid, one set per group.
+void plot_group_comparisons(const std::vector<Job>& jobs, const std::vector<std::string>& groups,
+                            const std::vector<std::string>& titles, const fs::path& out,
+                            bool label_with_fault, const report::PlotOptions& figures) {
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    report::RunList runs;
+    for (const auto& j : jobs)
+      if (j.group == groups[g]) {
+        // With --set the file's name may no longer say what flew: add the fault as flown.
+        const std::string flown = report::read_run_labels(out / "runs" / j.name).fault_short;
+        runs.emplace_back(
+            !label_with_fault || flown.empty() ? j.label : j.label + " (" + flown + ")",
+            out / "runs" / j.name);
+      }
+    const report::PlotResult p =
+        report::plot_comparison(runs, out / "comparison" / groups[g], titles[g], figures);
+    for (const auto& e : p.errors) std::printf("comparison figures: %s\n", e.c_str());
+  }
+}
+
+/// summary.md: the key figures over every seed first, then every metric of the first seed's
+/// flights (the summary write_summary made). Returns the key table (also printed).
+std::string write_paper_summary(const std::vector<Job>& jobs, const std::vector<SeedMetrics>& seeds,
+                                unsigned n_seeds, const fs::path& out) {
+  const std::string table = key_table(jobs, seeds);
+  const std::string full = io::read_text_file((out / "summary.md").string());
+  const std::uint64_t seed0 = jobs.front().scenario.seed;
+  const std::string seed_words = n_seeds == 1 ? std::string("one seed")
+                                              : std::to_string(n_seeds) + " seeds (" +
+                                                    std::to_string(seed0) + " to " +
+                                                    std::to_string(seed0 + n_seeds - 1) + ")";
+  io::write_text_file_atomic(
+      (out / "summary.md").string(),
+      "# rotorftc paper: summary\n\nKey figures over " + seed_words +
+          " of turbulence and IMU noise per run: mean [smallest, largest] over the flights that "
+          "completed (every flight is a row of seeds.csv). RMSE after the fault runs from the "
+          "onset to the end; '-' = no fault, not recovered, or no flight completed.\n\n" +
+          table + "\n## All metrics of the first seed's flights (runs/)\n\n" + full);
+  return table;
+}
+
+int run_paper(const PaperOptions& o) {
+  const std::vector<fs::path> files =
+      paper_scenario_files(o.scenarios.empty() ? default_scenario_dir() : o.scenarios);
+  const std::vector<Job> jobs = paper_jobs(files, o.sets);
   report::PlotOptions figures = o.figures.options();
   const unsigned n_jobs = campaign::checked_jobs(o.jobs);
   for (const auto& j : jobs) check_run_log_size(j.scenario, o.allow_large_log);
@@ -333,43 +437,8 @@ int run_paper(const PaperOptions& o) {
       "threads, each over %u seeds\n",
       jobs.size(), files.size(), n_jobs, o.seeds);
   std::fflush(stdout);
-  std::vector<RunDirResult> results(jobs.size());
-  std::mutex print_mutex;
-  std::size_t done = 0;
-  campaign::parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
-    const fs::path dir = out / "runs" / jobs[i].name;
-    std::error_code dir_ec;
-    fs::create_directories(dir, dir_ec);
-    if (dir_ec) io::throw_io_error(dir.string(), "cannot create the directory", dir_ec.value());
-    results[i] = run_into_dir(jobs[i].scenario, dir.string(), !o.no_plot, figures);
-    std::lock_guard<std::mutex> lock(print_mutex);
-    ++done;
-    std::printf("[%2zu/%zu] %s\n", done, jobs.size(),
-                describe_run(jobs[i].name, results[i].output.metrics).c_str());
-    for (const auto& m : results[i].plot_messages) std::printf("        figures: %s\n", m.c_str());
-    std::fflush(stdout);
-  });
-
-  // The same runs over more seeds (turbulence and IMU noise): metrics only, in memory.
-  std::vector<SeedMetrics> seeds(jobs.size());
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    seeds[i].resize(o.seeds);
-    seeds[i][0] = results[i].output.metrics;
-  }
-  if (o.seeds > 1) {
-    const std::size_t extra = jobs.size() * (o.seeds - 1);
-    std::printf("paper: %zu more flights, seeds %llu to %llu of every run (metrics only)\n", extra,
-                static_cast<unsigned long long>(jobs.front().scenario.seed + 1),
-                static_cast<unsigned long long>(jobs.front().scenario.seed + o.seeds - 1));
-    std::fflush(stdout);
-    campaign::parallel_for(extra, n_jobs, [&](std::size_t k) {
-      const std::size_t i = k / (o.seeds - 1), seed_index = k % (o.seeds - 1) + 1;
-      scenario::Scenario sc = jobs[i].scenario;
-      sc.seed += seed_index;
-      sc.log_rate_hz = 0.0;
-      seeds[i][seed_index] = scenario::run_scenario(sc).metrics;
-    });
-  }
+  const std::vector<RunDirResult> results = fly_run_dirs(jobs, out, n_jobs, !o.no_plot, figures);
+  const std::vector<SeedMetrics> seeds = fly_more_seeds(jobs, results, o.seeds, n_jobs);
   io::write_text_file_atomic((out / "seeds.csv").string(), seeds_csv(jobs, seeds));
 
   // Summary table, in job order.
@@ -379,51 +448,19 @@ int run_paper(const PaperOptions& o) {
 
   // Comparison figures across fault levels, one set per wind and controller.
   std::vector<std::string> groups, titles;
-  for (const auto& v : variants) {
+  for (const auto& v : paper_variants()) {
     groups.push_back(std::string(v.wind) + "_" + v.controller);
-    titles.push_back(
-        std::string(v.wind == std::string("calm") ? "calm air" : "Dryden turbulence") +
-        (v.controller == std::string("mrac") ? ", INDI + MRAC" : ", INDI alone"));
+    titles.push_back(std::string(v.wind == std::string("calm") ? "calm air" : "Dryden turbulence") +
+                     (v.controller == std::string("mrac") ? ", INDI + MRAC" : ", INDI alone"));
   }
-  if (!o.no_plot) {
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      report::RunList runs;
-      for (const auto& j : jobs)
-        if (j.group == groups[g]) {
-          // With --set the file's name may no longer say what flew: add the fault as flown.
-          const std::string flown = report::read_run_labels(out / "runs" / j.name).fault_short;
-          runs.emplace_back(o.sets.empty() || flown.empty() ? j.label
-                                                            : j.label + " (" + flown + ")",
-                            out / "runs" / j.name);
-        }
-      const report::PlotResult p =
-          report::plot_comparison(runs, out / "comparison" / groups[g], titles[g], figures);
-      for (const auto& e : p.errors) std::printf("comparison figures: %s\n", e.c_str());
-    }
-  }
+  if (!o.no_plot) plot_group_comparisons(jobs, groups, titles, out, !o.sets.empty(), figures);
   for (const auto& e :
        seed_figures(jobs, seeds, groups, titles, out / "comparison" / "seeds", !o.no_plot))
     std::printf("seed figures: %s\n", e.c_str());
-
-  // summary.md: the key figures over every seed first (also printed), then every metric of the
-  // first seed's flights.
-  const std::string table = key_table(jobs, seeds);
-  const std::string full = io::read_text_file((out / "summary.md").string());
-  const std::string seed_words =
-      o.seeds == 1 ? std::string("one seed")
-                   : std::to_string(o.seeds) + " seeds (" + std::to_string(jobs.front().scenario.seed) +
-                         " to " + std::to_string(jobs.front().scenario.seed + o.seeds - 1) + ")";
-  io::write_text_file_atomic(
-      (out / "summary.md").string(),
-      "# rotorftc paper: summary\n\nKey figures over " + seed_words +
-          " of turbulence and IMU noise per run: mean [smallest, largest] over the flights that "
-          "completed (every flight is a row of seeds.csv). RMSE after the fault runs from the "
-          "onset to the end; '-' = no fault, not recovered, or no flight completed.\n\n" +
-          table + "\n## All metrics of the first seed's flights (runs/)\n\n" + full);
+  const std::string table = write_paper_summary(jobs, seeds, o.seeds, out);
   staged.commit();
   std::printf("\n%s\n", table.c_str());
-  std::printf("wrote %s (runs/, comparison/, summary.md, summary.csv, seeds.csv)\n",
-              o.out.c_str());
+  std::printf("wrote %s (runs/, comparison/, summary.md, summary.csv, seeds.csv)\n", o.out.c_str());
   std::size_t failed = 0, flights = 0;
   for (const auto& run : seeds)
     for (const auto& m : run) {

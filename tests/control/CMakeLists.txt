@@ -10,3 +10,4 @@ rotorftc_test(NAME control_trajectory_test SOURCES trajectory_test.cpp DEPS roto
 rotorftc_test(NAME control_cascade_test SOURCES cascade_controller_test.cpp DEPS rotorftc::control)
 rotorftc_test(NAME control_ndi_test SOURCES ndi_test.cpp DEPS rotorftc::control)
 rotorftc_test(NAME control_pid_test SOURCES pid_controller_test.cpp DEPS rotorftc::control)
+rotorftc_test(NAME control_event_queue_test SOURCES event_queue_test.cpp DEPS rotorftc::control)

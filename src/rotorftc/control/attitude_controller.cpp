@@ -1,6 +1,5 @@
 #include "rotorftc/control/attitude_controller.hpp"
 
-
 #include "rotorftc/math/rotation.hpp"
 
 namespace rotorftc::control {

@@ -8,7 +8,9 @@
 //  - update() never throws and allocates nothing; non-finite input holds the last command.
 //  - telemetry_names() is fixed after construction; write_telemetry() writes exactly that many
 //    values for the last update().
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -46,6 +48,36 @@ struct ControllerEvent {
   double t_s = 0.0;
   char kind[24] = {};     // e.g. "fault_detected", "mode_switch"
   char detail[104] = {};  // human-readable reason
+};
+
+/// A controller's pending events: a ring of `Capacity` that drops the oldest when full.
+/// Allocation-free; what Controller::pop_event() takes from.
+template <int Capacity>
+class EventQueue {
+ public:
+  void push(double t_s, const char* kind, const char* detail) {
+    ControllerEvent& e = events_[static_cast<std::size_t>((head_ + count_) % Capacity)];
+    e.t_s = t_s;
+    std::snprintf(e.kind, sizeof(e.kind), "%s", kind);
+    std::snprintf(e.detail, sizeof(e.detail), "%s", detail);
+    if (count_ < Capacity)
+      ++count_;
+    else
+      head_ = (head_ + 1) % Capacity;  // full: drop the oldest
+  }
+  bool pop(ControllerEvent* event) {
+    if (count_ == 0 || event == nullptr) return false;
+    *event = events_[static_cast<std::size_t>(head_)];
+    head_ = (head_ + 1) % Capacity;
+    --count_;
+    return true;
+  }
+  void clear() { head_ = count_ = 0; }
+  int size() const { return count_; }
+
+ private:
+  std::array<ControllerEvent, static_cast<std::size_t>(Capacity)> events_{};
+  int head_ = 0, count_ = 0;
 };
 
 /// Every value a cascade-type controller reads is finite (rotor speeds only when measured); a

@@ -1,6 +1,5 @@
 #include "rotorftc/control/indi.hpp"
 
-
 namespace rotorftc::control {
 
 void IndiParams::validate(double dt_s) const {

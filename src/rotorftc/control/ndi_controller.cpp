@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "rotorftc/control/detail/cascade_telemetry.hpp"
 #include "rotorftc/control/detail/require.hpp"
 
 namespace rotorftc::control {
@@ -84,62 +83,35 @@ void NdiRateController::commit(const RotorVector& rotor_cmd_rpm, const Vec3& mom
 
 NdiController::NdiController(const model::VehicleParams& vehicle, const CascadeParams& outer,
                              const NdiParams& ndi)
-    : outer_((outer.validate(), outer)),
-      dt_s_(outer.dt_s()),
-      position_(outer.position, vehicle, outer.dt_s()),
+    : outer_(vehicle, (outer.validate(), outer)),
       attitude_(outer.attitude),
-      rate_(ndi, vehicle, outer.dt_s()),
-      allocator_(outer.allocation, model::Airframe(vehicle)),
-      thrust_available_(outer.thrust_limit_from_allocation, outer.thrust_available_filter_s,
-                        outer.dt_s()),
-      hover_rpm_(allocator_.airframe().hover_speed_rpm(vehicle.mass_kg * vehicle.gravity_mps2)),
-      last_cmd_rpm_(hover_rpm_) {
+      rate_(ndi, vehicle, outer.dt_s()) {
   reset(ControllerObservation{});
 }
 
-void NdiController::reset(const ControllerObservation& obs) {
-  const RotorVector rotor = obs.has_rotor_speed ? obs.rotor_speed_rpm : hover_rpm_;
-  position_.reset();
-  rate_.reset(rotor);
-  thrust_available_.reset();
-  last_cmd_rpm_ = rotor;
-  input_valid_ = true;
-  p_ref_W_m_ = obs.ref.p_W_m;
-  euler_cmd_rad_ = obs.euler_rad;
-  rate_cmd_radps_.setZero();
-}
+void NdiController::reset(const ControllerObservation& obs) { rate_.reset(outer_.reset(obs)); }
 
 RotorVector NdiController::update(const ControllerObservation& in) {
-  input_valid_ = observation_finite(in);
-  if (!input_valid_) return last_cmd_rpm_;  // hold the last command, state untouched
-  const PositionSetpoint sp =
-      position_.update(in.p_W_m, in.v_W_mps, in.ref, thrust_available_.limit_N());
+  if (!outer_.accept(in)) return outer_.last_cmd();  // hold the last command, state untouched
+  const PositionSetpoint sp = outer_.position(in);
   const Vec3 R = attitude_.update(in.euler_rad, sp.euler_cmd_rad, sp.euler_rate_ff_radps);
   const Vec3 M = rate_.update(in.gyro_B_radps, R, in.rotor_speed_rpm, in.has_rotor_speed);
-  const double thrust = AvailableThrust::thrust_command_N(position_, sp.thrust_N);
-  const RotorVector cmd = allocator_.allocate(thrust, M, attitude_.status().euler_error_rad[2]);
-  const AllocationStatus& as = allocator_.status();
-  rate_.commit(cmd, as.wrench_allocated.tail<3>());
-  thrust_available_.update(as.thrust_available_N);
-  last_cmd_rpm_ = cmd;
-  p_ref_W_m_ = in.ref.p_W_m;
-  euler_cmd_rad_ = sp.euler_cmd_rad;
-  rate_cmd_radps_ = R;
+  const RotorVector& cmd = outer_.allocate(sp, M, attitude_.status().euler_error_rad[2], R);
+  rate_.commit(cmd, outer_.allocation().status().wrench_allocated.tail<3>());
   return cmd;
 }
 
 std::vector<std::string> NdiController::telemetry_names() const {
-  return detail::cascade_telemetry_names({"nu_p_radps2", "nu_q_radps2", "nu_r_radps2",
-                                          "nu_int_p_radps2", "nu_int_q_radps2", "nu_int_r_radps2",
-                                          "m_coupling_x_Nm", "m_coupling_y_Nm", "m_coupling_z_Nm",
-                                          "moment_sat_x", "moment_sat_y", "moment_sat_z"});
+  return OuterLoops::telemetry_names({"nu_p_radps2", "nu_q_radps2", "nu_r_radps2",
+                                      "nu_int_p_radps2", "nu_int_q_radps2", "nu_int_r_radps2",
+                                      "m_coupling_x_Nm", "m_coupling_y_Nm", "m_coupling_z_Nm",
+                                      "moment_sat_x", "moment_sat_y", "moment_sat_z"});
 }
 
 void NdiController::write_telemetry(double* o) const {
   const NdiStatus& ns = rate_.status();
-  const Wrench& U = allocator_.status().wrench_limited;
   detail::TelemetryWriter w(o);
-  detail::put_cascade_telemetry(w, p_ref_W_m_, euler_cmd_rad_, rate_cmd_radps_, U);
+  outer_.put_telemetry(w);
   w.put3(ns.nu_radps2);
   w.put3(ns.integral_radps2);
   w.put3(ns.moment_coupling_Nm);

@@ -19,7 +19,7 @@
 #include "rotorftc/control/allocation.hpp"
 #include "rotorftc/control/attitude_controller.hpp"
 #include "rotorftc/control/available_thrust.hpp"
-#include "rotorftc/control/cascade_controller.hpp"
+#include "rotorftc/control/outer_loops.hpp"
 #include "rotorftc/control/controller.hpp"
 #include "rotorftc/control/position_pid.hpp"
 #include "rotorftc/control/saturation.hpp"
@@ -123,31 +123,21 @@ class NdiController final : public Controller {
 
   void reset(const ControllerObservation& obs) override;
   RotorVector update(const ControllerObservation& obs) override;
-  double dt_s() const override { return dt_s_; }
-  int n_rotors() const override { return allocator_.airframe().n_rotors(); }
-  Vec3 attitude_cmd_rad() const override { return euler_cmd_rad_; }
+  double dt_s() const override { return outer_.dt_s(); }
+  int n_rotors() const override { return outer_.n_rotors(); }
+  Vec3 attitude_cmd_rad() const override { return outer_.euler_cmd_rad(); }
   std::vector<std::string> telemetry_names() const override;
   void write_telemetry(double* out) const override;
 
   const NdiRateController& rate() const { return rate_; }
-  const PositionPid& position() const { return position_; }
-  const Allocator& allocation() const { return allocator_; }
-  bool input_valid() const { return input_valid_; }
+  const PositionPid& position() const { return outer_.position_loop(); }
+  const Allocator& allocation() const { return outer_.allocation(); }
+  bool input_valid() const { return outer_.input_valid(); }
 
  private:
-  CascadeParams outer_;
-  double dt_s_;
-  PositionPid position_;
+  OuterLoops outer_;
   AttitudeController attitude_;
   NdiRateController rate_;
-  Allocator allocator_;
-  AvailableThrust thrust_available_;
-  RotorVector hover_rpm_;
-  RotorVector last_cmd_rpm_;
-  bool input_valid_ = true;
-  Vec3 p_ref_W_m_ = Vec3::Zero();
-  Vec3 euler_cmd_rad_ = Vec3::Zero();
-  Vec3 rate_cmd_radps_ = Vec3::Zero();
 };
 
 }  // namespace rotorftc::control

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rotorftc/control/detail/cascade_telemetry.hpp"
 #include "rotorftc/control/detail/require.hpp"
 #include "rotorftc/math/rotation.hpp"
 
@@ -98,68 +97,46 @@ void PidParams::validate(double dt_s) const {
 
 PidController::PidController(const model::VehicleParams& vehicle, const CascadeParams& outer,
                              const PidParams& pid)
-    : outer_((outer.validate(), outer)),
+    : outer_(vehicle, (outer.validate(), outer)),
       pid_((pid.validate(outer.dt_s()), pid)),
-      dt_s_(outer.dt_s()),
       inertia_(vehicle.inertia_kgm2),
-      position_(outer.position, vehicle, outer.dt_s()),
       attitude_(pid.attitude),
-      rate_(pid.rate, outer.dt_s()),
-      allocator_(outer.allocation, model::Airframe(vehicle)),
-      thrust_available_(outer.thrust_limit_from_allocation, outer.thrust_available_filter_s,
-                        outer.dt_s()),
-      hover_rpm_(allocator_.airframe().hover_speed_rpm(vehicle.mass_kg * vehicle.gravity_mps2)),
-      last_cmd_rpm_(hover_rpm_) {
-  tolerance_Nm_ = 1e-9 * allocator_.airframe().moment_max_Nm().cwiseMax(1e-12);
+      rate_(pid.rate, outer.dt_s()) {
+  tolerance_Nm_ = 1e-9 * outer_.allocation().airframe().moment_max_Nm().cwiseMax(1e-12);
   reset(ControllerObservation{});
 }
 
 void PidController::reset(const ControllerObservation& obs) {
-  position_.reset();
+  outer_.reset(obs);
   rate_.reset(obs.gyro_B_radps);
-  thrust_available_.reset();
-  last_cmd_rpm_ = obs.has_rotor_speed ? obs.rotor_speed_rpm : hover_rpm_;
-  input_valid_ = true;
-  p_ref_W_m_ = obs.ref.p_W_m;
-  euler_cmd_rad_ = obs.euler_rad;
-  rate_cmd_radps_.setZero();
   moment_cmd_Nm_.setZero();
 }
 
 RotorVector PidController::update(const ControllerObservation& in) {
-  input_valid_ = observation_finite(in);
-  if (!input_valid_) return last_cmd_rpm_;  // hold the last command, state untouched
-  const PositionSetpoint sp =
-      position_.update(in.p_W_m, in.v_W_mps, in.ref, thrust_available_.limit_N());
+  if (!outer_.accept(in)) return outer_.last_cmd();  // hold the last command, state untouched
+  const PositionSetpoint sp = outer_.position(in);
   const Quat qd = math::quat_from_euler(sp.euler_cmd_rad);
   const Vec3 R = attitude_.update(in.q_WB, qd, sp.euler_rate_ff_radps[2]);
   const Vec3 M = inertia_.cwiseProduct(rate_.update(in.gyro_B_radps, R));
-  const double thrust = AvailableThrust::thrust_command_N(position_, sp.thrust_N);
   const double yaw_error = math::wrap_pi(sp.euler_cmd_rad[2] - in.euler_rad[2]);
-  const RotorVector cmd = allocator_.allocate(thrust, M, yaw_error);
-  const AllocationStatus& as = allocator_.status();
-  rate_.update_integral(AxisSaturation::from(M, as.wrench_allocated.tail<3>(), tolerance_Nm_));
-  thrust_available_.update(as.thrust_available_N);
-  last_cmd_rpm_ = cmd;
-  p_ref_W_m_ = in.ref.p_W_m;
-  euler_cmd_rad_ = sp.euler_cmd_rad;
-  rate_cmd_radps_ = R;
+  const RotorVector& cmd = outer_.allocate(sp, M, yaw_error, R);
+  const Vec3 allocated = outer_.allocation().status().wrench_allocated.tail<3>();
+  rate_.update_integral(AxisSaturation::from(M, allocated, tolerance_Nm_));
   moment_cmd_Nm_ = M;
   return cmd;
 }
 
 std::vector<std::string> PidController::telemetry_names() const {
-  return detail::cascade_telemetry_names(
-      {"att_err_x", "att_err_y", "att_err_z", "rate_int_p_radps2", "rate_int_q_radps2",
-       "rate_int_r_radps2", "pdot_f_radps2", "qdot_f_radps2", "rdot_f_radps2", "moment_sat_x",
-       "moment_sat_y", "moment_sat_z"});
+  return OuterLoops::telemetry_names({"att_err_x", "att_err_y", "att_err_z", "rate_int_p_radps2",
+                                      "rate_int_q_radps2", "rate_int_r_radps2", "pdot_f_radps2",
+                                      "qdot_f_radps2", "rdot_f_radps2", "moment_sat_x",
+                                      "moment_sat_y", "moment_sat_z"});
 }
 
 void PidController::write_telemetry(double* o) const {
   const RatePidStatus& rs = rate_.status();
-  const Wrench& U = allocator_.status().wrench_limited;
   detail::TelemetryWriter w(o);
-  detail::put_cascade_telemetry(w, p_ref_W_m_, euler_cmd_rad_, rate_cmd_radps_, U);
+  outer_.put_telemetry(w);
   w.put3(attitude_.status().error_B);
   w.put3(rs.integral_radps2);
   w.put3(rs.accel_f_radps2);

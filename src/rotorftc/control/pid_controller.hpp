@@ -19,7 +19,7 @@
 // IMU_DGYRO_CUTOFF filter), read from the filter state.
 #include "rotorftc/control/allocation.hpp"
 #include "rotorftc/control/available_thrust.hpp"
-#include "rotorftc/control/cascade_controller.hpp"
+#include "rotorftc/control/outer_loops.hpp"
 #include "rotorftc/control/controller.hpp"
 #include "rotorftc/control/position_pid.hpp"
 #include "rotorftc/control/saturation.hpp"
@@ -149,34 +149,24 @@ class PidController final : public Controller {
 
   void reset(const ControllerObservation& obs) override;
   RotorVector update(const ControllerObservation& obs) override;
-  double dt_s() const override { return dt_s_; }
-  int n_rotors() const override { return allocator_.airframe().n_rotors(); }
-  Vec3 attitude_cmd_rad() const override { return euler_cmd_rad_; }
+  double dt_s() const override { return outer_.dt_s(); }
+  int n_rotors() const override { return outer_.n_rotors(); }
+  Vec3 attitude_cmd_rad() const override { return outer_.euler_cmd_rad(); }
   std::vector<std::string> telemetry_names() const override;
   void write_telemetry(double* out) const override;
 
   const RatePid& rate() const { return rate_; }
   const QuaternionAttitudeControl& attitude() const { return attitude_; }
-  const Allocator& allocation() const { return allocator_; }
-  bool input_valid() const { return input_valid_; }
+  const Allocator& allocation() const { return outer_.allocation(); }
+  bool input_valid() const { return outer_.input_valid(); }
 
  private:
-  CascadeParams outer_;
+  OuterLoops outer_;
   PidParams pid_;
-  double dt_s_;
   Vec3 inertia_;
   Vec3 tolerance_Nm_;
-  PositionPid position_;
   QuaternionAttitudeControl attitude_;
   RatePid rate_;
-  Allocator allocator_;
-  AvailableThrust thrust_available_;
-  RotorVector hover_rpm_;
-  RotorVector last_cmd_rpm_;
-  bool input_valid_ = true;
-  Vec3 p_ref_W_m_ = Vec3::Zero();
-  Vec3 euler_cmd_rad_ = Vec3::Zero();
-  Vec3 rate_cmd_radps_ = Vec3::Zero();
   Vec3 moment_cmd_Nm_ = Vec3::Zero();
 };
 

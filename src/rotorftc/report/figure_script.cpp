@@ -242,6 +242,55 @@ std::vector<int> paper_key_placement(const std::vector<Panel>& panels) {
   return where;
 }
 
+// One panel of a paper-style time figure: margins, axes, key and plot (inside the format loop).
+void paper_time_panel(std::ostringstream& o, const TimeFigure& fig, std::size_t i, int key,
+                      DataVars& vars) {
+  const std::size_t n = fig.panels.size();
+  const auto& p = fig.panels[i];
+  const bool last = i + 1 == n;
+  const auto& ylabel = p.paper_ylabel.empty() ? p.ylabel : p.paper_ylabel;
+  o << "\n  # panel " << (i + 1) << ": " << file_stem_comment(ylabel) << "\n"
+    << "  set tmargin at screen 1 - top_in / height_in - " << i << " * (ph + pg)"
+    << "; set bmargin at screen 1 - top_in / height_in - " << i << " * (ph + pg) - ph\n";
+  if (last)
+    o << "  set format x '%g'; set xlabel " << gp_quote(fig.xlabel) << " offset 0,0.3\n";
+  else
+    o << "  set format x ''; unset xlabel\n";
+  o << "  set ylabel " << gp_quote(ylabel) << "\n";
+  if (p.yrange) {
+    o << "  set yrange [" << gp_number(p.yrange->first) << ":" << gp_number(p.yrange->second)
+      << "]\n";
+  } else {
+    o << "  set autoscale y\n";
+  }
+  if (p.paper_ytic > 0)
+    o << "  set ytics " << gp_number(p.paper_ytic) << "\n";
+  else
+    o << "  set ytics autofreq\n";
+  if (key == 1)
+    o << "  set key at screen 0.5, 0.04 / height_in center bottom horizontal Left reverse "
+         "samplen 2 width -1   # one legend for all panels, below them\n";
+  else if (key == 2)
+    o << "  set key inside top right horizontal Left reverse samplen 2 opaque box lw 0.5\n";
+  else
+    o << "  unset key\n";
+  std::vector<std::string> items;
+  for (const auto& c : p.curves) {
+    items.push_back(vars.var[c.data_file] + " " + using_clause(c.x_column, c.y_column) +
+                    " with lines ls " + std::to_string(c.style) + (c.dashed ? " dt 2 " : " ") +
+                    title_clause(c.title));
+  }
+  for (const auto& l : p.hlines) {
+    items.push_back(gp_number(l.value) + " with lines ls " + std::to_string(l.style) + " " +
+                    title_clause(l.title));
+  }
+  o << "  plot ";
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    o << (k ? ", \\\n       " : "") << items[k];
+  }
+  o << "\n";
+}
+
 std::string paper_time_figure_script(const TimeFigure& fig, const ScriptSettings& settings) {
   DataVars vars;
   for (const auto& p : fig.panels) {
@@ -284,52 +333,7 @@ std::string paper_time_figure_script(const TimeFigure& fig, const ScriptSettings
     << "  set lmargin at screen " << gp_number(kPaperLeftIn) << " / width_in\n"
     << "  set rmargin at screen 1 - " << gp_number(kPaperRightIn) << " / width_in\n"
     << "  set multiplot title " << paper_title(fig.title, fig.subtitle) << " font title_font\n";
-  const std::size_t n = fig.panels.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = fig.panels[i];
-    const bool last = i + 1 == n;
-    const auto& ylabel = p.paper_ylabel.empty() ? p.ylabel : p.paper_ylabel;
-    o << "\n  # panel " << (i + 1) << ": " << file_stem_comment(ylabel) << "\n"
-      << "  set tmargin at screen 1 - top_in / height_in - " << i << " * (ph + pg)"
-      << "; set bmargin at screen 1 - top_in / height_in - " << i << " * (ph + pg) - ph\n";
-    if (last)
-      o << "  set format x '%g'; set xlabel " << gp_quote(fig.xlabel) << " offset 0,0.3\n";
-    else
-      o << "  set format x ''; unset xlabel\n";
-    o << "  set ylabel " << gp_quote(ylabel) << "\n";
-    if (p.yrange) {
-      o << "  set yrange [" << gp_number(p.yrange->first) << ":" << gp_number(p.yrange->second)
-        << "]\n";
-    } else {
-      o << "  set autoscale y\n";
-    }
-    if (p.paper_ytic > 0)
-      o << "  set ytics " << gp_number(p.paper_ytic) << "\n";
-    else
-      o << "  set ytics autofreq\n";
-    if (keys[i] == 1)
-      o << "  set key at screen 0.5, 0.04 / height_in center bottom horizontal Left reverse "
-           "samplen 2 width -1   # one legend for all panels, below them\n";
-    else if (keys[i] == 2)
-      o << "  set key inside top right horizontal Left reverse samplen 2 opaque box lw 0.5\n";
-    else
-      o << "  unset key\n";
-    std::vector<std::string> items;
-    for (const auto& c : p.curves) {
-      items.push_back(vars.var[c.data_file] + " " + using_clause(c.x_column, c.y_column) +
-                      " with lines ls " + std::to_string(c.style) + (c.dashed ? " dt 2 " : " ") +
-                      title_clause(c.title));
-    }
-    for (const auto& l : p.hlines) {
-      items.push_back(gp_number(l.value) + " with lines ls " + std::to_string(l.style) + " " +
-                      title_clause(l.title));
-    }
-    o << "  plot ";
-    for (std::size_t k = 0; k < items.size(); ++k) {
-      o << (k ? ", \\\n       " : "") << items[k];
-    }
-    o << "\n";
-  }
+  for (std::size_t i = 0; i < fig.panels.size(); ++i) paper_time_panel(o, fig, i, keys[i], vars);
   o << "  unset multiplot\n  set output\n}\n";
   return o.str();
 }

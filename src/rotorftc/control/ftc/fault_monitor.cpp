@@ -77,142 +77,181 @@ Vec3 FaultMonitor::nonrotor_moment(const Vec3& w, const RotorVector& rpm) const 
               (I[0] - I[1]) * w[0] * w[1] - drag[2]);
 }
 
-void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const RotorVector& rpm) {
-  const int n = a_.n_rotors();
-  const double mass = a_.body().mass_kg;
-  status_.new_fault = -1;
-  status_.new_fault2 = -1;
+namespace {
+
+// Two-rotor least squares: min |r - de_j h_j - de_k h_k|^2 through the normal equations
+// [g11 g12; g12 g22] [de_j; de_k] = [b1; b2]. de = num / det (kept apart so that callers scale
+// the numerator first, as they always have).
+struct PairFit {
+  double g11, g22, b1, b2, det, num1, num2;
+  bool well_posed(double tol) const { return det > tol * g11 * g22; }
+};
+PairFit fit_pair(const Eigen::Vector4d& hj, const Eigen::Vector4d& hk, const Eigen::Vector4d& r) {
+  PairFit f;
+  f.g11 = hj.squaredNorm();
+  f.g22 = hk.squaredNorm();
+  const double g12 = hj.dot(hk);
+  f.b1 = hj.dot(r);
+  f.b2 = hk.dot(r);
+  f.det = f.g11 * f.g22 - g12 * g12;
+  f.num1 = f.g22 * f.b1 - g12 * f.b2;
+  f.num2 = f.g11 * f.b2 - g12 * f.b1;
+  return f;
+}
+
+}  // namespace
+
+void FaultMonitor::filter_signals(const Vec3& gyro, const Vec3& accel, const RotorVector& rpm) {
   // C(s) on every signal (state is [y, ydot]; the new input held over the step).
   dist_.update(nonrotor_moment(gyro, rpm));
   gyro_.update(gyro);
   accel_.update(accel);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < a_.n_rotors(); ++i) {
     const double u = rpm[i] * rpm[i];
     const double y = ad_(0, 0) * w2_y_[i] + ad_(0, 1) * w2_yd_[i] + bd_[0] * u;
     w2_yd_[i] = ad_(1, 0) * w2_y_[i] + ad_(1, 1) * w2_yd_[i] + bd_[1] * u;
     w2_y_[i] = y;
   }
-  // Residual in accelerations.
+}
+
+Eigen::Vector4d FaultMonitor::residual() {
+  const double mass = a_.body().mass_kg;
   Wrench pred = Wrench::Zero();
-  for (int i = 0; i < n; ++i) pred += a_.B().col(i) * (e_hat_[i] * w2_y_[i]);
+  for (int i = 0; i < a_.n_rotors(); ++i) pred += a_.B().col(i) * (e_hat_[i] * w2_y_[i]);
   Eigen::Vector4d r;
   r[0] = sqrt_wT_ * (-accel_.y().z() - pred[0] / mass);
   r.tail<3>() = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y() + pred.tail<3>());
-  const double rr = r.squaredNorm();
   status_.wdot_f_radps2 = gyro_.ydot();
   status_.residual_moment_radps2 = r.tail<3>();
   status_.residual_thrust_mps2 = sqrt_wT_ > 0 ? r[0] / sqrt_wT_ : 0.0;
-  status_.residual_norm = std::sqrt(rr);
+  status_.residual_norm = std::sqrt(r.squaredNorm());
+  return r;
+}
 
-  // Signatures h_j of every observable rotor.
+void FaultMonitor::signatures(Signatures* sig) const {
+  const double mass = a_.body().mass_kg;
   const double w2min_frac = params_.min_speed_fraction * params_.min_speed_fraction;
-  Eigen::Vector4d h[kMaxRotors];
-  bool ok[kMaxRotors] = {};  // initialised: with -fPIC GCC 12 warns maybe-uninitialized
-  for (int j = 0; j < n; ++j) {
+  for (int j = 0; j < a_.n_rotors(); ++j) {
     const double w2max = a_.speed_max_rpm()[j] * a_.speed_max_rpm()[j];
-    ok[j] = w2_y_[j] >= w2min_frac * w2max;  // a slow rotor tells nothing
-    h[j][0] = sqrt_wT_ * a_.B()(0, j) * w2_y_[j] / mass;
-    h[j].tail<3>() = inv_I_.cwiseProduct(a_.B().col(j).tail<3>()) * w2_y_[j];
-    ok[j] = ok[j] && h[j].squaredNorm() > 0.0;
+    bool ok = w2_y_[j] >= w2min_frac * w2max;  // a slow rotor tells nothing
+    Eigen::Vector4d& h = sig->h[j];
+    h[0] = sqrt_wT_ * a_.B()(0, j) * w2_y_[j] / mass;
+    h.tail<3>() = inv_I_.cwiseProduct(a_.B().col(j).tail<3>()) * w2_y_[j];
+    sig->ok[j] = ok && h.squaredNorm() > 0.0;
   }
-  // Estimation of the isolated rotors: joint least squares on the observable ones (1 or 2).
-  {
-    int I[2], ni = 0;
-    for (int k = 0; k < status_.n_isolated && ni < 2; ++k)
-      if (ok[status_.isolated[k]]) I[ni++] = status_.isolated[k];
-    if (ni == 1) {
-      const double de = h[I[0]].dot(r) / h[I[0]].squaredNorm();
-      e_hat_[I[0]] = std::clamp(e_hat_[I[0]] + gain_ * de, 0.0, 1.0);
-    } else if (ni == 2) {
-      const double g11 = h[I[0]].squaredNorm(), g22 = h[I[1]].squaredNorm();
-      const double g12 = h[I[0]].dot(h[I[1]]);
-      const double b1 = h[I[0]].dot(r), b2 = h[I[1]].dot(r);
-      const double det = g11 * g22 - g12 * g12;
-      if (det > 1e-9 * g11 * g22) {
-        e_hat_[I[0]] = std::clamp(e_hat_[I[0]] + gain_ * (g22 * b1 - g12 * b2) / det, 0.0, 1.0);
-        e_hat_[I[1]] = std::clamp(e_hat_[I[1]] + gain_ * (g11 * b2 - g12 * b1) / det, 0.0, 1.0);
-      }
+}
+
+void FaultMonitor::estimate_isolated(const Signatures& sig, const Eigen::Vector4d& r) {
+  // Joint least squares on the observable isolated rotors (1 or 2).
+  int I[2], ni = 0;
+  for (int k = 0; k < status_.n_isolated && ni < 2; ++k)
+    if (sig.ok[status_.isolated[k]]) I[ni++] = status_.isolated[k];
+  if (ni == 1) {
+    const Eigen::Vector4d& h = sig.h[I[0]];
+    const double de = h.dot(r) / h.squaredNorm();
+    e_hat_[I[0]] = std::clamp(e_hat_[I[0]] + gain_ * de, 0.0, 1.0);
+  } else if (ni == 2) {
+    const PairFit f = fit_pair(sig.h[I[0]], sig.h[I[1]], r);
+    if (f.well_posed(1e-9)) {
+      e_hat_[I[0]] = std::clamp(e_hat_[I[0]] + gain_ * f.num1 / f.det, 0.0, 1.0);
+      e_hat_[I[1]] = std::clamp(e_hat_[I[1]] + gain_ * f.num2 / f.det, 0.0, 1.0);
     }
   }
-  // Single-rotor hypotheses.
-  int best = -1;
-  double best_chi = 0.0, best_de = 0.0;
-  for (int j = 0; j < n; ++j) {
-    if (!ok[j] || is_isolated(j)) continue;
-    const double hh = h[j].squaredNorm();
-    const double hr = h[j].dot(r);
+}
+
+FaultMonitor::Hypothesis FaultMonitor::best_single(const Signatures& sig,
+                                                   const Eigen::Vector4d& r) const {
+  const double rr = r.squaredNorm();
+  Hypothesis best;
+  for (int j = 0; j < a_.n_rotors(); ++j) {
+    if (!sig.ok[j] || is_isolated(j)) continue;
+    const double hh = sig.h[j].squaredNorm();
+    const double hr = sig.h[j].dot(r);
     const double de = hr / hh;
     const double chi = rr > 0.0 ? hr * hr / (hh * rr) : 0.0;
-    if (de < 0.0 && chi > best_chi) {
-      best = j;
-      best_chi = chi;
-      best_de = de;
+    if (de < 0.0 && chi > best.explained) {
+      best.a = j;
+      best.explained = chi;
+      best.de_a = de;
     }
   }
-  status_.candidate = best;
-  status_.candidate_de = best_de;
-  status_.candidate_explained = best_chi;
-  status_.candidate2 = -1;
-  const bool big = status_.residual_norm >= params_.residual_floor_radps2;
-  int raise_a = -1, raise_b = -1;
-  double de_a = 0.0, de_b = 0.0;
-  if (best >= 0 && best_de <= -params_.detection_threshold && best_chi >= params_.explained_min &&
-      big && status_.n_isolated < params_.max_faults) {
-    raise_a = best;
-    de_a = best_de;
-  } else if (params_.pair_hypotheses && big && best_chi < params_.explained_min &&
-             status_.n_isolated + 2 <= params_.max_faults) {
-    // Pairs (two rotors at once, e.g. two opposing ones): 2-parameter least squares.
-    double best_pair_chi = 0.0;
-    for (int j = 0; j < n; ++j) {
-      if (!ok[j] || is_isolated(j)) continue;
-      for (int k = j + 1; k < n; ++k) {
-        if (!ok[k] || is_isolated(k)) continue;
-        const double g11 = h[j].squaredNorm(), g22 = h[k].squaredNorm(), g12 = h[j].dot(h[k]);
-        const double det = g11 * g22 - g12 * g12;
-        if (!(det > 1e-6 * g11 * g22)) continue;
-        const double b1 = h[j].dot(r), b2 = h[k].dot(r);
-        const double d1 = (g22 * b1 - g12 * b2) / det, d2 = (g11 * b2 - g12 * b1) / det;
-        const double chi = rr > 0.0 ? (d1 * b1 + d2 * b2) / rr : 0.0;
-        if (d1 <= -params_.detection_threshold && d2 <= -params_.detection_threshold &&
-            chi >= params_.explained_min && chi > best_pair_chi) {
-          best_pair_chi = chi;
-          raise_a = j;
-          raise_b = k;
-          de_a = d1;
-          de_b = d2;
-        }
-      }
-    }
-    if (raise_a >= 0) {
-      status_.candidate = raise_a;
-      status_.candidate2 = raise_b;
-      status_.candidate_de = de_a;
-      status_.candidate_explained = best_pair_chi;
+  return best;
+}
+
+FaultMonitor::Hypothesis FaultMonitor::best_pair(const Signatures& sig,
+                                                 const Eigen::Vector4d& r) const {
+  // Pairs (two rotors at once, e.g. two opposing ones): 2-parameter least squares.
+  const double rr = r.squaredNorm();
+  const double thr = params_.detection_threshold;
+  Hypothesis best;
+  for (int j = 0; j < a_.n_rotors(); ++j) {
+    if (!sig.ok[j] || is_isolated(j)) continue;
+    for (int k = j + 1; k < a_.n_rotors(); ++k) {
+      if (!sig.ok[k] || is_isolated(k)) continue;
+      const PairFit f = fit_pair(sig.h[j], sig.h[k], r);
+      if (!f.well_posed(1e-6)) continue;
+      const double d1 = f.num1 / f.det, d2 = f.num2 / f.det;
+      const double chi = rr > 0.0 ? (d1 * f.b1 + d2 * f.b2) / rr : 0.0;
+      if (d1 <= -thr && d2 <= -thr && chi >= params_.explained_min && chi > best.explained)
+        best = Hypothesis{j, k, d1, d2, chi};
     }
   }
+  return best;
+}
+
+void FaultMonitor::confirm(double t_s, const Hypothesis& raise) {
   const int key =
-      raise_a < 0 ? -1 : raise_a * kMaxRotors + (raise_b < 0 ? kMaxRotors - 1 : raise_b);
-  if (raise_a >= 0) {
+      raise.a < 0 ? -1 : raise.a * kMaxRotors + (raise.b < 0 ? kMaxRotors - 1 : raise.b);
+  if (raise.a >= 0) {
     streak_ = (key == streak_rotor_) ? streak_ + 1 : 1;
     streak_rotor_ = key;
   } else {
     streak_ = 0;
     streak_rotor_ = -1;
   }
-  if (streak_ >= params_.persistence) {
-    status_.isolated[status_.n_isolated++] = raise_a;
-    status_.new_fault = raise_a;
-    e_hat_[raise_a] = std::clamp(e_hat_[raise_a] + de_a, 0.0, 1.0);
-    if (raise_b >= 0) {
-      status_.isolated[status_.n_isolated++] = raise_b;
-      status_.new_fault2 = raise_b;
-      e_hat_[raise_b] = std::clamp(e_hat_[raise_b] + de_b, 0.0, 1.0);
-    }
-    if (status_.first_detection_s < 0) status_.first_detection_s = t_s;
-    streak_ = 0;
-    streak_rotor_ = -1;
+  if (streak_ < params_.persistence) return;
+  status_.isolated[status_.n_isolated++] = raise.a;
+  status_.new_fault = raise.a;
+  e_hat_[raise.a] = std::clamp(e_hat_[raise.a] + raise.de_a, 0.0, 1.0);
+  if (raise.b >= 0) {
+    status_.isolated[status_.n_isolated++] = raise.b;
+    status_.new_fault2 = raise.b;
+    e_hat_[raise.b] = std::clamp(e_hat_[raise.b] + raise.de_b, 0.0, 1.0);
   }
+  if (status_.first_detection_s < 0) status_.first_detection_s = t_s;
+  streak_ = 0;
+  streak_rotor_ = -1;
+}
+
+void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const RotorVector& rpm) {
+  status_.new_fault = -1;
+  status_.new_fault2 = -1;
+  filter_signals(gyro, accel, rpm);
+  const Eigen::Vector4d r = residual();
+  Signatures sig;
+  signatures(&sig);
+  estimate_isolated(sig, r);
+  const Hypothesis single = best_single(sig, r);
+  status_.candidate = single.a;
+  status_.candidate_de = single.de_a;
+  status_.candidate_explained = single.explained;
+  status_.candidate2 = -1;
+  const bool big = status_.residual_norm >= params_.residual_floor_radps2;
+  Hypothesis raise;
+  if (single.a >= 0 && single.de_a <= -params_.detection_threshold &&
+      single.explained >= params_.explained_min && big && status_.n_isolated < params_.max_faults) {
+    raise = single;
+  } else if (params_.pair_hypotheses && big && single.explained < params_.explained_min &&
+             status_.n_isolated + 2 <= params_.max_faults) {
+    raise = best_pair(sig, r);
+    if (raise.a >= 0) {
+      status_.candidate = raise.a;
+      status_.candidate2 = raise.b;
+      status_.candidate_de = raise.de_a;
+      status_.candidate_explained = raise.explained;
+    }
+  }
+  confirm(t_s, raise);
 }
 
 }  // namespace rotorftc::control::ftc

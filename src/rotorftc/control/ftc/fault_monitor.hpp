@@ -110,6 +110,25 @@ class FaultMonitor {
   Vec3 nonrotor_moment(const Vec3& w, const RotorVector& rpm) const;
 
  private:
+  // Each observable rotor's residual signature h_j (one column of the single-rotor model).
+  struct Signatures {
+    Eigen::Vector4d h[kMaxRotors];
+    bool ok[kMaxRotors] = {};  // initialised: with -fPIC GCC 12 warns maybe-uninitialized
+  };
+  // A fault hypothesis: rotor a (and b, a pair), their fitted changes and the fraction of the
+  // squared residual explained; a < 0: none.
+  struct Hypothesis {
+    int a = -1, b = -1;
+    double de_a = 0.0, de_b = 0.0, explained = 0.0;
+  };
+  void filter_signals(const Vec3& gyro, const Vec3& accel, const RotorVector& rpm);
+  Eigen::Vector4d residual();  // r = [r_T; r_M] (accelerations); fills the residual status
+  void signatures(Signatures* sig) const;
+  void estimate_isolated(const Signatures& sig, const Eigen::Vector4d& r);
+  Hypothesis best_single(const Signatures& sig, const Eigen::Vector4d& r) const;
+  Hypothesis best_pair(const Signatures& sig, const Eigen::Vector4d& r) const;
+  void confirm(double t_s, const Hypothesis& raise);  // persistence, then isolation
+
   model::Airframe a_;
   FaultMonitorParams params_;
   double dt_s_;

@@ -10,7 +10,7 @@
 //   (ACAI, Du et al. 2015: analysis::acai, the computation of `rotorftc controllability`) of the
 //   estimated effectiveness falls below a margin, the controller gives yaw up: the vehicle spins
 //   about n_B, the spinning equilibrium of the failed rotor (SpinEquilibrium) sets n_B.
-#include <array>
+#include <utility>
 
 #include "rotorftc/control/controller.hpp"
 #include "rotorftc/control/ftc/fault_monitor.hpp"
@@ -238,7 +238,33 @@ class FtcIndiController final : public Controller {
   const FtcIndiParams& params() const { return params_; }
 
  private:
-  void push_event(double t_s, const char* kind, const char* detail);
+  // What one update() hands from phase to phase.
+  struct Step {
+    bool reduced = false, dual = false;  // yaw given up; two rotors lost
+    Vec3 n_B = Vec3::UnitZ();            // primary axis
+    double thrust_avail_N = 0.0;         // available along n_B
+    double nz = 1.0;                     // n_B.z() (at least 0.2)
+    Mat3 R = Mat3::Identity();           // attitude
+    Vec3 a_ach = Vec3::Zero();           // acceleration the position loop can achieve (NED)
+    Vec3 f = Vec3::Zero();               // specific force wanted (NED)
+    double fn = 1.0;                     // |f|
+    double thrust_cmd_N = 0.0;
+    Vec3 w_cmd = Vec3::Zero();  // body-rate command
+    Vec3 nu = Vec3::Zero();     // angular acceleration command
+    Vec3 M = Vec3::Zero();      // moment command
+  };
+  bool input_finite(const ControllerObservation& obs) const;
+  void update_monitor(const ControllerObservation& obs, const RotorVector& rpm);
+  void update_mode(double t_s);
+  void refresh_equilibrium(int failed);
+  void primary_axis(const Vec3& w, Step* st);
+  void position_step(const ControllerObservation& obs, Step* st);
+  void rate_command(const ControllerObservation& obs, Step* st);
+  void indi_moment(const ControllerObservation& obs, const RotorVector& rpm, Step* st);
+  const WlsResult& allocate(const Step& st, RotorVector* cmd);
+  std::pair<double, double> spin_coupling(const Vec3& w, const RotorVector& rpm) const;
+  void update_coupling_assist(const Step& st, const Wrench& allocated, const Vec3& w,
+                              const RotorVector& rpm);
   void refresh_availability();
   void set_mode(double t_s, FtcMode m, const char* reason);
 
@@ -258,8 +284,7 @@ class FtcIndiController final : public Controller {
   Vec3 assist_radps_ = Vec3::Zero();
   double thrust_eq_max_N_ = 0.0;
   FtcIndiStatus status_;
-  std::array<ControllerEvent, 16> events_{};
-  int ev_head_ = 0, ev_count_ = 0;
+  EventQueue<16> events_;
 };
 
 }  // namespace rotorftc::control::ftc
