@@ -41,18 +41,22 @@ MultirotorPlant::MultirotorPlant(const VehicleParams& params)
 
 MultirotorPlant::StepInput MultirotorPlant::prepare(const PlantInput& in) const {
   StepInput s;
+  prepare(in, &s);
+  return s;
+}
+
+void MultirotorPlant::prepare(const PlantInput& in, StepInput* s) const {
   const int n = n_rotors();
   const bool healthy = in.effectiveness.size() == 0;
   const bool at_rest = in.rotor_cmd_rpm.size() == 0;
   const bool lateral = airframe_.has_lateral_force();
   for (int i = 0; i < n; ++i) {
     const double e = healthy ? 1.0 : in.effectiveness[i];
-    s.B_eff.col(i) = airframe_.B().col(i) * e;
-    if (lateral) s.lateral_eff.col(i) = airframe_.lateral_B().col(i) * e;
-    s.target_rpm[i] = at_rest ? 0.0 : params_.motor_gain * in.rotor_cmd_rpm[i];
+    s->B_eff.col(i) = airframe_.B().col(i) * e;
+    if (lateral) s->lateral_eff.col(i) = airframe_.lateral_B().col(i) * e;
+    s->target_rpm[i] = at_rest ? 0.0 : params_.motor_gain * in.rotor_cmd_rpm[i];
   }
-  s.wind_W_mps = in.wind_W_mps;
-  return s;
+  s->wind_W_mps = in.wind_W_mps;
 }
 
 StateVector MultirotorPlant::derivative(const StateVector& x, const StepInput& in) const {
@@ -69,8 +73,9 @@ StateVector MultirotorPlant::derivative(const StateVector& x, const StepInput& i
   }
 }
 
-template <int N>
-StateVectorN<N> MultirotorPlant::derivative_n(const StateVectorN<N>& x, const StepInput& in) const {
+template <int N, bool Axial>
+StateVectorN<N> MultirotorPlant::derivative_axes_n(const StateVectorN<N>& x,
+                                                   const StepInput& in) const {
   static_assert(N <= kMaxRotors);
   const VehicleParams& P = params_;
   const Quat q(x[kQuaternion], x[kQuaternion + 1], x[kQuaternion + 2], x[kQuaternion + 3]);
@@ -89,7 +94,7 @@ StateVectorN<N> MultirotorPlant::derivative_n(const StateVectorN<N>& x, const St
   // air-relative velocity.
   const Vec3 drag_W = -P.drag_translational_Nspm.cwiseProduct(v - in.wind_W_mps);
   Vec3 a_W = Vec3(0.0, 0.0, P.gravity_mps2) - (U[0] / P.mass_kg) * R_WB.col(2) + drag_W / P.mass_kg;
-  if (airframe_.has_lateral_force()) {
+  if (!Axial && airframe_.has_lateral_force()) {
     const Eigen::Vector2d F = in.lateral_eff.leftCols<N>() * w2;
     a_W += (R_WB.col(0) * F[0] + R_WB.col(1) * F[1]) / P.mass_kg;
   }
@@ -113,7 +118,7 @@ StateVectorN<N> MultirotorPlant::derivative_n(const StateVectorN<N>& x, const St
   // h = J_T (2 pi / 60) sum s_i Omega_i a_i (model/rigid_body.hpp), plus the optional spin-up
   // reaction -s_i J_T dOmega_i/dt a_i. Axial rotors: h = -J_T Omega_r z_B with
   // Omega_r = (2 pi / 60) sum s_i Omega_i, the reaction about z_B only.
-  if (airframe_.axial()) {
+  if constexpr (Axial) {
     const double hz = -spin_gyro_.head<N>().dot(rotor);  // -J_T Omega_r (N m s)
     const double reaction =
         params_.rotor_reaction_torque ? spin_reaction_.head<N>().dot(rotor_dot) : 0.0;
@@ -121,21 +126,27 @@ StateVectorN<N> MultirotorPlant::derivative_n(const StateVectorN<N>& x, const St
     dx[kRate] = M[0] * inv_inertia_[0];
     dx[kRate + 1] = M[1] * inv_inertia_[1];
     dx[kRate + 2] = (M[2] + reaction) * inv_inertia_[2];
-    return dx;
+  } else {
+    const Vec3 h = momentum_.leftCols<N>() * rotor;
+    Vec3 M = moment_balance(P.inertia_kgm2, P.drag_rotational_Nms2, w, U.tail<3>(), h);
+    if (params_.rotor_reaction_torque) M -= momentum_.leftCols<N>() * rotor_dot;
+    dx.template segment<3>(kRate) = M.cwiseProduct(inv_inertia_);
   }
-  const Vec3 h = momentum_.leftCols<N>() * rotor;
-  Vec3 M = moment_balance(P.inertia_kgm2, P.drag_rotational_Nms2, w, U.tail<3>(), h);
-  if (params_.rotor_reaction_torque) M -= momentum_.leftCols<N>() * rotor_dot;
-  dx.template segment<3>(kRate) = M.cwiseProduct(inv_inertia_);
   return dx;
 }
 
-template StateVectorN<4> MultirotorPlant::derivative_n<4>(const StateVectorN<4>&,
-                                                          const StepInput&) const;
-template StateVectorN<6> MultirotorPlant::derivative_n<6>(const StateVectorN<6>&,
-                                                          const StepInput&) const;
-template StateVectorN<8> MultirotorPlant::derivative_n<8>(const StateVectorN<8>&,
-                                                          const StepInput&) const;
+template StateVectorN<4> MultirotorPlant::derivative_axes_n<4, true>(const StateVectorN<4>&,
+                                                                     const StepInput&) const;
+template StateVectorN<4> MultirotorPlant::derivative_axes_n<4, false>(const StateVectorN<4>&,
+                                                                      const StepInput&) const;
+template StateVectorN<6> MultirotorPlant::derivative_axes_n<6, true>(const StateVectorN<6>&,
+                                                                     const StepInput&) const;
+template StateVectorN<6> MultirotorPlant::derivative_axes_n<6, false>(const StateVectorN<6>&,
+                                                                      const StepInput&) const;
+template StateVectorN<8> MultirotorPlant::derivative_axes_n<8, true>(const StateVectorN<8>&,
+                                                                     const StepInput&) const;
+template StateVectorN<8> MultirotorPlant::derivative_axes_n<8, false>(const StateVectorN<8>&,
+                                                                      const StepInput&) const;
 
 Vec3 MultirotorPlant::rotor_force_B(const RotorVector& speed, const RotorVector& e) const {
   const Wrench U = e.size() == 0 ? airframe_.wrench(speed) : airframe_.wrench(speed, e);

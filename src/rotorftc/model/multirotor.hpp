@@ -80,12 +80,23 @@ class MultirotorPlant {
   explicit MultirotorPlant(const VehicleParams& params);
 
   StepInput prepare(const PlantInput& in) const;
+  /// The same into an existing StepInput (the simulator's: no temporary per control step).
+  void prepare(const PlantInput& in, StepInput* out) const;
   /// Time derivative of the flat state (docs/model.md, Eq. 1-5 generalised).
   StateVector derivative(const StateVector& x, const StepInput& in) const;
   /// The same at a rotor block of N = 4, 6 or 8 (instantiated in multirotor.cpp), N >= the
   /// rotor count: what the simulator integrates.
   template <int N>
-  StateVectorN<N> derivative_n(const StateVectorN<N>& x, const StepInput& in) const;
+  StateVectorN<N> derivative_n(const StateVectorN<N>& x, const StepInput& in) const {
+    return airframe_.axial() ? derivative_axes_n<N, true>(x, in)
+                             : derivative_axes_n<N, false>(x, in);
+  }
+  /// derivative_n with the rotor axes fixed at compile time: Axial (every rotor along -z_B, the
+  /// plant's airframe().axial()) keeps the scalar forms of the axial model and nothing else,
+  /// the simulator's hot path (Stepper and integrate_n pick it once per physics step); else
+  /// the general form with the force across z_B and the full moment balance.
+  template <int N, bool Axial>
+  StateVectorN<N> derivative_axes_n(const StateVectorN<N>& x, const StepInput& in) const;
   StateVector derivative(const StateVector& x, const PlantInput& in) const {
     return derivative(x, prepare(in));
   }

@@ -8,23 +8,33 @@ namespace rotorftc::sim {
 
 enum class Integrator { kEuler, kRk4 };
 
-template <int N>
+// Axial: the plant's airframe().axial(), fixed for the whole step (MultirotorPlant::
+// derivative_axes_n).
+template <int N, bool Axial>
 model::StateVectorN<N> step_euler_n(const model::MultirotorPlant& plant,
                                     const model::StateVectorN<N>& x,
                                     const model::MultirotorPlant::StepInput& in, double dt) {
-  return x + dt * plant.derivative_n<N>(x, in);
+  return x + dt * plant.derivative_axes_n<N, Axial>(x, in);
 }
 
-template <int N>
+template <int N, bool Axial>
 model::StateVectorN<N> step_rk4_n(const model::MultirotorPlant& plant,
                                   const model::StateVectorN<N>& x,
                                   const model::MultirotorPlant::StepInput& in, double dt) {
   using X = model::StateVectorN<N>;
-  const X k1 = plant.derivative_n<N>(x, in);
-  const X k2 = plant.derivative_n<N>(x + (0.5 * dt) * k1, in);
-  const X k3 = plant.derivative_n<N>(x + (0.5 * dt) * k2, in);
-  const X k4 = plant.derivative_n<N>(x + dt * k3, in);
+  const X k1 = plant.derivative_axes_n<N, Axial>(x, in);
+  const X k2 = plant.derivative_axes_n<N, Axial>(x + (0.5 * dt) * k1, in);
+  const X k3 = plant.derivative_axes_n<N, Axial>(x + (0.5 * dt) * k2, in);
+  const X k4 = plant.derivative_axes_n<N, Axial>(x + dt * k3, in);
   return x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+template <int N, bool Axial>
+model::StateVectorN<N> step_n(const model::MultirotorPlant& plant, Integrator method,
+                              const model::StateVectorN<N>& x,
+                              const model::MultirotorPlant::StepInput& in, double dt) {
+  return method == Integrator::kRk4 ? step_rk4_n<N, Axial>(plant, x, in, dt)
+                                    : step_euler_n<N, Axial>(plant, x, in, dt);
 }
 
 /// One step of the chosen integrator (input prepared once with MultirotorPlant::prepare), then
@@ -33,8 +43,8 @@ template <int N>
 model::StateVectorN<N> integrate_n(const model::MultirotorPlant& plant, Integrator method,
                                    const model::StateVectorN<N>& x,
                                    const model::MultirotorPlant::StepInput& in, double dt) {
-  model::StateVectorN<N> y = method == Integrator::kRk4 ? step_rk4_n<N>(plant, x, in, dt)
-                                                        : step_euler_n<N>(plant, x, in, dt);
+  model::StateVectorN<N> y = plant.airframe().axial() ? step_n<N, true>(plant, method, x, in, dt)
+                                                      : step_n<N, false>(plant, method, x, in, dt);
   y.template segment<4>(model::kQuaternion).normalize();
   return y;
 }

@@ -73,7 +73,7 @@ void Stepper::advance() {
     // The derivative's form of the input changes with the command (control steps) and the
     // fault's effectiveness; in between only the wind moves.
     if (control_step || k == 0 || effectiveness_changed_) {
-      step_input_ = plant_.prepare(input_);
+      plant_.prepare(input_, &step_input_);
     } else {
       step_input_.wind_W_mps = input_.wind_W_mps;
     }
