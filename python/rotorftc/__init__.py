@@ -346,18 +346,17 @@ class BatchSimulation:
               indices: Optional[Sequence[int]] = None, runs: Optional[Sequence[int]] = None):
         idx = np.arange(self.n) if indices is None else np.asarray(indices, dtype=np.int64)
         m = len(idx)
-        if faults is None:
-            rotor = np.full(m, -1)  # -1: each flight's own faults
-            loss = np.zeros(m)
-            onset = np.zeros(m)
-        else:
-            rotor = self._fault_rotors(faults, idx) - 1
-            loss = np.broadcast_to(np.asarray(faults.get("loss", 0.0), dtype=np.float64), (m,))
-            onset = np.broadcast_to(np.asarray(faults.get("t_start_s", 0.0), dtype=np.float64),
-                                    (m,))
-        rotor = [int(r) for r in rotor]
-        loss = [float(x) for x in loss]
-        onset = [float(x) for x in onset]
+        table = np.zeros((m, 7))  # rotor (0-based), type, loss, t_start_s, ramp_s, period_s, duty
+        table[:, 0] = -1  # -1: each flight's own faults
+        table[:, 5:7] = (1.0, 0.5)
+        if faults is not None:
+            table[:, 0] = self._fault_rotors(faults, idx) - 1
+            table[:, 1] = self._fault_types(faults, m)
+            for col, key in ((2, "loss"), (3, "t_start_s"), (4, "ramp_s"), (5, "period_s"),
+                             (6, "duty")):
+                if key in faults:
+                    table[:, col] = np.broadcast_to(np.asarray(faults[key], dtype=np.float64),
+                                                    (m,))
         if self._spec is None:
             if runs is not None:
                 raise ValueError("BatchSimulation.reset: runs are given only to a batch made "
@@ -367,13 +366,11 @@ class BatchSimulation:
                 f" (flight i has seed + i, at most {MAX_SEED})")
             seeds = (base + idx).astype(np.uint64)
             self.seeds[idx] = seeds
-            return self._b.reset([int(i) for i in idx], [int(s) for s in seeds], rotor, loss,
-                                 onset)
+            return self._b.reset([int(i) for i in idx], [int(s) for s in seeds], table)
         run_idx = idx if runs is None else np.broadcast_to(np.asarray(runs, dtype=np.int64), (m,))
         cseed = int(self._spec.seed) if seed is None else _integer(
             seed, "BatchSimulation.reset: seed (the campaign seed)", 0, 2**64 - 1)
-        out = self._b.reset_runs([int(i) for i in idx], [int(r) for r in run_idx], cseed, rotor,
-                                 loss, onset)
+        out = self._b.reset_runs([int(i) for i in idx], [int(r) for r in run_idx], cseed, table)
         self.campaign_seed = cseed
         for i in idx:
             self.seeds[i] = self._b.scenario_of(int(i)).seed
@@ -395,8 +392,40 @@ class BatchSimulation:
                              f"{self.n_rotors} (faults=None keeps each flight's own faults)")
         return r.astype(np.int64)
 
+    _FAULT_TYPES = ("step", "ramp", "intermittent")
+
+    def _fault_types(self, faults: Mapping[str, Any], m: int) -> np.ndarray:
+        """faults["type"] (default step) as 0 step, 1 ramp, 2 intermittent, one per flight."""
+        given = np.broadcast_to(np.asarray(faults.get("type", "step"), dtype=object), (m,))
+        out = np.zeros(m)
+        for j, t in enumerate(given):
+            if t not in self._FAULT_TYPES:
+                raise ValueError(f"BatchSimulation.reset: faults['type'][{j}] = {t!r}: expected "
+                                 "step, ramp or intermittent")
+            out[j] = self._FAULT_TYPES.index(t)
+        return out
+
     def step(self, rotor_cmd_rpm):
         return self._b.step(np.ascontiguousarray(rotor_cmd_rpm, dtype=np.float64))
+
+    def step_setpoints(self, setpoints, attitude: bool = False):
+        """Thrust (N) and body rates (rad/s), or with attitude=True Euler angles (rad), shape
+        (n, 4), through each flight's inner loops (as Simulation.step_rates / step_attitude);
+        enable_inner_loops() first."""
+        return self._b.step_setpoints(np.ascontiguousarray(setpoints, dtype=np.float64),
+                                      bool(attitude))
+
+    def enable_inner_loops(self) -> None:
+        """Builds the scenario's inner loops (attitude P, MRAC, INDI, allocation) beside every
+        flight, started again at every reset, for step_setpoints."""
+        self._b.enable_inner_loops()
+
+    def set_expert(self, controller_type: str) -> None:
+        """Flies the controller `controller_type` (a controller.type name) beside every flight,
+        built from the flight's scenario (model_error.* applied) and reset with it; at every
+        observation it is asked for its command, which obs["expert_rpm"] holds. Flying that
+        command with step() is that controller's own flight."""
+        self._b.set_expert(str(controller_type))
 
     def messages(self) -> list:
         """Why each flight stopped ("" while running or when completed)."""

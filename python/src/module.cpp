@@ -37,6 +37,7 @@
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/report/log_table.hpp"
+#include "rotorftc/scenario/controllers.hpp"
 #include "rotorftc/scenario/keys.hpp"
 #include "rotorftc/scenario/metrics.hpp"
 #include "rotorftc/scenario/flight.hpp"
@@ -366,6 +367,113 @@ double available_memory_bytes() {
   return std::max(avail, 0.0);
 }
 
+/// One row of BatchSimulation.reset's fault table: rotor (0-based; < 0: the flight's own
+/// faults), type (0 step, 1 ramp, 2 intermittent), loss, t_start_s, ramp_s, period_s, duty.
+struct FaultRow {
+  model::FaultEvent fault = [] {
+    model::FaultEvent e;
+    e.rotor = -1;
+    return e;
+  }();
+};
+constexpr int kFaultColumns = 7;
+
+std::vector<FaultRow> fault_rows(const py::handle& faults, std::size_t m) {
+  const Array a = Array::ensure(faults);
+  if (!a || a.ndim() != 2 || a.shape(0) != static_cast<py::ssize_t>(m) ||
+      a.shape(1) != kFaultColumns)
+    throw py::value_error("BatchSimulation.reset: faults: expected an array of shape (" +
+                          std::to_string(m) + ", " + std::to_string(kFaultColumns) +
+                          "): rotor, type, loss, t_start_s, ramp_s, period_s, duty per flight");
+  std::vector<FaultRow> rows(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    const double* r = a.data() + j * kFaultColumns;
+    model::FaultEvent& e = rows[j].fault;
+    if (!(r[0] == std::floor(r[0]) && r[0] >= -1.0 && r[0] < kMaxRotors) ||
+        !(r[1] == 0.0 || r[1] == 1.0 || r[1] == 2.0))
+      throw py::value_error("BatchSimulation.reset: faults row " + std::to_string(j) +
+                            ": expected a whole rotor index and a type 0 (step), 1 (ramp) or "
+                            "2 (intermittent)");
+    e.rotor = static_cast<int>(r[0]);
+    e.kind = r[1] == 0.0 ? model::FaultKind::kStep
+                         : (r[1] == 1.0 ? model::FaultKind::kRamp : model::FaultKind::kIntermittent);
+    e.loss = r[2];
+    e.t_start_s = r[3];
+    e.ramp_s = r[4];
+    e.period_s = r[5];
+    e.duty = r[6];
+  }
+  return rows;
+}
+
+/// The observation arrays of a batch (one row per flight), written by the pool's threads.
+struct ObsArrays {
+  ObsArrays(py::ssize_t n, int nr, bool expert)
+      : t(n), pos({n, py::ssize_t{3}}), vel({n, py::ssize_t{3}}), quat({n, py::ssize_t{4}}),
+        eul({n, py::ssize_t{3}}), rates({n, py::ssize_t{3}}), rotor({n, py::ssize_t{nr}}),
+        gyro({n, py::ssize_t{3}}), acc({n, py::ssize_t{3}}), eff({n, py::ssize_t{nr}}),
+        est_pos({n, py::ssize_t{3}}), est_vel({n, py::ssize_t{3}}), est_eul({n, py::ssize_t{3}}),
+        ref_pos({n, py::ssize_t{3}}), expert_rpm({expert ? n : py::ssize_t{0}, py::ssize_t{nr}}),
+        done(n), status(n), nr_(nr) {}
+
+  /// Row i from flight f (and the expert's command for its observation, when there is one).
+  void write(int i, const scenario::Flight& f, const double* expert_cmd) {
+    const sim::Stepper& st = f.stepper();
+    const auto& x = st.state();
+    const auto put3 = [i](Array& a, const Vec3& v) {
+      double* p = a.mutable_data() + 3 * i;
+      p[0] = v[0], p[1] = v[1], p[2] = v[2];
+    };
+    t.mutable_data()[i] = st.t_s();
+    put3(pos, x.p_W_m);
+    put3(vel, x.v_W_mps);
+    put3(eul, math::euler_from_quat(x.q_WB));
+    put3(rates, x.omega_B_radps);
+    put3(gyro, f.sensors().imu.gyro_B_radps);
+    put3(acc, f.sensors().imu.accel_B_mps2);
+    put3(est_pos, f.estimate().p_W_m);
+    put3(est_vel, f.estimate().v_W_mps);
+    put3(est_eul, f.estimate().euler_rad);
+    put3(ref_pos, f.observation().ref.p_W_m);
+    double* q = quat.mutable_data() + 4 * i;
+    q[0] = x.q_WB.w(), q[1] = x.q_WB.x(), q[2] = x.q_WB.y(), q[3] = x.q_WB.z();
+    for (int r = 0; r < nr_; ++r) {
+      rotor.mutable_data()[nr_ * i + r] = x.rotor_speed_rpm[r];
+      eff.mutable_data()[nr_ * i + r] = st.input().effectiveness[r];
+      if (expert_cmd != nullptr) expert_rpm.mutable_data()[nr_ * i + r] = expert_cmd[r];
+    }
+    done.mutable_data()[i] = st.done();
+    status.mutable_data()[i] = static_cast<int>(st.status());
+  }
+
+  py::tuple result(bool expert) {
+    py::dict obs;
+    obs["t_s"] = t;
+    obs["position_m"] = pos;
+    obs["velocity_mps"] = vel;
+    obs["quaternion_wxyz"] = quat;
+    obs["euler_rad"] = eul;
+    obs["rates_radps"] = rates;
+    obs["rotor_speed_rpm"] = rotor;
+    obs["gyro_radps"] = gyro;
+    obs["accel_mps2"] = acc;
+    obs["effectiveness"] = eff;
+    obs["status"] = status;
+    obs["est_position_m"] = est_pos;
+    obs["est_velocity_mps"] = est_vel;
+    obs["est_euler_rad"] = est_eul;
+    obs["ref_position_m"] = ref_pos;
+    if (expert) obs["expert_rpm"] = expert_rpm;
+    return py::make_tuple(obs, done);
+  }
+
+  Array t, pos, vel, quat, eul, rates, rotor, gyro, acc, eff, est_pos, est_vel, est_eul, ref_pos,
+      expert_rpm;
+  py::array_t<bool> done;
+  py::array_t<int> status;
+  int nr_;
+};
+
 class PyBatch {
  public:
   /// n flights of one scenario; flight i has seed s.seed + i.
@@ -397,27 +505,24 @@ class PyBatch {
     std::vector<std::int64_t> runs(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i)
       idx[static_cast<std::size_t>(i)] = i, runs[static_cast<std::size_t>(i)] = i;
-    const std::vector<int> none(static_cast<std::size_t>(n), -1);
-    const std::vector<double> zeros(static_cast<std::size_t>(n), 0.0);
-    assign_runs(idx, runs, c.seed, none, zeros, zeros);
+    assign_runs(idx, runs, c.seed, std::vector<FaultRow>(static_cast<std::size_t>(n)));
   }
 
-  /// Resets the flights at `indices` with the given seeds and (optionally) one fault each
-  /// (rotor 0-based, loss, onset; rotor < 0: the scenario's faults). Returns the observation.
+  /// Resets the flights at `indices` with the given seeds and (optionally) one fault each: row j
+  /// of `faults` is kFaultColumns numbers (fault_from_row; rotor < 0: the scenario's faults).
   py::tuple reset(const std::vector<int>& indices, const std::vector<std::uint64_t>& seeds,
-                  const std::vector<int>& fault_rotor, const std::vector<double>& fault_loss,
-                  const std::vector<double>& fault_t_start_s) {
+                  const py::handle& faults) {
     const std::size_t m = indices.size();
-    if (seeds.size() != m || fault_rotor.size() != m || fault_loss.size() != m ||
-        fault_t_start_s.size() != m)
+    const std::vector<FaultRow> rows = fault_rows(faults, m);
+    if (seeds.size() != m)
       throw py::value_error("BatchSimulation.reset: indices, seeds and faults differ in length");
     for (std::size_t j = 0; j < m; ++j) {
       const int i = indices[j];
       if (i < 0 || i >= n_)
         throw py::index_error("BatchSimulation.reset: flight " + std::to_string(i) +
                               " out of range [0, " + std::to_string(n_) + ")");
-      reset_flight(*flights_[static_cast<std::size_t>(i)], i, seeds[j], fault_rotor[j],
-                   fault_loss[j], fault_t_start_s[j]);
+      reset_flight(*flights_[static_cast<std::size_t>(i)], i, seeds[j], rows[j]);
+      prepare_env(i);
     }
     return observe([](int) {});
   }
@@ -426,14 +531,13 @@ class PyBatch {
   /// the campaign seed `campaign_seed` (every run's seed and sampled values derive from it), and
   /// optionally one fault each instead of the run's (rotor 0-based; rotor < 0: the run's).
   py::tuple reset_runs(const std::vector<int>& indices, const std::vector<std::int64_t>& runs,
-                       std::uint64_t campaign_seed, const std::vector<int>& fault_rotor,
-                       const std::vector<double>& fault_loss,
-                       const std::vector<double>& fault_t_start_s) {
+                       std::uint64_t campaign_seed, const py::handle& faults) {
     if (!campaign_)
       throw py::value_error(
           "BatchSimulation.reset: runs are given only to a batch made from a "
           "campaign (BatchSimulation.from_campaign or sample=)");
-    assign_runs(indices, runs, campaign_seed, fault_rotor, fault_loss, fault_t_start_s);
+    assign_runs(indices, runs, campaign_seed, fault_rows(faults, indices.size()));
+    for (const int i : indices) prepare_env(i);
     return observe([](int) {});
   }
 
@@ -471,7 +575,52 @@ class PyBatch {
       RotorVector u(nr);
       for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
       f.step(u);
+      update_expert(i);
     });
+  }
+
+  /// Thrust (N) and body rates (rad/s) or Euler angles (rad) per flight, shape (n, 4), flown
+  /// through each flight's inner loops (InnerLoops: attitude P, MRAC, INDI, allocation).
+  py::tuple step_setpoints(const py::handle& setpoints, bool attitude) {
+    if (!inner_on_)
+      throw py::value_error("BatchSimulation.step_setpoints: call enable_inner_loops() first");
+    const Array sp = Array::ensure(setpoints);
+    if (!sp || sp.ndim() != 2 || sp.shape(0) != n_ || sp.shape(1) != 4)
+      throw py::value_error("BatchSimulation.step_setpoints: expected setpoints of shape (" +
+                            std::to_string(n_) + ", 4): thrust (N) and three " +
+                            (attitude ? "Euler angles (rad)" : "body rates (rad/s)"));
+    const double* c = sp.data();
+    return observe([&](int i) {
+      const auto k = static_cast<std::size_t>(i);
+      scenario::Flight& f = *flights_[k];
+      if (f.done()) return;
+      const double* row = c + 4 * i;
+      const Vec3 v(row[1], row[2], row[3]);
+      f.step(attitude ? inner_[k]->attitude(row[0], v, f) : inner_[k]->rates(row[0], v, f));
+      update_expert(i);
+    });
+  }
+
+  /// The environments' inner loops, one per flight (step_setpoints).
+  void enable_inner_loops() {
+    inner_on_ = true;
+    inner_.resize(static_cast<std::size_t>(n_));
+    for (int i = 0; i < n_; ++i) prepare_env(i);
+  }
+
+  /// An expert beside every flight: the controller `type` (a controller.type name) built from
+  /// each flight's scenario, asked at every control step; obs["expert_rpm"] is its command.
+  void set_expert(const std::string& type) {
+    const std::vector<std::string> names = scenario::controller_type_names();
+    if (std::find(names.begin(), names.end(), type) == names.end()) {
+      std::string all;
+      for (const auto& x : names) all += (all.empty() ? "" : ", ") + x;
+      throw io::InputError("expert = '" + type + "': expected a controller type (" + all + ")");
+    }
+    expert_type_ = type;
+    expert_.resize(static_cast<std::size_t>(n_));
+    expert_cmd_.assign(static_cast<std::size_t>(n_ * n_rotors()), 0.0);
+    for (int i = 0; i < n_; ++i) prepare_env(i);
   }
 
   int n() const { return n_; }
@@ -519,21 +668,16 @@ class PyBatch {
     flights_.reserve(static_cast<std::size_t>(n));
   }
 
-  /// Resets flight `index` with `seed` and, when rotor >= 0 (0-based), that one fault instead of
-  /// its own; a bad fault is a ValueError naming the flight.
-  static void reset_flight(scenario::Flight& f, int index, std::uint64_t seed, int rotor,
-                           double loss, double t_start_s) {
+  /// Resets flight `index` with `seed` and, when the row's rotor >= 0 (0-based), that one fault
+  /// instead of its own; a bad fault is a ValueError naming the flight.
+  static void reset_flight(scenario::Flight& f, int index, std::uint64_t seed, const FaultRow& row) {
     const int nr = f.builder().plant().n_rotors();
-    if (rotor < -1 || rotor >= nr)  // -1: the flight's own faults
+    if (row.fault.rotor < -1 || row.fault.rotor >= nr)  // -1: the flight's own faults
       throw py::value_error("BatchSimulation.reset: fault of flight " + std::to_string(index) +
-                            ": rotor " + std::to_string(rotor + 1) +
+                            ": rotor " + std::to_string(row.fault.rotor + 1) +
                             ": expected a rotor number from 1 to " + std::to_string(nr));
-    model::FaultEvent fault;
-    fault.rotor = rotor;
-    fault.loss = loss;
-    fault.t_start_s = t_start_s;
     try {
-      f.reset(seed, rotor >= 0 ? &fault : nullptr);
+      f.reset(seed, row.fault.rotor >= 0 ? &row.fault : nullptr);
     } catch (const std::invalid_argument& e) {
       throw py::value_error(std::string("BatchSimulation.reset: fault of flight ") +
                             std::to_string(index) + ": " + e.what());
@@ -552,12 +696,9 @@ class PyBatch {
   /// Builds flight indices[j] from run runs[j] of the campaign (seed campaign_seed). Everything
   /// is checked and built first; the flights change only when every one succeeded.
   void assign_runs(const std::vector<int>& indices, const std::vector<std::int64_t>& runs,
-                   std::uint64_t campaign_seed, const std::vector<int>& fault_rotor,
-                   const std::vector<double>& fault_loss,
-                   const std::vector<double>& fault_t_start_s) {
+                   std::uint64_t campaign_seed, const std::vector<FaultRow>& faults) {
     const std::size_t m = indices.size();
-    if (runs.size() != m || fault_rotor.size() != m || fault_loss.size() != m ||
-        fault_t_start_s.size() != m)
+    if (runs.size() != m || faults.size() != m)
       throw py::value_error("BatchSimulation.reset: indices, runs and faults differ in length");
     campaign::CampaignSpec c = *campaign_;
     c.seed = campaign_seed;
@@ -593,8 +734,7 @@ class PyBatch {
             ": the flights of a batch step together, so vary neither sim.dt_s, "
             "controller.rate_hz nor the vehicle's rotors");
       flights[j] = std::make_unique<scenario::Flight>(fb, scenario::Pilot::kCaller);
-      reset_flight(*flights[j], indices[j], fb.scenario().seed, fault_rotor[j], fault_loss[j],
-                   fault_t_start_s[j]);
+      reset_flight(*flights[j], indices[j], fb.scenario().seed, faults[j]);
     };
     {
       py::gil_scoped_release release;
@@ -630,61 +770,46 @@ class PyBatch {
   /// region (threads started once per call) with the GIL released.
   template <class Advance>
   py::tuple observe(Advance&& advance) {
+    const bool expert = !expert_type_.empty();
+    ObsArrays out(static_cast<py::ssize_t>(n_), n_rotors(), expert);
     const int nr = n_rotors();
-    const auto n = static_cast<py::ssize_t>(n_);
-    Array t(n), pos({n, py::ssize_t{3}}), vel({n, py::ssize_t{3}}), quat({n, py::ssize_t{4}}),
-        eul({n, py::ssize_t{3}}), rates({n, py::ssize_t{3}}), rotor({n, py::ssize_t{nr}}),
-        gyro({n, py::ssize_t{3}}), acc({n, py::ssize_t{3}}), eff({n, py::ssize_t{nr}});
-    py::array_t<bool> done(n);
-    py::array_t<int> status(n);
-    double *pt = t.mutable_data(), *pp = pos.mutable_data(), *pv = vel.mutable_data(),
-           *pq = quat.mutable_data(), *pe = eul.mutable_data(), *pr = rates.mutable_data(),
-           *pw = rotor.mutable_data(), *pg = gyro.mutable_data(), *pa = acc.mutable_data(),
-           *pf = eff.mutable_data();
-    bool* pd = done.mutable_data();
-    int* ps = status.mutable_data();
     {
       py::gil_scoped_release release;
       parallel([&](int i) {
         advance(i);
-        const scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
-        const sim::Stepper& st = f.stepper();
-        const auto& x = st.state();
-        pt[i] = st.t_s();
-        const Vec3 e = math::euler_from_quat(x.q_WB);
-        for (int k = 0; k < 3; ++k) {
-          pp[3 * i + k] = x.p_W_m[k];
-          pv[3 * i + k] = x.v_W_mps[k];
-          pe[3 * i + k] = e[k];
-          pr[3 * i + k] = x.omega_B_radps[k];
-          pg[3 * i + k] = f.sensors().imu.gyro_B_radps[k];
-          pa[3 * i + k] = f.sensors().imu.accel_B_mps2[k];
-        }
-        pq[4 * i + 0] = x.q_WB.w();
-        pq[4 * i + 1] = x.q_WB.x();
-        pq[4 * i + 2] = x.q_WB.y();
-        pq[4 * i + 3] = x.q_WB.z();
-        for (int r = 0; r < nr; ++r) {
-          pw[nr * i + r] = x.rotor_speed_rpm[r];
-          pf[nr * i + r] = st.input().effectiveness[r];
-        }
-        pd[i] = st.done();
-        ps[i] = static_cast<int>(st.status());
+        out.write(i, *flights_[static_cast<std::size_t>(i)],
+                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
       });
     }
-    py::dict obs;
-    obs["t_s"] = t;
-    obs["position_m"] = pos;
-    obs["velocity_mps"] = vel;
-    obs["quaternion_wxyz"] = quat;
-    obs["euler_rad"] = eul;
-    obs["rates_radps"] = rates;
-    obs["rotor_speed_rpm"] = rotor;
-    obs["gyro_radps"] = gyro;
-    obs["accel_mps2"] = acc;
-    obs["effectiveness"] = eff;
-    obs["status"] = status;
-    return py::make_tuple(obs, done);
+    return out.result(expert);
+  }
+
+  /// After flight i was reset (or rebuilt from its run): its inner loops and its expert start
+  /// again, built anew from its scenario so that an episode does not depend on the ones before.
+  void prepare_env(int i) {
+    const auto k = static_cast<std::size_t>(i);
+    const scenario::Flight& f = *flights_[k];
+    if (inner_on_) {
+      inner_[k] = std::make_unique<InnerLoops>(f.builder());
+      inner_[k]->reset(f.sensors().imu.gyro_B_radps, f.builder().initial_state().rotor_speed_rpm);
+    }
+    if (!expert_type_.empty()) {
+      scenario::Scenario s = f.builder().scenario();
+      s.controller_type = expert_type_;
+      expert_[k] = scenario::make_controller(s, s.vehicle);
+      expert_[k]->reset(f.reset_observation());
+      update_expert(i);
+    }
+  }
+
+  /// The expert's command for flight i's current observation (as Flight::fly would ask it).
+  void update_expert(int i) {
+    const auto k = static_cast<std::size_t>(i);
+    const scenario::Flight& f = *flights_[k];
+    if (expert_type_.empty() || f.done()) return;
+    const RotorVector u = expert_[k]->update(f.observation());
+    const int nr = n_rotors();
+    for (int r = 0; r < nr; ++r) expert_cmd_[k * static_cast<std::size_t>(nr) + static_cast<std::size_t>(r)] = u[r];
   }
 
   std::unique_ptr<scenario::FlightBuilder> shared_;  // the scenario (campaign mode: the base)
@@ -694,6 +819,13 @@ class PyBatch {
   std::vector<std::unique_ptr<scenario::FlightBuilder>> own_;  // campaign mode: each run
   std::vector<std::int64_t> run_of_;
   std::vector<std::unique_ptr<scenario::Flight>> flights_;  // after own_: destroyed first
+  // The learning environments' parts (python/rotorftc/envs.py): the scenario's inner loops per
+  // flight (thrust and rate or attitude setpoints) and an expert controller beside each flight.
+  bool inner_on_ = false;
+  std::vector<std::unique_ptr<InnerLoops>> inner_;
+  std::string expert_type_;
+  std::vector<std::unique_ptr<control::Controller>> expert_;
+  std::vector<double> expert_cmd_;  // n x n_rotors: the expert's command for each observation
   WorkPool pool_;
 };
 
@@ -777,26 +909,7 @@ py::dict run_campaign(const std::string& path, const std::string& out, unsigned 
   return d;
 }
 
-}  // namespace
-}  // namespace rotorftc::python
-
-PYBIND11_MODULE(_rotorftc, m) {
-  using namespace rotorftc;
-  using namespace rotorftc::python;
-  m.doc() = "rotorftc's C++ core; use the `rotorftc` package (docs/python.md)";
-
-  // Input errors carry the CLI's message (the CLI prints "rotorftc: error: " + message).
-  static py::exception<io::InputError> input_error(m, "InputError", PyExc_ValueError);
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const io::InputError& e) {
-      input_error(e.what());
-    } catch (const std::invalid_argument& e) {
-      input_error(e.what());
-    }
-  });
-
+void bind_scenario(py::module_& m) {
   py::class_<scenario::Scenario>(m, "Scenario")
       .def_readonly("name", &scenario::Scenario::name)
       .def_readonly("seed", &scenario::Scenario::seed)
@@ -816,7 +929,10 @@ PYBIND11_MODULE(_rotorftc, m) {
   m.def("read_log", &read_log, py::arg("path"));
   m.def("key_table", &key_table);
   m.def("key_reference_markdown", &scenario::key_reference_markdown);
+  m.def("controller_types", &scenario::controller_type_names);
+}
 
+void bind_simulation(py::module_& m) {
   py::class_<PySimulation>(m, "Simulation")
       .def(py::init<const scenario::Scenario&>(), py::arg("scenario"))
       .def("reset", &PySimulation::reset, py::arg("seed") = py::none())
@@ -832,7 +948,9 @@ PYBIND11_MODULE(_rotorftc, m) {
       .def_property_readonly("message", &PySimulation::message)
       .def_property_readonly("t_s", &PySimulation::t_s)
       .def_property_readonly("scenario", &PySimulation::scenario);
+}
 
+void bind_campaign(py::module_& m) {
   py::class_<campaign::CampaignSpec>(m, "CampaignSpec")
       .def_readonly("file", &campaign::CampaignSpec::file)
       .def_readonly("name", &campaign::CampaignSpec::name)
@@ -848,7 +966,9 @@ PYBIND11_MODULE(_rotorftc, m) {
   m.def("run_campaign", &run_campaign, py::arg("path"), py::arg("out"), py::arg("jobs"),
         py::arg("resume"), py::arg("force"), py::arg("plot"), py::arg("progress"), py::arg("shard"),
         py::arg("keep_logs"), py::arg("style"), py::arg("allow_large_log"));
+}
 
+void bind_batch(py::module_& m) {
   py::class_<PyBatch>(m, "BatchSimulation")
       .def(py::init<const scenario::Scenario&, long long, std::optional<long long>>(),
            py::arg("scenario"), py::arg("n"), py::arg("threads") = py::none())
@@ -863,6 +983,9 @@ PYBIND11_MODULE(_rotorftc, m) {
       .def_property_readonly("campaign_runs", &PyBatch::campaign_runs)
       .def_property_readonly("campaign_seed", &PyBatch::campaign_seed)
       .def("step", &PyBatch::step, py::arg("rotor_cmd_rpm"))
+      .def("step_setpoints", &PyBatch::step_setpoints, py::arg("setpoints"), py::arg("attitude"))
+      .def("enable_inner_loops", &PyBatch::enable_inner_loops)
+      .def("set_expert", &PyBatch::set_expert, py::arg("type"))
       .def("messages", &PyBatch::messages)
       .def_property_readonly("n", &PyBatch::n)
       .def_property_readonly("n_rotors", &PyBatch::n_rotors)
@@ -870,4 +993,29 @@ PYBIND11_MODULE(_rotorftc, m) {
       .def_property_readonly("dt_s", &PyBatch::dt_s)
       .def_property_readonly("physics_dt_s", &PyBatch::physics_dt_s)
       .def_property_readonly("control_decimation", &PyBatch::control_decimation);
+}
+
+}  // namespace
+}  // namespace rotorftc::python
+
+PYBIND11_MODULE(_rotorftc, m) {
+  using namespace rotorftc;
+  using namespace rotorftc::python;
+  m.doc() = "rotorftc's C++ core; use the `rotorftc` package (docs/python.md)";
+
+  // Input errors carry the CLI's message (the CLI prints "rotorftc: error: " + message).
+  static py::exception<io::InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const io::InputError& e) {
+      input_error(e.what());
+    } catch (const std::invalid_argument& e) {
+      input_error(e.what());
+    }
+  });
+  bind_scenario(m);
+  bind_simulation(m);
+  bind_campaign(m);
+  bind_batch(m);
 }

@@ -106,7 +106,7 @@ void Flight::reset(std::uint64_t seed, const model::FaultEvent* fault, sim::Obse
   estimator_->reset({0.0, frame_, x}, &estimate_);
   actuator_->reset();
   events_.clear();
-  if (controller_ != nullptr) reset_controller();
+  reset_controller();
   if (!stepper_.done()) sense();
 }
 
@@ -122,7 +122,8 @@ void Flight::reset_controller() {
   obs_.rotor_speed_rpm = b_.initial_state().rotor_speed_rpm;
   obs_.has_rotor_speed = true;
   obs_.ref = b_.trajectory().evaluate(0.0);
-  controller_->reset(obs_);
+  obs0_ = obs_;
+  if (controller_ != nullptr) controller_->reset(obs_);
 }
 
 void Flight::sense() {

@@ -92,6 +92,9 @@ class Flight {
   const sensors::SensorFrame& sensors() const { return frame_; }
   const estimation::StateEstimate& estimate() const { return estimate_; }
   const control::ControllerObservation& observation() const { return obs_; }
+  /// What a controller is reset with at reset() (the initial estimate, the initial rotor
+  /// speeds), for a controller flown beside the flight (the Python environments' expert).
+  const control::ControllerObservation& reset_observation() const { return obs0_; }
   const std::vector<control::ControllerEvent>& events() const { return events_; }
 
  private:
@@ -110,6 +113,7 @@ class Flight {
   sensors::SensorFrame frame_;
   estimation::StateEstimate estimate_;
   control::ControllerObservation obs_;
+  control::ControllerObservation obs0_;  // reset_observation()
   RotorVector cmd_;
   std::vector<control::ControllerEvent> events_;
 };
