@@ -1,0 +1,203 @@
+"""A compact PPO (clipped surrogate, GAE, Gaussian policy) on rotorftc's vector environment,
+with Debian's python3-torch. Used by train_ppo.py, evaluate.py and tests/python/test_ppo.py.
+
+The policy sees the environment's observation; the reward it learns from is the environment's
+reward divided by the step's length (so an alive step is worth 0.25-1 and a termination
+-duration / step), with terminations clipped to TERMINAL_CLIP to keep the value targets in range.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+from torch import nn
+
+TERMINAL_CLIP = -50.0
+
+
+@dataclass
+class Config:
+    task: str = "hover"          # hover: thrust_rates, healthy; residual: ftc_indi + residual
+    num_envs: int = 128
+    steps: int = 64              # rollout length per update (policy steps)
+    action_repeat: int = 10      # control periods per policy step (500 Hz / 10 = 50 Hz)
+    gamma: float = 0.98
+    lam: float = 0.95
+    lr: float = 3e-4
+    epochs: int = 4
+    minibatches: int = 4
+    clip: float = 0.2
+    ent_coef: float = 0.0
+    vf_coef: float = 0.5
+    init_log_std: float = -1.0
+    hidden: int = 64
+    seconds: float = 540.0       # wall-clock budget of the training
+    max_updates: int = 100000
+    seed: int = 0
+    threads: int = 2
+    residual_scale: float = 0.1
+    duration_s: float = 10.0
+    extra: dict = field(default_factory=dict)
+
+
+def make_env(cfg: Config, num_envs=None, **kw):
+    from rotorftc.envs import DEFAULT_OVERRIDES, VectorRotorFailureEnv
+    over = dict(DEFAULT_OVERRIDES, duration_s=cfg.duration_s)
+    if cfg.task == "hover":
+        args = dict(action_type="thrust_rates", loss_range=(0.0, 0.0),
+                    rate_limit_radps=(2.0, 2.0, 2.0))
+    elif cfg.task == "residual":
+        args = dict(action_type="rotor_speed", expert="ftc_indi", residual=True,
+                    residual_scale=cfg.residual_scale, loss_range=(0.5, 1.0))
+    else:
+        raise ValueError(f"task = {cfg.task!r}: expected hover or residual")
+    args["action_repeat"] = cfg.action_repeat
+    args.update(cfg.extra)
+    args.update(kw)
+    return VectorRotorFailureEnv(num_envs or cfg.num_envs, overrides=over, threads=cfg.threads,
+                                 **args)
+
+
+class Agent(nn.Module):
+    def __init__(self, obs_size, act_size, hidden, init_log_std):
+        super().__init__()
+        self.actor = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(),
+                                   nn.Linear(hidden, hidden), nn.Tanh(),
+                                   nn.Linear(hidden, act_size))
+        self.critic = nn.Sequential(nn.Linear(obs_size, hidden), nn.Tanh(),
+                                    nn.Linear(hidden, hidden), nn.Tanh(), nn.Linear(hidden, 1))
+        # the initial mean action is 0: hover thrust and no rates, or exactly the expert
+        nn.init.zeros_(self.actor[-1].weight)
+        nn.init.zeros_(self.actor[-1].bias)
+        self.log_std = nn.Parameter(torch.full((act_size,), float(init_log_std)))
+        self.obs_scale = nn.Parameter(torch.ones(obs_size), requires_grad=False)
+
+    def dist(self, obs):
+        mean = self.actor(obs * self.obs_scale)
+        return torch.distributions.Normal(mean, self.log_std.exp())
+
+    def value(self, obs):
+        return self.critic(obs * self.obs_scale).squeeze(-1)
+
+    def act(self, obs_np):
+        """The deterministic policy (the mean), for evaluation."""
+        with torch.no_grad():
+            return self.actor(torch.as_tensor(obs_np) * self.obs_scale).numpy().astype(np.float64)
+
+
+def train(cfg: Config, log=print):
+    """Trains; returns (agent, curve) with curve rows (env steps, wall s, mean return per
+    policy step of the rollout, episodes ended, terminations)."""
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(1)
+    env = make_env(cfg)
+    obs, _ = env.reset(seed=cfg.seed)
+    n, T = env.num_envs, cfg.steps
+    agent = Agent(obs.shape[1], env.action_size, cfg.hidden, cfg.init_log_std)
+    opt = torch.optim.Adam(agent.parameters(), lr=cfg.lr, eps=1e-5)
+    step_s = env.dt_s * cfg.action_repeat
+    buf_o = torch.zeros((T, n, obs.shape[1]))
+    buf_a = torch.zeros((T, n, env.action_size))
+    buf_lp, buf_r, buf_v = torch.zeros((T, n)), torch.zeros((T, n)), torch.zeros((T, n))
+    buf_done, buf_term = torch.zeros((T, n)), torch.zeros((T, n))
+    buf_next_v = torch.zeros((T, n))
+    curve, t0, env_steps = [], time.time(), 0
+    for update in range(cfg.max_updates):
+        if time.time() - t0 > cfg.seconds:
+            break
+        ended = terms = 0
+        for t in range(T):
+            o = torch.as_tensor(obs)
+            with torch.no_grad():
+                d = agent.dist(o)
+                a = d.sample()
+                buf_lp[t] = d.log_prob(a).sum(-1)
+                buf_v[t] = agent.value(o)
+            obs, r, term, trunc, info = env.step(a.numpy().astype(np.float64))
+            env_steps += n * cfg.action_repeat
+            r = np.maximum(r / step_s, TERMINAL_CLIP)
+            buf_o[t], buf_a[t], buf_r[t] = o, a, torch.as_tensor(r, dtype=torch.float32)
+            done = term | trunc
+            buf_done[t] = torch.as_tensor(done, dtype=torch.float32)
+            buf_term[t] = torch.as_tensor(term, dtype=torch.float32)
+            # the value after the step: of the final observation where an episode ended by
+            # truncation (it bootstraps), 0 where it terminated
+            nv = np.zeros(n, dtype=np.float32)
+            if done.any():
+                idx = np.flatnonzero(trunc)
+                if len(idx):
+                    fo = torch.as_tensor(np.stack([info["final_obs"][i] for i in idx]))
+                    with torch.no_grad():
+                        nv[idx] = agent.value(fo).numpy()
+            buf_next_v[t] = torch.as_tensor(nv)
+            ended += int(done.sum())
+            terms += int(term.sum())
+        with torch.no_grad():
+            last_v = agent.value(torch.as_tensor(obs))
+        adv = torch.zeros((T, n))
+        gae = torch.zeros(n)
+        for t in reversed(range(T)):
+            v_next = last_v if t == T - 1 else buf_v[t + 1]
+            v_next = torch.where(buf_done[t] > 0, buf_next_v[t], v_next)
+            delta = buf_r[t] + cfg.gamma * v_next - buf_v[t]
+            gae = delta + cfg.gamma * cfg.lam * (1.0 - buf_done[t]) * gae
+            adv[t] = gae
+        ret = adv + buf_v
+        bo, ba = buf_o.reshape(T * n, -1), buf_a.reshape(T * n, -1)
+        blp, badv, bret = buf_lp.reshape(-1), adv.reshape(-1), ret.reshape(-1)
+        mb = T * n // cfg.minibatches
+        g = torch.Generator().manual_seed(cfg.seed * 100003 + update)
+        for _ in range(cfg.epochs):
+            perm = torch.randperm(T * n, generator=g)
+            for k in range(cfg.minibatches):
+                j = perm[k * mb:(k + 1) * mb]
+                d = agent.dist(bo[j])
+                lp = d.log_prob(ba[j]).sum(-1)
+                ratio = (lp - blp[j]).exp()
+                a_ = badv[j]
+                a_ = (a_ - a_.mean()) / (a_.std() + 1e-8)
+                pg = -torch.min(ratio * a_, ratio.clamp(1 - cfg.clip, 1 + cfg.clip) * a_).mean()
+                vl = 0.5 * ((agent.value(bo[j]) - bret[j]) ** 2).mean()
+                loss = pg + cfg.vf_coef * vl - cfg.ent_coef * d.entropy().sum(-1).mean()
+                opt.zero_grad()
+                loss.backward()
+                nn.utils.clip_grad_norm_(agent.parameters(), 0.5)
+                opt.step()
+        mean_r = float(buf_r.mean())
+        curve.append((env_steps, time.time() - t0, mean_r, ended, terms))
+        if update % 10 == 0:
+            log(f"update {update:4d}  env steps {env_steps:10d}  {time.time() - t0:6.1f} s  "
+                f"mean reward/step {mean_r:8.3f}  episodes ended {ended:4d} (terminated {terms})")
+    env.close()
+    return agent, curve
+
+
+def evaluate(cfg: Config, policy, episodes=100, seed=12345):
+    """Runs the deterministic `policy(obs) -> actions` (None: zero actions) on `episodes`
+    environments with action_repeat 1 over one episode each (the same draws for any policy:
+    the environments' seed is fixed). Returns survived (full episode), mean |e_p| over the
+    last half of the episode (settled error) per environment, and the first half's."""
+    env = make_env(cfg, num_envs=episodes, action_repeat=1)
+    obs, info = env.reset(seed=seed)
+    n = env.num_envs
+    alive = np.ones(n, dtype=bool)
+    survived = np.zeros(n, dtype=bool)
+    steps = int(round(cfg.duration_s / env.dt_s))
+    err = np.zeros((steps, n))
+    repeat = cfg.action_repeat
+    a = np.zeros((n, env.action_size))
+    for t in range(steps):
+        if t % repeat == 0 and policy is not None:
+            a = policy(obs)
+        obs, r, term, trunc, info = env.step(a)
+        e = np.linalg.norm(env._obs["position_m"] - env._obs["ref_position_m"], axis=1)
+        err[t] = np.where(alive & ~(term | trunc), e, np.nan)
+        survived |= alive & trunc
+        alive &= ~(term | trunc)
+        if not alive.any():
+            break
+    half = steps // 2
+    settled = np.nanmean(err[half:], axis=0)
+    return survived, settled, env
