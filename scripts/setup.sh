@@ -12,7 +12,7 @@ main=(cmake ninja-build g++ fonts-dejavu-core libeigen3-dev libyaml-cpp-dev libc
       nlohmann-json3-dev gnuplot-nox)
 extra=(clang libclang-rt-dev libgtest-dev libgmock-dev libbenchmark-dev ghostscript cmark slurm-wlm
        munge iproute2 chromium strace python3 python3-dev python3-pybind11 pybind11-dev
-       python3-numpy python3-pytest)
+       python3-numpy python3-pytest python3-torch)
 case "$mode" in
   main) packages=("${main[@]}") ;;
   all)  packages=("${main[@]}" "${extra[@]}") ;;

@@ -23,28 +23,30 @@ class Config:
     num_envs: int = 128
     steps: int = 64              # rollout length per update (policy steps)
     action_repeat: int = 10      # control periods per policy step (500 Hz / 10 = 50 Hz)
-    gamma: float = 0.98
+    gamma: float = 0.99
     lam: float = 0.95
-    lr: float = 3e-4
+    lr: float = 1e-3
     epochs: int = 4
     minibatches: int = 4
     clip: float = 0.2
     ent_coef: float = 0.0
     vf_coef: float = 0.5
-    init_log_std: float = -1.0
+    init_log_std: float = -1.6      # std 0.2 of the action range
     hidden: int = 64
     seconds: float = 540.0       # wall-clock budget of the training
     max_updates: int = 100000
     seed: int = 0
     threads: int = 2
     residual_scale: float = 0.1
-    duration_s: float = 10.0
+    duration_s: float = 3.0      # training episodes (bootstrapped at truncation)
+    eval_duration_s: float = 10.0
+    init_bias: tuple = ()        # the initial mean action (default 0: hover / the expert)
     extra: dict = field(default_factory=dict)
 
 
-def make_env(cfg: Config, num_envs=None, **kw):
+def make_env(cfg: Config, num_envs=None, duration_s=None, **kw):
     from rotorftc.envs import DEFAULT_OVERRIDES, VectorRotorFailureEnv
-    over = dict(DEFAULT_OVERRIDES, duration_s=cfg.duration_s)
+    over = dict(DEFAULT_OVERRIDES, duration_s=duration_s or cfg.duration_s)
     if cfg.task == "hover":
         args = dict(action_type="thrust_rates", loss_range=(0.0, 0.0),
                     rate_limit_radps=(2.0, 2.0, 2.0))
@@ -87,6 +89,18 @@ class Agent(nn.Module):
             return self.actor(torch.as_tensor(obs_np) * self.obs_scale).numpy().astype(np.float64)
 
 
+def obs_scale(env):
+    """Input scale per observation entry: hovering, the errors are centimetres and the angles
+    hundredths of a radian, which a tanh network barely sees at scale 1."""
+    n = env.single_observation_space.shape[0]
+    s = np.ones(n)
+    s[0:6] = 4.0      # position error (m), velocity (m/s)
+    s[6:9] = 10.0     # roll, pitch, yaw (rad)
+    s[9:12] = 3.0     # body rates (rad/s)
+    s[n - env.action_size:] = 5.0  # the previous action
+    return s
+
+
 def train(cfg: Config, log=print):
     """Trains; returns (agent, curve) with curve rows (env steps, wall s, mean return per
     policy step of the rollout, episodes ended, terminations)."""
@@ -96,6 +110,10 @@ def train(cfg: Config, log=print):
     obs, _ = env.reset(seed=cfg.seed)
     n, T = env.num_envs, cfg.steps
     agent = Agent(obs.shape[1], env.action_size, cfg.hidden, cfg.init_log_std)
+    with torch.no_grad():  # errors of centimetres and milliradians: magnify them
+        agent.obs_scale[:] = torch.as_tensor(obs_scale(env), dtype=torch.float32)
+        if cfg.init_bias:
+            agent.actor[-1].bias[:] = torch.as_tensor(cfg.init_bias, dtype=torch.float32)
     opt = torch.optim.Adam(agent.parameters(), lr=cfg.lr, eps=1e-5)
     step_s = env.dt_s * cfg.action_repeat
     buf_o = torch.zeros((T, n, obs.shape[1]))
@@ -169,7 +187,8 @@ def train(cfg: Config, log=print):
         curve.append((env_steps, time.time() - t0, mean_r, ended, terms))
         if update % 10 == 0:
             log(f"update {update:4d}  env steps {env_steps:10d}  {time.time() - t0:6.1f} s  "
-                f"mean reward/step {mean_r:8.3f}  episodes ended {ended:4d} (terminated {terms})")
+                f"mean reward/step {mean_r:8.3f}  episodes ended {ended:4d} (terminated {terms})"
+                f"  std {agent.log_std.exp().detach().numpy().round(3)}  value loss {float(vl):.2f}")
     env.close()
     return agent, curve
 
@@ -179,12 +198,12 @@ def evaluate(cfg: Config, policy, episodes=100, seed=12345):
     environments with action_repeat 1 over one episode each (the same draws for any policy:
     the environments' seed is fixed). Returns survived (full episode), mean |e_p| over the
     last half of the episode (settled error) per environment, and the first half's."""
-    env = make_env(cfg, num_envs=episodes, action_repeat=1)
+    env = make_env(cfg, num_envs=episodes, duration_s=cfg.eval_duration_s, action_repeat=1)
     obs, info = env.reset(seed=seed)
     n = env.num_envs
     alive = np.ones(n, dtype=bool)
     survived = np.zeros(n, dtype=bool)
-    steps = int(round(cfg.duration_s / env.dt_s))
+    steps = int(round(cfg.eval_duration_s / env.dt_s))
     err = np.zeros((steps, n))
     repeat = cfg.action_repeat
     a = np.zeros((n, env.action_size))
