@@ -8,8 +8,10 @@ hover:    the trained thrust_rates policy against zero actions (hover thrust, no
           healthy vehicle; success = the full 10 s without termination.
 residual: the trained residual policy on ftc_indi against ftc_indi alone (residual 0), 50-100 %
           loss of a random rotor at 0.5-2 s.
-Settled error: mean |p - p_ref| over the last 5 s of the episodes that survived (m); the
-policies see the truth observation, with no delay, at 50 Hz.
+Errors over the episodes that survived: mean |p - p_ref| over the last 5 s (settled) and over
+all 10 s (m), mean [range] over the episodes. The policies see the truth observation, with no
+delay, at 50 Hz (each action held for 10 control periods); ftc_indi sees its own observation
+(the truth estimator) at 500 Hz.
 """
 import argparse
 import os
@@ -33,10 +35,13 @@ def load(path):
     return cfg, agent
 
 
-def row(name, survived, settled):
-    ok = settled[survived]
-    err = f"{np.mean(ok):.3f} [{np.min(ok):.3f}, {np.max(ok):.3f}]" if len(ok) else "-"
-    return f"| {name} | {survived.sum()}/{len(survived)} | {err} |"
+def stat(x):
+    return f"{np.mean(x):.3f} [{np.min(x):.3f}, {np.max(x):.3f}]" if len(x) else "-"
+
+
+def row(name, survived, settled, whole):
+    return (f"| {name} | {survived.sum()}/{len(survived)} | {stat(settled[survived])} | "
+            f"{stat(whole[survived])} |")
 
 
 def main():
@@ -45,8 +50,9 @@ def main():
     p.add_argument("--episodes", type=int, default=100)
     p.add_argument("--seed", type=int, default=12345)
     a = p.parse_args()
-    print("| policy | survived 10 s | settled error (m), mean [range] |")
-    print("|---|---|---|")
+    print("| policy | survived 10 s | settled error, last 5 s (m), mean [range] | "
+          "mean error, whole episode (m) |")
+    print("|---|---|---|---|")
     for task, baseline in (("hover", "zero action (hover thrust, no rates)"),
                            ("residual", "ftc_indi alone")):
         path = os.path.join(a.out, f"{task}.pt")
@@ -54,10 +60,9 @@ def main():
             print(f"| {task}: {path} missing (train_ppo.py --task {task}) | | |")
             continue
         cfg, agent = load(path)
-        s0, e0, _ = evaluate(cfg, None, a.episodes, a.seed)
-        s1, e1, _ = evaluate(cfg, agent.act, a.episodes, a.seed)
-        print(row(f"{task}: {baseline}", s0, e0))
-        print(row(f"{task}: PPO ({cfg.task}, {cfg.seconds:.0f} s budget)", s1, e1))
+        print(row(f"{task}: {baseline}", *evaluate(cfg, None, a.episodes, a.seed)), flush=True)
+        print(row(f"{task}: PPO ({cfg.seconds:.0f} s budget)",
+                  *evaluate(cfg, agent.act, a.episodes, a.seed)), flush=True)
 
 
 if __name__ == "__main__":

@@ -102,8 +102,9 @@ def obs_scale(env):
 
 
 def train(cfg: Config, log=print):
-    """Trains; returns (agent, curve) with curve rows (env steps, wall s, mean return per
-    policy step of the rollout, episodes ended, terminations)."""
+    """Trains; returns (agent, curve) with curve rows (env steps, wall s, mean training reward
+    per policy step of the rollout, episodes ended, terminations, mean return of the episodes
+    that ended (the environment's reward, NaN if none ended))."""
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(1)
     env = make_env(cfg)
@@ -122,6 +123,8 @@ def train(cfg: Config, log=print):
     buf_done, buf_term = torch.zeros((T, n)), torch.zeros((T, n))
     buf_next_v = torch.zeros((T, n))
     curve, t0, env_steps = [], time.time(), 0
+    ep_ret = np.zeros(n)   # the environment's own reward, summed over the running episode
+    finished = []          # returns of the episodes that ended since the last curve row
     for update in range(cfg.max_updates):
         if time.time() - t0 > cfg.seconds:
             break
@@ -135,6 +138,10 @@ def train(cfg: Config, log=print):
                 buf_v[t] = agent.value(o)
             obs, r, term, trunc, info = env.step(a.numpy().astype(np.float64))
             env_steps += n * cfg.action_repeat
+            ep_ret += r
+            for i in np.flatnonzero(term | trunc):
+                finished.append(ep_ret[i])
+                ep_ret[i] = 0.0
             r = np.maximum(r / step_s, TERMINAL_CLIP)
             buf_o[t], buf_a[t], buf_r[t] = o, a, torch.as_tensor(r, dtype=torch.float32)
             done = term | trunc
@@ -184,10 +191,13 @@ def train(cfg: Config, log=print):
                 nn.utils.clip_grad_norm_(agent.parameters(), 0.5)
                 opt.step()
         mean_r = float(buf_r.mean())
-        curve.append((env_steps, time.time() - t0, mean_r, ended, terms))
+        mean_ret = float(np.mean(finished)) if finished else float("nan")
+        curve.append((env_steps, time.time() - t0, mean_r, ended, terms, mean_ret))
+        finished = []
         if update % 10 == 0:
             log(f"update {update:4d}  env steps {env_steps:10d}  {time.time() - t0:6.1f} s  "
-                f"mean reward/step {mean_r:8.3f}  episodes ended {ended:4d} (terminated {terms})"
+                f"mean reward/step {mean_r:8.3f}  episodes ended {ended:4d} (terminated {terms}, "
+                f"mean return {mean_ret:7.3f})"
                 f"  std {agent.log_std.exp().detach().numpy().round(3)}  value loss {float(vl):.2f}")
     env.close()
     return agent, curve
@@ -196,8 +206,8 @@ def train(cfg: Config, log=print):
 def evaluate(cfg: Config, policy, episodes=100, seed=12345):
     """Runs the deterministic `policy(obs) -> actions` (None: zero actions) on `episodes`
     environments with action_repeat 1 over one episode each (the same draws for any policy:
-    the environments' seed is fixed). Returns survived (full episode), mean |e_p| over the
-    last half of the episode (settled error) per environment, and the first half's."""
+    the environments' seed is fixed). Returns, per environment: survived (the full episode),
+    the mean |e_p| over the last half of the episode (settled error, m) and over all of it."""
     env = make_env(cfg, num_envs=episodes, duration_s=cfg.eval_duration_s, action_repeat=1)
     obs, info = env.reset(seed=seed)
     n = env.num_envs
@@ -218,5 +228,7 @@ def evaluate(cfg: Config, policy, episodes=100, seed=12345):
         if not alive.any():
             break
     half = steps // 2
-    settled = np.nanmean(err[half:], axis=0)
-    return survived, settled, env
+    with np.errstate(all="ignore"):
+        settled = np.nanmean(err[half:], axis=0)
+        whole = np.nanmean(err, axis=0)
+    return survived, settled, whole

@@ -35,7 +35,7 @@ def main():
     a = p.parse_args()
     cfg = Config(task=a.task, seed=a.seed, threads=a.threads)
     if a.task == "residual":
-        cfg.lr, cfg.init_log_std, cfg.num_envs = 1e-4, -2.0, 64
+        cfg.lr, cfg.init_log_std, cfg.num_envs = 3e-4, -1.6, 64
     if a.seconds is not None:
         cfg.seconds = a.seconds
     if a.num_envs is not None:
@@ -47,7 +47,7 @@ def main():
     with open(os.path.join(a.out, f"{a.task}_curve.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["env_steps", "wall_s", "mean_reward_per_step", "episodes_ended",
-                    "terminated"])
+                    "terminated", "mean_episode_return"])
         w.writerows(curve)
     print(f"wrote {a.out}/{a.task}.pt and {a.task}_curve.csv ({len(curve)} updates, "
           f"{curve[-1][1]:.0f} s)")
