@@ -35,19 +35,20 @@ def main():
     a = p.parse_args()
     over = dict(DEFAULT_OVERRIDES, duration_s=1000.0)
     print(f"load average before: {os.getloadavg()[0]:.2f} (cores: {os.cpu_count()})")
-    print("| environment | action_type | env steps/s | CPU cores used |")
-    print("|---|---|---|---|")
+    print("| environment | action_type | env steps/s (wall) | CPU cores used | env steps per CPU-second |")
+    print("|---|---|---|---|---|")
     for at in ACTION_TYPES:
         kw = dict(action_type=at, loss_range=(0.0, 0.0), overrides=over)
         env = RotorFailureEnv(**kw)
         r, cpu = rate(env, env.hover_action, a.seconds, 1)
-        print(f"| RotorFailureEnv | {at} | {r / 1e3:.1f} k | {cpu:.2f} |", flush=True)
+        print(f"| RotorFailureEnv | {at} | {r / 1e3:.1f} k | {cpu:.2f} | {r / cpu / 1e3:.1f} k |",
+              flush=True)
         for n in a.n:
             venv = VectorRotorFailureEnv(n, threads=a.threads, **kw)
             act = np.tile(venv.hover_action, (n, 1)).astype(np.float32)
             r, cpu = rate(venv, act, a.seconds, n)
-            print(f"| VectorRotorFailureEnv({n}) | {at} | {r / 1e6:.2f} M | {cpu:.2f} |",
-                  flush=True)
+            print(f"| VectorRotorFailureEnv({n}) | {at} | {r / 1e6:.2f} M | {cpu:.2f} | "
+                  f"{r / cpu / 1e6:.2f} M |", flush=True)
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 

@@ -35,7 +35,10 @@ def main():
     a = p.parse_args()
     cfg = Config(task=a.task, seed=a.seed, threads=a.threads)
     if a.task == "residual":
-        cfg.lr, cfg.init_log_std, cfg.num_envs = 3e-4, -1.6, 64
+        # whole 10 s episodes (the settled spinning hover is where ftc_indi can be improved),
+        # a small residual and slow steps: the policy starts as ftc_indi and must not lose it
+        cfg.lr, cfg.init_log_std, cfg.num_envs, cfg.duration_s = 1e-4, -1.6, 64, 10.0
+        cfg.residual_scale = 0.05
     if a.seconds is not None:
         cfg.seconds = a.seconds
     if a.num_envs is not None:
