@@ -389,7 +389,7 @@ std::vector<FaultRow> fault_rows(const py::handle& faults, std::size_t m) {
   for (std::size_t j = 0; j < m; ++j) {
     const double* r = a.data() + j * kFaultColumns;
     model::FaultEvent& e = rows[j].fault;
-    if (!(r[0] == std::floor(r[0]) && r[0] >= -1.0 && r[0] < kMaxRotors) ||
+    if (!(r[0] == std::floor(r[0]) && std::abs(r[0]) <= 1e6) ||
         !(r[1] == 0.0 || r[1] == 1.0 || r[1] == 2.0))
       throw py::value_error("BatchSimulation.reset: faults row " + std::to_string(j) +
                             ": expected a whole rotor index and a type 0 (step), 1 (ramp) or "

@@ -78,7 +78,8 @@ def test_the_core_refuses_a_rotor_below_its_own_faults_marker():
     # The module's internal protocol: rotor -1 (0-based) keeps the flight's faults, nothing less.
     core = rotorftc.BatchSimulation(None, 1, threads=1, overrides=OVER)._b
     with pytest.raises(ValueError, match="rotor -1: expected a rotor number from 1 to 4"):
-        core.reset([0], [1], [-2], [0.5], [0.0])
+        # faults: rotor (0-based), type, loss, t_start_s, ramp_s, period_s, duty
+        core.reset([0], [1], np.array([[-2, 0, 0.5, 0.0, 0.0, 1.0, 0.5]]))
 
 
 def test_a_campaign_out_that_is_a_file_is_bad_input(tmp_path):
