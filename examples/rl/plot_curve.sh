@@ -11,9 +11,13 @@ mkdir -p "$(dirname "$png")"
 plots=()
 # training episode durations (s) of train_ppo.py's tasks: the return is shown per second
 declare -A dur=([hover]=3 [residual]=10)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
 for task in hover residual; do
-  f="$out/${task}_curve.csv"
-  [ -f "$f" ] && plots+=("'$f' using (\$1/1e6):(\$6/${dur[$task]}) with linespoints pt 7 ps 0.4 title '$task (${dur[$task]} s episodes)'")
+  [ -f "$out/${task}_curve.csv" ] || continue
+  f="$tmp/$task.csv"   # the updates in which episodes ended
+  awk -F, 'NR > 1 && $6 != "nan"' "$out/${task}_curve.csv" > "$f"
+  plots+=("'$f' using (\$1/1e6):(\$6/${dur[$task]}) with linespoints pt 7 ps 0.5 title '$task (${dur[$task]} s episodes)'")
 done
 [ ${#plots[@]} -gt 0 ] || { echo "no curves in $out" >&2; exit 1; }
 joined=$(IFS=,; echo "${plots[*]}")

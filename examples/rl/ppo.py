@@ -44,12 +44,22 @@ class Config:
     extra: dict = field(default_factory=dict)
 
 
+def hover_reward(d):
+    """The environment's survival reward, less 0.25 dt min(|yaw|, 1 rad) (a reward_fn): the
+    hover task's policy must also hold its heading, which survival leaves free (a policy that
+    lets the heading drift meets a yaw it never saw in its 3 s training episodes)."""
+    from rotorftc.envs import reward_survival
+    yaw = np.abs(np.angle(np.exp(1j * d["euler_rad"][:, 2])))
+    r = reward_survival(d)
+    return np.where(d["terminated"], r, r - 0.25 * d["dt_s"] * np.minimum(yaw, 1.0))
+
+
 def make_env(cfg: Config, num_envs=None, duration_s=None, **kw):
     from rotorftc.envs import DEFAULT_OVERRIDES, VectorRotorFailureEnv
     over = dict(DEFAULT_OVERRIDES, duration_s=duration_s or cfg.duration_s)
     if cfg.task == "hover":
         args = dict(action_type="thrust_rates", loss_range=(0.0, 0.0),
-                    rate_limit_radps=(2.0, 2.0, 2.0))
+                    rate_limit_radps=(2.0, 2.0, 2.0), reward_fn=hover_reward)
     elif cfg.task == "residual":
         args = dict(action_type="rotor_speed", expert="ftc_indi", residual=True,
                     residual_scale=cfg.residual_scale, loss_range=(0.5, 1.0))

@@ -32,6 +32,8 @@ def main():
     p.add_argument("--num-envs", type=int, default=None)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                   help="a Config field of ppo.py, e.g. --set lr=3e-4 (repeatable)")
     a = p.parse_args()
     cfg = Config(task=a.task, seed=a.seed, threads=a.threads)
     if a.task == "residual":
@@ -43,6 +45,11 @@ def main():
         cfg.seconds = a.seconds
     if a.num_envs is not None:
         cfg.num_envs = a.num_envs
+    for kv in a.set:
+        key, _, value = kv.partition("=")
+        if not hasattr(cfg, key) or key in ("extra", "init_bias"):
+            p.error(f"--set {kv}: expected FIELD=VALUE with a numeric field of ppo.Config")
+        setattr(cfg, key, type(getattr(cfg, key))(value))
     os.makedirs(a.out, exist_ok=True)
     agent, curve = train(cfg)
     torch.save({"config": cfg.__dict__, "state": agent.state_dict()},
