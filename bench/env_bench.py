@@ -27,6 +27,17 @@ def rate(env, action, seconds, per_step):
     return k * per_step / wall, (time.process_time() - c0) / wall
 
 
+class _Raw:
+    def __init__(self, fn):
+        self.fn = fn
+
+    def reset(self, seed=None):
+        pass
+
+    def step(self, _):
+        self.fn()
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--n", type=int, nargs="+", default=[1024, 4096])
@@ -48,6 +59,23 @@ def main():
             act = np.tile(venv.hover_action, (n, 1)).astype(np.float32)
             r, cpu = rate(venv, act, a.seconds, n)
             print(f"| VectorRotorFailureEnv({n}) | {at} | {r / 1e6:.2f} M | {cpu:.2f} | "
+                  f"{r / cpu / 1e6:.2f} M |", flush=True)
+    # The same flights without the environment (BatchSimulation.step / step_setpoints alone), at
+    # the same time: the share of the environment's own work (observation, reward, infos).
+    for at in ("rotor_speed", "thrust_rates"):
+        for n in a.n:
+            venv = VectorRotorFailureEnv(n, threads=a.threads, action_type=at,
+                                         loss_range=(0.0, 0.0), overrides=over)
+            venv.reset(seed=0)
+            b = venv._batch
+            if at == "rotor_speed":
+                cmd = np.tile(b.vehicle["hover_speed_rpm"], (n, 1))
+                raw = _Raw(lambda: b.step(cmd))
+            else:
+                sp = np.tile([venv.hover_thrust_N, 0.0, 0.0, 0.0], (n, 1))
+                raw = _Raw(lambda: b.step_setpoints(sp))
+            r, cpu = rate(raw, None, a.seconds, n)
+            print(f"| BatchSimulation({n}) alone | {at} | {r / 1e6:.2f} M | {cpu:.2f} | "
                   f"{r / cpu / 1e6:.2f} M |", flush=True)
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 

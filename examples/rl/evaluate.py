@@ -36,7 +36,7 @@ def load(path):
 
 
 def stat(x):
-    return f"{np.mean(x):.3f} [{np.min(x):.3f}, {np.max(x):.3f}]" if len(x) else "-"
+    return f"{np.mean(x):.4f} [{np.min(x):.4f}, {np.max(x):.4f}]" if len(x) else "-"
 
 
 def row(name, survived, settled, whole):
