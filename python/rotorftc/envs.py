@@ -61,7 +61,7 @@ terminated. Both environments alike.
 """
 from __future__ import annotations
 
-from typing import Any, Callable, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, Optional
 
 import numpy as np
 
