@@ -63,7 +63,9 @@ def test_cli_and_python_fly_the_same_flight(cli, tmp_path, path, extra):
 
     # The Python Simulation (the caller commands; no controller) given the CLI's commands,
     # row by row, flies the CLI's states: same plant, faults, wind, initial state and rules.
-    sim = rotorftc.Simulation(path, sets)
+    # The log's commands are those that reached the motors, after the actuator stage's delay
+    # (docs/file-formats.md): they are replayed without a second delay.
+    sim = rotorftc.Simulation(path, {**sets, "actuator.delay_s": 0.0})
     n = sim.n_rotors
     obs = sim.reset()
     rows = len(log["t_s"])

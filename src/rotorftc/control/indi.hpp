@@ -36,7 +36,7 @@ struct IndiParams {
     v.section("filter", &IndiParams::filter);
     v.boolean(
         "use_measured_rotor_speed", &IndiParams::use_measured_rotor_speed,
-        "filtered_actuator: use measured rotor speeds when sensors.measured_rotor_speed is on");
+        "filtered_actuator: use measured rotor speeds when rotor telemetry is fitted (sensors.rotor_speed.rate_hz > 0)");
   }
   void validate(double dt_s) const;
 };

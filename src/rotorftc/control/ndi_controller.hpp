@@ -9,7 +9,7 @@
 //     H  = -J_T (2 pi / 60) sum_i s_i Omega_i e_z                  rotor angular momentum (body)
 //
 // with J, J_T, the spins and k_rot from the controller's model of the vehicle and Omega_i the
-// measured rotor speeds (sensors.measured_rotor_speed) or a first-order model of the rotors
+// measured rotor speeds (rotor telemetry, sensors.rotor_speed.*) or a first-order model of the rotors
 // (Eq. 5) driven by the commands. No increments and no angular-acceleration feedback: the moment
 // comes from the model alone, so model error (inertia, effectiveness, rotor lag, delay) goes
 // straight into the closed loop. INDI's pseudo-control with MRAC off is the same
@@ -53,8 +53,8 @@ struct NdiParams {
     v.boolean("rotational_drag", &P::rotational_drag,
               "invert the model's rotational drag k omega|omega|");
     v.boolean("use_measured_rotor_speed", &P::use_measured_rotor_speed,
-              "H from measured rotor speeds when sensors.measured_rotor_speed is on (else the "
-              "rotor model)");
+              "H from measured rotor speeds when rotor telemetry is fitted "
+              "(sensors.rotor_speed.rate_hz > 0; else the rotor model)");
   }
   /// Field ranges plus K dt < 1 (the rate loop must be slower than the controller).
   void validate(double dt_s) const;
