@@ -242,6 +242,25 @@ std::vector<int> paper_key_placement(const std::vector<Panel>& panels) {
   return where;
 }
 
+// A panel's `plot` command: its curves, then its horizontal lines, one item a line.
+void plot_panel(std::ostringstream& o, const Panel& p, DataVars& vars) {
+  std::vector<std::string> items;
+  for (const auto& c : p.curves) {
+    items.push_back(vars.var[c.data_file] + " " + using_clause(c.x_column, c.y_column) +
+                    " with lines ls " + std::to_string(c.style) + (c.dashed ? " dt 2 " : " ") +
+                    title_clause(c.title));
+  }
+  for (const auto& l : p.hlines) {
+    items.push_back(gp_number(l.value) + " with lines ls " + std::to_string(l.style) + " " +
+                    title_clause(l.title));
+  }
+  o << "  plot ";
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    o << (k ? ", \\\n       " : "") << items[k];
+  }
+  o << "\n";
+}
+
 // One panel of a paper-style time figure: margins, axes, key and plot (inside the format loop).
 void paper_time_panel(std::ostringstream& o, const TimeFigure& fig, std::size_t i, int key,
                       DataVars& vars) {
@@ -274,21 +293,7 @@ void paper_time_panel(std::ostringstream& o, const TimeFigure& fig, std::size_t 
     o << "  set key inside top right horizontal Left reverse samplen 2 opaque box lw 0.5\n";
   else
     o << "  unset key\n";
-  std::vector<std::string> items;
-  for (const auto& c : p.curves) {
-    items.push_back(vars.var[c.data_file] + " " + using_clause(c.x_column, c.y_column) +
-                    " with lines ls " + std::to_string(c.style) + (c.dashed ? " dt 2 " : " ") +
-                    title_clause(c.title));
-  }
-  for (const auto& l : p.hlines) {
-    items.push_back(gp_number(l.value) + " with lines ls " + std::to_string(l.style) + " " +
-                    title_clause(l.title));
-  }
-  o << "  plot ";
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    o << (k ? ", \\\n       " : "") << items[k];
-  }
-  o << "\n";
+  plot_panel(o, p, vars);
 }
 
 std::string paper_time_figure_script(const TimeFigure& fig, const ScriptSettings& settings) {
@@ -482,21 +487,7 @@ std::string time_figure_script(const TimeFigure& fig, const ScriptSettings& sett
     } else {
       o << "  set autoscale y\n";
     }
-    std::vector<std::string> items;
-    for (const auto& c : p.curves) {
-      items.push_back(vars.var[c.data_file] + " " + using_clause(c.x_column, c.y_column) +
-                      " with lines ls " + std::to_string(c.style) + (c.dashed ? " dt 2 " : " ") +
-                      title_clause(c.title));
-    }
-    for (const auto& l : p.hlines) {
-      items.push_back(gp_number(l.value) + " with lines ls " + std::to_string(l.style) + " " +
-                      title_clause(l.title));
-    }
-    o << "  plot ";
-    for (std::size_t k = 0; k < items.size(); ++k) {
-      o << (k ? ", \\\n       " : "") << items[k];
-    }
-    o << "\n";
+    plot_panel(o, p, vars);
   }
   o << "  unset multiplot\n  set output\n}\n";
   return o.str();
