@@ -12,14 +12,6 @@
 namespace rotorftc::bench {
 namespace {
 
-// Per-step counters: ns per physics step and physics steps per second.
-void step_counters(benchmark::State& st, std::int64_t steps) {
-  st.counters["ns_per_step"] = benchmark::Counter(
-      static_cast<double>(steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  st.counters["steps_per_s"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
-}
-
 struct Loop {
   scenario::Scenario s = paper_scenario(40.0);
   std::unique_ptr<control::Trajectory> traj = scenario::make_trajectory(s);
@@ -91,13 +83,7 @@ BENCHMARK(BM_MetricsControlStep);
 // the paper's scenario with 50% loss, divided by its 10000 physics steps.
 void closed_loop(benchmark::State& st, const std::string& vehicle) {
   const scenario::Scenario s = paper_scenario(10.0, true, vehicle);
-  std::int64_t steps = 0;
-  for (auto _ : st) {
-    const scenario::RunOutput out = scenario::run_scenario(s);
-    steps += out.result.steps;
-    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
-  }
-  step_counters(st, steps);
+  fly_per_step(st, s);
 }
 void BM_ClosedLoopStep(benchmark::State& st) { closed_loop(st, ""); }
 BENCHMARK(BM_ClosedLoopStep)->Unit(benchmark::kMillisecond);
@@ -114,13 +100,7 @@ void ftc_flight(benchmark::State& st, const std::string& file, const std::string
       scenario::load_scenario(std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/" + file,
                               {"controller.type=ftc_indi", "wind.dryden.enabled=true",
                                "log.rate_hz=0", "duration_s=20", "faults.0.loss=" + loss});
-  std::int64_t steps = 0;
-  for (auto _ : st) {
-    const scenario::RunOutput out = scenario::run_scenario(s);
-    steps += out.result.steps;
-    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
-  }
-  step_counters(st, steps);
+  fly_per_step(st, s);
 }
 void BM_ClosedLoopStepFtc(benchmark::State& st) { ftc_flight(st, "paper/fault50.yaml", "0.5"); }
 BENCHMARK(BM_ClosedLoopStepFtc)->Unit(benchmark::kMillisecond);
@@ -132,13 +112,7 @@ BENCHMARK(BM_ClosedLoopStepFtcCompleteLoss)->Unit(benchmark::kMillisecond);
 // scenarios/paper/fault50.yaml as it is (40 s, calm air) through run_scenario, log.rate_hz = 0.
 void BM_PaperScenario40s(benchmark::State& st) {
   const scenario::Scenario s = scenario::load_scenario(paper_file(), {"log.rate_hz=0"});
-  std::int64_t steps = 0;
-  for (auto _ : st) {
-    const scenario::RunOutput out = scenario::run_scenario(s);
-    steps += out.result.steps;
-    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
-  }
-  step_counters(st, steps);
+  fly_per_step(st, s);
 }
 BENCHMARK(BM_PaperScenario40s)->Unit(benchmark::kMillisecond);
 
@@ -149,13 +123,7 @@ void BM_FlightScaling(benchmark::State& st) {
       scenario::load_scenario(paper_file(), {"log.rate_hz=0", "wind.dryden.enabled=true",
                                              "duration_s=" + std::to_string(st.range(0)),
                                              "sim.dt_s=" + std::to_string(dt_s)});
-  std::int64_t steps = 0;
-  for (auto _ : st) {
-    const scenario::RunOutput out = scenario::run_scenario(s);
-    steps += out.result.steps;
-    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
-  }
-  step_counters(st, steps);
+  fly_per_step(st, s);
 }
 BENCHMARK(BM_FlightScaling)
     ->Args({10, 1000})

@@ -12,22 +12,11 @@
 namespace rotorftc::bench {
 namespace {
 
-void step_counts(benchmark::State& st, std::int64_t steps) {
-  st.counters["ns_per_step"] = benchmark::Counter(
-      static_cast<double>(steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-}
-
 void realistic(benchmark::State& st, const std::string& file) {
   const scenario::Scenario s =
       scenario::load_scenario(std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/realistic/" + file,
                               {"log.rate_hz=0", "duration_s=20"});
-  std::int64_t steps = 0;
-  for (auto _ : st) {
-    const scenario::RunOutput out = scenario::run_scenario(s);
-    steps += out.result.steps;
-    benchmark::DoNotOptimize(out.metrics.position_rmse_m);
-  }
-  step_counts(st, steps);
+  fly_per_step(st, s);
 }
 void BM_RealisticStepFtc50(benchmark::State& st) { realistic(st, "fault50.yaml"); }
 BENCHMARK(BM_RealisticStepFtc50)->Unit(benchmark::kMillisecond);
