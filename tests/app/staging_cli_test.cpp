@@ -252,6 +252,12 @@ std::string as_user() {
 TEST(Staging, ForceOverARunThatCannotBeChangedIsRefusedBeforeTheRun) {
   if (::geteuid() == 0 && run_command(as_user() + ROTORFTC_CLI + " --version").exit_code != 0)
     GTEST_SKIP() << "cannot run the CLI as an unprivileged user (setpriv) here";
+  // A checkout under a directory only root may enter (mktemp -d is 0700) hides the scenario
+  // files from that user: the run would fail as bad input, not as the case this test is about.
+  if (::geteuid() == 0 &&
+      run_command(as_user() + "test -r " + scenario("paper/fault40.yaml")).exit_code != 0)
+    GTEST_SKIP() << "the unprivileged user (setpriv) cannot read "
+                 << scenario("paper/fault40.yaml");
   TempDir d("readonly");
   ASSERT_EQ(::chown(d.path().c_str(), 65534, 65534) == 0 || ::geteuid() != 0, true);
   const fs::path out = d.path() / "out";
