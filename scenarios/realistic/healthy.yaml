@@ -6,6 +6,8 @@
 #  - a magnetometer at 50 Hz,
 #  - ESC rotor-speed telemetry at 500 Hz (every control step), 2 ms late,
 # and its commands reach the motors 5 ms late (actuator.delay_s; whole control periods: 6 ms).
+# ftc_indi is told these latencies (controller.ftc.latency.from_scenario) and predicts across
+# them (docs/ftc.md, "Latency"); the other controllers fly them uncompensated.
 base: ../paper/healthy.yaml
 name: realistic_healthy
 description: "Helix at 10 m, no fault, EKF + mocap, IMU 2 ms late and 3 cm off the CoM, 5 ms actuator delay"
@@ -27,3 +29,7 @@ estimator:
   type: ekf
 actuator:
   delay_s: 0.005
+controller:
+  ftc:
+    latency:
+      from_scenario: true

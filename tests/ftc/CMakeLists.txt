@@ -5,3 +5,4 @@ rotorftc_test(NAME ftc_flight_test SOURCES ftc_flight_test.cpp DEPS rotorftc::sc
 rotorftc_test(NAME ftc_flight_slow_test SOURCES ftc_flight_slow_test.cpp DEPS rotorftc::scenario LABELS slow)
 rotorftc_test(NAME ftc_acai_decision_test SOURCES ftc_acai_decision_test.cpp DEPS rotorftc::scenario nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(ftc_acai_decision_test rotorftc)
+rotorftc_test(NAME ftc_latency_test SOURCES latency_predictor_test.cpp DEPS rotorftc::control rotorftc::model LABELS unit)

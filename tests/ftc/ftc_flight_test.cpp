@@ -70,6 +70,48 @@ TEST(FtcFlight, CompleteLossOfRotorOneAtTenMetres) {
   EXPECT_TRUE(f.has_event("mode_switch", "reduced"));
 }
 
+// The realistic preset (EKF + mocap, IMU and telemetry 2 ms late, commands 6 ms late): with the
+// latencies known (controller.ftc.latency.from_scenario, as the preset does) the complete loss
+// of rotor 1
+// is flown through within the targets of docs/sensing.md; with the same latencies undeclared
+// (nothing predicted, the 8 ms of the rate loop left in it) the rate loop oscillates between
+// the rotor limits and the vehicle falls. Measured: 2 ms of uncompensated latency is the margin.
+TEST(FtcFlight, DeclaredLatencyCarriesTheRealisticCompleteLoss) {
+  const std::vector<std::string> base = {"duration_s=25"};
+  const Flight f = fly("realistic/complete_loss.yaml", base);
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_EQ(m.detected_rotor, 0);
+  EXPECT_LT(m.max_altitude_loss_m, 5.0);
+  EXPECT_LT(m.position_rmse_settled_m, 0.3);
+  EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);
+
+  // The same latencies written out by hand: the same flight, to the bit.
+  const Flight h = fly("realistic/complete_loss.yaml",
+                       {"duration_s=25", "controller.ftc.latency.from_scenario=false",
+                        "controller.ftc.latency.gyro_s=0.002",
+                        "controller.ftc.latency.rotor_speed_s=0.002",
+                        "controller.ftc.latency.actuator_s=0.005"});
+  EXPECT_EQ(h.out.metrics.position_rmse_settled_m, m.position_rmse_settled_m);
+
+  const Flight g = fly("realistic/complete_loss.yaml",
+                       {"duration_s=25", "controller.ftc.latency.from_scenario=false"});
+  EXPECT_FALSE(g.completed()) << "flew the preset's 10 ms of latency without predicting it";
+}
+
+// from_scenario and an explicit latency are refused together, naming the full key.
+TEST(FtcFlight, LatencyFromScenarioAndAnExplicitValueAreRefused) {
+  try {
+    (void)scenario::load_scenario(kScenarios + "realistic/complete_loss.yaml",
+                                  {"controller.ftc.latency.gyro_s=0.002"});
+    FAIL() << "accepted gyro_s beside from_scenario";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("controller.ftc.latency.gyro_s"), std::string::npos) << what;
+    EXPECT_NE(what.find("from_scenario"), std::string::npos) << what;
+  }
+}
+
 // Bad ftc keys are caught by the loader with the full key.
 TEST(FtcFlight, BadKeyNamesTheFullKey) {
   try {

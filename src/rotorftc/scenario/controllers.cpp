@@ -24,11 +24,18 @@ std::unique_ptr<control::Controller> make_indi(const Scenario& s, const model::V
 }
 
 // The controller's model from the vehicle model (any rotor count and layout); one rate key for
-// every controller (controller.rate_hz).
+// every controller (controller.rate_hz); with controller.ftc.latency.from_scenario, the latencies
+// it compensates are the scenario's own (model_error.gyro_delay_steps stays unknown to it).
 std::unique_ptr<control::Controller> make_ftc_indi(const Scenario& s,
                                                    const model::VehicleParams& m) {
   control::ftc::FtcIndiParams p = s.ftc;
   p.rate_hz = s.controller.rate_hz;
+  if (p.latency.from_scenario) {
+    p.latency.from_scenario = false;
+    p.latency.gyro_s = s.imu.delay_s;
+    p.latency.rotor_speed_s = s.rotor_speed.rate_hz > 0 ? s.rotor_speed.delay_s : 0.0;
+    p.latency.actuator_s = s.actuator_delay_s;
+  }
   return std::make_unique<control::ftc::FtcIndiController>(m, p);
 }
 

@@ -31,6 +31,7 @@ void FtcIndiParams::validate() const {
   detail::require(yaw_acai_margin < yaw_acai_return, "yaw_acai_margin", yaw_acai_margin,
                   "below yaw_acai_return");
   param::with_prefix("fdi.", [&] { fdi.validate(dt_s()); });
+  param::with_prefix("latency.", [&] { latency.validate(dt_s()); });
 }
 
 FtcIndiController::FtcIndiController(const model::VehicleParams& vehicle,
@@ -42,6 +43,8 @@ FtcIndiController::FtcIndiController(const model::VehicleParams& vehicle,
       position_reduced_(params.position_reduced, vehicle, params.dt_s()),
       position_dual_(params.position_dual, vehicle, params.dt_s()),
       monitor_(a_, params.fdi, params.dt_s()),
+      latency_(a_, params.latency, params.dt_s(),
+               std::exp(-a_.motor_bandwidth_radps().minCoeff() * params.dt_s())),
       alloc_(a_, params.allocation),
       probe_(a_, params.allocation) {
   w2max_ = a_.speed_max_rpm().cwiseProduct(a_.speed_max_rpm());
@@ -71,6 +74,7 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
                  obs.accel_B_mps2.allFinite() && obs.accel_B_mps2.norm() > 0
                      ? obs.accel_B_mps2.z()
                      : -a_.body().gravity_mps2);
+  latency_.reset(obs.gyro_B_radps, obs.accel_B_mps2, rpm);
   e_used_ = RotorVector::Ones(n);
   alloc_.set_effectiveness(e_used_);
   last_cmd_ = rpm;
@@ -128,19 +132,20 @@ bool FtcIndiController::input_finite(const ControllerObservation& obs) const {
 }
 
 // 1. Rotor speeds (measured, or the first-order actuator model of Eq. 5), then FDI.
-void FtcIndiController::update_monitor(const ControllerObservation& obs, const RotorVector& rpm) {
-  monitor_.update(obs.t_s, obs.gyro_B_radps, obs.accel_B_mps2, rpm);
+void FtcIndiController::update_monitor(double t_s, const Vec3& gyro, const Vec3& accel,
+                                       const RotorVector& rpm) {
+  monitor_.update(t_s, gyro, accel, rpm);
   const FaultMonitorStatus& fs = monitor_.status();
   if (fs.new_fault >= 0) {
     char buf[104];
     std::snprintf(buf, sizeof(buf), "rotor %d: apparent loss %.2f, explains %.0f%% of |r| = %.1f",
                   fs.new_fault + 1, -fs.candidate_de, 100.0 * fs.candidate_explained,
                   fs.residual_norm);
-    events_.push(obs.t_s, "fault_detected", buf);
+    events_.push(t_s, "fault_detected", buf);
     if (fs.new_fault2 >= 0) {
       std::snprintf(buf, sizeof(buf), "rotor %d with rotor %d (pair hypothesis)", fs.new_fault2 + 1,
                     fs.new_fault + 1);
-      events_.push(obs.t_s, "fault_detected", buf);
+      events_.push(t_s, "fault_detected", buf);
     }
   }
   const RotorVector& e_hat = monitor_.effectiveness();
@@ -234,13 +239,13 @@ void FtcIndiController::primary_axis(const Vec3& w, Step* st) {
 // 4. Position loop -> specific force f (NED), thrust along n_B.
 void FtcIndiController::position_step(const ControllerObservation& obs, Step* st) {
   const Vec3& n_B = st->n_B;
-  const Vec3& w = obs.gyro_B_radps;
+  const Vec3& w = st->w;
   st->nz = std::max(n_B.z(), 0.2);
   // (In reduced attitude the headroom is in the equilibrium scaling instead of thrust_margin.)
   status_.thrust_limit_N =
       st->thrust_avail_N * st->nz * (st->reduced ? 1.0 : 1.0 - params_.thrust_margin);
   Vec3 p_pos = obs.p_W_m, v_pos = obs.v_W_mps;
-  st->R = obs.q_WB.toRotationMatrix();
+  st->R = st->q.toRotationMatrix();
   const double spin = w.dot(n_B);
   if (st->reduced && params_.remove_coning && std::abs(spin) > params_.coning_min_spin_radps) {
     // Horizontal specific force of the thrust off the spin axis (last thrust command).
@@ -272,7 +277,7 @@ void FtcIndiController::position_step(const ControllerObservation& obs, Step* st
 // the heading while yaw is held).
 void FtcIndiController::rate_command(const ControllerObservation& obs, Step* st) {
   const Vec3& n_B = st->n_B;
-  const Vec3& w = obs.gyro_B_radps;
+  const Vec3& w = st->w;
   const Vec3 h = st->R.transpose() * (st->f / st->fn);
   Vec3 e = n_B.cross(h);
   const double en = e.norm(), c = n_B.dot(h);
@@ -305,7 +310,7 @@ void FtcIndiController::indi_moment(const ControllerObservation& obs, const Roto
   const FaultMonitorStatus& fs = monitor_.status();
   const FaultMonitorParams& fdi = params_.fdi;
   const RotorVector& e_hat = monitor_.effectiveness();
-  const Vec3& w = obs.gyro_B_radps;
+  const Vec3& w = st->w;
   if (fs.new_fault >= 0 || (fs.candidate >= 0 && fs.candidate_de <= -params_.suspect_loss &&
                             fs.candidate_explained >= fdi.explained_min &&
                             fs.residual_norm >= fdi.residual_floor_radps2))
@@ -390,18 +395,35 @@ void FtcIndiController::update_coupling_assist(const Step& st, const Wrench& all
 RotorVector FtcIndiController::update(const ControllerObservation& obs) {
   status_.input_valid = input_finite(obs);
   if (!status_.input_valid) return last_cmd_;
-  const RotorVector& rpm = obs.has_rotor_speed ? obs.rotor_speed_rpm : actuator_rpm_;
-  update_monitor(obs, rpm);
-  update_mode(obs.t_s);
   Step st;
+  st.w = obs.gyro_B_radps;
+  st.q = obs.q_WB;
+  RotorVector rpm = obs.has_rotor_speed ? obs.rotor_speed_rpm : actuator_rpm_;
+  if (latency_.active()) {
+    // Matched signals for the monitor; the loops act on the rates and speeds predicted for the
+    // time this step's command reaches the motors.
+    const LatencyPredictor::Aligned& al = latency_.align(
+        obs.gyro_B_radps, obs.accel_B_mps2, obs.has_rotor_speed ? &obs.rotor_speed_rpm : nullptr);
+    update_monitor(obs.t_s, al.gyro, al.accel, al.rpm);
+    LatencyPredictor::Prediction pr;
+    latency_.predict(obs.gyro_B_radps, obs.q_WB, monitor_.effectiveness(),
+                     monitor_.status().residual_moment_radps2, monitor_, &pr);
+    st.w = pr.w;
+    st.q = pr.q;
+    rpm = pr.rpm;
+  } else {
+    update_monitor(obs.t_s, obs.gyro_B_radps, obs.accel_B_mps2, rpm);
+  }
+  update_mode(obs.t_s);
   st.reduced = status_.mode == FtcMode::kReducedAttitude;
-  primary_axis(obs.gyro_B_radps, &st);
+  primary_axis(st.w, &st);
   position_step(obs, &st);
   rate_command(obs, &st);
   indi_moment(obs, rpm, &st);
   RotorVector& cmd = last_cmd_;
   const WlsResult& res = allocate(st, &cmd);
-  update_coupling_assist(st, res.wrench, obs.gyro_B_radps, rpm);
+  update_coupling_assist(st, res.wrench, st.w, rpm);
+  if (latency_.active()) latency_.push_command(cmd);
   for (int i = 0; i < a_.n_rotors(); ++i)  // Eq. 5 exact for the held command
     actuator_rpm_[i] = cmd[i] + (actuator_rpm_[i] - cmd[i]) * actuator_decay_;
 

@@ -14,6 +14,7 @@
 
 #include "rotorftc/control/controller.hpp"
 #include "rotorftc/control/ftc/fault_monitor.hpp"
+#include "rotorftc/control/ftc/latency_predictor.hpp"
 #include "rotorftc/control/ftc/spin_equilibrium.hpp"
 #include "rotorftc/control/ftc/wls_allocator.hpp"
 #include "rotorftc/control/position_pid.hpp"
@@ -85,6 +86,7 @@ struct FtcIndiParams {
   double coupling_rate_limit_radps = 2.0;
   double coupling_time_constant_s = 0.05;
   FaultMonitorParams fdi;
+  LatencyParams latency;  // the loop latencies the controller knows and compensates
   WlsParams allocation;
   double reduced_yaw_weight = 0.0;  // allocation yaw weight in kReducedAttitude
   SpinDesign spin;
@@ -159,6 +161,7 @@ struct FtcIndiParams {
     v.number("coupling_time_constant_s", &P::coupling_time_constant_s, "s", Range::open(0, kInf),
              "low-pass time constant of the coupling assist");
     v.section("fdi", &P::fdi);
+    v.section("latency", &P::latency);
     v.section("allocation", &P::allocation);
     v.number("reduced_yaw_weight", &P::reduced_yaw_weight, "s^2/rad", Range::closed_open(0, 1e3),
              "allocation yaw weight while spinning");
@@ -241,6 +244,8 @@ class FtcIndiController final : public Controller {
   // What one update() hands from phase to phase.
   struct Step {
     bool reduced = false, dual = false;  // yaw given up; two rotors lost
+    Vec3 w = Vec3::Zero();               // body rates the loops act on (gyro, or predicted)
+    Quat q = Quat::Identity();           // attitude they act on (estimate, or predicted)
     Vec3 n_B = Vec3::UnitZ();            // primary axis
     double thrust_avail_N = 0.0;         // available along n_B
     double nz = 1.0;                     // n_B.z() (at least 0.2)
@@ -254,7 +259,7 @@ class FtcIndiController final : public Controller {
     Vec3 M = Vec3::Zero();      // moment command
   };
   bool input_finite(const ControllerObservation& obs) const;
-  void update_monitor(const ControllerObservation& obs, const RotorVector& rpm);
+  void update_monitor(double t_s, const Vec3& gyro, const Vec3& accel, const RotorVector& rpm);
   void update_mode(double t_s);
   void refresh_equilibrium(int failed);
   void primary_axis(const Vec3& w, Step* st);
@@ -274,6 +279,7 @@ class FtcIndiController final : public Controller {
   PositionPid position_, position_reduced_, position_dual_;
   bool dual_ = false;
   FaultMonitor monitor_;
+  LatencyPredictor latency_;
   WlsAllocator alloc_, probe_;
   RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_, u_acai_;
   double actuator_decay_;
