@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The figure of docs/sensing.md: estimated (EKF) against true attitude through a complete loss of
-# rotor 1 at t = 10 s (scenarios/realistic/complete_loss.yaml without the actuator delay, which
-# crashes it; seed 1), from the flight's log.csv.
+# rotor 1 at t = 10 s (scenarios/realistic/complete_loss.yaml as shipped, seed 1), from the
+# flight's log.csv.
 #   bash scripts/sensing_figure.sh [path/to/rotorftc]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin="${1:-build/src/app/rotorftc}"
 out=$(mktemp -d)
-"$bin" run scenarios/realistic/complete_loss.yaml --set actuator.delay_s=0 --set duration_s=16 \
+"$bin" run scenarios/realistic/complete_loss.yaml --set duration_s=16 \
   --set log.rate_hz=500 --no-plot --out "$out/run" >/dev/null
 log="$out/run/log.csv"
 col() { head -1 "$log" | tr ',' '\n' | grep -nx "$1" | cut -d: -f1; }
@@ -17,7 +17,7 @@ gnuplot <<GP
 set terminal pngcairo size 900,600 font ",10"
 set output "docs/figures/sensing/attitude_estimate_complete_loss.png"
 set datafile separator ","
-set multiplot layout 2,1 title "EKF (mocap, IMU 2 ms late, 3 cm off CoM) vs truth: complete loss of rotor 1 at t = 10 s"
+set multiplot layout 2,1 title "EKF (mocap, IMU 2 ms late, 3 cm off CoM; commands 6 ms late) vs truth: complete loss of rotor 1 at t = 10 s"
 set xrange [9:16]
 set ylabel "angle (rad)"
 set key top right
