@@ -13,7 +13,7 @@ set(fuzz_deps_scenario rotorftc::scenario)
 set(fuzz_deps_set rotorftc::scenario)
 set(fuzz_deps_campaign rotorftc::campaign)
 set(fuzz_deps_vehicle rotorftc::io)
-set(fuzz_deps_command_csv rotorftc::io)
+set(fuzz_deps_command_csv rotorftc::scenario)
 set(fuzz_deps_runs_csv rotorftc::campaign)
 set(fuzz_deps_px4_params rotorftc::io)
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "fuzz_support.hpp"
-#include "rotorftc/io/command_table.hpp"
+#include "rotorftc/scenario/command_table.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rotorftc;
@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const fuzz::fs::path file = fuzz::scratch_dir() / "commands.csv";
   fuzz::write_input(file, data + 1, size - 1);
   fuzz::expect_parse_or_input_error([&] {
-    const io::CommandTable t = io::load_command_table(file.string(), n_rotors);
+    const scenario::CommandTable t = scenario::load_command_table(file.string(), n_rotors);
     if (t.t_s.empty() || t.t_s.size() != t.rotor_cmd_rpm.size())
       fuzz::finding("a loaded table with no rows or mismatched columns");
     for (std::size_t i = 0; i < t.t_s.size(); ++i) {

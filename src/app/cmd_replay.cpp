@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "rotorftc/io/command_table.hpp"
-#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/scenario/command_table.hpp"
+#include "rotorftc/scenario/csv_log.hpp"
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/text/text_file.hpp"
@@ -73,7 +73,7 @@ model::FaultEvent parse_fault(const std::string& spec, int n_rotors) {
 }
 
 /// The simulation settings of a replay, checked: every message names the option.
-sim::SimConfig replay_config(const ReplayOptions& o, const io::CommandTable& table) {
+sim::SimConfig replay_config(const ReplayOptions& o, const scenario::CommandTable& table) {
   sim::SimConfig cfg;
   cfg.dt_s = o.dt_s;
   cfg.duration_s = std::isnan(o.duration_s) ? table.t_s.back() : o.duration_s;
@@ -168,18 +168,19 @@ nlohmann::json replay_summary(const ReplayOptions& o, const sim::SimConfig& cfg,
 
 int run_replay(const ReplayOptions& o) {
   const model::VehicleParams vehicle = io::load_vehicle_file(o.vehicle);
-  const io::CommandTable table = io::load_command_table(o.commands, vehicle.n_rotors());
+  const scenario::CommandTable table = scenario::load_command_table(o.commands, vehicle.n_rotors());
   model::FaultSchedule faults(vehicle.n_rotors());
   for (const auto& f : o.faults) faults.add(parse_fault(f, vehicle.n_rotors()));
   const sim::SimConfig cfg = replay_config(o, table);
   const environment::WindParams wind_params = replay_wind(o);
 
   const model::MultirotorPlant plant(vehicle);
-  io::check_log_size(io::estimated_log_bytes(cfg.duration_s, o.log_rate_hz,
-                                             io::plant_columns(plant.n_rotors()).size(), cfg.dt_s),
-                     o.allow_large_log,
-                     "replay of " + io::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
-                         io::shortest_text(o.log_rate_hz));
+  io::check_log_size(
+      io::estimated_log_bytes(cfg.duration_s, o.log_rate_hz,
+                              scenario::plant_columns(plant.n_rotors()).size(), cfg.dt_s),
+      o.allow_large_log,
+      "replay of " + io::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
+          io::shortest_text(o.log_rate_hz));
   // Written into a staging directory beside --out and put in place whole at the end.
   io::StagedDir staged(o.out, o.force);
   const std::filesystem::path dir(staged.path());
@@ -189,13 +190,13 @@ int run_replay(const ReplayOptions& o) {
       math::derive_seed(o.seed, static_cast<std::uint64_t>(math::Stream::kTurbulence)));
   model::PlantState initial;
   initial.rotor_speed_rpm = plant.airframe().saturate(table.rotor_cmd_rpm.front());
-  io::TableCommandSource source(table);
+  scenario::TableCommandSource source(table);
   sim::Simulation sim(plant, cfg, faults, &wind);
 
-  std::unique_ptr<io::CsvLog> log;
+  std::unique_ptr<scenario::CsvLog> log;
   if (o.log_rate_hz > 0)
-    log = std::make_unique<io::CsvLog>((dir / "log.csv").string(), o.log_rate_hz, plant, nullptr,
-                                       cfg.dt_s);
+    log = std::make_unique<scenario::CsvLog>((dir / "log.csv").string(), o.log_rate_hz, plant,
+                                             nullptr, cfg.dt_s);
   const auto t0 = std::chrono::steady_clock::now();
   sim::RunResult res = sim.run(initial, source, log.get());
   if (log) log->close();

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "rotorftc/text/format.hpp"
-#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/scenario/csv_log.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/scenario/controllers.hpp"
 #include "rotorftc/text/error.hpp"

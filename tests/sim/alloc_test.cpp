@@ -14,7 +14,7 @@
 #include <limits>
 #include <new>
 
-#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/scenario/csv_log.hpp"
 #include "rotorftc/sim/simulation.hpp"
 
 #include "../support/allocation_counter.hpp"
@@ -81,7 +81,7 @@ TEST_P(StepsAllocateNothing, WithTurbulenceFaultsAndTheLogOn) {
   environment::WindModel wind(wp, 7);
   Simulation sim(plant, cfg, faults, &wind);
   const auto path = std::filesystem::temp_directory_path() / "rotorftc_alloc_test_log.csv";
-  io::CsvLog log(path.string(), 100.0, plant);
+  scenario::CsvLog log(path.string(), 100.0, plant);
   CountingObserver obs(&log);
   const model::PlantState start = plant.hover_state(Vec3(0, 0, -20));
   WobbleSource src(start.rotor_speed_rpm);

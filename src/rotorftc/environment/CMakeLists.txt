@@ -1,1 +1,1 @@
-rotorftc_module(NAME environment SOURCES wind.cpp DEPS rotorftc::math)
+rotorftc_module(NAME environment SOURCES wind.cpp DEPS rotorftc::param)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/scenario/csv_log.hpp"
 #include "rotorftc/math/random.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/scenario/controllers.hpp"
@@ -16,7 +16,7 @@ namespace {
 /// The controller's telemetry as log columns and, when the controller flies on an estimate,
 /// the estimate it was given: est_x..est_z (m), est_vx..est_vz (m/s), est_roll, est_pitch,
 /// est_yaw (rad), est_att_err (rad: the angle between the estimated and true attitude).
-class TelemetryColumns final : public io::ExtraColumns {
+class TelemetryColumns final : public ExtraColumns {
  public:
   static constexpr int kEstimate = 10;
   TelemetryColumns(const control::Controller& c, const estimation::StateEstimate* estimate)
@@ -197,10 +197,9 @@ RunOutput Flight::run(const RunOptions& options) {
   observers.add(&metrics);
   observers.add(options.observer);
   TelemetryColumns columns(*controller_, s.estimator_type != "truth" ? &estimate_ : nullptr);
-  std::unique_ptr<io::CsvLog> log;
+  std::unique_ptr<CsvLog> log;
   if (!options.log_path.empty() && s.log_rate_hz > 0) {
-    log =
-        std::make_unique<io::CsvLog>(options.log_path, s.log_rate_hz, b_.plant(), &columns, s.dt_s);
+    log = std::make_unique<CsvLog>(options.log_path, s.log_rate_hz, b_.plant(), &columns, s.dt_s);
     observers.add(log.get());
   }
   reset(s.seed, nullptr, &observers);

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "rotorftc/text/format.hpp"
-#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/scenario/csv_log.hpp"
 #include "rotorftc/io/output_dir.hpp"
 #include "rotorftc/model/multirotor.hpp"
 #include "rotorftc/scenario/controllers.hpp"
@@ -44,7 +44,7 @@ void check_run_log_size(const Scenario& s, bool allow, double runs) {
   if (!(s.log_rate_hz > 0)) return;
   const model::MultirotorPlant plant(true_vehicle(s));
   // The plant's columns and the controller's telemetry (at most a few dozen).
-  const std::size_t columns = io::plant_columns(plant.n_rotors()).size() +
+  const std::size_t columns = plant_columns(plant.n_rotors()).size() +
                               make_controller(s, s.vehicle)->telemetry_names().size();
   io::check_log_size(
       runs * io::estimated_log_bytes(s.duration_s, s.log_rate_hz, columns, s.dt_s), allow,

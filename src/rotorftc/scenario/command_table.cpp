@@ -1,4 +1,4 @@
-#include "rotorftc/io/command_table.hpp"
+#include "rotorftc/scenario/command_table.hpp"
 
 #include <array>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/text/text_file.hpp"
 
-namespace rotorftc::io {
+namespace rotorftc::scenario {
 
 namespace {
 
@@ -39,24 +39,24 @@ std::vector<int> header_positions(const std::string& path, long header_line,
                                   std::string_view header_text,
                                   const std::vector<std::string>& columns,
                                   const std::string& expected_header, int n_rotors) {
-  const auto header = split(header_text, ',');
+  const auto header = io::split(header_text, ',');
   std::vector<int> col(columns.size(), -1);
   for (std::size_t c = 0; c < header.size(); ++c) {
-    const std::string_view name = trim(header[c]);
+    const std::string_view name = io::trim(header[c]);
     for (std::size_t k = 0; k < columns.size(); ++k) {
       if (name != columns[k]) continue;
       if (col[k] >= 0)
-        throw InputError(
-            located(path, header_line, "column '" + std::string(name) + "' appears twice"));
+        throw io::InputError(
+            io::located(path, header_line, "column '" + std::string(name) + "' appears twice"));
       col[k] = static_cast<int>(c);
     }
   }
   for (std::size_t k = 0; k < columns.size(); ++k) {
     if (col[k] >= 0) continue;
     std::ostringstream os;
-    os << "missing column '" << columns[k] << "' in the header '" << trim(header_text)
+    os << "missing column '" << columns[k] << "' in the header '" << io::trim(header_text)
        << "', expected " << expected_header << " (the vehicle has " << n_rotors << " rotors)";
-    throw InputError(located(path, header_line, os.str()));
+    throw io::InputError(io::located(path, header_line, os.str()));
   }
   return col;
 }
@@ -68,26 +68,26 @@ std::array<double, kMaxRotors + 1> parse_row(const std::string& path, long linen
                                              const std::vector<int>& col, double prev_t) {
   std::array<double, kMaxRotors + 1> v{};
   for (std::size_t k = 0; k < columns.size(); ++k) {
-    const std::string_view f = trim(fields[static_cast<std::size_t>(col[k])]);
-    if (parse_finite_double(f, &v[k])) continue;
+    const std::string_view f = io::trim(fields[static_cast<std::size_t>(col[k])]);
+    if (io::parse_finite_double(f, &v[k])) continue;
     std::ostringstream os;
     os << "column '" << columns[k] << "' = '" << f << "': expected a finite number";
-    throw InputError(located(path, lineno, os.str()));
+    throw io::InputError(io::located(path, lineno, os.str()));
   }
   std::ostringstream os;
   if (v[0] < 0) {
     os << "t_s = " << v[0] << ": expected a time >= 0 s";
-    throw InputError(located(path, lineno, os.str()));
+    throw io::InputError(io::located(path, lineno, os.str()));
   }
   if (prev_t == prev_t && v[0] <= prev_t) {
     os << "t_s = " << v[0] << " does not increase (previous row " << prev_t
        << " s): expected strictly increasing times";
-    throw InputError(located(path, lineno, os.str()));
+    throw io::InputError(io::located(path, lineno, os.str()));
   }
   for (std::size_t k = 1; k < columns.size(); ++k) {
     if (v[k] >= 0) continue;
     os << "column '" << columns[k] << "' = " << v[k] << ": expected a speed >= 0 rpm";
-    throw InputError(located(path, lineno, os.str()));
+    throw io::InputError(io::located(path, lineno, os.str()));
   }
   return v;
 }
@@ -95,7 +95,7 @@ std::array<double, kMaxRotors + 1> parse_row(const std::string& path, long linen
 }  // namespace
 
 CommandTable load_command_table(const std::string& path, int n_rotors) {
-  const std::string text = read_text_file(path, kMaxCsvBytes);
+  const std::string text = io::read_text_file(path, io::kMaxCsvBytes);
   Lines lines(text);
   std::vector<std::string> columns = {"t_s"};
   for (int i = 1; i <= n_rotors; ++i) columns.push_back("omega" + std::to_string(i) + "_cmd_rpm");
@@ -105,25 +105,25 @@ CommandTable load_command_table(const std::string& path, int n_rotors) {
   // Header: first non-blank line.
   std::string_view header_text;
   bool found = false;
-  while (!found && lines.next(&header_text)) found = !trim(header_text).empty();
+  while (!found && lines.next(&header_text)) found = !io::trim(header_text).empty();
   if (!found)
-    throw InputError(located(
+    throw io::InputError(io::located(
         path, 0, "empty file, expected the header " + expected_header + " and at least one row"));
   const long header_line = lines.lineno();
-  const std::size_t n_fields = split(header_text, ',').size();
+  const std::size_t n_fields = io::split(header_text, ',').size();
   const std::vector<int> col =
       header_positions(path, header_line, header_text, columns, expected_header, n_rotors);
 
   CommandTable table;
   std::string_view raw;
   while (lines.next(&raw)) {
-    const std::string_view line = trim(raw);
+    const std::string_view line = io::trim(raw);
     if (line.empty()) continue;
-    const auto fields = split(line, ',');
+    const auto fields = io::split(line, ',');
     if (fields.size() != n_fields) {
       std::ostringstream os;
       os << "row has " << fields.size() << " fields, expected " << n_fields << " as in the header";
-      throw InputError(located(path, lines.lineno(), os.str()));
+      throw io::InputError(io::located(path, lines.lineno(), os.str()));
     }
     const double prev_t = table.t_s.empty() ? std::nan("") : table.t_s.back();
     const auto v = parse_row(path, lines.lineno(), fields, columns, col, prev_t);
@@ -133,8 +133,9 @@ CommandTable load_command_table(const std::string& path, int n_rotors) {
     table.rotor_cmd_rpm.push_back(cmd);
   }
   if (table.t_s.empty())
-    throw InputError(located(path, header_line, "header but no rows, expected at least one row"));
+    throw io::InputError(
+        io::located(path, header_line, "header but no rows, expected at least one row"));
   return table;
 }
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::scenario

@@ -1,11 +1,11 @@
-#include "rotorftc/io/csv_log.hpp"
+#include "rotorftc/scenario/csv_log.hpp"
 
 #include <charconv>
 
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/math/rotation.hpp"
 
-namespace rotorftc::io {
+namespace rotorftc::scenario {
 
 std::vector<std::string> plant_columns(int n) {
   std::vector<std::string> c = {"t_s",    "x_m",     "y_m",       "z_m",     "vx_mps", "vy_mps",
@@ -44,7 +44,7 @@ void fill_plant_columns(const model::MultirotorPlant& plant, const sim::StepCont
 
 CsvLog::CsvLog(const std::string& path, double rate_hz, const model::MultirotorPlant& plant,
                const ExtraColumns* extra, double dt_s)
-    : file_(std::make_unique<AtomicFile>(path)),
+    : file_(std::make_unique<io::AtomicFile>(path)),
       path_(path),
       dt_s_(dt_s),
       period_s_(1.0 / rate_hz),
@@ -97,4 +97,4 @@ void CsvLog::on_step(const sim::StepContext& ctx) {
 
 void CsvLog::on_end(double, sim::Status) {}
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::scenario

@@ -7,7 +7,7 @@
 
 #include "rotorftc/sim/simulation.hpp"
 
-namespace rotorftc::io {
+namespace rotorftc::scenario {
 
 struct CommandTable {
   std::vector<double> t_s;                 // strictly increasing, >= 0
@@ -34,4 +34,4 @@ class TableCommandSource final : public sim::CommandSource {
   std::size_t next_ = 0;
 };
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::scenario

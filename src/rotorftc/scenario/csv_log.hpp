@@ -9,7 +9,7 @@
 #include "rotorftc/sim/simulation.hpp"
 #include "rotorftc/text/atomic_file.hpp"
 
-namespace rotorftc::io {
+namespace rotorftc::scenario {
 
 /// Extra columns appended after the plant's (e.g. a controller's references and internals).
 class ExtraColumns {
@@ -50,7 +50,7 @@ class CsvLog final : public sim::Observer {
  private:
   void write_row(const sim::StepContext& ctx);
 
-  std::unique_ptr<AtomicFile> file_;
+  std::unique_ptr<io::AtomicFile> file_;
   std::string path_;
   double dt_s_ = 0.0;
   double period_s_;
@@ -63,4 +63,4 @@ class CsvLog final : public sim::Observer {
   std::size_t n_plant_ = 0;
 };
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::scenario
