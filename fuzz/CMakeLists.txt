@@ -2,7 +2,7 @@
 # which builds every library with -fsanitize=fuzzer-no-link,address,undefined
 # (cmake/RotorftcOptions.cmake). `scripts/fuzz.sh` does that in build-fuzz/.
 #
-# Each target checks one contract: an input parses or throws io::InputError (exit 2); anything
+# Each target checks one contract: an input parses or throws text::InputError (exit 2); anything
 # else (another exception, a crash, a sanitizer report, a round trip that fails) is a finding.
 # The seed corpus is fuzz/corpus/<target>/ (read only); what a run discovers goes to
 # build-fuzz/corpus/<target>/, crashes to build-fuzz/artifacts/.

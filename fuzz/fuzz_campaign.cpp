@@ -2,8 +2,8 @@
 // of a campaign output directory (what `merge` and `--resume` read). The input is written as
 // campaigns/input.yaml in a copy of the repository's campaigns, scenarios and vehicles, so
 // `base: ../scenarios/...` resolves. Contract: load_campaign and read_dir_info parse or throw
-// io::InputError; a campaign that loads gives a run count within kMaxRuns, its first and last
-// runs' scenarios build or throw io::InputError, and its campaign.yaml (campaign_file_text)
+// text::InputError; a campaign that loads gives a run count within kMaxRuns, its first and last
+// runs' scenarios build or throw text::InputError, and its campaign.yaml (campaign_file_text)
 // reads back (read_dir_info) with the same id, run count, runs.csv header and runs (the
 // identity that --resume and merge check rows against).
 #include "fuzz_support.hpp"

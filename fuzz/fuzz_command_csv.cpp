@@ -1,6 +1,6 @@
 // libFuzzer target: a replay command table (t_s,omega1_cmd_rpm,...). The first byte picks the
 // rotor count (1 to 8), the rest is the file. Contract: load_command_table parses or throws
-// io::InputError; a table that loads has times that start at 0 or later and increase, and one
+// text::InputError; a table that loads has times that start at 0 or later and increase, and one
 // command per rotor in each row.
 #include <cmath>
 

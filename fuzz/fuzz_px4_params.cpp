@@ -1,6 +1,6 @@
 // libFuzzer target: a PX4 parameter file (QGroundControl's export) converted by
 // `rotorftc vehicle from-px4` with the x500's vehicle keys. Contract: parsing and conversion
-// either give a vehicle or throw io::InputError; a vehicle that converts is written with its
+// either give a vehicle or throw text::InputError; a vehicle that converts is written with its
 // provenance and reads back as the same vehicle.
 #include "fuzz_support.hpp"
 #include "rotorftc/io/px4_params.hpp"

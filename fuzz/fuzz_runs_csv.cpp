@@ -3,9 +3,9 @@
 // whole input is runs.csv and campaign.yaml is written by campaign_file_text for a small campaign
 // whose seed, seeds, samples and sampling bounds come from the first bytes (so the identity
 // round trip is fuzzed too). Contract:
-// - read_dir_info parses or throws io::InputError; a file rotorftc wrote reads back with its id
+// - read_dir_info parses or throws text::InputError; a file rotorftc wrote reads back with its id
 //   and the same run layout (run_spec equal for every run);
-// - scan_runs_file parses or throws io::InputError; every row kept has an index in [0, runs),
+// - scan_runs_file parses or throws text::InputError; every row kept has an index in [0, runs),
 //   once, agrees with its index (row_matches_index), and is in canonical form (join of its split,
 //   no CR); the kept rows sort (sort_runs_file) into increasing indices and read back whole.
 #include <cstring>
@@ -51,7 +51,7 @@ void check_rows(const fuzz::fs::path& dir, const campaign::CampaignSpec& layout)
   std::vector<bool> done(static_cast<std::size_t>(runs), false), seen(done);
   std::size_t dropped = 0;
   std::vector<std::int64_t> repeated;
-  std::string kept = io::join_csv(header);
+  std::string kept = text::join_csv(header);
   const std::int64_t n = campaign::scan_runs_file(
       file, layout, &done, &dropped, &repeated, [&](std::int64_t index, const std::string& line) {
         if (index < 0 || index >= runs || seen[static_cast<std::size_t>(index)])
@@ -60,8 +60,8 @@ void check_rows(const fuzz::fs::path& dir, const campaign::CampaignSpec& layout)
         if (campaign::row_index(line) != index) fuzz::finding("row_index disagrees with scan");
         if (line.empty() || line.back() != '\n' || line.find('\r') != std::string::npos)
           fuzz::finding("a kept row is not one canonical line");
-        const auto fields = io::split_csv(std::string_view(line).substr(0, line.size() - 1));
-        if (io::join_csv(fields) != line) fuzz::finding("a kept row is not in canonical form");
+        const auto fields = text::split_csv(std::string_view(line).substr(0, line.size() - 1));
+        if (text::join_csv(fields) != line) fuzz::finding("a kept row is not in canonical form");
         std::string why;
         if (!campaign::row_matches_index(fields, layout, index, header.size(), &why))
           fuzz::finding("a kept row contradicts its index");

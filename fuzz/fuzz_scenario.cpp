@@ -1,7 +1,7 @@
 // libFuzzer target: a scenario file (scenarios/*.yaml). The input is written as
 // scenarios/paper/input.yaml in a copy of the repository's scenarios and vehicles, so `base:`
 // and `vehicle:` resolve as for the shipped files. Contract: load_scenario parses or throws
-// io::InputError; a scenario that loads writes a scenario.yaml (to_yaml) that loads again to the
+// text::InputError; a scenario that loads writes a scenario.yaml (to_yaml) that loads again to the
 // same text.
 #include "fuzz_support.hpp"
 #include "scenario_round_trip.hpp"

@@ -1,7 +1,7 @@
 // libFuzzer target: `--set key=value` strings. The input is split at newlines into up to 16
 // assignments, applied to the built-in defaults as `rotorftc run --set ...` does
 // (`=vehicles/` names the repository's vehicles). Contract:
-// default_scenario parses or throws io::InputError; a scenario that loads writes a
+// default_scenario parses or throws text::InputError; a scenario that loads writes a
 // scenario.yaml that loads again to the same text.
 #include <string>
 #include <vector>

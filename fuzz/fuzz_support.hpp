@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the libFuzzer targets: a scratch directory that mirrors the repository's scenarios/
 // and vehicles/ (so `base:` and `vehicle:` paths of the seeds resolve), writing an input there,
-// and the contract every target checks: an input either parses or throws io::InputError (exit
+// and the contract every target checks: an input either parses or throws text::InputError (exit
 // 2). Any other exception is a finding: it is printed and the process aborts, which libFuzzer
 // reports as a crash with the input saved.
 #include <unistd.h>
@@ -46,16 +46,16 @@ inline void write_input(const fs::path& path, const std::uint8_t* data, std::siz
 }
 
 [[noreturn]] inline void finding(const char* what) {
-  std::fprintf(stderr, "\nFUZZ FINDING: an exception other than io::InputError: %s\n", what);
+  std::fprintf(stderr, "\nFUZZ FINDING: an exception other than text::InputError: %s\n", what);
   std::abort();
 }
 
-/// Runs `parse`; returns normally when it succeeds or throws io::InputError, aborts otherwise.
+/// Runs `parse`; returns normally when it succeeds or throws text::InputError, aborts otherwise.
 template <class F>
 void expect_parse_or_input_error(F&& parse) {
   try {
     parse();
-  } catch (const io::InputError&) {
+  } catch (const text::InputError&) {
     // the contract: bad input is reported as an input error (exit 2)
   } catch (const std::exception& e) {
     finding(e.what());

@@ -1,5 +1,5 @@
 // libFuzzer target: a vehicle file (vehicles/*.yaml). Contract: load_vehicle_file parses or
-// throws io::InputError; a vehicle that loads is written by value (vehicle_yaml, as run
+// throws text::InputError; a vehicle that loads is written by value (vehicle_yaml, as run
 // directories keep it) and loads again to the same text.
 #include "fuzz_support.hpp"
 #include "rotorftc/io/vehicle_file.hpp"

@@ -354,14 +354,14 @@ double available_memory_bytes() {
     if (line.rfind("0::", 0) == 0) {
       const std::string dir = "/sys/fs/cgroup" + line.substr(3);
       double max = 0.0, current = 0.0;
-      if (io::parse_finite_double(first_word(dir + "/memory.max"), &max) &&
-          io::parse_finite_double(first_word(dir + "/memory.current"), &current))
+      if (text::parse_finite_double(first_word(dir + "/memory.max"), &max) &&
+          text::parse_finite_double(first_word(dir + "/memory.current"), &current))
         avail = std::min(avail, max - current);
     }
   rlimit rl{};
   double pages = 0.0;
   if (::getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY &&
-      io::parse_finite_double(first_word("/proc/self/statm"), &pages))
+      text::parse_finite_double(first_word("/proc/self/statm"), &pages))
     avail = std::min(avail, static_cast<double>(rl.rlim_cur) -
                                 pages * static_cast<double>(::sysconf(_SC_PAGESIZE)));
   return std::max(avail, 0.0);
@@ -615,7 +615,7 @@ class PyBatch {
     if (std::find(names.begin(), names.end(), type) == names.end()) {
       std::string all;
       for (const auto& x : names) all += (all.empty() ? "" : ", ") + x;
-      throw io::InputError("expert = '" + type + "': expected a controller type (" + all + ")");
+      throw text::InputError("expert = '" + type + "': expected a controller type (" + all + ")");
     }
     expert_type_ = type;
     expert_.resize(static_cast<std::size_t>(n_));
@@ -647,9 +647,9 @@ class PyBatch {
     const double need = static_cast<double>(n) * each;
     if (n > std::numeric_limits<int>::max() || need > available)
       throw py::value_error("BatchSimulation: n = " + std::to_string(n) +
-                            ": the flights need about " + io::fixed_text(need / 1e9, 1) +
-                            " GB of memory (" + io::fixed_text(each / 1e3, 1) +
-                            " kB each), more than the " + io::fixed_text(available / 1e9, 1) +
+                            ": the flights need about " + text::fixed_text(need / 1e9, 1) +
+                            " GB of memory (" + text::fixed_text(each / 1e3, 1) +
+                            " kB each), more than the " + text::fixed_text(available / 1e9, 1) +
                             " GB available; use at most " +
                             std::to_string(static_cast<long long>(std::min(
                                 available / each, double{std::numeric_limits<int>::max()}))) +
@@ -838,7 +838,7 @@ py::dict run_campaign(const std::string& path, const std::string& out, unsigned 
                       bool allow_large_log) {
   // Everything is checked before anything is written, in the CLI's order and words.
   if (resume && force)
-    throw io::InputError(
+    throw text::InputError(
         "--resume and --force exclude each other (resume finishes a campaign, "
         "force starts it over)");
   campaign::CampaignOptions co;
@@ -854,7 +854,7 @@ py::dict run_campaign(const std::string& path, const std::string& out, unsigned 
   co.plot = plot;
   co.progress = progress;
   if (style != "default" && style != "paper")
-    throw io::InputError("--style " + style + ": expected default or paper");
+    throw text::InputError("--style " + style + ": expected default or paper");
   co.paper_figures = style == "paper";
 
   // The campaign flies on its own thread; this one waits with the GIL released and looks for
@@ -1004,11 +1004,11 @@ PYBIND11_MODULE(_rotorftc, m) {
   m.doc() = "rotorftc's C++ core; use the `rotorftc` package (docs/python.md)";
 
   // Input errors carry the CLI's message (the CLI prints "rotorftc: error: " + message).
-  static py::exception<io::InputError> input_error(m, "InputError", PyExc_ValueError);
+  static py::exception<text::InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const io::InputError& e) {
+    } catch (const text::InputError& e) {
       input_error(e.what());
     } catch (const std::invalid_argument& e) {
       input_error(e.what());

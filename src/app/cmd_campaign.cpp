@@ -44,7 +44,7 @@ int run_campaign_cli(const CampaignCliOptions& o) {
   co.plot = !o.no_plot;
   co.progress = !o.quiet;
   if (o.style != "default" && o.style != "paper")
-    throw io::InputError("--style " + o.style + ": expected default or paper");
+    throw text::InputError("--style " + o.style + ": expected default or paper");
   co.paper_figures = o.style == "paper";
   std::printf(
       "campaign %s: %lld runs (%lld grid points x %lld samples x %lld seeds)%s on %u threads\n",

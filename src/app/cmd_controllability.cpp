@@ -34,14 +34,16 @@ struct Fault {
 // "R:LOSS": rotor 1..n, loss in [0, 1].
 Fault parse_fault(const std::string& text, int n_rotors) {
   const auto colon = text.find(':');
-  auto bad = [&](const std::string& why) { throw io::InputError("--fault " + text + ": " + why); };
+  auto bad = [&](const std::string& why) {
+    throw text::InputError("--fault " + text + ": " + why);
+  };
   if (colon == std::string::npos) bad("expected ROTOR:LOSS, e.g. 1:0.5 (rotor 1 loses half)");
   double rotor = 0.0, loss = 0.0;
-  if (!io::parse_finite_double(std::string_view(text).substr(0, colon), &rotor) ||
+  if (!text::parse_finite_double(std::string_view(text).substr(0, colon), &rotor) ||
       rotor != std::floor(rotor) || rotor < 1 || rotor > n_rotors)
     bad("expected a rotor number from 1 to " + std::to_string(n_rotors) +
         " (the vehicle's rotors)");
-  if (!io::parse_finite_double(std::string_view(text).substr(colon + 1), &loss) ||
+  if (!text::parse_finite_double(std::string_view(text).substr(colon + 1), &loss) ||
       !(loss >= 0.0 && loss <= 1.0))
     bad("expected a loss in [0, 1] after the colon (1: the rotor is lost)");
   return {static_cast<int>(rotor), loss};

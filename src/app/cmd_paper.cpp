@@ -67,8 +67,8 @@ int fault_order(const std::string& stem) {
   const auto e = stem.find_first_not_of("0123456789", d);
   int v = 0;
   // Beyond int: sorted last (a name, not a number the table can order).
-  return io::parse_integer(std::string_view(stem).substr(d, e == std::string::npos ? e : e - d), &v,
-                           0, 1'000'000)
+  return text::parse_integer(std::string_view(stem).substr(d, e == std::string::npos ? e : e - d),
+                             &v, 0, 1'000'000)
              ? v
              : 1'000'001;
 }
@@ -76,7 +76,7 @@ int fault_order(const std::string& stem) {
 /// Fixed-point text with `digits` decimals; "-" for absent (negative or non-finite) values.
 std::string num(double v, int digits) {
   if (!std::isfinite(v) || v < 0) return "-";
-  return io::fixed_text(v, digits);
+  return text::fixed_text(v, digits);
 }
 
 /// Mean, smallest and largest of the finite values of a metric over one run's seeds.
@@ -174,7 +174,7 @@ std::string key_table(const std::vector<Job>& jobs, const std::vector<SeedMetric
 }
 
 /// A CSV cell: shortest round-trip text, empty for a value that does not apply (NaN).
-std::string csv_number(double v) { return std::isfinite(v) ? io::shortest_text(v) : ""; }
+std::string csv_number(double v) { return std::isfinite(v) ? text::shortest_text(v) : ""; }
 
 /// seeds.csv: one row per flight of every run and seed: run, seed, then the metric columns of
 /// runs.csv (scenario::metric_columns; one per rotor of the largest vehicle), and message.
@@ -185,7 +185,7 @@ std::string seeds_csv(const std::vector<Job>& jobs, const std::vector<SeedMetric
   const auto cols = scenario::metric_columns(rotors);
   header.insert(header.end(), cols.begin(), cols.end());
   header.push_back("message");
-  std::string out = io::join_csv(header);
+  std::string out = text::join_csv(header);
   for (std::size_t i = 0; i < jobs.size(); ++i)
     for (std::size_t k = 0; k < seeds[i].size(); ++k) {
       const scenario::Metrics& m = seeds[i][k];
@@ -196,7 +196,7 @@ std::string seeds_csv(const std::vector<Job>& jobs, const std::vector<SeedMetric
       for (auto& ch : why)
         if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
       row.push_back(why);
-      out += io::join_csv(row);
+      out += text::join_csv(row);
     }
   return out;
 }
@@ -247,7 +247,7 @@ std::vector<std::string> seed_figures(const std::vector<Job>& jobs,
     csv << "\n";
   }
   fs::create_directories(folder);
-  io::write_text_file_atomic((folder / "by_fault.csv").string(), csv.str());
+  text::write_text_file_atomic((folder / "by_fault.csv").string(), csv.str());
 
   const std::size_t n = seeds.empty() ? 0 : seeds.front().size();
   campaign::XyFigure success{
@@ -282,17 +282,17 @@ std::vector<std::string> seed_figures(const std::vector<Job>& jobs,
 std::vector<fs::path> paper_scenario_files(const std::string& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec))
-    throw io::InputError(
+    throw text::InputError(
         folder + ": no such scenario folder, expected the paper's scenarios (scenarios/paper)");
   std::vector<fs::path> files;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
     if (it->path().extension() == ".yaml") {
       // The file name becomes the run's name in JSON and Markdown: UTF-8 only.
-      io::require_utf8(it->path().stem().string(), it->path().string() + ": the scenario name");
+      text::require_utf8(it->path().stem().string(), it->path().string() + ": the scenario name");
       files.push_back(it->path());
     }
-  if (ec) throw io::InputError(folder + ": cannot be listed: " + ec.message());
-  if (files.empty()) throw io::InputError(folder + ": no .yaml scenario files");
+  if (ec) throw text::InputError(folder + ": cannot be listed: " + ec.message());
+  if (files.empty()) throw text::InputError(folder + ": no .yaml scenario files");
   std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
     const int fa = fault_order(a.stem().string()), fb = fault_order(b.stem().string());
     return fa != fb ? fa < fb : a < b;
@@ -340,7 +340,7 @@ std::vector<RunDirResult> fly_run_dirs(const std::vector<Job>& jobs, const fs::p
     const fs::path dir = out / "runs" / jobs[i].name;
     std::error_code dir_ec;
     fs::create_directories(dir, dir_ec);
-    if (dir_ec) io::throw_io_error(dir.string(), "cannot create the directory", dir_ec.value());
+    if (dir_ec) text::throw_io_error(dir.string(), "cannot create the directory", dir_ec.value());
     results[i] = run_into_dir(jobs[i].scenario, dir.string(), plot, figures);
     std::lock_guard<std::mutex> lock(print_mutex);
     ++done;
@@ -403,13 +403,13 @@ void plot_group_comparisons(const std::vector<Job>& jobs, const std::vector<std:
 std::string write_paper_summary(const std::vector<Job>& jobs, const std::vector<SeedMetrics>& seeds,
                                 unsigned n_seeds, const fs::path& out) {
   const std::string table = key_table(jobs, seeds);
-  const std::string full = io::read_text_file((out / "summary.md").string());
+  const std::string full = text::read_text_file((out / "summary.md").string());
   const std::uint64_t seed0 = jobs.front().scenario.seed;
   const std::string seed_words = n_seeds == 1 ? std::string("one seed")
                                               : std::to_string(n_seeds) + " seeds (" +
                                                     std::to_string(seed0) + " to " +
                                                     std::to_string(seed0 + n_seeds - 1) + ")";
-  io::write_text_file_atomic(
+  text::write_text_file_atomic(
       (out / "summary.md").string(),
       "# rotorftc paper: summary\n\nKey figures over " + seed_words +
           " of turbulence and IMU noise per run: mean [smallest, largest] over the flights that "
@@ -439,7 +439,7 @@ int run_paper(const PaperOptions& o) {
   std::fflush(stdout);
   const std::vector<RunDirResult> results = fly_run_dirs(jobs, out, n_jobs, !o.no_plot, figures);
   const std::vector<SeedMetrics> seeds = fly_more_seeds(jobs, results, o.seeds, n_jobs);
-  io::write_text_file_atomic((out / "seeds.csv").string(), seeds_csv(jobs, seeds));
+  text::write_text_file_atomic((out / "seeds.csv").string(), seeds_csv(jobs, seeds));
 
   // Summary table, in job order.
   report::MetricsList list;

@@ -43,23 +43,23 @@ model::FaultEvent parse_fault(const std::string& spec, int n_rotors) {
   const auto colon = spec.find(':');
   const auto at = spec.find('@');
   auto bad = [&](const std::string& why) -> model::FaultEvent {
-    throw io::InputError("--fault '" + spec + "': " + why +
-                         "; expected ROTOR:LOSS@TIME, e.g. 1:0.5@10 (rotor 1.." +
-                         std::to_string(n_rotors) + ", loss 0..1, time in s)");
+    throw text::InputError("--fault '" + spec + "': " + why +
+                           "; expected ROTOR:LOSS@TIME, e.g. 1:0.5@10 (rotor 1.." +
+                           std::to_string(n_rotors) + ", loss 0..1, time in s)");
   };
   if (colon == std::string::npos || at == std::string::npos || at < colon) return bad("malformed");
   double loss = 0, t = 0;
   // Checked integer parsing (std::from_chars): a huge rotor number is an error, not an overflow.
   long long rotor = 0;
-  const std::string_view rotor_text = io::trim(std::string_view(spec).substr(0, colon));
+  const std::string_view rotor_text = text::trim(std::string_view(spec).substr(0, colon));
   if (rotor_text.empty() || rotor_text.find_first_not_of("+-0123456789") != std::string::npos)
     return bad("rotor is not an integer");
-  if (!io::parse_integer(rotor_text, &rotor, 1LL, static_cast<long long>(n_rotors)))
+  if (!text::parse_integer(rotor_text, &rotor, 1LL, static_cast<long long>(n_rotors)))
     return bad("rotor = " + spec.substr(0, colon) + ": expected a rotor number from 1 to " +
                std::to_string(n_rotors) + " (the vehicle's rotors)");
-  if (!io::parse_finite_double(spec.substr(colon + 1, at - colon - 1), &loss))
+  if (!text::parse_finite_double(spec.substr(colon + 1, at - colon - 1), &loss))
     return bad("loss is not a number");
-  if (!io::parse_finite_double(spec.substr(at + 1), &t)) return bad("time is not a number");
+  if (!text::parse_finite_double(spec.substr(at + 1), &t)) return bad("time is not a number");
   model::FaultEvent e;
   e.rotor = static_cast<int>(rotor) - 1;
   e.loss = loss;
@@ -78,38 +78,38 @@ sim::SimConfig replay_config(const ReplayOptions& o, const scenario::CommandTabl
   cfg.dt_s = o.dt_s;
   cfg.duration_s = std::isnan(o.duration_s) ? table.t_s.back() : o.duration_s;
   if (!(cfg.duration_s > 0))
-    throw io::InputError(o.commands +
-                         ": the last row is at t = " + std::to_string(table.t_s.back()) +
-                         " s, so the replay would be empty; give --duration S");
+    throw text::InputError(o.commands +
+                           ": the last row is at t = " + std::to_string(table.t_s.back()) +
+                           " s, so the replay would be empty; give --duration S");
   if (cfg.duration_s > kMaxReplayDurationS)
-    throw io::InputError(
-        (std::isnan(o.duration_s)
-             ? o.commands + ": the last row is at t = " + io::shortest_text(table.t_s.back()) + " s"
-             : "--duration " + io::shortest_text(o.duration_s)) +
-        ": a replay runs at most " + io::shortest_text(kMaxReplayDurationS) +
-        " s (one day); give a shorter --duration");
+    throw text::InputError((std::isnan(o.duration_s)
+                                ? o.commands + ": the last row is at t = " +
+                                      text::shortest_text(table.t_s.back()) + " s"
+                                : "--duration " + text::shortest_text(o.duration_s)) +
+                           ": a replay runs at most " + text::shortest_text(kMaxReplayDurationS) +
+                           " s (one day); give a shorter --duration");
   cfg.crash_altitude_m = o.crash_altitude_m;
   cfg.max_inverted_s = o.max_inverted_s;
   if (!(o.max_inverted_s > 0))
-    throw io::InputError("--max-inverted " + io::shortest_text(o.max_inverted_s) +
-                         ": expected a time > 0 s (inf: never lost_control)");
+    throw text::InputError("--max-inverted " + text::shortest_text(o.max_inverted_s) +
+                           ": expected a time > 0 s (inf: never lost_control)");
   if (std::isnan(o.crash_altitude_m))
-    throw io::InputError("--crash-altitude: expected a number (m; -inf: never crashed)");
+    throw text::InputError("--crash-altitude: expected a number (m; -inf: never crashed)");
   try {
     cfg.validate();
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(std::string("--duration/--dt: ") + e.what());
+    throw text::InputError(std::string("--duration/--dt: ") + e.what());
   }
   if (cfg.num_steps() < 1)  // nothing would be flown
-    throw io::InputError(
-        (std::isnan(o.duration_s)
-             ? o.commands + ": the last row is at t = " + io::shortest_text(table.t_s.back()) + " s"
-             : "--duration " + io::shortest_text(o.duration_s)) +
-        ": shorter than one physics step; expected at least --dt = " + io::shortest_text(cfg.dt_s) +
-        " s");
+    throw text::InputError((std::isnan(o.duration_s)
+                                ? o.commands + ": the last row is at t = " +
+                                      text::shortest_text(table.t_s.back()) + " s"
+                                : "--duration " + text::shortest_text(o.duration_s)) +
+                           ": shorter than one physics step; expected at least --dt = " +
+                           text::shortest_text(cfg.dt_s) + " s");
   if (!(o.log_rate_hz >= 0 && std::isfinite(o.log_rate_hz)))
-    throw io::InputError("--log-rate-hz = " + std::to_string(o.log_rate_hz) +
-                         ": expected a rate >= 0 Hz (0 = no log)");
+    throw text::InputError("--log-rate-hz = " + std::to_string(o.log_rate_hz) +
+                           ": expected a rate >= 0 Hz (0 = no log)");
   return cfg;
 }
 
@@ -123,7 +123,7 @@ environment::WindParams replay_wind(const ReplayOptions& o) {
   try {
     wind_params.validate();
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(std::string("--wind/--turbulence: ") + e.what());
+    throw text::InputError(std::string("--wind/--turbulence: ") + e.what());
   }
   return wind_params;
 }
@@ -179,8 +179,8 @@ int run_replay(const ReplayOptions& o) {
       io::estimated_log_bytes(cfg.duration_s, o.log_rate_hz,
                               scenario::plant_columns(plant.n_rotors()).size(), cfg.dt_s),
       o.allow_large_log,
-      "replay of " + io::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
-          io::shortest_text(o.log_rate_hz));
+      "replay of " + text::shortest_text(cfg.duration_s) + " s at --log-rate-hz " +
+          text::shortest_text(o.log_rate_hz));
   // Written into a staging directory beside --out and put in place whole at the end.
   io::StagedDir staged(o.out, o.force);
   const std::filesystem::path dir(staged.path());
@@ -210,7 +210,7 @@ int run_replay(const ReplayOptions& o) {
 
   const nlohmann::json j = replay_summary(o, cfg, res, faults, plant.airframe(),
                                           log ? static_cast<long>(log->rows()) : 0L, wall);
-  io::write_text_file_atomic((dir / "summary.json").string(), j.dump(2) + "\n");
+  text::write_text_file_atomic((dir / "summary.json").string(), j.dump(2) + "\n");
   staged.commit();
   std::printf("replay %s: %s at t = %.3f s (%lld steps, %.3f s wall); wrote %s\n",
               o.commands.c_str(), sim::to_string(res.status), res.end_time_s,

@@ -34,8 +34,8 @@ std::vector<std::string> plot_into_place(const std::string& dir, report::PlotOpt
   const fs::path root = fs::absolute(fs::path(dir)).lexically_normal();
   std::error_code ec;
   if (fs::is_symlink(root / "figures", ec))
-    throw io::InputError(io::located((root / "figures").string(), 0,
-                                     "is a symbolic link: rotorftc never writes through one"));
+    throw text::InputError(text::located((root / "figures").string(), 0,
+                                         "is a symbolic link: rotorftc never writes through one"));
   const bool paper = figures.style == report::FigureStyle::kPaper;
   const fs::path target = paper ? root / "figures" / "paper" : root / "figures";
   if (paper) fs::create_directories(root / "figures", ec);
@@ -126,12 +126,12 @@ void add_run_command(CLI::App& app, Runner& run) {
           std::printf("wrote %s/figures%s\n", po->dir.c_str(),
                       figures.style == report::FigureStyle::kPaper ? "/paper" : "");
         return rc;
-      } catch (const io::IoError&) {
+      } catch (const text::IoError&) {
         throw;  // exit 4
       } catch (const std::system_error&) {
         throw;  // a file system error (std::filesystem, streams): exit 4
       } catch (const std::runtime_error& e) {
-        throw io::InputError(e.what());
+        throw text::InputError(e.what());
       }
     };
   });

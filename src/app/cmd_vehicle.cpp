@@ -38,8 +38,8 @@ YAML::Node vehicle_keys(const FromPx4Options& o, std::string* origin) {
   for (const auto& s : o.sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw io::InputError("--set " + s + ": expected KEY=VALUE, a vehicle key (mass_kg=2.0)");
-    if (!keys.IsMap()) throw io::InputError(o.keys + ": expected a mapping of vehicle keys");
+      throw text::InputError("--set " + s + ": expected KEY=VALUE, a vehicle key (mass_kg=2.0)");
+    if (!keys.IsMap()) throw text::InputError(o.keys + ": expected a mapping of vehicle keys");
     keys[s.substr(0, eq)] = io::load_yaml_string(s.substr(eq + 1), "--set " + s);
   }
   return keys;
@@ -65,12 +65,12 @@ void print_summary(const model::VehicleParams& v, const std::string& out) {
 int run_from_px4(const FromPx4Options& o) {
   std::error_code ec;
   if (std::filesystem::exists(std::filesystem::symlink_status(o.out, ec)) && !o.force)
-    throw io::InputError(o.out + ": exists; pass --force to replace it (nothing was written)");
+    throw text::InputError(o.out + ": exists; pass --force to replace it (nothing was written)");
   const auto px4 = io::read_px4_params(o.params);
   std::string origin;
   const YAML::Node keys = vehicle_keys(o, &origin);
   const io::Px4Vehicle v = io::vehicle_from_px4(px4, o.params, keys, origin, o.name);
-  io::write_text_file_atomic(o.out, v.yaml);
+  text::write_text_file_atomic(o.out, v.yaml);
   print_summary(v.params, o.out);
   return 0;
 }

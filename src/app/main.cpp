@@ -34,10 +34,10 @@ enum ExitCode : int {
 int exit_code_of_current_exception() {
   try {
     throw;
-  } catch (const rotorftc::io::IoError& e) {  // an output could not be written
+  } catch (const rotorftc::text::IoError& e) {  // an output could not be written
     std::fprintf(stderr, "rotorftc: I/O error: %s\n", e.what());
     return kIoFailure;
-  } catch (const rotorftc::io::InputError& e) {
+  } catch (const rotorftc::text::InputError& e) {
     std::fprintf(stderr, "rotorftc: error: %s\n", e.what());
     return kBadInput;
   } catch (const std::invalid_argument& e) {
@@ -171,12 +171,12 @@ int main(int argc, char** argv) {
   try {
     // Names and paths end up in JSON and Markdown: every argument must be UTF-8.
     for (int i = 1; i < argc; ++i)
-      rotorftc::io::require_utf8(argv[i], "argument " + std::to_string(i));
+      rotorftc::text::require_utf8(argv[i], "argument " + std::to_string(i));
     // An unknown command is named (CLI11 would only say that one is required).
     if (argc > 1 && argv[1][0] != '-' && find_subcommand(app, argv[1]) == nullptr)
-      throw rotorftc::io::InputError(std::string("unknown command '") + argv[1] +
-                                     "': expected one of " + subcommand_list(app) +
-                                     " (rotorftc --help)");
+      throw rotorftc::text::InputError(std::string("unknown command '") + argv[1] +
+                                       "': expected one of " + subcommand_list(app) +
+                                       " (rotorftc --help)");
   } catch (...) {
     return exit_code_of_current_exception();
   }

@@ -47,13 +47,13 @@ report::PlotOptions FigureStyleCli::options() const {
     o.style = report::parse_figure_style(style);
     o.paper_width = report::parse_paper_width(width);
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(e.what());
+    throw text::InputError(e.what());
   }
   return o;
 }
 
 std::string describe_run(const std::string& name, const scenario::Metrics& m) {
-  auto fixed = [](double v, int digits) { return io::fixed_text(v, digits); };
+  auto fixed = [](double v, int digits) { return text::fixed_text(v, digits); };
   std::string out = name + ": " + m.status + " at t = " + fixed(m.status_time_s, 2) +
                     " s; position RMSE " + fixed(m.position_rmse_m, 4) + " m";
   if (m.has_fault())

@@ -27,7 +27,7 @@ std::vector<std::string> plot_run_dir(const std::string& dir,
                                       const report::PlotOptions& figures = {});
 
 /// Adds --style default|paper and --width single|double|both to a command; options() turns
-/// the parsed strings into plot options (throws io::InputError for a bad value).
+/// the parsed strings into plot options (throws text::InputError for a bad value).
 struct FigureStyleCli {
   std::string style = "default";
   std::string width = "both";

@@ -115,10 +115,10 @@ TEST(PaperCli, WritesRunsComparisonsAndASummaryThatMatchesTheMetricsFiles) {
   std::istringstream csv(read_file(d.path() / "out" / "summary.csv"));
   std::string header_line, line;
   std::getline(csv, header_line);
-  const std::vector<std::string_view> header = io::split(header_line, ',');
+  const std::vector<std::string_view> header = text::split(header_line, ',');
   int rows = 0;
   while (std::getline(csv, line)) {
-    const std::vector<std::string_view> cells = io::split(line, ',');
+    const std::vector<std::string_view> cells = text::split(line, ',');
     ASSERT_EQ(cells.size(), header.size());
     const std::string name(cells[0]);
     EXPECT_EQ(name, names[static_cast<std::size_t>(rows)]);
@@ -163,7 +163,7 @@ TEST(PaperCli, SeedsFlyEveryRunOverConsecutiveSeedsAndTheSummaryIsTheirStatistic
   std::istringstream csv(read_file(d.path() / "out" / "seeds.csv"));
   std::string line;
   std::getline(csv, line);
-  const std::vector<std::string_view> header = io::split(line, ',');
+  const std::vector<std::string_view> header = text::split(line, ',');
   auto column = [&](std::string_view name) {
     for (std::size_t c = 0; c < header.size(); ++c)
       if (header[c] == name) return c;
@@ -174,7 +174,7 @@ TEST(PaperCli, SeedsFlyEveryRunOverConsecutiveSeedsAndTheSummaryIsTheirStatistic
                     c_rmse = column("position_rmse_m");
   std::map<std::string, std::vector<double>> rmse;  // run -> RMSE by seed 1, 2, 3
   while (std::getline(csv, line)) {
-    const std::vector<std::string_view> cells = io::split(line, ',');
+    const std::vector<std::string_view> cells = text::split(line, ',');
     ASSERT_EQ(cells.size(), header.size()) << line;
     const std::string run(cells[c_run]);
     EXPECT_EQ(std::stoi(std::string(cells[c_seed])), static_cast<int>(rmse[run].size()) + 1)

@@ -34,7 +34,7 @@ const std::string kKeys = kRoot + "/examples/px4/x500_keys.yaml";
 std::string error_of(const std::string& text) {
   try {
     io::parse_px4_params(text, "t.params");
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     return e.what();
   }
   return "";
@@ -154,7 +154,7 @@ std::string convert_error(const std::string& params, const std::string& keys) {
   try {
     io::vehicle_from_px4(io::parse_px4_params(params, "p.params"), "p.params", YAML::Load(keys),
                          "k.yaml", "");
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     return e.what();
   }
   return "";

@@ -37,10 +37,10 @@ std::vector<std::string> lines(const std::string& text) {
 // Column `name` of every row of a runs.csv.
 std::vector<std::string> column(const fs::path& runs_csv, const std::string& name) {
   const auto ls = lines(read_file(runs_csv));
-  const auto h = io::split_csv(ls.at(0));
+  const auto h = text::split_csv(ls.at(0));
   const auto c = static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
   std::vector<std::string> out;
-  for (std::size_t i = 1; i < ls.size(); ++i) out.push_back(io::split_csv(ls[i]).at(c));
+  for (std::size_t i = 1; i < ls.size(); ++i) out.push_back(text::split_csv(ls[i]).at(c));
   return out;
 }
 

@@ -79,13 +79,13 @@ TEST_P(RotorCount, RunsCsvResumesAndMergesWithOneColumnPerRotor) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto ls = lines_of(read_file(d.path() / "whole" / "runs.csv"));
   ASSERT_EQ(ls.size(), 5u);
-  const auto h = io::split_csv(ls[0]);
+  const auto h = text::split_csv(ls[0]);
   EXPECT_NE(std::find(h.begin(), h.end(), "rotor_speed_max_rpm_" + std::to_string(n)), h.end());
   EXPECT_EQ(std::find(h.begin(), h.end(), "rotor_speed_max_rpm_" + std::to_string(n + 1)), h.end());
   const auto c_n = static_cast<std::size_t>(
       std::find(h.begin(), h.end(), "rotor_speed_mean_rpm_" + std::to_string(n)) - h.begin());
   for (std::size_t i = 1; i < ls.size(); ++i) {
-    const auto f = io::split_csv(ls[i]);
+    const auto f = text::split_csv(ls[i]);
     ASSERT_EQ(f.size(), h.size()) << ls[i];
     EXPECT_GT(std::stod(f.at(c_n)), 0.0) << "rotor " << n << " spins: " << ls[i];
   }
@@ -125,11 +125,11 @@ TEST(CampaignOutputs, AGridOverVehiclesHasTheColumnsOfTheLargest) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto ls = lines_of(read_file(d.path() / "o" / "runs.csv"));
   ASSERT_EQ(ls.size(), 3u);
-  const auto h = io::split_csv(ls[0]);
+  const auto h = text::split_csv(ls[0]);
   const auto c6 =
       static_cast<std::size_t>(std::find(h.begin(), h.end(), "rotor_speed_max_rpm_6") - h.begin());
   ASSERT_LT(c6, h.size());
-  const auto quad = io::split_csv(ls[1]), hexa = io::split_csv(ls[2]);
+  const auto quad = text::split_csv(ls[1]), hexa = text::split_csv(ls[2]);
   ASSERT_EQ(quad.size(), h.size());
   ASSERT_EQ(hexa.size(), h.size());
   EXPECT_EQ(quad[c6], "");
@@ -147,9 +147,9 @@ TEST(CampaignOutputs, ResumeFliesAgainTheRowsThatContradictTheirIndex) {
   const std::string whole = read_file(csv);
   auto ls = lines_of(whole);
   auto edit = [&](std::size_t row, std::size_t field, const std::string& v) {
-    auto f = io::split_csv(ls[row]);
+    auto f = text::split_csv(ls[row]);
     f[field] = v;
-    std::string line = io::join_csv(f);
+    std::string line = text::join_csv(f);
     line.pop_back();
     ls[row] = line;
   };

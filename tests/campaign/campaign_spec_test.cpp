@@ -79,7 +79,7 @@ void expect_bad(const std::string& text, int line, std::initializer_list<std::st
   try {
     campaign::load_campaign(d / "bad.yaml");
     ADD_FAILURE() << "no error for:\n" << text;
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     const std::string msg = e.what();
     const std::string where =
         d / "bad.yaml" + (line > 0 ? ":" + std::to_string(line) : std::string());
@@ -175,7 +175,7 @@ TEST(Shard, ParsesKOverNAndRejectsTheRest) {
   EXPECT_TRUE(s.contains(5));
   EXPECT_FALSE(s.contains(4));
   for (const char* bad : {"3/2", "2/2", "0/0", "a/b", "1", "/2", "1/", "-1/2", "1/2/3", " 1/2"})
-    EXPECT_THROW(campaign::parse_shard(bad), io::InputError) << bad;
+    EXPECT_THROW(campaign::parse_shard(bad), text::InputError) << bad;
 }
 
 }  // namespace

@@ -15,20 +15,20 @@ namespace {
 
 TEST(RunsTable, CsvFieldsWithCommasAndQuotesRoundTrip) {
   const std::vector<std::string> fields = {"1", "[0, 0, -2]", "say \"hi\"", "", "plain"};
-  std::string line = io::join_csv(fields);
+  std::string line = text::join_csv(fields);
   ASSERT_EQ(line.back(), '\n');
   line.pop_back();
-  EXPECT_EQ(io::split_csv(line), fields);
+  EXPECT_EQ(text::split_csv(line), fields);
 }
 
 TEST(RunsTable, CsvLineBreaksCrAndQuotesRoundTripPerRfc4180) {
   const std::vector<std::string> fields = {"a\nb", "c\r\nd", "\"", ",", "", " x ", "\r"};
-  std::string line = io::join_csv(fields);
+  std::string line = text::join_csv(fields);
   ASSERT_EQ(line.back(), '\n');
   line.pop_back();
-  EXPECT_EQ(io::split_csv(line), fields) << line;
+  EXPECT_EQ(text::split_csv(line), fields) << line;
   // Quoted per RFC 4180: a field with a line break is quoted, a quote doubled.
-  EXPECT_EQ(io::join_csv({"a\nb", "q\"", "plain"}), "\"a\nb\",\"q\"\"\",plain\n");
+  EXPECT_EQ(text::join_csv({"a\nb", "q\"", "plain"}), "\"a\nb\",\"q\"\"\",plain\n");
 }
 
 // Metrics of a flight with n rotors, with distinct per-rotor values (rotor i: 1000 i rpm).
@@ -54,7 +54,7 @@ TEST(RunsTable, HeaderAndRowsAgreeForFourSixAndEightRotors) {
     scenario::Scenario s;
     std::string row = campaign::format_row(r, s, metrics_of(n), n);
     row.pop_back();
-    const auto f = io::split_csv(row);
+    const auto f = text::split_csv(row);
     ASSERT_EQ(f.size(), h.size()) << n << " rotors";
     for (int i = 1; i <= n; ++i) {
       const auto c = std::find(h.begin(), h.end(), "rotor_speed_max_rpm_" + std::to_string(i));
@@ -65,7 +65,7 @@ TEST(RunsTable, HeaderAndRowsAgreeForFourSixAndEightRotors) {
               h.end());
     std::string err = campaign::error_row(r, 1, n, "boom");
     err.pop_back();
-    EXPECT_EQ(io::split_csv(err).size(), h.size());
+    EXPECT_EQ(text::split_csv(err).size(), h.size());
   }
   // A four-rotor run in an eight-column table leaves rotors 5..8 empty; more rotors than
   // columns is refused, never a row longer than its header.
@@ -74,7 +74,7 @@ TEST(RunsTable, HeaderAndRowsAgreeForFourSixAndEightRotors) {
   std::string row = campaign::format_row(r, s, metrics_of(4), 8);
   row.pop_back();
   const auto h = campaign::runs_header({}, 8);
-  const auto f = io::split_csv(row);
+  const auto f = text::split_csv(row);
   ASSERT_EQ(f.size(), h.size());
   EXPECT_EQ(f[static_cast<std::size_t>(std::find(h.begin(), h.end(), "rotor_speed_max_rpm_5") -
                                        h.begin())],
@@ -98,7 +98,7 @@ TEST(RunsTable, ErrorRowsHaveEveryColumn) {
   r.values = {"0.5", "true"};
   std::string row = campaign::error_row(r, 2, 4, "boom, \"bad\"\nsecond\x1b[31m line");
   row.pop_back();
-  const auto f = io::split_csv(row);
+  const auto f = text::split_csv(row);
   const auto h = campaign::runs_header({"a", "b"}, 4);
   ASSERT_EQ(f.size(), h.size());
   EXPECT_EQ(f[static_cast<std::size_t>(std::find(h.begin(), h.end(), "status") - h.begin())],
@@ -132,9 +132,9 @@ TEST(RunsTable, ScanKeepsCompleteRowsOnceAndSortRewritesByIndex) {
   TempDir d("runs_table");
   const campaign::CampaignSpec c = two_point_campaign();
   const auto path = d.path() / "runs.csv";
-  const std::string head = io::join_csv(campaign::runs_header(c));
-  const std::string r0 = io::join_csv(row_for(c, 0)), r1 = io::join_csv(row_for(c, 1)),
-                    r2 = io::join_csv(row_for(c, 2));
+  const std::string head = text::join_csv(campaign::runs_header(c));
+  const std::string r0 = text::join_csv(row_for(c, 0)), r1 = text::join_csv(row_for(c, 1)),
+                    r2 = text::join_csv(row_for(c, 2));
   std::string extra = r1;
   extra.insert(extra.size() - 1, ",extra");
   std::string cut = r1;
@@ -166,11 +166,11 @@ TEST(RunsTable, ScanDropsRowsThatContradictTheirIndexAndStripsCr) {
   TempDir d("runs_table_index");
   const campaign::CampaignSpec c = two_point_campaign();
   const auto path = d.path() / "runs.csv";
-  const std::string head = io::join_csv(campaign::runs_header(c));
+  const std::string head = text::join_csv(campaign::runs_header(c));
   auto with = [&](std::int64_t i, std::size_t field, const std::string& v) {
     auto f = row_for(c, i);
     f[field] = v;
-    return io::join_csv(f);
+    return text::join_csv(f);
   };
   struct Case {
     std::string row, why;
@@ -180,8 +180,8 @@ TEST(RunsTable, ScanDropsRowsThatContradictTheirIndexAndStripsCr) {
       {with(1, 1, "99"), "point"},
       {with(1, 2, "0"), "replicate"},
       {with(1, 4, "0.75"), "faults.0.loss"},
-      {"0" + io::join_csv(row_for(c, 1)), "canonical"},
-      {io::join_csv(row_for(c, 1, "exploded")), "status"},
+      {"0" + text::join_csv(row_for(c, 1)), "canonical"},
+      {text::join_csv(row_for(c, 1, "exploded")), "status"},
   };
   for (const auto& b : bad) {
     write_file(path, head + b.row);
@@ -194,7 +194,7 @@ TEST(RunsTable, ScanDropsRowsThatContradictTheirIndexAndStripsCr) {
     EXPECT_EQ(dropped, 1u) << b.row;
     EXPECT_NE(why.find(b.why), std::string::npos) << why;
   }
-  std::string crlf = io::join_csv(row_for(c, 3));
+  std::string crlf = text::join_csv(row_for(c, 3));
   crlf.insert(crlf.size() - 1, "\r");
   std::string head_crlf = head;
   head_crlf.insert(head_crlf.size() - 1, "\r");
@@ -205,7 +205,7 @@ TEST(RunsTable, ScanDropsRowsThatContradictTheirIndexAndStripsCr) {
   EXPECT_EQ(campaign::scan_runs_file(path, c, &done, &dropped, nullptr,
                                      [&](std::int64_t, const std::string& l) { line = l; }),
             1);
-  EXPECT_EQ(line, io::join_csv(row_for(c, 3)));
+  EXPECT_EQ(line, text::join_csv(row_for(c, 3)));
 }
 
 TEST(RunsTable, ScanRejectsAnotherHeader) {
@@ -215,7 +215,7 @@ TEST(RunsTable, ScanRejectsAnotherHeader) {
   std::size_t dropped = 0;
   EXPECT_THROW(campaign::scan_runs_file(d.path() / "runs.csv", two_point_campaign(), &done,
                                         &dropped, nullptr, [](std::int64_t, const std::string&) {}),
-               io::InputError);
+               text::InputError);
 }
 
 // The character set of campaign names and values, and what a terminal line shows of the rest.

@@ -128,7 +128,7 @@ TEST(SensorKeys, MeasuredRotorSpeedIsRefusedWithTheTelemetryKeys) {
     try {
       default_scenario({set});
       FAIL() << "accepted " << set;
-    } catch (const io::InputError& e) {
+    } catch (const text::InputError& e) {
       const std::string m = e.what();
       EXPECT_NE(m.find("sensors.measured_rotor_speed"), std::string::npos) << m;
       EXPECT_NE(m.find("sensors.rotor_speed.rate_hz"), std::string::npos) << m;

@@ -15,7 +15,7 @@ namespace {
 std::string error_of(const std::string& text) {
   try {
     load_yaml_string(text, "f.yaml");
-  } catch (const InputError& e) {
+  } catch (const text::InputError& e) {
     return e.what();
   }
   return "";

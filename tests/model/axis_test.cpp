@@ -170,7 +170,7 @@ TEST(RotorAxis, VehicleFileReadsTheAxisAndRefusesBadOnesNamingFileAndKey) {
     try {
       (void)io::load_vehicle_file(path);
       ADD_FAILURE() << b.axis;
-    } catch (const io::InputError& e) {
+    } catch (const text::InputError& e) {
       const std::string m = e.what();
       EXPECT_NE(m.find(path), std::string::npos) << m;
       EXPECT_NE(m.find(b.what), std::string::npos) << m;

@@ -320,10 +320,10 @@ TEST(Telemetry, EveryControllerWritesExactlyTheColumnsItNames) {
 TEST(ModelError, KeysHaveNoErrorAsDefaultAndAreRangeChecked) {
   const Scenario s = default_scenario();
   EXPECT_TRUE(s.model_error.none());
-  EXPECT_THROW(default_scenario({"model_error.inertia_scale=0"}), io::InputError);
-  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=-1"}), io::InputError);
-  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=1.5"}), io::InputError);
-  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=21"}), io::InputError);
+  EXPECT_THROW(default_scenario({"model_error.inertia_scale=0"}), text::InputError);
+  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=-1"}), text::InputError);
+  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=1.5"}), text::InputError);
+  EXPECT_THROW(default_scenario({"model_error.gyro_delay_steps=21"}), text::InputError);
 }
 
 }  // namespace

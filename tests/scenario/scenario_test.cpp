@@ -47,7 +47,7 @@ void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
   try {
     f();
     FAIL() << "no error";
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     for (const auto& s : fragments)
       EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
   }
@@ -98,7 +98,7 @@ TEST(ScenarioKeys, EveryRangeEndIsAcceptedWhereClosedAndRejectedWhereOpen) {
       bool parsed = true;
       try {
         apply_override(s, k.path + "=" + text, "--set");
-      } catch (const io::InputError&) {
+      } catch (const text::InputError&) {
         parsed = false;
       }
       EXPECT_EQ(parsed, !open) << k.path << " = " << text;
@@ -323,7 +323,7 @@ TEST(Scenario, UncertaintyKeysAreRefusedWithTheirModelErrorEquivalent) {
   try {
     default_scenario({"uncertainty.mass_scale=1.25"});
     FAIL() << "uncertainty.mass_scale was accepted";
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("uncertainty.mass_scale = 1.25"), std::string::npos) << what;
     EXPECT_NE(what.find("model_error.mass_scale = 0.8"), std::string::npos) << what;
@@ -338,7 +338,7 @@ TEST(Scenario, UncertaintyKeysAreRefusedWithTheirModelErrorEquivalent) {
   try {
     load_scenario(file);
     FAIL() << "an uncertainty block was accepted";
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(file + ":3: uncertainty.inertia_scale = 2"), std::string::npos) << what;
     EXPECT_NE(what.find("model_error.inertia_scale = 0.5"), std::string::npos) << what;

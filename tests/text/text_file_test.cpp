@@ -14,7 +14,7 @@
 #include "rotorftc/text/error.hpp"
 #include "rotorftc/text/text_file.hpp"
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 namespace {
 
 namespace fs = std::filesystem;
@@ -186,4 +186,4 @@ TEST(TextFiles, NoSourceIncludesRegex) {
 }
 
 }  // namespace
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

@@ -19,7 +19,7 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using rotorftc::io::InputError;
+using rotorftc::text::InputError;
 using rotorftc::viewer::write_view;
 
 namespace {

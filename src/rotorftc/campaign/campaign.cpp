@@ -24,7 +24,7 @@ constexpr std::int64_t kMaxCheckedPoints = 20000;
 constexpr std::int64_t kMaxGridValues = 1'000'000;
 
 [[noreturn]] void fail(const std::string& file, long line, const std::string& message) {
-  throw io::InputError(io::located(file, line, message));
+  throw text::InputError(text::located(file, line, message));
 }
 
 // Campaign texts (name, set, grid and choice values) go into runs.csv rows, campaign.yaml,
@@ -66,7 +66,7 @@ void apply(scenario::Scenario& s, const std::string& key, const std::string& tex
   const std::string origin = "campaign";
   try {
     scenario::apply_override(s, assignment, origin);
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     std::string rest = override_message(e.what(), origin + " " + assignment);
     // The registry names list items generically ("faults[].loss"): name the concrete key.
     int index = -1;
@@ -81,7 +81,7 @@ void validate_at(const scenario::Scenario& s, const std::string& file, long line
                  const std::string& context) {
   try {
     s.validate("campaign");
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     fail(file, line, context + ": " + override_message(e.what(), "campaign"));
   }
 }
@@ -113,7 +113,7 @@ double read_number(const YAML::Node& n, const std::string& file, const std::stri
 std::int64_t read_count(const YAML::Node& n, const std::string& file, const std::string& what,
                         std::int64_t lo, std::int64_t hi) {
   double v = 0.0;
-  if (!n.IsScalar() || !io::parse_finite_double(n.Scalar(), &v) || v != std::floor(v) ||
+  if (!n.IsScalar() || !text::parse_finite_double(n.Scalar(), &v) || v != std::floor(v) ||
       v < static_cast<double>(lo) || v > static_cast<double>(hi))
     fail(file, io::line_of(n),
          what + " = " + io::describe(n) + ": expected a whole number in [" + std::to_string(lo) +
@@ -174,7 +174,7 @@ std::vector<std::string> grid_values(const YAML::Node& n, const std::string& key
       // from + i step, rounded to 12 significant digits so 0.01 steps give 0.03, not
       // 0.030000000000000002.
       double v = 0.0;
-      io::parse_finite_double(io::general_text(from + static_cast<double>(i) * step, 12), &v);
+      text::parse_finite_double(text::general_text(from + static_cast<double>(i) * step, 12), &v);
       values.push_back(number_text(v));
     }
   } else {
@@ -371,7 +371,7 @@ void read_base(const YAML::Node& root, const std::string& file, CampaignSpec* c)
   }
   try {
     c->base = scenario::load_scenario(c->base_path);
-  } catch (const io::InputError& e) {
+  } catch (const text::InputError& e) {
     fail(file, io::line_of(root["base"]), std::string("base: ") + e.what());
   }
   for (std::size_t i = 0; i < c->base_sets.size(); ++i) {
@@ -389,7 +389,7 @@ void note_vehicle(const std::string& key, const scenario::Scenario& s, CampaignS
   if (key != "vehicle" || s.vehicle_file.empty()) return;
   for (const auto& [f, h] : c->vehicle_files)
     if (f == s.vehicle_file) return;
-  c->vehicle_files.emplace_back(s.vehicle_file, campaign_id(io::read_text_file(s.vehicle_file)));
+  c->vehicle_files.emplace_back(s.vehicle_file, campaign_id(text::read_text_file(s.vehicle_file)));
 }
 
 // A key may be varied once, and never the per-run seed.

@@ -61,7 +61,7 @@ struct CampaignSpec {
 
 /// Reads and validates a campaign file: every key against the scenario registry, every grid
 /// value and sampling bound against the key's range, counts against kMaxRuns. Runs nothing,
-/// writes nothing. Throws io::InputError "FILE:LINE: key: what is wrong".
+/// writes nothing. Throws text::InputError "FILE:LINE: key: what is wrong".
 CampaignSpec load_campaign(const std::string& path);
 
 /// Run `index` (0 <= index < runs()): its point, replicate, seed and varied values.
@@ -80,7 +80,7 @@ RunSpec run_spec(const CampaignSpec& c, std::int64_t index);
 /// values, seed): `rotorftc run BASE --set ...` flies the same run.
 std::vector<std::string> run_overrides(const CampaignSpec& c, const RunSpec& r);
 
-/// The run's scenario (base + values + seed), validated. Throws io::InputError.
+/// The run's scenario (base + values + seed), validated. Throws text::InputError.
 scenario::Scenario make_scenario(const CampaignSpec& c, const RunSpec& r);
 
 /// The resolved campaign as YAML without its shard (what resume and merge compare), and its id

@@ -28,7 +28,7 @@ namespace rotorftc::campaign {
 
 Shard parse_shard(const std::string& text) {
   const auto fail = [&]() -> Shard {
-    throw io::InputError(
+    throw text::InputError(
         "--shard " + text +
         ": expected K/N with whole numbers 0 <= K < N (0-based: shard K runs the runs "
         "K, K + N, K + 2N, ...)");
@@ -40,8 +40,8 @@ Shard parse_shard(const std::string& text) {
       b.find_first_not_of("0123456789") != std::string::npos || a.size() > 8 || b.size() > 8)
     return fail();
   Shard s;
-  if (!io::parse_integer(a, &s.index, std::int64_t{0}) ||
-      !io::parse_integer(b, &s.count, std::int64_t{1}) || s.index >= s.count)
+  if (!text::parse_integer(a, &s.index, std::int64_t{0}) ||
+      !text::parse_integer(b, &s.count, std::int64_t{1}) || s.index >= s.count)
     return fail();
   return s;
 }
@@ -145,7 +145,7 @@ DirInfo read_dir_info(const std::filesystem::path& dir) {
   const std::string file = (dir / kCampaignFile).string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
-    throw io::InputError(io::located(file, 0, "missing: not a campaign output directory"));
+    throw text::InputError(text::located(file, 0, "missing: not a campaign output directory"));
   const YAML::Node root = io::load_yaml_file(file);
   DirInfo d;
   try {
@@ -157,16 +157,17 @@ DirInfo read_dir_info(const std::filesystem::path& dir) {
     for (const auto& s : root["set"]) d.sets.push_back(s.as<std::string>());
     d.runs = root["runs"].as<std::int64_t>();
   } catch (const std::exception& e) {
-    throw io::InputError(io::located(file, 0, std::string("malformed campaign file: ") + e.what()));
+    throw text::InputError(
+        text::located(file, 0, std::string("malformed campaign file: ") + e.what()));
   }
   if (d.runs < 1 || d.runs > kMaxRuns)  // checked before anything is sized by it
-    throw io::InputError(io::located(file, io::line_of(root["runs"]),
-                                     "runs = " + std::to_string(d.runs) +
-                                         ": expected a whole number in [1, " +
-                                         std::to_string(kMaxRuns) + "]"));
-  const std::string actual = campaign_id(identity_part(io::read_text_file(file)));
+    throw text::InputError(text::located(file, io::line_of(root["runs"]),
+                                         "runs = " + std::to_string(d.runs) +
+                                             ": expected a whole number in [1, " +
+                                             std::to_string(kMaxRuns) + "]"));
+  const std::string actual = campaign_id(identity_part(text::read_text_file(file)));
   if (actual != d.id)
-    throw io::InputError(io::located(
+    throw text::InputError(text::located(
         file, io::line_of(root["id"]),
         "id " + display_text(d.id) + " is not the hash of the campaign below it (" + actual +
             "): the file was changed after rotorftc wrote it, so its runs cannot be trusted; "
@@ -174,14 +175,15 @@ DirInfo read_dir_info(const std::filesystem::path& dir) {
   try {
     d.layout = read_layout(root);
   } catch (const std::exception& e) {
-    throw io::InputError(io::located(file, 0, std::string("malformed campaign file: ") + e.what()));
+    throw text::InputError(
+        text::located(file, 0, std::string("malformed campaign file: ") + e.what()));
   }
   if (d.layout.runs() != d.runs)
-    throw io::InputError(io::located(file, io::line_of(root["runs"]),
-                                     "runs = " + std::to_string(d.runs) +
-                                         " but the grid, samples "
-                                         "and seeds give " +
-                                         std::to_string(d.layout.runs())));
+    throw text::InputError(text::located(file, io::line_of(root["runs"]),
+                                         "runs = " + std::to_string(d.runs) +
+                                             " but the grid, samples "
+                                             "and seeds give " +
+                                             std::to_string(d.layout.runs())));
   return d;
 }
 
@@ -239,7 +241,7 @@ DirLock::DirLock(const std::filesystem::path& dir, Mode mode) {
   const std::string file = (dir / kLockFile).string();
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0 && mode == Mode::kShared) return;  // a read-only input
-  if (fd_ < 0) io::throw_io_error(file, "cannot open the lock file", errno);
+  if (fd_ < 0) text::throw_io_error(file, "cannot open the lock file", errno);
   const int op = (mode == Mode::kExclusive ? LOCK_EX : LOCK_SH) | LOCK_NB;
   while (::flock(fd_, op) != 0) {
     if (errno == EINTR) continue;
@@ -247,17 +249,18 @@ DirLock::DirLock(const std::filesystem::path& dir, Mode mode) {
     const std::string holder = err == EWOULDBLOCK ? describe_holder(fd_) : std::string();
     ::close(fd_);
     fd_ = -1;
-    if (err != EWOULDBLOCK) io::throw_io_error(file, "cannot lock", err);
-    throw io::InputError(io::located(dir.string(), 0,
-                                     "in use by another rotorftc process (" + holder +
-                                         "); wait for it to finish or choose another directory"));
+    if (err != EWOULDBLOCK) text::throw_io_error(file, "cannot lock", err);
+    throw text::InputError(
+        text::located(dir.string(), 0,
+                      "in use by another rotorftc process (" + holder +
+                          "); wait for it to finish or choose another directory"));
   }
   if (mode == Mode::kShared) return;
-  const std::string text = "pid: " + std::to_string(::getpid()) + "\nhost: " + io::host_name() +
+  const std::string text = "pid: " + std::to_string(::getpid()) + "\nhost: " + text::host_name() +
                            "\nstarted: " + utc_now() + "\ncommand: " + own_command_line() + "\n";
   if (::ftruncate(fd_, 0) != 0 ||
       ::pwrite(fd_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()))
-    io::throw_io_error(file, "cannot write the lock file", errno);
+    text::throw_io_error(file, "cannot write the lock file", errno);
 }
 
 DirLock::~DirLock() {
@@ -268,7 +271,7 @@ namespace {
 
 // A regular file (not a link) named like AtomicFile's temporaries.
 bool is_temporary(const std::filesystem::path& p) {
-  if (p.filename().string().rfind(io::kTempPrefix, 0) != 0) return false;
+  if (p.filename().string().rfind(text::kTempPrefix, 0) != 0) return false;
   struct stat st {};
   return ::lstat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
@@ -297,7 +300,7 @@ void remove_stale_temporaries(const std::filesystem::path& dir) {
 std::filesystem::path run_dir(const std::filesystem::path& dir, std::int64_t index,
                               std::int64_t runs) {
   const int digits = static_cast<int>(std::to_string(std::max<std::int64_t>(runs - 1, 0)).size());
-  return dir / kRunDirs / io::zero_padded(static_cast<long long>(index), digits);
+  return dir / kRunDirs / text::zero_padded(static_cast<long long>(index), digits);
 }
 
 }  // namespace rotorftc::campaign

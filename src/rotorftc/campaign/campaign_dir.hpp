@@ -28,7 +28,7 @@ struct Shard {
   }
   std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
-/// Parses "K/N". Throws io::InputError "--shard TEXT: expected K/N with 0 <= K < N".
+/// Parses "K/N". Throws text::InputError "--shard TEXT: expected K/N with 0 <= K < N".
 Shard parse_shard(const std::string& text);
 
 /// What campaign.yaml says (enough to summarise and merge without the campaign file).
@@ -48,14 +48,14 @@ struct DirInfo {
 
 /// Text of campaign.yaml for this campaign and shard.
 std::string campaign_file_text(const CampaignSpec& c, const Shard& shard);
-/// Reads DIR/campaign.yaml. Throws io::InputError naming the file when missing or malformed, or
+/// Reads DIR/campaign.yaml. Throws text::InputError naming the file when missing or malformed, or
 /// when its id is not the hash of what follows its shard line (the file was edited), or its
 /// runs disagree with its grid, samples and seeds.
 DirInfo read_dir_info(const std::filesystem::path& dir);
 
 /// An advisory lock (flock(2)) on DIR/.rotorftc.lock for the life of the object. kExclusive (a
 /// campaign, a resume, merge's --out) writes the holder into the file: pid, host, start time
-/// and command line. A directory already locked is refused at once: io::InputError (exit 2)
+/// and command line. A directory already locked is refused at once: text::InputError (exit 2)
 /// naming the holder. kShared (merge's inputs) conflicts only with an exclusive holder; an input
 /// directory that cannot hold a lock file (read-only) is read unlocked.
 class DirLock {
@@ -71,10 +71,10 @@ class DirLock {
 };
 
 /// Whether DIR holds nothing but its lock file and rotorftc's temporaries (regular files named
-/// io::kTempPrefix*, left by a killed process).
+/// text::kTempPrefix*, left by a killed process).
 bool empty_but_lock(const std::filesystem::path& dir);
 
-/// Removes rotorftc's temporaries (regular files named io::kTempPrefix*, never through a link)
+/// Removes rotorftc's temporaries (regular files named text::kTempPrefix*, never through a link)
 /// from DIR, DIR/figures and DIR/figures/paper: what a killed campaign, merge or summary left.
 /// Call only while holding DIR's exclusive lock (every writer there holds it, so none is live).
 void remove_stale_temporaries(const std::filesystem::path& dir);

@@ -33,7 +33,7 @@ class RowWriter {
  public:
   explicit RowWriter(const fs::path& path) : path_(path.string()) {
     fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd_ < 0) io::throw_io_error(path_, "cannot be opened for appending", errno);
+    if (fd_ < 0) text::throw_io_error(path_, "cannot be opened for appending", errno);
   }
   ~RowWriter() {
     if (fd_ >= 0) ::close(fd_);
@@ -45,7 +45,7 @@ class RowWriter {
     while (off < row.size()) {
       const ssize_t n = ::write(fd_, row.data() + off, row.size() - off);
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) io::throw_io_error(path_, "write failed", n < 0 ? errno : ENOSPC);
+      if (n <= 0) text::throw_io_error(path_, "write failed", n < 0 ? errno : ENOSPC);
       off += static_cast<std::size_t>(n);
     }
   }
@@ -59,18 +59,18 @@ class RowWriter {
 // that an interrupted --force never leaves a directory that resumes into a mixture), which is
 // then removed.
 void remove_outputs(const fs::path& dir) {
-  const fs::path trash = dir / (".rotorftc-staging-" + io::unique_suffix());
+  const fs::path trash = dir / (".rotorftc-staging-" + text::unique_suffix());
   std::error_code ec;
   fs::create_directory(trash, ec);
-  if (ec) io::throw_io_error(trash.string(), "cannot create a folder", ec.value());
+  if (ec) text::throw_io_error(trash.string(), "cannot create a folder", ec.value());
   // The marker proves rotorftc made it: a kill before the removal leaves a folder that the next
   // run beside it clears (io::remove_staging_dir), never one it must leave alone.
-  io::write_text_file_atomic((trash / io::kStagingMarker).string(),
-                             "campaign outputs moved aside by --force\n");
+  text::write_text_file_atomic((trash / io::kStagingMarker).string(),
+                               "campaign outputs moved aside by --force\n");
   for (const char* name : {kCampaignFile, kRunsFile, kSummaryFile, kFiguresDir, kRunDirs}) {
     fs::rename(dir / name, trash / name, ec);
     if (ec && ec != std::errc::no_such_file_or_directory)
-      io::throw_io_error((dir / name).string(), "cannot be removed", ec.value());
+      text::throw_io_error((dir / name).string(), "cannot be removed", ec.value());
   }
   io::remove_tree_no_follow(trash.string());  // never through a link, even one swapped in
 }
@@ -81,7 +81,7 @@ scenario::Metrics fly_with_log(const CampaignSpec& c, scenario::Scenario s, cons
                                const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir.parent_path(), ec);
-  if (ec) io::throw_io_error(dir.parent_path().string(), "cannot create the folder", ec.value());
+  if (ec) text::throw_io_error(dir.parent_path().string(), "cannot create the folder", ec.value());
   s.name = c.name + "_" + std::to_string(r.index);
   if (!(s.log_rate_hz > 0))
     s.log_rate_hz = c.base.log_rate_hz > 0 ? c.base.log_rate_hz : kDefaultLogRateHz;
@@ -99,7 +99,7 @@ KeepLogs parse_keep_logs(const std::string& text) {
   if (text == "none") return KeepLogs::kNone;
   if (text == "failures") return KeepLogs::kFailures;
   if (text == "all") return KeepLogs::kAll;
-  throw io::InputError("--keep-logs " + text + ": expected none, failures or all");
+  throw text::InputError("--keep-logs " + text + ": expected none, failures or all");
 }
 
 std::string shell_quote(const std::string& w) {
@@ -130,36 +130,38 @@ bool prepare_campaign_dir(const fs::path& dir, const std::string& id,
   std::error_code ec;
   const bool has_campaign = fs::is_regular_file(dir / kCampaignFile, ec);
   if (fs::is_symlink(dir, ec))
-    throw io::InputError(io::located(o.out_dir, 0,
-                                     "is a symbolic link: rotorftc never writes through one; give "
-                                     "the directory it points to"));
+    throw text::InputError(
+        text::located(o.out_dir, 0,
+                      "is a symbolic link: rotorftc never writes through one; give "
+                      "the directory it points to"));
   bool resuming = false;
   if (o.resume && has_campaign) {
     const DirInfo info = read_dir_info(dir);
     if (info.id != id)
-      throw io::InputError(
-          io::located((dir / kCampaignFile).string(), 0,
-                      "written by another campaign (or the campaign or its base scenario changed "
-                      "since; id " +
-                          info.id + ", now " + id + "): nothing to resume"));
+      throw text::InputError(
+          text::located((dir / kCampaignFile).string(), 0,
+                        "written by another campaign (or the campaign or its base scenario changed "
+                        "since; id " +
+                            info.id + ", now " + id + "): nothing to resume"));
     if (info.shard.index != o.shard.index || info.shard.count != o.shard.count)
-      throw io::InputError(
-          io::located((dir / kCampaignFile).string(), 0,
-                      "holds shard " + info.shard.text() + ", not --shard " + o.shard.text()));
+      throw text::InputError(
+          text::located((dir / kCampaignFile).string(), 0,
+                        "holds shard " + info.shard.text() + ", not --shard " + o.shard.text()));
     const auto h = read_header(dir / kRunsFile);
     if (!h.empty() && h != header)
-      throw io::InputError(io::located((dir / kRunsFile).string(), 1,
-                                       "the header differs from this campaign's columns"));
+      throw text::InputError(text::located((dir / kRunsFile).string(), 1,
+                                           "the header differs from this campaign's columns"));
     resuming = true;
   } else if (o.resume && fs::exists(dir, ec) && !empty_but_lock(dir)) {
-    throw io::InputError(io::located(
+    throw text::InputError(text::located(
         o.out_dir, 0, "--resume: no campaign.yaml here, and the directory is not empty"));
   } else if (!o.resume) {
     if (!o.force && fs::exists(dir, ec) && !empty_but_lock(dir))
-      throw io::InputError(io::located(o.out_dir, 0,
-                                       "output directory exists and is not empty; choose another "
-                                       "--out or pass --force to replace what rotorftc wrote "
-                                       "there"));
+      throw text::InputError(
+          text::located(o.out_dir, 0,
+                        "output directory exists and is not empty; choose another "
+                        "--out or pass --force to replace what rotorftc wrote "
+                        "there"));
     if (has_campaign || o.force) remove_outputs(dir);  // --force: start over
   }
   return resuming;
@@ -175,8 +177,8 @@ std::vector<bool> start_runs_file(const fs::path& dir, const CampaignSpec& c,
   const fs::path runs_csv = dir / kRunsFile;
   if (resuming && fs::exists(runs_csv)) {
     // Rewritten by rename under the directory's lock: no other process appends meanwhile.
-    io::AtomicFile out(runs_csv.string());
-    out.write(io::join_csv(header));
+    text::AtomicFile out(runs_csv.string());
+    out.write(text::join_csv(header));
     std::size_t dropped = 0;
     scan_runs_file(
         runs_csv, c, &done, &dropped, nullptr,
@@ -189,11 +191,11 @@ std::vector<bool> start_runs_file(const fs::path& dir, const CampaignSpec& c,
     result->dropped = static_cast<std::int64_t>(dropped);
     out.commit();
   } else {
-    io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
-    io::write_text_file_atomic(runs_csv.string(), io::join_csv(header));
+    text::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
+    text::write_text_file_atomic(runs_csv.string(), text::join_csv(header));
   }
   if (resuming)
-    io::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
+    text::write_text_file_atomic((dir / kCampaignFile).string(), campaign_file_text(c, o.shard));
   return done;
 }
 
@@ -242,17 +244,18 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   std::error_code ec;
   if (!o.force && fs::exists(dir, ec) && !fs::is_regular_file(dir / kCampaignFile, ec) &&
       !empty_but_lock(dir) && !fs::is_symlink(dir, ec))
-    throw io::InputError(io::located(
+    throw text::InputError(text::located(
         o.out_dir, 0,
         std::string(o.resume ? "--resume: no campaign.yaml here, and the directory is not empty"
                              : "output directory exists and is not empty; choose another --out "
                                "or pass --force to replace what rotorftc wrote there")));
   if (fs::is_symlink(dir, ec))
-    throw io::InputError(io::located(o.out_dir, 0,
-                                     "is a symbolic link: rotorftc never writes through one; give "
-                                     "the directory it points to"));
+    throw text::InputError(
+        text::located(o.out_dir, 0,
+                      "is a symbolic link: rotorftc never writes through one; give "
+                      "the directory it points to"));
   fs::create_directories(dir, ec);
-  if (ec) io::throw_io_error(o.out_dir, "cannot create the directory", ec.value());
+  if (ec) text::throw_io_error(o.out_dir, "cannot create the directory", ec.value());
   const DirLock dir_lock(dir, DirLock::Mode::kExclusive);  // held to the end: one per dir
   remove_stale_temporaries(dir);  // of a killed campaign: only we write here now
   const bool resuming = prepare_campaign_dir(dir, campaign_id(identity_yaml(c)), header, o);

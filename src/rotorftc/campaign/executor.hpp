@@ -15,7 +15,7 @@ namespace rotorftc::campaign {
 /// failures: a run that did not succeed (status not completed, or not recovered) is flown again
 /// with its log right after it finished (the same run: bit-identical), so the others pay nothing.
 enum class KeepLogs { kNone, kFailures, kAll };
-/// "none" | "failures" | "all"; throws io::InputError otherwise.
+/// "none" | "failures" | "all"; throws text::InputError otherwise.
 KeepLogs parse_keep_logs(const std::string& text);
 
 struct CampaignOptions {
@@ -49,13 +49,13 @@ struct CampaignResult {
   bool cancelled = false;             // stopped by CampaignOptions::cancel before the end
 };
 
-/// Refuses (io::InputError) kept logs larger than io::kMaxLogBytes in all unless `allow`
+/// Refuses (text::InputError) kept logs larger than io::kMaxLogBytes in all unless `allow`
 /// (--allow-large-log): the base scenario's log (100 Hz when it logs nothing), once per run that
 /// may be kept (every run with kAll; one with kFailures, as a lower bound).
 void check_kept_log_size(const CampaignSpec& c, KeepLogs keep_logs, bool allow);
 
 /// Checks the output directory (resume identity, --force) before writing anything, then flies
-/// every run of the shard not yet in runs.csv. Throws io::InputError for bad directories.
+/// every run of the shard not yet in runs.csv. Throws text::InputError for bad directories.
 CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o);
 
 /// "rotorftc run BASE --set k=v ... --out OUT": the command that flies run `r` alone (with a log).

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 // campaign.yaml with its shard line replaced by 0/1.
 std::string as_whole(const std::string& text, const std::string& file) {
   const auto at = text.find("\nshard: ");
-  if (at == std::string::npos) throw io::InputError(io::located(file, 0, "no shard line"));
+  if (at == std::string::npos) throw text::InputError(text::located(file, 0, "no shard line"));
   const auto end = text.find('\n', at + 1);
   return text.substr(0, at) + "\nshard: 0/1" + text.substr(end);
 }
@@ -36,15 +36,15 @@ std::vector<DirInfo> read_inputs(const std::vector<std::string>& inputs,
   for (const auto& in : inputs) {
     infos.push_back(read_dir_info(in));
     if (infos.back().id != infos.front().id)
-      throw io::InputError(io::located((fs::path(in) / kCampaignFile).string(), 0,
-                                       "another campaign than " + inputs.front() + " (id " +
-                                           infos.back().id + " versus " + infos.front().id +
-                                           "): only shards of one campaign merge"));
+      throw text::InputError(text::located((fs::path(in) / kCampaignFile).string(), 0,
+                                           "another campaign than " + inputs.front() + " (id " +
+                                               infos.back().id + " versus " + infos.front().id +
+                                               "): only shards of one campaign merge"));
     std::error_code ec_in, ec_out;
     const fs::path cin = fs::weakly_canonical(in, ec_in),
                    cout = fs::weakly_canonical(out_dir, ec_out);
     if (!ec_in && !ec_out && cin == cout)
-      throw io::InputError(in + ": an input cannot also be the --out directory");
+      throw text::InputError(in + ": an input cannot also be the --out directory");
   }
   return infos;
 }
@@ -62,8 +62,9 @@ void check_overlap(const std::vector<std::string>& inputs, const CampaignSpec& l
         [&](std::int64_t index, const std::string&) {
           const auto i = static_cast<std::size_t>(index);
           if (who[i] >= 0)
-            throw io::InputError(inputs[k] + ": run " + std::to_string(index) + " is also in " +
-                                 inputs[static_cast<std::size_t>(who[i])] + ": the inputs overlap");
+            throw text::InputError(inputs[k] + ": run " + std::to_string(index) + " is also in " +
+                                   inputs[static_cast<std::size_t>(who[i])] +
+                                   ": the inputs overlap");
           who[i] = static_cast<int>(k);
         });
   }
@@ -72,15 +73,15 @@ void check_overlap(const std::vector<std::string>& inputs, const CampaignSpec& l
 void prepare_out(const std::string& out_dir, bool force) {
   std::error_code ec;
   if (fs::is_symlink(out_dir, ec))
-    throw io::InputError(
-        io::located(out_dir, 0, "is a symbolic link: rotorftc never writes through one"));
+    throw text::InputError(
+        text::located(out_dir, 0, "is a symbolic link: rotorftc never writes through one"));
   if (!force && fs::exists(out_dir, ec) && !empty_but_lock(out_dir))
-    throw io::InputError(io::located(out_dir, 0,
-                                     "output directory exists and is not empty; choose another "
-                                     "--out or pass --force to replace what rotorftc wrote "
-                                     "there"));
+    throw text::InputError(text::located(out_dir, 0,
+                                         "output directory exists and is not empty; choose another "
+                                         "--out or pass --force to replace what rotorftc wrote "
+                                         "there"));
   fs::create_directories(out_dir, ec);
-  if (ec) io::throw_io_error(out_dir, "cannot create the directory", ec.value());
+  if (ec) text::throw_io_error(out_dir, "cannot create the directory", ec.value());
 }
 
 void remove_merge_outputs(const fs::path& out) {
@@ -93,10 +94,10 @@ void remove_merge_outputs(const fs::path& out) {
 void write_merged(const std::vector<std::string>& inputs, const fs::path& out,
                   const CampaignSpec& layout, const std::string& whole_yaml, bool plot,
                   std::vector<bool>* done, MergeResult* r) {
-  io::write_text_file_atomic((out / kCampaignFile).string(), whole_yaml);
+  text::write_text_file_atomic((out / kCampaignFile).string(), whole_yaml);
   {
-    io::AtomicFile o((out / kRunsFile).string());
-    o.write(io::join_csv(runs_header(layout)));
+    text::AtomicFile o((out / kRunsFile).string());
+    o.write(text::join_csv(runs_header(layout)));
     for (const auto& in : inputs) {
       std::size_t dropped = 0;
       std::string why;
@@ -118,7 +119,7 @@ void write_merged(const std::vector<std::string>& inputs, const fs::path& out,
         fs::copy(logs, out / kRunDirs,
                  fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
       if (ec)
-        io::throw_io_error((out / kRunDirs).string(), "cannot copy the kept logs", ec.value());
+        text::throw_io_error((out / kRunDirs).string(), "cannot copy the kept logs", ec.value());
     }
   }
   sort_runs_file(out / kRunsFile);
@@ -131,7 +132,7 @@ void write_merged(const std::vector<std::string>& inputs, const fs::path& out,
 
 MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::string& out_dir,
                             bool force, bool plot) {
-  if (inputs.empty()) throw io::InputError("merge: expected at least one campaign directory");
+  if (inputs.empty()) throw text::InputError("merge: expected at least one campaign directory");
   // ---- check every input before writing; inputs are locked shared (a campaign still writing
   // one holds it exclusively), --out exclusively
   std::vector<std::unique_ptr<DirLock>> locks;
@@ -143,8 +144,8 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
   const std::int64_t runs = infos.front().runs;
   for (std::size_t k = 0; k < inputs.size(); ++k)
     if (read_header(fs::path(inputs[k]) / kRunsFile).empty())
-      throw io::InputError(
-          io::located((fs::path(inputs[k]) / kRunsFile).string(), 0, "missing or empty"));
+      throw text::InputError(
+          text::located((fs::path(inputs[k]) / kRunsFile).string(), 0, "missing or empty"));
   check_overlap(inputs, layout);
   // ---- write
   prepare_out(out_dir, force);
@@ -153,23 +154,23 @@ MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::s
   remove_stale_temporaries(out);
   const bool was_empty = empty_but_lock(out);
   const std::string first_yaml = (fs::path(inputs.front()) / kCampaignFile).string();
-  const std::string whole_yaml = as_whole(io::read_text_file(first_yaml), first_yaml);
+  const std::string whole_yaml = as_whole(text::read_text_file(first_yaml), first_yaml);
   remove_merge_outputs(out);  // --force: what an earlier campaign or merge wrote here
   MergeResult r;
   r.runs = runs;
   std::vector<bool> done(static_cast<std::size_t>(runs), false);
   try {
     write_merged(inputs, out, layout, whole_yaml, plot, &done, &r);
-  } catch (const io::IoError& e) {
+  } catch (const text::IoError& e) {
     // Nothing half-written stays: the directory is left empty, so a rerun (or a campaign
     // there) is accepted. Say what became of the old contents.
     remove_merge_outputs(out);
     std::string what = e.what();
     const std::string kept = " (what was there before is kept)";
     if (const auto at = what.find(kept); at != std::string::npos) what.erase(at, kept.size());
-    throw io::IoError(what + "; merge stopped and removed what it had written: " + out_dir +
-                      (was_empty ? " is empty, as it was before"
-                                 : " is empty (--force had removed its old outputs)"));
+    throw text::IoError(what + "; merge stopped and removed what it had written: " + out_dir +
+                        (was_empty ? " is empty, as it was before"
+                                   : " is empty (--force had removed its old outputs)"));
   }
   for (std::int64_t i = 0; i < runs; ++i)
     if (!done[static_cast<std::size_t>(i)]) {

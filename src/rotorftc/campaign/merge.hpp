@@ -21,7 +21,7 @@ struct MergeResult {
 /// Checks that every input is a campaign directory of the same campaign (same id) and that no
 /// run is in two inputs, before writing anything; then writes out_dir (campaign.yaml as shard
 /// 0/1, so a --resume there flies the missing runs; runs.csv sorted; kept run logs copied;
-/// summary). Throws io::InputError naming the directory at fault.
+/// summary). Throws text::InputError naming the directory at fault.
 MergeResult merge_campaigns(const std::vector<std::string>& inputs, const std::string& out_dir,
                             bool force, bool plot);
 

@@ -59,14 +59,14 @@ inline unsigned default_jobs() { return std::max(1u, std::thread::hardware_concu
 inline constexpr unsigned kMaxJobsPerHardwareThread = 4;
 inline unsigned max_jobs() { return kMaxJobsPerHardwareThread * default_jobs(); }
 
-/// --jobs N: 0 means default_jobs(); above max_jobs() throws io::InputError (exit 2).
+/// --jobs N: 0 means default_jobs(); above max_jobs() throws text::InputError (exit 2).
 inline unsigned checked_jobs(unsigned requested) {
   if (requested == 0) return default_jobs();
   if (requested > max_jobs())
-    throw io::InputError("--jobs " + std::to_string(requested) + ": expected at most " +
-                         std::to_string(max_jobs()) + " (" +
-                         std::to_string(kMaxJobsPerHardwareThread) + " x the " +
-                         std::to_string(default_jobs()) + " hardware threads of this machine)");
+    throw text::InputError("--jobs " + std::to_string(requested) + ": expected at most " +
+                           std::to_string(max_jobs()) + " (" +
+                           std::to_string(kMaxJobsPerHardwareThread) + " x the " +
+                           std::to_string(default_jobs()) + " hardware threads of this machine)");
   return requested;
 }
 

@@ -16,9 +16,9 @@ constexpr int kBarWidth = 30;
 std::string format_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const long t = std::lround(s);
-  if (s < 9.95) return io::fixed_text(s, 1) + "s";
-  if (t >= 3600) return std::to_string(t / 3600) + "h" + io::zero_padded((t / 60) % 60, 2) + "m";
-  if (t >= 60) return std::to_string(t / 60) + "m" + io::zero_padded(t % 60, 2) + "s";
+  if (s < 9.95) return text::fixed_text(s, 1) + "s";
+  if (t >= 3600) return std::to_string(t / 3600) + "h" + text::zero_padded((t / 60) % 60, 2) + "m";
+  if (t >= 60) return std::to_string(t / 60) + "m" + text::zero_padded(t % 60, 2) + "s";
   return std::to_string(t) + "s";
 }
 
@@ -55,7 +55,7 @@ void Progress::draw(bool final) {
   const double frac =
       total_ > 0 ? static_cast<double>(finished) / static_cast<double>(total_) : 1.0;
   // The final line gives no rate: the command prints the one rate of the campaign.
-  const std::string rate_text = final ? std::string() : io::fixed_text(rate, 1) + " runs/s, ";
+  const std::string rate_text = final ? std::string() : text::fixed_text(rate, 1) + " runs/s, ";
   if (tty_) {
     const int fill = static_cast<int>(frac * kBarWidth);
     std::string bar(kBarWidth, '-');

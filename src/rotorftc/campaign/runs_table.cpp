@@ -69,7 +69,7 @@ std::string format_row(const RunSpec& r, const scenario::Scenario& s, const scen
   const auto cells = scenario::metric_cells(m, rotor_columns);
   f.insert(f.end(), cells.begin(), cells.end());
   f.push_back(one_line(m.status_reason));
-  return io::join_csv(f);
+  return text::join_csv(f);
 }
 
 std::string error_row(const RunSpec& r, std::size_t n_varied, int rotor_columns,
@@ -83,7 +83,7 @@ std::string error_row(const RunSpec& r, std::size_t n_varied, int rotor_columns,
   f[start + static_cast<std::size_t>(std::find(rest.begin(), rest.end(), "status") -
                                      rest.begin())] = "error";
   f.back() = one_line(message);
-  return io::join_csv(f);
+  return text::join_csv(f);
 }
 
 bool known_row_status(const std::string& status) {
@@ -119,11 +119,11 @@ bool row_matches_index(const std::vector<std::string>& f, const CampaignSpec& c,
 std::vector<std::string> read_header(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return {};
-  io::LineReader in(path.string(), io::kMaxRunsLineBytes, io::kMaxRunsCsvBytes);
+  text::LineReader in(path.string(), text::kMaxRunsLineBytes, text::kMaxRunsCsvBytes);
   std::string line;
   bool terminated = false;
   if (!in.next(&line, &terminated) || !terminated) return {};
-  return io::split_csv(line);
+  return text::split_csv(line);
 }
 
 std::int64_t row_index(std::string_view line) {
@@ -138,7 +138,7 @@ std::int64_t row_index(std::string_view line) {
 }
 
 std::string row_field(std::string_view line, std::size_t field) {
-  const auto f = io::split_csv(line);
+  const auto f = text::split_csv(line);
   return field < f.size() ? f[field] : std::string();
 }
 
@@ -149,7 +149,7 @@ std::int64_t scan_runs_file(const std::filesystem::path& path, const CampaignSpe
                             std::string* first_bad) {
   const std::vector<std::string> expected_header = runs_header(c);
   const std::int64_t runs = c.runs();
-  io::LineReader in(path.string(), io::kMaxRunsLineBytes, io::kMaxRunsCsvBytes);
+  text::LineReader in(path.string(), text::kMaxRunsLineBytes, text::kMaxRunsCsvBytes);
   std::string line;
   bool terminated = false;
   if (!in.next(&line, &terminated) || !terminated) {
@@ -157,8 +157,8 @@ std::int64_t scan_runs_file(const std::filesystem::path& path, const CampaignSpe
     return 0;  // empty, or the header itself cut short
   }
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (io::split_csv(line) != expected_header)
-    throw io::InputError(io::located(
+  if (text::split_csv(line) != expected_header)
+    throw text::InputError(text::located(
         path.string(), 1,
         "the header differs from this campaign's runs.csv columns (another campaign?)"));
   std::int64_t kept = 0;
@@ -180,7 +180,7 @@ std::int64_t scan_runs_file(const std::filesystem::path& path, const CampaignSpe
       drop("no index of this campaign's " + std::to_string(runs) + " runs");
       continue;
     }
-    const std::vector<std::string> fields = io::split_csv(line);
+    const std::vector<std::string> fields = text::split_csv(line);
     std::string why;
     if (!row_matches_index(fields, c, index, expected_header.size(), &why)) {
       drop(why);
@@ -192,7 +192,7 @@ std::int64_t scan_runs_file(const std::filesystem::path& path, const CampaignSpe
       continue;
     }
     (*done)[static_cast<std::size_t>(index)] = true;
-    append(index, io::join_csv(fields));
+    append(index, text::join_csv(fields));
     ++kept;
   }
   return kept;
@@ -204,7 +204,7 @@ void sort_runs_file(const std::filesystem::path& path) {
     std::uint64_t offset;
   };
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::InputError(io::located(path.string(), 0, "cannot be read"));
+  if (!in) throw text::InputError(text::located(path.string(), 0, "cannot be read"));
   std::string header, line;
   std::getline(in, header);
   std::vector<Entry> entries;
@@ -220,8 +220,8 @@ void sort_runs_file(const std::filesystem::path& path) {
   std::stable_sort(entries.begin(), entries.end(),
                    [](const Entry& a, const Entry& b) { return a.index < b.index; });
   // Rewritten by rename: callers hold the directory's lock (DirLock), so no other process
-  // appends meanwhile. Written whole or not at all (io::IoError).
-  io::AtomicFile out(path.string());
+  // appends meanwhile. Written whole or not at all (text::IoError).
+  text::AtomicFile out(path.string());
   out.write(header + '\n');
   in.clear();
   for (const auto& e : entries) {
@@ -229,7 +229,7 @@ void sort_runs_file(const std::filesystem::path& path) {
     std::getline(in, line);
     out.write(line + '\n');
   }
-  if (!in) throw io::InputError(io::located(path.string(), 0, "changed while being sorted"));
+  if (!in) throw text::InputError(text::located(path.string(), 0, "changed while being sorted"));
   out.commit();
 }
 

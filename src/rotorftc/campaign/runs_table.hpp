@@ -54,7 +54,7 @@ std::vector<std::string> read_header(const std::filesystem::path& path);
 /// Returns the number of rows kept; *dropped counts the others (incomplete, unreadable,
 /// contradicting their index, or repeated lines), *repeated those whose index was already done,
 /// and *first_bad (when given) the first reason a row was dropped, "LINE: why". Throws
-/// io::InputError naming the file when its header is not runs_header(c).
+/// text::InputError naming the file when its header is not runs_header(c).
 std::int64_t scan_runs_file(const std::filesystem::path& in, const CampaignSpec& c,
                             std::vector<bool>* done, std::size_t* dropped,
                             std::vector<std::int64_t>* repeated,

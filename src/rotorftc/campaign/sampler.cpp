@@ -20,9 +20,7 @@ std::uint64_t campaign_master(std::uint64_t campaign_seed) {
 
 }  // namespace
 
-std::string number_text(double v) {
-  return io::shortest_text(v);
-}
+std::string number_text(double v) { return text::shortest_text(v); }
 
 std::uint64_t max_scenario_seed() {
   static const std::uint64_t max = [] {

@@ -54,7 +54,7 @@ struct Columns {
     auto at = [&](const char* name) {
       const auto it = std::find(h.begin(), h.end(), name);
       if (it == h.end())
-        throw io::InputError(io::located(file, 1, std::string("no column '") + name + "'"));
+        throw text::InputError(text::located(file, 1, std::string("no column '") + name + "'"));
       return static_cast<std::size_t>(it - h.begin());
     };
     index = at("index");
@@ -80,7 +80,7 @@ struct Columns {
 
 double num(const std::string& s) {
   double v = 0.0;
-  return io::parse_finite_double(s, &v) ? v : std::nan("");
+  return text::parse_finite_double(s, &v) ? v : std::nan("");
 }
 
 struct Row {
@@ -142,13 +142,13 @@ std::string fmt(double v, Fmt f = Fmt::kG4) {
   if (!std::isfinite(v)) return "";
   switch (f) {
     case Fmt::kG4:
-      return io::general_text(v, 4);
+      return text::general_text(v, 4);
     case Fmt::kG6:
-      return io::general_text(v, 6);
+      return text::general_text(v, 6);
     case Fmt::kF1:
       break;
   }
-  return io::fixed_text(v, 1);
+  return text::fixed_text(v, 1);
 }
 
 // Reads runs.csv row by row.
@@ -159,7 +159,7 @@ void for_each_row(const fs::path& file, const Columns& cols, std::size_t n_field
   std::getline(in, line);
   while (std::getline(in, line)) {
     if (in.eof() && line.empty()) break;
-    Row r{io::split_csv(line), cols};
+    Row r{text::split_csv(line), cols};
     if (r.f.size() != n_fields) continue;
     fn(r);
   }
@@ -386,7 +386,7 @@ void write_by_loss_csv(const fs::path& figdir, const std::vector<CurveKey>& curv
     }
     o << "\n";
   }
-  io::write_text_file_atomic((figdir / "by_loss.csv").string(), o.str());
+  text::write_text_file_atomic((figdir / "by_loss.csv").string(), o.str());
 }
 
 void write_envelope_csv(const fs::path& figdir, const std::vector<CurveKey>& curves,
@@ -407,7 +407,7 @@ void write_envelope_csv(const fs::path& figdir, const std::vector<CurveKey>& cur
     }
     o << "\n";
   }
-  io::write_text_file_atomic((figdir / "envelope.csv").string(), o.str());
+  text::write_text_file_atomic((figdir / "envelope.csv").string(), o.str());
 }
 
 std::vector<XyFigure> loss_figures(const DirInfo& info, const std::vector<CurveKey>& curves) {
@@ -477,7 +477,7 @@ std::vector<XyFigure> write_summary_figures(const fs::path& figdir, const DirInf
                                             const Groups& g, const std::vector<Env>& envelope,
                                             std::int64_t rows, const SummaryOptions& options,
                                             std::vector<std::string>* messages) {
-  io::create_output_folder(figdir);
+  text::create_output_folder(figdir);
   std::vector<CurveKey> curves;
   for (const auto& [c, _] : g.by_loss) curves.push_back(c);
   std::set<double> all_losses;
@@ -496,10 +496,10 @@ std::vector<XyFigure> write_summary_figures(const fs::path& figdir, const DirInf
   *messages = write_figures(figures, figdir, options.plot);
   if (options.paper) {
     const fs::path paper_dir = figdir / "paper";
-    io::create_output_folder(paper_dir);
+    text::create_output_folder(paper_dir);
     for (const char* data : {"by_loss.csv", "envelope.csv"})
-      io::write_text_file_atomic((paper_dir / data).string(),
-                                 io::read_text_file((figdir / data).string()));
+      text::write_text_file_atomic((paper_dir / data).string(),
+                                   text::read_text_file((figdir / data).string()));
     std::vector<XyPaperText> text;
     for (const auto& f : figures) text.push_back(paper_text(f, rows));
     const auto more = write_paper_figures(figures, text, paper_dir, options.plot);
@@ -735,7 +735,8 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
   const DirInfo info = read_dir_info(dir);
   const fs::path runs_csv = dir / kRunsFile;
   const auto header = read_header(runs_csv);
-  if (header.empty()) throw io::InputError(io::located(runs_csv.string(), 0, "missing or empty"));
+  if (header.empty())
+    throw text::InputError(text::located(runs_csv.string(), 0, "missing or empty"));
   const Columns cols(header, runs_csv.string());
 
   const Counts counts = count_runs(runs_csv, cols, header.size(), info, &result);
@@ -754,7 +755,7 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
   md_metrics(md, counts);
   md_kept_logs(md, dir, kept);
   md_figures(md, figures, result.messages, options.paper);
-  io::write_text_file_atomic((dir / kSummaryFile).string(), md.str());
+  text::write_text_file_atomic((dir / kSummaryFile).string(), md.str());
   result.messages.insert(result.messages.end(), view_messages.begin(), view_messages.end());
   return result;
 }

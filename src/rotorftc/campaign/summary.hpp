@@ -26,7 +26,7 @@ struct SummaryResult {
 };
 
 /// Writes DIR/summary.md and DIR/figures/ (and DIR/runs/<index>/view.html for kept logs, which
-/// summary.md links). Throws io::InputError naming the file when
+/// summary.md links). Throws text::InputError naming the file when
 /// campaign.yaml or runs.csv is missing or malformed.
 SummaryResult write_summary(const std::filesystem::path& dir, const SummaryOptions& options = {});
 

@@ -177,7 +177,7 @@ std::vector<std::string> write_figures(const std::vector<XyFigure>& figures,
                                        const std::filesystem::path& folder, bool render) {
   std::vector<std::string> messages;
   for (const auto& f : figures) {
-    io::write_text_file_atomic((folder / (f.name + ".gp")).string(), xy_script(f, folder));
+    text::write_text_file_atomic((folder / (f.name + ".gp")).string(), xy_script(f, folder));
   }
   if (!render || figures.empty()) return messages;
   return render_figures(figures, folder, std::move(messages));
@@ -189,7 +189,7 @@ std::vector<std::string> write_paper_figures(const std::vector<XyFigure>& figure
   std::vector<std::string> messages;
   for (std::size_t k = 0; k < figures.size(); ++k) {
     const auto& f = figures[k];
-    io::write_text_file_atomic(
+    text::write_text_file_atomic(
         (folder / (f.name + ".gp")).string(),
         xy_paper_script(f, k < text.size() ? text[k] : XyPaperText{}, folder));
   }

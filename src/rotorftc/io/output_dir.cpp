@@ -70,7 +70,7 @@ void warn(const std::string& path, const std::string& what) {
 bool is_staging_name(const std::string& name) { return name.rfind(kStagingPrefix, 0) == 0; }
 
 bool is_owned(const std::string& name) {
-  if (name.rfind(kTempPrefix, 0) == 0 || name == kStagingMarker) return true;
+  if (name.rfind(text::kTempPrefix, 0) == 0 || name == kStagingMarker) return true;
   const auto& names = owned_output_names();
   return std::find(names.begin(), names.end(), name) != names.end();
 }
@@ -208,7 +208,7 @@ bool clear_staging(int parent, const std::string& name, const std::string& path)
 // Staging directories of processes of this host that are gone (killed runs), in the directory
 // open at `parent` (`path`).
 void clear_stale_staging(int parent, const std::string& path) {
-  const std::string prefix = std::string(kStagingPrefix) + host_name() + "-";
+  const std::string prefix = std::string(kStagingPrefix) + text::host_name() + "-";
   for (const auto& name : entries_of(parent)) {
     if (name.rfind(prefix, 0) != 0) continue;
     const std::string rest = name.substr(prefix.size());  // PID-N
@@ -255,11 +255,11 @@ void check_replaceable(int parent, const std::string& name, const std::string& p
       if (!bad.empty()) break;
     }
   if (!bad.empty())
-    throw_io_error(bad,
-                   "--force cannot replace " + path +
-                       ": this directory cannot be changed, so the old one would be left "
-                       "behind; nothing was written",
-                   EACCES);
+    text::throw_io_error(bad,
+                         "--force cannot replace " + path +
+                             ": this directory cannot be changed, so the old one would be left "
+                             "behind; nothing was written",
+                         EACCES);
 }
 
 }  // namespace
@@ -275,18 +275,21 @@ const std::vector<std::string>& owned_output_names() {
 }
 
 void check_output_path(const std::string& dir) {
-  if (dir.empty()) throw InputError("--out: expected a directory, got an empty path");
+  if (dir.empty()) throw text::InputError("--out: expected a directory, got an empty path");
   struct stat st {};
   if (::lstat(dir.c_str(), &st) != 0) {
     if (errno == ENOENT) return;
-    throw InputError(located(dir, 0, std::string("cannot be examined: ") + std::strerror(errno)));
+    throw text::InputError(
+        text::located(dir, 0, std::string("cannot be examined: ") + std::strerror(errno)));
   }
   if (S_ISLNK(st.st_mode))
-    throw InputError(located(dir, 0,
-                             "is a symbolic link: rotorftc never writes through one; give the "
-                             "directory it points to"));
+    throw text::InputError(
+        text::located(dir, 0,
+                      "is a symbolic link: rotorftc never writes through one; give the "
+                      "directory it points to"));
   if (!S_ISDIR(st.st_mode))
-    throw InputError(located(dir, 0, "exists and is not a directory: --out must be a directory"));
+    throw text::InputError(
+        text::located(dir, 0, "exists and is not a directory: --out must be a directory"));
 }
 
 void check_output_dir(const std::string& dir, bool force) {
@@ -295,16 +298,17 @@ void check_output_dir(const std::string& dir, bool force) {
   if (::lstat(dir.c_str(), &st) != 0) return;
   std::error_code ec;
   if (!fs::is_empty(dir, ec) && !force)
-    throw InputError(located(dir, 0,
-                             "output directory exists and is not empty; choose another "
-                             "--out or pass --force to replace what rotorftc wrote there"));
+    throw text::InputError(
+        text::located(dir, 0,
+                      "output directory exists and is not empty; choose another "
+                      "--out or pass --force to replace what rotorftc wrote there"));
 }
 
 void prepare_output_dir(const std::string& dir, bool force) {
   check_output_dir(dir, force);
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw_io_error(dir, "cannot create the directory", ec.value());
+  if (ec) text::throw_io_error(dir, "cannot create the directory", ec.value());
 }
 
 bool remove_staging_dir(const std::string& path) {
@@ -332,25 +336,25 @@ StagedDir::StagedDir(std::string dir, bool force, Kind kind) : force_(force), ki
   const fs::path parent = folder_of(p);
   std::error_code ec;
   fs::create_directories(parent, ec);
-  if (ec) throw_io_error(parent.string(), "cannot create the directory", ec.value());
+  if (ec) text::throw_io_error(parent.string(), "cannot create the directory", ec.value());
   parent_fd_ = ::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (parent_fd_ < 0) throw_io_error(parent.string(), "cannot open the directory", errno);
+  if (parent_fd_ < 0) text::throw_io_error(parent.string(), "cannot open the directory", errno);
   try {
     clear_stale_staging(parent_fd_, parent.string());
     if (const Fd old(open_dir_at(parent_fd_, name_)); old) {
       clear_stale_staging(old.get(), dir_);  // a killed `plot` stages figures/ in here
       check_replaceable(parent_fd_, name_, dir_, kind_);
     }
-    stage_name_ = kStagingPrefix + unique_suffix();
+    stage_name_ = kStagingPrefix + text::unique_suffix();
     stage_ = (parent / stage_name_).string();
     if (::mkdirat(parent_fd_, stage_name_.c_str(), 0755) != 0)
-      throw_io_error(stage_, "cannot create the staging directory", errno);
+      text::throw_io_error(stage_, "cannot create the staging directory", errno);
     const Fd stage(open_dir_at(parent_fd_, stage_name_));
     if (!stage || !write_marker(stage.get(), StageKind::kNew)) {
       const int err = errno;
       ::unlinkat(stage.get(), kStagingMarker, 0);
       ::unlinkat(parent_fd_, stage_name_.c_str(), AT_REMOVEDIR);
-      throw_io_error(stage_, "cannot create the staging directory", err);
+      text::throw_io_error(stage_, "cannot create the staging directory", err);
     }
   } catch (...) {
     ::close(parent_fd_);
@@ -365,24 +369,24 @@ StagedDir::~StagedDir() {
 
 void StagedDir::commit() {
   if (committed_) return;
-  fsync_dir(stage_);
+  text::fsync_dir(stage_);
   struct stat st {};
   const bool exists = ::fstatat(parent_fd_, name_.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0;
   if (exists && !S_ISDIR(st.st_mode))
-    throw InputError(located(dir_, 0, "exists and is not a directory"));
+    throw text::InputError(text::located(dir_, 0, "exists and is not a directory"));
   if (exists && !force_) {
     std::error_code ec;
     if (!fs::is_empty(dir_, ec))  // it filled up while this run flew
-      throw InputError(located(dir_, 0,
-                               "was filled while rotorftc ran; nothing written (pass --force)"));
+      throw text::InputError(
+          text::located(dir_, 0, "was filled while rotorftc ran; nothing written (pass --force)"));
   }
   const std::string parent = folder_of(fs::path(dir_)).string();
   if (!exists) {
     if (::renameat(parent_fd_, stage_name_.c_str(), parent_fd_, name_.c_str()) != 0)
-      throw_io_error(dir_, "cannot be put in place (rename)", errno);
+      text::throw_io_error(dir_, "cannot be put in place (rename)", errno);
     committed_ = true;
     if (const Fd now(open_dir_at(parent_fd_, name_)); now) ::unlinkat(now.get(), kStagingMarker, 0);
-    fsync_dir(parent);
+    text::fsync_dir(parent);
     return;
   }
   // The old directory is marked as one being replaced, then the two swap places in one step;
@@ -390,33 +394,33 @@ void StagedDir::commit() {
   const Fd old(open_dir_at(parent_fd_, name_));
   if (!old || !write_marker(old.get(),
                             kind_ == Kind::kFigures ? StageKind::kOldFigures : StageKind::kOldRun))
-    throw_io_error(dir_, "cannot be replaced (--force)", errno);
+    text::throw_io_error(dir_, "cannot be replaced (--force)", errno);
   if (::renameat2(parent_fd_, stage_name_.c_str(), parent_fd_, name_.c_str(), RENAME_EXCHANGE) !=
       0) {
     const int err = errno;
     if (err != EINVAL && err != ENOSYS) {
       ::unlinkat(old.get(), kStagingMarker, 0);
-      throw_io_error(dir_, "cannot be put in place (rename)", err);
+      text::throw_io_error(dir_, "cannot be put in place (rename)", err);
     }
     // File systems without the exchange: move the old one aside, then the new one in.
-    const std::string aside = kStagingPrefix + unique_suffix();
+    const std::string aside = kStagingPrefix + text::unique_suffix();
     if (::renameat(parent_fd_, name_.c_str(), parent_fd_, aside.c_str()) != 0) {
       const int e = errno;
       ::unlinkat(old.get(), kStagingMarker, 0);
-      throw_io_error(dir_, "cannot be moved aside (rename)", e);
+      text::throw_io_error(dir_, "cannot be moved aside (rename)", e);
     }
     if (::renameat(parent_fd_, stage_name_.c_str(), parent_fd_, name_.c_str()) != 0) {
       const int e = errno;
       ::renameat(parent_fd_, aside.c_str(), parent_fd_, name_.c_str());
       ::unlinkat(old.get(), kStagingMarker, 0);
-      throw_io_error(dir_, "cannot be put in place (rename)", e);
+      text::throw_io_error(dir_, "cannot be put in place (rename)", e);
     }
     stage_name_ = aside;
     stage_ = (fs::path(parent) / aside).string();
   }
   committed_ = true;
   replace_old(old.get());
-  fsync_dir(parent);
+  text::fsync_dir(parent);
 }
 
 // After the exchange: the old directory's own files (not rotorftc's) move into the new one; the
@@ -447,9 +451,9 @@ double estimated_log_bytes(double duration_s, double rate_hz, std::size_t column
 
 void check_log_size(double bytes, bool allow, const std::string& what) {
   if (allow || !(bytes > kMaxLogBytes)) return;
-  throw InputError(what + ": the log would be about " + fixed_text(bytes / 1e9, 1) +
-                   " GB, more than the limit of 2 GB; lower log.rate_hz or the duration, or "
-                   "pass --allow-large-log");
+  throw text::InputError(what + ": the log would be about " + text::fixed_text(bytes / 1e9, 1) +
+                         " GB, more than the limit of 2 GB; lower log.rate_hz or the duration, or "
+                         "pass --allow-large-log");
 }
 
 }  // namespace rotorftc::io

@@ -54,7 +54,8 @@ class Px4Source {
   }
   double required(const std::string& name, const std::string& what) const {
     const auto it = px4_.find(name);
-    if (it == px4_.end()) throw InputError(located(path_, 0, "no " + name + "; expected " + what));
+    if (it == px4_.end())
+      throw text::InputError(text::located(path_, 0, "no " + name + "; expected " + what));
     return it->second.value;
   }
   long line(const std::string& name) const {
@@ -65,8 +66,9 @@ class Px4Source {
     return path_ + ":" + std::to_string(px4_.at(name).line);
   }
   [[noreturn]] void fail(const std::string& name, const std::string& why) const {
-    throw InputError(located(path_, px4_.count(name) ? px4_.at(name).line : 0,
-                             name + (px4_.count(name) ? " = " + num(get(name)) : "") + ": " + why));
+    throw text::InputError(
+        text::located(path_, px4_.count(name) ? px4_.at(name).line : 0,
+                      name + (px4_.count(name) ? " = " + num(get(name)) : "") + ": " + why));
   }
   const std::string& path() const { return path_; }
 
@@ -82,7 +84,8 @@ double props_number(const YAML::Node& props, const std::string& key, const std::
   const YAML::Node v = n.IsMap() ? n["value"] : n;
   double out = 0.0;
   if (!v || !yaml_number(v, &out) || !std::isfinite(out))
-    throw InputError(located(path, line_of(n), key + " = " + describe(v) + ": expected a number"));
+    throw text::InputError(
+        text::located(path, line_of(n), key + " = " + describe(v) + ": expected a number"));
   return out;
 }
 
@@ -136,7 +139,7 @@ RotorFromPx4 px4_rotor(const Px4Source& src, int i, double props_max_rpm, double
   const std::string gz_max = "SIM_GZ_EC_MAX" + std::to_string(i + 1);
   r.speed_max_rpm = rotor_speed(src, gz_max, props_max_rpm, std::nan(""), &r.max_note);
   if (!(r.speed_max_rpm > 0.0 && r.speed_max_rpm < 1e6))
-    throw InputError(located(
+    throw text::InputError(text::located(
         src.path(), src.line(gz_max),
         "rotor " + std::to_string(i) + ": rotor speed at full command " +
             (std::isnan(r.speed_max_rpm) ? std::string("unknown") : num(r.speed_max_rpm) + " rpm") +
@@ -184,13 +187,14 @@ const char* const kFromPx4[] = {"rotors", "thrust_coeff_N_per_rpm2", "torque_coe
 void check_props(const YAML::Node& props, const std::string& path) {
   if (!props || props.IsNull()) return;
   if (!props.IsMap())
-    throw InputError(located(path, line_of(props),
-                             "expected a mapping of vehicle keys (mass_kg, inertia_kgm2, "
-                             "rotor_speed_max_rpm, motor_bandwidth_radps, ...)"));
+    throw text::InputError(
+        text::located(path, line_of(props),
+                      "expected a mapping of vehicle keys (mass_kg, inertia_kgm2, "
+                      "rotor_speed_max_rpm, motor_bandwidth_radps, ...)"));
   for (const auto& kv : props)
     for (const char* k : kFromPx4)
       if (kv.first.IsScalar() && kv.first.Scalar() == k)
-        throw InputError(located(
+        throw text::InputError(text::located(
             path, line_of(kv.first),
             std::string(k) + ": comes from the PX4 parameter file (CA_ROTORi_PX/PY/PZ, "
                              "_AX/_AY/_AZ, _CT, _KM); remove it from the vehicle-keys YAML"));
@@ -207,34 +211,37 @@ std::string props_provenance(const YAML::Node& n, const std::string& path) {
 std::map<std::string, Px4Param> parse_px4_params(const std::string& text, const std::string& path) {
   std::map<std::string, Px4Param> out;
   long lineno = 0;
-  for (std::string_view raw : split(text, '\n')) {
+  for (std::string_view raw : text::split(text, '\n')) {
     ++lineno;
-    const std::string_view line = trim(raw);
+    const std::string_view line = text::trim(raw);
     if (line.empty() || line.front() == '#') continue;
     const auto f = fields_of(line);
     if (f.size() != 5)
-      throw InputError(located(path, lineno,
-                               "'" + std::string(line) + "': " + std::to_string(f.size()) +
-                                   " fields, expected 5: VEHICLE_ID COMPONENT_ID NAME VALUE TYPE "
-                                   "(QGroundControl's parameter file)"));
+      throw text::InputError(
+          text::located(path, lineno,
+                        "'" + std::string(line) + "': " + std::to_string(f.size()) +
+                            " fields, expected 5: VEHICLE_ID COMPONENT_ID NAME VALUE TYPE "
+                            "(QGroundControl's parameter file)"));
     const std::string name(f[2]);
     double value = 0.0;
-    if (!parse_finite_double(f[3], &value))
-      throw InputError(
-          located(path, lineno, name + " = '" + std::string(f[3]) + "': expected a finite number"));
+    if (!text::parse_finite_double(f[3], &value))
+      throw text::InputError(text::located(
+          path, lineno, name + " = '" + std::string(f[3]) + "': expected a finite number"));
     const auto [it, fresh] = out.emplace(name, Px4Param{value, lineno});
     if (!fresh)
-      throw InputError(located(path, lineno,
-                               name + " is given twice (lines " + std::to_string(it->second.line) +
-                                   " and " + std::to_string(lineno) + "); expected it once"));
+      throw text::InputError(text::located(path, lineno,
+                                           name + " is given twice (lines " +
+                                               std::to_string(it->second.line) + " and " +
+                                               std::to_string(lineno) + "); expected it once"));
   }
   if (out.empty())
-    throw InputError(located(path, 0, "no parameters; expected QGroundControl's parameter file"));
+    throw text::InputError(
+        text::located(path, 0, "no parameters; expected QGroundControl's parameter file"));
   return out;
 }
 
 std::map<std::string, Px4Param> read_px4_params(const std::string& path) {
-  return parse_px4_params(read_text_file(path), path);
+  return parse_px4_params(text::read_text_file(path), path);
 }
 
 Px4Vehicle vehicle_from_px4(const std::map<std::string, Px4Param>& px4,
@@ -248,10 +255,10 @@ Px4Vehicle vehicle_from_px4(const std::map<std::string, Px4Param>& px4,
              "expected a whole number of rotors from 1 to " + std::to_string(kMaxRotors));
   for (const char* k : {"mass_kg", "inertia_kgm2"})
     if (!props || !props.IsMap() || !props[k])
-      throw InputError(located(props_path.empty() ? src.path() : props_path, 0,
-                               std::string("no ") + k +
-                                   "; expected it among the vehicle keys (--keys FILE or --set " +
-                                   k + "=...): a PX4 parameter file holds no mass or inertia"));
+      throw text::InputError(text::located(
+          props_path.empty() ? src.path() : props_path, 0,
+          std::string("no ") + k + "; expected it among the vehicle keys (--keys FILE or --set " +
+              k + "=...): a PX4 parameter file holds no mass or inertia"));
   const double max_rpm = props_number(props, "rotor_speed_max_rpm", props_path);
   const double min_rpm = props_number(props, "rotor_speed_min_rpm", props_path);
   std::vector<RotorFromPx4> rotors;

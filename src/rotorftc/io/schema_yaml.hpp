@@ -32,7 +32,7 @@ using OriginMap = std::map<std::string, Origin>;
 
 [[noreturn]] inline void fail_value(const Origin& o, const std::string& key, const YAML::Node& n,
                                     const std::string& expected) {
-  throw InputError(o.where() + ": " + key + " = " + describe(n) + ": expected " + expected);
+  throw text::InputError(o.where() + ": " + key + " = " + describe(n) + ": expected " + expected);
 }
 
 /// A YAML scalar as a number: finite decimal, or .inf / -.inf. False when it is neither.
@@ -47,7 +47,7 @@ inline bool yaml_number(const YAML::Node& n, double* v) {
     *v = -param::kInf;
     return true;
   }
-  return parse_finite_double(s, v);
+  return text::parse_finite_double(s, v);
 }
 
 /// Shortest round-trip YAML scalar of a double (".inf" for infinities).
@@ -186,17 +186,17 @@ class SchemaApplier {
         const std::size_t size = l.size(root_);
         if (static_cast<std::size_t>(index) > size ||
             static_cast<std::size_t>(index) >= l.max_items)
-          throw InputError(at(n).where() + ": " + path + ": item " + std::to_string(index) +
-                           " does not exist (" + l.path + " has " + std::to_string(size) +
-                           " items; the next new one is " + std::to_string(size) + ", at most " +
-                           std::to_string(l.max_items) + ")");
+          throw text::InputError(at(n).where() + ": " + path + ": item " + std::to_string(index) +
+                                 " does not exist (" + l.path + " has " + std::to_string(size) +
+                                 " items; the next new one is " + std::to_string(size) +
+                                 ", at most " + std::to_string(l.max_items) + ")");
         if (static_cast<std::size_t>(index) == size) l.resize(root_, size + 1);
       }
       return set(*f, index, path, n);
     }
     if (n.IsMap() && t_.has_section(path)) return map(path, n);
-    throw InputError(at(key_node.IsDefined() ? key_node : n).where() + ": unknown key '" + path +
-                     "'" + suggest(path));
+    throw text::InputError(at(key_node.IsDefined() ? key_node : n).where() + ": unknown key '" +
+                           path + "'" + suggest(path));
   }
 
  private:
@@ -210,26 +210,26 @@ class SchemaApplier {
 
   void list(const param::ListField<Root>& l, const YAML::Node& n) {
     if (!n.IsSequence())
-      throw InputError(at(n).where() + ": " + l.path + " = " + describe(n) +
-                       ": expected a list of items (- {key: value, ...})");
+      throw text::InputError(at(n).where() + ": " + l.path + " = " + describe(n) +
+                             ": expected a list of items (- {key: value, ...})");
     if (n.size() > l.max_items)
-      throw InputError(at(n).where() + ": " + l.path + ": " + std::to_string(n.size()) +
-                       " items: expected at most " + std::to_string(l.max_items));
+      throw text::InputError(at(n).where() + ": " + l.path + ": " + std::to_string(n.size()) +
+                             " items: expected at most " + std::to_string(l.max_items));
     l.resize(root_, 0);
     l.resize(root_, n.size());
     for (std::size_t i = 0; i < n.size(); ++i) {
       const YAML::Node item = n[i];
       if (!item.IsMap())
-        throw InputError(at(item).where() + ": " + l.path + "." + std::to_string(i) + " = " +
-                         describe(item) + ": expected a mapping of keys");
+        throw text::InputError(at(item).where() + ": " + l.path + "." + std::to_string(i) + " = " +
+                               describe(item) + ": expected a mapping of keys");
       for (const auto& kv : item) {
         const std::string key = key_text(kv.first, at(kv.first));
         const std::string concrete = l.path + "." + std::to_string(i) + "." + key;
         int index = -1;
         const param::Field<Root>* f = t_.find(concrete, &index);
         if (f == nullptr)
-          throw InputError(at(kv.first).where() + ": unknown key '" + l.path + "[]." + key + "'" +
-                           suggest(l.path + "[]." + key));
+          throw text::InputError(at(kv.first).where() + ": unknown key '" + l.path + "[]." + key +
+                                 "'" + suggest(l.path + "[]." + key));
         set(*f, index, concrete, kv.second);
       }
     }
@@ -255,7 +255,7 @@ template <class Root>
 YAML::Node to_yaml_tree(const param::FieldTable<Root>& t, const Root& root) {
   YAML::Node out(YAML::NodeType::Map);
   auto put = [](YAML::Node& r, const std::string& path, const YAML::Node& v) {
-    const std::vector<std::string_view> parts = split(path, '.');
+    const std::vector<std::string_view> parts = text::split(path, '.');
     std::vector<YAML::Node> chain{r};
     for (std::size_t i = 0; i + 1 < parts.size(); ++i)
       chain.push_back(chain.back()[std::string(parts[i])]);

@@ -46,7 +46,7 @@ const std::string* declared_unit(const std::string& key) {
   long line = 0;
   for (const auto& kv : root)
     if (kv.first.IsScalar() && kv.first.Scalar() == "arm_length_m") line = line_of(kv.first);
-  throw InputError(located(file, line, os.str()));
+  throw text::InputError(text::located(file, line, os.str()));
 }
 
 }  // namespace
@@ -71,7 +71,7 @@ void validate_vehicle(const model::VehicleParams& p, const std::string& prefix,
     // A rotor's key: the list's origin when the item's own is unknown.
     if (it == origins.end()) it = origins.find(prefix + key.substr(0, key.find('.')));
     const std::string where = it != origins.end() ? it->second.where() : fallback_origin;
-    throw InputError(where + ": " + prefix + msg);
+    throw text::InputError(where + ": " + prefix + msg);
   }
 }
 
@@ -98,18 +98,19 @@ model::VehicleParams parse_vehicle(const YAML::Node& root, const std::string& fi
       for (const auto& f : value) {
         const std::string fk = key_text(f.first, at);
         if (fk != "value" && fk != "unit" && fk != "provenance")
-          throw InputError(
-              located(file, line_of(f.first),
-                      key + ": unknown field '" + fk + "', expected value, unit or provenance"));
+          throw text::InputError(text::located(
+              file, line_of(f.first),
+              key + ": unknown field '" + fk + "', expected value, unit or provenance"));
       }
       if (const YAML::Node u = value["unit"]) {
         if (!u.IsScalar() || normalise_unit(u.Scalar()) != normalise_unit(*unit))
-          throw InputError(located(file, line_of(u),
-                                   key + ".unit = " + describe(u) + ": expected '" +
-                                       (unit->empty() ? "1" : *unit) + "'"));
+          throw text::InputError(text::located(file, line_of(u),
+                                               key + ".unit = " + describe(u) + ": expected '" +
+                                                   (unit->empty() ? "1" : *unit) + "'"));
       }
       if (!value["value"])
-        throw InputError(located(file, line_of(value), key + ": missing field 'value'"));
+        throw text::InputError(
+            text::located(file, line_of(value), key + ": missing field 'value'"));
       value = value["value"];
     }
     apply.value(key, value, kv.first);
@@ -147,7 +148,7 @@ std::string vehicle_yaml(const model::VehicleParams& p,
   YAML::Emitter e;
   e << out;
   std::string text;
-  for (std::string_view line : split(header, '\n')) text += "# " + std::string(line) + "\n";
+  for (std::string_view line : text::split(header, '\n')) text += "# " + std::string(line) + "\n";
   return text + e.c_str() + "\n";
 }
 

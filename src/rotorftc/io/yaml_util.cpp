@@ -44,11 +44,11 @@ class Checker {
       scalar(kv.first, sub + " (key)");
       const auto [it, fresh] = lines.emplace(key, line_of(kv.first));
       if (!fresh)
-        throw InputError(located(origin_, line_of(kv.first),
-                                 "key '" + visible(sub) + "' appears twice in one mapping (lines " +
-                                     std::to_string(it->second) + " and " +
-                                     std::to_string(line_of(kv.first)) +
-                                     "): expected each key once; remove one of them"));
+        throw text::InputError(text::located(
+            origin_, line_of(kv.first),
+            "key '" + visible(sub) + "' appears twice in one mapping (lines " +
+                std::to_string(it->second) + " and " + std::to_string(line_of(kv.first)) +
+                "): expected each key once; remove one of them"));
       node(kv.second, sub);
     }
   }
@@ -57,11 +57,11 @@ class Checker {
   void scalar(const YAML::Node& n, const std::string& path) const {
     const std::string& s = n.Scalar();
     if (s.find('\0') == std::string::npos) return;
-    throw InputError(located(origin_, line_of(n),
-                             (path.empty() ? std::string("value") : visible(path)) + " = '" +
-                                 visible(s) +
-                                 "': a NUL character (\\0) in a string: expected text without "
-                                 "NUL characters"));
+    throw text::InputError(
+        text::located(origin_, line_of(n),
+                      (path.empty() ? std::string("value") : visible(path)) + " = '" + visible(s) +
+                          "': a NUL character (\\0) in a string: expected text without "
+                          "NUL characters"));
   }
 
   std::string origin_;
@@ -75,19 +75,20 @@ YAML::Node load_yaml_string(const std::string& text, const std::string& origin) 
   try {
     n = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(
-        located(origin, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg));
+    throw text::InputError(text::located(origin, e.mark.is_null() ? 0 : e.mark.line + 1,
+                                         "YAML syntax error: " + e.msg));
   }
   Checker(origin).node(n, "");
   return n;
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
-  const std::string text = read_text_file(path);
+  const std::string text = text::read_text_file(path);
   YAML::Node n = load_yaml_string(text, path);
   if (!n || n.IsNull()) return YAML::Node(YAML::NodeType::Map);
   if (!n.IsMap())
-    throw InputError(located(path, line_of(n), "expected a YAML mapping of key: value at the top"));
+    throw text::InputError(
+        text::located(path, line_of(n), "expected a YAML mapping of key: value at the top"));
   return n;
 }
 
@@ -109,7 +110,8 @@ std::string describe(const YAML::Node& n) {
 
 void fail_at(const YAML::Node& n, const std::string& file, const std::string& key,
              const std::string& expected) {
-  throw InputError(located(file, line_of(n), key + " = " + describe(n) + ": expected " + expected));
+  throw text::InputError(
+      text::located(file, line_of(n), key + " = " + describe(n) + ": expected " + expected));
 }
 
 double read_double(const YAML::Node& n, const std::string& file, const std::string& key) {
@@ -118,7 +120,7 @@ double read_double(const YAML::Node& n, const std::string& file, const std::stri
   const std::string& s = n.Scalar();
   if (s == ".inf" || s == "inf" || s == "+.inf") return INFINITY;
   if (s == "-.inf" || s == "-inf") return -INFINITY;
-  if (!parse_finite_double(s, &v)) fail_at(n, file, key, "a finite number");
+  if (!text::parse_finite_double(s, &v)) fail_at(n, file, key, "a finite number");
   return v;
 }
 

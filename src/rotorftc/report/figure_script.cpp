@@ -395,7 +395,7 @@ bool DataTable::has(std::string_view name) const {
 
 void write_data_csv(const std::filesystem::path& file, const DataTable& table,
                     std::size_t max_rows) {
-  io::AtomicFile out(file.string());  // throws io::IoError naming the file and the OS error
+  text::AtomicFile out(file.string());  // throws text::IoError naming the file and the OS error
   for (std::size_t c = 0; c < table.names.size(); ++c) {
     if (c) out.write(",");
     out.write(table.names[c]);

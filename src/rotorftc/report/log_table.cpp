@@ -8,7 +8,7 @@
 namespace rotorftc::report {
 namespace {
 
-using io::trim;
+using text::trim;
 
 [[noreturn]] void fail(const std::filesystem::path& file, std::size_t line,
                        const std::string& what) {
@@ -19,12 +19,12 @@ using io::trim;
 
 LogTable LogTable::read_csv(const std::filesystem::path& file) {
   // Bounded reads (docs/cli.md, "Input limits"): a log larger than kMaxCsvBytes, a line longer
-  // than 1 MiB or an endless file is refused with io::InputError.
+  // than 1 MiB or an endless file is refused with text::InputError.
   std::error_code ec;
   if (!std::filesystem::exists(file, ec))
     throw std::runtime_error(
         file.string() + ": cannot open (expected a CSV log with a header line and numeric rows)");
-  io::LineReader in(file.string(), io::kMiB, io::kMaxCsvBytes);
+  text::LineReader in(file.string(), text::kMiB, text::kMaxCsvBytes);
   LogTable table;
   table.file_ = file;
   std::string line;
@@ -35,7 +35,7 @@ LogTable LogTable::read_csv(const std::filesystem::path& file) {
     ++line_no;
     const std::string_view text = trim(line);
     if (text.empty()) continue;
-    std::vector<std::string_view> fields = io::split(text, ',');
+    std::vector<std::string_view> fields = text::split(text, ',');
     for (auto& f : fields) f = trim(f);
     if (!have_header) {
       for (const auto field : fields) {
@@ -62,7 +62,7 @@ LogTable LogTable::read_csv(const std::filesystem::path& file) {
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       double value = 0.0;
-      if (!io::parse_double(fields[c], &value)) {
+      if (!text::parse_double(fields[c], &value)) {
         fail(file, line_no,
              "column " + std::to_string(c + 1) + " (" + table.names_[c] +
                  "): expected a number, got '" + std::string(fields[c]) + "'");

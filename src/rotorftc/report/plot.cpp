@@ -50,9 +50,7 @@ std::pair<double, double> finite_range(const std::vector<double>& v) {
   return {lo, hi};
 }
 
-std::string fmt_limit(double v) {
-  return io::general_text(v, 4);
-}
+std::string fmt_limit(double v) { return text::general_text(v, 4); }
 
 // One figure's data table, filled from log columns by name.
 class FigureData {
@@ -594,7 +592,7 @@ std::string trim_text(std::string s) {
 }
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
-  io::write_text_file_atomic(file.string(), text);  // throws io::IoError
+  text::write_text_file_atomic(file.string(), text);  // throws text::IoError
 }
 
 // Writes each figure's data and script into folder, then renders them with gnuplot if found.
@@ -698,7 +696,7 @@ PlotResult plot_run(const std::filesystem::path& run_dir, const PlotOptions& opt
       !options.output_dir.empty()
           ? std::filesystem::absolute(options.output_dir).lexically_normal()
           : style_folder(std::filesystem::absolute(run_dir / "figures").lexically_normal(), options);
-  io::create_output_folder(folder);
+  text::create_output_folder(folder);
 
   PlotResult result;
   auto [t0, t1] = time_span(log);
@@ -902,7 +900,7 @@ PlotResult plot_comparison(const RunList& runs, const std::filesystem::path& out
     figures.push_back(Pending{s.name, detail::time_figure_script(fig, settings), {}});
   }
   // The per-run data go with the first figure; every comparison script reads them.
-  io::create_output_folder(folder);
+  text::create_output_folder(folder);
   if (!figures.empty()) {
     for (auto& r : loaded) figures.front().data.emplace_back(r.file, std::move(r.table));
   }

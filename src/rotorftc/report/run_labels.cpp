@@ -13,9 +13,7 @@
 namespace rotorftc::report {
 namespace {
 
-std::string number_text(double v) {
-  return io::general_text(v, 4);
-}
+std::string number_text(double v) { return text::general_text(v, 4); }
 
 template <class T>
 T get_or(const YAML::Node& node, const char* key, T fallback) {
@@ -93,9 +91,7 @@ std::string describe_air(const YAML::Node& w) {
 
 }  // namespace
 
-std::string percent_text(double fraction) {
-  return io::general_text(100.0 * fraction, 3) + "%";
-}
+std::string percent_text(double fraction) { return text::general_text(100.0 * fraction, 3) + "%"; }
 
 std::string RunLabels::summary() const {
   std::string out;
@@ -113,10 +109,10 @@ RunLabels read_run_labels(const std::filesystem::path& run_dir) {
   if (!std::filesystem::is_regular_file(file, ec)) return labels;
   YAML::Node root;
   try {
-    root = YAML::Load(io::read_text_file(file.string()));
+    root = YAML::Load(text::read_text_file(file.string()));
   } catch (const YAML::Exception&) {
     return labels;
-  } catch (const io::InputError&) {
+  } catch (const text::InputError&) {
     return labels;
   }
   if (!root.IsMap()) return labels;

@@ -36,14 +36,14 @@ std::string exact(const Json& v) {
   if (v.is_number_unsigned()) return std::to_string(v.get<std::uint64_t>());
   if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
   if (v.is_number_float()) {
-    return io::shortest_text(v.get<double>());
+    return text::shortest_text(v.get<double>());
   }
   return v.get<std::string>();
 }
 
 std::string rounded(const Json& v) {
   if (v.is_number_float()) {
-    return io::general_text(v.get<double>(), 4);
+    return text::general_text(v.get<double>(), 4);
   }
   return exact(v);
 }
@@ -125,11 +125,11 @@ Table flatten_all(const std::vector<Json>& docs) {
   return t;
 }
 
-// Written whole or not at all (io::AtomicFile; throws io::IoError naming the file).
+// Written whole or not at all (text::AtomicFile; throws text::IoError naming the file).
 void write_output(const std::filesystem::path& file, const std::string& text) {
   std::error_code ec;
   if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path(), ec);
-  io::write_text_file_atomic(file.string(), text);
+  text::write_text_file_atomic(file.string(), text);
 }
 
 void write_csv(const MetricsList& metrics_files, const Table& t,

@@ -39,24 +39,24 @@ std::vector<int> header_positions(const std::string& path, long header_line,
                                   std::string_view header_text,
                                   const std::vector<std::string>& columns,
                                   const std::string& expected_header, int n_rotors) {
-  const auto header = io::split(header_text, ',');
+  const auto header = text::split(header_text, ',');
   std::vector<int> col(columns.size(), -1);
   for (std::size_t c = 0; c < header.size(); ++c) {
-    const std::string_view name = io::trim(header[c]);
+    const std::string_view name = text::trim(header[c]);
     for (std::size_t k = 0; k < columns.size(); ++k) {
       if (name != columns[k]) continue;
       if (col[k] >= 0)
-        throw io::InputError(
-            io::located(path, header_line, "column '" + std::string(name) + "' appears twice"));
+        throw text::InputError(
+            text::located(path, header_line, "column '" + std::string(name) + "' appears twice"));
       col[k] = static_cast<int>(c);
     }
   }
   for (std::size_t k = 0; k < columns.size(); ++k) {
     if (col[k] >= 0) continue;
     std::ostringstream os;
-    os << "missing column '" << columns[k] << "' in the header '" << io::trim(header_text)
+    os << "missing column '" << columns[k] << "' in the header '" << text::trim(header_text)
        << "', expected " << expected_header << " (the vehicle has " << n_rotors << " rotors)";
-    throw io::InputError(io::located(path, header_line, os.str()));
+    throw text::InputError(text::located(path, header_line, os.str()));
   }
   return col;
 }
@@ -68,26 +68,26 @@ std::array<double, kMaxRotors + 1> parse_row(const std::string& path, long linen
                                              const std::vector<int>& col, double prev_t) {
   std::array<double, kMaxRotors + 1> v{};
   for (std::size_t k = 0; k < columns.size(); ++k) {
-    const std::string_view f = io::trim(fields[static_cast<std::size_t>(col[k])]);
-    if (io::parse_finite_double(f, &v[k])) continue;
+    const std::string_view f = text::trim(fields[static_cast<std::size_t>(col[k])]);
+    if (text::parse_finite_double(f, &v[k])) continue;
     std::ostringstream os;
     os << "column '" << columns[k] << "' = '" << f << "': expected a finite number";
-    throw io::InputError(io::located(path, lineno, os.str()));
+    throw text::InputError(text::located(path, lineno, os.str()));
   }
   std::ostringstream os;
   if (v[0] < 0) {
     os << "t_s = " << v[0] << ": expected a time >= 0 s";
-    throw io::InputError(io::located(path, lineno, os.str()));
+    throw text::InputError(text::located(path, lineno, os.str()));
   }
   if (prev_t == prev_t && v[0] <= prev_t) {
     os << "t_s = " << v[0] << " does not increase (previous row " << prev_t
        << " s): expected strictly increasing times";
-    throw io::InputError(io::located(path, lineno, os.str()));
+    throw text::InputError(text::located(path, lineno, os.str()));
   }
   for (std::size_t k = 1; k < columns.size(); ++k) {
     if (v[k] >= 0) continue;
     os << "column '" << columns[k] << "' = " << v[k] << ": expected a speed >= 0 rpm";
-    throw io::InputError(io::located(path, lineno, os.str()));
+    throw text::InputError(text::located(path, lineno, os.str()));
   }
   return v;
 }
@@ -95,7 +95,7 @@ std::array<double, kMaxRotors + 1> parse_row(const std::string& path, long linen
 }  // namespace
 
 CommandTable load_command_table(const std::string& path, int n_rotors) {
-  const std::string text = io::read_text_file(path, io::kMaxCsvBytes);
+  const std::string text = text::read_text_file(path, text::kMaxCsvBytes);
   Lines lines(text);
   std::vector<std::string> columns = {"t_s"};
   for (int i = 1; i <= n_rotors; ++i) columns.push_back("omega" + std::to_string(i) + "_cmd_rpm");
@@ -105,25 +105,25 @@ CommandTable load_command_table(const std::string& path, int n_rotors) {
   // Header: first non-blank line.
   std::string_view header_text;
   bool found = false;
-  while (!found && lines.next(&header_text)) found = !io::trim(header_text).empty();
+  while (!found && lines.next(&header_text)) found = !text::trim(header_text).empty();
   if (!found)
-    throw io::InputError(io::located(
+    throw text::InputError(text::located(
         path, 0, "empty file, expected the header " + expected_header + " and at least one row"));
   const long header_line = lines.lineno();
-  const std::size_t n_fields = io::split(header_text, ',').size();
+  const std::size_t n_fields = text::split(header_text, ',').size();
   const std::vector<int> col =
       header_positions(path, header_line, header_text, columns, expected_header, n_rotors);
 
   CommandTable table;
   std::string_view raw;
   while (lines.next(&raw)) {
-    const std::string_view line = io::trim(raw);
+    const std::string_view line = text::trim(raw);
     if (line.empty()) continue;
-    const auto fields = io::split(line, ',');
+    const auto fields = text::split(line, ',');
     if (fields.size() != n_fields) {
       std::ostringstream os;
       os << "row has " << fields.size() << " fields, expected " << n_fields << " as in the header";
-      throw io::InputError(io::located(path, lines.lineno(), os.str()));
+      throw text::InputError(text::located(path, lines.lineno(), os.str()));
     }
     const double prev_t = table.t_s.empty() ? std::nan("") : table.t_s.back();
     const auto v = parse_row(path, lines.lineno(), fields, columns, col, prev_t);
@@ -133,8 +133,8 @@ CommandTable load_command_table(const std::string& path, int n_rotors) {
     table.rotor_cmd_rpm.push_back(cmd);
   }
   if (table.t_s.empty())
-    throw io::InputError(
-        io::located(path, header_line, "header but no rows, expected at least one row"));
+    throw text::InputError(
+        text::located(path, header_line, "header but no rows, expected at least one row"));
   return table;
 }
 

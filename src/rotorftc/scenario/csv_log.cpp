@@ -44,7 +44,7 @@ void fill_plant_columns(const model::MultirotorPlant& plant, const sim::StepCont
 
 CsvLog::CsvLog(const std::string& path, double rate_hz, const model::MultirotorPlant& plant,
                const ExtraColumns* extra, double dt_s)
-    : file_(std::make_unique<io::AtomicFile>(path)),
+    : file_(std::make_unique<text::AtomicFile>(path)),
       path_(path),
       dt_s_(dt_s),
       period_s_(1.0 / rate_hz),

@@ -50,7 +50,7 @@ class CsvLog final : public sim::Observer {
  private:
   void write_row(const sim::StepContext& ctx);
 
-  std::unique_ptr<io::AtomicFile> file_;
+  std::unique_ptr<text::AtomicFile> file_;
   std::string path_;
   double dt_s_ = 0.0;
   double period_s_;

@@ -206,7 +206,7 @@ RunOutput Flight::run(const RunOptions& options) {
   while (!stepper_.done()) fly();
   RunOutput out;
   out.result = stepper_.result();
-  if (log) log->close();  // throws io::IoError if the log could not be written whole
+  if (log) log->close();  // throws text::IoError if the log could not be written whole
   metrics.set_reason(out.result.message);
   out.metrics = metrics.metrics();
   out.events = events_;

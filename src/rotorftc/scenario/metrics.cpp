@@ -286,7 +286,7 @@ void add_recovery_and_diagnosis(std::vector<MetricSpec>& v) {
   v.push_back(eff);
 }
 
-std::string cell_number(double v) { return std::isfinite(v) ? io::shortest_text(v) : ""; }
+std::string cell_number(double v) { return std::isfinite(v) ? text::shortest_text(v) : ""; }
 
 }  // namespace
 
@@ -331,7 +331,7 @@ std::vector<std::string> metric_cells(const Metrics& m, int rotor_columns) {
         cells.push_back(m.*s.text);
         break;
       case MetricType::kNumber:
-        cells.push_back(io::shortest_text(m.*s.number));
+        cells.push_back(text::shortest_text(m.*s.number));
         break;
       case MetricType::kOptionalNumber:
         cells.push_back(cell_number(m.*s.number));
@@ -354,7 +354,7 @@ std::vector<std::string> metric_cells(const Metrics& m, int rotor_columns) {
                                       std::to_string(rotor_columns) + " rotor columns");
         for (int i = 0; i < rotor_columns; ++i)
           cells.push_back(static_cast<std::size_t>(i) < v.size()
-                              ? io::shortest_text(v[static_cast<std::size_t>(i)])
+                              ? text::shortest_text(v[static_cast<std::size_t>(i)])
                               : std::string());
         break;
       }

@@ -18,25 +18,25 @@ std::string events_csv(const std::vector<control::ControllerEvent>& events) {
     std::string detail = e.detail;
     for (char& c : detail)
       if (c == ',' || c == '\n') c = ';';
-    out += io::shortest_text(e.t_s) + "," + e.kind + "," + detail + "\n";
+    out += text::shortest_text(e.t_s) + "," + e.kind + "," + detail + "\n";
   }
   return out;
 }
 
 RunOutput fly_into_dir(const Scenario& s, const std::string& dir, bool log) {
   const std::filesystem::path d(dir);
-  io::write_text_file_atomic((d / "scenario.yaml").string(), to_yaml(s));
-  io::write_text_file_atomic(
+  text::write_text_file_atomic((d / "scenario.yaml").string(), to_yaml(s));
+  text::write_text_file_atomic(
       (d / "vehicle.yaml").string(),
       io::vehicle_yaml(s.vehicle, "as flown by scenario '" + s.name + "' (see scenario.yaml)"));
   RunOptions ro;
   if (log && s.log_rate_hz > 0) ro.log_path = (d / "log.csv").string();
   RunOutput out = run_scenario(s, ro);
   if (!out.events.empty())
-    io::write_text_file_atomic((d / "events.csv").string(), events_csv(out.events));
+    text::write_text_file_atomic((d / "events.csv").string(), events_csv(out.events));
   const model::Airframe airframe(true_vehicle(s));
-  io::write_text_file_atomic((d / "metrics.json").string(),
-                             metrics_json(out.metrics, s.name, airframe));
+  text::write_text_file_atomic((d / "metrics.json").string(),
+                               metrics_json(out.metrics, s.name, airframe));
   return out;
 }
 
@@ -48,9 +48,9 @@ void check_run_log_size(const Scenario& s, bool allow, double runs) {
                               make_controller(s, s.vehicle)->telemetry_names().size();
   io::check_log_size(
       runs * io::estimated_log_bytes(s.duration_s, s.log_rate_hz, columns, s.dt_s), allow,
-      "scenario '" + s.name + "' (duration_s = " + io::shortest_text(s.duration_s) +
-          " s, log.rate_hz = " + io::shortest_text(s.log_rate_hz) + " Hz" +
-          (runs > 1 ? ", " + io::shortest_text(runs) + " logs" : std::string()) + ")");
+      "scenario '" + s.name + "' (duration_s = " + text::shortest_text(s.duration_s) +
+          " s, log.rate_hz = " + text::shortest_text(s.log_rate_hz) + " Hz" +
+          (runs > 1 ? ", " + text::shortest_text(runs) + " logs" : std::string()) + ")");
 }
 
 }  // namespace rotorftc::scenario

@@ -12,7 +12,7 @@ namespace rotorftc::scenario {
 /// The directory must exist. `log`: write log.csv (when the scenario's log.rate_hz > 0).
 RunOutput fly_into_dir(const Scenario& s, const std::string& dir, bool log = true);
 
-/// Refuses (io::InputError, exit 2) a run whose log would exceed io::kMaxLogBytes unless
+/// Refuses (text::InputError, exit 2) a run whose log would exceed io::kMaxLogBytes unless
 /// `allow` (--allow-large-log). `runs`: how many such logs are written.
 void check_run_log_size(const Scenario& s, bool allow, double runs = 1.0);
 

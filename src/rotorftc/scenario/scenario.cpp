@@ -45,9 +45,9 @@ void reload_vehicle(Scenario& s) {
       if (index >= 0) {
         const auto& list = table.lists[f->list];
         if (static_cast<std::size_t>(index) >= list.size(s))
-          throw io::InputError(o.where() + ": " + key + ": item " + std::to_string(index) +
-                               " does not exist for vehicle '" + s.vehicle.name + "' (" +
-                               std::to_string(list.size(s)) + " items)");
+          throw text::InputError(o.where() + ": " + key + ": item " + std::to_string(index) +
+                                 " does not exist for vehicle '" + s.vehicle.name + "' (" +
+                                 std::to_string(list.size(s)) + " items)");
       }
       io::set_field(*f, s, index, n, key, o);
     }
@@ -83,12 +83,12 @@ void apply_yaml(Scenario& s, const std::string& file, const fs::path& base_dir,
   std::string text = n.IsScalar() ? n.Scalar() : flow_text(n);
   std::string instead = "model_error." + name + " = 1 / " + text;
   double v = 0.0;
-  if (n.IsScalar() && io::parse_finite_double(text, &v) && v > 0)
+  if (n.IsScalar() && text::parse_finite_double(text, &v) && v > 0)
     instead = "model_error." + name + " = " + param::format_number(1.0 / v);
-  throw io::InputError(where + ": " + key + " = " + text +
-                       ": no longer a key (it scaled the plant: true / the controller's model); "
-                       "model error is stated as the controller's model / the truth: " +
-                       instead + " (the plant then stays the vehicle's)");
+  throw text::InputError(where + ": " + key + " = " + text +
+                         ": no longer a key (it scaled the plant: true / the controller's model); "
+                         "model error is stated as the controller's model / the truth: " +
+                         instead + " (the plant then stays the vehicle's)");
 }
 
 /// Refuses an `uncertainty` block (or its keys) in a YAML mapping.
@@ -101,15 +101,15 @@ void check_no_uncertainty(const YAML::Node& root, const std::string& file) {
   if (u.IsMap())
     for (const auto& kv : u)
       refuse_uncertainty(where(kv.first), "uncertainty." + kv.first.Scalar(), kv.second);
-  throw io::InputError(where(u) +
-                       ": uncertainty: no longer a key; model error is stated as the "
-                       "controller's model / the truth with model_error.* (docs/scenarios.md)");
+  throw text::InputError(where(u) +
+                         ": uncertainty: no longer a key; model error is stated as the "
+                         "controller's model / the truth with model_error.* (docs/scenarios.md)");
 }
 
 /// `sensors.measured_rotor_speed` is no longer a key: the message names the telemetry keys.
 [[noreturn]] void refuse_measured_rotor_speed(const std::string& where, const YAML::Node& n) {
   const std::string text = n.IsScalar() ? n.Scalar() : flow_text(n);
-  throw io::InputError(
+  throw text::InputError(
       where + ": sensors.measured_rotor_speed = " + text +
       ": no longer a key; rotor-speed telemetry is a sensor with its rate, delay and noise: "
       "sensors.rotor_speed.rate_hz (Hz; 0: none, the default; at or above the control rate, "
@@ -132,10 +132,10 @@ void check_no_measured_rotor_speed(const YAML::Node& root, const std::string& fi
 }
 
 void load_into(Scenario& s, const std::string& path, int depth, std::set<std::string>& chain) {
-  if (depth > 8) throw io::InputError(path + ": base: more than 8 levels of inheritance");
+  if (depth > 8) throw text::InputError(path + ": base: more than 8 levels of inheritance");
   std::error_code ec;
   const std::string canon = fs::weakly_canonical(path, ec).string();
-  if (chain.count(canon)) throw io::InputError(path + ": base: inheritance loop");
+  if (chain.count(canon)) throw text::InputError(path + ": base: inheritance loop");
   chain.insert(canon);
   const YAML::Node root = io::load_yaml_file(path);
   const fs::path dir = fs::path(path).parent_path();
@@ -168,7 +168,7 @@ void checked(const Scenario& s, const std::string& prefix, const std::string& or
     f();
   } catch (const std::invalid_argument& e) {
     const std::string msg = prefix + e.what();
-    throw io::InputError(where(s, msg.substr(0, msg.find_first_of(" [")), origin) + ": " + msg);
+    throw text::InputError(where(s, msg.substr(0, msg.find_first_of(" [")), origin) + ": " + msg);
   }
 }
 
@@ -177,8 +177,8 @@ void checked(const Scenario& s, const std::string& prefix, const std::string& or
 void validate_sensors(const Scenario& s, const std::string& origin) {
   const double control_hz = s.controller.rate_hz;
   const auto fail = [&](const std::string& key, double v, const std::string& expected) {
-    throw io::InputError(where(s, key, origin) + ": " + key + " = " + param::format_number(v) +
-                         ": expected " + expected);
+    throw text::InputError(where(s, key, origin) + ": " + key + " = " + param::format_number(v) +
+                           ": expected " + expected);
   };
   if (s.imu.rate_hz > control_hz * (1.0 + 1e-9))
     fail("sensors.imu.rate_hz", s.imu.rate_hz,
@@ -208,10 +208,11 @@ void Scenario::validate(const std::string& origin) const {
   checked(*this, kOverrides, origin, [&] { vehicle.validate(); });
   const double ratio = 1.0 / (controller.rate_hz * dt_s);
   if (std::fabs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1)
-    throw io::InputError(where(*this, "controller.rate_hz", origin) +
-                         ": controller.rate_hz = " + param::format_number(controller.rate_hz) +
-                         " with sim.dt_s = " + param::format_number(dt_s) +
-                         ": expected a controller period that is a whole number of physics steps");
+    throw text::InputError(
+        where(*this, "controller.rate_hz", origin) +
+        ": controller.rate_hz = " + param::format_number(controller.rate_hz) +
+        " with sim.dt_s = " + param::format_number(dt_s) +
+        ": expected a controller period that is a whole number of physics steps");
   sim::SimConfig cfg;
   cfg.dt_s = dt_s;
   cfg.duration_s = duration_s;
@@ -219,13 +220,13 @@ void Scenario::validate(const std::string& origin) const {
   cfg.crash_altitude_m = crash_altitude_m;
   checked(*this, "sim.", origin, [&] { cfg.validate(); });
   if (cfg.num_steps() < cfg.control_decimation)  // no controller step: nothing flown to report
-    throw io::InputError(where(*this, "duration_s", origin) +
-                         ": duration_s = " + io::shortest_text(duration_s) +
-                         " s: too short for one controller step; expected at least one "
-                         "controller period, " +
-                         io::shortest_text(controller.dt_s()) +
-                         " s (controller.rate_hz = " + io::shortest_text(controller.rate_hz) +
-                         " Hz, sim.dt_s = " + io::shortest_text(dt_s) + " s)");
+    throw text::InputError(where(*this, "duration_s", origin) +
+                           ": duration_s = " + text::shortest_text(duration_s) +
+                           " s: too short for one controller step; expected at least one "
+                           "controller period, " +
+                           text::shortest_text(controller.dt_s()) +
+                           " s (controller.rate_hz = " + text::shortest_text(controller.rate_hz) +
+                           " Hz, sim.dt_s = " + text::shortest_text(dt_s) + " s)");
   checked(*this, "controller.", origin, [&] { controller.validate(); });
   if (controller_type == "ftc_indi")
     checked(*this, "controller.ftc.", origin, [&] {
@@ -243,11 +244,11 @@ void Scenario::validate(const std::string& origin) const {
     const bool on_rotor = faults[i].target == model::FaultTarget::kRotorLoss ||
                           faults[i].target == model::FaultTarget::kActuatorStuck;
     if (on_rotor && faults[i].rotor >= vehicle.n_rotors())
-      throw io::InputError(where(*this, prefix + "rotor", origin) + ": " + prefix +
-                           "rotor = " + std::to_string(faults[i].rotor + 1) +
-                           ": expected a rotor number from 1 to " +
-                           std::to_string(vehicle.n_rotors()) + " (vehicle '" + vehicle.name +
-                           "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
+      throw text::InputError(where(*this, prefix + "rotor", origin) + ": " + prefix +
+                             "rotor = " + std::to_string(faults[i].rotor + 1) +
+                             ": expected a rotor number from 1 to " +
+                             std::to_string(vehicle.n_rotors()) + " (vehicle '" + vehicle.name +
+                             "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
   }
   validate_sensors(*this, origin);
   checked(*this, "wind.", origin, [&] { wind.validate(); });
@@ -259,8 +260,8 @@ void Scenario::validate(const std::string& origin) const {
 void apply_override(Scenario& s, const std::string& assignment, const std::string& origin) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw io::InputError(origin + " '" + assignment +
-                         "': expected key.path=value, e.g. duration_s=60");
+    throw text::InputError(origin + " '" + assignment +
+                           "': expected key.path=value, e.g. duration_s=60");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   const std::string from = origin + " " + assignment;

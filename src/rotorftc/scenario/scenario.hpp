@@ -191,14 +191,14 @@ struct Scenario {
   }
 
   /// Cross-field checks (rates, dt, rotor numbers, every block's validate()); throws
-  /// io::InputError naming where the offending key was set (or `origin`) and the key.
+  /// text::InputError naming where the offending key was set (or `origin`) and the key.
   void validate(const std::string& origin) const;
   /// Physics steps per controller step (controller.rate_hz must divide 1 / dt_s).
   int control_decimation() const;
 };
 
 /// Loads a scenario file (with `base:` inheritance), then applies `overrides` ("key.path=value",
-/// as from --set). Throws io::InputError "file:line: key = value: expected ...".
+/// as from --set). Throws text::InputError "file:line: key = value: expected ...".
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// Defaults plus overrides only (no file).

@@ -12,7 +12,7 @@
 
 #include "rotorftc/text/error.hpp"
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 namespace {
 
 namespace fs = std::filesystem;
@@ -128,4 +128,4 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
   f.commit();
 }
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

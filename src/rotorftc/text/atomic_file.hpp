@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 
 /// A file or directory that could not be written (disk full, permissions, ...): exit code 4.
 /// The message is "PATH: what failed: OS error".
@@ -70,4 +70,4 @@ void create_output_folder(const std::filesystem::path& folder);
 /// Writes `text` to `path` through an AtomicFile.
 void write_text_file_atomic(const std::string& path, const std::string& text);
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

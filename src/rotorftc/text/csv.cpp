@@ -1,6 +1,6 @@
 #include "rotorftc/text/csv.hpp"
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 
 std::vector<std::string> split_csv(std::string_view line) {
   std::vector<std::string> out;
@@ -49,4 +49,4 @@ std::string join_csv(const std::vector<std::string>& fields) {
   return line;
 }
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

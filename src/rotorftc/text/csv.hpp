@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 
 /// Splits one CSV record (no trailing newline; CRs outside quotes are dropped) into fields, RFC
 /// 4180 quotes removed; a quoted field may hold commas, doubled quotes and line breaks.
@@ -16,4 +16,4 @@ std::vector<std::string> split_csv(std::string_view line);
 /// docs/campaigns.md, "Names and values".)
 std::string join_csv(const std::vector<std::string>& fields);
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 
 class InputError : public std::runtime_error {
  public:
@@ -14,4 +14,4 @@ class InputError : public std::runtime_error {
 /// "file:line: message" (line <= 0 omits the line).
 std::string located(const std::string& file, long line, const std::string& message);
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

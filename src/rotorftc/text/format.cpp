@@ -5,7 +5,7 @@
 #include <string>
 #include <system_error>
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 namespace {
 
 std::string not_finite(double v) { return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"); }
@@ -42,4 +42,4 @@ std::string zero_padded(long long v, int width) {
   return v < 0 ? "-" + s : s;
 }
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

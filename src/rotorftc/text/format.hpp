@@ -3,7 +3,7 @@
 // length the value needs (a 1e300 in fixed notation is 300 digits, a name can be 5000 characters).
 #include <string>
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 
 /// Shortest text that reads back to the same double (std::to_chars); "nan", "inf", "-inf".
 std::string shortest_text(double v);
@@ -14,4 +14,4 @@ std::string general_text(double v, int significant);
 /// A non-negative integer zero-padded to at least `width` digits (printf's %0*lld).
 std::string zero_padded(long long v, int width);
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

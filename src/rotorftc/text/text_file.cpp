@@ -15,7 +15,7 @@
 
 #include "rotorftc/text/error.hpp"
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 
 std::string located(const std::string& file, long line, const std::string& message) {
   std::ostringstream os;
@@ -308,4 +308,4 @@ bool parse_finite_double(std::string_view s, double* out) {
   return true;
 }
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace rotorftc::io {
+namespace rotorftc::text {
 
 /// Caps on input files (docs/cli.md, "Input limits").
 inline constexpr std::size_t kMiB = std::size_t{1} << 20;
@@ -98,4 +98,4 @@ bool parse_integer(std::string_view s, T* out, T lo = std::numeric_limits<T>::mi
   return true;
 }
 
-}  // namespace rotorftc::io
+}  // namespace rotorftc::text

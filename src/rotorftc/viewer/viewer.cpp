@@ -24,9 +24,9 @@ namespace rotorftc::viewer {
 namespace {
 
 namespace fs = std::filesystem;
-using io::InputError;
-using io::located;
 using nlohmann::json;
+using text::InputError;
+using text::located;
 
 constexpr const char* kPlaceholder = "__ROTORFTC_FLIGHT_DATA__";
 constexpr double kFallbackRadius_m = 0.25;
@@ -55,7 +55,7 @@ struct Wanted {
 };
 
 bool is_non_finite_word(std::string_view s) {
-  s = io::trim(s);
+  s = text::trim(s);
   if (!s.empty() && (s.front() == '-' || s.front() == '+')) s.remove_prefix(1);
   std::string low(s);
   std::transform(low.begin(), low.end(), low.begin(),
@@ -70,12 +70,12 @@ std::string rotor_col(const char* prefix, std::size_t k, const char* suffix) {
 /// The header of log.csv: column names, their index, the rotor count (omega1..N_rpm, no gap).
 void read_log_header(Log& log, std::string_view header) {
   const std::string& path = log.path;
-  if (io::trim(header).empty())
+  if (text::trim(header).empty())
     throw InputError(located(path, 1,
                              "empty header line; expected the log.csv column names "
                              "(t_s,x_m,y_m,z_m,...,omega1_rpm,...)"));
-  for (std::string_view h : io::split(header, ',')) {
-    const std::string name(io::trim(h));
+  for (std::string_view h : text::split(header, ',')) {
+    const std::string name(text::trim(h));
     if (name.empty())
       throw InputError(located(path, 1,
                                "an empty column name in the header; expected names "
@@ -101,7 +101,7 @@ void read_log_header(Log& log, std::string_view header) {
       unsigned long rotor = 0;
       if (!digits.empty() &&
           std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-          (!io::parse_integer(digits, &rotor) || rotor > log.rotors))
+          (!text::parse_integer(digits, &rotor) || rotor > log.rotors))
         throw InputError(located(path, 1,
                                  "column '" + name + "' without omega" +
                                      std::to_string(log.rotors + 1) +
@@ -137,14 +137,14 @@ bool read_log_row(const Log& log, const std::vector<std::size_t>& src,
                   const std::vector<std::string_view>& f, long lineno, std::vector<double>* row) {
   bool finite = true;
   for (std::size_t c = 0; c < src.size(); ++c) {
-    if (io::parse_finite_double(f[src[c]], &(*row)[c])) continue;
+    if (text::parse_finite_double(f[src[c]], &(*row)[c])) continue;
     if (is_non_finite_word(f[src[c]])) {
       finite = false;
       continue;
     }
     throw InputError(located(log.path, lineno,
                              "column '" + log.names[src[c]] + "' = '" +
-                                 std::string(io::trim(f[src[c]])) + "': expected a number"));
+                                 std::string(text::trim(f[src[c]])) + "': expected a number"));
   }
   return finite;
 }
@@ -155,10 +155,10 @@ void read_log_rows(Log& log, const std::vector<std::string_view>& lines,
   const std::size_t t_col = log.kept.at("t_s");
   double t_prev = -INFINITY;
   for (std::size_t li = 1; li < lines.size(); ++li) {
-    const std::string_view line = io::trim(lines[li]);
+    const std::string_view line = text::trim(lines[li]);
     const long lineno = static_cast<long>(li + 1);
     if (line.empty()) continue;
-    const std::vector<std::string_view> f = io::split(line, ',');
+    const std::vector<std::string_view> f = text::split(line, ',');
     if (f.size() != log.names.size())
       throw InputError(located(path, lineno,
                                std::to_string(f.size()) + " fields, expected " +
@@ -171,7 +171,7 @@ void read_log_rows(Log& log, const std::vector<std::string_view>& lines,
     }
     if (row[t_col] < t_prev)
       throw InputError(located(path, lineno,
-                               "t_s = " + std::string(io::trim(f[src[t_col]])) + " after t_s = " +
+                               "t_s = " + std::string(text::trim(f[src[t_col]])) + " after t_s = " +
                                    std::to_string(t_prev) + ": expected non-decreasing times"));
     t_prev = row[t_col];
     for (std::size_t c = 0; c < src.size(); ++c) log.cols[c].push_back(row[c]);
@@ -186,8 +186,8 @@ void read_log_rows(Log& log, const std::vector<std::string_view>& lines,
 Log read_log(const std::string& path) {
   Log log;
   log.path = path;
-  const std::string text = io::read_text_file(path, io::kMaxCsvBytes);
-  const std::vector<std::string_view> lines = io::split(text, '\n');
+  const std::string text = text::read_text_file(path, text::kMaxCsvBytes);
+  const std::vector<std::string_view> lines = text::split(text, '\n');
   read_log_header(log, lines.empty() ? std::string_view() : lines[0]);
   std::vector<std::size_t> src;  // header position of each kept column
   for (const auto& w : wanted_columns(log)) {
@@ -273,7 +273,7 @@ Layout fallback_layout(std::size_t n) {
 }
 
 json read_json_file(const std::string& path) {
-  const std::string text = io::read_text_file(path);
+  const std::string text = text::read_text_file(path);
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
@@ -297,14 +297,14 @@ struct Event {
 
 std::vector<Event> read_events(const std::string& path) {
   std::vector<Event> out;
-  const std::string text = io::read_text_file(path, io::kMaxCsvBytes);
-  const auto lines = io::split(text, '\n');
-  const auto header = io::split(lines[0], ',');
-  if (header.size() < 2 || io::trim(header[0]) != "t_s" || io::trim(header[1]) != "kind")
+  const std::string text = text::read_text_file(path, text::kMaxCsvBytes);
+  const auto lines = text::split(text, '\n');
+  const auto header = text::split(lines[0], ',');
+  if (header.size() < 2 || text::trim(header[0]) != "t_s" || text::trim(header[1]) != "kind")
     throw InputError(located(
-        path, 1, "header '" + std::string(io::trim(lines[0])) + "': expected t_s,kind,detail"));
+        path, 1, "header '" + std::string(text::trim(lines[0])) + "': expected t_s,kind,detail"));
   for (std::size_t li = 1; li < lines.size(); ++li) {
-    const std::string_view line = io::trim(lines[li]);
+    const std::string_view line = text::trim(lines[li]);
     if (line.empty()) continue;
     const long lineno = static_cast<long>(li + 1);
     const auto c1 = line.find(',');
@@ -313,16 +313,16 @@ std::vector<Event> read_events(const std::string& path) {
           located(path, lineno, "'" + std::string(line) + "': expected t_s,kind,detail"));
     const auto c2 = line.find(',', c1 + 1);
     Event e{};
-    if (!io::parse_finite_double(line.substr(0, c1), &e.t_s))
+    if (!text::parse_finite_double(line.substr(0, c1), &e.t_s))
       throw InputError(located(
           path, lineno,
-          "t_s = '" + std::string(io::trim(line.substr(0, c1))) + "': expected a time in s"));
-    e.kind = std::string(io::trim(
+          "t_s = '" + std::string(text::trim(line.substr(0, c1))) + "': expected a time in s"));
+    e.kind = std::string(text::trim(
         line.substr(c1 + 1, c2 == std::string_view::npos ? std::string_view::npos : c2 - c1 - 1)));
     if (e.kind.empty())
       throw InputError(
           located(path, lineno, "empty kind: expected e.g. fault_detected, mode_switch"));
-    if (c2 != std::string_view::npos) e.detail = std::string(io::trim(line.substr(c2 + 1)));
+    if (c2 != std::string_view::npos) e.detail = std::string(text::trim(line.substr(c2 + 1)));
     out.push_back(std::move(e));
   }
   return out;
@@ -341,7 +341,7 @@ json encode_column(const std::vector<double>& v, const std::vector<std::size_t>&
   return {{"scale", scale}, {"v", std::move(arr)}};
 }
 
-std::string fmt(double v, int decimals) { return io::fixed_text(v, decimals); }
+std::string fmt(double v, int decimals) { return text::fixed_text(v, decimals); }
 
 fs::path checked_run_dir(const std::string& run_dir) {
   std::error_code ec;
@@ -575,7 +575,7 @@ std::string render_page(const json& data) {
 std::string write_view(const std::string& run_dir, const std::string& out_file) {
   const std::string page = render_page(flight_data(run_dir));
   const std::string out = out_file.empty() ? (fs::path(run_dir) / "view.html").string() : out_file;
-  io::write_text_file_atomic(out, page);  // a failure to write is an io::IoError (exit 4)
+  text::write_text_file_atomic(out, page);  // a failure to write is an text::IoError (exit 4)
   return out;
 }
 

@@ -12,7 +12,7 @@ namespace rotorftc::viewer {
 /// the page), RUN_DIR/metrics.json or summary.json (fault onset, detection, status) and the
 /// optional RUN_DIR/events.csv, and writes the page to `out_file` (default RUN_DIR/view.html)
 /// through a temporary file and a rename. Returns the path written.
-/// Throws io::InputError "FILE:LINE: what was found: what was expected" on bad input.
+/// Throws text::InputError "FILE:LINE: what was found: what was expected" on bad input.
 std::string write_view(const std::string& run_dir, const std::string& out_file = "");
 
 /// The data the page embeds (see docs/viewer.md for its format), without writing anything.
