@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -15,6 +14,7 @@
 #include "rotorftc/text/format.hpp"
 #include "rotorftc/text/text_file.hpp"
 #include "commands.hpp"
+#include "rotorftc/campaign/executor.hpp"
 #include "rotorftc/campaign/parallel.hpp"
 #include "rotorftc/campaign/xy_plot.hpp"
 #include "rotorftc/text/error.hpp"
@@ -329,31 +329,37 @@ std::vector<Job> paper_jobs(const std::vector<fs::path>& files,
   return jobs;
 }
 
-/// The first seed of every run into runs/NAME/ (log, metrics, figures), in parallel.
+/// The first seed of every run into runs/NAME/ (log, metrics, figures), in parallel through the
+/// campaign executor's loop (campaign::fly_batch).
 std::vector<RunDirResult> fly_run_dirs(const std::vector<Job>& jobs, const fs::path& out,
                                        unsigned n_jobs, bool plot,
                                        const report::PlotOptions& figures) {
   std::vector<RunDirResult> results(jobs.size());
-  std::mutex print_mutex;
   std::size_t done = 0;
-  campaign::parallel_for(jobs.size(), n_jobs, [&](std::size_t i) {
-    const fs::path dir = out / "runs" / jobs[i].name;
-    std::error_code dir_ec;
-    fs::create_directories(dir, dir_ec);
-    if (dir_ec) text::throw_io_error(dir.string(), "cannot create the directory", dir_ec.value());
-    results[i] = run_into_dir(jobs[i].scenario, dir.string(), plot, figures);
-    std::lock_guard<std::mutex> lock(print_mutex);
-    ++done;
-    std::printf("[%2zu/%zu] %s\n", done, jobs.size(),
-                describe_run(jobs[i].name, results[i].output.metrics).c_str());
-    for (const auto& m : results[i].plot_messages) std::printf("        figures: %s\n", m.c_str());
-    std::fflush(stdout);
-  });
+  campaign::fly_batch(
+      jobs.size(), n_jobs,
+      [&](std::size_t i) {
+        const fs::path dir = out / "runs" / jobs[i].name;
+        std::error_code dir_ec;
+        fs::create_directories(dir, dir_ec);
+        if (dir_ec)
+          text::throw_io_error(dir.string(), "cannot create the directory", dir_ec.value());
+        return run_into_dir(jobs[i].scenario, dir.string(), plot, figures);
+      },
+      [&](std::size_t i, RunDirResult r) {
+        results[i] = std::move(r);
+        ++done;
+        std::printf("[%2zu/%zu] %s\n", done, jobs.size(),
+                    describe_run(jobs[i].name, results[i].output.metrics).c_str());
+        for (const auto& m : results[i].plot_messages)
+          std::printf("        figures: %s\n", m.c_str());
+        std::fflush(stdout);
+      });
   return results;
 }
 
-/// The same runs over more seeds (turbulence and IMU noise): metrics only, in memory; index 0
-/// of every run is its run directory's flight.
+/// The same runs over more seeds (turbulence and IMU noise): metrics only, in memory, through
+/// the campaign executor's loop; index 0 of every run is its run directory's flight.
 std::vector<SeedMetrics> fly_more_seeds(const std::vector<Job>& jobs,
                                         const std::vector<RunDirResult>& first, unsigned seeds,
                                         unsigned n_jobs) {
@@ -368,13 +374,18 @@ std::vector<SeedMetrics> fly_more_seeds(const std::vector<Job>& jobs,
               static_cast<unsigned long long>(jobs.front().scenario.seed + 1),
               static_cast<unsigned long long>(jobs.front().scenario.seed + seeds - 1));
   std::fflush(stdout);
-  campaign::parallel_for(extra, n_jobs, [&](std::size_t k) {
-    const std::size_t i = k / (seeds - 1), seed_index = k % (seeds - 1) + 1;
-    scenario::Scenario sc = jobs[i].scenario;
-    sc.seed += seed_index;
-    sc.log_rate_hz = 0.0;
-    out[i][seed_index] = scenario::run_scenario(sc).metrics;
-  });
+  // Flight k: run k / (seeds - 1), seed index k % (seeds - 1) + 1.
+  campaign::fly_batch(
+      extra, n_jobs,
+      [&](std::size_t k) {
+        scenario::Scenario sc = jobs[k / (seeds - 1)].scenario;
+        sc.seed += k % (seeds - 1) + 1;
+        sc.log_rate_hz = 0.0;
+        return scenario::run_scenario(sc).metrics;
+      },
+      [&](std::size_t k, scenario::Metrics m) {
+        out[k / (seeds - 1)][k % (seeds - 1) + 1] = std::move(m);
+      });
   return out;
 }
 

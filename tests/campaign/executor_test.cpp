@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "cli_helpers.hpp"
 #include "rotorftc/campaign/campaign.hpp"
@@ -28,6 +30,36 @@ campaign::CampaignOptions options(const std::filesystem::path& out) {
   o.progress = false;
   o.plot = false;
   return o;
+}
+
+// fly_batch, the loop run_campaign and `rotorftc paper` fly through: every flight once, each
+// result handed over under one lock (no two finished() calls overlap), the same results on 1
+// and 3 threads, and the first exception rethrown.
+TEST(CampaignExecutor, FlyBatchHandsEveryResultOverOnceUnderOneLock) {
+  for (unsigned jobs : {1u, 3u}) {
+    std::vector<int> got(200, -1);
+    std::atomic<int> inside{0};
+    int overlaps = 0, calls = 0;
+    campaign::fly_batch(
+        got.size(), jobs, [](std::size_t i) { return static_cast<int>(i * i % 97); },
+        [&](std::size_t i, int v) {
+          overlaps += inside.fetch_add(1) != 0;
+          ++calls;
+          got[i] = v;
+          inside.fetch_sub(1);
+        });
+    EXPECT_EQ(calls, 200) << jobs;
+    EXPECT_EQ(overlaps, 0) << jobs;
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], static_cast<int>(i * i % 97));
+  }
+  EXPECT_THROW(campaign::fly_batch(
+                   50, 2,
+                   [](std::size_t i) {
+                     if (i == 7) throw std::runtime_error("flight 7");
+                     return 0;
+                   },
+                   [](std::size_t, int) {}),
+               std::runtime_error);
 }
 
 TEST(CampaignExecutor, CancelledBeforeTheStartFliesNothingAndResumeFliesEverything) {

@@ -222,6 +222,44 @@ std::string fly_run(const CampaignSpec& c, const RunSpec& r, const fs::path& dir
   }
 }
 
+// Flies the rest of the shard into runs.csv. This shard's runs are index = shard.index + j *
+// shard.count; a run that throws becomes an error row; anything else (a failed write) stops the
+// campaign and is rethrown. Sets result->flown, errors and fly_s.
+void fly_shard(const CampaignSpec& c, const CampaignOptions& o, const fs::path& dir,
+               const std::vector<bool>& done, CampaignResult* result) {
+  const std::int64_t runs = c.runs();
+  RowWriter writer(dir / kRunsFile);
+  const auto t_fly = std::chrono::steady_clock::now();
+  Progress progress(result->shard_runs, result->resumed, o.progress);
+  const std::int64_t slots =
+      runs > o.shard.index ? (runs - o.shard.index + o.shard.count - 1) / o.shard.count : 0;
+  struct Row {
+    bool flown = false;  // false: finished before (resume), or cancelled
+    bool is_error = false;
+    std::string text;
+  };
+  fly_batch(
+      static_cast<std::size_t>(slots), o.jobs,
+      [&](std::size_t j) {
+        Row row;
+        const std::int64_t index = o.shard.index + static_cast<std::int64_t>(j) * o.shard.count;
+        if (index >= runs || done[static_cast<std::size_t>(index)]) return row;
+        if (o.cancel != nullptr && o.cancel->load(std::memory_order_relaxed)) return row;
+        row.text = fly_run(c, run_spec(c, index), dir, o, &row.is_error);
+        row.flown = true;
+        return row;
+      },
+      [&](std::size_t, Row row) {
+        if (!row.flown) return;
+        writer.write(row.text);
+        ++result->flown;
+        result->errors += row.is_error;
+        progress.tick();
+      });
+  progress.finish();
+  result->fly_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fly).count();
+}
+
 }  // namespace
 
 void check_kept_log_size(const CampaignSpec& c, KeepLogs keep_logs, bool allow) {
@@ -261,33 +299,8 @@ CampaignResult run_campaign(const CampaignSpec& c, const CampaignOptions& o) {
   const bool resuming = prepare_campaign_dir(dir, campaign_id(identity_yaml(c)), header, o);
   const std::vector<bool> done = start_runs_file(dir, c, header, resuming, o, &result);
 
-  // Fly the rest. This shard's runs are index = shard.index + j * shard.count; a run that
-  // throws becomes an error row; anything else (a failed write) stops the campaign and is
-  // rethrown.
+  fly_shard(c, o, dir, done, &result);
   const fs::path runs_csv = dir / kRunsFile;
-  RowWriter writer(runs_csv);
-  const auto t_fly = std::chrono::steady_clock::now();
-  std::mutex mutex;
-  Progress progress(result.shard_runs, result.resumed, o.progress);
-  std::int64_t flown = 0, errors = 0;
-  const std::int64_t slots =
-      runs > o.shard.index ? (runs - o.shard.index + o.shard.count - 1) / o.shard.count : 0;
-  parallel_for(static_cast<std::size_t>(slots), std::max(1u, o.jobs), [&](std::size_t j) {
-    const std::int64_t index = o.shard.index + static_cast<std::int64_t>(j) * o.shard.count;
-    if (index >= runs || done[static_cast<std::size_t>(index)]) return;
-    if (o.cancel != nullptr && o.cancel->load(std::memory_order_relaxed)) return;
-    bool is_error = false;
-    const std::string row = fly_run(c, run_spec(c, index), dir, o, &is_error);
-    std::lock_guard<std::mutex> lock(mutex);
-    writer.write(row);
-    ++flown;
-    errors += is_error;
-    progress.tick();
-  });
-  progress.finish();
-  result.fly_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fly).count();
-  result.flown = flown;
-  result.errors = errors;
   if (o.cancel != nullptr && o.cancel->load() &&
       result.flown + result.resumed < result.shard_runs) {
     // Stopped early: the rows written so far stay (appended, unsorted: resume reads them).

@@ -3,11 +3,14 @@
 // run (appended as runs finish, sorted by index at the end), resume, shards, kept logs, summary.
 #include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotorftc/campaign/campaign.hpp"
 #include "rotorftc/campaign/campaign_dir.hpp"
+#include "rotorftc/campaign/parallel.hpp"
 
 namespace rotorftc::campaign {
 
@@ -53,6 +56,22 @@ struct CampaignResult {
 /// (--allow-large-log): the base scenario's log (100 Hz when it logs nothing), once per run that
 /// may be kept (every run with kAll; one with kFailures, as a lower bound).
 void check_kept_log_size(const CampaignSpec& c, KeepLogs keep_logs, bool allow);
+
+/// The executor's loop over any list of flights (run_campaign's runs, `rotorftc paper`'s run
+/// directories and seeds): fly(i) for every i in [0, n) on `jobs` threads (parallel_for), and
+/// each result handed to finished(i, result) under one lock as soon as its flight ends, in the
+/// order flights end (rows, progress lines). Results must be stored by index, so the outcome
+/// never depends on the number of threads. An exception from fly or finished stops handing out
+/// flights (those in the air finish) and the first one is rethrown.
+template <class Fly, class Finished>
+void fly_batch(std::size_t n, unsigned jobs, Fly&& fly, Finished&& finished) {
+  std::mutex mutex;
+  parallel_for(n, std::max(1u, jobs), [&](std::size_t i) {
+    auto result = fly(i);
+    std::lock_guard<std::mutex> lock(mutex);
+    finished(i, std::move(result));
+  });
+}
 
 /// Checks the output directory (resume identity, --force) before writing anything, then flies
 /// every run of the shard not yet in runs.csv. Throws text::InputError for bad directories.

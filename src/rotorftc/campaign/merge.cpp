@@ -57,16 +57,15 @@ void check_overlap(const std::vector<std::string>& inputs, const CampaignSpec& l
     std::size_t dropped = 0;
     std::vector<std::int64_t> repeated;
     std::vector<bool> mine(static_cast<std::size_t>(runs), false);
-    scan_runs_file(
-        fs::path(inputs[k]) / kRunsFile, layout, &mine, &dropped, &repeated,
-        [&](std::int64_t index, const std::string&) {
-          const auto i = static_cast<std::size_t>(index);
-          if (who[i] >= 0)
-            throw text::InputError(inputs[k] + ": run " + std::to_string(index) + " is also in " +
-                                   inputs[static_cast<std::size_t>(who[i])] +
-                                   ": the inputs overlap");
-          who[i] = static_cast<int>(k);
-        });
+    scan_runs_file(fs::path(inputs[k]) / kRunsFile, layout, &mine, &dropped, &repeated,
+                   [&](std::int64_t index, const std::string&) {
+                     const auto i = static_cast<std::size_t>(index);
+                     if (who[i] >= 0)
+                       throw text::InputError(
+                           inputs[k] + ": run " + std::to_string(index) + " is also in " +
+                           inputs[static_cast<std::size_t>(who[i])] + ": the inputs overlap");
+                     who[i] = static_cast<int>(k);
+                   });
   }
 }
 
