@@ -33,3 +33,9 @@ controller:
   ftc:
     latency:
       from_scenario: true
+    # With 8 ms in the loop the vehicle drifts further while the spin builds up after a complete
+    # loss; more horizontal priority under the thrust limit (1.3 by default) brings it back
+    # sooner (docs/sensing.md: settled RMSE by rotor 0.11 / 0.47 / 0.20 / 0.18 m at 1.3,
+    # 0.15 / 0.14 / 0.14 / 0.11 m at 1.6, 20 seeds each).
+    position_reduced:
+      horizontal_priority_accel_mps2: 1.6
