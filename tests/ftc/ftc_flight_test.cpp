@@ -4,6 +4,9 @@
 // and losses are in ftc_flight_slow_test.cpp (label slow).
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <string>
+
 #include "flight_probe.hpp"
 
 namespace rotorftc::ftc_testing {
@@ -72,10 +75,10 @@ TEST(FtcFlight, CompleteLossOfRotorOneAtTenMetres) {
 
 // The realistic preset (EKF + mocap, IMU and telemetry 2 ms late, commands 6 ms late): with the
 // latencies known (controller.ftc.latency.from_scenario, as the preset does) the complete loss
-// of rotor 1
-// is flown through within the targets of docs/sensing.md; with the same latencies undeclared
-// (nothing predicted, the 8 ms of the rate loop left in it) the rate loop oscillates between
-// the rotor limits and the vehicle falls. Measured: 2 ms of uncompensated latency is the margin.
+// of rotor 1 is flown through within the targets of docs/sensing.md; with the same latencies
+// undeclared (nothing predicted, the 8 ms of the rate loop left in it) the rate loop oscillates
+// between the rotor limits and the vehicle falls. Measured: 2 ms of uncompensated latency is
+// the margin.
 TEST(FtcFlight, DeclaredLatencyCarriesTheRealisticCompleteLoss) {
   const std::vector<std::string> base = {"duration_s=25"};
   const Flight f = fly("realistic/complete_loss.yaml", base);
@@ -96,41 +99,34 @@ TEST(FtcFlight, DeclaredLatencyCarriesTheRealisticCompleteLoss) {
 
   const Flight g = fly("realistic/complete_loss.yaml",
                        {"duration_s=25", "controller.ftc.latency.from_scenario=false"});
-  EXPECT_FALSE(g.completed()) << "flew the preset's 10 ms of latency without predicting it";
+  EXPECT_FALSE(g.completed()) << "flew the preset's 8 ms of latency without predicting it";
+}
+
+// Loading `file` with the one override `set` is refused, and the message holds every fragment.
+void expect_refused(const std::string& file, const std::string& set,
+                    std::initializer_list<const char*> fragments) {
+  try {
+    (void)scenario::load_scenario(kScenarios + file, {set});
+    ADD_FAILURE() << "accepted " << set;
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    for (const char* f : fragments) EXPECT_NE(what.find(f), std::string::npos) << what;
+  }
 }
 
 // from_scenario and an explicit latency are refused together, naming the full key.
 TEST(FtcFlight, LatencyFromScenarioAndAnExplicitValueAreRefused) {
-  try {
-    (void)scenario::load_scenario(kScenarios + "realistic/complete_loss.yaml",
-                                  {"controller.ftc.latency.gyro_s=0.002"});
-    FAIL() << "accepted gyro_s beside from_scenario";
-  } catch (const std::exception& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("controller.ftc.latency.gyro_s"), std::string::npos) << what;
-    EXPECT_NE(what.find("from_scenario"), std::string::npos) << what;
-  }
+  expect_refused("realistic/complete_loss.yaml", "controller.ftc.latency.gyro_s=0.002",
+                 {"controller.ftc.latency.gyro_s", "from_scenario"});
 }
 
 // Bad ftc keys are caught by the loader with the full key.
 TEST(FtcFlight, BadKeyNamesTheFullKey) {
-  try {
-    (void)scenario::load_scenario(kScenarios + "ftc/complete_loss.yaml",
-                                  {"controller.ftc.fdi.persistence=0"});
-    FAIL() << "accepted persistence 0";
-  } catch (const std::exception& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("controller.ftc.fdi.persistence"), std::string::npos) << what;
-    EXPECT_NE(what.find("[1, 1000]"), std::string::npos) << what;
-  }
-  try {
-    (void)scenario::load_scenario(kScenarios + "ftc/complete_loss.yaml",
-                                  {"controller.ftc.yaw_acai_margin=0.1"});
-    FAIL() << "accepted yaw_acai_margin above yaw_acai_return";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.ftc.yaw_acai_margin"), std::string::npos)
-        << e.what();
-  }
+  expect_refused("ftc/complete_loss.yaml", "controller.ftc.fdi.persistence=0",
+                 {"controller.ftc.fdi.persistence", "[1, 1000]"});
+  // yaw_acai_margin above yaw_acai_return
+  expect_refused("ftc/complete_loss.yaml", "controller.ftc.yaw_acai_margin=0.1",
+                 {"controller.ftc.yaw_acai_margin"});
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 #include "rotorftc/sim/actuator.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "rotorftc/math/steps.hpp"
 
 namespace rotorftc::sim {
 
@@ -14,7 +15,7 @@ EscActuator::EscActuator(const model::FaultSchedule* faults, int delay_steps)
 }
 
 int EscActuator::delay_steps(double delay_s, double period_s) {
-  return static_cast<int>(std::ceil(delay_s / period_s - 1e-6));
+  return math::steps_at_or_after(delay_s, period_s);
 }
 
 void EscActuator::prime(const RotorVector& rpm) {

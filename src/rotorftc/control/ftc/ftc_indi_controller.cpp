@@ -34,6 +34,16 @@ void FtcIndiParams::validate() const {
   param::with_prefix("latency.", [&] { latency.validate(dt_s()); });
 }
 
+namespace {
+
+// One actuator model for every rotor when speeds are not measured: the slowest rotor's first-order
+// decay over a control step (Eq. 5).
+double slowest_motor_decay(const model::Airframe& a, double dt_s) {
+  return std::exp(-a.motor_bandwidth_radps().minCoeff() * dt_s);
+}
+
+}  // namespace
+
 FtcIndiController::FtcIndiController(const model::VehicleParams& vehicle,
                                      const FtcIndiParams& params)
     : a_(vehicle),
@@ -43,14 +53,12 @@ FtcIndiController::FtcIndiController(const model::VehicleParams& vehicle,
       position_reduced_(params.position_reduced, vehicle, params.dt_s()),
       position_dual_(params.position_dual, vehicle, params.dt_s()),
       monitor_(a_, params.fdi, params.dt_s()),
-      latency_(a_, params.latency, params.dt_s(),
-               std::exp(-a_.motor_bandwidth_radps().minCoeff() * params.dt_s())),
+      latency_(a_, params.latency, params.dt_s(), slowest_motor_decay(a_, params.dt_s())),
       alloc_(a_, params.allocation),
       probe_(a_, params.allocation) {
   w2max_ = a_.speed_max_rpm().cwiseProduct(a_.speed_max_rpm());
   u_acai_ = RotorVector::Zero(a_.n_rotors());
-  // One actuator model for every rotor when speeds are not measured: the slowest rotor's.
-  actuator_decay_ = std::exp(-a_.motor_bandwidth_radps().minCoeff() * dt_s_);
+  actuator_decay_ = slowest_motor_decay(a_, dt_s_);
   ControllerObservation obs;
   reset(obs);
 }

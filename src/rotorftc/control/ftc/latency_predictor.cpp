@@ -6,6 +6,7 @@
 
 #include "rotorftc/control/detail/require.hpp"
 #include "rotorftc/control/ftc/fault_monitor.hpp"
+#include "rotorftc/math/steps.hpp"
 
 namespace rotorftc::control::ftc {
 
@@ -13,9 +14,7 @@ int LatencyParams::steps_nearest(double s, double dt_s) {
   return static_cast<int>(std::lround(s / dt_s));
 }
 
-int LatencyParams::steps_up(double s, double dt_s) {
-  return static_cast<int>(std::ceil(s / dt_s - 1e-6));
-}
+int LatencyParams::steps_up(double s, double dt_s) { return math::steps_at_or_after(s, dt_s); }
 
 void LatencyParams::validate(double dt_s) const {
   param::check_fields(*this);

@@ -54,7 +54,7 @@ struct LatencyParams {
               "three keys above, which must then be 0");
   }
   /// Steps of each latency at control period dt_s: gyro and telemetry rounded to the nearest
-  /// step, the actuator up to the next (as the actuator stage does).
+  /// step, the actuator up to the next (math::steps_at_or_after, as the actuator stage does).
   static int steps_nearest(double s, double dt_s);
   static int steps_up(double s, double dt_s);
   /// Throws std::invalid_argument ("latency.KEY = value: expected ...") when a latency is more
