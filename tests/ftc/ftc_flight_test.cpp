@@ -6,6 +6,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "flight_probe.hpp"
 
@@ -100,6 +101,37 @@ TEST(FtcFlight, DeclaredLatencyCarriesTheRealisticCompleteLoss) {
   const Flight g = fly("realistic/complete_loss.yaml",
                        {"duration_s=25", "controller.ftc.latency.from_scenario=false"});
   EXPECT_FALSE(g.completed()) << "flew the preset's 8 ms of latency without predicting it";
+}
+
+// The fault_detected events of a flight.
+int detections(const Flight& f) {
+  int n = 0;
+  for (const auto& e : f.out.events) n += std::string(e.kind) == "fault_detected" ? 1 : 0;
+  return n;
+}
+
+// A vehicle 30% lighter in inertia than the controller's model (model_error.inertia_scale =
+// 1/0.7): the first ~0.2 s of the spin-up leave a moment residual that the undeclared model
+// error makes look like a second, smaller loss, and a healthy rotor is isolated. Declared
+// (controller.ftc.uncertainty: inertia 0.3, mass and b 0.1), the residual those errors can
+// cause is not evidence of a fault: only the failed rotor is isolated, for each rotor.
+TEST(FtcFlight, DeclaredUncertaintyPreventsAFalseSecondIsolation) {
+  for (int rotor = 1; rotor <= 4; ++rotor) {
+    const std::vector<std::string> base = {"duration_s=14", "model_error.inertia_scale=1.4286",
+                                           "faults.0.rotor=" + std::to_string(rotor)};
+    const Flight plain = fly("ftc/complete_loss.yaml", base);
+    EXPECT_EQ(detections(plain), 2) << "rotor " << rotor << ": the false isolation this test "
+                                    << "guards against no longer happens without the declaration";
+    std::vector<std::string> declared = base;
+    declared.insert(declared.end(), {"controller.ftc.uncertainty.inertia=0.3",
+                                     "controller.ftc.uncertainty.mass=0.1",
+                                     "controller.ftc.uncertainty.thrust_coefficient=0.1"});
+    const Flight f = fly("ftc/complete_loss.yaml", declared);
+    ASSERT_TRUE(f.completed()) << f.out.metrics.status_reason;
+    EXPECT_EQ(detections(f), 1) << "rotor " << rotor;
+    EXPECT_EQ(f.out.metrics.detected_rotor, rotor - 1);
+    EXPECT_LT(f.out.metrics.detection_delay_s, 0.05);
+  }
 }
 
 // Loading `file` with the one override `set` is refused, and the message holds every fragment.

@@ -100,14 +100,18 @@ struct Synthetic {
   int rotor = -1;
   RotorVector e_hat;
   bool false_alarm_before = false;
+  Vec3 moment_scale = Vec3::Ones();
+  Vec3 moment_scale_at_detection = Vec3::Ones();
+  double residual_bound = 0.0;
 };
 
 Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double duration,
-                        std::uint64_t seed) {
+                        std::uint64_t seed, const model::VehicleParams& model = kVehicle,
+                        const FaultMonitorParams& fdi = FaultMonitorParams{}) {
   const model::MultirotorPlant plant(kVehicle);
-  const model::Airframe a(kVehicle);
+  const model::Airframe a(model);  // the monitor's model of the plant
   const double dt = 2e-3;
-  FaultMonitor mon(a, FaultMonitorParams{}, dt);
+  FaultMonitor mon(a, fdi, dt);
   std::mt19937 rng(static_cast<unsigned>(seed));
   std::normal_distribution<double> N(0.0, 1.0);
   const double gs = 1e-3 / std::sqrt(dt), as = 2e-2 / std::sqrt(dt);
@@ -145,11 +149,14 @@ Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double dur
     mon.update(t + dt, gyro, acc, RotorVector(s.rotor_speed_rpm));
     if (mon.status().new_fault >= 0 && out.rotor < 0) {
       out.rotor = mon.status().new_fault;
+      out.moment_scale_at_detection = mon.moment_scale();
       out.detect_t = t + dt;
       if (t < t_fault) out.false_alarm_before = true;
     }
   }
   out.e_hat = mon.effectiveness();
+  out.moment_scale = mon.moment_scale();
+  out.residual_bound = mon.status().residual_bound;
   return out;
 }
 
@@ -171,6 +178,76 @@ TEST(FtcFdi, SyntheticPlantRightRotorAndEstimate) {
 TEST(FtcFdi, SyntheticPlantNoFaultNoAlarm) {
   const Synthetic r = run_synthetic(0, 0.0, 1e9, 20.0, 11);
   EXPECT_EQ(r.rotor, -1);
+}
+
+// Moment adaptation: a model whose inertia is s times the plant's predicts 1/s of the angular
+// acceleration the rotors really give (I_model^-1 B w = (1/s) I^-1 B w), so the learned per-axis
+// scale must be s (Euler terms are second order at the pilot's small rates). With the exact
+// model it stays at 1; without adapt_moment it is never moved. The pilot's excitation is about
+// 0.1-1 rad/s^2 after the high-pass, so the excitation floor is lowered for it.
+TEST(FtcFdi, MomentScaleLearnsAnInertiaError) {
+  FaultMonitorParams fdi;
+  fdi.adapt_moment = true;
+  fdi.adapt_min_excitation_radps2 = 0.05;
+  for (double s : {0.7, 1.0, 1.43}) {
+    model::VehicleParams m = kVehicle;
+    m.inertia_kgm2 *= s;
+    const Synthetic r = run_synthetic(0, 0.0, 1e9, 8.0, 5, m, fdi);
+    EXPECT_EQ(r.rotor, -1) << s;
+    // Roll and pitch (the pilot's yaw moments stay below the excitation floor: yaw is held).
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(r.moment_scale[k], s, 0.05 * s) << s << " axis " << k;
+  }
+  model::VehicleParams m = kVehicle;
+  m.inertia_kgm2 *= 0.7;
+  const Synthetic off = run_synthetic(0, 0.0, 1e9, 8.0, 5, m, FaultMonitorParams{});
+  EXPECT_EQ(off.moment_scale, Vec3::Ones());
+}
+
+// Adaptation does not absorb a real loss: learned before the fault (model inertia x0.7), the
+// scale is frozen once the loss's residual passes the floor, so it has moved by less than 0.05
+// at the detection (left free, the 30% loss drags the pitch scale to its 0.5 bound before it is
+// detected), the
+// right rotor is isolated and its effectiveness estimated.
+TEST(FtcFdi, MomentScaleDoesNotAbsorbALoss) {
+  FaultMonitorParams fdi;
+  fdi.adapt_moment = true;
+  fdi.adapt_min_excitation_radps2 = 0.05;
+  model::VehicleParams m = kVehicle;
+  m.inertia_kgm2 *= 0.7;
+  // The same flight (seed, pilot) up to the onset: the scale learned before the fault.
+  const Synthetic before = run_synthetic(2, 0.0, 1e9, 6.0, 9, m, fdi);
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(before.moment_scale[k], 0.7, 0.1 * 0.7) << k;
+  for (double loss : {0.3, 0.5, 1.0}) {
+    const Synthetic r = run_synthetic(2, loss, 6.0, 6.5, 9, m, fdi);
+    EXPECT_FALSE(r.false_alarm_before);
+    EXPECT_EQ(r.rotor, 2) << loss;
+    EXPECT_NEAR(r.e_hat[2], 1.0 - loss, 0.1) << loss;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(r.moment_scale_at_detection[k], before.moment_scale[k], 0.05)
+          << loss << " " << k;
+  }
+}
+
+// The declared uncertainty's bound at a static hover, by hand: rates zero (no Euler terms), no
+// net moment, so only the thrust row is left: sqrt(thrust_weight) (u_m + u_b) g.
+TEST(FtcFdi, ResidualBoundAtHoverIsTheThrustRowByHand) {
+  const model::Airframe a(kVehicle);
+  FaultMonitorParams fdi;
+  fdi.uncertainty.mass = 0.1;
+  fdi.uncertainty.inertia = 0.3;
+  fdi.uncertainty.thrust_coefficient = 0.05;
+  FaultMonitor mon(a, fdi, 2e-3);
+  const double g = kVehicle.gravity_mps2;
+  const double w = std::sqrt(kVehicle.mass_kg * g / (4.0 * kB));
+  const RotorVector rpm = RotorVector::Constant(4, w);
+  mon.reset(Vec3::Zero(), rpm, -g);
+  for (int k = 0; k < 50; ++k) mon.update(2e-3 * k, Vec3::Zero(), Vec3(0, 0, -g), rpm);
+  EXPECT_NEAR(mon.status().residual_bound, std::sqrt(fdi.thrust_weight) * 0.15 * g, 1e-6);
+  EXPECT_NEAR(mon.status().residual_norm, 0.0, 1e-6);
+  FaultMonitor none(a, FaultMonitorParams{}, 2e-3);
+  none.reset(Vec3::Zero(), rpm, -g);
+  none.update(0.0, Vec3::Zero(), Vec3(0, 0, -g), rpm);
+  EXPECT_EQ(none.status().residual_bound, 0.0);
 }
 
 // ---------------------------------------------------------------------------------------------

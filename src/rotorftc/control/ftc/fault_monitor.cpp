@@ -42,6 +42,13 @@ void FaultMonitor::reset(const Vec3& gyro, const RotorVector& rpm, double az) {
   e_hat_ = RotorVector::Ones(n);
   streak_rotor_ = -1;
   streak_ = 0;
+  k_M_ = Vec3::Ones();
+  x_lp_.setZero();
+  y_lp_.setZero();
+  sxx_.setZero();
+  sxy_.setZero();
+  adapt_frozen_until_s_ = -1.0;
+  adapt_started_ = false;
   status_ = FaultMonitorStatus{};
 }
 
@@ -120,11 +127,29 @@ Eigen::Vector4d FaultMonitor::residual() {
   for (int i = 0; i < a_.n_rotors(); ++i) pred += a_.B().col(i) * (e_hat_[i] * w2_y_[i]);
   Eigen::Vector4d r;
   r[0] = sqrt_wT_ * (-accel_.y().z() - pred[0] / mass);
-  r.tail<3>() = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y() + pred.tail<3>());
+  if (params_.adapt_moment)
+    r.tail<3>() = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y()) -
+                  k_M_.cwiseProduct(inv_I_.cwiseProduct(pred.tail<3>()));
+  else
+    r.tail<3>() = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y() + pred.tail<3>());
   status_.wdot_f_radps2 = gyro_.ydot();
   status_.residual_moment_radps2 = r.tail<3>();
   status_.residual_thrust_mps2 = sqrt_wT_ > 0 ? r[0] / sqrt_wT_ : 0.0;
   status_.residual_norm = std::sqrt(r.squaredNorm());
+  // What the declared uncertainty could leave in r: the rotors' modelled accelerations scaled by
+  // the b and mass (thrust) or b and inertia (moments) errors, the non-rotor moment by the
+  // inertia error.
+  const ModelUncertainty& u = params_.uncertainty;
+  if (u.mass > 0 || u.inertia > 0 || u.thrust_coefficient > 0) {
+    const double bT = sqrt_wT_ * (u.mass + u.thrust_coefficient) * std::abs(pred[0] / mass);
+    const double bM = ((u.inertia + u.thrust_coefficient) *
+                           inv_I_.cwiseProduct(pred.tail<3>()).cwiseProduct(k_M_).cwiseAbs() +
+                       u.inertia * inv_I_.cwiseProduct(dist_.y()).cwiseAbs())
+                          .norm();
+    status_.residual_bound = std::sqrt(bT * bT + bM * bM);
+  } else {
+    status_.residual_bound = 0.0;
+  }
   return r;
 }
 
@@ -137,6 +162,7 @@ void FaultMonitor::signatures(Signatures* sig) const {
     Eigen::Vector4d& h = sig->h[j];
     h[0] = sqrt_wT_ * a_.B()(0, j) * w2_y_[j] / mass;
     h.tail<3>() = inv_I_.cwiseProduct(a_.B().col(j).tail<3>()) * w2_y_[j];
+    if (params_.adapt_moment) h.tail<3>() = h.tail<3>().cwiseProduct(k_M_);
     sig->ok[j] = ok && h.squaredNorm() > 0.0;
   }
 }
@@ -219,8 +245,46 @@ void FaultMonitor::confirm(double t_s, const Hypothesis& raise) {
     e_hat_[raise.b] = std::clamp(e_hat_[raise.b] + raise.de_b, 0.0, 1.0);
   }
   if (status_.first_detection_s < 0) status_.first_detection_s = t_s;
+  adapt_frozen_until_s_ = t_s + params_.adapt_hold_s;
   streak_ = 0;
   streak_rotor_ = -1;
+}
+
+// y = wdot_f - I^-1 d_f = k x with x = I^-1 B_M diag(e_hat) w_f, per axis: both high-passed
+// (first order, adapt_highpass_s) so that a bias of the non-rotor model does not enter k; then
+// k = S_xy / S_xx over exponentially weighted sums, where S_xx shows excitation. The sums are
+// frozen for adapt_hold_s after a residual the detector could act on (above the floor plus the
+// declared uncertainty's bound), while a detection builds up and after an isolation: a fault's
+// own residual is not a model error, and a loss must not be absorbed into the scale before it is
+// detected. After that, the scale and an isolated rotor's estimate are fitted side by side.
+void FaultMonitor::adapt_moment_scale(double t_s) {
+  Wrench pred = Wrench::Zero();
+  for (int i = 0; i < a_.n_rotors(); ++i) pred += a_.B().col(i) * (e_hat_[i] * w2_y_[i]);
+  const Vec3 x = inv_I_.cwiseProduct(pred.tail<3>());
+  const Vec3 y = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y());
+  if (!adapt_started_) {
+    x_lp_ = x;
+    y_lp_ = y;
+    adapt_started_ = true;
+  }
+  const double ah = std::min(1.0, dt_s_ / params_.adapt_highpass_s);
+  x_lp_ += ah * (x - x_lp_);
+  y_lp_ += ah * (y - y_lp_);
+  const Vec3 xh = x - x_lp_, yh = y - y_lp_;
+  // A residual the detector could act on (above the floor and what the declared uncertainty
+  // explains) may be a fault, not model error to learn: a loss would otherwise be absorbed into
+  // the scale before it is detected.
+  if (streak_ > 0 ||
+      status_.residual_norm >= params_.residual_floor_radps2 + status_.residual_bound)
+    adapt_frozen_until_s_ = t_s + params_.adapt_hold_s;
+  if (t_s < adapt_frozen_until_s_) return;
+  const double a = std::min(1.0, dt_s_ / params_.adapt_time_constant_s);
+  sxx_ += a * (xh.cwiseProduct(xh) - sxx_);
+  sxy_ += a * (xh.cwiseProduct(yh) - sxy_);
+  const double ex2 = params_.adapt_min_excitation_radps2 * params_.adapt_min_excitation_radps2;
+  for (int k = 0; k < 3; ++k)
+    if (sxx_[k] > ex2)
+      k_M_[k] = std::clamp(sxy_[k] / sxx_[k], params_.adapt_min, params_.adapt_max);
 }
 
 void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const RotorVector& rpm) {
@@ -228,6 +292,7 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   status_.new_fault2 = -1;
   filter_signals(gyro, accel, rpm);
   const Eigen::Vector4d r = residual();
+  if (params_.adapt_moment) adapt_moment_scale(t_s);
   Signatures sig;
   signatures(&sig);
   estimate_isolated(sig, r);
@@ -236,7 +301,8 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   status_.candidate_de = single.de_a;
   status_.candidate_explained = single.explained;
   status_.candidate2 = -1;
-  const bool big = status_.residual_norm >= params_.residual_floor_radps2;
+  const bool big =
+      status_.residual_norm >= params_.residual_floor_radps2 + status_.residual_bound;
   Hypothesis raise;
   if (single.a >= 0 && single.de_a <= -params_.detection_threshold &&
       single.explained >= params_.explained_min && big && status_.n_isolated < params_.max_faults) {

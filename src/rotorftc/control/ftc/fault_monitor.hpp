@@ -23,6 +23,26 @@
 
 namespace rotorftc::control::ftc {
 
+/// The model uncertainty the user declares (controller.ftc.uncertainty.*), as relative errors of
+/// the controller's model: a residual the declared errors could cause never raises a fault.
+struct ModelUncertainty {
+  double mass = 0.0;                // |m_model / m - 1|
+  double inertia = 0.0;             // |I_model / I - 1| (every axis)
+  double thrust_coefficient = 0.0;  // |b_model / b - 1| (every rotor)
+
+  template <class V>
+  static void fields(V& v) {
+    using param::Range;
+    using P = ModelUncertainty;
+    v.number("mass", &P::mass, "", Range::closed(0, 1),
+             "relative error of the model's mass a residual must exceed to raise a fault");
+    v.number("inertia", &P::inertia, "", Range::closed(0, 1),
+             "relative error of the model's inertia (every axis)");
+    v.number("thrust_coefficient", &P::thrust_coefficient, "", Range::closed(0, 1),
+             "relative error of the model's thrust coefficient b (every rotor)");
+  }
+};
+
 struct FaultMonitorParams {
   SecondOrderFilterParams filter;      // C(s): 50 rad/s, 0.55 (the INDI filter)
   double detection_threshold = 0.15;   // apparent loss (of effectiveness) that raises a fault
@@ -35,6 +55,17 @@ struct FaultMonitorParams {
   double lost_threshold = 0.05;  // e_hat below this: rotor lost
   int max_faults = 2;            // rotors that can be isolated (1 or 2)
   bool pair_hypotheses = true;   // also fit pairs when no single rotor explains r
+  // Moment effectiveness adaptation (adaptive INDI, after Smeur et al. 2016): per axis, the
+  // scale k of the rotors' modelled angular acceleration I^-1 B_M diag(e_hat) w, fitted by
+  // exponentially weighted least squares on the high-passed (bias-free) filtered signals
+  // wdot_f - I^-1 d_f = k x_f. It absorbs an inertia or thrust-coefficient error of the model.
+  ModelUncertainty uncertainty;  // not a key here: controller.ftc.uncertainty
+  bool adapt_moment = false;
+  double adapt_time_constant_s = 1.0;       // of the weighted sums
+  double adapt_highpass_s = 0.2;            // time constant of the high-pass on both signals
+  double adapt_min_excitation_radps2 = 1.0; // RMS of the high-passed x below this: k held
+  double adapt_hold_s = 0.3;                // sums frozen this long after a detection
+  double adapt_min = 0.5, adapt_max = 2.0;  // range of k
 
   template <class V>
   static void fields(V& v) {
@@ -61,6 +92,22 @@ struct FaultMonitorParams {
               "rotors that can be isolated (1 or 2)");
     v.boolean("pair_hypotheses", &P::pair_hypotheses,
               "fit pairs of rotors when no single rotor explains the residual");
+    v.boolean("adapt_moment", &P::adapt_moment,
+              "learn a per-axis scale of the modelled rotor moments (inertia and thrust "
+              "coefficient error) from the high-passed angular acceleration");
+    v.number("adapt_time_constant_s", &P::adapt_time_constant_s, "s", Range::open(0, 1e3),
+             "time constant of the moment-scale least squares");
+    v.number("adapt_highpass_s", &P::adapt_highpass_s, "s", Range::open(0, 1e3),
+             "time constant of the high-pass on the signals the moment scale is fitted to");
+    v.number("adapt_min_excitation_radps2", &P::adapt_min_excitation_radps2, "rad/s^2",
+             Range::open(0, param::kInf),
+             "RMS of the high-passed modelled rotor acceleration below which the scale is held");
+    v.number("adapt_hold_s", &P::adapt_hold_s, "s", Range::closed_open(0, 1e3),
+             "the moment-scale fit is frozen this long after a fault is suspected or isolated");
+    v.number("adapt_min", &P::adapt_min, "", Range::open_closed(0, 1),
+             "smallest moment scale");
+    v.number("adapt_max", &P::adapt_max, "", Range::closed_open(1, 100),
+             "largest moment scale");
   }
   /// Field ranges, the filter's omega_n dt < pi and a time constant of at least dt_s.
   void validate(double dt_s) const;
@@ -80,6 +127,7 @@ struct FaultMonitorStatus {
   int new_fault2 = -1;  // second rotor of a pair isolated at this step, -1 none
   int candidate2 = -1;  // second rotor of the best pair hypothesis, -1 none
   double first_detection_s = -1.0;
+  double residual_bound = 0.0;  // |r| the declared model uncertainty could cause this step
 };
 
 class FaultMonitor {
@@ -95,6 +143,9 @@ class FaultMonitor {
               const RotorVector& rotor_rpm);
 
   const RotorVector& effectiveness() const { return e_hat_; }
+  /// Per-axis scale of the modelled rotor moments (1 without adapt_moment): the rotors give
+  /// k (.) (I^-1 B_M diag(e_hat) w) of angular acceleration.
+  const Vec3& moment_scale() const { return k_M_; }
   const FaultMonitorStatus& status() const { return status_; }
   /// Filtered gyro rates and angular acceleration, filtered squared rotor speeds (rpm^2).
   const Vec3& rates_f() const { return gyro_.y(); }
@@ -128,6 +179,7 @@ class FaultMonitor {
   Hypothesis best_single(const Signatures& sig, const Eigen::Vector4d& r) const;
   Hypothesis best_pair(const Signatures& sig, const Eigen::Vector4d& r) const;
   void confirm(double t_s, const Hypothesis& raise);  // persistence, then isolation
+  void adapt_moment_scale(double t_s);
 
   model::Airframe a_;
   FaultMonitorParams params_;
@@ -141,6 +193,12 @@ class FaultMonitor {
   double sqrt_wT_;
   double gain_;
   int streak_rotor_ = -1, streak_ = 0;
+  // Moment-scale fit: low-pass states of x (modelled rotor acceleration) and y (measured minus
+  // non-rotor), the weighted sums, the scale, and the end of the freeze.
+  Vec3 k_M_ = Vec3::Ones(), x_lp_ = Vec3::Zero(), y_lp_ = Vec3::Zero();
+  Vec3 sxx_ = Vec3::Zero(), sxy_ = Vec3::Zero();
+  double adapt_frozen_until_s_ = -1.0;
+  bool adapt_started_ = false;
   FaultMonitorStatus status_;
 };
 

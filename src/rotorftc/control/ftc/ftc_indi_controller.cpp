@@ -42,6 +42,12 @@ double slowest_motor_decay(const model::Airframe& a, double dt_s) {
   return std::exp(-a.motor_bandwidth_radps().minCoeff() * dt_s);
 }
 
+FaultMonitorParams monitor_params(const FtcIndiParams& p) {
+  FaultMonitorParams f = p.fdi;
+  f.uncertainty = p.uncertainty;
+  return f;
+}
+
 }  // namespace
 
 FtcIndiController::FtcIndiController(const model::VehicleParams& vehicle,
@@ -52,7 +58,7 @@ FtcIndiController::FtcIndiController(const model::VehicleParams& vehicle,
       position_(params.position, vehicle, params.dt_s()),
       position_reduced_(params.position_reduced, vehicle, params.dt_s()),
       position_dual_(params.position_dual, vehicle, params.dt_s()),
-      monitor_(a_, params.fdi, params.dt_s()),
+      monitor_(a_, monitor_params(params), params.dt_s()),
       latency_(a_, params.latency, params.dt_s(), slowest_motor_decay(a_, params.dt_s())),
       alloc_(a_, params.allocation),
       probe_(a_, params.allocation) {
@@ -321,7 +327,7 @@ void FtcIndiController::indi_moment(const ControllerObservation& obs, const Roto
   const Vec3& w = st->w;
   if (fs.new_fault >= 0 || (fs.candidate >= 0 && fs.candidate_de <= -params_.suspect_loss &&
                             fs.candidate_explained >= fdi.explained_min &&
-                            fs.residual_norm >= fdi.residual_floor_radps2))
+                            fs.residual_norm >= fdi.residual_floor_radps2 + fs.residual_bound))
     severe_until_s_ = obs.t_s + params_.severe_hold_s;
   bool severe = st->reduced || obs.t_s < severe_until_s_;
   for (int k = 0; k < fs.n_isolated && !severe; ++k)
@@ -335,7 +341,8 @@ void FtcIndiController::indi_moment(const ControllerObservation& obs, const Roto
     Wrench act = Wrench::Zero();
     const RotorVector& w2f = monitor_.w2_f();
     for (int i = 0; i < a_.n_rotors(); ++i) act += a_.B().col(i) * (e_hat[i] * w2f[i]);
-    st->M = act.tail<3>() + I.cwiseProduct(st->nu - monitor_.wdot_f());
+    st->M = act.tail<3>().cwiseProduct(monitor_.moment_scale()) +
+            I.cwiseProduct(st->nu - monitor_.wdot_f());
   }
   status_.moment_cmd_Nm = st->M;
 }
@@ -352,8 +359,10 @@ const WlsResult& FtcIndiController::allocate(const Step& st, RotorVector* cmd) {
   RotorVector u_pref(n);
   for (int i = 0; i < n; ++i)
     u_pref[i] = e_hat[i] < params_.fdi.lost_threshold ? alloc_.u_min()[i] : u_share;
+  // The moment the model's rotors must give: M over the learned scale (1 without adaptation).
+  const Vec3 M = st.M.cwiseQuotient(monitor_.moment_scale());
   const WlsResult& res =
-      alloc_.allocate(Wrench(st.thrust_cmd_N, st.M.x(), st.M.y(), st.M.z()), weights, u_pref);
+      alloc_.allocate(Wrench(st.thrust_cmd_N, M.x(), M.y(), M.z()), weights, u_pref);
   *cmd = res.omega_cmd_rpm;
   for (int i = 0; i < n; ++i)
     if (e_hat[i] < params_.fdi.lost_threshold) (*cmd)[i] = a_.speed_min_rpm()[i];
@@ -389,7 +398,7 @@ void FtcIndiController::update_coupling_assist(const Step& st, const Wrench& all
     return;
   }
   const Vec3& I = a_.body().inertia_kgm2;
-  const Vec3 Mach = allocated.tail<3>();
+  const Vec3 Mach = allocated.tail<3>().cwiseProduct(monitor_.moment_scale());
   const Vec3 deficit = st.nu - (Mach - (st.M - I.cwiseProduct(st.nu))).cwiseQuotient(I);
   const auto [cp, cq] = spin_coupling(w, rpm);
   Vec3 target = Vec3::Zero();
@@ -452,7 +461,8 @@ std::vector<std::string> FtcIndiController::telemetry_names() const {
                         "res_q_radps2", "res_r_radps2",  "res_thrust_mps2", "n_tilt_rad",
                         "spin_radps",   "thrust_cmd_N",  "thrust_limit_N",  "p_cmd_radps",
                         "q_cmd_radps",  "r_cmd_radps",   "mx_cmd_Nm",       "my_cmd_Nm",
-                        "mz_cmd_Nm",    "acai_yaw",      "acai_no_yaw"};
+                        "mz_cmd_Nm",    "acai_yaw",      "acai_no_yaw",     "moment_scale_x",
+                        "moment_scale_y", "moment_scale_z", "fdi_bound"};
   for (const char* r : rest) names.emplace_back(r);
   return names;
 }
@@ -477,6 +487,8 @@ void FtcIndiController::write_telemetry(double* o) const {
   for (int i = 0; i < 3; ++i) o[k++] = status_.moment_cmd_Nm[i];
   o[k++] = status_.acai_with_yaw;
   o[k++] = status_.acai_without_yaw;
+  for (int i = 0; i < 3; ++i) o[k++] = monitor_.moment_scale()[i];
+  o[k++] = fs.residual_bound;
 }
 
 FaultDiagnosis FtcIndiController::diagnosis() const {

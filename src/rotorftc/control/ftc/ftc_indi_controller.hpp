@@ -86,6 +86,7 @@ struct FtcIndiParams {
   double coupling_rate_limit_radps = 2.0;
   double coupling_time_constant_s = 0.05;
   FaultMonitorParams fdi;
+  ModelUncertainty uncertainty;  // copied into fdi.uncertainty
   LatencyParams latency;  // the loop latencies the controller knows and compensates
   WlsParams allocation;
   double reduced_yaw_weight = 0.0;  // allocation yaw weight in kReducedAttitude
@@ -161,6 +162,7 @@ struct FtcIndiParams {
     v.number("coupling_time_constant_s", &P::coupling_time_constant_s, "s", Range::open(0, kInf),
              "low-pass time constant of the coupling assist");
     v.section("fdi", &P::fdi);
+    v.section("uncertainty", &P::uncertainty);
     v.section("latency", &P::latency);
     v.section("allocation", &P::allocation);
     v.number("reduced_yaw_weight", &P::reduced_yaw_weight, "s^2/rad", Range::closed_open(0, 1e3),
