@@ -218,8 +218,17 @@ class _Task:
         self.dt_s = float(self._batch.dt_s)
         self.duration_s = float(self._batch.scenario.duration_s)
         self._spaces_for(self._batch.vehicle)
+        # The observation features, the built-in rewards, the outcome and the infos' arrays are
+        # computed in C++ on the batch's threads, each flight right after its step, with the
+        # numpy code's operations in its order (bit-identical); a reward_fn gets the arrays of d.
+        builtin = {reward_survival: 0, reward_tracking: 1, reward_sparse: 2}
+        self._core = self._batch._b
+        self._core.set_env(self.observation_type == "sensed", builtin.get(reward_fn, -1),
+                           self.action_size, self.max_position_error_m, self.dt_s,
+                           self.duration_s, [float(x) for x in self._lo],
+                           [float(x) for x in self._hi])
         self._rng = np.random.default_rng()
-        self._obs = None  # the last observation dict (None before reset)
+        self._view = None  # the last step's arrays (features, outcome, infos); None before reset
         self._last_action = np.zeros((self.num_envs, self.action_size), dtype=np.float32)
 
     def _spaces_for(self, vehicle):
@@ -257,42 +266,50 @@ class _Task:
                              f"expected finite numbers of shape {shape} in [-1, 1]")
         return a
 
-    def _fly(self, a):
-        """a: (num_envs, action_size), finite. Returns the batch's (obs, done)."""
+    def _fly(self, a, last_action):
+        """a: (num_envs, action_size), finite; last_action: the features' action columns.
+        One control step of every flight; returns its arrays (features, outcome, infos)."""
         c = np.clip(a.astype(np.float64), -1.0, 1.0)
         if self.action_type == "rotor_speed":
             if self.residual:
                 half = 0.5 * (self._hi - self._lo)
-                rpm = self._obs["expert_rpm"] + self.residual_scale * c * half
+                rpm = self._view["expert_rpm"] + self.residual_scale * c * half
             else:
                 rpm = self._lo + 0.5 * (c + 1.0) * (self._hi - self._lo)
-            return self._batch.step(rpm)
+            return self._core.env_step(np.ascontiguousarray(rpm, dtype=np.float64), 0,
+                                       last_action)
         sp = np.empty((self.num_envs, 4))
         sp[:, 0] = self.hover_thrust_N * (1.0 + c[:, 0])
         lim = self.rate_limit_radps if self.action_type == "thrust_rates" else \
             self.attitude_limit_rad
         sp[:, 1:] = c[:, 1:] * lim
-        return self._batch.step_setpoints(sp, attitude=self.action_type == "thrust_attitude")
+        return self._core.env_step(sp, 2 if self.action_type == "thrust_attitude" else 1,
+                                   last_action)
 
-    def _advance(self, a):
+    def _advance(self, a, last_action):
         """One environment step: the action held for action_repeat control periods; rewards
         summed over them, an environment that ends keeps its last observation."""
+        if self.action_repeat == 1:
+            v = self._fly(a, last_action)
+            self._view = v
+            r, t, tr = self._outcome(v, a)
+            return v, r + 0.0, t.copy(), tr.copy()  # as 0 + r below (-0.0 -> 0.0)
         n = self.num_envs
         total = np.zeros(n)
         term = np.zeros(n, dtype=bool)
         trunc = np.zeros(n, dtype=bool)
         final = None
         for _ in range(self.action_repeat):
-            obs, _ = self._fly(a)
-            self._obs = obs  # the residual's expert command is the latest
-            r, t, tr = self._outcome(obs, a)
+            v = self._fly(a, last_action)
+            self._view = v  # the residual's expert command is the latest
+            r, t, tr = self._outcome(v, a)
             active = ~(term | trunc)
             total[active] += r[active]
             if final is None:
-                final = obs
+                final = dict(v)
             else:
-                for k, v in obs.items():
-                    final[k][active] = v[active]
+                for k, x in v.items():
+                    final[k][active] = x[active]
             term |= t & active
             trunc |= tr & active
             if (term | trunc).all():
@@ -318,11 +335,11 @@ class _Task:
             runs = (self._next_run + np.arange(m)) % self._batch.campaign_runs
             self._next_run += m
             seed = int(self._campaign_seed)
-            obs, _ = self._batch.reset(seed=seed, faults=faults, indices=idx, runs=runs)
+            self._batch.reset(seed=seed, faults=faults, indices=idx, runs=runs)
         else:
             seed = int(rng.integers(0, 2**40))
             # flight i gets seed + i: distinct streams within the batch
-            obs, _ = self._batch.reset(seed=seed, faults=faults, indices=idx)
+            self._batch.reset(seed=seed, faults=faults, indices=idx)
         self._last_action[idx] = 0.0
         self._faults = getattr(self, "_faults", {})
         if faults is not None:
@@ -331,7 +348,7 @@ class _Task:
                 arr[idx] = faults[k]
             kinds = self._faults.setdefault("type", np.full(self.num_envs, "step", dtype=object))
             kinds[idx] = faults["type"]
-        return obs
+        return self._core.env_view(self._last_action)
 
     def _begin(self, seed):
         if seed is not None:
@@ -341,31 +358,33 @@ class _Task:
         self._seeded = True
         self._campaign_seed = int(self._rng.integers(0, 2**63))
         self._next_run = 0
-        self._obs = self._reset_flights(np.arange(self.num_envs))
+        self._view = self._reset_flights(np.arange(self.num_envs))
 
-    def _features(self, obs, last_action):
-        if self.observation_type == "truth":
-            e_p = obs["position_m"] - obs["ref_position_m"]
-            rotors = 2.0 * (obs["rotor_speed_rpm"] - self._lo) / (self._hi - self._lo) - 1.0
-            parts = [e_p, obs["velocity_mps"], obs["euler_rad"], obs["rates_radps"], rotors,
-                     last_action]
+    @property
+    def _obs(self):
+        """Every flight's observation now (BatchSimulation.step's dict; None before reset)."""
+        return None if self._view is None else self._core.observation()[0]
+
+    @staticmethod
+    def _features(view):
+        """The observation (float32): truth: p - p_ref, v, Euler angles, body rates, rotor
+        speeds scaled to [-1, 1], the last action; sensed: the estimate's p - p_ref, v, Euler
+        angles, the IMU's gyro and accelerometer, the last action (written by C++)."""
+        return view["features"]
+
+    def _outcome(self, view, a):
+        """rewards, terminated, truncated of the step that led to view (a: the action):
+        terminated when diverged, crashed, lost control (status >= 2) or |p - p_ref| >
+        max_position_error_m; truncated at the time limit (status 1) when not terminated."""
+        terminated, truncated = view["terminated"], view["truncated"]
+        if "reward" in view:  # a built-in reward, computed with the outcome
+            r = view["reward"]
         else:
-            e_p = obs["est_position_m"] - obs["ref_position_m"]
-            parts = [e_p, obs["est_velocity_mps"], obs["est_euler_rad"], obs["gyro_radps"],
-                     obs["accel_mps2"], last_action]
-        return np.concatenate(parts, axis=-1).astype(np.float32)
-
-    def _outcome(self, obs, a):
-        """rewards, terminated, truncated of the step that led to obs (a: the action)."""
-        e_p = obs["position_m"] - obs["ref_position_m"]
-        status = obs["status"]
-        far = np.linalg.norm(e_p, axis=1) > self.max_position_error_m
-        terminated = (status >= 2) | far  # diverged, crashed, lost_control, or too far
-        truncated = (status == 1) & ~terminated  # the time limit
-        d = {"position_error_m": e_p, "velocity_mps": obs["velocity_mps"],
-             "euler_rad": obs["euler_rad"], "rates_radps": obs["rates_radps"], "action": a,
-             "terminated": terminated, "dt_s": self.dt_s, "duration_s": self.duration_s}
-        r = np.asarray(self.reward_fn(d), dtype=np.float64)
+            d = {"position_error_m": view["position_error_m"],
+                 "velocity_mps": view["velocity_mps"], "euler_rad": view["euler_rad"],
+                 "rates_radps": view["rates_radps"], "action": a, "terminated": terminated,
+                 "dt_s": self.dt_s, "duration_s": self.duration_s}
+            r = np.asarray(self.reward_fn(d), dtype=np.float64)
         if r.shape != (self.num_envs,) or not np.all(np.isfinite(r)):
             raise ValueError(f"reward_fn returned {r.shape} values: expected {self.num_envs} "
                              "finite numbers, one per environment")
@@ -374,8 +393,8 @@ class _Task:
     def _infos(self, obs, idx=None):
         """Per-environment infos as arrays (rows idx, default all)."""
         sel = slice(None) if idx is None else idx
-        info = {"t_s": obs["t_s"][sel].copy(), "status": obs["status"][sel].copy(),
-                "effectiveness": obs["effectiveness"][sel].copy(),
+        info = {"t_s": obs["t_s"][sel], "status": obs["status"][sel],
+                "effectiveness": obs["effectiveness"][sel],
                 "seed": self._batch.seeds[sel].astype(np.int64)}
         for k, v in getattr(self, "_faults", {}).items():
             info["fault_" + k] = v[sel].copy()
@@ -445,10 +464,10 @@ class RotorFailureEnv(_Task, _EnvBase):
         if fixed:
             self._fixed_reset(fixed)
         self._ended = False
-        obs = self._obs
-        info = {k: v[0] for k, v in self._infos(obs).items()}
+        view = self._view
+        info = {k: v[0] for k, v in self._infos(view).items()}
         info["fault"] = self.fault
-        return self._features(obs, self._last_action)[0], info
+        return self._features(view)[0], info
 
     def _fixed_reset(self, fixed):
         f = {k: np.asarray([v[0]]) for k, v in self._faults.items()}
@@ -458,25 +477,25 @@ class RotorFailureEnv(_Task, _EnvBase):
                                                  [np.mean(self.period_s)],
                                                  [np.mean(self.duty)])
         seed = int(self._batch.seeds[0])
-        self._obs, _ = self._batch.reset(seed=seed, faults=f, indices=[0])
+        self._batch.reset(seed=seed, faults=f, indices=[0])
+        self._view = self._core.env_view(self._last_action)
         for k in ("rotor", "loss", "t_start_s", "type"):
             self._faults[k][0] = f[k][0]
 
     def step(self, action):
-        if self._obs is None:
+        if self._view is None:
             raise RuntimeError("RotorFailureEnv.step: call reset() first")
         if self._ended:
             raise RuntimeError("RotorFailureEnv.step: the episode has ended (terminated or "
                                "truncated): call reset()")
         a = self._check_action(action, self.single_action_space.shape)[None, :]
-        obs, r, term, trunc = self._advance(a)
-        self._obs = obs
         self._last_action = np.clip(a, -1, 1).astype(np.float32)
+        view, r, term, trunc = self._advance(a, self._last_action)
+        self._view = view
         self._ended = bool(term[0] or trunc[0])
-        info = {k: v[0] for k, v in self._infos(obs).items()}
+        info = {k: v[0] for k, v in self._infos(view).items()}
         info["fault"] = self.fault
-        return (self._features(obs, self._last_action)[0], float(r[0]), bool(term[0]),
-                bool(trunc[0]), info)
+        return (self._features(view)[0], float(r[0]), bool(term[0]), bool(trunc[0]), info)
 
 
 class VectorRotorFailureEnv(_Task):
@@ -525,22 +544,21 @@ class VectorRotorFailureEnv(_Task):
             raise ValueError(f"VectorRotorFailureEnv.reset: options {options!r}: none expected")
         self._begin(seed)
         self._pending[:] = False
-        return (self._features(self._obs, self._last_action),
-                _masked(self._infos(self._obs), self.num_envs))
+        return (self._features(self._view), _masked(self._infos(self._view), self.num_envs))
 
     def step(self, actions):
-        if self._obs is None:
+        if self._view is None:
             raise RuntimeError("VectorRotorFailureEnv.step: call reset() first")
         n = self.num_envs
         a = self._check_action(actions, (n, self.action_size))
         pending = np.flatnonzero(self._pending)
-        obs, r, term, trunc = self._advance(a)
         self._last_action = np.clip(a, -1, 1).astype(np.float32)
+        obs, r, term, trunc = self._advance(a, self._last_action)
         if len(pending):  # next_step: these restart now, their action unused
             obs = self._reset_flights(pending)
             r[pending], term[pending], trunc[pending] = 0.0, False, False
             self._pending[:] = False
-        features = self._features(obs, self._last_action)
+        features = self._features(obs)
         infos = _masked(self._infos(obs), n)
         ended = np.flatnonzero(term | trunc)
         if self.autoreset_mode == "next_step":
@@ -555,12 +573,12 @@ class VectorRotorFailureEnv(_Task):
                 final_info[k] = v
                 final_info["_" + k] = mask.copy()
             obs = self._reset_flights(ended)
-            new = self._features(obs, self._last_action)
+            new = self._features(obs)
             features[ended] = new[ended]
             infos = _masked(self._infos(obs), n)
             infos.update({"final_obs": final_obs, "_final_obs": mask,
                           "final_info": final_info, "_final_info": mask.copy()})
-        self._obs = obs
+        self._view = obs
         return features, r, term, trunc, infos
 
 

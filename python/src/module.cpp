@@ -474,6 +474,141 @@ struct ObsArrays {
   int nr_;
 };
 
+/// What the learning environments (python/rotorftc/envs.py) read of a batch at every step,
+/// computed per flight on the pool's threads right after it was stepped (its state still in
+/// cache) instead of in numpy afterwards: the observation features, the built-in rewards, the
+/// outcome, and the infos' arrays. Each value is computed with the same double operations in the
+/// same order as the numpy code it replaces (envs.py's _features, _outcome, REWARDS; numpy's
+/// norm along an axis of 3 is sqrt((x0 x0 + x1 x1) + x2 x2)), so the numbers are bit-identical.
+struct EnvSpec {
+  bool sensed = false;  // observation "sensed" (else "truth")
+  int reward = -1;      // 0 survival, 1 tracking, 2 sparse; -1: reward_fn in Python (parts out)
+  int action_size = 0;
+  double max_position_error_m = 5.0;
+  double dt_s = 0.0, duration_s = 0.0;
+  std::vector<double> lo, hi;  // the rotors' speed limits (rpm)
+  int size(int nr) const { return (sensed ? 15 : 12 + nr) + action_size; }
+};
+
+inline double norm3_numpy(const Vec3& v) {
+  return std::sqrt((v[0] * v[0] + v[1] * v[1]) + v[2] * v[2]);
+}
+
+struct EnvArrays {
+  EnvArrays(const EnvSpec& spec, py::ssize_t n, int nr, bool expert)
+      : features({n, static_cast<py::ssize_t>(spec.size(nr))}), reward(n), terminated(n),
+        truncated(n), status(n), t(n), eff({n, py::ssize_t{nr}}),
+        expert_rpm({expert ? n : py::ssize_t{0}, py::ssize_t{nr}}),
+        e_p({parts(spec) ? n : py::ssize_t{0}, py::ssize_t{3}}),
+        vel({parts(spec) ? n : py::ssize_t{0}, py::ssize_t{3}}),
+        eul({parts(spec) ? n : py::ssize_t{0}, py::ssize_t{3}}),
+        rates({parts(spec) ? n : py::ssize_t{0}, py::ssize_t{3}}),
+        spec_(spec), nr_(nr), size_(spec.size(nr)) {}
+  static bool parts(const EnvSpec& s) { return s.reward < 0; }
+
+  /// Row i from flight f; last_action: its row of the previous action (action_size floats).
+  void write(int i, const scenario::Flight& f, const float* last_action, const double* expert_cmd) {
+    const sim::Stepper& st = f.stepper();
+    const auto& x = st.state();
+    const Vec3& ref = f.observation().ref.p_W_m;
+    const Vec3 e_true = x.p_W_m - ref;
+    const Vec3 euler = math::euler_from_quat(x.q_WB);
+    float* o = features.mutable_data() + static_cast<std::ptrdiff_t>(size_) * i;
+    const auto put3 = [&o](const Vec3& v) {
+      o[0] = static_cast<float>(v[0]), o[1] = static_cast<float>(v[1]),
+      o[2] = static_cast<float>(v[2]);
+      o += 3;
+    };
+    if (spec_.sensed) {
+      put3(f.estimate().p_W_m - ref);
+      put3(f.estimate().v_W_mps);
+      put3(f.estimate().euler_rad);
+      put3(f.sensors().imu.gyro_B_radps);
+      put3(f.sensors().imu.accel_B_mps2);
+    } else {
+      put3(e_true);
+      put3(x.v_W_mps);
+      put3(euler);
+      put3(x.omega_B_radps);
+      for (int r = 0; r < nr_; ++r) {
+        const auto k = static_cast<std::size_t>(r);
+        *o++ = static_cast<float>(2.0 * (x.rotor_speed_rpm[r] - spec_.lo[k]) /
+                                      (spec_.hi[k] - spec_.lo[k]) -
+                                  1.0);
+      }
+    }
+    for (int a = 0; a < spec_.action_size; ++a) *o++ = last_action[a];
+    // The outcome (envs.py _outcome): terminated when diverged, crashed, lost control or too far.
+    const int s = static_cast<int>(st.status());
+    const bool far = norm3_numpy(e_true) > spec_.max_position_error_m;
+    const bool term = s >= 2 || far;
+    terminated.mutable_data()[i] = term;
+    truncated.mutable_data()[i] = s == 1 && !term;
+    status.mutable_data()[i] = s;
+    t.mutable_data()[i] = st.t_s();
+    double alive = 0.0;
+    switch (spec_.reward) {
+      case 0: {  // survival
+        const double e = std::min(norm3_numpy(e_true), 1.0);
+        const double v = std::min(norm3_numpy(x.v_W_mps), 1.0);
+        alive = spec_.dt_s * (1.0 - 0.5 * e - 0.25 * v);
+        break;
+      }
+      case 1: {  // tracking
+        const double e2 = (e_true[0] * e_true[0] + e_true[1] * e_true[1]) + e_true[2] * e_true[2];
+        alive = spec_.dt_s * std::exp(-e2 / 0.25);
+        break;
+      }
+      case 2:  // sparse
+        alive = spec_.dt_s;
+        break;
+      default: {  // reward_fn: its inputs
+        const auto put = [i](Array& a, const Vec3& v) {
+          double* p = a.mutable_data() + 3 * i;
+          p[0] = v[0], p[1] = v[1], p[2] = v[2];
+        };
+        put(e_p, e_true);
+        put(vel, x.v_W_mps);
+        put(eul, euler);
+        put(rates, x.omega_B_radps);
+      }
+    }
+    reward.mutable_data()[i] = term ? -spec_.duration_s : alive;
+    for (int r = 0; r < nr_; ++r) {
+      eff.mutable_data()[nr_ * i + r] = st.input().effectiveness[r];
+      if (expert_cmd != nullptr) expert_rpm.mutable_data()[nr_ * i + r] = expert_cmd[r];
+    }
+  }
+
+  py::dict result(bool expert) {
+    py::dict d;
+    d["features"] = features;
+    d["terminated"] = terminated;
+    d["truncated"] = truncated;
+    d["status"] = status;
+    d["t_s"] = t;
+    d["effectiveness"] = eff;
+    if (spec_.reward >= 0) {
+      d["reward"] = reward;
+    } else {
+      d["position_error_m"] = e_p;
+      d["velocity_mps"] = vel;
+      d["euler_rad"] = eul;
+      d["rates_radps"] = rates;
+    }
+    if (expert) d["expert_rpm"] = expert_rpm;
+    return d;
+  }
+
+  py::array_t<float> features;
+  Array reward;
+  py::array_t<bool> terminated, truncated;
+  py::array_t<int> status;
+  Array t, eff, expert_rpm, e_p, vel, eul, rates;
+  const EnvSpec& spec_;
+  int nr_, size_;
+};
+
 class PyBatch {
  public:
   /// n flights of one scenario; flight i has seed s.seed + i.
@@ -569,14 +704,7 @@ class PyBatch {
       throw py::value_error("BatchSimulation.step: expected rotor commands of shape (" +
                             std::to_string(n_) + ", " + std::to_string(nr) + ") (rpm)");
     const double* c = cmd.data();
-    return observe([&](int i) {
-      scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
-      if (f.done()) return;
-      RotorVector u(nr);
-      for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
-      f.step(u);
-      update_expert(i);
-    });
+    return observe([&](int i) { step_rotors(i, c); });
   }
 
   /// Thrust (N) and body rates (rad/s) or Euler angles (rad) per flight, shape (n, 4), flown
@@ -590,15 +718,52 @@ class PyBatch {
                             std::to_string(n_) + ", 4): thrust (N) and three " +
                             (attitude ? "Euler angles (rad)" : "body rates (rad/s)"));
     const double* c = sp.data();
-    return observe([&](int i) {
-      const auto k = static_cast<std::size_t>(i);
-      scenario::Flight& f = *flights_[k];
-      if (f.done()) return;
-      const double* row = c + 4 * i;
-      const Vec3 v(row[1], row[2], row[3]);
-      f.step(attitude ? inner_[k]->attitude(row[0], v, f) : inner_[k]->rates(row[0], v, f));
-      update_expert(i);
-    });
+    return observe([&](int i) { step_inner(i, c, attitude); });
+  }
+
+  /// The learning environments' view (EnvArrays): set_env once, then env_step (one control step
+  /// of every flight: kind 0 rotor commands (n, n_rotors) rpm, 1 thrust and body rates, 2
+  /// thrust and Euler angles (n, 4)) or env_view (no step); last_action (n, action_size)
+  /// float32 fills the features' last columns.
+  void set_env(bool sensed, int reward, int action_size, double max_position_error_m,
+               double dt_s, double duration_s, const std::vector<double>& lo,
+               const std::vector<double>& hi) {
+    const auto nr = static_cast<std::size_t>(n_rotors());
+    if (reward < -1 || reward > 2 || action_size < 1 || lo.size() != nr || hi.size() != nr)
+      throw py::value_error("BatchSimulation.set_env: bad environment settings");
+    env_ = EnvSpec{sensed, reward, action_size, max_position_error_m, dt_s, duration_s, lo, hi};
+  }
+
+  py::dict env_step(const py::handle& commands, int kind, const py::handle& last_action) {
+    if (!env_) throw py::value_error("BatchSimulation.env_step: call set_env() first");
+    if (kind == 0) {
+      const int nr = n_rotors();
+      const Array cmd = Array::ensure(commands);
+      if (!cmd || cmd.ndim() != 2 || cmd.shape(0) != n_ || cmd.shape(1) != nr)
+        throw py::value_error("BatchSimulation.env_step: expected rotor commands of shape (" +
+                              std::to_string(n_) + ", " + std::to_string(nr) + ") (rpm)");
+      const double* c = cmd.data();
+      return observe_env(last_action, [&](int i) { step_rotors(i, c); });
+    }
+    if (!inner_on_)
+      throw py::value_error("BatchSimulation.env_step: call enable_inner_loops() first");
+    const Array sp = Array::ensure(commands);
+    if (!sp || sp.ndim() != 2 || sp.shape(0) != n_ || sp.shape(1) != 4)
+      throw py::value_error("BatchSimulation.env_step: expected setpoints of shape (" +
+                            std::to_string(n_) + ", 4)");
+    const double* c = sp.data();
+    const bool attitude = kind == 2;
+    return observe_env(last_action, [&](int i) { step_inner(i, c, attitude); });
+  }
+
+  py::dict env_view(const py::handle& last_action) {
+    if (!env_) throw py::value_error("BatchSimulation.env_view: call set_env() first");
+    return observe_env(last_action, [](int) {});
+  }
+
+  /// The observation of every flight now (what reset and step return), without stepping.
+  py::tuple observation() {
+    return observe([](int) {});
   }
 
   /// The environments' inner loops, one per flight (step_setpoints).
@@ -759,6 +924,50 @@ class PyBatch {
     }
   }
 
+  /// Flight i flies row i of the rotor commands c (n x n_rotors, rpm) for one control step.
+  void step_rotors(int i, const double* c) {
+    scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
+    if (f.done()) return;
+    const int nr = n_rotors();
+    RotorVector u(nr);
+    for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
+    f.step(u);
+    update_expert(i);
+  }
+  /// Flight i flies row i of the setpoints c (n x 4) through its inner loops.
+  void step_inner(int i, const double* c, bool attitude) {
+    const auto k = static_cast<std::size_t>(i);
+    scenario::Flight& f = *flights_[k];
+    if (f.done()) return;
+    const double* row = c + 4 * i;
+    const Vec3 v(row[1], row[2], row[3]);
+    f.step(attitude ? inner_[k]->attitude(row[0], v, f) : inner_[k]->rates(row[0], v, f));
+    update_expert(i);
+  }
+  /// observe() for the environments: advance(i), then flight i's EnvArrays row.
+  template <class Advance>
+  py::dict observe_env(const py::handle& last_action, Advance&& advance) {
+    using F32 = py::array_t<float, py::array::c_style | py::array::forcecast>;
+    const F32 la = F32::ensure(last_action);
+    if (!la || la.ndim() != 2 || la.shape(0) != n_ || la.shape(1) != env_->action_size)
+      throw py::value_error("BatchSimulation.env_step: expected the last actions of shape (" +
+                            std::to_string(n_) + ", " + std::to_string(env_->action_size) + ")");
+    const bool expert = !expert_type_.empty();
+    const int nr = n_rotors();
+    EnvArrays out(*env_, static_cast<py::ssize_t>(n_), nr, expert);
+    const float* a = la.data();
+    const int na = env_->action_size;
+    {
+      py::gil_scoped_release release;
+      parallel([&](int i) {
+        advance(i);
+        out.write(i, *flights_[static_cast<std::size_t>(i)], a + static_cast<std::ptrdiff_t>(na) * i,
+                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
+      });
+    }
+    return out.result(expert);
+  }
+
   template <class Fn>
   void parallel(Fn&& fn) {
     pool_.run(n_, [&](int lo, int hi) {
@@ -826,6 +1035,7 @@ class PyBatch {
   std::string expert_type_;
   std::vector<std::unique_ptr<control::Controller>> expert_;
   std::vector<double> expert_cmd_;  // n x n_rotors: the expert's command for each observation
+  std::optional<EnvSpec> env_;  // set_env: the environments' settings
   WorkPool pool_;
 };
 
@@ -985,6 +1195,13 @@ void bind_batch(py::module_& m) {
       .def("step", &PyBatch::step, py::arg("rotor_cmd_rpm"))
       .def("step_setpoints", &PyBatch::step_setpoints, py::arg("setpoints"), py::arg("attitude"))
       .def("enable_inner_loops", &PyBatch::enable_inner_loops)
+      .def("set_env", &PyBatch::set_env, py::arg("sensed"), py::arg("reward"),
+           py::arg("action_size"), py::arg("max_position_error_m"), py::arg("dt_s"),
+           py::arg("duration_s"), py::arg("lo"), py::arg("hi"))
+      .def("env_step", &PyBatch::env_step, py::arg("commands"), py::arg("kind"),
+           py::arg("last_action"))
+      .def("env_view", &PyBatch::env_view, py::arg("last_action"))
+      .def("observation", &PyBatch::observation)
       .def("set_expert", &PyBatch::set_expert, py::arg("type"))
       .def("messages", &PyBatch::messages)
       .def_property_readonly("n", &PyBatch::n)
