@@ -769,7 +769,8 @@ class PyBatch {
   /// The environments' inner loops, one per flight (step_setpoints).
   void enable_inner_loops() {
     inner_on_ = true;
-    inner_.resize(static_cast<std::size_t>(n_));
+    const auto count = static_cast<std::size_t>(n_ > 0 ? n_ : 0);  // n_ >= 1 (checked_n)
+    inner_ = std::make_unique<std::optional<InnerLoops>[]>(count);
     for (int i = 0; i < n_; ++i) prepare_env(i);
   }
 
@@ -999,7 +1000,7 @@ class PyBatch {
     const auto k = static_cast<std::size_t>(i);
     const scenario::Flight& f = *flights_[k];
     if (inner_on_) {
-      inner_[k] = std::make_unique<InnerLoops>(f.builder());
+      inner_[k].emplace(f.builder());  // in place: the inner loops stay one array
       inner_[k]->reset(f.sensors().imu.gyro_B_radps, f.builder().initial_state().rotor_speed_rpm);
     }
     if (!expert_type_.empty()) {
@@ -1031,7 +1032,7 @@ class PyBatch {
   // The learning environments' parts (python/rotorftc/envs.py): the scenario's inner loops per
   // flight (thrust and rate or attitude setpoints) and an expert controller beside each flight.
   bool inner_on_ = false;
-  std::vector<std::unique_ptr<InnerLoops>> inner_;
+  std::unique_ptr<std::optional<InnerLoops>[]> inner_;  // n, contiguous
   std::string expert_type_;
   std::vector<std::unique_ptr<control::Controller>> expert_;
   std::vector<double> expert_cmd_;  // n x n_rotors: the expert's command for each observation

@@ -43,7 +43,6 @@ class ImuSensor final : public Sensor {
   bool has_lever_ = false;
   Vec3 last_omega_ = Vec3::Zero();
   double last_t_s_ = 0.0;
-  DelayLine<ImuSample, ImuSensorConfig::kLineSlots> imu_line_;
   long delivered_seq_ = 0;
   const model::FaultSchedule* faults_;
   // Gyro faults of the schedule: event index, whether active, the axis value held at onset.
@@ -55,6 +54,9 @@ class ImuSensor final : public Sensor {
   std::array<Vec3, ImuSensorConfig::kMaxDelaySamples> line_{};
   std::array<double, ImuSensorConfig::kMaxDelaySamples> line_t_{};
   int head_ = 0;
+  // Last: the 36 kB line of sensors.imu.delay_s, untouched without that delay (a batch of
+  // thousands of flights then touches one page of the IMU per step, not two).
+  DelayLine<ImuSample, ImuSensorConfig::kLineSlots> imu_line_;
 };
 
 }  // namespace rotorftc::sensors

@@ -43,14 +43,16 @@ class EscActuator final : public Actuator {
   static int delay_steps(double delay_s, double period_s);
 
  private:
+  // What apply() reads at every control step first, the 20 kB delay line last: a batch of
+  // thousands of flights touches one page of the actuator per step, not two.
   int delay_ = 0;
-  std::array<RotorVector, kMaxDelaySteps> line_{};  // line_[head_]: the command delay_ steps ago
   int head_ = 0;
   const model::FaultSchedule* faults_;
+  int n_events_ = 0;
   std::array<int, model::FaultSchedule::kMaxEvents> events_{};
   std::array<bool, model::FaultSchedule::kMaxEvents> active_{};
   std::array<double, model::FaultSchedule::kMaxEvents> held_rpm_{};
-  int n_events_ = 0;
+  std::array<RotorVector, kMaxDelaySteps> line_{};  // line_[head_]: the command delay_ steps ago
 };
 
 }  // namespace rotorftc::sim
