@@ -225,3 +225,48 @@ def test_bad_settings_are_refused():
                      ({"action_repeat": 0}, "action_repeat")]:
         with pytest.raises(ValueError, match=what):
             RotorFailureEnv(**kw)
+
+
+@pytest.mark.parametrize("observation,reward", [("truth", "survival"), ("sensed", "tracking"),
+                                                ("truth", "sparse")])
+def test_observation_and_reward_are_the_documented_functions_of_the_flight(observation, reward):
+    # The features, rewards and outcome are computed beside each flight's step; here they are
+    # recomputed with numpy from the flight's observation (BatchSimulation.step's dict) as the
+    # module's doc defines them, and must agree exactly.
+    over = dict(DEFAULT_OVERRIDES, duration_s=5.0)
+    venv = VectorRotorFailureEnv(6, overrides=over, observation=observation, reward=reward,
+                                 action_type="thrust_rates", max_position_error_m=0.05)
+    venv.reset(seed=3)
+    rng = np.random.default_rng(0)
+    lo, hi = venv._lo, venv._hi
+    seen_far = False
+    for _ in range(150):
+        a = (0.3 * rng.standard_normal((6, 4))).astype(np.float32)
+        obs, r, term, trunc, info = venv.step(a)
+        o = venv._obs  # every flight now; the ended ones have restarted
+        ended = term | trunc
+        if observation == "truth":
+            rotors = 2.0 * (o["rotor_speed_rpm"] - lo) / (hi - lo) - 1.0
+            parts = [o["position_m"] - o["ref_position_m"], o["velocity_mps"], o["euler_rad"],
+                     o["rates_radps"], rotors]
+        else:
+            parts = [o["est_position_m"] - o["ref_position_m"], o["est_velocity_mps"],
+                     o["est_euler_rad"], o["gyro_radps"], o["accel_mps2"]]
+        last = np.where(ended[:, None], 0.0, np.clip(a, -1, 1))
+        want = np.concatenate(parts + [last], axis=1).astype(np.float32)
+        np.testing.assert_array_equal(obs, want)
+        live = ~ended  # their observation is the state that the reward and outcome judge
+        e_p = o["position_m"] - o["ref_position_m"]
+        d = {"position_error_m": e_p, "velocity_mps": o["velocity_mps"],
+             "euler_rad": o["euler_rad"], "rates_radps": o["rates_radps"], "action": a,
+             "terminated": np.zeros(6, dtype=bool), "dt_s": venv.dt_s,
+             "duration_s": venv.duration_s}
+        np.testing.assert_array_equal(r[live], REWARDS[reward](d)[live])
+        for i in np.flatnonzero(ended):
+            f = info["final_obs"][i]
+            far = np.linalg.norm(f[:3]) > 0.05 if observation == "truth" else None
+            assert r[i] == -venv.duration_s and term[i]
+            if far is not None:
+                assert far
+            seen_far = True
+    assert seen_far  # 5 cm: some flights wander past it and are ended
