@@ -960,7 +960,7 @@ class PyBatch {
     const int na = env_->action_size;
     {
       py::gil_scoped_release release;
-      parallel([&](int i) {
+      sweep([&](int i) {
         advance(i);
         out.write(i, *flights_[static_cast<std::size_t>(i)], a + static_cast<std::ptrdiff_t>(na) * i,
                   expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
@@ -976,6 +976,20 @@ class PyBatch {
     });
   }
 
+  /// parallel() over every flight, in the opposite order from the last sweep: a step touches
+  /// about 4 kB of each flight (6 kB with the inner loops), so thousands of flights exceed the
+  /// caches, and in the same order every time each flight would have left them just before its
+  /// turn (at n = 4096 nearly every line missed the last-level cache). Reversed, the flights
+  /// stepped last are stepped first again, from the cache. The flights share nothing, so the
+  /// order changes no number.
+  template <class Fn>
+  void sweep(Fn&& fn) {
+    const bool back = backward_;
+    backward_ = !backward_;
+    const int last = n_ - 1;
+    parallel([&](int j) { fn(back ? last - j : j); });
+  }
+
   /// Runs `advance(i)` for every flight and then fills the observation arrays, in one parallel
   /// region (threads started once per call) with the GIL released.
   template <class Advance>
@@ -985,7 +999,7 @@ class PyBatch {
     const int nr = n_rotors();
     {
       py::gil_scoped_release release;
-      parallel([&](int i) {
+      sweep([&](int i) {
         advance(i);
         out.write(i, *flights_[static_cast<std::size_t>(i)],
                   expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
@@ -1037,6 +1051,7 @@ class PyBatch {
   std::vector<std::unique_ptr<control::Controller>> expert_;
   std::vector<double> expert_cmd_;  // n x n_rotors: the expert's command for each observation
   std::optional<EnvSpec> env_;  // set_env: the environments' settings
+  bool backward_ = false;  // sweep(): the next sweep's order
   WorkPool pool_;
 };
 
