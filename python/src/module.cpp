@@ -980,14 +980,26 @@ class PyBatch {
   /// about 4 kB of each flight (6 kB with the inner loops), so thousands of flights exceed the
   /// caches, and in the same order every time each flight would have left them just before its
   /// turn (at n = 4096 nearly every line missed the last-level cache). Reversed, the flights
-  /// stepped last are stepped first again, from the cache. The flights share nothing, so the
-  /// order changes no number.
+  /// stepped last are stepped first again, from the cache. Each thread's range of the pool
+  /// (WorkPool::run) is reversed in itself, so a thread keeps its flights and its core's cache.
+  /// The flights share nothing, so the order changes no number.
   template <class Fn>
   void sweep(Fn&& fn) {
     const bool back = backward_;
     backward_ = !backward_;
-    const int last = n_ - 1;
-    parallel([&](int j) { fn(back ? last - j : j); });
+    if (!back) {
+      parallel(fn);
+      return;
+    }
+    const long long parts = threads_;
+    const long long n = n_;
+    parallel([&](int j) {
+      long long r = (static_cast<long long>(j) * parts) / n;  // j's range: [n r / parts, ...)
+      while (r > 0 && j < n * r / parts) --r;
+      while (r + 1 < parts && j >= n * (r + 1) / parts) ++r;
+      const long long lo = n * r / parts, hi = n * (r + 1) / parts;
+      fn(static_cast<int>(lo + hi - 1 - j));
+    });
   }
 
   /// Runs `advance(i)` for every flight and then fills the observation arrays, in one parallel
