@@ -261,7 +261,7 @@ class _Task:
             raise ValueError(f"{type(self).__name__}.step: action of shape {a.shape} and dtype "
                              f"{a.dtype}: expected numbers of shape {shape}")
         a = a.astype(np.float64 if a.dtype == np.float64 else np.float32)
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             raise ValueError(f"{type(self).__name__}.step: non-finite action {action!r}: "
                              f"expected finite numbers of shape {shape} in [-1, 1]")
         return a
@@ -269,7 +269,7 @@ class _Task:
     def _fly(self, a, last_action):
         """a: (num_envs, action_size), finite; last_action: the features' action columns.
         One control step of every flight; returns its arrays (features, outcome, infos)."""
-        c = np.clip(a.astype(np.float64), -1.0, 1.0)
+        c = _clip1(a.astype(np.float64))
         if self.action_type == "rotor_speed":
             if self.residual:
                 half = 0.5 * (self._hi - self._lo)
@@ -385,7 +385,7 @@ class _Task:
                  "rates_radps": view["rates_radps"], "action": a, "terminated": terminated,
                  "dt_s": self.dt_s, "duration_s": self.duration_s}
             r = np.asarray(self.reward_fn(d), dtype=np.float64)
-        if r.shape != (self.num_envs,) or not np.all(np.isfinite(r)):
+        if r.shape != (self.num_envs,) or not np.isfinite(r).all():
             raise ValueError(f"reward_fn returned {r.shape} values: expected {self.num_envs} "
                              "finite numbers, one per environment")
         return r, terminated, truncated
@@ -424,10 +424,16 @@ class _Task:
 
 def _masked(info, n):
     out = {}
-    for k, v in info.items():
+    masks = np.ones((len(info), n), dtype=bool)  # one array per key (rows of one block)
+    for (k, v), m in zip(info.items(), masks):
         out[k] = v
-        out["_" + k] = np.ones(n, dtype=bool)
+        out["_" + k] = m
     return out
+
+
+def _clip1(a):
+    """np.clip(a, -1, 1) for finite a, in a's dtype, without np.clip's per-call checks."""
+    return np.minimum(np.maximum(a, -1.0), 1.0)
 
 
 class RotorFailureEnv(_Task, _EnvBase):
@@ -489,7 +495,7 @@ class RotorFailureEnv(_Task, _EnvBase):
             raise RuntimeError("RotorFailureEnv.step: the episode has ended (terminated or "
                                "truncated): call reset()")
         a = self._check_action(action, self.single_action_space.shape)[None, :]
-        self._last_action = np.clip(a, -1, 1).astype(np.float32)
+        self._last_action = _clip1(a).astype(np.float32)
         view, r, term, trunc = self._advance(a, self._last_action)
         self._view = view
         self._ended = bool(term[0] or trunc[0])
@@ -552,7 +558,7 @@ class VectorRotorFailureEnv(_Task):
         n = self.num_envs
         a = self._check_action(actions, (n, self.action_size))
         pending = np.flatnonzero(self._pending)
-        self._last_action = np.clip(a, -1, 1).astype(np.float32)
+        self._last_action = _clip1(a).astype(np.float32)
         obs, r, term, trunc = self._advance(a, self._last_action)
         if len(pending):  # next_step: these restart now, their action unused
             obs = self._reset_flights(pending)
