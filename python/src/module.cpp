@@ -406,15 +406,36 @@ std::vector<FaultRow> fault_rows(const py::handle& faults, std::size_t m) {
   return rows;
 }
 
+/// Arrays of doubles carved out of one allocation: one malloc per call instead of one per
+/// array (each array a view whose base keeps the block alive). At n = 4096 the 15 arrays of an
+/// observation were 15 allocations of up to 128 kB each, whose memory glibc gave back to the
+/// system and faulted in again at every step (about 300 page faults, 1.2 MB, per step).
+class DoubleBlock {
+ public:
+  explicit DoubleBlock(py::ssize_t total) : block_(total) {}
+  /// The next rows x cols doubles (cols 0: a 1-D array of rows).
+  Array take(py::ssize_t rows, py::ssize_t cols) {
+    double* p = block_.mutable_data() + used_;
+    used_ += rows * std::max<py::ssize_t>(cols, 1);
+    const auto d = static_cast<py::ssize_t>(sizeof(double));
+    if (cols == 0) return Array({rows}, {d}, p, block_);
+    return Array({rows, cols}, {cols * d, d}, p, block_);
+  }
+
+ private:
+  Array block_;
+  py::ssize_t used_ = 0;
+};
+
 /// The observation arrays of a batch (one row per flight), written by the pool's threads.
 struct ObsArrays {
   ObsArrays(py::ssize_t n, int nr, bool expert)
-      : t(n), pos({n, py::ssize_t{3}}), vel({n, py::ssize_t{3}}), quat({n, py::ssize_t{4}}),
-        eul({n, py::ssize_t{3}}), rates({n, py::ssize_t{3}}), rotor({n, py::ssize_t{nr}}),
-        gyro({n, py::ssize_t{3}}), acc({n, py::ssize_t{3}}), eff({n, py::ssize_t{nr}}),
-        est_pos({n, py::ssize_t{3}}), est_vel({n, py::ssize_t{3}}), est_eul({n, py::ssize_t{3}}),
-        ref_pos({n, py::ssize_t{3}}), expert_rpm({expert ? n : py::ssize_t{0}, py::ssize_t{nr}}),
-        done(n), status(n), nr_(nr) {}
+      : mem_(n * (1 + 3 * 10 + 4 + 2 * nr + (expert ? nr : 0))), t(mem_.take(n, 0)),
+        pos(mem_.take(n, 3)), vel(mem_.take(n, 3)), quat(mem_.take(n, 4)), eul(mem_.take(n, 3)),
+        rates(mem_.take(n, 3)), rotor(mem_.take(n, nr)), gyro(mem_.take(n, 3)),
+        acc(mem_.take(n, 3)), eff(mem_.take(n, nr)), est_pos(mem_.take(n, 3)),
+        est_vel(mem_.take(n, 3)), est_eul(mem_.take(n, 3)), ref_pos(mem_.take(n, 3)),
+        expert_rpm(mem_.take(expert ? n : py::ssize_t{0}, nr)), done(n), status(n), nr_(nr) {}
 
   /// Row i from flight f (and the expert's command for its observation, when there is one).
   void write(int i, const scenario::Flight& f, const double* expert_cmd) {
@@ -467,6 +488,7 @@ struct ObsArrays {
     return py::make_tuple(obs, done);
   }
 
+  DoubleBlock mem_;  // first: the arrays below are views of it
   Array t, pos, vel, quat, eul, rates, rotor, gyro, acc, eff, est_pos, est_vel, est_eul, ref_pos,
       expert_rpm;
   py::array_t<bool> done;
