@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Env steps per second of rotorftc's learning environments (docs/python.md, "Learning
 environments: speed"): RotorFailureEnv and VectorRotorFailureEnv(n), each action type, actions
-held at the healthy hover (no episode ends while measured; a step is one control period,
-2 physics steps), the observation, reward and infos included.
+held at the healthy hover (no vector episode ends while measured; the single environment, which
+flies longer, is reset when its hover on rates alone has drifted 5 m; a step is one control
+period, 2 physics steps), the observation, reward and infos included.
 
   PYTHONPATH=build/python /usr/bin/python3 bench/env_bench.py [--n 1024 4096] [--seconds 3]
 """
@@ -18,11 +19,14 @@ from rotorftc.envs import ACTION_TYPES, DEFAULT_OVERRIDES, RotorFailureEnv, Vect
 def rate(env, action, seconds, per_step):
     env.reset(seed=0)
     env.step(action)
+    single = isinstance(env, RotorFailureEnv)
     k, t0 = 0, time.perf_counter()
     c0 = time.process_time()
     while time.perf_counter() - t0 < seconds:
-        env.step(action)
+        out = env.step(action)
         k += 1
+        if single and (out[2] or out[3]):  # a long hover on rates alone drifts 5 m away
+            env.reset()
     wall = time.perf_counter() - t0
     return k * per_step / wall, (time.process_time() - c0) / wall
 
