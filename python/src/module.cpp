@@ -758,6 +758,10 @@ class PyBatch {
 
   py::dict env_step(const py::handle& commands, int kind, const py::handle& last_action) {
     if (!env_) throw py::value_error("BatchSimulation.env_step: call set_env() first");
+    if (kind < 0 || kind > 2)
+      throw py::value_error("BatchSimulation.env_step: kind " + std::to_string(kind) +
+                            ": expected 0 (rotor commands), 1 (thrust and rates) or 2 (thrust "
+                            "and Euler angles)");
     if (kind == 0) {
       const int nr = n_rotors();
       const Array cmd = Array::ensure(commands);
@@ -984,7 +988,8 @@ class PyBatch {
       py::gil_scoped_release release;
       sweep([&](int i) {
         advance(i);
-        out.write(i, *flights_[static_cast<std::size_t>(i)], a + static_cast<std::ptrdiff_t>(na) * i,
+        const float* last = a + static_cast<std::ptrdiff_t>(na) * i;
+        out.write(i, *flights_[static_cast<std::size_t>(i)], last,
                   expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
       });
     }
