@@ -406,15 +406,36 @@ std::vector<FaultRow> fault_rows(const py::handle& faults, std::size_t m) {
   return rows;
 }
 
+/// Arrays of doubles carved out of one allocation: one malloc per call instead of one per
+/// array (each array a view whose base keeps the block alive). At n = 4096 the 15 arrays of an
+/// observation were 15 allocations of up to 128 kB each, whose memory glibc gave back to the
+/// system and faulted in again at every step (about 300 page faults, 1.2 MB, per step).
+class DoubleBlock {
+ public:
+  explicit DoubleBlock(py::ssize_t total) : block_(total) {}
+  /// The next rows x cols doubles (cols 0: a 1-D array of rows).
+  Array take(py::ssize_t rows, py::ssize_t cols) {
+    double* p = block_.mutable_data() + used_;
+    used_ += rows * std::max<py::ssize_t>(cols, 1);
+    const auto d = static_cast<py::ssize_t>(sizeof(double));
+    if (cols == 0) return Array({rows}, {d}, p, block_);
+    return Array({rows, cols}, {cols * d, d}, p, block_);
+  }
+
+ private:
+  Array block_;
+  py::ssize_t used_ = 0;
+};
+
 /// The observation arrays of a batch (one row per flight), written by the pool's threads.
 struct ObsArrays {
   ObsArrays(py::ssize_t n, int nr, bool expert)
-      : t(n), pos({n, py::ssize_t{3}}), vel({n, py::ssize_t{3}}), quat({n, py::ssize_t{4}}),
-        eul({n, py::ssize_t{3}}), rates({n, py::ssize_t{3}}), rotor({n, py::ssize_t{nr}}),
-        gyro({n, py::ssize_t{3}}), acc({n, py::ssize_t{3}}), eff({n, py::ssize_t{nr}}),
-        est_pos({n, py::ssize_t{3}}), est_vel({n, py::ssize_t{3}}), est_eul({n, py::ssize_t{3}}),
-        ref_pos({n, py::ssize_t{3}}), expert_rpm({expert ? n : py::ssize_t{0}, py::ssize_t{nr}}),
-        done(n), status(n), nr_(nr) {}
+      : mem_(n * (1 + 3 * 10 + 4 + 2 * nr + (expert ? nr : 0))), t(mem_.take(n, 0)),
+        pos(mem_.take(n, 3)), vel(mem_.take(n, 3)), quat(mem_.take(n, 4)), eul(mem_.take(n, 3)),
+        rates(mem_.take(n, 3)), rotor(mem_.take(n, nr)), gyro(mem_.take(n, 3)),
+        acc(mem_.take(n, 3)), eff(mem_.take(n, nr)), est_pos(mem_.take(n, 3)),
+        est_vel(mem_.take(n, 3)), est_eul(mem_.take(n, 3)), ref_pos(mem_.take(n, 3)),
+        expert_rpm(mem_.take(expert ? n : py::ssize_t{0}, nr)), done(n), status(n), nr_(nr) {}
 
   /// Row i from flight f (and the expert's command for its observation, when there is one).
   void write(int i, const scenario::Flight& f, const double* expert_cmd) {
@@ -467,11 +488,147 @@ struct ObsArrays {
     return py::make_tuple(obs, done);
   }
 
+  DoubleBlock mem_;  // first: the arrays below are views of it
   Array t, pos, vel, quat, eul, rates, rotor, gyro, acc, eff, est_pos, est_vel, est_eul, ref_pos,
       expert_rpm;
   py::array_t<bool> done;
   py::array_t<int> status;
   int nr_;
+};
+
+/// What the learning environments (python/rotorftc/envs.py) read of a batch at every step,
+/// computed per flight on the pool's threads right after it was stepped (its state still in
+/// cache) instead of in numpy afterwards: the observation features, the built-in rewards, the
+/// outcome, and the infos' arrays. Each value is computed with the same double operations in the
+/// same order as the numpy code it replaces (envs.py's _features, _outcome, REWARDS; numpy's
+/// norm along an axis of 3 is sqrt((x0 x0 + x1 x1) + x2 x2)), so the numbers are bit-identical.
+struct EnvSpec {
+  bool sensed = false;  // observation "sensed" (else "truth")
+  int reward = -1;      // 0 survival, 1 tracking, 2 sparse; -1: reward_fn in Python (parts out)
+  int action_size = 0;
+  double max_position_error_m = 5.0;
+  double dt_s = 0.0, duration_s = 0.0;
+  std::vector<double> lo, hi;  // the rotors' speed limits (rpm)
+  int size(int nr) const { return (sensed ? 15 : 12 + nr) + action_size; }
+};
+
+inline double norm3_numpy(const Vec3& v) {
+  return std::sqrt((v[0] * v[0] + v[1] * v[1]) + v[2] * v[2]);
+}
+
+struct EnvArrays {
+  EnvArrays(const EnvSpec& spec, py::ssize_t n, int nr, bool expert)
+      : features({n, static_cast<py::ssize_t>(spec.size(nr))}), reward(n), terminated(n),
+        truncated(n), status(n), t(n), eff({n, py::ssize_t{nr}}),
+        expert_rpm({expert ? n : py::ssize_t{0}, py::ssize_t{nr}}),
+        e_p({parts(spec) ? n : py::ssize_t{0}, py::ssize_t{3}}),
+        vel({parts(spec) ? n : py::ssize_t{0}, py::ssize_t{3}}),
+        eul({parts(spec) ? n : py::ssize_t{0}, py::ssize_t{3}}),
+        rates({parts(spec) ? n : py::ssize_t{0}, py::ssize_t{3}}),
+        spec_(spec), nr_(nr), size_(spec.size(nr)) {}
+  static bool parts(const EnvSpec& s) { return s.reward < 0; }
+
+  /// Row i from flight f; last_action: its row of the previous action (action_size floats).
+  void write(int i, const scenario::Flight& f, const float* last_action, const double* expert_cmd) {
+    const sim::Stepper& st = f.stepper();
+    const auto& x = st.state();
+    const Vec3& ref = f.observation().ref.p_W_m;
+    const Vec3 e_true = x.p_W_m - ref;
+    const Vec3 euler = math::euler_from_quat(x.q_WB);
+    float* o = features.mutable_data() + static_cast<std::ptrdiff_t>(size_) * i;
+    const auto put3 = [&o](const Vec3& v) {
+      o[0] = static_cast<float>(v[0]), o[1] = static_cast<float>(v[1]),
+      o[2] = static_cast<float>(v[2]);
+      o += 3;
+    };
+    if (spec_.sensed) {
+      put3(f.estimate().p_W_m - ref);
+      put3(f.estimate().v_W_mps);
+      put3(f.estimate().euler_rad);
+      put3(f.sensors().imu.gyro_B_radps);
+      put3(f.sensors().imu.accel_B_mps2);
+    } else {
+      put3(e_true);
+      put3(x.v_W_mps);
+      put3(euler);
+      put3(x.omega_B_radps);
+      for (int r = 0; r < nr_; ++r) {
+        const auto k = static_cast<std::size_t>(r);
+        *o++ = static_cast<float>(2.0 * (x.rotor_speed_rpm[r] - spec_.lo[k]) /
+                                      (spec_.hi[k] - spec_.lo[k]) -
+                                  1.0);
+      }
+    }
+    for (int a = 0; a < spec_.action_size; ++a) *o++ = last_action[a];
+    // The outcome (envs.py _outcome): terminated when diverged, crashed, lost control or too far.
+    const int s = static_cast<int>(st.status());
+    const bool far = norm3_numpy(e_true) > spec_.max_position_error_m;
+    const bool term = s >= 2 || far;
+    terminated.mutable_data()[i] = term;
+    truncated.mutable_data()[i] = s == 1 && !term;
+    status.mutable_data()[i] = s;
+    t.mutable_data()[i] = st.t_s();
+    double alive = 0.0;
+    switch (spec_.reward) {
+      case 0: {  // survival
+        const double e = std::min(norm3_numpy(e_true), 1.0);
+        const double v = std::min(norm3_numpy(x.v_W_mps), 1.0);
+        alive = spec_.dt_s * (1.0 - 0.5 * e - 0.25 * v);
+        break;
+      }
+      case 1: {  // tracking
+        const double e2 = (e_true[0] * e_true[0] + e_true[1] * e_true[1]) + e_true[2] * e_true[2];
+        alive = spec_.dt_s * std::exp(-e2 / 0.25);
+        break;
+      }
+      case 2:  // sparse
+        alive = spec_.dt_s;
+        break;
+      default: {  // reward_fn: its inputs
+        const auto put = [i](Array& a, const Vec3& v) {
+          double* p = a.mutable_data() + 3 * i;
+          p[0] = v[0], p[1] = v[1], p[2] = v[2];
+        };
+        put(e_p, e_true);
+        put(vel, x.v_W_mps);
+        put(eul, euler);
+        put(rates, x.omega_B_radps);
+      }
+    }
+    reward.mutable_data()[i] = term ? -spec_.duration_s : alive;
+    for (int r = 0; r < nr_; ++r) {
+      eff.mutable_data()[nr_ * i + r] = st.input().effectiveness[r];
+      if (expert_cmd != nullptr) expert_rpm.mutable_data()[nr_ * i + r] = expert_cmd[r];
+    }
+  }
+
+  py::dict result(bool expert) {
+    py::dict d;
+    d["features"] = features;
+    d["terminated"] = terminated;
+    d["truncated"] = truncated;
+    d["status"] = status;
+    d["t_s"] = t;
+    d["effectiveness"] = eff;
+    if (spec_.reward >= 0) {
+      d["reward"] = reward;
+    } else {
+      d["position_error_m"] = e_p;
+      d["velocity_mps"] = vel;
+      d["euler_rad"] = eul;
+      d["rates_radps"] = rates;
+    }
+    if (expert) d["expert_rpm"] = expert_rpm;
+    return d;
+  }
+
+  py::array_t<float> features;
+  Array reward;
+  py::array_t<bool> terminated, truncated;
+  py::array_t<int> status;
+  Array t, eff, expert_rpm, e_p, vel, eul, rates;
+  const EnvSpec& spec_;
+  int nr_, size_;
 };
 
 class PyBatch {
@@ -569,14 +726,7 @@ class PyBatch {
       throw py::value_error("BatchSimulation.step: expected rotor commands of shape (" +
                             std::to_string(n_) + ", " + std::to_string(nr) + ") (rpm)");
     const double* c = cmd.data();
-    return observe([&](int i) {
-      scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
-      if (f.done()) return;
-      RotorVector u(nr);
-      for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
-      f.step(u);
-      update_expert(i);
-    });
+    return observe([&](int i) { step_rotors(i, c); });
   }
 
   /// Thrust (N) and body rates (rad/s) or Euler angles (rad) per flight, shape (n, 4), flown
@@ -590,21 +740,63 @@ class PyBatch {
                             std::to_string(n_) + ", 4): thrust (N) and three " +
                             (attitude ? "Euler angles (rad)" : "body rates (rad/s)"));
     const double* c = sp.data();
-    return observe([&](int i) {
-      const auto k = static_cast<std::size_t>(i);
-      scenario::Flight& f = *flights_[k];
-      if (f.done()) return;
-      const double* row = c + 4 * i;
-      const Vec3 v(row[1], row[2], row[3]);
-      f.step(attitude ? inner_[k]->attitude(row[0], v, f) : inner_[k]->rates(row[0], v, f));
-      update_expert(i);
-    });
+    return observe([&](int i) { step_inner(i, c, attitude); });
+  }
+
+  /// The learning environments' view (EnvArrays): set_env once, then env_step (one control step
+  /// of every flight: kind 0 rotor commands (n, n_rotors) rpm, 1 thrust and body rates, 2
+  /// thrust and Euler angles (n, 4)) or env_view (no step); last_action (n, action_size)
+  /// float32 fills the features' last columns.
+  void set_env(bool sensed, int reward, int action_size, double max_position_error_m,
+               double dt_s, double duration_s, const std::vector<double>& lo,
+               const std::vector<double>& hi) {
+    const auto nr = static_cast<std::size_t>(n_rotors());
+    if (reward < -1 || reward > 2 || action_size < 1 || lo.size() != nr || hi.size() != nr)
+      throw py::value_error("BatchSimulation.set_env: bad environment settings");
+    env_ = EnvSpec{sensed, reward, action_size, max_position_error_m, dt_s, duration_s, lo, hi};
+  }
+
+  py::dict env_step(const py::handle& commands, int kind, const py::handle& last_action) {
+    if (!env_) throw py::value_error("BatchSimulation.env_step: call set_env() first");
+    if (kind < 0 || kind > 2)
+      throw py::value_error("BatchSimulation.env_step: kind " + std::to_string(kind) +
+                            ": expected 0 (rotor commands), 1 (thrust and rates) or 2 (thrust "
+                            "and Euler angles)");
+    if (kind == 0) {
+      const int nr = n_rotors();
+      const Array cmd = Array::ensure(commands);
+      if (!cmd || cmd.ndim() != 2 || cmd.shape(0) != n_ || cmd.shape(1) != nr)
+        throw py::value_error("BatchSimulation.env_step: expected rotor commands of shape (" +
+                              std::to_string(n_) + ", " + std::to_string(nr) + ") (rpm)");
+      const double* c = cmd.data();
+      return observe_env(last_action, [&](int i) { step_rotors(i, c); });
+    }
+    if (!inner_on_)
+      throw py::value_error("BatchSimulation.env_step: call enable_inner_loops() first");
+    const Array sp = Array::ensure(commands);
+    if (!sp || sp.ndim() != 2 || sp.shape(0) != n_ || sp.shape(1) != 4)
+      throw py::value_error("BatchSimulation.env_step: expected setpoints of shape (" +
+                            std::to_string(n_) + ", 4)");
+    const double* c = sp.data();
+    const bool attitude = kind == 2;
+    return observe_env(last_action, [&](int i) { step_inner(i, c, attitude); });
+  }
+
+  py::dict env_view(const py::handle& last_action) {
+    if (!env_) throw py::value_error("BatchSimulation.env_view: call set_env() first");
+    return observe_env(last_action, [](int) {});
+  }
+
+  /// The observation of every flight now (what reset and step return), without stepping.
+  py::tuple observation() {
+    return observe([](int) {});
   }
 
   /// The environments' inner loops, one per flight (step_setpoints).
   void enable_inner_loops() {
     inner_on_ = true;
-    inner_.resize(static_cast<std::size_t>(n_));
+    const auto count = static_cast<std::size_t>(n_ > 0 ? n_ : 0);  // n_ >= 1 (checked_n)
+    inner_ = std::make_unique<std::optional<InnerLoops>[]>(count);
     for (int i = 0; i < n_; ++i) prepare_env(i);
   }
 
@@ -759,10 +951,81 @@ class PyBatch {
     }
   }
 
+  /// Flight i flies row i of the rotor commands c (n x n_rotors, rpm) for one control step.
+  void step_rotors(int i, const double* c) {
+    scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
+    if (f.done()) return;
+    const int nr = n_rotors();
+    RotorVector u(nr);
+    for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
+    f.step(u);
+    update_expert(i);
+  }
+  /// Flight i flies row i of the setpoints c (n x 4) through its inner loops.
+  void step_inner(int i, const double* c, bool attitude) {
+    const auto k = static_cast<std::size_t>(i);
+    scenario::Flight& f = *flights_[k];
+    if (f.done()) return;
+    const double* row = c + 4 * i;
+    const Vec3 v(row[1], row[2], row[3]);
+    f.step(attitude ? inner_[k]->attitude(row[0], v, f) : inner_[k]->rates(row[0], v, f));
+    update_expert(i);
+  }
+  /// observe() for the environments: advance(i), then flight i's EnvArrays row.
+  template <class Advance>
+  py::dict observe_env(const py::handle& last_action, Advance&& advance) {
+    using F32 = py::array_t<float, py::array::c_style | py::array::forcecast>;
+    const F32 la = F32::ensure(last_action);
+    if (!la || la.ndim() != 2 || la.shape(0) != n_ || la.shape(1) != env_->action_size)
+      throw py::value_error("BatchSimulation.env_step: expected the last actions of shape (" +
+                            std::to_string(n_) + ", " + std::to_string(env_->action_size) + ")");
+    const bool expert = !expert_type_.empty();
+    const int nr = n_rotors();
+    EnvArrays out(*env_, static_cast<py::ssize_t>(n_), nr, expert);
+    const float* a = la.data();
+    const int na = env_->action_size;
+    {
+      py::gil_scoped_release release;
+      sweep([&](int i) {
+        advance(i);
+        const float* last = a + static_cast<std::ptrdiff_t>(na) * i;
+        out.write(i, *flights_[static_cast<std::size_t>(i)], last,
+                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
+      });
+    }
+    return out.result(expert);
+  }
+
   template <class Fn>
   void parallel(Fn&& fn) {
     pool_.run(n_, [&](int lo, int hi) {
       for (int i = lo; i < hi; ++i) fn(i);
+    });
+  }
+
+  /// parallel() over every flight, in the opposite order from the last sweep: a step touches
+  /// about 4 kB of each flight (6 kB with the inner loops), so thousands of flights exceed the
+  /// caches, and in the same order every time each flight would have left them just before its
+  /// turn (at n = 4096 nearly every line missed the last-level cache). Reversed, the flights
+  /// stepped last are stepped first again, from the cache. Each thread's range of the pool
+  /// (WorkPool::run) is reversed in itself, so a thread keeps its flights and its core's cache.
+  /// The flights share nothing, so the order changes no number.
+  template <class Fn>
+  void sweep(Fn&& fn) {
+    const bool back = backward_;
+    backward_ = !backward_;
+    if (!back) {
+      parallel(fn);
+      return;
+    }
+    const long long parts = threads_;
+    const long long n = n_;
+    parallel([&](int j) {
+      long long r = (static_cast<long long>(j) * parts) / n;  // j's range: [n r / parts, ...)
+      while (r > 0 && j < n * r / parts) --r;
+      while (r + 1 < parts && j >= n * (r + 1) / parts) ++r;
+      const long long lo = n * r / parts, hi = n * (r + 1) / parts;
+      fn(static_cast<int>(lo + hi - 1 - j));
     });
   }
 
@@ -775,7 +1038,7 @@ class PyBatch {
     const int nr = n_rotors();
     {
       py::gil_scoped_release release;
-      parallel([&](int i) {
+      sweep([&](int i) {
         advance(i);
         out.write(i, *flights_[static_cast<std::size_t>(i)],
                   expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
@@ -790,7 +1053,7 @@ class PyBatch {
     const auto k = static_cast<std::size_t>(i);
     const scenario::Flight& f = *flights_[k];
     if (inner_on_) {
-      inner_[k] = std::make_unique<InnerLoops>(f.builder());
+      inner_[k].emplace(f.builder());  // in place: the inner loops stay one array
       inner_[k]->reset(f.sensors().imu.gyro_B_radps, f.builder().initial_state().rotor_speed_rpm);
     }
     if (!expert_type_.empty()) {
@@ -822,10 +1085,12 @@ class PyBatch {
   // The learning environments' parts (python/rotorftc/envs.py): the scenario's inner loops per
   // flight (thrust and rate or attitude setpoints) and an expert controller beside each flight.
   bool inner_on_ = false;
-  std::vector<std::unique_ptr<InnerLoops>> inner_;
+  std::unique_ptr<std::optional<InnerLoops>[]> inner_;  // n, contiguous
   std::string expert_type_;
   std::vector<std::unique_ptr<control::Controller>> expert_;
   std::vector<double> expert_cmd_;  // n x n_rotors: the expert's command for each observation
+  std::optional<EnvSpec> env_;  // set_env: the environments' settings
+  bool backward_ = false;  // sweep(): the next sweep's order
   WorkPool pool_;
 };
 
@@ -985,6 +1250,13 @@ void bind_batch(py::module_& m) {
       .def("step", &PyBatch::step, py::arg("rotor_cmd_rpm"))
       .def("step_setpoints", &PyBatch::step_setpoints, py::arg("setpoints"), py::arg("attitude"))
       .def("enable_inner_loops", &PyBatch::enable_inner_loops)
+      .def("set_env", &PyBatch::set_env, py::arg("sensed"), py::arg("reward"),
+           py::arg("action_size"), py::arg("max_position_error_m"), py::arg("dt_s"),
+           py::arg("duration_s"), py::arg("lo"), py::arg("hi"))
+      .def("env_step", &PyBatch::env_step, py::arg("commands"), py::arg("kind"),
+           py::arg("last_action"))
+      .def("env_view", &PyBatch::env_view, py::arg("last_action"))
+      .def("observation", &PyBatch::observation)
       .def("set_expert", &PyBatch::set_expert, py::arg("type"))
       .def("messages", &PyBatch::messages)
       .def_property_readonly("n", &PyBatch::n)
