@@ -33,8 +33,15 @@ TEST(LatencyPredictor, StepsOfEachLatency) {
   const Rig rig;
   const LatencyPredictor p = rig.make(0.002, 0.0041, 0.005);
   EXPECT_EQ(p.gyro_steps(), 1);
-  EXPECT_EQ(p.rotor_speed_steps(), 2);  // nearest
-  EXPECT_EQ(p.actuator_steps(), 3);     // rounded up, as the actuator stage does
+  // Rounded up, as the sensor and actuator stages serve a late sample or command: at the first
+  // 2 ms step at or after it, so 4.1 ms of telemetry latency is 6 ms old on arrival, 5 ms of
+  // command latency 6 ms in flight.
+  EXPECT_EQ(p.rotor_speed_steps(), 3);
+  EXPECT_EQ(p.actuator_steps(), 3);
+  const LatencyPredictor q = rig.make(0.0025, 0.0039, 0.004);
+  EXPECT_EQ(q.gyro_steps(), 2);
+  EXPECT_EQ(q.rotor_speed_steps(), 2);
+  EXPECT_EQ(q.actuator_steps(), 2);
   EXPECT_TRUE(p.active());
   EXPECT_FALSE(rig.make(0, 0, 0).active());
 }

@@ -10,10 +10,6 @@
 
 namespace rotorftc::control::ftc {
 
-int LatencyParams::steps_nearest(double s, double dt_s) {
-  return static_cast<int>(std::lround(s / dt_s));
-}
-
 int LatencyParams::steps_up(double s, double dt_s) { return math::steps_at_or_after(s, dt_s); }
 
 void LatencyParams::validate(double dt_s) const {
@@ -27,8 +23,8 @@ void LatencyParams::validate(double dt_s) const {
   const int max = LatencyPredictor::kMaxSteps;
   const std::string expected = "at most " + std::to_string(max) + " control steps (" +
                                std::to_string(max * dt_s) + " s at controller.rate_hz)";
-  detail::require(steps_nearest(gyro_s, dt_s) <= max, "gyro_s", gyro_s, expected.c_str());
-  detail::require(steps_nearest(rotor_speed_s, dt_s) <= max, "rotor_speed_s", rotor_speed_s,
+  detail::require(steps_up(gyro_s, dt_s) <= max, "gyro_s", gyro_s, expected.c_str());
+  detail::require(steps_up(rotor_speed_s, dt_s) <= max, "rotor_speed_s", rotor_speed_s,
                   expected.c_str());
   detail::require(steps_up(actuator_s, dt_s) <= max, "actuator_s", actuator_s, expected.c_str());
 }
@@ -38,8 +34,8 @@ LatencyPredictor::LatencyPredictor(const model::Airframe& airframe, const Latenc
     : a_(airframe),
       dt_s_(dt_s),
       decay_(actuator_decay),
-      n_g_(LatencyParams::steps_nearest(params.gyro_s, dt_s)),
-      n_t_(LatencyParams::steps_nearest(params.rotor_speed_s, dt_s)),
+      n_g_(LatencyParams::steps_up(params.gyro_s, dt_s)),
+      n_t_(LatencyParams::steps_up(params.rotor_speed_s, dt_s)),
       n_a_(LatencyParams::steps_up(params.actuator_s, dt_s)),
       inv_I_(airframe.body().inertia_kgm2.cwiseInverse()) {
   const RotorVector zero = RotorVector::Zero(a_.n_rotors());
