@@ -103,6 +103,11 @@ struct Flight {
         return true;
     return false;
   }
+  int count_events(const std::string& kind) const {
+    int n = 0;
+    for (const auto& e : out.events) n += kind == e.kind ? 1 : 0;
+    return n;
+  }
 };
 
 /// Flies `file` (below scenarios/) with controller.type=ftc_indi and the overrides.

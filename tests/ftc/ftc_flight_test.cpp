@@ -91,23 +91,16 @@ TEST(FtcFlight, DeclaredLatencyCarriesTheRealisticCompleteLoss) {
   EXPECT_EQ(f.final_mode, FtcMode::kReducedAttitude);
 
   // The same latencies written out by hand: the same flight, to the bit.
-  const Flight h = fly("realistic/complete_loss.yaml",
-                       {"duration_s=25", "controller.ftc.latency.from_scenario=false",
-                        "controller.ftc.latency.gyro_s=0.002",
-                        "controller.ftc.latency.rotor_speed_s=0.002",
-                        "controller.ftc.latency.actuator_s=0.005"});
+  const Flight h =
+      fly("realistic/complete_loss.yaml",
+          {"duration_s=25", "controller.ftc.latency.from_scenario=false",
+           "controller.ftc.latency.gyro_s=0.002", "controller.ftc.latency.rotor_speed_s=0.002",
+           "controller.ftc.latency.actuator_s=0.005"});
   EXPECT_EQ(h.out.metrics.position_rmse_settled_m, m.position_rmse_settled_m);
 
   const Flight g = fly("realistic/complete_loss.yaml",
                        {"duration_s=25", "controller.ftc.latency.from_scenario=false"});
   EXPECT_FALSE(g.completed()) << "flew the preset's 8 ms of latency without predicting it";
-}
-
-// The fault_detected events of a flight.
-int detections(const Flight& f) {
-  int n = 0;
-  for (const auto& e : f.out.events) n += std::string(e.kind) == "fault_detected" ? 1 : 0;
-  return n;
 }
 
 // A vehicle 30% lighter in inertia than the controller's model (model_error.inertia_scale =
@@ -120,15 +113,16 @@ TEST(FtcFlight, DeclaredUncertaintyPreventsAFalseSecondIsolation) {
     const std::vector<std::string> base = {"duration_s=14", "model_error.inertia_scale=1.4286",
                                            "faults.0.rotor=" + std::to_string(rotor)};
     const Flight plain = fly("ftc/complete_loss.yaml", base);
-    EXPECT_EQ(detections(plain), 2) << "rotor " << rotor << ": the false isolation this test "
-                                    << "guards against no longer happens without the declaration";
+    EXPECT_EQ(plain.count_events("fault_detected"), 2)
+        << "rotor " << rotor << ": the false isolation this test "
+        << "guards against no longer happens without the declaration";
     std::vector<std::string> declared = base;
     declared.insert(declared.end(), {"controller.ftc.uncertainty.inertia=0.3",
                                      "controller.ftc.uncertainty.mass=0.1",
                                      "controller.ftc.uncertainty.thrust_coefficient=0.1"});
     const Flight f = fly("ftc/complete_loss.yaml", declared);
     ASSERT_TRUE(f.completed()) << f.out.metrics.status_reason;
-    EXPECT_EQ(detections(f), 1) << "rotor " << rotor;
+    EXPECT_EQ(f.count_events("fault_detected"), 1) << "rotor " << rotor;
     EXPECT_EQ(f.out.metrics.detected_rotor, rotor - 1);
     EXPECT_LT(f.out.metrics.detection_delay_s, 0.05);
   }

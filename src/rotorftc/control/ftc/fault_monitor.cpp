@@ -121,12 +121,17 @@ void FaultMonitor::filter_signals(const Vec3& gyro, const Vec3& accel, const Rot
   }
 }
 
-Eigen::Vector4d FaultMonitor::residual() {
-  const double mass = a_.body().mass_kg;
+Wrench FaultMonitor::rotor_prediction() const {
   Wrench pred = Wrench::Zero();
   for (int i = 0; i < a_.n_rotors(); ++i) pred += a_.B().col(i) * (e_hat_[i] * w2_y_[i]);
+  return pred;
+}
+
+Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
+  const double mass = a_.body().mass_kg;
   Eigen::Vector4d r;
   r[0] = sqrt_wT_ * (-accel_.y().z() - pred[0] / mass);
+  // Without adaptation the moment row keeps its form (I^-1 (d + B w) summed first), to the bit.
   if (params_.adapt_moment)
     r.tail<3>() = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y()) -
                   k_M_.cwiseProduct(inv_I_.cwiseProduct(pred.tail<3>()));
@@ -257,9 +262,7 @@ void FaultMonitor::confirm(double t_s, const Hypothesis& raise) {
 // declared uncertainty's bound), while a detection builds up and after an isolation: a fault's
 // own residual is not a model error, and a loss must not be absorbed into the scale before it is
 // detected. After that, the scale and an isolated rotor's estimate are fitted side by side.
-void FaultMonitor::adapt_moment_scale(double t_s) {
-  Wrench pred = Wrench::Zero();
-  for (int i = 0; i < a_.n_rotors(); ++i) pred += a_.B().col(i) * (e_hat_[i] * w2_y_[i]);
+void FaultMonitor::adapt_moment_scale(double t_s, const Wrench& pred) {
   const Vec3 x = inv_I_.cwiseProduct(pred.tail<3>());
   const Vec3 y = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y());
   if (!adapt_started_) {
@@ -274,9 +277,7 @@ void FaultMonitor::adapt_moment_scale(double t_s) {
   // A residual the detector could act on (above the floor and what the declared uncertainty
   // explains) may be a fault, not model error to learn: a loss would otherwise be absorbed into
   // the scale before it is detected.
-  if (streak_ > 0 ||
-      status_.residual_norm >= params_.residual_floor_radps2 + status_.residual_bound)
-    adapt_frozen_until_s_ = t_s + params_.adapt_hold_s;
+  if (streak_ > 0 || residual_significant()) adapt_frozen_until_s_ = t_s + params_.adapt_hold_s;
   if (t_s < adapt_frozen_until_s_) return;
   const double a = std::min(1.0, dt_s_ / params_.adapt_time_constant_s);
   sxx_ += a * (xh.cwiseProduct(xh) - sxx_);
@@ -291,8 +292,9 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   status_.new_fault = -1;
   status_.new_fault2 = -1;
   filter_signals(gyro, accel, rpm);
-  const Eigen::Vector4d r = residual();
-  if (params_.adapt_moment) adapt_moment_scale(t_s);
+  const Wrench pred = rotor_prediction();
+  const Eigen::Vector4d r = residual(pred);
+  if (params_.adapt_moment) adapt_moment_scale(t_s, pred);
   Signatures sig;
   signatures(&sig);
   estimate_isolated(sig, r);
@@ -301,8 +303,7 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   status_.candidate_de = single.de_a;
   status_.candidate_explained = single.explained;
   status_.candidate2 = -1;
-  const bool big =
-      status_.residual_norm >= params_.residual_floor_radps2 + status_.residual_bound;
+  const bool big = residual_significant();
   Hypothesis raise;
   if (single.a >= 0 && single.de_a <= -params_.detection_threshold &&
       single.explained >= params_.explained_min && big && status_.n_isolated < params_.max_faults) {

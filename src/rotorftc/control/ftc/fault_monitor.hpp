@@ -61,11 +61,11 @@ struct FaultMonitorParams {
   // wdot_f - I^-1 d_f = k x_f. It absorbs an inertia or thrust-coefficient error of the model.
   ModelUncertainty uncertainty;  // not a key here: controller.ftc.uncertainty
   bool adapt_moment = false;
-  double adapt_time_constant_s = 1.0;       // of the weighted sums
-  double adapt_highpass_s = 0.2;            // time constant of the high-pass on both signals
-  double adapt_min_excitation_radps2 = 1.0; // RMS of the high-passed x below this: k held
-  double adapt_hold_s = 0.3;                // sums frozen this long after a detection
-  double adapt_min = 0.5, adapt_max = 2.0;  // range of k
+  double adapt_time_constant_s = 1.0;        // of the weighted sums
+  double adapt_highpass_s = 0.2;             // time constant of the high-pass on both signals
+  double adapt_min_excitation_radps2 = 1.0;  // RMS of the high-passed x below this: k held
+  double adapt_hold_s = 0.3;                 // sums frozen this long after a detection
+  double adapt_min = 0.5, adapt_max = 2.0;   // range of k
 
   template <class V>
   static void fields(V& v) {
@@ -104,10 +104,8 @@ struct FaultMonitorParams {
              "RMS of the high-passed modelled rotor acceleration below which the scale is held");
     v.number("adapt_hold_s", &P::adapt_hold_s, "s", Range::closed_open(0, 1e3),
              "the moment-scale fit is frozen this long after a fault is suspected or isolated");
-    v.number("adapt_min", &P::adapt_min, "", Range::open_closed(0, 1),
-             "smallest moment scale");
-    v.number("adapt_max", &P::adapt_max, "", Range::closed_open(1, 100),
-             "largest moment scale");
+    v.number("adapt_min", &P::adapt_min, "", Range::open_closed(0, 1), "smallest moment scale");
+    v.number("adapt_max", &P::adapt_max, "", Range::closed_open(1, 100), "largest moment scale");
   }
   /// Field ranges, the filter's omega_n dt < pi and a time constant of at least dt_s.
   void validate(double dt_s) const;
@@ -147,6 +145,12 @@ class FaultMonitor {
   /// k (.) (I^-1 B_M diag(e_hat) w) of angular acceleration.
   const Vec3& moment_scale() const { return k_M_; }
   const FaultMonitorStatus& status() const { return status_; }
+  /// This step's |r| is at or above residual_floor_radps2 plus the declared uncertainty's bound:
+  /// a residual the detector may act on (detection, the adaptation's freeze, ftc_indi's
+  /// suspicion of a fault).
+  bool residual_significant() const {
+    return status_.residual_norm >= params_.residual_floor_radps2 + status_.residual_bound;
+  }
   /// Filtered gyro rates and angular acceleration, filtered squared rotor speeds (rpm^2).
   const Vec3& rates_f() const { return gyro_.y(); }
   const Vec3& wdot_f() const { return gyro_.ydot(); }
@@ -173,13 +177,16 @@ class FaultMonitor {
     double de_a = 0.0, de_b = 0.0, explained = 0.0;
   };
   void filter_signals(const Vec3& gyro, const Vec3& accel, const RotorVector& rpm);
-  Eigen::Vector4d residual();  // r = [r_T; r_M] (accelerations); fills the residual status
+  // The rotors' modelled wrench B diag(e_hat) w_f (N, N m), computed once per step.
+  Wrench rotor_prediction() const;
+  // r = [r_T; r_M] (accelerations) for that prediction; fills the residual status.
+  Eigen::Vector4d residual(const Wrench& pred);
   void signatures(Signatures* sig) const;
   void estimate_isolated(const Signatures& sig, const Eigen::Vector4d& r);
   Hypothesis best_single(const Signatures& sig, const Eigen::Vector4d& r) const;
   Hypothesis best_pair(const Signatures& sig, const Eigen::Vector4d& r) const;
   void confirm(double t_s, const Hypothesis& raise);  // persistence, then isolation
-  void adapt_moment_scale(double t_s);
+  void adapt_moment_scale(double t_s, const Wrench& pred);
 
   model::Airframe a_;
   FaultMonitorParams params_;

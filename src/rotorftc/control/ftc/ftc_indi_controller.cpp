@@ -325,9 +325,9 @@ void FtcIndiController::indi_moment(const ControllerObservation& obs, const Roto
   const FaultMonitorParams& fdi = params_.fdi;
   const RotorVector& e_hat = monitor_.effectiveness();
   const Vec3& w = st->w;
-  if (fs.new_fault >= 0 || (fs.candidate >= 0 && fs.candidate_de <= -params_.suspect_loss &&
-                            fs.candidate_explained >= fdi.explained_min &&
-                            fs.residual_norm >= fdi.residual_floor_radps2 + fs.residual_bound))
+  if (fs.new_fault >= 0 ||
+      (fs.candidate >= 0 && fs.candidate_de <= -params_.suspect_loss &&
+       fs.candidate_explained >= fdi.explained_min && monitor_.residual_significant()))
     severe_until_s_ = obs.t_s + params_.severe_hold_s;
   bool severe = st->reduced || obs.t_s < severe_until_s_;
   for (int k = 0; k < fs.n_isolated && !severe; ++k)
@@ -456,12 +456,12 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
 std::vector<std::string> FtcIndiController::telemetry_names() const {
   std::vector<std::string> names = {"ftc_mode"};
   for (int i = 0; i < a_.n_rotors(); ++i) names.push_back("eff_hat" + std::to_string(i + 1));
-  const char* rest[] = {"x_ref_m",      "y_ref_m",       "z_ref_m",         "fdi_candidate",
-                        "fdi_de",       "fdi_explained", "fdi_residual",    "res_p_radps2",
-                        "res_q_radps2", "res_r_radps2",  "res_thrust_mps2", "n_tilt_rad",
-                        "spin_radps",   "thrust_cmd_N",  "thrust_limit_N",  "p_cmd_radps",
-                        "q_cmd_radps",  "r_cmd_radps",   "mx_cmd_Nm",       "my_cmd_Nm",
-                        "mz_cmd_Nm",    "acai_yaw",      "acai_no_yaw",     "moment_scale_x",
+  const char* rest[] = {"x_ref_m",        "y_ref_m",        "z_ref_m",         "fdi_candidate",
+                        "fdi_de",         "fdi_explained",  "fdi_residual",    "res_p_radps2",
+                        "res_q_radps2",   "res_r_radps2",   "res_thrust_mps2", "n_tilt_rad",
+                        "spin_radps",     "thrust_cmd_N",   "thrust_limit_N",  "p_cmd_radps",
+                        "q_cmd_radps",    "r_cmd_radps",    "mx_cmd_Nm",       "my_cmd_Nm",
+                        "mz_cmd_Nm",      "acai_yaw",       "acai_no_yaw",     "moment_scale_x",
                         "moment_scale_y", "moment_scale_z", "fdi_bound"};
   for (const char* r : rest) names.emplace_back(r);
   return names;

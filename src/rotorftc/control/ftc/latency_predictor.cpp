@@ -10,8 +10,6 @@
 
 namespace rotorftc::control::ftc {
 
-int LatencyParams::steps_up(double s, double dt_s) { return math::steps_at_or_after(s, dt_s); }
-
 void LatencyParams::validate(double dt_s) const {
   param::check_fields(*this);
   if (from_scenario) {
@@ -23,10 +21,11 @@ void LatencyParams::validate(double dt_s) const {
   const int max = LatencyPredictor::kMaxSteps;
   const std::string expected = "at most " + std::to_string(max) + " control steps (" +
                                std::to_string(max * dt_s) + " s at controller.rate_hz)";
-  detail::require(steps_up(gyro_s, dt_s) <= max, "gyro_s", gyro_s, expected.c_str());
-  detail::require(steps_up(rotor_speed_s, dt_s) <= max, "rotor_speed_s", rotor_speed_s,
+  detail::require(math::steps_at_or_after(gyro_s, dt_s) <= max, "gyro_s", gyro_s, expected.c_str());
+  detail::require(math::steps_at_or_after(rotor_speed_s, dt_s) <= max, "rotor_speed_s",
+                  rotor_speed_s, expected.c_str());
+  detail::require(math::steps_at_or_after(actuator_s, dt_s) <= max, "actuator_s", actuator_s,
                   expected.c_str());
-  detail::require(steps_up(actuator_s, dt_s) <= max, "actuator_s", actuator_s, expected.c_str());
 }
 
 LatencyPredictor::LatencyPredictor(const model::Airframe& airframe, const LatencyParams& params,
@@ -34,9 +33,11 @@ LatencyPredictor::LatencyPredictor(const model::Airframe& airframe, const Latenc
     : a_(airframe),
       dt_s_(dt_s),
       decay_(actuator_decay),
-      n_g_(LatencyParams::steps_up(params.gyro_s, dt_s)),
-      n_t_(LatencyParams::steps_up(params.rotor_speed_s, dt_s)),
-      n_a_(LatencyParams::steps_up(params.actuator_s, dt_s)),
+      // Rounded up: a sample or command that late is served at the first control step at or
+      // after it, by the sensor stages as by the actuator stage.
+      n_g_(math::steps_at_or_after(params.gyro_s, dt_s)),
+      n_t_(math::steps_at_or_after(params.rotor_speed_s, dt_s)),
+      n_a_(math::steps_at_or_after(params.actuator_s, dt_s)),
       inv_I_(airframe.body().inertia_kgm2.cwiseInverse()) {
   const RotorVector zero = RotorVector::Zero(a_.n_rotors());
   reset(Vec3::Zero(), Vec3::Zero(), zero);

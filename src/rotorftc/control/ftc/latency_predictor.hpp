@@ -53,10 +53,6 @@ struct LatencyParams {
               "sensors.rotor_speed.delay_s (telemetry fitted) and actuator.delay_s replace the "
               "three keys above, which must then be 0");
   }
-  /// Control steps of a latency at period dt_s, rounded up (math::steps_at_or_after): a sample
-  /// `s` late reaches the controller at the first control step at or after it, in the sensor
-  /// stages as in the actuator stage, so that is how old it is on arrival.
-  static int steps_up(double s, double dt_s);
   /// Throws std::invalid_argument ("latency.KEY = value: expected ...") when a latency is more
   /// than LatencyPredictor::kMaxSteps control steps, or is set beside from_scenario.
   void validate(double dt_s) const;
