@@ -10,9 +10,9 @@ rotor, several seeds, flown with `rotorftc run` (2 flights at a time).
 
 Everything after `--` is passed to every flight as --set. One line per error: flights completed,
 RMSE after the onset and settled RMSE (mean, max over the completed flights), the largest altitude
-lost, and the flights in which more than one rotor was isolated (every fault is a single rotor,
-so a second isolation is a false one). The controller reads the true state with no delay (the
-scenario's defaults) unless a --set says otherwise.
+lost, the flights that isolated a healthy rotor (metrics.json `false_isolations` > 0) and those
+with a false alarm (an isolation before the onset, `false_alarm`). The controller reads the true
+state with no delay (the scenario's defaults) unless a --set says otherwise.
 """
 import argparse
 import concurrent.futures
@@ -53,12 +53,11 @@ def fly(binary, scenario, error, rotor, seed, loss, duration, extra):
     try:
         with open(os.path.join(out, "metrics.json")) as f:
             m = json.load(f)
-        events = open(os.path.join(out, "events.csv")).read().count(",fault_detected,")
     except OSError:
         shutil.rmtree(out, ignore_errors=True)
         sys.exit(f"ftc_error_grid: {' '.join(cmd)} failed: {proc.stderr.strip()}")
     shutil.rmtree(out, ignore_errors=True)
-    return m, events
+    return m
 
 
 def stats(values):
@@ -87,18 +86,20 @@ def main():
         res = list(ex.map(lambda j: fly(a.binary, a.scenario, j[1], j[2], j[3], a.loss,
                                         a.duration, extra), jobs))
     print("| error | completed | RMSE after onset (m) | settled RMSE (m) | altitude lost, max (m) "
-          "| flights with a second isolation |")
-    print("|---|---|---|---|---|---|")
+          "| flights with a false isolation | false alarms |")
+    print("|---|---|---|---|---|---|---|")
     for name, err in ERRORS:
         rows = [(j, r) for j, r in zip(jobs, res) if j[0] == name]
-        done = [m for _, (m, _) in rows if m.get("status") == "completed"]
-        drops = [m.get("max_altitude_loss_m") for _, (m, _) in rows]
+        done = [m for _, m in rows if m.get("status") == "completed"]
+        drops = [m.get("max_altitude_loss_m") for _, m in rows]
         drops = [d for d in drops if isinstance(d, (int, float))]
-        second = sum(1 for _, (_, n) in rows if n >= 2)
+        wrong = sum(1 for _, m in rows if m.get("false_isolations", 0) > 0)
+        alarms = sum(1 for _, m in rows if m.get("false_alarm"))
         drop = f"{max(drops):.2f}" if drops else "-"
         print(f"| {name} | {len(done)}/{len(rows)} | "
               f"{stats([m.get('position_rmse_after_fault_m') for m in done])} | "
-              f"{stats([m.get('position_rmse_settled_m') for m in done])} | {drop} | {second} |")
+              f"{stats([m.get('position_rmse_settled_m') for m in done])} | {drop} | {wrong} | "
+              f"{alarms} |")
 
 
 if __name__ == "__main__":

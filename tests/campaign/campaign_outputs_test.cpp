@@ -286,6 +286,37 @@ TEST(CampaignOutputs, SummaryRendersToNoElementItDidNotGenerate) {
   EXPECT_NE(html.output.find("a&lt;img src=x onerror=alert(6)&gt;"), std::string::npos);
 }
 
+// summary.md scores isolation against the truth and ranks the varied keys by their correlation
+// with failure. Two controllers, healthy and a complete loss of rotor 1, two seeds each: the
+// loss at 2 m is a failure for both (indi crashes, ftc_indi cannot settle within the band before
+// the end), the healthy flights succeed, so the loss has correlation 1 with failure. Only
+// ftc_indi isolates: its two healthy runs isolate nothing, its two faulty ones rotor 1 alone;
+// indi's runs are not counted. controller.type has no number values and is not ranked.
+TEST(CampaignOutputs, SummaryCountsIsolationAndRanksTheKeysFailuresGoWith) {
+  TempDir d("outputs_isolation");
+  write_text(d.path() / "c.yaml", campaign_head("iso") +
+                                      "seeds: 2\ngrid:\n  controller.type: [ftc_indi, indi]\n"
+                                      "  faults.0.loss: [0.0, 1.0]\n");
+  const CliResult r = campaign_cli(d / "c.yaml" + " --out " + d / "o");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_file(d.path() / "o" / "summary.md");
+  EXPECT_NE(md.find("## Fault isolation"), std::string::npos) << md;
+  EXPECT_NE(md.find("| no rotor fault | 2 | 0 | 0 | 2 (100.0%) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a rotor fault | 2 | 0 | 0 | 2 (100.0%) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Failures against the varied keys"), std::string::npos) << md;
+  EXPECT_NE(md.find("| faults.0.loss | 8 | 4 | 1 | 0 | 1.00 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| controller.type |"), std::string::npos) << md;
+  // runs.csv: one cell for the isolated rotors, "1" for ftc_indi's faulty runs.
+  const std::string runs = read_file(d.path() / "o" / "runs.csv");
+  const auto header = text::split_csv(lines_of(runs)[0]);
+  const auto col = std::find(header.begin(), header.end(), "isolated_rotors") - header.begin();
+  ASSERT_LT(static_cast<std::size_t>(col), header.size());
+  int ones = 0;
+  for (const auto& line : lines_of(runs))
+    ones += text::split_csv(line)[static_cast<std::size_t>(col)] == "1";
+  EXPECT_EQ(ones, 2);
+}
+
 // A campaign killed before campaign.yaml was renamed into place leaves the lock and a
 // temporary: --resume and a plain rerun both accept the directory, and the temporary goes. A
 // temporary left in a campaign directory (a kill during the final sort) goes at the next resume.

@@ -24,6 +24,9 @@ TEST(FtcFlight, HealthyHelixWithinFiveCentimetres) {
   EXPECT_LT(m.position_rmse_m, 0.05);
   EXPECT_EQ(m.detected_rotor, -1);
   EXPECT_TRUE(std::isnan(m.detection_delay_s));
+  EXPECT_FALSE(m.false_alarm);
+  EXPECT_TRUE(m.isolated_rotors.empty());
+  EXPECT_EQ(m.isolation_correct, 1.0);  // no fault, none isolated
   EXPECT_TRUE(std::isnan(m.max_altitude_loss_m));
   EXPECT_TRUE(std::isnan(m.position_rmse_settled_m));
   ASSERT_EQ(m.effectiveness_estimate.size(), 4u);
@@ -116,6 +119,12 @@ TEST(FtcFlight, DeclaredUncertaintyPreventsAFalseSecondIsolation) {
     EXPECT_EQ(plain.count_events("fault_detected"), 2)
         << "rotor " << rotor << ": the false isolation this test "
         << "guards against no longer happens without the declaration";
+    // The isolation metrics see it as the events do: two rotors, the first the failed one.
+    ASSERT_EQ(plain.out.metrics.isolated_rotors.size(), 2u) << rotor;
+    EXPECT_EQ(plain.out.metrics.isolated_rotors[0], rotor - 1);
+    EXPECT_EQ(plain.out.metrics.false_isolations, 1);
+    EXPECT_EQ(plain.out.metrics.isolation_correct, 0.0);
+    EXPECT_FALSE(plain.out.metrics.false_alarm);
     std::vector<std::string> declared = base;
     declared.insert(declared.end(), {"controller.ftc.uncertainty.inertia=0.3",
                                      "controller.ftc.uncertainty.mass=0.1",
@@ -125,6 +134,9 @@ TEST(FtcFlight, DeclaredUncertaintyPreventsAFalseSecondIsolation) {
     EXPECT_EQ(f.count_events("fault_detected"), 1) << "rotor " << rotor;
     EXPECT_EQ(f.out.metrics.detected_rotor, rotor - 1);
     EXPECT_LT(f.out.metrics.detection_delay_s, 0.05);
+    EXPECT_EQ(f.out.metrics.isolated_rotors, std::vector<int>{rotor - 1});
+    EXPECT_EQ(f.out.metrics.false_isolations, 0);
+    EXPECT_EQ(f.out.metrics.isolation_correct, 1.0);
   }
 }
 

@@ -223,27 +223,48 @@ TEST(FtcFdi, MomentScaleDoesNotAbsorbALoss) {
     EXPECT_EQ(r.rotor, 2) << loss;
     EXPECT_NEAR(r.e_hat[2], 1.0 - loss, 0.1) << loss;
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(r.moment_scale_at_detection[k], before.moment_scale[k], 0.05)
-          << loss << " " << k;
+      EXPECT_NEAR(r.moment_scale_at_detection[k], before.moment_scale[k], 0.05) << loss << " " << k;
   }
 }
 
-// The declared uncertainty's bound at a static hover, by hand: rates zero (no Euler terms), no
-// net moment, so only the thrust row is left: sqrt(thrust_weight) (u_m + u_b) g.
-TEST(FtcFdi, ResidualBoundAtHoverIsTheThrustRowByHand) {
+// The residual bound of the declared uncertainty at a hover, by hand. Thrust row: the four
+// rotors carry m g, so b and mass errors of 5 % and 10 % can leave 15 % of g. Moments: the net
+// modelled moment is zero, so a b error common to every rotor, and the inertia error, leave
+// nothing at rest: the bound is the thrust row alone. Each rotor's b uncertain on its own
+// (rotor_thrust_coefficient, 4 %) does not cancel: the roll bound is 4 % of the two side
+// rotors' moments, 2 L (m g / 4) / Ixx, the pitch bound the same of the front and rear rotors',
+// the yaw bound 4 % of the four drag torques, 4 k (m g / 4) / Izz (k = d / b), and the thrust
+// row grows to 19 % of g. A centre of mass up to 1 cm off adds 0.01 m g / I about x and y.
+TEST(FtcFdi, ResidualBoundAtHoverByHand) {
   const model::Airframe a(kVehicle);
   FaultMonitorParams fdi;
   fdi.uncertainty.mass = 0.1;
   fdi.uncertainty.inertia = 0.3;
   fdi.uncertainty.thrust_coefficient = 0.05;
-  FaultMonitor mon(a, fdi, 2e-3);
-  const double g = kVehicle.gravity_mps2;
-  const double w = std::sqrt(kVehicle.mass_kg * g / (4.0 * kB));
+  const double g = kVehicle.gravity_mps2, mg = kVehicle.mass_kg * g;
+  const double w = std::sqrt(mg / (4.0 * kB));
   const RotorVector rpm = RotorVector::Constant(4, w);
-  mon.reset(Vec3::Zero(), rpm, -g);
-  for (int k = 0; k < 50; ++k) mon.update(2e-3 * k, Vec3::Zero(), Vec3(0, 0, -g), rpm);
-  EXPECT_NEAR(mon.status().residual_bound, std::sqrt(fdi.thrust_weight) * 0.15 * g, 1e-6);
-  EXPECT_NEAR(mon.status().residual_norm, 0.0, 1e-6);
+  const double L = kL, k = kVehicle.torque_coeff_Nm_per_rpm2 / kVehicle.thrust_coeff_N_per_rpm2;
+  const Vec3& I = kVehicle.inertia_kgm2;
+  const double bT = std::sqrt(fdi.thrust_weight) * 0.15 * g;
+  auto bound_after_hover = [&](const FaultMonitorParams& p) {
+    FaultMonitor mon(a, p, 2e-3);
+    mon.reset(Vec3::Zero(), rpm, -g);
+    for (int n = 0; n < 50; ++n) mon.update(2e-3 * n, Vec3::Zero(), Vec3(0, 0, -g), rpm);
+    EXPECT_NEAR(mon.status().residual_norm, 0.0, 1e-6);
+    return mon.status().residual_bound;
+  };
+  EXPECT_NEAR(bound_after_hover(fdi), bT, 1e-6);
+  FaultMonitorParams rotor = fdi;
+  rotor.uncertainty.rotor_thrust_coefficient = 0.04;
+  const double bT2 = std::sqrt(fdi.thrust_weight) * 0.19 * g;
+  const double bx = 0.04 * 2.0 * L * mg / 4.0 / I.x(), by = 0.04 * 2.0 * L * mg / 4.0 / I.y();
+  const double bz = 0.04 * k * mg / I.z();
+  EXPECT_NEAR(bound_after_hover(rotor), std::sqrt(bT2 * bT2 + bx * bx + by * by + bz * bz), 1e-6);
+  FaultMonitorParams com = rotor;
+  com.uncertainty.com_offset_m = 0.01;
+  const double cx = bx + 0.01 * mg / I.x(), cy = by + 0.01 * mg / I.y();
+  EXPECT_NEAR(bound_after_hover(com), std::sqrt(bT2 * bT2 + cx * cx + cy * cy + bz * bz), 1e-6);
   FaultMonitor none(a, FaultMonitorParams{}, 2e-3);
   none.reset(Vec3::Zero(), rpm, -g);
   none.update(0.0, Vec3::Zero(), Vec3(0, 0, -g), rpm);

@@ -133,6 +133,58 @@ TEST(ModelError, ControllerModelIsTheVehicleTimesTheScales) {
   EXPECT_EQ(m.drag_translational_Nspm, v.drag_translational_Nspm);
 }
 
+// Per-rotor factors multiply the vehicle-wide ones for their rotor only, and a centre-of-mass
+// offset c moves every rotor of the model by +c, so the modelled moment of rotor i is
+// (r_i + c) x thrust_i: checked against the cross product by hand.
+TEST(ModelError, PerRotorScalesAndTheCentreOfMassOffset) {
+  model::VehicleParams v;
+  v.rotors[1].thrust_coeff_N_per_rpm2 = 3e-7;
+  ModelErrorParams e;
+  e.thrust_coeff_scale = 0.8;
+  e.rotors.resize(3);
+  e.rotors[1].thrust_coeff_scale = 1.1;   // rotor 2: its own b
+  e.rotors[2].thrust_coeff_scale = 0.95;  // rotor 3: inherits the vehicle's b
+  e.rotors[2].torque_coeff_scale = 1.05;
+  e.rotors[2].motor_bandwidth_scale = 0.5;
+  e.com_offset_x_m = 0.004;
+  e.com_offset_y_m = -0.006;
+  e.com_offset_z_m = 0.002;
+  EXPECT_FALSE(e.none());
+  const model::VehicleParams m = controller_model(e, v);
+  EXPECT_DOUBLE_EQ(m.thrust_coeff(0), 0.8 * v.thrust_coeff(0));
+  EXPECT_DOUBLE_EQ(m.thrust_coeff(1), 0.8 * 1.1 * 3e-7);
+  EXPECT_DOUBLE_EQ(m.thrust_coeff(2), 0.8 * 0.95 * v.thrust_coeff_N_per_rpm2);
+  EXPECT_DOUBLE_EQ(m.torque_coeff(2), 1.05 * v.torque_coeff(2));
+  EXPECT_DOUBLE_EQ(m.motor_bandwidth(2), 0.5 * v.motor_bandwidth(2));
+  EXPECT_DOUBLE_EQ(m.thrust_coeff(3), 0.8 * v.thrust_coeff(3));  // no item: vehicle-wide only
+  EXPECT_DOUBLE_EQ(m.motor_bandwidth(3), v.motor_bandwidth(3));
+  const Vec3 c(0.004, -0.006, 0.002);
+  for (int i = 0; i < 4; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    EXPECT_EQ(m.rotors[k].position_m, v.rotors[k].position_m + c) << i;
+  }
+  // Rotor 1 (right, +y 0.243 m) thrusting 1 N up (-z): the model's moment is
+  // (r + c) x (0, 0, -1) = (-(r_y + c_y), r_x + c_x, 0).
+  const Vec3 r1 = m.rotors[0].position_m;
+  const Vec3 moment = r1.cross(Vec3(0, 0, -1));
+  EXPECT_NEAR(moment.x(), -(0.243 - 0.006), 1e-15);
+  EXPECT_NEAR(moment.y(), 0.004, 1e-15);
+  EXPECT_TRUE(ModelErrorParams{}.none());
+}
+
+TEST(ModelError, MoreRotorItemsThanRotorsAreRefused) {
+  try {
+    (void)load_scenario(std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/paper/fault40.yaml",
+                        {"model_error.rotors=[{}, {}, {}, {}, {thrust_coeff_scale: 1.1}]"});
+    ADD_FAILURE() << "five items accepted for four rotors";
+  } catch (const std::exception& ex) {
+    const std::string what = ex.what();
+    EXPECT_NE(what.find("model_error.rotors = 5 items"), std::string::npos) << what;
+    EXPECT_NE(what.find("has 4 rotors"), std::string::npos) << what;
+    EXPECT_NE(what.find("--set model_error.rotors="), std::string::npos) << what;
+  }
+}
+
 /// Records what the plant does at every physics step and the commands it was given.
 class PlantRecorder final : public sim::Observer {
  public:

@@ -1,7 +1,11 @@
 // max_altitude_loss_m and position_rmse_settled_m on a hand-made flight: a stub controller at
 // 100 Hz, the reference held at 10 m (NED z = -10), positions chosen so that both metrics follow
-// by hand.
+// by hand. The isolation metrics (false_alarm, isolated_rotors, false_isolations,
+// isolation_correct) from a stub diagnosis against the faulty rotors, each case by hand.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -21,7 +25,41 @@ class Stub final : public control::Controller {
   Vec3 attitude_cmd_rad() const override { return Vec3::Zero(); }
   std::vector<std::string> telemetry_names() const override { return {}; }
   void write_telemetry(double*) const override {}
+  control::FaultDiagnosis diagnosis() const override { return diag; }
+  control::FaultDiagnosis diag;
 };
+
+/// A diagnosis that isolated `rotors` (0-based), the first at `t_s`.
+control::FaultDiagnosis isolating(std::vector<int> rotors, double t_s) {
+  control::FaultDiagnosis d;
+  d.isolates = true;
+  d.n_isolated = static_cast<int>(rotors.size());
+  for (std::size_t k = 0; k < rotors.size(); ++k) d.isolated[k] = rotors[k];
+  d.detection_time_s = rotors.empty() ? -1.0 : t_s;
+  if (!rotors.empty()) d.detected_rotor = rotors[0];
+  return d;
+}
+
+/// The metrics of a short flight whose controller reports `d`, with rotor faults `faulted`
+/// (bit i: rotor i) from `onset_s` (NaN: none).
+Metrics isolation(const control::FaultDiagnosis& d, std::uint32_t faulted, double onset_s) {
+  const model::Airframe airframe{model::VehicleParams{}};
+  Stub c;
+  c.diag = d;
+  control::ControllerObservation obs;
+  MetricsConfig cfg;
+  cfg.fault_onset_s = onset_s;
+  cfg.rotor_fault_onset_s = onset_s;
+  cfg.faulted_rotors = faulted;
+  MetricsAccumulator acc(c, obs, airframe, cfg);
+  model::PlantState s;
+  s.rotor_speed_rpm = RotorVector::Constant(4, 4408.0);
+  model::PlantInput in;
+  in.rotor_cmd_rpm = s.rotor_speed_rpm;
+  for (int k = 0; k < 10; ++k) acc.on_step(sim::StepContext{k, k / 100.0, s, in, true});
+  acc.on_end(0.1, sim::Status::kCompleted);
+  return acc.metrics();
+}
 
 /// Flies 10 s at 100 Hz with the position `p(t)` against the reference (0, 0, -10).
 template <class P>
@@ -86,6 +124,64 @@ TEST(FaultMetrics, NotApplicableWithoutAFault) {
   const std::string j = metrics_json(m, "x", model::Airframe{model::VehicleParams{}});
   EXPECT_NE(j.find("\"max_altitude_loss_m\": null"), std::string::npos);
   EXPECT_NE(j.find("\"position_rmse_settled_m\": null"), std::string::npos);
+}
+
+TEST(IsolationMetrics, TheRightRotorAfterTheOnsetIsCorrect) {
+  const Metrics m = isolation(isolating({0}, 10.1), 1u << 0, 10.0);
+  EXPECT_FALSE(m.false_alarm);
+  EXPECT_EQ(m.isolated_rotors, std::vector<int>{0});
+  EXPECT_EQ(m.false_isolations, 0);
+  EXPECT_EQ(m.isolation_correct, 1.0);
+  const std::string j = metrics_json(m, "x", model::Airframe{model::VehicleParams{}});
+  EXPECT_NE(j.find("\"isolated_rotors\": [\n    1\n  ]"), std::string::npos) << j;
+  // runs.csv: the list is one cell of 1-based numbers.
+  const auto cols = metric_columns(4);
+  const auto cells = metric_cells(m, 4);
+  const auto at = std::find(cols.begin(), cols.end(), "isolated_rotors") - cols.begin();
+  ASSERT_LT(static_cast<std::size_t>(at), cols.size());
+  EXPECT_EQ(cells[static_cast<std::size_t>(at)], "1");
+}
+
+TEST(IsolationMetrics, ASecondHealthyRotorIsAFalseIsolationNotAFalseAlarm) {
+  // Rotor 1 is lost; the controller isolates it, then rotor 2 (its opposite) as well.
+  const Metrics m = isolation(isolating({0, 1}, 10.1), 1u << 0, 10.0);
+  EXPECT_FALSE(m.false_alarm);
+  EXPECT_EQ(m.false_isolations, 1);
+  EXPECT_EQ(m.isolation_correct, 0.0);
+  const auto cols = metric_columns(4);
+  const auto cells = metric_cells(m, 4);
+  const auto at = std::find(cols.begin(), cols.end(), "isolated_rotors") - cols.begin();
+  EXPECT_EQ(cells[static_cast<std::size_t>(at)], "1 2");
+}
+
+TEST(IsolationMetrics, AnIsolationBeforeTheOnsetOrWithoutAFaultIsAFalseAlarm) {
+  // Before the onset, even of the rotor that later fails.
+  const Metrics early = isolation(isolating({0}, 9.9), 1u << 0, 10.0);
+  EXPECT_TRUE(early.false_alarm);
+  EXPECT_EQ(early.false_isolations, 0);
+  // A healthy flight: any isolation is a false alarm and a false isolation.
+  const Metrics healthy = isolation(isolating({2}, 3.0), 0u, kNotApplicable);
+  EXPECT_TRUE(healthy.false_alarm);
+  EXPECT_EQ(healthy.false_isolations, 1);
+  EXPECT_EQ(healthy.isolation_correct, 0.0);
+  // A healthy flight with nothing isolated is correct.
+  const Metrics quiet = isolation(isolating({}, 0.0), 0u, kNotApplicable);
+  EXPECT_FALSE(quiet.false_alarm);
+  EXPECT_EQ(quiet.isolation_correct, 1.0);
+  EXPECT_TRUE(quiet.isolated_rotors.empty());
+}
+
+TEST(IsolationMetrics, AMissedFaultIsNotCorrectAndAControllerWithoutIsolationIsNull) {
+  const Metrics missed = isolation(isolating({}, 0.0), 1u << 3, 10.0);
+  EXPECT_FALSE(missed.false_alarm);
+  EXPECT_EQ(missed.false_isolations, 0);
+  EXPECT_EQ(missed.isolation_correct, 0.0);
+  const Metrics none = isolation(control::FaultDiagnosis{}, 1u << 3, 10.0);
+  EXPECT_FALSE(none.false_alarm);
+  EXPECT_TRUE(std::isnan(none.isolation_correct));
+  const std::string j = metrics_json(none, "x", model::Airframe{model::VehicleParams{}});
+  EXPECT_NE(j.find("\"isolation_correct\": null"), std::string::npos);
+  EXPECT_NE(j.find("\"isolated_rotors\": []"), std::string::npos);
 }
 
 }  // namespace

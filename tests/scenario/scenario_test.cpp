@@ -211,6 +211,30 @@ TEST(VehicleFile, UnitsAreCheckedAgainstTheDeclaration) {
                      {w.str() + ":3", "rotors.0.spin = 'left'", "one of ccw, cw"});
 }
 
+// The class of the fuzz finding (fuzz_vehicle, 2026-12-21): a name holding carriage returns
+// loaded, but YAML folds line breaks, so the vehicle written into a run directory did not read
+// back as the vehicle flown. Text with control characters is refused where it is read, and
+// every printable name, however YAML-like, survives a write and a read.
+TEST(VehicleFile, NamesWithControlCharactersAreRefusedAndPrintableNamesRoundTrip) {
+  TempFile cr("cr.yaml", "mass_kg: 1.6\nname: \"s5\\r00\"\n");
+  expect_input_error([&] { io::load_vehicle_file(cr.str()); },
+                     {cr.str() + ":2", "name = \"s5\\x0d00\"", "no control characters"});
+  TempFile plain("plain.yaml", "name: s5\r\r\r00\r\r\nmass_kg: 1.6\n");
+  expect_input_error([&] { io::load_vehicle_file(plain.str()); }, {plain.str(), "name = "});
+  TempFile tab("tab.yaml", "name: \"a\\tb\"\n");
+  expect_input_error([&] { io::load_vehicle_file(tab.str()); }, {"name = \"a\\x09b\""});
+
+  const model::VehicleParams s500 = io::load_vehicle_file(kRoot + "/vehicles/s500.yaml");
+  for (const std::string name : {"null", "~", "true", "0x10", "1e3", " lead and trail ", "# hash",
+                                 "a: b", "- dash", "'single' \"double\"", "{x}", "[1, 2]",
+                                 "\xc3\xbcml\xc3\xa4ut", "&anchor *alias", "|", ">", "%TAG", ""}) {
+    model::VehicleParams p = s500;
+    p.name = name;
+    TempFile w("named.yaml", io::vehicle_yaml(p, "test"));
+    EXPECT_EQ(io::load_vehicle_file(w.str()).name, name) << io::vehicle_yaml(p, "test");
+  }
+}
+
 TEST(Scenario, UnknownKeyNamesFileLineAndANearMiss) {
   TempFile f("typo.yaml", "name: x\ncontroller:\n  mrac:\n    gama_theta: 3\n");
   expect_input_error([&] { load_scenario(f.str()); },

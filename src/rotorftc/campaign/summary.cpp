@@ -234,8 +234,77 @@ std::vector<MetricStat> metric_stats(const std::vector<std::string>& h) {
   return out;
 }
 
+// Fault isolation scored against the truth (the isolation metrics' columns; controllers that
+// isolate write isolation_correct, the others leave it empty).
+struct IsolationCounts {
+  std::size_t alarm = Columns::kNone, wrong = Columns::kNone, correct = Columns::kNone;
+  struct Part {
+    std::int64_t runs = 0, false_alarm = 0, false_isolation = 0, correct = 0;
+  } healthy, faulty;  // no rotor fault in the run / one at least
+  explicit IsolationCounts(const std::vector<std::string>& h) {
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      if (h[i] == "false_alarm") alarm = i;
+      if (h[i] == "false_isolations") wrong = i;
+      if (h[i] == "isolation_correct") correct = i;
+    }
+  }
+  void add(const Row& r) {
+    if (correct == Columns::kNone || alarm == Columns::kNone || wrong == Columns::kNone) return;
+    const double c = num(r.get(correct));
+    if (!std::isfinite(c)) return;  // a controller without isolation, or an error row
+    Part& p = r.loss() > 0.0 ? faulty : healthy;
+    ++p.runs;
+    p.false_alarm += r.get(alarm) == "true";
+    p.false_isolation += num(r.get(wrong)) > 0.0;
+    p.correct += c == 1.0;
+  }
+};
+
+// Each varied key's values against failure (a run that did not succeed): which keys the
+// failures go with. Keys with a value that is not a number (or true/false) are left out.
+struct KeyFailure {
+  std::string key;
+  bool numeric = true;
+  std::int64_t n = 0, n_fail = 0;
+  double sum_fail = 0, sum_ok = 0, sx = 0, sxx = 0, sxy = 0;
+  std::set<std::string> distinct;  // up to 2 kept: a key with one value says nothing
+  void add(const std::string& cell, bool failed) {
+    if (!numeric) return;
+    double x = 0.0;
+    if (cell == "true" || cell == "false") {
+      x = cell == "true" ? 1.0 : 0.0;
+    } else if (!text::parse_finite_double(cell, &x)) {
+      numeric = false;
+      return;
+    }
+    if (distinct.size() < 2) distinct.insert(cell);
+    ++n;
+    n_fail += failed;
+    (failed ? sum_fail : sum_ok) += x;
+    sx += x;
+    sxx += x * x;
+    sxy += failed ? x : 0.0;
+  }
+  bool usable() const { return numeric && distinct.size() > 1 && n_fail > 0 && n_fail < n; }
+  /// Pearson correlation of the value with the failure indicator (point-biserial).
+  double correlation() const {
+    const double N = static_cast<double>(n), F = static_cast<double>(n_fail);
+    const double cov = sxy / N - (sx / N) * (F / N);
+    const double vx = sxx / N - (sx / N) * (sx / N), vy = (F / N) * (1.0 - F / N);
+    return vx > 0 && vy > 0 ? cov / std::sqrt(vx * vy) : std::nan("");
+  }
+  double mean_fail() const {
+    return sum_fail / static_cast<double>(std::max<std::int64_t>(n_fail, 1));
+  }
+  double mean_ok() const {
+    return sum_ok / static_cast<double>(std::max<std::int64_t>(n - n_fail, 1));
+  }
+};
+
 struct Counts {
   std::vector<MetricStat> metrics;  // over the completed runs
+  IsolationCounts isolation{{}};
+  std::vector<KeyFailure> keys;  // one per varied key, in column order
   std::map<std::string, std::int64_t> by_status;
   Binner losses{kMaxExactLosses}, onsets{kMaxExactOnsets};
   std::int64_t success = 0;
@@ -246,6 +315,12 @@ Counts count_runs(const fs::path& runs_csv, const Columns& cols, std::size_t n_f
                   const DirInfo& info, SummaryResult* result) {
   Counts c;
   c.metrics = metric_stats(cols.header);
+  c.isolation = IsolationCounts(cols.header);
+  for (const auto& k : cols.keys) {
+    KeyFailure f;
+    f.key = k;
+    c.keys.push_back(std::move(f));
+  }
   std::vector<bool> seen(static_cast<std::size_t>(std::max<std::int64_t>(info.runs, 0)), false);
   for_each_row(runs_csv, cols, n_fields, [&](const Row& r) {
     ++result->rows;
@@ -253,6 +328,9 @@ Counts count_runs(const fs::path& runs_csv, const Columns& cols, std::size_t n_f
     if (r.get(cols.status) == "completed")
       for (auto& m : c.metrics) m.add(r.f);
     c.success += r.cls() == kSuccess;
+    c.isolation.add(r);
+    for (std::size_t k = 0; k < c.keys.size(); ++k)
+      c.keys[k].add(r.get(cols.first_key + k), r.cls() != kSuccess);
     c.losses.see(r.loss());
     c.onsets.see(r.onset());
     const std::int64_t i = row_index(r.get(cols.index) + ",");
@@ -713,6 +791,45 @@ void md_metrics(std::ostream& md, const Counts& counts) {
   }
 }
 
+void md_isolation(std::ostream& md, const IsolationCounts& iso) {
+  if (iso.healthy.runs + iso.faulty.runs == 0) return;
+  md << "\n## Fault isolation\n\nThe runs whose controller isolates faulty rotors, scored "
+        "against the truth: a false alarm is an isolation before the first rotor fault (or with "
+        "none); a false isolation blames a rotor that has no fault; correct means the rotors "
+        "isolated are exactly the faulty ones (a small loss left unisolated counts as not "
+        "correct).\n\n"
+     << "| runs | count | false alarm | false isolation | isolated correctly |\n"
+        "|---|---:|---:|---:|---:|\n";
+  auto row = [&md](const char* what, const IsolationCounts::Part& p) {
+    if (p.runs == 0) return;
+    md << "| " << what << " | " << p.runs << " | " << p.false_alarm << " | " << p.false_isolation
+       << " | " << p.correct << " (" << fmt(share(p.correct, p.runs), Fmt::kF1) << "%) |\n";
+  };
+  row("no rotor fault", iso.healthy);
+  row("a rotor fault", iso.faulty);
+}
+
+void md_key_failures(std::ostream& md, const std::vector<KeyFailure>& keys) {
+  std::vector<const KeyFailure*> usable;
+  for (const auto& k : keys)
+    if (k.usable()) usable.push_back(&k);
+  if (usable.empty()) return;
+  std::stable_sort(usable.begin(), usable.end(), [](const KeyFailure* a, const KeyFailure* b) {
+    return std::fabs(a->correlation()) > std::fabs(b->correlation());
+  });
+  md << "\n## Failures against the varied keys\n\nFor each grid or sampled key with number "
+        "values: its mean over the runs that did not succeed and over those that did, and the "
+        "correlation of the value with failure (point-biserial, -1 to 1; positive: failures at "
+        "larger values), largest magnitude first. With n runs, |r| below about 2 / sqrt(n) is "
+        "within chance.\n\n"
+     << "| key | runs | failed | mean when failed | mean when succeeded | correlation with failure "
+        "|\n|---|---:|---:|---:|---:|---:|\n";
+  for (const KeyFailure* k : usable)
+    md << "| " << md_text(k->key) << " | " << k->n << " | " << k->n_fail << " | "
+       << fmt(k->mean_fail()) << " | " << fmt(k->mean_ok()) << " | "
+       << text::fixed_text(k->correlation(), 2) << " |\n";
+}
+
 void md_figures(std::ostream& md, const std::vector<XyFigure>& figures,
                 const std::vector<std::string>& messages, bool paper) {
   md << "\n## Figures\n\n";
@@ -752,6 +869,8 @@ SummaryResult write_summary(const fs::path& dir, const SummaryOptions& options) 
   md_envelope(md, envelope, counts);
   md_by_loss(md, groups);
   md_worst(md, dir, info, cols, groups.worst);
+  md_isolation(md, counts.isolation);
+  md_key_failures(md, counts.keys);
   md_metrics(md, counts);
   md_kept_logs(md, dir, kept);
   md_figures(md, figures, result.messages, options.paper);

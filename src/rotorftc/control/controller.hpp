@@ -38,9 +38,12 @@ struct ControllerObservation {
 /// What the controller believes about rotor faults (for metrics.json; controllers without
 /// fault detection report none).
 struct FaultDiagnosis {
-  int detected_rotor = -1;             // 0-based; -1: no fault detected
-  double detection_time_s = -1.0;      // time of the first detection; < 0: none
-  RotorVector effectiveness_estimate;  // empty: the controller does not estimate it
+  int detected_rotor = -1;                 // 0-based; -1: no fault detected
+  double detection_time_s = -1.0;          // time of the first detection; < 0: none
+  RotorVector effectiveness_estimate;      // empty: the controller does not estimate it
+  bool isolates = false;                   // the controller isolates faulty rotors at all
+  int n_isolated = 0;                      // rotors isolated, in the order they were
+  std::array<int, kMaxRotors> isolated{};  // 0-based, the first n_isolated
 };
 
 /// A discrete event (mode switch, detection), logged to events.csv with its reason.

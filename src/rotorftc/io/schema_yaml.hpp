@@ -217,8 +217,12 @@ class SchemaApplier {
                              " items: expected at most " + std::to_string(l.max_items));
     l.resize(root_, 0);
     l.resize(root_, n.size());
+    // The list and each item have an origin of their own, so that a check across fields
+    // (more items than rotors, an empty item) names where they were set.
+    if (origins_ != nullptr) (*origins_)[l.path] = at(n);
     for (std::size_t i = 0; i < n.size(); ++i) {
       const YAML::Node item = n[i];
+      if (origins_ != nullptr) (*origins_)[l.path + "." + std::to_string(i)] = at(item);
       if (!item.IsMap())
         throw text::InputError(at(item).where() + ": " + l.path + "." + std::to_string(i) + " = " +
                                describe(item) + ": expected a mapping of keys");

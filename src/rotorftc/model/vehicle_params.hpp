@@ -78,7 +78,7 @@ struct VehicleParams {
   template <class V>
   static void fields(V& v) {
     using param::Range;
-    v.text("name", &VehicleParams::name, "vehicle name");
+    v.text("name", &VehicleParams::name, "vehicle name (printable text, no control characters)");
     v.number("mass_kg", &VehicleParams::mass_kg, "kg", Range::open(0, 1e4), "mass m");
     v.number("gravity_mps2", &VehicleParams::gravity_mps2, "m/s^2", Range::closed_open(0, 100),
              "gravitational acceleration g");

@@ -150,7 +150,7 @@ struct Field {
       case Kind::kBool:
         return "true or false";
       case Kind::kString:
-        return "a string";
+        return "printable text (no control characters such as tab, carriage return or newline)";
       case Kind::kVec3:
         return "a list of 3 numbers [a, b, c], each in " + range.text() + u;
       case Kind::kEnum:
@@ -417,8 +417,27 @@ void check_fields(const T& obj, const std::string& prefix = "") {
           if (!f.range.contains(v)) fail(key, format_number(v), f.expected_text());
           break;
         }
+        case Kind::kString: {
+          // Control characters do not survive a write and read back (YAML folds line breaks
+          // and trims), so a vehicle written from a run would not be the vehicle flown.
+          const std::string& s = f.text(o, idx);
+          for (const char c : s)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+              std::string shown = "\"";
+              for (const char d : s) {
+                const auto u = static_cast<unsigned char>(d);
+                if (u < 0x20 || u == 0x7f) {
+                  static const char* hex = "0123456789abcdef";
+                  shown += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+                } else {
+                  shown += d;
+                }
+              }
+              fail(key, shown + "\"", f.expected_text());
+            }
+          break;
+        }
         case Kind::kBool:
-        case Kind::kString:
         case Kind::kEnum:
           break;
       }

@@ -107,8 +107,8 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
     m_.estimate_attitude_rmse_rad = std::sqrt(sum_est_att2_ / n);
   }
   if (frame_ != nullptr && frame_->imu_clipped_count > 0 && frame_->imu_count > 0)
-    m_.imu_clipped_fraction = static_cast<double>(frame_->imu_clipped_count) /
-                              static_cast<double>(frame_->imu_count);
+    m_.imu_clipped_fraction =
+        static_cast<double>(frame_->imu_clipped_count) / static_cast<double>(frame_->imu_count);
   for (int i = 0; i < n_; ++i) {
     m_.rotor_speed_mean_rpm[static_cast<std::size_t>(i)] = sum_speed_[i] / n;
     m_.rotor_saturation_fraction[static_cast<std::size_t>(i)] = n_sat_[i] / n;
@@ -135,6 +135,17 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
   m_.effectiveness_estimate.assign(
       d.effectiveness_estimate.data(),
       d.effectiveness_estimate.data() + d.effectiveness_estimate.size());
+  m_.isolated_rotors.assign(d.isolated.begin(), d.isolated.begin() + d.n_isolated);
+  if (d.isolates) {
+    std::uint32_t isolated = 0;
+    for (const int i : m_.isolated_rotors) {
+      isolated |= 1u << i;
+      if ((cfg_.faulted_rotors & (1u << i)) == 0) ++m_.false_isolations;
+    }
+    // First isolation before the first rotor fault (NaN onset: there is none, so any).
+    m_.false_alarm = d.n_isolated > 0 && !(d.detection_time_s >= cfg_.rotor_fault_onset_s);
+    m_.isolation_correct = isolated == cfg_.faulted_rotors ? 1.0 : 0.0;
+  }
 }
 
 namespace {
@@ -284,6 +295,30 @@ void add_recovery_and_diagnosis(std::vector<MetricSpec>& v) {
   eff.per_rotor = &M::effectiveness_estimate;
   eff.tables = false;
   v.push_back(eff);
+  // Isolation scored against the truth: columns of runs.csv, so that a campaign counts them.
+  MetricSpec alarm{"false_alarm", "",
+                   "the controller isolated a rotor before the first rotor fault's onset, or in "
+                   "a flight with no rotor fault (false for controllers without isolation)",
+                   MetricType::kBool, OverRuns::kShareTrue};
+  alarm.flag = &M::false_alarm;
+  v.push_back(alarm);
+  MetricSpec iso{"isolated_rotors", "",
+                 "every rotor the controller isolated, 1-based, in the order it did "
+                 "(runs.csv: one cell, numbers separated by spaces; empty: none)",
+                 MetricType::kRotorList, OverRuns::kNone};
+  iso.rotors = &M::isolated_rotors;
+  v.push_back(iso);
+  MetricSpec wrong{"false_isolations", "",
+                   "isolated rotors that have no fault (a healthy rotor blamed)",
+                   MetricType::kCount, OverRuns::kNone};
+  wrong.count = &M::false_isolations;
+  v.push_back(wrong);
+  v.push_back(number("isolation_correct", "1",
+                     "1 when the rotors isolated are exactly the rotors with a fault (a fault on "
+                     "the rotor or its actuator, a non-zero loss, starting before the end), 0 "
+                     "otherwise, a small loss left unisolated included; null: a controller "
+                     "without isolation. Its mean over runs is the share isolated correctly",
+                     true, &M::isolation_correct));
 }
 
 std::string cell_number(double v) { return std::isfinite(v) ? text::shortest_text(v) : ""; }
@@ -345,6 +380,12 @@ std::vector<std::string> metric_cells(const Metrics& m, int rotor_columns) {
       case MetricType::kRotorIndex:
         cells.push_back(m.*s.index >= 0 ? std::to_string(m.*s.index + 1) : "");
         break;
+      case MetricType::kRotorList: {
+        std::string cell;
+        for (const int i : m.*s.rotors) cell += (cell.empty() ? "" : " ") + std::to_string(i + 1);
+        cells.push_back(cell);
+        break;
+      }
       case MetricType::kPerRotor:
       case MetricType::kOptionalPerRotor: {
         const std::vector<double>& v = m.*s.per_rotor;
@@ -385,6 +426,11 @@ nlohmann::json json_value(const Metrics& m, const MetricSpec& s) {
       return m.*s.per_rotor;
     case MetricType::kOptionalPerRotor:
       return (m.*s.per_rotor).empty() ? json(nullptr) : json(m.*s.per_rotor);
+    case MetricType::kRotorList: {
+      json a = json::array();
+      for (const int i : m.*s.rotors) a.push_back(i + 1);
+      return a;
+    }
   }
   return nullptr;
 }

@@ -3,6 +3,7 @@
 // the plant state and what the controller saw and commanded (through the Controller interface,
 // whatever the controller). Metrics that do not apply (no fault, fault after the end) are NaN
 // and written as null.
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -47,6 +48,11 @@ struct Metrics {
   int detected_rotor = -1;  // 0-based; -1: none
   double detection_delay_s = kNotApplicable;
   std::vector<double> effectiveness_estimate;  // empty: not estimated
+  // Fault isolation against the truth (controllers that isolate; docs/file-formats.md).
+  bool false_alarm = false;          // a rotor isolated before any rotor fault, or with none
+  std::vector<int> isolated_rotors;  // 0-based, in the order isolated
+  long false_isolations = 0;         // isolated rotors that have no fault
+  double isolation_correct = kNotApplicable;  // 1: isolated = faulty; 0: not; NaN: no isolation
   // The estimate the controller flew on against the truth at the same control step (so with
   // the estimate's latency); NaN (left out of metrics.json) for estimator.type truth.
   double estimate_position_rmse_m = kNotApplicable;
@@ -68,6 +74,11 @@ struct MetricsConfig {
   /// The controller flies on an estimate (estimator.type other than truth): the estimation
   /// errors are accumulated and the attitude metrics use the true attitude.
   bool estimated = false;
+  /// The rotors with a fault (rotor or actuator target, a non-zero loss, starting before the
+  /// end), bit i for rotor i, and the first such fault's onset (NaN: none): the truth the
+  /// controller's isolation is scored against.
+  std::uint32_t faulted_rotors = 0;
+  double rotor_fault_onset_s = kNotApplicable;
 };
 
 /// Accumulates Metrics at control steps. `obs` is the observation the controller saw at the
@@ -118,6 +129,8 @@ enum class MetricType {
   kRotorIndex,        // 0-based in memory, 1-based in files; -1 is null
   kPerRotor,          // one double per rotor: JSON array; CSV columns NAME_1 .. NAME_N
   kOptionalPerRotor,  // the same, null when empty (not estimated)
+  kRotorList,         // rotor numbers, 0-based in memory: JSON array of 1-based numbers, CSV
+                      // one cell of 1-based numbers separated by spaces ("" when none)
 };
 
 /// How a metric is combined over several flights (the seeds or runs of a point or campaign).
@@ -135,7 +148,7 @@ struct MetricSpec {
   MetricType type;
   OverRuns over_runs = OverRuns::kNone;
   OverRotors over_rotors = OverRotors::kNone;
-  bool tables = true;  // also a column of runs.csv and seeds.csv (false: metrics.json only)
+  bool tables = true;     // also a column of runs.csv and seeds.csv (false: metrics.json only)
   bool omit_nan = false;  // a kOptionalNumber left out of metrics.json when NaN (not null)
   std::string Metrics::*text = nullptr;
   double Metrics::*number = nullptr;
@@ -143,6 +156,7 @@ struct MetricSpec {
   long Metrics::*count = nullptr;
   int Metrics::*index = nullptr;
   std::vector<double> Metrics::*per_rotor = nullptr;
+  std::vector<int> Metrics::*rotors = nullptr;
 };
 
 /// The metrics, in the order of metrics.json.

@@ -250,6 +250,13 @@ void Scenario::validate(const std::string& origin) const {
                              std::to_string(vehicle.n_rotors()) + " (vehicle '" + vehicle.name +
                              "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
   }
+  if (model_error.rotors.size() > static_cast<std::size_t>(vehicle.n_rotors()))
+    throw text::InputError(
+        where(*this, "model_error.rotors." + std::to_string(model_error.rotors.size() - 1),
+              origin) +
+        ": model_error.rotors = " + std::to_string(model_error.rotors.size()) +
+        " items: expected at most one per rotor, " + std::to_string(vehicle.n_rotors()) +
+        " (vehicle '" + vehicle.name + "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
   validate_sensors(*this, origin);
   checked(*this, "wind.", origin, [&] { wind.validate(); });
   checked(*this, "trajectory.waypoints.", origin, [&] {

@@ -141,17 +141,34 @@ Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
   status_.residual_moment_radps2 = r.tail<3>();
   status_.residual_thrust_mps2 = sqrt_wT_ > 0 ? r[0] / sqrt_wT_ : 0.0;
   status_.residual_norm = std::sqrt(r.squaredNorm());
-  // What the declared uncertainty could leave in r: the rotors' modelled accelerations scaled by
-  // the b and mass (thrust) or b and inertia (moments) errors, the non-rotor moment by the
-  // inertia error.
+  // What the declared uncertainty could leave in r (per axis, then the norm):
+  //  - thrust: the rotors' modelled specific force times the mass and b errors (every rotor
+  //    pushes the same way, so independent b errors add up like a common one);
+  //  - moments, a common b error and the inertia error: the net modelled angular acceleration
+  //    of the rotors times both, the rest (Euler, gyroscopic, drag) times the inertia error;
+  //  - moments, independent b errors: each rotor's own modelled share, summed as magnitudes:
+  //    they do not cancel in hover, where the net modelled moment is zero;
+  //  - moments, centre of mass: an offset c of the thrust T gives c x (0, 0, -T), at most
+  //    com_offset_m T about x and about y.
   const ModelUncertainty& u = params_.uncertainty;
-  if (u.mass > 0 || u.inertia > 0 || u.thrust_coefficient > 0) {
-    const double bT = sqrt_wT_ * (u.mass + u.thrust_coefficient) * std::abs(pred[0] / mass);
-    const double bM = ((u.inertia + u.thrust_coefficient) *
-                           inv_I_.cwiseProduct(pred.tail<3>()).cwiseProduct(k_M_).cwiseAbs() +
-                       u.inertia * inv_I_.cwiseProduct(dist_.y()).cwiseAbs())
-                          .norm();
-    status_.residual_bound = std::sqrt(bT * bT + bM * bM);
+  if (u.mass > 0 || u.inertia > 0 || u.thrust_coefficient > 0 || u.rotor_thrust_coefficient > 0 ||
+      u.com_offset_m > 0) {
+    const double bT = sqrt_wT_ * (u.mass + u.thrust_coefficient + u.rotor_thrust_coefficient) *
+                      std::abs(pred[0] / mass);
+    Vec3 bM = (u.inertia + u.thrust_coefficient) *
+                  inv_I_.cwiseProduct(pred.tail<3>()).cwiseProduct(k_M_).cwiseAbs() +
+              u.inertia * inv_I_.cwiseProduct(dist_.y()).cwiseAbs();
+    if (u.rotor_thrust_coefficient > 0) {
+      Vec3 share = Vec3::Zero();
+      for (int i = 0; i < a_.n_rotors(); ++i)
+        share += (a_.B().col(i).tail<3>() * (e_hat_[i] * w2_y_[i])).cwiseAbs();
+      bM += u.rotor_thrust_coefficient * inv_I_.cwiseProduct(share).cwiseProduct(k_M_);
+    }
+    const double thrust = std::abs(pred[0]);
+    bM.x() += u.com_offset_m * thrust * inv_I_.x();
+    bM.y() += u.com_offset_m * thrust * inv_I_.y();
+    const double bMn = bM.norm();  // (as norm, then squared: the form before the new terms)
+    status_.residual_bound = std::sqrt(bT * bT + bMn * bMn);
   } else {
     status_.residual_bound = 0.0;
   }

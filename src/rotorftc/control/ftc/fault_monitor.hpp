@@ -26,9 +26,11 @@ namespace rotorftc::control::ftc {
 /// The model uncertainty the user declares (controller.ftc.uncertainty.*), as relative errors of
 /// the controller's model: a residual the declared errors could cause never raises a fault.
 struct ModelUncertainty {
-  double mass = 0.0;                // |m_model / m - 1|
-  double inertia = 0.0;             // |I_model / I - 1| (every axis)
-  double thrust_coefficient = 0.0;  // |b_model / b - 1| (every rotor)
+  double mass = 0.0;                      // |m_model / m - 1|
+  double inertia = 0.0;                   // |I_model / I - 1| (every axis)
+  double thrust_coefficient = 0.0;        // |b_model / b - 1|, the same for every rotor
+  double rotor_thrust_coefficient = 0.0;  // |b_model,i / b_i - 1|, each rotor on its own
+  double com_offset_m = 0.0;              // |x|, |y| of the true CoM in the model's body frame (m)
 
   template <class V>
   static void fields(V& v) {
@@ -39,7 +41,15 @@ struct ModelUncertainty {
     v.number("inertia", &P::inertia, "", Range::closed(0, 1),
              "relative error of the model's inertia (every axis)");
     v.number("thrust_coefficient", &P::thrust_coefficient, "", Range::closed(0, 1),
-             "relative error of the model's thrust coefficient b (every rotor)");
+             "relative error of the model's thrust coefficient b, common to every rotor (it "
+             "scales the net modelled moment, which is zero in hover)");
+    v.number("rotor_thrust_coefficient", &P::rotor_thrust_coefficient, "", Range::closed(0, 1),
+             "relative error of each rotor's b on its own, independent between rotors: the "
+             "moments' bound sums every rotor's share, which does not cancel in hover (a 10 % "
+             "weak rotor looks like a 10 % loss)");
+    v.number("com_offset_m", &P::com_offset_m, "m", Range::closed(0, 0.5),
+             "how far the true centre of mass may lie from the model's, along body x and along "
+             "y: a roll and pitch moment of up to this times the thrust");
   }
 };
 

@@ -499,6 +499,9 @@ FaultDiagnosis FtcIndiController::diagnosis() const {
     d.detection_time_s = fs.first_detection_s;
   }
   d.effectiveness_estimate = monitor_.effectiveness();
+  d.isolates = true;
+  d.n_isolated = fs.n_isolated;
+  for (int k = 0; k < fs.n_isolated; ++k) d.isolated[static_cast<std::size_t>(k)] = fs.isolated[k];
   return d;
 }
 
