@@ -9,8 +9,10 @@
 #     (model_error.rotors[]);
 #   - the centre of mass up to 1 cm off (x and y each within +-7 mm, z within +-5 mm);
 #   - 0 to 4 ms more gyro delay than it compensates (model_error.gyro_delay_steps 0 to 2).
-# The controller declares the model uncertainty it is built for (controller.ftc.uncertainty.*:
-# mass 10%, inertia 30%, b 10%) and learns its moment effectiveness (fdi.adapt_moment).
+# The controller declares the uncertainty it is built for (controller.ftc.uncertainty.*: mass
+# 10%, inertia 30%, each rotor's b 10%, the centre of mass 1 cm; latency.gyro_uncertainty_s: the
+# gyro up to 4 ms later than the preset's 2 ms, compensated at that upper end) and learns its
+# moment effectiveness (fdi.adapt_moment).
 # Healthy flights (loss 0), 50% and complete losses of each rotor at t = 10 s, 20 vehicles each:
 # 4 rotors x 3 losses x 20 = 240 flights of 40 s.
 #   rotorftc campaign campaigns/rotor_loss_robust.yaml --out out/robust --jobs 2
@@ -25,6 +27,7 @@ set:
   controller.ftc.uncertainty.inertia: 0.3
   controller.ftc.uncertainty.rotor_thrust_coefficient: 0.1  # each rotor on its own
   controller.ftc.uncertainty.com_offset_m: 0.01
+  controller.ftc.latency.gyro_uncertainty_s: 0.004  # the gyro may be up to 4 ms later than told
   controller.ftc.fdi.adapt_moment: true
   model_error.rotors: [{}, {}, {}, {}]  # one item per rotor, for the sampled keys below
 grid:

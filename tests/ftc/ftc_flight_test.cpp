@@ -140,6 +140,27 @@ TEST(FtcFlight, DeclaredUncertaintyPreventsAFalseSecondIsolation) {
   }
 }
 
+// The gyro 4 ms later than the controller is told (model_error.gyro_delay_steps = 2, in the
+// ideal loop otherwise): the complete loss crashes. Declared as an uncertainty of up to 4 ms
+// (latency.gyro_uncertainty_s), the controller compensates the upper end and the flight
+// completes and settles; compensating 4 ms on a gyro that is not late costs nothing either.
+TEST(FtcFlight, AnUncertainGyroDelayIsCompensatedAtItsUpperEnd) {
+  const std::vector<std::string> late = {"duration_s=20", "model_error.gyro_delay_steps=2"};
+  const Flight unknown = fly("ftc/complete_loss.yaml", late);
+  EXPECT_FALSE(unknown.completed()) << "the delay this test guards against no longer crashes";
+  std::vector<std::string> declared = late;
+  declared.push_back("controller.ftc.latency.gyro_uncertainty_s=0.004");
+  const Flight f = fly("ftc/complete_loss.yaml", declared);
+  ASSERT_TRUE(f.completed()) << f.out.metrics.status_reason;
+  EXPECT_LT(f.out.metrics.position_rmse_settled_m, 0.3);
+  EXPECT_LT(f.out.metrics.max_altitude_loss_m, 6.0);
+  EXPECT_EQ(f.out.metrics.false_isolations, 0);
+  const Flight on_time = fly("ftc/complete_loss.yaml",
+                             {"duration_s=20", "controller.ftc.latency.gyro_uncertainty_s=0.004"});
+  ASSERT_TRUE(on_time.completed()) << on_time.out.metrics.status_reason;
+  EXPECT_LT(on_time.out.metrics.position_rmse_settled_m, 0.3);
+}
+
 // Loading `file` with the one override `set` is refused, and the message holds every fragment.
 void expect_refused(const std::string& file, const std::string& set,
                     std::initializer_list<const char*> fragments) {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "rotorftc/control/ftc/fault_monitor.hpp"
 #include "rotorftc/control/ftc/latency_predictor.hpp"
@@ -44,6 +46,30 @@ TEST(LatencyPredictor, StepsOfEachLatency) {
   EXPECT_EQ(q.actuator_steps(), 2);
   EXPECT_TRUE(p.active());
   EXPECT_FALSE(rig.make(0, 0, 0).active());
+}
+
+// An uncertain gyro latency is compensated at its upper end: 2 ms known and up to 3 ms more is
+// 5 ms, served at the third 2 ms step; the sum is checked against the limit.
+TEST(LatencyPredictor, GyroUncertaintyCompensatesTheUpperEnd) {
+  const Rig rig;
+  LatencyParams params;
+  params.gyro_s = 0.002;
+  params.gyro_uncertainty_s = 0.003;
+  EXPECT_DOUBLE_EQ(params.gyro_compensated_s(), 0.005);
+  EXPECT_EQ(LatencyPredictor(rig.a, params, kDt, rig.decay).gyro_steps(), 3);
+  params.from_scenario = true;  // adds to the scenario's delay: allowed beside from_scenario
+  params.gyro_s = 0.0;
+  EXPECT_NO_THROW(params.validate(kDt));
+  params.from_scenario = false;
+  params.gyro_s = 0.05;
+  params.gyro_uncertainty_s = 0.02;  // 70 ms: 35 steps, above the 31 the predictor holds
+  try {
+    params.validate(kDt);
+    ADD_FAILURE() << "70 ms accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("gyro_uncertainty_s = 0.02"), std::string::npos)
+        << e.what();
+  }
 }
 
 // Telemetry one step old, commands three steps in flight: from the telemetry's time to the time
@@ -144,8 +170,7 @@ TEST(LatencyPredictor, MonitorSignalsAreMatchedInTime) {
     p.reset(Vec3::Zero(), Vec3::Zero(), all(0.0));
     for (int k = 1; k <= 5; ++k) {
       const RotorVector tele = all(100.0 * k);
-      const LatencyPredictor::Aligned& al =
-          p.align(Vec3::Constant(k), Vec3::Constant(-k), &tele);
+      const LatencyPredictor::Aligned& al = p.align(Vec3::Constant(k), Vec3::Constant(-k), &tele);
       EXPECT_DOUBLE_EQ(al.rpm[0], 100.0 * k);
       if (k > 2) {
         EXPECT_DOUBLE_EQ(al.gyro.x(), k - 2) << k;

@@ -22,6 +22,8 @@ void LatencyParams::validate(double dt_s) const {
   const std::string expected = "at most " + std::to_string(max) + " control steps (" +
                                std::to_string(max * dt_s) + " s at controller.rate_hz)";
   detail::require(math::steps_at_or_after(gyro_s, dt_s) <= max, "gyro_s", gyro_s, expected.c_str());
+  detail::require(math::steps_at_or_after(gyro_compensated_s(), dt_s) <= max, "gyro_uncertainty_s",
+                  gyro_uncertainty_s, (expected + " with gyro_s").c_str());
   detail::require(math::steps_at_or_after(rotor_speed_s, dt_s) <= max, "rotor_speed_s",
                   rotor_speed_s, expected.c_str());
   detail::require(math::steps_at_or_after(actuator_s, dt_s) <= max, "actuator_s", actuator_s,
@@ -35,7 +37,7 @@ LatencyPredictor::LatencyPredictor(const model::Airframe& airframe, const Latenc
       decay_(actuator_decay),
       // Rounded up: a sample or command that late is served at the first control step at or
       // after it, by the sensor stages as by the actuator stage.
-      n_g_(math::steps_at_or_after(params.gyro_s, dt_s)),
+      n_g_(math::steps_at_or_after(params.gyro_compensated_s(), dt_s)),
       n_t_(math::steps_at_or_after(params.rotor_speed_s, dt_s)),
       n_a_(math::steps_at_or_after(params.actuator_s, dt_s)),
       inv_I_(airframe.body().inertia_kgm2.cwiseInverse()) {
