@@ -7,7 +7,7 @@
 #     [1/1.3, 1/0.7]);
 #   - each rotor's b and d +-10% and motor bandwidth +-50%, independently
 #     (model_error.rotors[]);
-#   - the centre of mass up to 1 cm off (x and y each within +-7 mm, z within +-5 mm);
+#   - the centre of mass off by up to 11 mm (x and y each within +-7 mm, z within +-5 mm);
 #   - 0 to 4 ms more gyro delay than it compensates (model_error.gyro_delay_steps 0 to 2).
 # The controller declares the uncertainty it is built for (controller.ftc.uncertainty.*: mass
 # 10%, inertia 30%, each rotor's b 10%, the centre of mass 1 cm; latency.gyro_uncertainty_s: the

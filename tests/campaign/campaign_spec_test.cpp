@@ -2,12 +2,16 @@
 // error naming the file, the line and the key).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 
 #include "cli_helpers.hpp"
 #include "rotorftc/campaign/campaign.hpp"
 #include "rotorftc/campaign/campaign_dir.hpp"
+#include "rotorftc/scenario/scenario.hpp"
 #include "rotorftc/text/error.hpp"
 #include "test_campaigns.hpp"
 
@@ -39,6 +43,63 @@ TEST(CampaignSpec, RunsAreGridSizeTimesSeedsWithEveryCombinationSeedsTimes) {
   // The last axis varies fastest: runs 0,1 and 2,3 differ only in the wind.
   EXPECT_EQ(campaign::run_spec(c, 0).values[0], campaign::run_spec(c, 2).values[0]);
   EXPECT_NE(campaign::run_spec(c, 0).values[1], campaign::run_spec(c, 2).values[1]);
+}
+
+// Every shipped campaign file loads, and the scenarios of its first and last runs validate (a
+// renamed key or a moved base scenario breaks a campaign that no other test flies).
+TEST(ShippedCampaigns, EveryCampaignFileLoadsAndItsRunsValidate) {
+  int n = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(ROTORFTC_SOURCE_DIR) + "/campaigns")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    SCOPED_TRACE(e.path().string());
+    const CampaignSpec c = campaign::load_campaign(e.path().string());
+    ASSERT_GT(c.runs(), 0);
+    for (const std::int64_t i : {std::int64_t{0}, c.runs() - 1}) {
+      const scenario::Scenario sc = campaign::make_scenario(c, campaign::run_spec(c, i));
+      EXPECT_NO_THROW(sc.validate(e.path().string()));
+    }
+  }
+  EXPECT_GE(n, 10);
+}
+
+// campaigns/rotor_loss_robust.yaml draws what its header and docs/ftc.md 6b say: for every run,
+// four per-rotor items with b and d within +-10 % and the motor bandwidth within +-50 % (as
+// model / true ratios), the centre of mass within +-7 mm in x and y and +-5 mm in z (up to
+// 11 mm, a little more than the 1 cm), 0 to 2 steps of unknown gyro delay, and
+// every flight its own vehicle (no two runs share their mass scale).
+TEST(ShippedCampaigns, TheRandomisedVehicleCampaignDrawsWhatItSays) {
+  const CampaignSpec c = campaign::load_campaign(std::string(ROTORFTC_SOURCE_DIR) +
+                                                 "/campaigns/rotor_loss_robust.yaml");
+  EXPECT_EQ(c.runs(), 240);
+  std::set<double> masses;
+  for (std::int64_t i = 0; i < c.runs(); ++i) {
+    const scenario::Scenario s = campaign::make_scenario(c, campaign::run_spec(c, i));
+    const auto& e = s.model_error;
+    EXPECT_EQ(s.controller_type, "ftc_indi");
+    EXPECT_TRUE(s.ftc.latency.from_scenario);
+    ASSERT_EQ(e.rotors.size(), 4u);
+    for (const auto& r : e.rotors) {
+      EXPECT_GE(r.thrust_coeff_scale, 1.0 / 1.1 - 1e-3);
+      EXPECT_LE(r.thrust_coeff_scale, 1.0 / 0.9 + 1e-3);
+      EXPECT_GE(r.torque_coeff_scale, 1.0 / 1.1 - 1e-3);
+      EXPECT_LE(r.torque_coeff_scale, 1.0 / 0.9 + 1e-3);
+      EXPECT_GE(r.motor_bandwidth_scale, 1.0 / 1.5 - 1e-3);
+      EXPECT_LE(r.motor_bandwidth_scale, 1.0 / 0.5 + 1e-3);
+    }
+    EXPECT_LE(std::abs(e.com_offset_x_m), 0.007);
+    EXPECT_LE(std::abs(e.com_offset_y_m), 0.007);
+    EXPECT_LE(std::abs(e.com_offset_z_m), 0.005);
+    EXPECT_GE(e.mass_scale, 1.0 / 1.1 - 1e-3);
+    EXPECT_LE(e.mass_scale, 1.0 / 0.9 + 1e-3);
+    EXPECT_GE(e.inertia_scale, 1.0 / 1.3 - 1e-3);
+    EXPECT_LE(e.inertia_scale, 1.0 / 0.7 + 1e-3);
+    EXPECT_GE(e.gyro_delay_steps, 0);
+    EXPECT_LE(e.gyro_delay_steps, 2);
+    masses.insert(e.mass_scale);
+  }
+  EXPECT_EQ(masses.size(), 240u);
 }
 
 TEST(CampaignSpec, BaseOverridesAndRunValuesReachTheScenario) {
