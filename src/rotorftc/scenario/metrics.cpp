@@ -229,31 +229,37 @@ std::vector<MetricSpec> make_specs() {
 }
 
 // What the controller was told against the truth, and the IMU's clipping (docs/sensing.md):
-// metrics.json only, and left out where they do not apply, so that the outputs of flights on
-// the true state whose IMU never clipped stay as they were.
+// left out of metrics.json where they do not apply, so that the metrics.json of flights on the
+// true state whose IMU never clipped stays as it was. The estimation errors are columns of
+// runs.csv and seeds.csv as well (empty for estimator.type truth), so that a campaign on an
+// estimator reports them; the clipping is metrics.json only.
 void add_estimation(std::vector<MetricSpec>& v) {
   using M = Metrics;
-  const auto json_only = [&v](MetricSpec m) {
-    m.tables = false;
+  const auto omitted_when_nan = [&v](MetricSpec m, bool tables) {
+    m.tables = tables;
     m.omit_nan = true;
     v.push_back(m);
   };
-  json_only(number("estimate_position_rmse_m", "m",
-                   "RMS of abs(p_estimate - p) at control steps: the estimate the controller flew "
-                   "on against the truth of the same step, so with its latency (left out for "
-                   "`estimator.type` truth; metrics.json only)",
-                   true, &M::estimate_position_rmse_m));
-  json_only(number("estimate_velocity_rmse_mps", "m/s",
-                   "the same for the velocity (metrics.json only)", true,
-                   &M::estimate_velocity_rmse_mps));
-  json_only(number("estimate_attitude_rmse_rad", "rad",
-                   "the same for the attitude, the angle of q_estimate^-1 q (metrics.json only)",
-                   true, &M::estimate_attitude_rmse_rad));
-  json_only(number("imu_clipped_fraction", "1",
-                   "the fraction of IMU samples with an axis at its range "
-                   "(`sensors.gyro.range_radps`, `sensors.accel.range_mps2`; left out when none "
-                   "clipped; metrics.json only)",
-                   true, &M::imu_clipped_fraction));
+  omitted_when_nan(number("estimate_position_rmse_m", "m",
+                          "RMS of abs(p_estimate - p) at control steps: the estimate the "
+                          "controller flew on against the truth of the same step, so with its "
+                          "latency (left out for `estimator.type` truth; an empty cell in "
+                          "runs.csv)",
+                          true, &M::estimate_position_rmse_m),
+                   true);
+  omitted_when_nan(number("estimate_velocity_rmse_mps", "m/s", "the same for the velocity", true,
+                          &M::estimate_velocity_rmse_mps),
+                   true);
+  omitted_when_nan(number("estimate_attitude_rmse_rad", "rad",
+                          "the same for the attitude, the angle of q_estimate^-1 q", true,
+                          &M::estimate_attitude_rmse_rad),
+                   true);
+  omitted_when_nan(number("imu_clipped_fraction", "1",
+                          "the fraction of IMU samples with an axis at its range "
+                          "(`sensors.gyro.range_radps`, `sensors.accel.range_mps2`; left out "
+                          "when none clipped; metrics.json only)",
+                          true, &M::imu_clipped_fraction),
+                   false);
 }
 
 // The recovery, the step count and the controller's diagnosis (metrics.json only).
