@@ -40,49 +40,46 @@ control::FaultDiagnosis isolating(std::vector<int> rotors, double t_s) {
   return d;
 }
 
-/// The metrics of a short flight whose controller reports `d`, with rotor faults `faulted`
-/// (bit i: rotor i) from `onset_s` (NaN: none).
-Metrics isolation(const control::FaultDiagnosis& d, std::uint32_t faulted, double onset_s) {
+/// Flies `steps` at 100 Hz with the position `p(t)` against the reference (0, 0, -10), the
+/// controller reporting the diagnosis `d` at the end.
+template <class P>
+Metrics accumulate(const MetricsConfig& cfg, const control::FaultDiagnosis& d, int steps, P p) {
   const model::Airframe airframe{model::VehicleParams{}};
   Stub c;
   c.diag = d;
   control::ControllerObservation obs;
-  MetricsConfig cfg;
-  cfg.fault_onset_s = onset_s;
-  cfg.rotor_fault_onset_s = onset_s;
-  cfg.faulted_rotors = faulted;
-  MetricsAccumulator acc(c, obs, airframe, cfg);
-  model::PlantState s;
-  s.rotor_speed_rpm = RotorVector::Constant(4, 4408.0);
-  model::PlantInput in;
-  in.rotor_cmd_rpm = s.rotor_speed_rpm;
-  for (int k = 0; k < 10; ++k) acc.on_step(sim::StepContext{k, k / 100.0, s, in, true});
-  acc.on_end(0.1, sim::Status::kCompleted);
-  return acc.metrics();
-}
-
-/// Flies 10 s at 100 Hz with the position `p(t)` against the reference (0, 0, -10).
-template <class P>
-Metrics fly(double onset_s, double settle_after_s, P p) {
-  const model::Airframe airframe{model::VehicleParams{}};
-  Stub c;
-  control::ControllerObservation obs;
   obs.ref.p_W_m = Vec3(0, 0, -10);
-  MetricsConfig cfg;
-  cfg.fault_onset_s = onset_s;
-  cfg.settle_after_fault_s = settle_after_s;
   MetricsAccumulator acc(c, obs, airframe, cfg);
   model::PlantState s;
   s.rotor_speed_rpm = RotorVector::Constant(4, 4408.0);
   model::PlantInput in;
   in.rotor_cmd_rpm = s.rotor_speed_rpm;
-  for (int k = 0; k < 1000; ++k) {
+  for (int k = 0; k < steps; ++k) {
     const double t = k / 100.0;  // exact at whole seconds
     s.p_W_m = p(t);
     acc.on_step(sim::StepContext{k, t, s, in, true});
   }
-  acc.on_end(10.0, sim::Status::kCompleted);
+  acc.on_end(steps / 100.0, sim::Status::kCompleted);
   return acc.metrics();
+}
+
+/// Flies 10 s with the position `p(t)` (a controller without isolation).
+template <class P>
+Metrics fly(double onset_s, double settle_after_s, P p) {
+  MetricsConfig cfg;
+  cfg.fault_onset_s = onset_s;
+  cfg.settle_after_fault_s = settle_after_s;
+  return accumulate(cfg, control::FaultDiagnosis{}, 1000, p);
+}
+
+/// The metrics of a 0.1 s hover whose controller reports `d`, with rotor faults `faulted` (bit
+/// i: rotor i) from `onset_s` (NaN: none).
+Metrics isolation(const control::FaultDiagnosis& d, std::uint32_t faulted, double onset_s) {
+  MetricsConfig cfg;
+  cfg.fault_onset_s = onset_s;
+  cfg.rotor_fault_onset_s = onset_s;
+  cfg.faulted_rotors = faulted;
+  return accumulate(cfg, d, 10, [](double) { return Vec3(0, 0, -10); });
 }
 
 // Before the onset (t < 5) a 3 m sink that must not count; 5-7 s: 1.5 m below the reference;

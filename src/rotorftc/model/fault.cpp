@@ -39,8 +39,7 @@ FaultSchedule::FaultSchedule(int n_rotors) : n_rotors_(n_rotors) {
 
 void FaultSchedule::add(const FaultEvent& e) {
   e.validate();
-  const bool on_rotor = e.target == FaultTarget::kRotorLoss || e.target == FaultTarget::kActuatorStuck;
-  if (on_rotor && e.rotor >= n_rotors_)
+  if (e.on_rotor() && e.rotor >= n_rotors_)
     param::fail(
         "rotor", std::to_string(e.rotor + 1),
         "a rotor number from 1 to " + std::to_string(n_rotors_) + " (the vehicle's rotors)");

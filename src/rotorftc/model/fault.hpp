@@ -42,6 +42,10 @@ struct FaultEvent {
 
   /// Loss of this event alone at time t (0 when inactive).
   double loss_at(double t_s) const;
+  /// The fault acts on a rotor (its effectiveness or its motor's command), not on a sensor.
+  bool on_rotor() const {
+    return target == FaultTarget::kRotorLoss || target == FaultTarget::kActuatorStuck;
+  }
   /// Field ranges plus t_end_s > t_start_s; the rotor against the vehicle is checked by
   /// FaultSchedule. Throws std::invalid_argument naming the field, value and expected range.
   void validate() const;

@@ -419,7 +419,8 @@ void check_fields(const T& obj, const std::string& prefix = "") {
         }
         case Kind::kString: {
           // Control characters do not survive a write and read back (YAML folds line breaks
-          // and trims), so a vehicle written from a run would not be the vehicle flown.
+          // and trims), so a vehicle written from a run would not be the vehicle flown. Shown
+          // as \xHH like campaign::display_text, which param, below text, cannot call.
           const std::string& s = f.text(o, idx);
           for (const char c : s)
             if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {

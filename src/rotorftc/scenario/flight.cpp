@@ -98,10 +98,8 @@ MetricsConfig FlightBuilder::metrics_config() const {
   mc.recovery_window_s = s_.metrics.recovery_window_s;
   mc.estimated = s_.estimator_type != "truth";
   for (const auto& f : s_.faults) {
-    const bool on_rotor = f.target == model::FaultTarget::kRotorLoss ||
-                          f.target == model::FaultTarget::kActuatorStuck;
     const bool acts = f.loss > 0.0 || (f.kind == model::FaultKind::kRamp && f.loss_start > 0.0);
-    if (!on_rotor || !acts || !(f.t_start_s < s_.duration_s)) continue;
+    if (!f.on_rotor() || !acts || !(f.t_start_s < s_.duration_s)) continue;
     mc.faulted_rotors |= 1u << f.rotor;
     if (!(mc.rotor_fault_onset_s <= f.t_start_s)) mc.rotor_fault_onset_s = f.t_start_s;
   }

@@ -238,25 +238,23 @@ void Scenario::validate(const std::string& origin) const {
     checked(*this, "controller.ndi.", origin, [&] { ndi.validate(controller.dt_s()); });
   if (controller_type == "pid")
     checked(*this, "controller.pid.", origin, [&] { pid.validate(controller.dt_s()); });
+  // Per-rotor items checked against the vehicle: faults and model_error.rotors.
+  const std::string n_rotors = std::to_string(vehicle.n_rotors());
+  const std::string has_rotors = " (vehicle '" + vehicle.name + "' has " + n_rotors + " rotors)";
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const std::string prefix = "faults." + std::to_string(i) + ".";
     checked(*this, prefix, origin, [&] { faults[i].validate(); });
-    const bool on_rotor = faults[i].target == model::FaultTarget::kRotorLoss ||
-                          faults[i].target == model::FaultTarget::kActuatorStuck;
-    if (on_rotor && faults[i].rotor >= vehicle.n_rotors())
+    if (faults[i].on_rotor() && faults[i].rotor >= vehicle.n_rotors())
       throw text::InputError(where(*this, prefix + "rotor", origin) + ": " + prefix +
                              "rotor = " + std::to_string(faults[i].rotor + 1) +
-                             ": expected a rotor number from 1 to " +
-                             std::to_string(vehicle.n_rotors()) + " (vehicle '" + vehicle.name +
-                             "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
+                             ": expected a rotor number from 1 to " + n_rotors + has_rotors);
   }
   if (model_error.rotors.size() > static_cast<std::size_t>(vehicle.n_rotors()))
     throw text::InputError(
         where(*this, "model_error.rotors." + std::to_string(model_error.rotors.size() - 1),
               origin) +
         ": model_error.rotors = " + std::to_string(model_error.rotors.size()) +
-        " items: expected at most one per rotor, " + std::to_string(vehicle.n_rotors()) +
-        " (vehicle '" + vehicle.name + "' has " + std::to_string(vehicle.n_rotors()) + " rotors)");
+        " items: expected at most one per rotor, " + n_rotors + has_rotors);
   validate_sensors(*this, origin);
   checked(*this, "wind.", origin, [&] { wind.validate(); });
   checked(*this, "trajectory.waypoints.", origin, [&] {
