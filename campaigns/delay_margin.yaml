@@ -12,6 +12,9 @@ seed: 2023
 seeds: 20
 set:
   duration_s: 25
+  # "Known" here means told exactly: the preset's declared 2 ms of gyro-delay range is switched
+  # off, so that "unknown" (from_scenario false) predicts nothing (docs/sensing.md).
+  controller.ftc.latency.gyro_uncertainty_s: 0
 grid:
   controller.type: [ftc_indi, indi]
   faults.0.loss: [0.5, 1.0]

@@ -6,8 +6,9 @@
 #  - a magnetometer at 50 Hz,
 #  - ESC rotor-speed telemetry at 500 Hz (every control step), 2 ms late,
 # and its commands reach the motors 5 ms late (actuator.delay_s; whole control periods: 6 ms).
-# ftc_indi is told these latencies (controller.ftc.latency.from_scenario) and predicts across
-# them (docs/ftc.md, "Latency"); the other controllers fly them uncompensated.
+# ftc_indi is told these latencies (controller.ftc.latency.from_scenario), and that the gyro may
+# be up to 2 ms later still (latency.gyro_uncertainty_s), and predicts across them (docs/ftc.md,
+# "Latency"); the other controllers fly them uncompensated.
 base: ../paper/healthy.yaml
 name: realistic_healthy
 description: "Helix at 10 m, no fault, EKF + mocap, IMU 2 ms late and 3 cm off the CoM, 5 ms actuator delay"
@@ -33,6 +34,11 @@ controller:
   ftc:
     latency:
       from_scenario: true
+      # The gyro may be up to 2 ms later than told: the rate loop predicts across 4 ms. Predicting
+      # past a delay that is not there costs next to nothing; one step too few is what crashes a
+      # complete loss (docs/ftc.md 4a). Complete loss of any rotor, 80 flights: settled RMSE
+      # 0.137 [0.091, 0.248] m without it, 0.106 [0.074, 0.162] m with it (docs/sensing.md).
+      gyro_uncertainty_s: 0.002
     # With 8 ms in the loop the vehicle drifts further while the spin builds up after a complete
     # loss; more horizontal priority under the thrust limit (1.3 by default) brings it back
     # sooner (docs/sensing.md: settled RMSE by rotor 0.11 / 0.47 / 0.20 / 0.18 m at 1.3,

@@ -78,7 +78,8 @@ TEST(FtcFlight, CompleteLossOfRotorOneAtTenMetres) {
 }
 
 // The realistic preset (EKF + mocap, IMU and telemetry 2 ms late, commands 6 ms late): with the
-// latencies known (controller.ftc.latency.from_scenario, as the preset does) the complete loss
+// latencies known (controller.ftc.latency.from_scenario, as the preset does, and the gyro up to
+// 2 ms later than that, latency.gyro_uncertainty_s) the complete loss
 // of rotor 1 is flown through within the targets of docs/sensing.md; with the same latencies
 // undeclared (nothing predicted, the 8 ms of the rate loop left in it) the rate loop oscillates
 // between the rotor limits and the vehicle falls. Measured: 2 ms of uncompensated latency is
@@ -101,8 +102,11 @@ TEST(FtcFlight, DeclaredLatencyCarriesTheRealisticCompleteLoss) {
            "controller.ftc.latency.actuator_s=0.005"});
   EXPECT_EQ(h.out.metrics.position_rmse_settled_m, m.position_rmse_settled_m);
 
+  // Undeclared means nothing predicted: the preset's 2 ms of gyro-delay range is switched off
+  // too (it alone would have the controller predict across the IMU's 2 ms).
   const Flight g = fly("realistic/complete_loss.yaml",
-                       {"duration_s=25", "controller.ftc.latency.from_scenario=false"});
+                       {"duration_s=25", "controller.ftc.latency.from_scenario=false",
+                        "controller.ftc.latency.gyro_uncertainty_s=0"});
   EXPECT_FALSE(g.completed()) << "flew the preset's 8 ms of latency without predicting it";
 }
 
