@@ -36,12 +36,12 @@ controller:
       from_scenario: true
       # The gyro may be up to 2 ms later than told: the rate loop predicts across 4 ms. Predicting
       # past a delay that is not there costs next to nothing; one step too few is what crashes a
-      # complete loss (docs/ftc.md 4a). Complete loss of any rotor, 80 flights: settled RMSE
-      # 0.137 [0.091, 0.248] m without it, 0.106 [0.074, 0.162] m with it (docs/sensing.md).
+      # complete loss (docs/ftc.md 4a, docs/sensing.md).
       gyro_uncertainty_s: 0.002
     # With 8 ms in the loop the vehicle drifts further while the spin builds up after a complete
     # loss; more horizontal priority under the thrust limit (1.3 by default) brings it back
     # sooner (docs/sensing.md: settled RMSE by rotor 0.11 / 0.47 / 0.20 / 0.18 m at 1.3,
-    # 0.15 / 0.14 / 0.14 / 0.11 m at 1.6, 20 seeds each).
+    # 0.15 / 0.14 / 0.14 / 0.11 m at 1.6, 20 seeds each, before the range above; with it, 1.7
+    # trades a better worst case in 40 s flights for worse ones in 25 s flights and with GPS).
     position_reduced:
       horizontal_priority_accel_mps2: 1.6
