@@ -147,6 +147,39 @@ TEST(EstimatorInTheLoop, EveryControllerOnEveryEstimatorFliesTheHelix) {
     }
 }
 
+// Every estimator gives the controller the specific force at the centre of mass, not at the
+// IMU. The realistic preset's IMU sits 3 cm forward; in the spinning hover after a complete
+// loss (about 14 rad/s about an axis tilted some 0.45 rad) its accelerometer also reads the
+// centripetal term omega x (omega x r), about 1 m/s^2 in the mean, which a thrust loop or a
+// thrust residual would take for thrust. Over 5 s of the steady spin the mean difference to
+// the plant's true specific force at the centre of mass stays below 0.15 m/s^2 (noise and the
+// filters' bias estimates), while the raw reading's is above 0.5 m/s^2.
+TEST(EstimatorInTheLoop, AccelerometerIsMovedToTheCentreOfMassForEveryEstimator) {
+  for (const char* est : {"truth", "ekf", "complementary"}) {
+    const Scenario s = load_scenario(
+        std::string(ROTORFTC_SOURCE_DIR) + "/scenarios/realistic/complete_loss.yaml",
+        {"duration_s=30", "log.rate_hz=0", "sensors.imu.delay_s=0",
+         std::string("estimator.type=") + est});
+    const FlightBuilder b(s);
+    Flight f(b, Pilot::kController);
+    f.reset(7);
+    Vec3 e_sum = Vec3::Zero(), raw_sum = Vec3::Zero();
+    long n = 0;
+    while (!f.done()) {
+      f.fly();
+      if (f.done() || f.stepper().t_s() < 25.0) continue;
+      const Vec3 truth = f.stepper().specific_force_B();
+      e_sum += f.estimate().accel_B_mps2 - truth;
+      raw_sum += f.sensors().imu.accel_B_mps2 - truth;
+      ++n;
+    }
+    ASSERT_EQ(f.stepper().status(), sim::Status::kCompleted) << est;
+    ASSERT_GT(n, 2000) << est;
+    EXPECT_LT((e_sum / n).norm(), 0.15) << est;
+    EXPECT_GT((raw_sum / n).norm(), 0.5) << est << ": the lever arm this test needs is not there";
+  }
+}
+
 }  // namespace
 }  // namespace rotorftc::scenario
 

@@ -177,6 +177,36 @@ void expect_refused(const std::string& file, const std::string& set,
   }
 }
 
+// A vehicle whose rotors give 10 % less thrust than the controller's model says (b 10 % low),
+// through a complete loss with the model uncertainty declared and the moment scale learned:
+// the controller believes it has thrust it does not, so it settles a metre off (it sinks while
+// the altitude integrator makes up the 10 %, and its limits are the model's). Learning the
+// collective thrust scale (fdi.adapt_thrust: k_T = b / b_model, here 0.9) before the fault puts
+// the thrust command and its limits in the vehicle's own terms: it settles within 0.3 m.
+TEST(FtcFlight, LearnedThrustScaleCarriesAWeakerThrustCoefficient) {
+  for (int rotor : {1, 3}) {
+    const std::vector<std::string> base = {
+        "duration_s=40",
+        "faults.0.rotor=" + std::to_string(rotor),
+        "model_error.thrust_coeff_scale=1.1111",
+        "controller.ftc.fdi.adapt_moment=true",
+        "controller.ftc.uncertainty.inertia=0.3",
+        "controller.ftc.uncertainty.mass=0.1",
+        "controller.ftc.uncertainty.thrust_coefficient=0.1",
+        "controller.ftc.latency.gyro_uncertainty_s=0.004"};
+    const Flight plain = fly("ftc/complete_loss.yaml", base);
+    ASSERT_TRUE(plain.completed()) << plain.out.metrics.status_reason;
+    EXPECT_GT(plain.out.metrics.position_rmse_settled_m, 0.5)
+        << "rotor " << rotor << ": the shortfall this test guards against is gone without it";
+    std::vector<std::string> learned = base;
+    learned.push_back("controller.ftc.fdi.adapt_thrust=true");
+    const Flight f = fly("ftc/complete_loss.yaml", learned);
+    ASSERT_TRUE(f.completed()) << f.out.metrics.status_reason;
+    EXPECT_LT(f.out.metrics.position_rmse_settled_m, 0.3) << "rotor " << rotor;
+    EXPECT_EQ(f.out.metrics.false_isolations, 0) << "rotor " << rotor;
+  }
+}
+
 // from_scenario and an explicit latency are refused together, naming the full key.
 TEST(FtcFlight, LatencyFromScenarioAndAnExplicitValueAreRefused) {
   expect_refused("realistic/complete_loss.yaml", "controller.ftc.latency.gyro_s=0.002",

@@ -102,6 +102,7 @@ struct Synthetic {
   bool false_alarm_before = false;
   Vec3 moment_scale = Vec3::Ones();
   Vec3 moment_scale_at_detection = Vec3::Ones();
+  double thrust_scale = 1.0, thrust_scale_at_detection = 1.0;
   double residual_bound = 0.0;
 };
 
@@ -119,7 +120,9 @@ Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double dur
   mon.reset(Vec3::Zero(), RotorVector(s.rotor_speed_rpm), -9.81);
   Synthetic out;
   model::PlantInput in;
-  const Eigen::Matrix4d B_inv = Eigen::Matrix4d(a.B()).inverse();  // healthy, square
+  // The pilot mixes with the plant's own effectiveness (healthy, square), so that a model with
+  // another b does not leave the vehicle short of thrust and falling into its drag.
+  const Eigen::Matrix4d B_inv = Eigen::Matrix4d(model::Airframe(kVehicle).B()).inverse();
   for (int k = 0; k * dt < duration; ++k) {
     const double t = k * dt;
     // A naive "pilot" that knows nothing of the fault: healthy mixer, attitude PD and a
@@ -150,12 +153,14 @@ Synthetic run_synthetic(int fault_rotor, double loss, double t_fault, double dur
     if (mon.status().new_fault >= 0 && out.rotor < 0) {
       out.rotor = mon.status().new_fault;
       out.moment_scale_at_detection = mon.moment_scale();
+      out.thrust_scale_at_detection = mon.thrust_scale();
       out.detect_t = t + dt;
       if (t < t_fault) out.false_alarm_before = true;
     }
   }
   out.e_hat = mon.effectiveness();
   out.moment_scale = mon.moment_scale();
+  out.thrust_scale = mon.thrust_scale();
   out.residual_bound = mon.status().residual_bound;
   return out;
 }
@@ -224,6 +229,54 @@ TEST(FtcFdi, MomentScaleDoesNotAbsorbALoss) {
     EXPECT_NEAR(r.e_hat[2], 1.0 - loss, 0.1) << loss;
     for (int k = 0; k < 3; ++k)
       EXPECT_NEAR(r.moment_scale_at_detection[k], before.moment_scale[k], 0.05) << loss << " " << k;
+  }
+}
+
+// Collective thrust adaptation: the accelerometer measures b w / m of the rotors' specific force,
+// the model predicts b_model w / m_model, so the learned scale must be
+// k_T = (b / b_model)(m_model / m): the model's mass 10 % high gives 1.1, its b 10 % high
+// 1/1.1, both together 1 (the two errors are one and the same to the thrust). The exact model
+// leaves 1; without adapt_thrust it is never moved. No rotor is blamed for either error (the
+// errors are declared, 10 % each with margin, as a user flying such a model would).
+TEST(FtcFdi, ThrustScaleLearnsMassAndThrustCoefficientTogether) {
+  FaultMonitorParams fdi;
+  fdi.adapt_thrust = true;
+  fdi.uncertainty.mass = 0.12;
+  fdi.uncertainty.thrust_coefficient = 0.12;
+  struct Case {
+    double mass, b, expected;
+  };
+  for (const Case c : {Case{1.1, 1.0, 1.1}, Case{1.0, 1.1, 1.0 / 1.1}, Case{1.1, 1.1, 1.0},
+                       Case{1.0, 1.0, 1.0}, Case{0.9, 1.0, 0.9}}) {
+    model::VehicleParams m = kVehicle;
+    m.mass_kg *= c.mass;
+    m.thrust_coeff_N_per_rpm2 *= c.b;
+    const Synthetic r = run_synthetic(0, 0.0, 1e9, 20.0, 3, m, fdi);
+    EXPECT_EQ(r.rotor, -1) << c.mass << " " << c.b;
+    EXPECT_NEAR(r.thrust_scale, c.expected, 0.005) << c.mass << " " << c.b;
+  }
+  model::VehicleParams m = kVehicle;
+  m.mass_kg *= 1.1;
+  EXPECT_EQ(run_synthetic(0, 0.0, 1e9, 20.0, 3, m, FaultMonitorParams{}).thrust_scale, 1.0);
+}
+
+// The thrust scale does not absorb a loss either: learned before the fault (model mass 10 %
+// high, k_T 1.1), it is frozen once the loss's residual passes the floor, so it has moved by
+// less than 0.01 at the detection, the right rotor is isolated and its effectiveness estimated
+// against the learned scale.
+TEST(FtcFdi, ThrustScaleDoesNotAbsorbALoss) {
+  FaultMonitorParams fdi;
+  fdi.adapt_thrust = true;
+  model::VehicleParams m = kVehicle;
+  m.mass_kg *= 1.1;
+  const Synthetic before = run_synthetic(1, 0.0, 1e9, 10.0, 9, m, fdi);
+  EXPECT_NEAR(before.thrust_scale, 1.1, 0.01);
+  for (double loss : {0.3, 0.5, 1.0}) {
+    const Synthetic r = run_synthetic(1, loss, 10.0, 10.5, 9, m, fdi);
+    EXPECT_FALSE(r.false_alarm_before) << loss;
+    EXPECT_EQ(r.rotor, 1) << loss;
+    EXPECT_NEAR(r.e_hat[1], 1.0 - loss, 0.05) << loss;
+    EXPECT_NEAR(r.thrust_scale_at_detection, before.thrust_scale, 0.01) << loss;
   }
 }
 

@@ -30,7 +30,7 @@ void ComplementaryEstimator::reset(const EstimatorInput& in, StateEstimate* out)
 
 void ComplementaryEstimator::propagate(const sensors::SensorFrame& f, double dt) {
   omega_ = f.imu.gyro_B_radps - bias_;
-  accel_ = f.imu.accel_B_mps2 - omega_.cross(omega_.cross(r_));  // at the centre of mass
+  accel_ = specific_force_at_com(f.imu.accel_B_mps2, omega_, r_);
   Vec3 e = Vec3::Zero();  // the rotation (body) that would align the references
   const double fn = accel_.norm();
   if (omega_.norm() < p_.spin_rate_radps && fn > 1e-6) {

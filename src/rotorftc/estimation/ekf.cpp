@@ -10,8 +10,7 @@ namespace rotorftc::estimation {
 
 void ErrorStateKf::predict(const Vec3& gyro, const Vec3& accel, double dt) {
   const Vec3 w = gyro - x_.gyro_bias_radps;
-  Vec3 f = accel - x_.accel_bias_mps2;
-  f -= w.cross(w.cross(n_.imu_position_m));  // the IMU off the centre of mass (no omega_dot)
+  const Vec3 f = specific_force_at_com(accel - x_.accel_bias_mps2, w, n_.imu_position_m);
   const Mat3 R = x_.q_WB.toRotationMatrix();
   const Vec3 a = R * f + Vec3(0.0, 0.0, n_.gravity_mps2);
   x_.p_W_m += x_.v_W_mps * dt + 0.5 * a * dt * dt;
@@ -96,7 +95,8 @@ EkfEstimator::EkfEstimator(const EkfParams& params, const sensors::ImuParams& im
           std::max(imu.gyro_bias_walk_radps2_rthz, params.min_gyro_bias_walk_radps2_rthz),
           std::max(imu.accel_bias_walk_mps3_rthz, params.min_accel_bias_walk_mps3_rthz),
           imu.position_m, gravity_mps2}),
-      hist_(static_cast<std::size_t>(kHistory)) {}
+      hist_(static_cast<std::size_t>(kHistory)),
+      imu_position_m_(imu.position_m) {}
 
 void EkfEstimator::push(double t_s, const Vec3& gyro, const Vec3& accel, double dt) {
   if (count_ == kHistory) {
@@ -201,7 +201,8 @@ void EkfEstimator::write(const sensors::SensorFrame&, StateEstimate* out) const 
   out->euler_rad = math::euler_from_quat(x.q_WB);
   out->omega_B_radps = last_gyro_ - x.gyro_bias_radps;
   out->gyro_B_radps = out->omega_B_radps;
-  out->accel_B_mps2 = last_accel_ - x.accel_bias_mps2;
+  out->accel_B_mps2 =
+      specific_force_at_com(last_accel_ - x.accel_bias_mps2, out->omega_B_radps, imu_position_m_);
 }
 
 }  // namespace rotorftc::estimation

@@ -106,6 +106,7 @@ class EkfEstimator final : public Estimator {
   int head_ = 0, count_ = 0;
   long imu_seen_ = 0, fix_seen_ = 0, mag_seen_ = 0;
   Vec3 last_gyro_ = Vec3::Zero(), last_accel_ = Vec3::Zero();
+  Vec3 imu_position_m_;  // the lever arm the output accelerometer is moved across
   double last_t_s_ = 0.0;
 };
 

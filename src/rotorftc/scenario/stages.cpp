@@ -59,8 +59,8 @@ const std::vector<SensorEntry>& sensor_registry() {
 const std::vector<EstimatorEntry>& estimator_registry() {
   static const std::vector<EstimatorEntry> registry = {
       {"truth", "the true position, velocity, attitude and rates (a perfect estimator)",
-       [](const StageInputs&) -> std::unique_ptr<estimation::Estimator> {
-         return std::make_unique<estimation::TruthEstimator>();
+       [](const StageInputs& in) -> std::unique_ptr<estimation::Estimator> {
+         return std::make_unique<estimation::TruthEstimator>(in.scenario.imu.position_m);
        }},
       {"ekf",
        "error-state Kalman filter on the IMU: position, velocity, attitude, gyro and "

@@ -49,6 +49,9 @@ void FaultMonitor::reset(const Vec3& gyro, const RotorVector& rpm, double az) {
   sxy_.setZero();
   adapt_frozen_until_s_ = -1.0;
   adapt_started_ = false;
+  k_T_ = 1.0;
+  sxx_T_ = 0.0;
+  sxy_T_ = 0.0;
   status_ = FaultMonitorStatus{};
 }
 
@@ -130,7 +133,8 @@ Wrench FaultMonitor::rotor_prediction() const {
 Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
   const double mass = a_.body().mass_kg;
   Eigen::Vector4d r;
-  r[0] = sqrt_wT_ * (-accel_.y().z() - pred[0] / mass);
+  // (k_T is 1 without adapt_thrust; the product is then exact.)
+  r[0] = sqrt_wT_ * (-accel_.y().z() - k_T_ * pred[0] / mass);
   // Without adaptation the moment row keeps its form (I^-1 (d + B w) summed first), to the bit.
   if (params_.adapt_moment)
     r.tail<3>() = gyro_.ydot() - inv_I_.cwiseProduct(dist_.y()) -
@@ -182,7 +186,7 @@ void FaultMonitor::signatures(Signatures* sig) const {
     const double w2max = a_.speed_max_rpm()[j] * a_.speed_max_rpm()[j];
     bool ok = w2_y_[j] >= w2min_frac * w2max;  // a slow rotor tells nothing
     Eigen::Vector4d& h = sig->h[j];
-    h[0] = sqrt_wT_ * a_.B()(0, j) * w2_y_[j] / mass;
+    h[0] = sqrt_wT_ * k_T_ * a_.B()(0, j) * w2_y_[j] / mass;
     h.tail<3>() = inv_I_.cwiseProduct(a_.B().col(j).tail<3>()) * w2_y_[j];
     if (params_.adapt_moment) h.tail<3>() = h.tail<3>().cwiseProduct(k_M_);
     sig->ok[j] = ok && h.squaredNorm() > 0.0;
@@ -291,10 +295,6 @@ void FaultMonitor::adapt_moment_scale(double t_s, const Wrench& pred) {
   x_lp_ += ah * (x - x_lp_);
   y_lp_ += ah * (y - y_lp_);
   const Vec3 xh = x - x_lp_, yh = y - y_lp_;
-  // A residual the detector could act on (above the floor and what the declared uncertainty
-  // explains) may be a fault, not model error to learn: a loss would otherwise be absorbed into
-  // the scale before it is detected.
-  if (streak_ > 0 || residual_significant()) adapt_frozen_until_s_ = t_s + params_.adapt_hold_s;
   if (t_s < adapt_frozen_until_s_) return;
   const double a = std::min(1.0, dt_s_ / params_.adapt_time_constant_s);
   sxx_ += a * (xh.cwiseProduct(xh) - sxx_);
@@ -305,13 +305,38 @@ void FaultMonitor::adapt_moment_scale(double t_s, const Wrench& pred) {
       k_M_[k] = std::clamp(sxy_[k] / sxx_[k], params_.adapt_min, params_.adapt_max);
 }
 
+// A residual the detector could act on (above the floor and what the declared uncertainty
+// explains) may be a fault, not model error to learn: a loss would otherwise be absorbed into the
+// scales before it is detected.
+void FaultMonitor::update_adapt_freeze(double t_s) {
+  if (streak_ > 0 || residual_significant()) adapt_frozen_until_s_ = t_s + params_.adapt_hold_s;
+}
+
+// y = -a_z,f (measured specific force along the thrust, up) = k_T x with x = B_T diag(e_hat)
+// w_f / m (modelled), by exponentially weighted least squares k_T = S_xy / S_xx. x is the
+// rotors' own specific force, about g in flight, so it is excited whenever the rotors turn;
+// below a quarter of g (rotors near idle) the scale is held.
+void FaultMonitor::adapt_thrust_scale(double t_s, const Wrench& pred) {
+  if (t_s < adapt_frozen_until_s_) return;
+  const double x = pred[0] / a_.body().mass_kg;
+  const double y = -accel_.y().z();
+  const double a = std::min(1.0, dt_s_ / params_.adapt_thrust_time_constant_s);
+  sxx_T_ += a * (x * x - sxx_T_);
+  sxy_T_ += a * (x * y - sxy_T_);
+  const double g = a_.body().gravity_mps2;
+  if (sxx_T_ > 0.0625 * g * g)
+    k_T_ = std::clamp(sxy_T_ / sxx_T_, params_.adapt_thrust_min, params_.adapt_thrust_max);
+}
+
 void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const RotorVector& rpm) {
   status_.new_fault = -1;
   status_.new_fault2 = -1;
   filter_signals(gyro, accel, rpm);
   const Wrench pred = rotor_prediction();
   const Eigen::Vector4d r = residual(pred);
+  if (params_.adapt_moment || params_.adapt_thrust) update_adapt_freeze(t_s);
   if (params_.adapt_moment) adapt_moment_scale(t_s, pred);
+  if (params_.adapt_thrust) adapt_thrust_scale(t_s, pred);
   Signatures sig;
   signatures(&sig);
   estimate_isolated(sig, r);

@@ -76,6 +76,14 @@ struct FaultMonitorParams {
   double adapt_min_excitation_radps2 = 1.0;  // RMS of the high-passed x below this: k held
   double adapt_hold_s = 0.3;                 // sums frozen this long after a detection
   double adapt_min = 0.5, adapt_max = 2.0;   // range of k
+  // Collective thrust effectiveness: the scale k_T of the rotors' modelled specific force
+  // B_T diag(e_hat) w / m that the accelerometer measures, k_T = (b / b_model)(m_model / m):
+  // the mass and the thrust coefficient together. Exponentially weighted least squares on the
+  // filtered (not high-passed: the steady deficit is what matters) signals, frozen with the
+  // moment fit (adapt_hold_s).
+  bool adapt_thrust = false;
+  double adapt_thrust_time_constant_s = 10.0;
+  double adapt_thrust_min = 0.5, adapt_thrust_max = 1.5;
 
   template <class V>
   static void fields(V& v) {
@@ -116,6 +124,16 @@ struct FaultMonitorParams {
              "the moment-scale fit is frozen this long after a fault is suspected or isolated");
     v.number("adapt_min", &P::adapt_min, "", Range::open_closed(0, 1), "smallest moment scale");
     v.number("adapt_max", &P::adapt_max, "", Range::closed_open(1, 100), "largest moment scale");
+    v.boolean("adapt_thrust", &P::adapt_thrust,
+              "learn the collective thrust effectiveness k_T = (b / b_model)(m_model / m) from the "
+              "accelerometer; the thrust command, its limits, the spinning equilibrium and the "
+              "ACAI use it");
+    v.number("adapt_thrust_time_constant_s", &P::adapt_thrust_time_constant_s, "s",
+             Range::open(0, 1e3), "time constant of the collective thrust fit");
+    v.number("adapt_thrust_min", &P::adapt_thrust_min, "", Range::open_closed(0, 1),
+             "smallest collective thrust scale");
+    v.number("adapt_thrust_max", &P::adapt_thrust_max, "", Range::closed_open(1, 100),
+             "largest collective thrust scale");
   }
   /// Field ranges, the filter's omega_n dt < pi and a time constant of at least dt_s.
   void validate(double dt_s) const;
@@ -154,6 +172,9 @@ class FaultMonitor {
   /// Per-axis scale of the modelled rotor moments (1 without adapt_moment): the rotors give
   /// k (.) (I^-1 B_M diag(e_hat) w) of angular acceleration.
   const Vec3& moment_scale() const { return k_M_; }
+  /// Collective thrust scale (1 without adapt_thrust): the rotors give k_T B_T diag(e_hat) w of
+  /// thrust per model mass, i.e. k_T = (b / b_model)(m_model / m).
+  double thrust_scale() const { return k_T_; }
   const FaultMonitorStatus& status() const { return status_; }
   /// This step's |r| is at or above residual_floor_radps2 plus the declared uncertainty's bound:
   /// a residual the detector may act on (detection, the adaptation's freeze, ftc_indi's
@@ -196,7 +217,11 @@ class FaultMonitor {
   Hypothesis best_single(const Signatures& sig, const Eigen::Vector4d& r) const;
   Hypothesis best_pair(const Signatures& sig, const Eigen::Vector4d& r) const;
   void confirm(double t_s, const Hypothesis& raise);  // persistence, then isolation
+  // Extends the fits' freeze while a fault is suspected (a detection streak, or a residual the
+  // detector could act on).
+  void update_adapt_freeze(double t_s);
   void adapt_moment_scale(double t_s, const Wrench& pred);
+  void adapt_thrust_scale(double t_s, const Wrench& pred);
 
   model::Airframe a_;
   FaultMonitorParams params_;
@@ -215,6 +240,8 @@ class FaultMonitor {
   Vec3 k_M_ = Vec3::Ones(), x_lp_ = Vec3::Zero(), y_lp_ = Vec3::Zero();
   Vec3 sxx_ = Vec3::Zero(), sxy_ = Vec3::Zero();
   double adapt_frozen_until_s_ = -1.0;
+  // Collective thrust fit: the scale and its weighted sums.
+  double k_T_ = 1.0, sxx_T_ = 0.0, sxy_T_ = 0.0;
   bool adapt_started_ = false;
   FaultMonitorStatus status_;
 };

@@ -94,6 +94,8 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
   last_cmd_ = rpm;
   actuator_rpm_ = rpm;
   e_solved_ = -1.0;
+  k_T_used_ = 1.0;
+  k_T_solved_ = 1.0;
   reduce_steps_ = 0.0;
   return_count_ = 0;
   severe_until_s_ = -1.0;
@@ -120,7 +122,8 @@ void FtcIndiController::refresh_availability() {
     u_acai_[i] =
         (std::isfinite(e) && e >= params_.fdi.lost_threshold ? std::min(e, 1.0) : 0.0) * w2max_[i];
   }
-  const Wrench G(a_.body().mass_kg * a_.body().gravity_mps2, 0.0, 0.0, 0.0);
+  // The weight in the model's thrust: m g / k_T (k_T = 1 without adapt_thrust).
+  const Wrench G(a_.body().mass_kg * a_.body().gravity_mps2 / k_T_used_, 0.0, 0.0, 0.0);
   status_.acai_with_yaw = analysis::acai(a_.B(), u_acai_, G);
   status_.acai_without_yaw = analysis::acai_without_yaw(a_.B(), u_acai_, G);
 }
@@ -163,12 +166,15 @@ void FtcIndiController::update_monitor(double t_s, const Vec3& gyro, const Vec3&
     }
   }
   const RotorVector& e_hat = monitor_.effectiveness();
+  const bool k_moved = std::abs(monitor_.thrust_scale() - k_T_used_) > 0.01;
+  if (k_moved) k_T_used_ = monitor_.thrust_scale();
   if ((e_hat - e_used_).cwiseAbs().maxCoeff() > 2e-3) {
     e_used_ = e_hat;
     alloc_.set_effectiveness(e_used_);
     refresh_availability();
-  } else if ((e_hat - alloc_.effectiveness()).cwiseAbs().maxCoeff() > 0.0) {
-    alloc_.set_effectiveness(e_hat);
+  } else {
+    if (k_moved) refresh_availability();
+    if ((e_hat - alloc_.effectiveness()).cwiseAbs().maxCoeff() > 0.0) alloc_.set_effectiveness(e_hat);
   }
 }
 
@@ -207,9 +213,11 @@ void FtcIndiController::update_mode(double t_s) {
 // and the largest thrust along it with reduced_speed_headroom on the busiest rotor.
 void FtcIndiController::refresh_equilibrium(int failed) {
   const RotorVector& e_hat = monitor_.effectiveness();
-  if (e_solved_ >= 0 && std::abs(e_hat[failed] - e_solved_) <= 0.02) return;
-  status_.equilibrium = solve_spin_equilibrium(a_, e_hat, failed, params_.spin);
+  if (e_solved_ >= 0 && std::abs(e_hat[failed] - e_solved_) <= 0.02 && k_T_solved_ == k_T_used_)
+    return;
+  status_.equilibrium = solve_spin_equilibrium(a_, e_hat, failed, params_.spin, 1.0 / k_T_used_);
   e_solved_ = e_hat[failed];
+  k_T_solved_ = k_T_used_;
   thrust_eq_max_N_ = 0.0;
   if (!status_.equilibrium.ok) return;
   double scale = std::numeric_limits<double>::infinity();
@@ -256,15 +264,19 @@ void FtcIndiController::position_step(const ControllerObservation& obs, Step* st
   const Vec3& w = st->w;
   st->nz = std::max(n_B.z(), 0.2);
   // (In reduced attitude the headroom is in the equilibrium scaling instead of thrust_margin.)
+  // The limit and the command are in the model's thrust: the model's rotors give k_T times the
+  // specific force the model says (k_T = 1 without adapt_thrust), so the limit the position
+  // loop sees is k_T times the model's and the command is the needed one over k_T.
+  const double k_T = monitor_.thrust_scale();
   status_.thrust_limit_N =
-      st->thrust_avail_N * st->nz * (st->reduced ? 1.0 : 1.0 - params_.thrust_margin);
+      st->thrust_avail_N * st->nz * (st->reduced ? 1.0 : 1.0 - params_.thrust_margin) * k_T;
   Vec3 p_pos = obs.p_W_m, v_pos = obs.v_W_mps;
   st->R = st->q.toRotationMatrix();
   const double spin = w.dot(n_B);
   if (st->reduced && params_.remove_coning && std::abs(spin) > params_.coning_min_spin_radps) {
     // Horizontal specific force of the thrust off the spin axis (last thrust command).
     const Vec3 off = st->R * (Vec3::UnitZ() - n_B * n_B.z());
-    Vec3 a_c = -(status_.thrust_cmd_N / a_.body().mass_kg) * off;
+    Vec3 a_c = -(k_T * status_.thrust_cmd_N / a_.body().mass_kg) * off;
     a_c.z() = 0.0;
     // The body spins about n_B; in the world that is about the vertical at rate spin * sign.
     const double Om = spin * (st->R * n_B).z();
@@ -282,7 +294,7 @@ void FtcIndiController::position_step(const ControllerObservation& obs, Step* st
   st->a_ach = pos.status().accel_achievable_mps2;
   st->f = Vec3(-st->a_ach.x(), -st->a_ach.y(), a_.body().gravity_mps2 - st->a_ach.z());
   st->fn = std::max(st->f.norm(), 1e-6);
-  st->thrust_cmd_N = a_.body().mass_kg * st->fn / st->nz;
+  st->thrust_cmd_N = a_.body().mass_kg * st->fn / st->nz / k_T;
   status_.thrust_cmd_N = st->thrust_cmd_N;
   status_.p_ref_W_m = obs.ref.p_W_m;
 }
@@ -462,7 +474,7 @@ std::vector<std::string> FtcIndiController::telemetry_names() const {
                         "spin_radps",     "thrust_cmd_N",   "thrust_limit_N",  "p_cmd_radps",
                         "q_cmd_radps",    "r_cmd_radps",    "mx_cmd_Nm",       "my_cmd_Nm",
                         "mz_cmd_Nm",      "acai_yaw",       "acai_no_yaw",     "moment_scale_x",
-                        "moment_scale_y", "moment_scale_z", "fdi_bound"};
+                        "moment_scale_y", "moment_scale_z", "fdi_bound",       "thrust_scale"};
   for (const char* r : rest) names.emplace_back(r);
   return names;
 }
@@ -489,6 +501,7 @@ void FtcIndiController::write_telemetry(double* o) const {
   o[k++] = status_.acai_without_yaw;
   for (int i = 0; i < 3; ++i) o[k++] = monitor_.moment_scale()[i];
   o[k++] = fs.residual_bound;
+  o[k++] = monitor_.thrust_scale();
 }
 
 FaultDiagnosis FtcIndiController::diagnosis() const {

@@ -286,6 +286,9 @@ class FtcIndiController final : public Controller {
   RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_, u_acai_;
   double actuator_decay_;
   double e_solved_ = -1.0;
+  // The collective thrust scale (monitor_.thrust_scale()) the ACAI and the equilibrium were last
+  // computed for; they are refreshed when it moves by more than 0.01.
+  double k_T_used_ = 1.0, k_T_solved_ = 1.0;
   double reduce_steps_ = 0.0;  // steps below the yaw margin, each weighted by the ACAI deficit
   int return_count_ = 0;
   double severe_until_s_ = -1.0;  // rate_gain_1ps until then (suspected or new fault)

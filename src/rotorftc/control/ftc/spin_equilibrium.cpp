@@ -30,6 +30,7 @@ struct Ctx {
   const RotorVector* e;
   int f, o, c0, c1;
   double rho, w_usable;
+  double weight_N;  // the vertical force to hold: m g times the weight scale
 };
 
 // Rotor squares (rpm^2) for the cross square s (rpm^2).
@@ -65,15 +66,14 @@ Eigen::Vector4d equations(const Ctx& c, const Eigen::Vector4d& x, double s_scale
   F[1] = U[2] + (I[2] - I[0]) * w[0] * w[2] - JT * w[0] * omega_r - drag[1];
   F[2] = U[3] + (I[0] - I[1]) * w[0] * w[1] - drag[2];
   const double wn = std::max(w.norm(), 1e-9);
-  F[3] = (U[0] * std::abs(w[2]) / wn - a.body().mass_kg * a.body().gravity_mps2) /
-         a.body().mass_kg * 0.01;
+  F[3] = (U[0] * std::abs(w[2]) / wn - c.weight_N) / a.body().mass_kg * 0.01;
   return F;
 }
 
 }  // namespace
 
 SpinEquilibrium solve_spin_equilibrium(const model::Airframe& a, const RotorVector& e, int failed,
-                                       const SpinDesign& d) {
+                                       const SpinDesign& d, double weight_scale) {
   SpinEquilibrium out;
   out.rotor_rpm = RotorVector::Zero(a.n_rotors());
   if (a.n_rotors() != 4 || failed < 0 || failed >= 4 || e.size() != 4) return out;
@@ -83,8 +83,15 @@ SpinEquilibrium solve_spin_equilibrium(const model::Airframe& a, const RotorVect
   for (int i = 0; i < 4; ++i)
     if (i != failed && i != o) cr[k++] = i;
   const double wmax = a.speed_max_rpm()[failed] * a.speed_max_rpm()[failed];
-  Ctx c{&a,    &e,    failed,           o,
-        cr[0], cr[1], d.opposite_ratio, wmax * d.failed_usable_fraction * d.failed_usable_fraction};
+  Ctx c{&a,
+        &e,
+        failed,
+        o,
+        cr[0],
+        cr[1],
+        d.opposite_ratio,
+        wmax * d.failed_usable_fraction * d.failed_usable_fraction,
+        a.body().mass_kg * a.body().gravity_mps2 * weight_scale};
   const double s_scale = a.speed_max_rpm()[cr[0]] * a.speed_max_rpm()[cr[0]];
 
   // Initial guess: level thrust m g, spin from the yaw torque against the yaw drag.
@@ -94,7 +101,7 @@ SpinEquilibrium solve_spin_equilibrium(const model::Airframe& a, const RotorVect
     squares(c, s_scale, &sq);
     Wrench U = Wrench::Zero();
     for (int i = 0; i < 4; ++i) U += a.B().col(i) * (e[i] * sq[i]);
-    const double s0 = a.body().mass_kg * a.body().gravity_mps2 / U[0];  // fraction of s_scale
+    const double s0 = c.weight_N / U[0];  // fraction of s_scale
     const double mz = U[3] * s0;
     const double kz = std::max(a.body().drag_rotational_Nms2[2], 1e-9);
     const double r0 = (mz >= 0 ? 1.0 : -1.0) * std::sqrt(std::abs(mz) / kz);

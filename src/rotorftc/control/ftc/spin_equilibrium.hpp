@@ -46,9 +46,11 @@ struct SpinEquilibrium {
 /// Rotor opposite rotor i (the one whose hub is most nearly at -position_i), -1 if none.
 int opposite_rotor(const model::Airframe& a, int i);
 
-/// Solves the equilibrium for rotor `failed` with effectiveness e (vertical force m g).
-/// Allocation-free; never throws (ok = false when Newton fails or the layout is not a quad).
+/// Solves the equilibrium for rotor `failed` with effectiveness e (vertical force m g times
+/// weight_scale: 1 / k_T when the collective thrust effectiveness k_T is learned, so that the
+/// model's rotors give the thrust the true vehicle needs). Allocation-free; never throws (ok =
+/// false when Newton fails or the layout is not a quad).
 SpinEquilibrium solve_spin_equilibrium(const model::Airframe& a, const RotorVector& e, int failed,
-                                       const SpinDesign& design);
+                                       const SpinDesign& design, double weight_scale = 1.0);
 
 }  // namespace rotorftc::control::ftc
