@@ -207,6 +207,29 @@ TEST(FtcFlight, LearnedThrustScaleCarriesAWeakerThrustCoefficient) {
   }
 }
 
+// The robust configuration (scenarios/ftc/robust_complete_loss.yaml: uncertainty declared,
+// moment and thrust scales learned, the gyro up to 4 ms late, horizontal priority 2 m/s^2)
+// carries a vehicle with 30 % more inertia than its model through the complete loss of each
+// rotor: completed, settled within 0.3 m, no healthy rotor blamed, under 6 m of altitude lost
+// (the single-error target of docs/ftc.md 6a). The default controller crashes these flights.
+TEST(FtcFlight, RobustConfigurationCarriesThirtyPercentMoreInertia) {
+  int default_met = 0;
+  for (int rotor = 1; rotor <= 4; ++rotor) {
+    const std::vector<std::string> base = {"duration_s=40", "model_error.inertia_scale=0.769",
+                                           "faults.0.rotor=" + std::to_string(rotor)};
+    const Flight f = fly("ftc/robust_complete_loss.yaml", base);
+    const scenario::Metrics& m = f.out.metrics;
+    ASSERT_TRUE(f.completed()) << "rotor " << rotor << ": " << m.status_reason;
+    EXPECT_LT(m.position_rmse_settled_m, 0.3) << "rotor " << rotor;
+    EXPECT_EQ(m.false_isolations, 0) << "rotor " << rotor;
+    EXPECT_LT(m.max_altitude_loss_m, 6.0) << "rotor " << rotor;
+    const Flight d = fly("ftc/complete_loss.yaml", base);
+    default_met += d.completed() && d.out.metrics.position_rmse_settled_m < 0.3 ? 1 : 0;
+  }
+  EXPECT_EQ(default_met, 0) << "the default now meets the target: this test no longer shows "
+                               "what the configuration buys";
+}
+
 // from_scenario and an explicit latency are refused together, naming the full key.
 TEST(FtcFlight, LatencyFromScenarioAndAnExplicitValueAreRefused) {
   expect_refused("realistic/complete_loss.yaml", "controller.ftc.latency.gyro_s=0.002",
