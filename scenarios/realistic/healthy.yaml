@@ -40,8 +40,8 @@ controller:
       gyro_uncertainty_s: 0.002
     # With 8 ms in the loop the vehicle drifts further while the spin builds up after a complete
     # loss; more horizontal priority under the thrust limit (1.3 by default) brings it back
-    # sooner (docs/sensing.md: settled RMSE by rotor 0.11 / 0.47 / 0.20 / 0.18 m at 1.3,
-    # 0.15 / 0.14 / 0.14 / 0.11 m at 1.6, 20 seeds each, before the range above; with it, 1.7
-    # trades a better worst case in 40 s flights for worse ones in 25 s flights and with GPS).
+    # sooner (docs/sensing.md). With the range above, the worst settled RMSE of 240 complete
+    # losses of 40 s is 0.169 m at 1.7 and 0.205 m at 1.6 (1.6 is better in 25 s flights and
+    # with GPS; the targets are on the 40 s flights).
     position_reduced:
-      horizontal_priority_accel_mps2: 1.6
+      horizontal_priority_accel_mps2: 1.7
