@@ -17,6 +17,7 @@ controller:
       mass: 0.1
       inertia: 0.3
       thrust_coefficient: 0.1
+      motor_bandwidth: 0.5  # the motor model may be 1.5x off (no rotor telemetry here)
     fdi:
       adapt_moment: true
       adapt_thrust: true

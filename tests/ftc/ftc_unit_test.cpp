@@ -324,6 +324,40 @@ TEST(FtcFdi, ResidualBoundAtHoverByHand) {
   EXPECT_EQ(none.status().residual_bound, 0.0);
 }
 
+// The motor-bandwidth term of the bound, by hand. With the speeds from a motor model whose
+// bandwidth is off by u, a square changing at R = d(Omega^2)/dt is off by u R / omega0 (the
+// model's lag 1 / omega0 against the motor's). At a steady hover R = 0 and the term is zero.
+// With all four squares ramping at R, each rotor's share is b u R / omega0 of thrust; in the
+// "+" layout two rotors act on roll and two on pitch with arm L, all four on yaw with d / b.
+TEST(FtcFdi, ResidualBoundOfTheMotorBandwidthByHand) {
+  const model::Airframe a(kVehicle);
+  FaultMonitorParams fdi;
+  fdi.uncertainty.motor_bandwidth = 0.5;
+  const double g = kVehicle.gravity_mps2, mg = kVehicle.mass_kg * g;
+  const double w2_hover = mg / (4.0 * kB);
+  const double dt = 2e-3;
+  FaultMonitor still(a, fdi, dt);
+  const RotorVector hover = RotorVector::Constant(4, std::sqrt(w2_hover));
+  still.reset(Vec3::Zero(), hover, -g);
+  for (int n = 0; n < 200; ++n) still.update(dt * n, Vec3::Zero(), Vec3(0, 0, -g), hover);
+  EXPECT_NEAR(still.status().residual_bound, 0.0, 1e-9);
+
+  const double R = 2e6;  // rpm^2/s: the hover square (about 4.9e6) up 40 % in a second
+  FaultMonitor ramp(a, fdi, dt);
+  ramp.reset(Vec3::Zero(), hover, -g);
+  for (int n = 0; n <= 250; ++n)  // 0.5 s: the filter's derivative has settled onto R
+    ramp.update(dt * n, Vec3::Zero(), Vec3(0, 0, -g),
+                RotorVector::Constant(4, std::sqrt(w2_hover + R * dt * n)));
+  const double dw2 = 0.5 * R / a.motor_bandwidth_radps()[0];
+  const double k = kVehicle.torque_coeff_Nm_per_rpm2 / kVehicle.thrust_coeff_N_per_rpm2;
+  const Vec3& I = kVehicle.inertia_kgm2;
+  const double bT = std::sqrt(fdi.thrust_weight) * 4.0 * kB * dw2 / kVehicle.mass_kg;
+  const double bx = 2.0 * kL * kB * dw2 / I.x(), by = 2.0 * kL * kB * dw2 / I.y();
+  const double bz = 4.0 * k * kB * dw2 / I.z();
+  EXPECT_NEAR(ramp.status().residual_bound, std::sqrt(bT * bT + bx * bx + by * by + bz * bz),
+              0.01 * std::sqrt(bT * bT + bx * bx + by * by + bz * bz));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Any layout: a hexarotor built from geometry (hubs at 60 deg steps, alternating spin).
 // Spins as P (ccw) / N (cw) per rotor; the S500's b, d, limits, mass and inertia.

@@ -155,8 +155,12 @@ Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
   //  - moments, centre of mass: an offset c of the thrust T gives c x (0, 0, -T), at most
   //    com_offset_m T about x and about y.
   const ModelUncertainty& u = params_.uncertainty;
+  //  - rotor speeds, a motor bandwidth error (speeds from the controller's own motor model): the
+  //    model lags by 1 / omega0_model, the motor by 1 / omega0, so a square changing at
+  //    d(Omega^2)/dt is off by about u_bw |d(Omega^2)/dt| / omega0_model; each rotor's share of
+  //    thrust and moments as a magnitude.
   if (u.mass > 0 || u.inertia > 0 || u.thrust_coefficient > 0 || u.rotor_thrust_coefficient > 0 ||
-      u.com_offset_m > 0) {
+      u.com_offset_m > 0 || u.motor_bandwidth > 0) {
     const double bT = sqrt_wT_ * (u.mass + u.thrust_coefficient + u.rotor_thrust_coefficient) *
                       std::abs(pred[0] / mass);
     Vec3 bM = (u.inertia + u.thrust_coefficient) *
@@ -168,11 +172,23 @@ Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
         share += (a_.B().col(i).tail<3>() * (e_hat_[i] * w2_y_[i])).cwiseAbs();
       bM += u.rotor_thrust_coefficient * inv_I_.cwiseProduct(share).cwiseProduct(k_M_);
     }
+    double bT_motor = 0.0;
+    if (u.motor_bandwidth > 0) {
+      Vec3 share = Vec3::Zero();
+      for (int i = 0; i < a_.n_rotors(); ++i) {
+        const double dw2 =
+            u.motor_bandwidth * std::abs(w2_yd_[i]) / a_.motor_bandwidth_radps()[i] * e_hat_[i];
+        share += (a_.B().col(i).tail<3>() * dw2).cwiseAbs();
+        bT_motor += std::abs(a_.B()(0, i) * dw2);
+      }
+      bM += inv_I_.cwiseProduct(share).cwiseProduct(k_M_);
+    }
     const double thrust = std::abs(pred[0]);
     bM.x() += u.com_offset_m * thrust * inv_I_.x();
     bM.y() += u.com_offset_m * thrust * inv_I_.y();
     const double bMn = bM.norm();  // (as norm, then squared: the form before the new terms)
-    status_.residual_bound = std::sqrt(bT * bT + bMn * bMn);
+    const double bTt = u.motor_bandwidth > 0 ? bT + sqrt_wT_ * bT_motor / mass : bT;
+    status_.residual_bound = std::sqrt(bTt * bTt + bMn * bMn);
   } else {
     status_.residual_bound = 0.0;
   }

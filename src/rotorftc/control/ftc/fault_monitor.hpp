@@ -31,6 +31,7 @@ struct ModelUncertainty {
   double thrust_coefficient = 0.0;        // |b_model / b - 1|, the same for every rotor
   double rotor_thrust_coefficient = 0.0;  // |b_model,i / b_i - 1|, each rotor on its own
   double com_offset_m = 0.0;              // |x|, |y| of the true CoM in the model's body frame (m)
+  double motor_bandwidth = 0.0;           // |omega0_model / omega0 - 1| of the motor model
 
   template <class V>
   static void fields(V& v) {
@@ -50,6 +51,10 @@ struct ModelUncertainty {
     v.number("com_offset_m", &P::com_offset_m, "m", Range::closed(0, 0.5),
              "how far the true centre of mass may lie from the model's, along body x and along "
              "y: a roll and pitch moment of up to this times the thrust");
+    v.number("motor_bandwidth", &P::motor_bandwidth, "", Range::closed(0, 1),
+             "relative error of the model's motor bandwidth: where the rotor speeds are the "
+             "controller's own first-order model (no telemetry), a speed changing at dOmega^2/dt "
+             "is off by up to this times dOmega^2/dt / bandwidth");
   }
 };
 
