@@ -95,8 +95,7 @@ EkfEstimator::EkfEstimator(const EkfParams& params, const sensors::ImuParams& im
           std::max(imu.gyro_bias_walk_radps2_rthz, params.min_gyro_bias_walk_radps2_rthz),
           std::max(imu.accel_bias_walk_mps3_rthz, params.min_accel_bias_walk_mps3_rthz),
           imu.position_m, gravity_mps2}),
-      hist_(static_cast<std::size_t>(kHistory)),
-      imu_position_m_(imu.position_m) {}
+      hist_(static_cast<std::size_t>(kHistory)) {}
 
 void EkfEstimator::push(double t_s, const Vec3& gyro, const Vec3& accel, double dt) {
   if (count_ == kHistory) {
@@ -201,8 +200,8 @@ void EkfEstimator::write(const sensors::SensorFrame&, StateEstimate* out) const 
   out->euler_rad = math::euler_from_quat(x.q_WB);
   out->omega_B_radps = last_gyro_ - x.gyro_bias_radps;
   out->gyro_B_radps = out->omega_B_radps;
-  out->accel_B_mps2 =
-      specific_force_at_com(last_accel_ - x.accel_bias_mps2, out->omega_B_radps, imu_position_m_);
+  out->accel_B_mps2 = specific_force_at_com(last_accel_ - x.accel_bias_mps2, out->omega_B_radps,
+                                            kf_.noise().imu_position_m);
 }
 
 }  // namespace rotorftc::estimation

@@ -59,6 +59,7 @@ class ErrorStateKf {
   double update_mag(const Vec3& z, const Vec3& field_W, double sigma);
   const NominalState& state() const { return x_; }
   const Mat15& covariance() const { return P_; }
+  const Noise& noise() const { return n_; }
   /// The position, velocity and attitude error of the estimate against `truth`, in the filter's
   /// error coordinates (dtheta: q_est^-1 q_true as a rotation vector).
   static Eigen::Matrix<double, 9, 1> error9(const NominalState& est, const Vec3& p,
@@ -106,7 +107,6 @@ class EkfEstimator final : public Estimator {
   int head_ = 0, count_ = 0;
   long imu_seen_ = 0, fix_seen_ = 0, mag_seen_ = 0;
   Vec3 last_gyro_ = Vec3::Zero(), last_accel_ = Vec3::Zero();
-  Vec3 imu_position_m_;  // the lever arm the output accelerometer is moved across
   double last_t_s_ = 0.0;
 };
 

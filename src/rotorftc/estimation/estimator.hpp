@@ -9,7 +9,6 @@
 
 namespace rotorftc::estimation {
 
-/// What the controller is told about the vehicle's state.
 /// An accelerometer reading f_imu at r (body, from the centre of mass) moved to the centre of
 /// mass with the body rates omega: f_imu - omega x (omega x r). The tangential term
 /// omega_dot x r stays in (the estimators have no angular acceleration; it is zero in a steady
@@ -19,6 +18,7 @@ inline Vec3 specific_force_at_com(const Vec3& f_imu, const Vec3& omega, const Ve
   return f_imu - omega.cross(omega.cross(r));
 }
 
+/// What the controller is told about the vehicle's state.
 struct StateEstimate {
   double t_s = 0.0;                   // the time the estimate is for
   Vec3 p_W_m = Vec3::Zero();          // position, NED (m)

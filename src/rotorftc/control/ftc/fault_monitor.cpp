@@ -153,12 +153,12 @@ Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
   //  - moments, independent b errors: each rotor's own modelled share, summed as magnitudes:
   //    they do not cancel in hover, where the net modelled moment is zero;
   //  - moments, centre of mass: an offset c of the thrust T gives c x (0, 0, -T), at most
-  //    com_offset_m T about x and about y.
-  const ModelUncertainty& u = params_.uncertainty;
+  //    com_offset_m T about x and about y;
   //  - rotor speeds, a motor bandwidth error (speeds from the controller's own motor model): the
   //    model lags by 1 / omega0_model, the motor by 1 / omega0, so a square changing at
   //    d(Omega^2)/dt is off by about u_bw |d(Omega^2)/dt| / omega0_model; each rotor's share of
   //    thrust and moments as a magnitude.
+  const ModelUncertainty& u = params_.uncertainty;
   if (u.mass > 0 || u.inertia > 0 || u.thrust_coefficient > 0 || u.rotor_thrust_coefficient > 0 ||
       u.com_offset_m > 0 || u.motor_bandwidth > 0) {
     const double bT = sqrt_wT_ * (u.mass + u.thrust_coefficient + u.rotor_thrust_coefficient) *
@@ -166,22 +166,17 @@ Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
     Vec3 bM = (u.inertia + u.thrust_coefficient) *
                   inv_I_.cwiseProduct(pred.tail<3>()).cwiseProduct(k_M_).cwiseAbs() +
               u.inertia * inv_I_.cwiseProduct(dist_.y()).cwiseAbs();
-    if (u.rotor_thrust_coefficient > 0) {
-      Vec3 share = Vec3::Zero();
-      for (int i = 0; i < a_.n_rotors(); ++i)
-        share += (a_.B().col(i).tail<3>() * (e_hat_[i] * w2_y_[i])).cwiseAbs();
-      bM += u.rotor_thrust_coefficient * inv_I_.cwiseProduct(share).cwiseProduct(k_M_);
-    }
+    if (u.rotor_thrust_coefficient > 0)
+      bM += u.rotor_thrust_coefficient * moment_share(e_hat_.cwiseProduct(w2_y_));
     double bT_motor = 0.0;
     if (u.motor_bandwidth > 0) {
-      Vec3 share = Vec3::Zero();
+      RotorVector dw2(a_.n_rotors());
       for (int i = 0; i < a_.n_rotors(); ++i) {
-        const double dw2 =
+        dw2[i] =
             u.motor_bandwidth * std::abs(w2_yd_[i]) / a_.motor_bandwidth_radps()[i] * e_hat_[i];
-        share += (a_.B().col(i).tail<3>() * dw2).cwiseAbs();
-        bT_motor += std::abs(a_.B()(0, i) * dw2);
+        bT_motor += std::abs(a_.B()(0, i) * dw2[i]);
       }
-      bM += inv_I_.cwiseProduct(share).cwiseProduct(k_M_);
+      bM += moment_share(dw2);
     }
     const double thrust = std::abs(pred[0]);
     bM.x() += u.com_offset_m * thrust * inv_I_.x();
@@ -193,6 +188,12 @@ Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
     status_.residual_bound = 0.0;
   }
   return r;
+}
+
+Vec3 FaultMonitor::moment_share(const RotorVector& w2) const {
+  Vec3 share = Vec3::Zero();
+  for (int i = 0; i < a_.n_rotors(); ++i) share += (a_.B().col(i).tail<3>() * w2[i]).cwiseAbs();
+  return inv_I_.cwiseProduct(share).cwiseProduct(k_M_);
 }
 
 void FaultMonitor::signatures(Signatures* sig) const {

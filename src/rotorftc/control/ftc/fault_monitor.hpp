@@ -217,6 +217,9 @@ class FaultMonitor {
   Wrench rotor_prediction() const;
   // r = [r_T; r_M] (accelerations) for that prediction; fills the residual status.
   Eigen::Vector4d residual(const Wrench& pred);
+  // Each rotor's modelled angular acceleration for the squares w2, summed as magnitudes per axis
+  // (they do not cancel) and scaled by the learned moment scale: k (.) I^-1 sum_i |B_M,i w2_i|.
+  Vec3 moment_share(const RotorVector& w2) const;
   void signatures(Signatures* sig) const;
   void estimate_isolated(const Signatures& sig, const Eigen::Vector4d& r);
   Hypothesis best_single(const Signatures& sig, const Eigen::Vector4d& r) const;
