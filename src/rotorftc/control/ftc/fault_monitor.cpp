@@ -69,22 +69,10 @@ void FaultMonitor::declare(double t_s, int i, double e) {
 }
 
 Vec3 FaultMonitor::nonrotor_moment(const Vec3& w, const RotorVector& rpm) const {
-  // model::moment_balance(I, k, w, 0, h) for axial rotors, in the order this residual has
-  // always used (the envelope's numbers; moment_balance adds the drag before the gyroscopic
-  // term, a last-bit difference). Canted rotors: the general balance.
+  // The rotational dynamics with no applied moment: the one function the plant flies with.
   const model::RigidBody& b = a_.body();
-  if (!a_.axial())
-    return model::moment_balance(b.inertia_kgm2, b.drag_rotational_Nms2, w, Vec3::Zero(),
-                                 a_.rotor_momentum(rpm));
-  const Vec3& I = b.inertia_kgm2;
-  double omega_r = 0.0;
-  for (int i = 0; i < a_.n_rotors(); ++i) omega_r += a_.spin()[i] * rpm[i];
-  omega_r *= kRpmToRadps;
-  const double JT = a_.rotor_inertia_kgm2();
-  const Vec3 drag = b.drag_rotational_Nms2.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
-  return Vec3((I[1] - I[2]) * w[1] * w[2] + JT * w[1] * omega_r - drag[0],
-              (I[2] - I[0]) * w[0] * w[2] - JT * w[0] * omega_r - drag[1],
-              (I[0] - I[1]) * w[0] * w[1] - drag[2]);
+  return model::moment_balance(b.inertia_kgm2, b.drag_rotational_Nms2, w, Vec3::Zero(),
+                               a_.rotor_momentum(rpm));
 }
 
 namespace {

@@ -382,22 +382,13 @@ const WlsResult& FtcIndiController::allocate(const Step& st, RotorVector* cmd) {
 }
 
 // How q drives p' and p drives q' (p' per q, q' per p): entries (0, 1) and (1, 0) of
-// model::moment_balance_jacobian / I, written for axial rotors in the order the envelope's
-// numbers were computed in (the jacobian itself for canted ones).
+// model::moment_balance_jacobian / I.
 std::pair<double, double> FtcIndiController::spin_coupling(const Vec3& w,
                                                            const RotorVector& rpm) const {
   const Vec3& I = a_.body().inertia_kgm2;
-  if (!a_.axial()) {
-    const Mat3 D = model::moment_balance_jacobian(I, a_.body().drag_rotational_Nms2, w,
-                                                  a_.rotor_momentum(rpm));
-    return {D(0, 1) / I[0], D(1, 0) / I[1]};
-  }
-  double omega_r = 0.0;
-  for (int i = 0; i < a_.n_rotors(); ++i) omega_r += a_.spin()[i] * rpm[i];
-  omega_r *= kRpmToRadps;
-  const double JT = a_.rotor_inertia_kgm2();
-  return {((I[1] - I[2]) * w.z() + JT * omega_r) / I[0],
-          ((I[2] - I[0]) * w.z() - JT * omega_r) / I[1]};
+  const Mat3 D = model::moment_balance_jacobian(I, a_.body().drag_rotational_Nms2, w,
+                                                a_.rotor_momentum(rpm));
+  return {D(0, 1) / I[0], D(1, 0) / I[1]};
 }
 
 // Roll through pitch (and pitch through roll) while spinning: the deficit of the allocated

@@ -48,23 +48,18 @@ Eigen::Vector4d equations(const Ctx& c, const Eigen::Vector4d& x, double s_scale
   const Vec3 w(x[0], x[1], x[2]);
   RotorVector sq;
   squares(c, x[3] * s_scale, &sq);
-  // The moment equations are model::moment_balance = 0 written in the order the envelope's
-  // numbers were computed in (a last-bit difference); the solver is for quad layouts, whose
-  // rotors are axial in every shipped vehicle.
+  // The moment equations: the rotational dynamics (the plant's one function) at rest, for the
+  // rotors' moment and angular momentum at these speeds.
   Wrench U = Wrench::Zero();
-  double omega_r = 0.0;
+  RotorVector rpm(a.n_rotors());
   for (int i = 0; i < a.n_rotors(); ++i) {
     U += a.B().col(i) * ((*c.e)[i] * sq[i]);
-    omega_r += a.spin()[i] * std::sqrt(std::max(sq[i], 0.0));
+    rpm[i] = std::sqrt(std::max(sq[i], 0.0));
   }
-  omega_r *= kRpmToRadps;
-  const Vec3& I = a.body().inertia_kgm2;
-  const double JT = a.rotor_inertia_kgm2();
-  const Vec3 drag = a.body().drag_rotational_Nms2.cwiseProduct(w.cwiseProduct(w.cwiseAbs()));
+  const Vec3 M = model::moment_balance(a.body().inertia_kgm2, a.body().drag_rotational_Nms2, w,
+                                       U.tail<3>(), a.rotor_momentum(rpm));
   Eigen::Vector4d F;
-  F[0] = U[1] + (I[1] - I[2]) * w[1] * w[2] + JT * w[1] * omega_r - drag[0];
-  F[1] = U[2] + (I[2] - I[0]) * w[0] * w[2] - JT * w[0] * omega_r - drag[1];
-  F[2] = U[3] + (I[0] - I[1]) * w[0] * w[1] - drag[2];
+  F << M, 0.0;
   const double wn = std::max(w.norm(), 1e-9);
   F[3] = (U[0] * std::abs(w[2]) / wn - c.weight_N) / a.body().mass_kg * 0.01;
   return F;
