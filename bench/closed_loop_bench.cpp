@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bench_common.hpp"
+#include "rotorftc/control/cascade_controller.hpp"
 #include "rotorftc/math/rotation.hpp"
 #include "rotorftc/scenario/metrics.hpp"
 #include "rotorftc/scenario/runner.hpp"

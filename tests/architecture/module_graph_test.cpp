@@ -144,4 +144,27 @@ TEST(ModuleGraph, IncludesFollowTheDependencies) {
   EXPECT_GT(includes, 100);  // the walk found the sources
 }
 
+// A scenario is data: scenario.hpp holds every controller's parameters, so it includes their
+// parameter headers (control/params.hpp, control/ftc/params.hpp), not the controllers, the
+// allocators or the simulator; a change to a controller's class then rebuilds only its users.
+TEST(ModuleGraph, TheScenarioIncludesParametersNotControllers) {
+  const fs::path scenario = kModules / "scenario" / "scenario.hpp";
+  std::ifstream in(scenario);
+  std::string line;
+  int checked = 0;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const std::string key = "#include \"rotorftc/";
+    if (line.rfind(key, 0) != 0) continue;
+    const std::string rel = line.substr(key.size(), line.rfind('"') - key.size());
+    const std::string text = read_file(kModules / rel);
+    ++checked;
+    for (const char* machinery : {"public Controller", "public ControlAllocator",
+                                  "class Simulation", "class FaultMonitor"})
+      EXPECT_EQ(text.find(machinery), std::string::npos)
+          << scenario.string() << ":" << n << " includes rotorftc/" << rel << ", which declares "
+          << machinery << "; include the parameter header instead";
+  }
+  EXPECT_GT(checked, 5);  // the includes were found
+}
+
 }  // namespace

@@ -17,32 +17,12 @@
 // directions), written for per-rotor speed limits; docs/controller.md has the derivation.
 #include <array>
 
+#include "rotorftc/control/params.hpp"
 #include "rotorftc/control/control_allocator.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
-
-enum class AllocationMode { kClamp, kThrustLast, kYawLast };
-
-struct AllocationParams {
-  AllocationMode mode = AllocationMode::kThrustLast;
-  double yaw_error_budget_rad = 0.15;  // kYawLast: yaw error at which yaw takes full priority
-
-  template <class V>
-  static void fields(V& v) {
-    v.enumeration("mode", &AllocationParams::mode,
-                  {{"clamp", AllocationMode::kClamp},
-                   {"thrust_last", AllocationMode::kThrustLast},
-                   {"yaw_last", AllocationMode::kYawLast}},
-                  "what gives way when the rotors saturate: clamp each rotor (the paper), thrust "
-                  "last, or yaw last");
-    v.number("yaw_error_budget_rad", &AllocationParams::yaw_error_budget_rad, "rad",
-             param::Range::open_closed(0, kPi),
-             "yaw_last: yaw error at which yaw takes full priority again");
-  }
-  void validate() const { param::check_fields(*this); }
-};
 
 struct AllocationStatus {
   Wrench wrench_limited = Wrench::Zero();    // [T, M] after the Eq. 9-10 limits

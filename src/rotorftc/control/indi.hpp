@@ -10,36 +10,12 @@
 //    first-order model of the rotors (Eq. 5, bandwidth omega_0) driven by the rotor commands, or
 //    from measured rotor speeds when given, mapped through Eq. 7 and passed through the same
 //    C(s) as the gyro rates, so that both sides of the increment carry the same delay.
+#include "rotorftc/control/params.hpp"
 #include "rotorftc/control/second_order_filter.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/model/vehicle_params.hpp"
 
 namespace rotorftc::control {
-
-enum class IndiFeedback {
-  kCommandedMoment,   // paper: U_fb = U_c(k-1)
-  kFilteredActuator,  // Smeur et al.: U_fb = C(s) [moment of the actuator state]
-};
-
-struct IndiParams {
-  IndiFeedback feedback = IndiFeedback::kFilteredActuator;
-  SecondOrderFilterParams filter;        // C(s), Eq. 17
-  bool use_measured_rotor_speed = true;  // kFilteredActuator: prefer measured speeds when given
-
-  template <class V>
-  static void fields(V& v) {
-    v.enumeration("feedback", &IndiParams::feedback,
-                  {{"commanded_moment", IndiFeedback::kCommandedMoment},
-                   {"filtered_actuator", IndiFeedback::kFilteredActuator}},
-                  "U_fb in Eq. 18: previous commanded moment (paper) or filtered actuator moment "
-                  "(Smeur et al.)");
-    v.section("filter", &IndiParams::filter);
-    v.boolean(
-        "use_measured_rotor_speed", &IndiParams::use_measured_rotor_speed,
-        "filtered_actuator: use measured rotor speeds when rotor telemetry is fitted (sensors.rotor_speed.rate_hz > 0)");
-  }
-  void validate(double dt_s) const;
-};
 
 struct IndiStatus {
   Vec3 rates_f_radps = Vec3::Zero();  // gyro rates through C(s)

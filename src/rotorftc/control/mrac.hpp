@@ -19,67 +19,11 @@
 // e^{-a dt}); the adaptive laws are stepped with forward Euler, and the estimates are then
 // clamped to their bound sets (the continuous projection guarantees the bounds; the clamp keeps
 // them under a finite step too).
+#include "rotorftc/control/params.hpp"
 #include "rotorftc/math/types.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
-
-enum class OmegaMode {
-  kScalar,   // the paper: one omega for all three axes
-  kPerAxis,  // diag(omega_p, omega_q, omega_r)
-};
-
-struct MracParams {
-  bool enabled = true;  // false: "INDI alone", v = A_m x + k_g R with estimates frozen
-  OmegaMode omega_mode = OmegaMode::kScalar;
-  Vec3 reference_poles_radps{30.0, 30.0, 8.0};  // a in A_m = -diag(a)
-  Vec3 lyapunov_q{1.0, 1.0, 1.0};               // Q = diag(q)
-  double gamma_theta = 50.0;                    // adaptation gains (Eq. 23)
-  double gamma_sigma = 200.0;
-  double gamma_omega = 0.0;
-  double theta_max_1ps = 5.0;      // |theta_hat| <= theta_max (rad/s^2 per rad/s)
-  double sigma_max_radps2 = 50.0;  // |sigma_hat| <= sigma_max
-  double omega_min = 0.5;          // omega_L
-  double omega_max = 2.0;          // omega_U
-  double omega_init = 1.0;
-  double projection_tolerance = 0.1;  // eps in Eq. 24
-
-  template <class V>
-  static void fields(V& v) {
-    using param::Range;
-    v.boolean("enabled", &MracParams::enabled,
-              "robust MRAC on (false: INDI alone, v = A_m x + k_g R)");
-    v.enumeration("omega_mode", &MracParams::omega_mode,
-                  {{"scalar", OmegaMode::kScalar}, {"per_axis", OmegaMode::kPerAxis}},
-                  "omega estimate: the paper's scalar or per axis");
-    v.vec3("reference_poles_radps", &MracParams::reference_poles_radps, "rad/s",
-           Range::open(0, 1e3), "a in A_m = -diag(a) (Eq. 20); a dt < 1");
-    v.vec3("lyapunov_q", &MracParams::lyapunov_q, "", Range::open(0, 1e6),
-           "Q = diag(q) in A_m^T P + P A_m = -Q");
-    v.number("gamma_theta", &MracParams::gamma_theta, "", Range::closed_open(0, 1e9),
-             "adaptation gain of theta_hat (Eq. 23)");
-    v.number("gamma_sigma", &MracParams::gamma_sigma, "", Range::closed_open(0, 1e9),
-             "adaptation gain of sigma_hat");
-    v.number("gamma_omega", &MracParams::gamma_omega, "", Range::closed_open(0, 1e9),
-             "adaptation gain of omega_hat");
-    v.number("theta_max_1ps", &MracParams::theta_max_1ps, "1/s", Range::open(0, 1e6),
-             "projection bound of theta_hat (rad/s^2 per rad/s)");
-    v.number("sigma_max_radps2", &MracParams::sigma_max_radps2, "rad/s^2", Range::open(0, 1e6),
-             "projection bound of sigma_hat");
-    // omega_hat, the control effectiveness estimate, is a pure number: unit 1 everywhere (keys,
-    // log columns omega_hat_*, figures).
-    v.number("omega_min", &MracParams::omega_min, "1", Range::open(0, 1e3),
-             "omega_L, lower bound of omega_hat (the sign of omega is known)");
-    v.number("omega_max", &MracParams::omega_max, "1", Range::open(0, 1e3),
-             "omega_U, upper bound of omega_hat, above omega_min");
-    v.number("omega_init", &MracParams::omega_init, "1", Range::open(0, 1e3),
-             "initial omega_hat, in [omega_min, omega_max]");
-    v.number("projection_tolerance", &MracParams::projection_tolerance, "", Range::open(0, 1e3),
-             "epsilon of Eq. 24");
-  }
-  /// Field ranges plus a dt < 1, omega_min < omega_max, omega_init in between.
-  void validate(double dt_s) const;
-};
 
 struct MracStatus {
   Vec3 xm_radps = Vec3::Zero();      // reference model state

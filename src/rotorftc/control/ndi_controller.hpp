@@ -16,6 +16,7 @@
 // nu = a (R - omega), a = controller.mrac.reference_poles_radps; here K defaults to the same poles.
 #include <limits>
 
+#include "rotorftc/control/params.hpp"
 #include "rotorftc/control/allocation.hpp"
 #include "rotorftc/control/attitude_controller.hpp"
 #include "rotorftc/control/available_thrust.hpp"
@@ -28,37 +29,6 @@
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
-
-struct NdiParams {
-  Vec3 rate_gain_1ps{30.0, 30.0, 8.0};  // K in nu = K (R - omega)
-  Vec3 rate_integral_gain_1ps2{0.0, 0.0, 0.0};
-  Vec3 rate_integral_limit_radps2{60.0, 60.0, 10.0};
-  bool gyroscopic = true;       // omega x H of the spinning rotors
-  bool rotational_drag = true;  // k_rot omega|omega| of the model
-  bool use_measured_rotor_speed = true;
-
-  template <class V>
-  static void fields(V& v) {
-    using param::Range;
-    using P = NdiParams;
-    v.vec3("rate_gain_1ps", &P::rate_gain_1ps, "1/s", Range::open(0, 1e3),
-           "K in nu = K (R - omega): the rate-loop poles (INDI's MRAC reference poles)");
-    v.vec3("rate_integral_gain_1ps2", &P::rate_integral_gain_1ps2, "1/s^2",
-           Range::closed_open(0, 1e5),
-           "Ki of an optional integral of the rate error (0: pure NDI)");
-    v.vec3("rate_integral_limit_radps2", &P::rate_integral_limit_radps2, "rad/s^2",
-           Range::closed_open(0, 1e5), "limit of |Ki int(R - omega)| per axis");
-    v.boolean("gyroscopic", &P::gyroscopic,
-              "invert the rotors' gyroscopic moment omega x H (J_T of the model)");
-    v.boolean("rotational_drag", &P::rotational_drag,
-              "invert the model's rotational drag k omega|omega|");
-    v.boolean("use_measured_rotor_speed", &P::use_measured_rotor_speed,
-              "H from measured rotor speeds when rotor telemetry is fitted "
-              "(sensors.rotor_speed.rate_hz > 0; else the rotor model)");
-  }
-  /// Field ranges plus K dt < 1 (the rate loop must be slower than the controller).
-  void validate(double dt_s) const;
-};
 
 struct NdiStatus {
   Vec3 nu_radps2 = Vec3::Zero();           // desired angular acceleration

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "rotorftc/control/params.hpp"
 #include "rotorftc/control/allocation.hpp"
 #include "rotorftc/control/attitude_controller.hpp"
 #include "rotorftc/control/available_thrust.hpp"
@@ -28,44 +29,6 @@
 #include "rotorftc/model/vehicle_params.hpp"
 
 namespace rotorftc::control {
-
-struct CascadeParams {
-  double rate_hz = 500.0;  // every loop, position included, runs at this rate
-  PositionPidParams position;
-  AttitudeParams attitude;
-  IndiParams indi;
-  MracParams mrac;
-  AllocationParams allocation;
-  // Allocation -> position loop: the thrust that fits with the moments (low-passed over
-  // thrust_available_filter_s) is the position loop's thrust limit at the next step, so that it
-  // sets the thrust direction and stops its integrator for the thrust the rotors can give (a
-  // weakened rotor at its limit lowers it below Eq. 9). While that limit is active allocation is
-  // asked for the Eq. 9 maximum, which it shifts down to what fits: the limiting rotor stays
-  // pinned at its maximum instead of leaving thrust unused to the noise on the estimate.
-  bool thrust_limit_from_allocation = true;
-  double thrust_available_filter_s = 0.05;
-
-  template <class V>
-  static void fields(V& v) {
-    using P = CascadeParams;
-    v.number("rate_hz", &P::rate_hz, "Hz", param::Range::closed(10, 1e5),
-             "rate of every controller loop (1 / (rate dt) must be an integer)");
-    v.section("position", &P::position);
-    v.section("attitude", &P::attitude);
-    v.section("indi", &P::indi);
-    v.section("mrac", &P::mrac);
-    v.section("allocation", &P::allocation);
-    v.boolean("thrust_limit_from_allocation", &P::thrust_limit_from_allocation,
-              "the thrust that fits with the last moments limits the next step's thrust");
-    v.number("thrust_available_filter_s", &P::thrust_available_filter_s, "s",
-             param::Range::closed_open(0, 100),
-             "low-pass time constant of the available-thrust estimate fed to the position loop");
-  }
-
-  double dt_s() const { return 1.0 / rate_hz; }
-  /// Throws std::invalid_argument "key = value: expected ..." with the key below `controller.`.
-  void validate() const;
-};
 
 /// The shared outer loops of a cascade-type controller (see the top of this file).
 class OuterLoops {

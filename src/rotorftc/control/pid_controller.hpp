@@ -17,6 +17,7 @@
 // over between airframes the way a PX4 tune does after normalising by the vehicle's authority.
 // omega_dot_f is the derivative of the gyro rates through a second-order low-pass (PX4's
 // IMU_DGYRO_CUTOFF filter), read from the filter state.
+#include "rotorftc/control/params.hpp"
 #include "rotorftc/control/allocation.hpp"
 #include "rotorftc/control/available_thrust.hpp"
 #include "rotorftc/control/outer_loops.hpp"
@@ -28,27 +29,6 @@
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
-
-struct QuaternionAttitudeParams {
-  Vec3 gain_1ps{6.5, 6.5, 2.8};             // PX4 MC_ROLL_P, MC_PITCH_P, MC_YAW_P
-  double yaw_weight = 0.4;                  // PX4 MC_YAW_WEIGHT
-  Vec3 rate_limit_radps{3.84, 3.84, 3.49};  // PX4 MC_ROLLRATE_MAX, _PITCHRATE_MAX, _YAWRATE_MAX
-  bool yaw_rate_feedforward = true;         // the reference's yaw rate about the world z axis
-
-  template <class V>
-  static void fields(V& v) {
-    using param::Range;
-    using P = QuaternionAttitudeParams;
-    v.vec3("gain_1ps", &P::gain_1ps, "1/s", Range::closed_open(0, 1e3),
-           "P gains on the quaternion attitude error (roll, pitch, yaw)");
-    v.number("yaw_weight", &P::yaw_weight, "", Range::closed(0, 1),
-             "share of the yaw error mixed into the reduced (roll/pitch first) attitude command");
-    v.vec3("rate_limit_radps", &P::rate_limit_radps, "rad/s", Range::open(0, 100),
-           "body-rate set-point limits");
-    v.boolean("yaw_rate_feedforward", &P::yaw_rate_feedforward,
-              "add the reference yaw rate (about the world z axis) to the rate set-point");
-  }
-};
 
 struct QuaternionAttitudeStatus {
   Vec3 error_B = Vec3::Zero();         // 2 Im(q^-1 qd), after the yaw weighting
@@ -69,35 +49,6 @@ class QuaternionAttitudeControl {
   QuaternionAttitudeParams params_;
   Vec3 gain_;  // yaw gain divided by the yaw weight (PX4 compensates the weight's scaling)
   QuaternionAttitudeStatus status_;
-};
-
-struct RatePidParams {
-  Vec3 kp_1ps{30.0, 30.0, 8.0};
-  Vec3 ki_1ps2{200.0, 200.0, 8.0};
-  Vec3 kd{0.15, 0.15, 0.0};
-  Vec3 kff_1ps{0.0, 0.0, 0.0};
-  Vec3 integral_limit_radps2{60.0, 60.0, 5.0};
-  double i_factor_rate_radps = 6.981;  // PX4: 400 deg/s
-  SecondOrderFilterParams dterm_filter{188.5, 0.707};
-
-  template <class V>
-  static void fields(V& v) {
-    using param::Range;
-    using P = RatePidParams;
-    v.vec3("kp_1ps", &P::kp_1ps, "1/s", Range::closed_open(0, 1e4),
-           "rate P gain (moment = J x gain x error)");
-    v.vec3("ki_1ps2", &P::ki_1ps2, "1/s^2", Range::closed_open(0, 1e5), "rate I gain");
-    v.vec3("kd", &P::kd, "", Range::closed_open(0, 100),
-           "rate D gain on the measured angular acceleration");
-    v.vec3("kff_1ps", &P::kff_1ps, "1/s", Range::closed_open(0, 1e4),
-           "feed-forward gain on the rate set-point");
-    v.vec3("integral_limit_radps2", &P::integral_limit_radps2, "rad/s^2",
-           Range::closed_open(0, 1e5), "limit of the integrator per axis (times J: N m)");
-    v.number("i_factor_rate_radps", &P::i_factor_rate_radps, "rad/s", Range::open(0, 1e3),
-             "rate error at which the I gain falls to zero (PX4's I-term attenuation)");
-    v.section("dterm_filter", &P::dterm_filter);
-  }
-  void validate(double dt_s) const;
 };
 
 struct RatePidStatus {
@@ -126,18 +77,6 @@ class RatePid {
   SecondOrderFilter filter_;
   Vec3 integral_ = Vec3::Zero();
   RatePidStatus status_;
-};
-
-struct PidParams {
-  QuaternionAttitudeParams attitude;
-  RatePidParams rate;
-
-  template <class V>
-  static void fields(V& v) {
-    v.section("attitude", &PidParams::attitude);
-    v.section("rate", &PidParams::rate);
-  }
-  void validate(double dt_s) const;
 };
 
 class PidController final : public Controller {

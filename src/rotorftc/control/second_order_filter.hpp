@@ -9,27 +9,11 @@
 // xdot_f of Eq. 19 with nothing differenced.
 #include <Eigen/Core>
 
+#include "rotorftc/control/params.hpp"
 #include "rotorftc/math/types.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control {
-
-struct SecondOrderFilterParams {
-  double natural_freq_radps = 50.0;  // omega_n (Eq. 17)
-  double damping = 0.55;             // zeta (Eq. 17)
-
-  template <class V>
-  static void fields(V& v) {
-    v.number("natural_freq_radps", &SecondOrderFilterParams::natural_freq_radps, "rad/s",
-             param::Range::open(0, 1e4),
-             "omega_n of C(s) (Eq. 17); below the Nyquist rate pi / dt");
-    v.number("damping", &SecondOrderFilterParams::damping, "", param::Range::open(0, 10),
-             "zeta of C(s) (Eq. 17)");
-  }
-  /// Field ranges plus omega_n dt < pi (dt_s is the discretisation step). Throws
-  /// std::invalid_argument "key = value: expected ...".
-  void validate(double dt_s) const;
-};
 
 class SecondOrderFilter {
  public:

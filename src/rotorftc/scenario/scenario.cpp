@@ -12,6 +12,7 @@
 #include "rotorftc/io/yaml_util.hpp"
 #include "rotorftc/scenario/controllers.hpp"
 #include "rotorftc/scenario/keys.hpp"
+#include "rotorftc/sim/simulation.hpp"
 
 namespace rotorftc::scenario {
 namespace {

@@ -8,10 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "rotorftc/control/cascade_controller.hpp"
-#include "rotorftc/control/ftc/ftc_indi_controller.hpp"
-#include "rotorftc/control/ndi_controller.hpp"
-#include "rotorftc/control/pid_controller.hpp"
+#include "rotorftc/control/ftc/params.hpp"
+#include "rotorftc/control/params.hpp"
 #include "rotorftc/control/trajectory.hpp"
 #include "rotorftc/environment/wind.hpp"
 #include "rotorftc/io/schema_yaml.hpp"
@@ -23,7 +21,7 @@
 #include "rotorftc/sensors/magnetometer.hpp"
 #include "rotorftc/sensors/position_fix.hpp"
 #include "rotorftc/sensors/rotor_speed.hpp"
-#include "rotorftc/sim/simulation.hpp"
+#include "rotorftc/sim/integrator.hpp"
 
 namespace rotorftc::scenario {
 

@@ -20,54 +20,13 @@
 // All three latencies zero (the default): the controller is exactly what it was without this.
 #include <array>
 
+#include "rotorftc/control/ftc/params.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control::ftc {
 
 class FaultMonitor;
-
-/// The loop latencies the controller knows (controller.ftc.latency). They are the controller's
-/// belief: the simulated ones are sensors.imu.delay_s, sensors.rotor_speed.delay_s and
-/// actuator.delay_s, and may differ (an unknown delay is a latency left at 0 here).
-struct LatencyParams {
-  double gyro_s = 0.0;         // age of the gyro sample (and the estimator's attitude) on arrival
-  double rotor_speed_s = 0.0;  // age of the rotor-speed telemetry on arrival
-  double actuator_s = 0.0;     // command to motor (whole control steps, rounded up)
-  // The scenario's own latencies instead of the three above (the flight builder copies
-  // sensors.imu.delay_s, sensors.rotor_speed.delay_s when telemetry is fitted, actuator.delay_s).
-  bool from_scenario = false;
-  // How much later than that the gyro may be (an unknown delay up to this): the controller
-  // compensates the upper end, gyro_s + gyro_uncertainty_s. Measured (docs/ftc.md 4a):
-  // compensating up to 4 ms more than the truth costs a complete loss nothing, compensating
-  // 2 ms less crashes a third of them.
-  double gyro_uncertainty_s = 0.0;
-
-  template <class V>
-  static void fields(V& v) {
-    using param::Range;
-    using P = LatencyParams;
-    v.number("gyro_s", &P::gyro_s, "s", Range::closed(0, 0.1),
-             "known age of the gyro sample when the controller reads it (sensors.imu.delay_s)");
-    v.number("rotor_speed_s", &P::rotor_speed_s, "s", Range::closed(0, 0.1),
-             "known age of the rotor-speed telemetry (sensors.rotor_speed.delay_s)");
-    v.number("actuator_s", &P::actuator_s, "s", Range::closed(0, 0.1),
-             "known command-to-motor latency (actuator.delay_s), rounded up to control steps");
-    v.boolean("from_scenario", &P::from_scenario,
-              "the controller knows the scenario's latencies: sensors.imu.delay_s, "
-              "sensors.rotor_speed.delay_s (telemetry fitted) and actuator.delay_s replace the "
-              "three keys above, which must then be 0");
-    v.number("gyro_uncertainty_s", &P::gyro_uncertainty_s, "s", Range::closed(0, 0.1),
-             "how much later than gyro_s (or the scenario's sensors.imu.delay_s) the gyro may "
-             "be; the controller compensates the upper end, gyro_s + this (over-compensating "
-             "is benign, under-compensating is not: docs/ftc.md 4a)");
-  }
-  /// The gyro latency the controller compensates: gyro_s plus gyro_uncertainty_s.
-  double gyro_compensated_s() const { return gyro_s + gyro_uncertainty_s; }
-  /// Throws std::invalid_argument ("latency.KEY = value: expected ...") when a latency is more
-  /// than LatencyPredictor::kMaxSteps control steps, or is set beside from_scenario.
-  void validate(double dt_s) const;
-};
 
 class LatencyPredictor {
  public:

@@ -11,25 +11,11 @@
 // carry the same square s, the rotor opposite the failed one (o) carries rho s, the failed rotor
 // (f) gives what it can up to the same effective thrust, e_f w_f = min(rho s, e_f w_usable).
 // Unknowns p, q, r, s; Newton's method with a central-difference Jacobian. Quad layouts only.
+#include "rotorftc/control/ftc/params.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/param/schema.hpp"
 
 namespace rotorftc::control::ftc {
-
-struct SpinDesign {
-  double opposite_ratio = 0.75;         // rho: opposite rotor square / cross rotor square
-  double failed_usable_fraction = 0.9;  // of the failed rotor's max speed (control margin)
-
-  template <class V>
-  static void fields(V& v) {
-    v.number("opposite_ratio", &SpinDesign::opposite_ratio, "", param::Range::closed(0, 1),
-             "spinning hover: opposite rotor's square / the cross rotors' square");
-    v.number("failed_usable_fraction", &SpinDesign::failed_usable_fraction, "",
-             param::Range::open_closed(0, 1),
-             "spinning hover: usable fraction of the failed rotor's maximum speed");
-  }
-  void validate() const { param::check_fields(*this); }
-};
 
 struct SpinEquilibrium {
   bool ok = false;

@@ -9,6 +9,7 @@
 // diag(Omega_max^2): wrench rows in accelerations (m/s^2, rad/s^2), so the weights compare like
 // with like. Large weight ratios give priorities: roll/pitch > thrust > yaw by default, so yaw is
 // the first thing given up when the wrench does not fit. Fixed-size storage, allocation-free.
+#include "rotorftc/control/ftc/params.hpp"
 #include "rotorftc/control/control_allocator.hpp"
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/param/schema.hpp"
@@ -17,32 +18,6 @@ namespace rotorftc::control::ftc {
 
 using RotorMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRotors, kMaxRotors>;
-
-struct WlsParams {
-  double thrust_weight = 10.0;           // W_v for T/m (per m/s^2)
-  Vec3 moment_weights{30.0, 30.0, 0.3};  // W_v for [p', q', r'] (per rad/s^2)
-  double regularisation = 1e-4;          // eps on (u - u_pref), normalised units
-  int max_iterations = 40;               // active-set iterations (each adds or frees a bound)
-
-  template <class V>
-  static void fields(V& v) {
-    using param::Range;
-    using P = WlsParams;
-    v.number("thrust_weight", &P::thrust_weight, "s^2/m", Range::closed_open(0, 1e6),
-             "allocation weight of the thrust row (T/m)");
-    v.vec3("moment_weights", &P::moment_weights, "s^2/rad", Range::closed_open(0, 1e6),
-           "allocation weights of the roll, pitch and yaw rows (angular accelerations)");
-    v.number("regularisation", &P::regularisation, "", Range::open(0, 1),
-             "weight eps of the preferred rotor squares (normalised)");
-    v.integer("max_iterations", &P::max_iterations, "", Range::closed(1, 1000),
-              "active-set iterations of the allocation");
-  }
-  /// W_v for [T/m, p', q', r'].
-  Wrench weights() const {
-    return Wrench(thrust_weight, moment_weights[0], moment_weights[1], moment_weights[2]);
-  }
-  void validate() const { param::check_fields(*this); }
-};
 
 struct WlsResult {
   RotorVector u;              // normalised squared speeds
