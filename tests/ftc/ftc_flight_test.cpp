@@ -231,6 +231,48 @@ TEST(FtcFlight, RobustConfigurationCarriesThirtyPercentMoreInertia) {
 }
 
 // from_scenario and an explicit latency are refused together, naming the full key.
+// Revisable isolation (fdi.clear_effectiveness): a 30 % loss of rotor 1 from 10 s that heals at
+// 15 s. Isolated, then, once the rotor gives its full thrust again, its estimate climbs back to 1
+// and after clear_time_s (0.5 s) at or above 0.9 the isolation is cleared and the controller
+// flies nominal again. Without the key the healed rotor stays isolated. A loss that persists is
+// never cleared: its estimate stays at the loss (0.5 here, over 30 s).
+TEST(FtcFlight, AHealedFaultIsClearedAndALastingOneIsNot) {
+  const std::vector<std::string> heal = {"faults.0.loss=0.3", "faults.0.t_end_s=15",
+                                         "duration_s=25"};
+  std::vector<std::string> clear = heal;
+  clear.push_back("controller.ftc.fdi.clear_effectiveness=0.9");
+  const Flight f = fly("paper/fault50.yaml", clear);
+  const scenario::Metrics& m = f.out.metrics;
+  ASSERT_TRUE(f.completed()) << m.status_reason;
+  EXPECT_TRUE(f.has_event("fault_detected", "rotor 1"));
+  double t_cleared = -1.0;
+  for (const auto& e : f.out.events)
+    if (std::string(e.kind) == "fault_cleared") t_cleared = e.t_s;
+  EXPECT_GT(t_cleared, 15.5);  // at least clear_time_s after the heal
+  EXPECT_LT(t_cleared, 17.0);
+  EXPECT_TRUE(f.has_event("mode_switch", "no rotor isolated"));
+  EXPECT_EQ(f.final_mode, FtcMode::kNominal);
+  EXPECT_TRUE(m.isolated_rotors.empty());
+  EXPECT_EQ(m.false_isolations, 0);
+  EXPECT_FALSE(m.false_alarm);
+  EXPECT_EQ(m.isolation_correct, 1.0);  // rotor 1 was the one isolated, then cleared
+  ASSERT_EQ(m.effectiveness_estimate.size(), 4u);
+  for (double e : m.effectiveness_estimate) EXPECT_NEAR(e, 1.0, 0.05);
+  EXPECT_LT(f.probe->final_error_m, 0.05);
+
+  const Flight kept = fly("paper/fault50.yaml", heal);
+  ASSERT_TRUE(kept.completed());
+  EXPECT_EQ(kept.count_events("fault_cleared"), 0);
+  EXPECT_NE(kept.final_mode, FtcMode::kNominal);
+  EXPECT_EQ(kept.out.metrics.isolated_rotors, std::vector<int>{0});
+
+  const Flight lasting = fly("paper/fault50.yaml", {"controller.ftc.fdi.clear_effectiveness=0.9"});
+  ASSERT_TRUE(lasting.completed());
+  EXPECT_EQ(lasting.count_events("fault_cleared"), 0);
+  EXPECT_EQ(lasting.out.metrics.isolated_rotors, std::vector<int>{0});
+  EXPECT_NEAR(lasting.out.metrics.effectiveness_estimate[0], 0.5, 0.05);
+}
+
 TEST(FtcFlight, LatencyFromScenarioAndAnExplicitValueAreRefused) {
   expect_refused("realistic/complete_loss.yaml", "controller.ftc.latency.gyro_s=0.002",
                  {"controller.ftc.latency.gyro_s", "from_scenario"});

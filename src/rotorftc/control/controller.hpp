@@ -9,6 +9,7 @@
 //  - telemetry_names() is fixed after construction; write_telemetry() writes exactly that many
 //    values for the last update().
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstddef>
@@ -44,6 +45,8 @@ struct FaultDiagnosis {
   bool isolates = false;                   // the controller isolates faulty rotors at all
   int n_isolated = 0;                      // rotors isolated, in the order they were
   std::array<int, kMaxRotors> isolated{};  // 0-based, the first n_isolated
+  std::uint32_t ever_isolated = 0;         // bit i: rotor i was isolated at some time (a
+                                           // controller that clears isolations keeps it)
 };
 
 /// A discrete event (mode switch, detection), logged to events.csv with its reason.

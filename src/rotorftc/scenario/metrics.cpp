@@ -137,14 +137,17 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
       d.effectiveness_estimate.data() + d.effectiveness_estimate.size());
   m_.isolated_rotors.assign(d.isolated.begin(), d.isolated.begin() + d.n_isolated);
   if (d.isolates) {
-    std::uint32_t isolated = 0;
-    for (const int i : m_.isolated_rotors) {
-      isolated |= 1u << i;
-      if ((cfg_.faulted_rotors & (1u << i)) == 0) ++m_.false_isolations;
-    }
+    // Every rotor isolated at any time, also one the controller cleared later: false
+    // isolations are those without a fault of their own, and isolation_correct asks whether
+    // they are exactly the faulted rotors (a healed fault isolated and cleared is correct).
+    std::uint32_t ever = d.ever_isolated;
+    for (const int i : m_.isolated_rotors) ever |= 1u << i;
+    for (int i = 0; i < 32; ++i)
+      if ((ever & (1u << i)) != 0 && (cfg_.faulted_rotors & (1u << i)) == 0) ++m_.false_isolations;
     // First isolation before the first rotor fault (NaN onset: there is none, so any).
-    m_.false_alarm = d.n_isolated > 0 && !(d.detection_time_s >= cfg_.rotor_fault_onset_s);
-    m_.isolation_correct = isolated == cfg_.faulted_rotors ? 1.0 : 0.0;
+    m_.false_alarm = (d.n_isolated > 0 || d.ever_isolated != 0) &&
+                    !(d.detection_time_s >= cfg_.rotor_fault_onset_s);
+    m_.isolation_correct = ever == cfg_.faulted_rotors ? 1.0 : 0.0;
   }
 }
 
@@ -304,23 +307,28 @@ void add_recovery_and_diagnosis(std::vector<MetricSpec>& v) {
   // Isolation scored against the truth: columns of runs.csv, so that a campaign counts them.
   MetricSpec alarm{"false_alarm", "",
                    "the controller isolated a rotor before the first rotor fault's onset, or in "
-                   "a flight with no rotor fault (false for controllers without isolation)",
+                   "a flight with no rotor fault, also if it cleared it later (false for "
+                   "controllers without isolation)",
                    MetricType::kBool, OverRuns::kShareTrue};
   alarm.flag = &M::false_alarm;
   v.push_back(alarm);
   MetricSpec iso{"isolated_rotors", "",
-                 "every rotor the controller isolated, 1-based, in the order it did "
-                 "(runs.csv: one cell, numbers separated by spaces; empty: none)",
+                 "every rotor the controller holds isolated at the end, 1-based, in the order it "
+                 "isolated them (runs.csv: one cell, numbers separated by spaces; empty: none); "
+                 "an isolation cleared later (controller.ftc.fdi.clear_effectiveness) is not "
+                 "in it",
                  MetricType::kRotorList, OverRuns::kNone};
   iso.rotors = &M::isolated_rotors;
   v.push_back(iso);
   MetricSpec wrong{"false_isolations", "",
-                   "isolated rotors that have no fault (a healthy rotor blamed)",
+                   "rotors isolated at any time that have no fault (a healthy rotor blamed), also "
+                   "one cleared later",
                    MetricType::kCount, OverRuns::kNone};
   wrong.count = &M::false_isolations;
   v.push_back(wrong);
   v.push_back(number("isolation_correct", "1",
-                     "1 when the rotors isolated are exactly the rotors with a fault (a fault on "
+                     "1 when the rotors isolated (at any time, also if cleared later) are exactly the "
+                     "rotors with a fault (a fault on "
                      "the rotor or its actuator, a non-zero loss, starting before the end), 0 "
                      "otherwise, a small loss left unisolated included; null: a controller "
                      "without isolation. Its mean over runs is the share isolated correctly",

@@ -40,6 +40,7 @@ void FaultMonitor::reset(const Vec3& gyro, const RotorVector& rpm, double az) {
   w2_y_ = r.cwiseProduct(r);
   w2_yd_ = RotorVector::Zero(n);
   e_hat_ = RotorVector::Ones(n);
+  clear_s_ = RotorVector::Zero(n);
   streak_rotor_ = -1;
   streak_ = 0;
   k_M_ = Vec3::Ones();
@@ -64,6 +65,7 @@ bool FaultMonitor::is_isolated(int i) const {
 void FaultMonitor::declare(double t_s, int i, double e) {
   if (i < 0 || i >= a_.n_rotors() || is_isolated(i) || status_.n_isolated >= kMaxRotors) return;
   status_.isolated[status_.n_isolated++] = i;
+  status_.ever_isolated |= 1u << i;
   if (status_.first_detection_s < 0) status_.first_detection_s = t_s;
   e_hat_[i] = std::clamp(e, 0.0, 1.0);
 }
@@ -216,6 +218,27 @@ void FaultMonitor::estimate_isolated(const Signatures& sig, const Eigen::Vector4
   }
 }
 
+// Revision: an observable isolated rotor whose estimate has stayed at or above
+// clear_effectiveness for clear_time_s is cleared (one per step). Its estimate goes back to 1,
+// since the estimate of a rotor that is not isolated is not fitted.
+void FaultMonitor::revise(const Signatures& sig) {
+  status_.cleared = -1;
+  if (!(params_.clear_effectiveness > 0.0)) return;
+  for (int k = 0; k < status_.n_isolated; ++k) {
+    const int i = status_.isolated[k];
+    clear_s_[i] = sig.ok[i] && e_hat_[i] >= params_.clear_effectiveness ? clear_s_[i] + dt_s_ : 0.0;
+    if (status_.cleared < 0 && clear_s_[i] >= params_.clear_time_s - 1e-9) status_.cleared = i;
+  }
+  if (status_.cleared < 0) return;
+  const int i = status_.cleared;
+  int m = 0;
+  for (int k = 0; k < status_.n_isolated; ++k)
+    if (status_.isolated[k] != i) status_.isolated[m++] = status_.isolated[k];
+  status_.n_isolated = m;
+  e_hat_[i] = 1.0;
+  clear_s_[i] = 0.0;
+}
+
 FaultMonitor::Hypothesis FaultMonitor::best_single(const Signatures& sig,
                                                    const Eigen::Vector4d& r) const {
   const double rr = r.squaredNorm();
@@ -268,10 +291,12 @@ void FaultMonitor::confirm(double t_s, const Hypothesis& raise) {
   }
   if (streak_ < params_.persistence) return;
   status_.isolated[status_.n_isolated++] = raise.a;
+  status_.ever_isolated |= 1u << raise.a;
   status_.new_fault = raise.a;
   e_hat_[raise.a] = std::clamp(e_hat_[raise.a] + raise.de_a, 0.0, 1.0);
   if (raise.b >= 0) {
     status_.isolated[status_.n_isolated++] = raise.b;
+    status_.ever_isolated |= 1u << raise.b;
     status_.new_fault2 = raise.b;
     e_hat_[raise.b] = std::clamp(e_hat_[raise.b] + raise.de_b, 0.0, 1.0);
   }
@@ -345,6 +370,7 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   Signatures sig;
   signatures(&sig);
   estimate_isolated(sig, r);
+  revise(sig);
   const Hypothesis single = best_single(sig, r);
   status_.candidate = single.a;
   status_.candidate_de = single.de_a;

@@ -18,6 +18,8 @@
 // isolated rotor while it spins fast enough to be observable (joint least squares when two are).
 // When no single rotor explains r, pairs (j, k) are fitted the same way with two parameters.
 #include "rotorftc/control/ftc/params.hpp"
+#include <cstdint>
+
 #include "rotorftc/model/airframe.hpp"
 #include "rotorftc/control/second_order_filter.hpp"
 #include "rotorftc/param/schema.hpp"
@@ -36,6 +38,8 @@ struct FaultMonitorStatus {
   int isolated[kMaxRotors] = {};
   int new_fault = -1;   // rotor isolated at this step, -1 none
   int new_fault2 = -1;  // second rotor of a pair isolated at this step, -1 none
+  int cleared = -1;     // rotor cleared at this step (clear_effectiveness), -1 none
+  std::uint32_t ever_isolated = 0;  // bit i: rotor i was isolated at some time (cleared or not)
   int candidate2 = -1;  // second rotor of the best pair hypothesis, -1 none
   double first_detection_s = -1.0;
   double residual_bound = 0.0;  // |r| the declared model uncertainty could cause this step
@@ -102,6 +106,7 @@ class FaultMonitor {
   Vec3 moment_share(const RotorVector& w2) const;
   void signatures(Signatures* sig) const;
   void estimate_isolated(const Signatures& sig, const Eigen::Vector4d& r);
+  void revise(const Signatures& sig);
   Hypothesis best_single(const Signatures& sig, const Eigen::Vector4d& r) const;
   Hypothesis best_pair(const Signatures& sig, const Eigen::Vector4d& r) const;
   void confirm(double t_s, const Hypothesis& raise);  // persistence, then isolation
@@ -119,6 +124,7 @@ class FaultMonitor {
   Eigen::Vector2d bd_;
   RotorVector w2_y_, w2_yd_;  // per-rotor C(s) state on Omega_i^2
   RotorVector e_hat_;
+  RotorVector clear_s_;  // per rotor: how long its estimate has been at or above the clear level
   Vec3 inv_I_;
   double sqrt_wT_;
   double gain_;

@@ -165,6 +165,12 @@ void FtcIndiController::update_monitor(double t_s, const Vec3& gyro, const Vec3&
       events_.push(t_s, "fault_detected", buf);
     }
   }
+  if (fs.cleared >= 0) {
+    char buf[104];
+    std::snprintf(buf, sizeof(buf), "rotor %d: estimate at or above %.2f for %.2f s",
+                  fs.cleared + 1, params_.fdi.clear_effectiveness, params_.fdi.clear_time_s);
+    events_.push(t_s, "fault_cleared", buf);
+  }
   const RotorVector& e_hat = monitor_.effectiveness();
   const bool k_moved = std::abs(monitor_.thrust_scale() - k_T_used_) > 0.01;
   if (k_moved) k_T_used_ = monitor_.thrust_scale();
@@ -187,7 +193,8 @@ void FtcIndiController::update_monitor(double t_s, const Vec3& gyro, const Vec3&
 // 34 ms after the detection instead of 58 ms). Taking back yaw (above yaw_acai_return) waits
 // the plain persistence.
 void FtcIndiController::update_mode(double t_s) {
-  if (monitor_.status().n_isolated == 0) return;
+  const int n_isolated = monitor_.status().n_isolated;
+  if (n_isolated == 0 && status_.mode == FtcMode::kNominal) return;
   const int need = std::max(1, static_cast<int>(std::lround(params_.mode_persistence_s / dt_s_)));
   const double margin = params_.yaw_acai_margin;
   const bool want_reduced = status_.acai_with_yaw < margin;
@@ -196,6 +203,12 @@ void FtcIndiController::update_mode(double t_s) {
       margin > 0.0 ? std::max(1.0, (margin - status_.acai_with_yaw) / margin) : 1.0;
   reduce_steps_ = want_reduced ? reduce_steps_ + severity : 0.0;
   return_count_ = want_return ? return_count_ + 1 : 0;
+  if (n_isolated == 0) {  // every isolation cleared (fdi.clear_effectiveness): back to nominal,
+    // from the spin once yaw can be held again
+    if (status_.mode == FtcMode::kFaultHoldYaw || return_count_ >= need)
+      set_mode(t_s, FtcMode::kNominal, "no rotor isolated");
+    return;
+  }
   if (status_.mode == FtcMode::kNominal) set_mode(t_s, FtcMode::kFaultHoldYaw, "fault isolated");
   char buf[96];
   if (status_.mode != FtcMode::kReducedAttitude && reduce_steps_ >= need) {
@@ -236,7 +249,7 @@ void FtcIndiController::primary_axis(const Vec3& w, Step* st) {
   st->n_B = Vec3::UnitZ();
   st->thrust_avail_N =
       status_.mode == FtcMode::kNominal ? status_.thrust_held_N : status_.thrust_free_N;
-  if (st->reduced) {
+  if (st->reduced && fs.n_isolated > 0) {
     const RotorVector& e_hat = monitor_.effectiveness();
     int failed = fs.isolated[0];
     for (int k = 1; k < fs.n_isolated; ++k)
@@ -498,13 +511,12 @@ void FtcIndiController::write_telemetry(double* o) const {
 FaultDiagnosis FtcIndiController::diagnosis() const {
   FaultDiagnosis d;
   const FaultMonitorStatus& fs = monitor_.status();
-  if (fs.n_isolated > 0) {
-    d.detected_rotor = fs.isolated[0];
-    d.detection_time_s = fs.first_detection_s;
-  }
+  if (fs.n_isolated > 0) d.detected_rotor = fs.isolated[0];
+  if (fs.ever_isolated != 0) d.detection_time_s = fs.first_detection_s;
   d.effectiveness_estimate = monitor_.effectiveness();
   d.isolates = true;
   d.n_isolated = fs.n_isolated;
+  d.ever_isolated = fs.ever_isolated;
   for (int k = 0; k < fs.n_isolated; ++k) d.isolated[static_cast<std::size_t>(k)] = fs.isolated[k];
   return d;
 }

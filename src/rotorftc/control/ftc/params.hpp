@@ -53,6 +53,12 @@ struct FaultMonitorParams {
   double lost_threshold = 0.05;  // e_hat below this: rotor lost
   int max_faults = 2;            // rotors that can be isolated (1 or 2)
   bool pair_hypotheses = true;   // also fit pairs when no single rotor explains r
+  // Revision: an isolated rotor whose estimate, while it is observable, stays at or above
+  // clear_effectiveness for clear_time_s is cleared (the fault healed, or the evidence that
+  // isolated it has reversed): taken off the isolated list with its estimate back at 1.
+  // 0: an isolation is final.
+  double clear_effectiveness = 0.0;
+  double clear_time_s = 0.5;
   // Moment effectiveness adaptation (adaptive INDI, after Smeur et al. 2016): per axis, the
   // scale k of the rotors' modelled angular acceleration I^-1 B_M diag(e_hat) w, fitted by
   // exponentially weighted least squares on the high-passed (bias-free) filtered signals
@@ -98,6 +104,11 @@ struct FaultMonitorParams {
               "rotors that can be isolated (1 or 2)");
     v.boolean("pair_hypotheses", &P::pair_hypotheses,
               "fit pairs of rotors when no single rotor explains the residual");
+    v.number("clear_effectiveness", &P::clear_effectiveness, "", Range::closed(0, 1),
+             "an isolated rotor whose estimate stays at or above this for clear_time_s while it "
+             "is observable is cleared (healed, or wrongly isolated); 0: isolation is final");
+    v.number("clear_time_s", &P::clear_time_s, "s", Range::open(0, 1e3),
+             "how long the estimate must stay at or above clear_effectiveness");
     v.boolean("adapt_moment", &P::adapt_moment,
               "learn a per-axis scale of the modelled rotor moments (inertia and thrust "
               "coefficient error) from the high-passed angular acceleration");
