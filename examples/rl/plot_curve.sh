@@ -17,7 +17,7 @@ trap 'rm -rf "$tmp"' EXIT
 for task in hover residual; do
   [ -f "$out/${task}_curve.csv" ] || continue
   f="$tmp/$task.csv"   # the updates in which episodes ended
-  awk -F, 'NR > 1 && $6 != "nan"' "$out/${task}_curve.csv" > "$f"
+  awk -F, '{sub(/\r$/, "")} NR > 1 && $6 != "nan"' "$out/${task}_curve.csv" > "$f"
   # the training episodes' duration (s) is the config's duration_s (saved beside the curve)
   dur=$(cat "$out/${task}_duration_s" 2>/dev/null || { [ $task = hover ] && echo 3 || echo 10; })
   plots+=("'$f' using (\$1/1e6):(\$6/$dur) with linespoints pt 7 ps 0.5 title '$task ($dur s episodes)'")

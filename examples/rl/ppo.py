@@ -48,6 +48,8 @@ class Config:
     telemetry_hz: float = 0.0    # > 0: the scenario's ESC telemetry (sensors.rotor_speed.rate_hz;
                                  # exact, undelayed), so that the expert measures the rotor speeds
                                  # the residual changes instead of assuming its own command
+    prev_action_scale: float = 5.0  # the network's input scale of the previous action (0: the
+                                    # policy does not see its own last action)
     reward_from_s: float = 0.0   # > 0: the alive reward of a step before this episode time is
                                  # replaced by its maximum (terminations still count): only the
                                  # settled flight is scored (the evaluation's last 5 s)
@@ -141,12 +143,12 @@ class Agent(nn.Module):
             return self.actor(self.features(torch.as_tensor(obs_np))).numpy().astype(np.float64)
 
 
-def obs_scale(env, yaw_features=False):
+def obs_scale(env, yaw_features=False, prev_action_scale=5.0):
     """Input scale per observation entry: hovering, the errors are centimetres and the angles
     hundredths of a radian, which a tanh network barely sees at scale 1. With yaw_features (the
     spinning hover after a rotor loss: yaw rate about 13 rad/s, yaw sweeping +-pi) the yaw
-    rate at 0.1 (1.3 instead of 39) and the yaw entry unscaled (Agent.features takes its sine
-    and cosine)."""
+    rate at 0.1 (1.3 instead of 39), roll and pitch rates at 1 and the yaw entry unscaled
+    (Agent.features takes its sine and cosine)."""
     n = env.single_observation_space.shape[0]
     s = np.ones(n)
     s[0:6] = 4.0      # position error (m), velocity (m/s)
@@ -154,7 +156,7 @@ def obs_scale(env, yaw_features=False):
     s[9:12] = 3.0     # body rates (rad/s)
     if yaw_features:
         s[8], s[9:11], s[11] = 1.0, 1.0, 0.1
-    s[n - env.action_size:] = 5.0  # the previous action
+    s[n - env.action_size:] = prev_action_scale  # the previous action
     return s
 
 
@@ -171,7 +173,8 @@ def train(cfg: Config, log=print, on_update=None):
     n, T = env.num_envs, cfg.steps
     agent = Agent(obs.shape[1], env.action_size, cfg.hidden, cfg.init_log_std, cfg.yaw_features)
     with torch.no_grad():  # errors of centimetres and milliradians: magnify them
-        agent.obs_scale[:] = torch.as_tensor(obs_scale(env, cfg.yaw_features),
+        agent.obs_scale[:] = torch.as_tensor(obs_scale(env, cfg.yaw_features,
+                                                       cfg.prev_action_scale),
                                              dtype=torch.float32)
         if cfg.init_bias:
             agent.actor[-1].bias[:] = torch.as_tensor(cfg.init_bias, dtype=torch.float32)

@@ -7,7 +7,10 @@
 hover:    action_type thrust_rates (collective thrust and body rates through the INDI inner
           loop, rate limit 2 rad/s), the healthy vehicle holding the hover point 10 m up.
 residual: ftc_indi as the expert, the policy adds residual_scale x its action to ftc_indi's
-          rotor commands; 50-100 % loss of a random rotor at 0.5-2 s.
+          rotor commands; 50-100 % loss of a random rotor at 0.5-2 s; ESC telemetry on (ftc_indi
+          measures the speeds flown); every 25 updates the deterministic policy is flown over
+          100 validation draws (seed 777) and the best checkpoint, the initial one included, is
+          kept (OUT/residual_validation.csv; OUT/residual_last.pt is the last).
 The policy acts at 50 Hz (action_repeat 10 control periods of 2 ms) and sees the truth
 observation (no estimator or sensor delay). Writes OUT/<task>.pt (the agent) and
 OUT/<task>_curve.csv (env steps, wall s, mean reward per policy step, episodes ended,
@@ -61,7 +64,7 @@ def main():
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--val-every", type=int, default=None,
-                   help="validate every N updates and keep the best (residual default 10; 0: "
+                   help="validate every N updates and keep the best (residual default 25; 0: "
                         "no validation, keep the last policy)")
     p.add_argument("--val-seed", type=int, default=777,
                    help="environment seed of the validation draws (evaluate.py uses 12345 and "
@@ -72,10 +75,11 @@ def main():
     a = p.parse_args()
     cfg = Config(task=a.task, seed=a.seed, threads=a.threads)
     if a.task == "residual":
-        # whole 10 s episodes (the settled spinning hover is where ftc_indi can be improved),
-        # a small residual and slow steps: the policy starts as ftc_indi and must not lose it
-        cfg.lr, cfg.init_log_std, cfg.num_envs, cfg.duration_s = 1e-4, -1.6, 64, 10.0
-        cfg.residual_scale = 0.05
+        # whole 10 s episodes, a small residual; the policy starts as ftc_indi (docs/python.md,
+        # "Learning: PPO", for what each setting is and what was tried)
+        cfg.lr, cfg.init_log_std, cfg.num_envs, cfg.steps, cfg.duration_s = 3e-4, -1.6, 128, 32, 10.0
+        cfg.residual_scale, cfg.reward, cfg.yaw_features = 0.05, "linear", True
+        cfg.telemetry_hz, cfg.prev_action_scale = 500.0, 0.0
     if a.seconds is not None:
         cfg.seconds = a.seconds
     if a.num_envs is not None:
@@ -88,7 +92,7 @@ def main():
         setattr(cfg, key, value in ("1", "true", "True") if kind is bool else kind(value))
     if a.val_seed in (12345, 54321):
         p.error("--val-seed: 12345 and 54321 are evaluate.py's draws")
-    every = a.val_every if a.val_every is not None else (10 if a.task == "residual" else 0)
+    every = a.val_every if a.val_every is not None else (25 if a.task == "residual" else 0)
     os.makedirs(a.out, exist_ok=True)
     val = Validation(cfg, every, a.val_episodes, a.val_seed) if every > 0 else None
     agent, curve = train(cfg, on_update=val)
