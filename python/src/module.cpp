@@ -427,6 +427,16 @@ class DoubleBlock {
   py::ssize_t used_ = 0;
 };
 
+/// The Euler angles of flight f's true attitude now. The `truth` estimator (truth_estimator) has
+/// them already: euler_from_quat of the same quaternion at its last update, the same bits, and
+/// that update saw the current state unless the flight ended at this step (no update after the
+/// last physics step: the estimate's time is then older than the stepper's).
+inline Vec3 true_euler(const scenario::Flight& f, bool truth_estimator) {
+  const sim::Stepper& st = f.stepper();
+  if (truth_estimator && f.estimate().t_s == st.t_s()) return f.estimate().euler_rad;
+  return math::euler_from_quat(st.state().q_WB);
+}
+
 /// The observation arrays of a batch (one row per flight), written by the pool's threads.
 struct ObsArrays {
   ObsArrays(py::ssize_t n, int nr, bool expert)
@@ -438,7 +448,7 @@ struct ObsArrays {
         expert_rpm(mem_.take(expert ? n : py::ssize_t{0}, nr)), done(n), status(n), nr_(nr) {}
 
   /// Row i from flight f (and the expert's command for its observation, when there is one).
-  void write(int i, const scenario::Flight& f, const double* expert_cmd) {
+  void write(int i, const scenario::Flight& f, const double* expert_cmd, bool truth_estimator) {
     const sim::Stepper& st = f.stepper();
     const auto& x = st.state();
     const auto put3 = [i](Array& a, const Vec3& v) {
@@ -448,7 +458,7 @@ struct ObsArrays {
     t.mutable_data()[i] = st.t_s();
     put3(pos, x.p_W_m);
     put3(vel, x.v_W_mps);
-    put3(eul, math::euler_from_quat(x.q_WB));
+    put3(eul, true_euler(f, truth_estimator));
     put3(rates, x.omega_B_radps);
     put3(gyro, f.sensors().imu.gyro_B_radps);
     put3(acc, f.sensors().imu.accel_B_mps2);
@@ -529,12 +539,13 @@ struct EnvArrays {
   static bool parts(const EnvSpec& s) { return s.reward < 0; }
 
   /// Row i from flight f; last_action: its row of the previous action (action_size floats).
-  void write(int i, const scenario::Flight& f, const float* last_action, const double* expert_cmd) {
+  void write(int i, const scenario::Flight& f, const float* last_action, const double* expert_cmd,
+             bool truth_estimator) {
     const sim::Stepper& st = f.stepper();
     const auto& x = st.state();
     const Vec3& ref = f.observation().ref.p_W_m;
     const Vec3 e_true = x.p_W_m - ref;
-    const Vec3 euler = math::euler_from_quat(x.q_WB);
+    const Vec3 euler = true_euler(f, truth_estimator);
     float* o = features.mutable_data() + static_cast<std::ptrdiff_t>(size_) * i;
     const auto put3 = [&o](const Vec3& v) {
       o[0] = static_cast<float>(v[0]), o[1] = static_cast<float>(v[1]),
@@ -641,6 +652,7 @@ class PyBatch {
       flights_.push_back(std::make_unique<scenario::Flight>(*shared_, scenario::Pilot::kCaller));
       flights_.back()->reset(s.seed + static_cast<std::uint64_t>(i));
     }
+    for (int i = 0; i < n; ++i) note_hot(i);
   }
 
   /// Campaign mode: flight i is run i of the campaign (its scenario: the base, `set:`, its grid
@@ -858,6 +870,7 @@ class PyBatch {
     threads_ = static_cast<int>(std::min<long long>({threads.value_or(hw), hw, n}));
     threads_ = 1 + pool_.start(threads_ - 1);
     flights_.reserve(static_cast<std::size_t>(n));
+    hot_.resize(static_cast<std::size_t>(n));
   }
 
   /// Resets flight `index` with `seed` and, when the row's rotor >= 0 (0-based), that one fault
@@ -948,6 +961,7 @@ class PyBatch {
       flights_[i] = std::move(flights[j]);  // the old flight goes before the scenario it flew
       own_[i] = std::move(shared[j]);
       run_of_[i] = runs[j];
+      note_hot(indices[j]);
     }
   }
 
@@ -990,7 +1004,8 @@ class PyBatch {
         advance(i);
         const float* last = a + static_cast<std::ptrdiff_t>(na) * i;
         out.write(i, *flights_[static_cast<std::size_t>(i)], last,
-                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
+                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr,
+                  hot_[static_cast<std::size_t>(i)].truth_estimator);
       });
     }
     return out.result(expert);
@@ -1009,13 +1024,18 @@ class PyBatch {
   /// turn (at n = 4096 nearly every line missed the last-level cache). Reversed, the flights
   /// stepped last are stepped first again, from the cache. Each thread's range of the pool
   /// (WorkPool::run) is reversed in itself, so a thread keeps its flights and its core's cache.
+  /// While a flight steps, the next one's memory (hot_) is asked of the caches, so that its
+  /// lines arrive while this one computes instead of one miss at a time when it starts.
   /// The flights share nothing, so the order changes no number.
   template <class Fn>
   void sweep(Fn&& fn) {
     const bool back = backward_;
     backward_ = !backward_;
     if (!back) {
-      parallel(fn);
+      parallel([&](int i) {
+        if (i + 1 < n_) prefetch_flight(i + 1);
+        fn(i);
+      });
       return;
     }
     const long long parts = threads_;
@@ -1025,8 +1045,32 @@ class PyBatch {
       while (r > 0 && j < n * r / parts) --r;
       while (r + 1 < parts && j >= n * (r + 1) / parts) ++r;
       const long long lo = n * r / parts, hi = n * (r + 1) / parts;
-      fn(static_cast<int>(lo + hi - 1 - j));
+      const auto i = static_cast<int>(lo + hi - 1 - j);
+      if (i > lo) prefetch_flight(i - 1);
+      fn(i);
     });
+  }
+
+  /// Asks the caches for flight i's hot memory (Flight::hot_memory, its inner loops, its
+  /// expert): no result depends on it.
+  void prefetch_flight(int i) const {
+    const HotMemory& h = hot_[static_cast<std::size_t>(i)];
+    for (int k = 0; k < h.n; ++k) {
+      const auto a = reinterpret_cast<std::uintptr_t>(h.r[k].begin);
+      const std::uintptr_t end = a + h.r[k].bytes;
+      for (std::uintptr_t p = a & ~std::uintptr_t{63}; p < end; p += 64)
+        __builtin_prefetch(reinterpret_cast<const void*>(p), 1, 3);
+    }
+  }
+
+  /// Flight i's entry of hot_, after it or its inner loops or expert were (re)built.
+  void note_hot(int i) {
+    const auto k = static_cast<std::size_t>(i);
+    HotMemory& h = hot_[k];
+    h.n = flights_[k] ? flights_[k]->hot_memory(h.r) : 0;
+    h.truth_estimator = flights_[k] && std::strcmp(flights_[k]->estimator().name(), "truth") == 0;
+    if (inner_on_ && inner_[k]) h.r[h.n++] = {&*inner_[k], sizeof(InnerLoops)};
+    if (k < expert_.size() && expert_[k]) h.r[h.n++] = {expert_[k].get(), 1024};
   }
 
   /// Runs `advance(i)` for every flight and then fills the observation arrays, in one parallel
@@ -1041,7 +1085,8 @@ class PyBatch {
       sweep([&](int i) {
         advance(i);
         out.write(i, *flights_[static_cast<std::size_t>(i)],
-                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
+                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr,
+                  hot_[static_cast<std::size_t>(i)].truth_estimator);
       });
     }
     return out.result(expert);
@@ -1063,6 +1108,7 @@ class PyBatch {
       expert_[k]->reset(f.reset_observation());
       update_expert(i);
     }
+    note_hot(i);
   }
 
   /// The expert's command for flight i's current observation (as Flight::fly would ask it).
@@ -1091,6 +1137,12 @@ class PyBatch {
   std::vector<double> expert_cmd_;  // n x n_rotors: the expert's command for each observation
   std::optional<EnvSpec> env_;  // set_env: the environments' settings
   bool backward_ = false;  // sweep(): the next sweep's order
+  struct HotMemory {
+    scenario::Flight::MemoryRange r[scenario::Flight::kHotRanges + 2];
+    int n = 0;
+    bool truth_estimator = false;  // the flight's estimator is `truth` (true_euler)
+  };
+  std::vector<HotMemory> hot_;  // per flight: what sweep() prefetches (note_hot)
   WorkPool pool_;
 };
 

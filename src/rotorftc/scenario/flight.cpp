@@ -195,6 +195,26 @@ sim::Status Flight::step(const RotorVector& cmd_rpm) {
   return status;
 }
 
+int Flight::hot_memory(MemoryRange* out) const {
+  // The stage objects' hot fields come first (imu_sensor.hpp, actuator.hpp: their delay lines
+  // are last); these byte counts cover them without reaching far into the lines.
+  constexpr std::size_t kSensorBytes = 1024, kEstimatorBytes = 256, kActuatorBytes = 320;
+  const auto between = [](const void* a, const void* b) {
+    return static_cast<std::size_t>(static_cast<const char*>(b) - static_cast<const char*>(a));
+  };
+  int k = 0;
+  // wind_ to obs_ (the stage pointers, the stepper, the sensor frame, the estimate, what the
+  // controller sees), then cmd_ and events_.
+  out[k++] = {&wind_, between(&wind_, &obs0_)};
+  out[k++] = {&cmd_, between(&cmd_, this + 1)};
+  if (!sensors_.empty()) out[k++] = {sensors_.data(), sensors_.size() * sizeof(sensors_[0])};
+  for (const auto& s : sensors_)
+    if (k < kHotRanges - 2) out[k++] = {s.get(), kSensorBytes};
+  out[k++] = {estimator_.get(), kEstimatorBytes};
+  out[k++] = {actuator_.get(), kActuatorBytes};
+  return k;
+}
+
 RunOutput Flight::run(const RunOptions& options) {
   const Scenario& s = b_.scenario();
   MetricsAccumulator metrics(*controller_, obs_, b_.plant().airframe(), b_.metrics_config());

@@ -99,6 +99,20 @@ class Flight {
   const control::ControllerObservation& reset_observation() const { return obs0_; }
   const std::vector<control::ControllerEvent>& events() const { return events_; }
 
+  /// A stretch of memory a control step of this flight reads or writes.
+  struct MemoryRange {
+    const void* begin = nullptr;
+    std::size_t bytes = 0;
+  };
+  static constexpr int kHotRanges = 8;
+  /// Where a control step of this flight reads and writes, in at most kHotRanges stretches
+  /// (returns how many): the flight's own step state (not its fault table, read only where the
+  /// faults change, nor the controller's reset observation) and the start of each stage
+  /// object. A batch of thousands of flights, whose state does not stay in the caches, asks the
+  /// caches for the next flight's while it steps one (the Python module's BatchSimulation).
+  /// Valid until the flight is destroyed.
+  int hot_memory(MemoryRange* out) const;
+
  private:
   void sense();  // sensors, estimator and observation of the control step the stepper is at
   void reset_controller();
