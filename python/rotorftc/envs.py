@@ -227,6 +227,11 @@ class _Task:
                            self.action_size, self.max_position_error_m, self.dt_s,
                            self.duration_s, [float(x) for x in self._lo],
                            [float(x) for x in self._hi])
+        # The action mapping too (_fly): clipped and mapped per flight on the batch's threads.
+        lim = self.rate_limit_radps if action_type == "thrust_rates" else self.attitude_limit_rad
+        self._core.set_actions(ACTION_TYPES.index(action_type), self.residual,
+                               self.residual_scale, self.hover_thrust_N,
+                               [float(x) for x in lim])
         self._rng = np.random.default_rng()
         self._view = None  # the last step's arrays (features, outcome, infos); None before reset
         self._last_action = np.zeros((self.num_envs, self.action_size), dtype=np.float32)
@@ -260,31 +265,21 @@ class _Task:
         if a.shape != shape or a.dtype.kind not in "iuf":
             raise ValueError(f"{type(self).__name__}.step: action of shape {a.shape} and dtype "
                              f"{a.dtype}: expected numbers of shape {shape}")
-        a = a.astype(np.float64 if a.dtype == np.float64 else np.float32)
+        a = np.ascontiguousarray(a, dtype=np.float64 if a.dtype == np.float64 else np.float32)
         if not np.isfinite(a).all():
             raise ValueError(f"{type(self).__name__}.step: non-finite action {action!r}: "
                              f"expected finite numbers of shape {shape} in [-1, 1]")
         return a
 
     def _fly(self, a, last_action):
-        """a: (num_envs, action_size), finite; last_action: the features' action columns.
-        One control step of every flight; returns its arrays (features, outcome, infos)."""
-        c = _clip1(a.astype(np.float64))
-        if self.action_type == "rotor_speed":
-            if self.residual:
-                half = 0.5 * (self._hi - self._lo)
-                rpm = self._view["expert_rpm"] + self.residual_scale * c * half
-            else:
-                rpm = self._lo + 0.5 * (c + 1.0) * (self._hi - self._lo)
-            return self._core.env_step(np.ascontiguousarray(rpm, dtype=np.float64), 0,
-                                       last_action)
-        sp = np.empty((self.num_envs, 4))
-        sp[:, 0] = self.hover_thrust_N * (1.0 + c[:, 0])
-        lim = self.rate_limit_radps if self.action_type == "thrust_rates" else \
-            self.attitude_limit_rad
-        sp[:, 1:] = c[:, 1:] * lim
-        return self._core.env_step(sp, 2 if self.action_type == "thrust_attitude" else 1,
-                                   last_action)
+        """a: (num_envs, action_size), finite, float32 or float64; last_action: a float32 array
+        of that shape, which gets the clipped actions (the features' action columns). One
+        control step of every flight; returns its arrays (features, outcome, infos).
+        In C++ (BatchSimulation.env_act), per flight with these operations in this order:
+        c = clip(a as float64, -1, 1); rotor_speed: rpm = lo + 0.5 (c + 1) (hi - lo), or with
+        the residual expert_rpm + residual_scale c (0.5 (hi - lo)); otherwise thrust
+        T_hover (1 + c0) and c1..c3 times the rate or attitude limits."""
+        return self._core.env_act(a, last_action)
 
     def _advance(self, a, last_action):
         """One environment step: the action held for action_repeat control periods; rewards
@@ -431,11 +426,6 @@ def _masked(info, n):
     return out
 
 
-def _clip1(a):
-    """np.clip(a, -1, 1) for finite a, in a's dtype, without np.clip's per-call checks."""
-    return np.minimum(np.maximum(a, -1.0), 1.0)
-
-
 class RotorFailureEnv(_Task, _EnvBase):
     """One vehicle; Gymnasium's Env API. See the module's doc for actions, observations,
     rewards and faults; keyword arguments as VectorRotorFailureEnv's."""
@@ -495,8 +485,9 @@ class RotorFailureEnv(_Task, _EnvBase):
             raise RuntimeError("RotorFailureEnv.step: the episode has ended (terminated or "
                                "truncated): call reset()")
         a = self._check_action(action, self.single_action_space.shape)[None, :]
-        self._last_action = _clip1(a).astype(np.float32)
-        view, r, term, trunc = self._advance(a, self._last_action)
+        last = np.empty(a.shape, dtype=np.float32)  # the clipped action (written by _fly)
+        view, r, term, trunc = self._advance(a, last)
+        self._last_action = last
         self._view = view
         self._ended = bool(term[0] or trunc[0])
         info = {k: v[0] for k, v in self._infos(view).items()}
@@ -558,8 +549,9 @@ class VectorRotorFailureEnv(_Task):
         n = self.num_envs
         a = self._check_action(actions, (n, self.action_size))
         pending = np.flatnonzero(self._pending)
-        self._last_action = _clip1(a).astype(np.float32)
-        obs, r, term, trunc = self._advance(a, self._last_action)
+        last = np.empty(a.shape, dtype=np.float32)  # the clipped actions (written by _fly)
+        obs, r, term, trunc = self._advance(a, last)
+        self._last_action = last
         if len(pending):  # next_step: these restart now, their action unused
             obs = self._reset_flights(pending)
             r[pending], term[pending], trunc[pending] = 0.0, False, False

@@ -519,6 +519,12 @@ struct EnvSpec {
   double max_position_error_m = 5.0;
   double dt_s = 0.0, duration_s = 0.0;
   std::vector<double> lo, hi;  // the rotors' speed limits (rpm)
+  // The action mapping (set_actions; envs.py's action_to_rpm and setpoints, in their operations'
+  // order): kind 0 rotor speeds, 1 thrust and rates, 2 thrust and Euler angles.
+  int kind = -1;  // -1: not set
+  bool residual = false;
+  double residual_scale = 0.0, hover_thrust_N = 0.0;
+  double limit[3] = {0.0, 0.0, 0.0};  // rate_limit_radps or attitude_limit_rad
   int size(int nr) const { return (sensed ? 15 : 12 + nr) + action_size; }
 };
 
@@ -799,6 +805,84 @@ class PyBatch {
     return observe_env(last_action, [](int) {});
   }
 
+  /// The environments' action mapping (after set_env): kind 0 rotor speeds (lo + (a + 1) / 2
+  /// (hi - lo), or with `residual` the expert's command + residual_scale a (hi - lo) / 2), 1
+  /// thrust and body rates, 2 thrust and Euler angles (hover_thrust_N (1 + a0), a1..a3 times
+  /// `limits`).
+  void set_actions(int kind, bool residual, double residual_scale, double hover_thrust_N,
+                   const std::vector<double>& limits) {
+    if (!env_) throw py::value_error("BatchSimulation.set_actions: call set_env() first");
+    if (kind < 0 || kind > 2 || limits.size() != 3 || (residual && kind != 0) ||
+        (residual && expert_type_.empty()) ||
+        env_->action_size != (kind == 0 ? n_rotors() : 4))
+      throw py::value_error("BatchSimulation.set_actions: bad action settings");
+    if (kind != 0 && !inner_on_)
+      throw py::value_error("BatchSimulation.set_actions: call enable_inner_loops() first");
+    env_->kind = kind;
+    env_->residual = residual;
+    env_->residual_scale = residual_scale;
+    env_->hover_thrust_N = hover_thrust_N;
+    for (int j = 0; j < 3; ++j) env_->limit[j] = limits[static_cast<std::size_t>(j)];
+  }
+
+  /// One control step of every flight from the environments' actions (n, action_size), float32
+  /// or float64 and finite (envs.py checks them): each row clipped to [-1, 1] and mapped
+  /// (set_actions) on the pool's threads, with the numpy code's double operations in its order
+  /// (the same bits); the clipped actions are written to last_action (n, action_size) float32,
+  /// which the features' last columns read. Returns env_step's arrays.
+  py::dict env_act(const py::array& actions, const py::array& last_action) {
+    if (!env_ || env_->kind < 0)
+      throw py::value_error("BatchSimulation.env_act: call set_env() and set_actions() first");
+    const int na = env_->action_size;
+    const bool f64 = actions.dtype().is(py::dtype::of<double>());
+    if (!(f64 || actions.dtype().is(py::dtype::of<float>())) || actions.ndim() != 2 ||
+        actions.shape(0) != n_ || actions.shape(1) != na ||
+        !(actions.flags() & py::array::c_style))
+      throw py::value_error("BatchSimulation.env_act: expected C-contiguous float32 or float64 "
+                            "actions of shape (" + std::to_string(n_) + ", " +
+                            std::to_string(na) + ")");
+    if (!last_action.dtype().is(py::dtype::of<float>()) || last_action.ndim() != 2 ||
+        last_action.shape(0) != n_ || last_action.shape(1) != na || !last_action.writeable() ||
+        !(last_action.flags() & py::array::c_style))
+      throw py::value_error("BatchSimulation.env_act: expected a writable float32 last_action "
+                            "of shape (" + std::to_string(n_) + ", " + std::to_string(na) + ")");
+    const void* raw = actions.data();
+    auto* last = static_cast<float*>(const_cast<void*>(last_action.data()));
+    const EnvSpec& e = *env_;
+    const int nr = n_rotors();
+    return observe_env(last_action, [&, raw, last](int i) {
+      // c = min(max(a, -1), 1) in double (envs.py: _clip1(a.astype(float64))); the float32
+      // last action is the same clip in a's own dtype, exact for float32 (widening commutes
+      // with the clip) and rounded once for float64, as astype(float32).
+      double c[kMaxRotors];
+      const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(na) * i;
+      for (int j = 0; j < na; ++j) {
+        const double a = f64 ? static_cast<const double*>(raw)[row + j]
+                             : static_cast<double>(static_cast<const float*>(raw)[row + j]);
+        c[j] = std::min(std::max(a, -1.0), 1.0);
+        last[row + j] = static_cast<float>(c[j]);
+      }
+      double cmd[kMaxRotors];
+      if (e.kind == 0) {
+        for (int r = 0; r < nr; ++r) {
+          const auto k = static_cast<std::size_t>(r);
+          if (e.residual) {  // expert_rpm + residual_scale * c * (0.5 * (hi - lo))
+            const double half = 0.5 * (e.hi[k] - e.lo[k]);
+            cmd[r] = expert_cmd_[static_cast<std::size_t>(nr) * static_cast<std::size_t>(i) + k] +
+                     (e.residual_scale * c[r]) * half;
+          } else {  // lo + 0.5 * (c + 1) * (hi - lo)
+            cmd[r] = e.lo[k] + (0.5 * (c[r] + 1.0)) * (e.hi[k] - e.lo[k]);
+          }
+        }
+        step_rotor_row(i, cmd);
+      } else {
+        cmd[0] = e.hover_thrust_N * (1.0 + c[0]);
+        for (int j = 1; j < 4; ++j) cmd[j] = c[j] * e.limit[j - 1];
+        step_inner_row(i, cmd, e.kind == 2);
+      }
+    });
+  }
+
   /// The observation of every flight now (what reset and step return), without stepping.
   py::tuple observation() {
     return observe([](int) {});
@@ -966,21 +1050,23 @@ class PyBatch {
   }
 
   /// Flight i flies row i of the rotor commands c (n x n_rotors, rpm) for one control step.
-  void step_rotors(int i, const double* c) {
+  void step_rotors(int i, const double* c) { step_rotor_row(i, c + static_cast<std::ptrdiff_t>(n_rotors()) * i); }
+  /// Flight i flies the rotor commands row (n_rotors, rpm) for one control step.
+  void step_rotor_row(int i, const double* row) {
     scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
     if (f.done()) return;
     const int nr = n_rotors();
     RotorVector u(nr);
-    for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
+    for (int r = 0; r < nr; ++r) u[r] = row[r];
     f.step(u);
     update_expert(i);
   }
   /// Flight i flies row i of the setpoints c (n x 4) through its inner loops.
-  void step_inner(int i, const double* c, bool attitude) {
+  void step_inner(int i, const double* c, bool attitude) { step_inner_row(i, c + 4 * i, attitude); }
+  void step_inner_row(int i, const double* row, bool attitude) {
     const auto k = static_cast<std::size_t>(i);
     scenario::Flight& f = *flights_[k];
     if (f.done()) return;
-    const double* row = c + 4 * i;
     const Vec3 v(row[1], row[2], row[3]);
     f.step(attitude ? inner_[k]->attitude(row[0], v, f) : inner_[k]->rates(row[0], v, f));
     update_expert(i);
@@ -1308,6 +1394,9 @@ void bind_batch(py::module_& m) {
       .def("env_step", &PyBatch::env_step, py::arg("commands"), py::arg("kind"),
            py::arg("last_action"))
       .def("env_view", &PyBatch::env_view, py::arg("last_action"))
+      .def("set_actions", &PyBatch::set_actions, py::arg("kind"), py::arg("residual"),
+           py::arg("residual_scale"), py::arg("hover_thrust_N"), py::arg("limits"))
+      .def("env_act", &PyBatch::env_act, py::arg("actions"), py::arg("last_action"))
       .def("observation", &PyBatch::observation)
       .def("set_expert", &PyBatch::set_expert, py::arg("type"))
       .def("messages", &PyBatch::messages)
