@@ -1117,46 +1117,60 @@ class PyBatch {
   void sweep(Fn&& fn) {
     const bool back = backward_;
     backward_ = !backward_;
-    if (!back) {
-      parallel([&](int i) {
-        if (i + 1 < n_) prefetch_flight(i + 1);
-        fn(i);
-      });
-      return;
-    }
     const long long parts = threads_;
     const long long n = n_;
-    parallel([&](int j) {
-      long long r = (static_cast<long long>(j) * parts) / n;  // j's range: [n r / parts, ...)
-      while (r > 0 && j < n * r / parts) --r;
-      while (r + 1 < parts && j >= n * (r + 1) / parts) ++r;
-      const long long lo = n * r / parts, hi = n * (r + 1) / parts;
-      const auto i = static_cast<int>(lo + hi - 1 - j);
-      if (i > lo) prefetch_flight(i - 1);
-      fn(i);
+    pool_.run(n_, [&](int lo, int hi) {
+      if (!back) {
+        for (int i = lo; i < hi; ++i) {
+          if (i + 1 < n_) prefetch_flight(i + 1);
+          fn(i);
+        }
+        return;
+      }
+      // The pool hands out [lo, hi) from one thread's range [n r / parts, n (r + 1) / parts)
+      // (WorkPool::run): its mirror image in that range, last flight first.
+      long long r = (static_cast<long long>(lo) * parts) / n;
+      while (r > 0 && lo < n * r / parts) --r;
+      while (r + 1 < parts && lo >= n * (r + 1) / parts) ++r;
+      const auto first = static_cast<int>(n * r / parts);
+      const auto mirror = static_cast<int>(n * r / parts + n * (r + 1) / parts - 1);
+      for (int j = lo; j < hi; ++j) {
+        const int i = mirror - j;
+        if (i > first) prefetch_flight(i - 1);
+        fn(i);
+      }
     });
   }
 
   /// Asks the caches for flight i's hot memory (Flight::hot_memory, its inner loops, its
-  /// expert): no result depends on it.
+  /// expert), two lines per turn: no result depends on it.
   void prefetch_flight(int i) const {
     const HotMemory& h = hot_[static_cast<std::size_t>(i)];
     for (int k = 0; k < h.n; ++k) {
-      const auto a = reinterpret_cast<std::uintptr_t>(h.r[k].begin);
-      const std::uintptr_t end = a + h.r[k].bytes;
-      for (std::uintptr_t p = a & ~std::uintptr_t{63}; p < end; p += 64)
-        __builtin_prefetch(reinterpret_cast<const void*>(p), 1, 3);
+      const char* p = h.line[k];
+      for (int m = h.lines[k]; m > 0; m -= 2, p += 128) {
+        __builtin_prefetch(p, 1, 3);
+        __builtin_prefetch(p + 64, 1, 3);
+      }
     }
   }
 
   /// Flight i's entry of hot_, after it or its inner loops or expert were (re)built.
   void note_hot(int i) {
     const auto k = static_cast<std::size_t>(i);
+    scenario::Flight::MemoryRange r[scenario::Flight::kHotRanges + 2];
+    int m = flights_[k] ? flights_[k]->hot_memory(r) : 0;
+    if (inner_on_ && inner_[k]) r[m++] = {&*inner_[k], sizeof(InnerLoops)};
+    if (k < expert_.size() && expert_[k]) r[m++] = {expert_[k].get(), 1024};
     HotMemory& h = hot_[k];
-    h.n = flights_[k] ? flights_[k]->hot_memory(h.r) : 0;
+    h.n = m;
+    for (int j = 0; j < m; ++j) {  // whole 64-byte lines
+      const auto a = reinterpret_cast<std::uintptr_t>(r[j].begin);
+      const std::uintptr_t start = a & ~std::uintptr_t{63};
+      h.line[j] = reinterpret_cast<const char*>(start);
+      h.lines[j] = static_cast<int>((a + r[j].bytes - start + 63) / 64);
+    }
     h.truth_estimator = flights_[k] && std::strcmp(flights_[k]->estimator().name(), "truth") == 0;
-    if (inner_on_ && inner_[k]) h.r[h.n++] = {&*inner_[k], sizeof(InnerLoops)};
-    if (k < expert_.size() && expert_[k]) h.r[h.n++] = {expert_[k].get(), 1024};
   }
 
   /// Runs `advance(i)` for every flight and then fills the observation arrays, in one parallel
@@ -1223,8 +1237,9 @@ class PyBatch {
   std::vector<double> expert_cmd_;  // n x n_rotors: the expert's command for each observation
   std::optional<EnvSpec> env_;  // set_env: the environments' settings
   bool backward_ = false;  // sweep(): the next sweep's order
-  struct HotMemory {
-    scenario::Flight::MemoryRange r[scenario::Flight::kHotRanges + 2];
+  struct HotMemory {  // the stretches, as their first 64-byte line and their number of lines
+    const char* line[scenario::Flight::kHotRanges + 2] = {};
+    int lines[scenario::Flight::kHotRanges + 2] = {};
     int n = 0;
     bool truth_estimator = false;  // the flight's estimator is `truth` (true_euler)
   };
