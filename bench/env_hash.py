@@ -5,7 +5,9 @@ both autoreset modes, sample=, on 1 and 2 threads; plus BatchSimulation.step's a
 actions (seeded), faults drawn as in training, so episodes end and reset. Run under two builds
 and compare the output:
 
-  PYTHONPATH=build/python /usr/bin/python3 bench/env_hash.py [--steps 300] > hashes.txt
+  PYTHONPATH=build/python /usr/bin/python3 bench/env_hash.py [--steps 600] > hashes.txt
+
+from the repository root (the realistic configurations read scenarios/realistic/fault50.yaml).
 """
 import argparse
 import hashlib
