@@ -1050,7 +1050,9 @@ class PyBatch {
   }
 
   /// Flight i flies row i of the rotor commands c (n x n_rotors, rpm) for one control step.
-  void step_rotors(int i, const double* c) { step_rotor_row(i, c + static_cast<std::ptrdiff_t>(n_rotors()) * i); }
+  void step_rotors(int i, const double* c) {
+    step_rotor_row(i, c + static_cast<std::ptrdiff_t>(n_rotors()) * i);
+  }
   /// Flight i flies the rotor commands row (n_rotors, rpm) for one control step.
   void step_rotor_row(int i, const double* row) {
     scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
@@ -1062,7 +1064,10 @@ class PyBatch {
     update_expert(i);
   }
   /// Flight i flies row i of the setpoints c (n x 4) through its inner loops.
-  void step_inner(int i, const double* c, bool attitude) { step_inner_row(i, c + 4 * i, attitude); }
+  void step_inner(int i, const double* c, bool attitude) {
+    step_inner_row(i, c + 4 * i, attitude);
+  }
+  /// Flight i flies the setpoint row (4: thrust, then rates or Euler angles) for one control step.
   void step_inner_row(int i, const double* row, bool attitude) {
     const auto k = static_cast<std::size_t>(i);
     scenario::Flight& f = *flights_[k];
