@@ -427,6 +427,16 @@ class DoubleBlock {
   py::ssize_t used_ = 0;
 };
 
+/// The Euler angles of flight f's true attitude now. The `truth` estimator (truth_estimator) has
+/// them already: euler_from_quat of the same quaternion at its last update, the same bits, and
+/// that update saw the current state unless the flight ended at this step (no update after the
+/// last physics step: the estimate's time is then older than the stepper's).
+inline Vec3 true_euler(const scenario::Flight& f, bool truth_estimator) {
+  const sim::Stepper& st = f.stepper();
+  if (truth_estimator && f.estimate().t_s == st.t_s()) return f.estimate().euler_rad;
+  return math::euler_from_quat(st.state().q_WB);
+}
+
 /// The observation arrays of a batch (one row per flight), written by the pool's threads.
 struct ObsArrays {
   ObsArrays(py::ssize_t n, int nr, bool expert)
@@ -438,7 +448,7 @@ struct ObsArrays {
         expert_rpm(mem_.take(expert ? n : py::ssize_t{0}, nr)), done(n), status(n), nr_(nr) {}
 
   /// Row i from flight f (and the expert's command for its observation, when there is one).
-  void write(int i, const scenario::Flight& f, const double* expert_cmd) {
+  void write(int i, const scenario::Flight& f, const double* expert_cmd, bool truth_estimator) {
     const sim::Stepper& st = f.stepper();
     const auto& x = st.state();
     const auto put3 = [i](Array& a, const Vec3& v) {
@@ -448,7 +458,7 @@ struct ObsArrays {
     t.mutable_data()[i] = st.t_s();
     put3(pos, x.p_W_m);
     put3(vel, x.v_W_mps);
-    put3(eul, math::euler_from_quat(x.q_WB));
+    put3(eul, true_euler(f, truth_estimator));
     put3(rates, x.omega_B_radps);
     put3(gyro, f.sensors().imu.gyro_B_radps);
     put3(acc, f.sensors().imu.accel_B_mps2);
@@ -509,6 +519,12 @@ struct EnvSpec {
   double max_position_error_m = 5.0;
   double dt_s = 0.0, duration_s = 0.0;
   std::vector<double> lo, hi;  // the rotors' speed limits (rpm)
+  // The action mapping (set_actions; envs.py's action_to_rpm and setpoints, in their operations'
+  // order): kind 0 rotor speeds, 1 thrust and rates, 2 thrust and Euler angles.
+  int kind = -1;  // -1: not set
+  bool residual = false;
+  double residual_scale = 0.0, hover_thrust_N = 0.0;
+  double limit[3] = {0.0, 0.0, 0.0};  // rate_limit_radps or attitude_limit_rad
   int size(int nr) const { return (sensed ? 15 : 12 + nr) + action_size; }
 };
 
@@ -529,12 +545,13 @@ struct EnvArrays {
   static bool parts(const EnvSpec& s) { return s.reward < 0; }
 
   /// Row i from flight f; last_action: its row of the previous action (action_size floats).
-  void write(int i, const scenario::Flight& f, const float* last_action, const double* expert_cmd) {
+  void write(int i, const scenario::Flight& f, const float* last_action, const double* expert_cmd,
+             bool truth_estimator) {
     const sim::Stepper& st = f.stepper();
     const auto& x = st.state();
     const Vec3& ref = f.observation().ref.p_W_m;
     const Vec3 e_true = x.p_W_m - ref;
-    const Vec3 euler = math::euler_from_quat(x.q_WB);
+    const Vec3 euler = true_euler(f, truth_estimator);
     float* o = features.mutable_data() + static_cast<std::ptrdiff_t>(size_) * i;
     const auto put3 = [&o](const Vec3& v) {
       o[0] = static_cast<float>(v[0]), o[1] = static_cast<float>(v[1]),
@@ -641,6 +658,7 @@ class PyBatch {
       flights_.push_back(std::make_unique<scenario::Flight>(*shared_, scenario::Pilot::kCaller));
       flights_.back()->reset(s.seed + static_cast<std::uint64_t>(i));
     }
+    for (int i = 0; i < n; ++i) note_hot(i);
   }
 
   /// Campaign mode: flight i is run i of the campaign (its scenario: the base, `set:`, its grid
@@ -787,6 +805,84 @@ class PyBatch {
     return observe_env(last_action, [](int) {});
   }
 
+  /// The environments' action mapping (after set_env): kind 0 rotor speeds (lo + (a + 1) / 2
+  /// (hi - lo), or with `residual` the expert's command + residual_scale a (hi - lo) / 2), 1
+  /// thrust and body rates, 2 thrust and Euler angles (hover_thrust_N (1 + a0), a1..a3 times
+  /// `limits`).
+  void set_actions(int kind, bool residual, double residual_scale, double hover_thrust_N,
+                   const std::vector<double>& limits) {
+    if (!env_) throw py::value_error("BatchSimulation.set_actions: call set_env() first");
+    if (kind < 0 || kind > 2 || limits.size() != 3 || (residual && kind != 0) ||
+        (residual && expert_type_.empty()) ||
+        env_->action_size != (kind == 0 ? n_rotors() : 4))
+      throw py::value_error("BatchSimulation.set_actions: bad action settings");
+    if (kind != 0 && !inner_on_)
+      throw py::value_error("BatchSimulation.set_actions: call enable_inner_loops() first");
+    env_->kind = kind;
+    env_->residual = residual;
+    env_->residual_scale = residual_scale;
+    env_->hover_thrust_N = hover_thrust_N;
+    for (int j = 0; j < 3; ++j) env_->limit[j] = limits[static_cast<std::size_t>(j)];
+  }
+
+  /// One control step of every flight from the environments' actions (n, action_size), float32
+  /// or float64 and finite (envs.py checks them): each row clipped to [-1, 1] and mapped
+  /// (set_actions) on the pool's threads, with the numpy code's double operations in its order
+  /// (the same bits); the clipped actions are written to last_action (n, action_size) float32,
+  /// which the features' last columns read. Returns env_step's arrays.
+  py::dict env_act(const py::array& actions, const py::array& last_action) {
+    if (!env_ || env_->kind < 0)
+      throw py::value_error("BatchSimulation.env_act: call set_env() and set_actions() first");
+    const int na = env_->action_size;
+    const bool f64 = actions.dtype().is(py::dtype::of<double>());
+    if (!(f64 || actions.dtype().is(py::dtype::of<float>())) || actions.ndim() != 2 ||
+        actions.shape(0) != n_ || actions.shape(1) != na ||
+        !(actions.flags() & py::array::c_style))
+      throw py::value_error("BatchSimulation.env_act: expected C-contiguous float32 or float64 "
+                            "actions of shape (" + std::to_string(n_) + ", " +
+                            std::to_string(na) + ")");
+    if (!last_action.dtype().is(py::dtype::of<float>()) || last_action.ndim() != 2 ||
+        last_action.shape(0) != n_ || last_action.shape(1) != na || !last_action.writeable() ||
+        !(last_action.flags() & py::array::c_style))
+      throw py::value_error("BatchSimulation.env_act: expected a writable float32 last_action "
+                            "of shape (" + std::to_string(n_) + ", " + std::to_string(na) + ")");
+    const void* raw = actions.data();
+    auto* last = static_cast<float*>(const_cast<void*>(last_action.data()));
+    const EnvSpec& e = *env_;
+    const int nr = n_rotors();
+    return observe_env(last_action, [&, raw, last](int i) {
+      // c = min(max(a, -1), 1) in double (envs.py: _clip1(a.astype(float64))); the float32
+      // last action is the same clip in a's own dtype, exact for float32 (widening commutes
+      // with the clip) and rounded once for float64, as astype(float32).
+      double c[kMaxRotors];
+      const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(na) * i;
+      for (int j = 0; j < na; ++j) {
+        const double a = f64 ? static_cast<const double*>(raw)[row + j]
+                             : static_cast<double>(static_cast<const float*>(raw)[row + j]);
+        c[j] = std::min(std::max(a, -1.0), 1.0);
+        last[row + j] = static_cast<float>(c[j]);
+      }
+      double cmd[kMaxRotors];
+      if (e.kind == 0) {
+        for (int r = 0; r < nr; ++r) {
+          const auto k = static_cast<std::size_t>(r);
+          if (e.residual) {  // expert_rpm + residual_scale * c * (0.5 * (hi - lo))
+            const double half = 0.5 * (e.hi[k] - e.lo[k]);
+            cmd[r] = expert_cmd_[static_cast<std::size_t>(nr) * static_cast<std::size_t>(i) + k] +
+                     (e.residual_scale * c[r]) * half;
+          } else {  // lo + 0.5 * (c + 1) * (hi - lo)
+            cmd[r] = e.lo[k] + (0.5 * (c[r] + 1.0)) * (e.hi[k] - e.lo[k]);
+          }
+        }
+        step_rotor_row(i, cmd);
+      } else {
+        cmd[0] = e.hover_thrust_N * (1.0 + c[0]);
+        for (int j = 1; j < 4; ++j) cmd[j] = c[j] * e.limit[j - 1];
+        step_inner_row(i, cmd, e.kind == 2);
+      }
+    });
+  }
+
   /// The observation of every flight now (what reset and step return), without stepping.
   py::tuple observation() {
     return observe([](int) {});
@@ -858,6 +954,7 @@ class PyBatch {
     threads_ = static_cast<int>(std::min<long long>({threads.value_or(hw), hw, n}));
     threads_ = 1 + pool_.start(threads_ - 1);
     flights_.reserve(static_cast<std::size_t>(n));
+    hot_.resize(static_cast<std::size_t>(n));
   }
 
   /// Resets flight `index` with `seed` and, when the row's rotor >= 0 (0-based), that one fault
@@ -948,25 +1045,33 @@ class PyBatch {
       flights_[i] = std::move(flights[j]);  // the old flight goes before the scenario it flew
       own_[i] = std::move(shared[j]);
       run_of_[i] = runs[j];
+      note_hot(indices[j]);
     }
   }
 
   /// Flight i flies row i of the rotor commands c (n x n_rotors, rpm) for one control step.
   void step_rotors(int i, const double* c) {
+    step_rotor_row(i, c + static_cast<std::ptrdiff_t>(n_rotors()) * i);
+  }
+  /// Flight i flies the rotor commands row (n_rotors, rpm) for one control step.
+  void step_rotor_row(int i, const double* row) {
     scenario::Flight& f = *flights_[static_cast<std::size_t>(i)];
     if (f.done()) return;
     const int nr = n_rotors();
     RotorVector u(nr);
-    for (int r = 0; r < nr; ++r) u[r] = c[i * nr + r];
+    for (int r = 0; r < nr; ++r) u[r] = row[r];
     f.step(u);
     update_expert(i);
   }
   /// Flight i flies row i of the setpoints c (n x 4) through its inner loops.
   void step_inner(int i, const double* c, bool attitude) {
+    step_inner_row(i, c + 4 * i, attitude);
+  }
+  /// Flight i flies the setpoint row (4: thrust, then rates or Euler angles) for one control step.
+  void step_inner_row(int i, const double* row, bool attitude) {
     const auto k = static_cast<std::size_t>(i);
     scenario::Flight& f = *flights_[k];
     if (f.done()) return;
-    const double* row = c + 4 * i;
     const Vec3 v(row[1], row[2], row[3]);
     f.step(attitude ? inner_[k]->attitude(row[0], v, f) : inner_[k]->rates(row[0], v, f));
     update_expert(i);
@@ -990,7 +1095,8 @@ class PyBatch {
         advance(i);
         const float* last = a + static_cast<std::ptrdiff_t>(na) * i;
         out.write(i, *flights_[static_cast<std::size_t>(i)], last,
-                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
+                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr,
+                  hot_[static_cast<std::size_t>(i)].truth_estimator);
       });
     }
     return out.result(expert);
@@ -1009,24 +1115,67 @@ class PyBatch {
   /// turn (at n = 4096 nearly every line missed the last-level cache). Reversed, the flights
   /// stepped last are stepped first again, from the cache. Each thread's range of the pool
   /// (WorkPool::run) is reversed in itself, so a thread keeps its flights and its core's cache.
+  /// While a flight steps, the next one's memory (hot_) is asked of the caches, so that its
+  /// lines arrive while this one computes instead of one miss at a time when it starts.
   /// The flights share nothing, so the order changes no number.
   template <class Fn>
   void sweep(Fn&& fn) {
     const bool back = backward_;
     backward_ = !backward_;
-    if (!back) {
-      parallel(fn);
-      return;
-    }
     const long long parts = threads_;
     const long long n = n_;
-    parallel([&](int j) {
-      long long r = (static_cast<long long>(j) * parts) / n;  // j's range: [n r / parts, ...)
-      while (r > 0 && j < n * r / parts) --r;
-      while (r + 1 < parts && j >= n * (r + 1) / parts) ++r;
-      const long long lo = n * r / parts, hi = n * (r + 1) / parts;
-      fn(static_cast<int>(lo + hi - 1 - j));
+    pool_.run(n_, [&](int lo, int hi) {
+      if (!back) {
+        for (int i = lo; i < hi; ++i) {
+          if (i + 1 < n_) prefetch_flight(i + 1);
+          fn(i);
+        }
+        return;
+      }
+      // The pool hands out [lo, hi) from one thread's range [n r / parts, n (r + 1) / parts)
+      // (WorkPool::run): its mirror image in that range, last flight first.
+      long long r = (static_cast<long long>(lo) * parts) / n;
+      while (r > 0 && lo < n * r / parts) --r;
+      while (r + 1 < parts && lo >= n * (r + 1) / parts) ++r;
+      const auto first = static_cast<int>(n * r / parts);
+      const auto mirror = static_cast<int>(n * r / parts + n * (r + 1) / parts - 1);
+      for (int j = lo; j < hi; ++j) {
+        const int i = mirror - j;
+        if (i > first) prefetch_flight(i - 1);
+        fn(i);
+      }
     });
+  }
+
+  /// Asks the caches for flight i's hot memory (Flight::hot_memory, its inner loops, its
+  /// expert), two lines per turn: no result depends on it.
+  void prefetch_flight(int i) const {
+    const HotMemory& h = hot_[static_cast<std::size_t>(i)];
+    for (int k = 0; k < h.n; ++k) {
+      const char* p = h.line[k];
+      for (int m = h.lines[k]; m > 0; m -= 2, p += 128) {
+        __builtin_prefetch(p, 1, 3);
+        __builtin_prefetch(p + 64, 1, 3);
+      }
+    }
+  }
+
+  /// Flight i's entry of hot_, after it or its inner loops or expert were (re)built.
+  void note_hot(int i) {
+    const auto k = static_cast<std::size_t>(i);
+    scenario::Flight::MemoryRange r[scenario::Flight::kHotRanges + 2];
+    int m = flights_[k] ? flights_[k]->hot_memory(r) : 0;
+    if (inner_on_ && inner_[k]) r[m++] = {&*inner_[k], sizeof(InnerLoops)};
+    if (k < expert_.size() && expert_[k]) r[m++] = {expert_[k].get(), 1024};
+    HotMemory& h = hot_[k];
+    h.n = m;
+    for (int j = 0; j < m; ++j) {  // whole 64-byte lines
+      const auto a = reinterpret_cast<std::uintptr_t>(r[j].begin);
+      const std::uintptr_t start = a & ~std::uintptr_t{63};
+      h.line[j] = reinterpret_cast<const char*>(start);
+      h.lines[j] = static_cast<int>((a + r[j].bytes - start + 63) / 64);
+    }
+    h.truth_estimator = flights_[k] && std::strcmp(flights_[k]->estimator().name(), "truth") == 0;
   }
 
   /// Runs `advance(i)` for every flight and then fills the observation arrays, in one parallel
@@ -1041,7 +1190,8 @@ class PyBatch {
       sweep([&](int i) {
         advance(i);
         out.write(i, *flights_[static_cast<std::size_t>(i)],
-                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr);
+                  expert ? expert_cmd_.data() + static_cast<std::size_t>(nr * i) : nullptr,
+                  hot_[static_cast<std::size_t>(i)].truth_estimator);
       });
     }
     return out.result(expert);
@@ -1063,6 +1213,7 @@ class PyBatch {
       expert_[k]->reset(f.reset_observation());
       update_expert(i);
     }
+    note_hot(i);
   }
 
   /// The expert's command for flight i's current observation (as Flight::fly would ask it).
@@ -1091,6 +1242,13 @@ class PyBatch {
   std::vector<double> expert_cmd_;  // n x n_rotors: the expert's command for each observation
   std::optional<EnvSpec> env_;  // set_env: the environments' settings
   bool backward_ = false;  // sweep(): the next sweep's order
+  struct HotMemory {  // the stretches, as their first 64-byte line and their number of lines
+    const char* line[scenario::Flight::kHotRanges + 2] = {};
+    int lines[scenario::Flight::kHotRanges + 2] = {};
+    int n = 0;
+    bool truth_estimator = false;  // the flight's estimator is `truth` (true_euler)
+  };
+  std::vector<HotMemory> hot_;  // per flight: what sweep() prefetches (note_hot)
   WorkPool pool_;
 };
 
@@ -1256,6 +1414,9 @@ void bind_batch(py::module_& m) {
       .def("env_step", &PyBatch::env_step, py::arg("commands"), py::arg("kind"),
            py::arg("last_action"))
       .def("env_view", &PyBatch::env_view, py::arg("last_action"))
+      .def("set_actions", &PyBatch::set_actions, py::arg("kind"), py::arg("residual"),
+           py::arg("residual_scale"), py::arg("hover_thrust_N"), py::arg("limits"))
+      .def("env_act", &PyBatch::env_act, py::arg("actions"), py::arg("last_action"))
       .def("observation", &PyBatch::observation)
       .def("set_expert", &PyBatch::set_expert, py::arg("type"))
       .def("messages", &PyBatch::messages)
