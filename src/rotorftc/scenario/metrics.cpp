@@ -1,5 +1,6 @@
 #include "rotorftc/scenario/metrics.hpp"
 
+#include <bit>
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -142,11 +143,9 @@ void MetricsAccumulator::on_end(double t_s, sim::Status status) {
     // they are exactly the faulted rotors (a healed fault isolated and cleared is correct).
     std::uint32_t ever = d.ever_isolated;
     for (const int i : m_.isolated_rotors) ever |= 1u << i;
-    for (int i = 0; i < 32; ++i)
-      if ((ever & (1u << i)) != 0 && (cfg_.faulted_rotors & (1u << i)) == 0) ++m_.false_isolations;
+    m_.false_isolations = std::popcount(ever & ~cfg_.faulted_rotors);
     // First isolation before the first rotor fault (NaN onset: there is none, so any).
-    m_.false_alarm = (d.n_isolated > 0 || d.ever_isolated != 0) &&
-                    !(d.detection_time_s >= cfg_.rotor_fault_onset_s);
+    m_.false_alarm = ever != 0 && !(d.detection_time_s >= cfg_.rotor_fault_onset_s);
     m_.isolation_correct = ever == cfg_.faulted_rotors ? 1.0 : 0.0;
   }
 }

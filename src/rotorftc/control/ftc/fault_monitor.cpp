@@ -62,10 +62,14 @@ bool FaultMonitor::is_isolated(int i) const {
   return false;
 }
 
-void FaultMonitor::declare(double t_s, int i, double e) {
-  if (i < 0 || i >= a_.n_rotors() || is_isolated(i) || status_.n_isolated >= kMaxRotors) return;
+void FaultMonitor::isolate(int i) {
   status_.isolated[status_.n_isolated++] = i;
   status_.ever_isolated |= 1u << i;
+}
+
+void FaultMonitor::declare(double t_s, int i, double e) {
+  if (i < 0 || i >= a_.n_rotors() || is_isolated(i) || status_.n_isolated >= kMaxRotors) return;
+  isolate(i);
   if (status_.first_detection_s < 0) status_.first_detection_s = t_s;
   e_hat_[i] = std::clamp(e, 0.0, 1.0);
 }
@@ -290,13 +294,11 @@ void FaultMonitor::confirm(double t_s, const Hypothesis& raise) {
     streak_rotor_ = -1;
   }
   if (streak_ < params_.persistence) return;
-  status_.isolated[status_.n_isolated++] = raise.a;
-  status_.ever_isolated |= 1u << raise.a;
+  isolate(raise.a);
   status_.new_fault = raise.a;
   e_hat_[raise.a] = std::clamp(e_hat_[raise.a] + raise.de_a, 0.0, 1.0);
   if (raise.b >= 0) {
-    status_.isolated[status_.n_isolated++] = raise.b;
-    status_.ever_isolated |= 1u << raise.b;
+    isolate(raise.b);
     status_.new_fault2 = raise.b;
     e_hat_[raise.b] = std::clamp(e_hat_[raise.b] + raise.de_b, 0.0, 1.0);
   }

@@ -107,6 +107,7 @@ class FaultMonitor {
   void signatures(Signatures* sig) const;
   void estimate_isolated(const Signatures& sig, const Eigen::Vector4d& r);
   void revise(const Signatures& sig);
+  void isolate(int i);  // appends to the isolated list and to ever_isolated
   Hypothesis best_single(const Signatures& sig, const Eigen::Vector4d& r) const;
   Hypothesis best_pair(const Signatures& sig, const Eigen::Vector4d& r) const;
   void confirm(double t_s, const Hypothesis& raise);  // persistence, then isolation

@@ -512,7 +512,7 @@ FaultDiagnosis FtcIndiController::diagnosis() const {
   FaultDiagnosis d;
   const FaultMonitorStatus& fs = monitor_.status();
   if (fs.n_isolated > 0) d.detected_rotor = fs.isolated[0];
-  if (fs.ever_isolated != 0) d.detection_time_s = fs.first_detection_s;
+  d.detection_time_s = fs.first_detection_s;  // < 0 until the first isolation
   d.effectiveness_estimate = monitor_.effectiveness();
   d.isolates = true;
   d.n_isolated = fs.n_isolated;
