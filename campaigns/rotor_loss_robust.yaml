@@ -13,7 +13,8 @@
 # 10%, inertia 30%, each rotor's b 10%, the centre of mass 1 cm; latency.gyro_uncertainty_s: the
 # gyro up to 4 ms later than the preset's 2 ms, compensated at that upper end) and learns its
 # moment effectiveness (fdi.adapt_moment) and its collective thrust effectiveness
-# (fdi.adapt_thrust).
+# (fdi.adapt_thrust); a rotor it stops as lost is used again only once its estimate exceeds 0.3
+# (fdi.restart_threshold), and is out of the allocation while stopped.
 # Healthy flights (loss 0), 50% and complete losses of each rotor at t = 10 s, 20 vehicles each:
 # 4 rotors x 3 losses x 20 = 240 flights of 40 s.
 #   rotorftc campaign campaigns/rotor_loss_robust.yaml --out out/robust --jobs 2
@@ -31,6 +32,7 @@ set:
   controller.ftc.latency.gyro_uncertainty_s: 0.004  # the gyro may be up to 4 ms later than told
   controller.ftc.fdi.adapt_moment: true
   controller.ftc.fdi.adapt_thrust: true
+  controller.ftc.fdi.restart_threshold: 0.3  # a stopped rotor restarts only above 0.3, and is out of the allocation
   model_error.rotors: [{}, {}, {}, {}]  # one item per rotor, for the sampled keys below
 grid:
   faults.0.rotor: [1, 2, 3, 4]

@@ -90,6 +90,7 @@ void FtcIndiController::reset(const ControllerObservation& obs) {
                      : -a_.body().gravity_mps2);
   latency_.reset(obs.gyro_B_radps, obs.accel_B_mps2, rpm);
   e_used_ = RotorVector::Ones(n);
+  std::fill(std::begin(stopped_), std::end(stopped_), false);
   alloc_.set_effectiveness(e_used_);
   last_cmd_ = rpm;
   actuator_rpm_ = rpm;
@@ -110,9 +111,30 @@ void FtcIndiController::refresh_availability() {
   probe_.set_effectiveness(e_used_);
   const double tmax = (a_.B().row(0).transpose().cwiseProduct(w2max_)).sum();
   const RotorVector ones = RotorVector::Ones(n);
-  const Wrench big(2.0 * tmax, 0.0, 0.0, 0.0);
-  status_.thrust_held_N = probe_.allocate(big, Wrench(1.0, 300.0, 300.0, 300.0), ones).wrench[0];
-  status_.thrust_free_N = probe_.allocate(big, Wrench(1.0, 300.0, 300.0, 0.0), ones).wrench[0];
+  // Roll and pitch balanced to within what the declared centre-of-mass uncertainty c allows:
+  // the true roll and pitch moments of a thrust T may differ from the model's by up to c T, so
+  // a model moment inside that band is as good as zero. Without it, a model whose own centre of
+  // mass is off the rotors' (a perturbed or measured vehicle) can balance roll and pitch
+  // exactly only at no thrust once a rotor is lost and its opposite sits at its lower bound:
+  // the weighted least squares then trades the thrust away (measured: the limit fell from 16 N
+  // to 1 N 40 ms after a complete loss and the vehicle fell). The target moments are those of
+  // every rotor at its maximum, clipped to the band, with the band's T the probe's thrust
+  // (two refinements; c = 0, the default, is the exact balance).
+  Wrench big(2.0 * tmax, 0.0, 0.0, 0.0);
+  const double c = params_.uncertainty.com_offset_m;
+  const Wrench full = probe_.wrench_of(ones);
+  const auto band = [&](const Wrench& weights) {
+    double thrust = full[0];
+    for (int k = 0; k < (c > 0.0 ? 3 : 1); ++k) {
+      const double tol = c * thrust;
+      big[1] = std::clamp(full[1], -tol, tol);
+      big[2] = std::clamp(full[2], -tol, tol);
+      thrust = probe_.allocate(big, weights, ones).wrench[0];
+    }
+    return thrust;
+  };
+  status_.thrust_held_N = band(Wrench(1.0, 300.0, 300.0, 300.0));
+  status_.thrust_free_N = band(Wrench(1.0, 300.0, 300.0, 0.0));
   // ACAI at hover, as `rotorftc controllability` computes it (u = Omega^2 in [0, e_i
   // Omega_max_i^2], G = [m g, 0, 0, 0]), for the estimate; a rotor the controller treats as lost
   // (and stops) counts as lost. Allocation-free (fixed-capacity Eigen types); the inputs are
@@ -120,7 +142,7 @@ void FtcIndiController::refresh_availability() {
   for (int i = 0; i < n; ++i) {
     const double e = e_used_[i];
     u_acai_[i] =
-        (std::isfinite(e) && e >= params_.fdi.lost_threshold ? std::min(e, 1.0) : 0.0) * w2max_[i];
+        (std::isfinite(e) && e >= stop_threshold(i) ? std::min(e, 1.0) : 0.0) * w2max_[i];
   }
   // The weight in the model's thrust: m g / k_T (k_T = 1 without adapt_thrust).
   const Wrench G(a_.body().mass_kg * a_.body().gravity_mps2 / k_T_used_, 0.0, 0.0, 0.0);
@@ -172,15 +194,25 @@ void FtcIndiController::update_monitor(double t_s, const Vec3& gyro, const Vec3&
     events_.push(t_s, "fault_cleared", buf);
   }
   const RotorVector& e_hat = monitor_.effectiveness();
+  for (int i = 0; i < a_.n_rotors(); ++i) stopped_[i] = e_hat[i] < stop_threshold(i);
   const bool k_moved = std::abs(monitor_.thrust_scale() - k_T_used_) > 0.01;
   if (k_moved) k_T_used_ = monitor_.thrust_scale();
+  // With the stop's hysteresis (fdi.restart_threshold), a stopped rotor is out of the
+  // allocation as well: its estimate is frozen where the rotor slowed below observability and
+  // says nothing of what it gives at the speed it is held at (its minimum). Without it, the
+  // allocation keeps the small estimate a complete loss leaves (the defaults are tuned to it).
+  RotorVector e_alloc = e_hat;
+  if (params_.fdi.restart_threshold > params_.fdi.lost_threshold)
+    for (int i = 0; i < a_.n_rotors(); ++i)
+      if (stopped_[i]) e_alloc[i] = 0.0;
   if ((e_hat - e_used_).cwiseAbs().maxCoeff() > 2e-3) {
     e_used_ = e_hat;
-    alloc_.set_effectiveness(e_used_);
+    alloc_.set_effectiveness(e_alloc);
     refresh_availability();
   } else {
     if (k_moved) refresh_availability();
-    if ((e_hat - alloc_.effectiveness()).cwiseAbs().maxCoeff() > 0.0) alloc_.set_effectiveness(e_hat);
+    if ((e_alloc - alloc_.effectiveness()).cwiseAbs().maxCoeff() > 0.0)
+      alloc_.set_effectiveness(e_alloc);
   }
 }
 
@@ -296,9 +328,8 @@ void FtcIndiController::position_step(const ControllerObservation& obs, Step* st
     p_pos -= -a_c / (Om * Om);
     v_pos -= -Vec3::UnitZ().cross(a_c) / Om;
   }
-  const RotorVector& e_hat = monitor_.effectiveness();
   int lost = 0;
-  for (int i = 0; i < a_.n_rotors(); ++i) lost += e_hat[i] < params_.fdi.lost_threshold ? 1 : 0;
+  for (int i = 0; i < a_.n_rotors(); ++i) lost += stopped_[i] ? 1 : 0;
   st->dual = st->reduced && lost >= 2;
   if (st->dual && !dual_) position_dual_.reset(position_reduced_.status().integral_mps2);
   dual_ = st->dual;
@@ -383,14 +414,45 @@ const WlsResult& FtcIndiController::allocate(const Step& st, RotorVector* cmd) {
   const double u_share = tsum > 0 ? std::clamp(st.thrust_cmd_N / tsum, 0.0, 1.0) : 0.0;
   RotorVector u_pref(n);
   for (int i = 0; i < n; ++i)
-    u_pref[i] = e_hat[i] < params_.fdi.lost_threshold ? alloc_.u_min()[i] : u_share;
-  // The moment the model's rotors must give: M over the learned scale (1 without adaptation).
-  const Vec3 M = st.M.cwiseQuotient(monitor_.moment_scale());
+    u_pref[i] = stopped_[i] ? alloc_.u_min()[i] : u_share;
+  // The moment the model's rotors must give: M over the learned scale (1 without adaptation),
+  // each axis clipped to the range the rotors can give about it (every rotor at the end of its
+  // range that pushes that way; the allocation's effectiveness, so a rotor out of it counts for
+  // nothing). A demand beyond that range cannot be met by any command, and left as it is, its
+  // residual outweighs the thrust: a rotor whose model has the slightest effect of the wrong
+  // sign on that axis is then turned off with the thrust it carries. On roll and pitch, a rotor
+  // whose moment arm about the axis is within the declared centre-of-mass uncertainty
+  // (uncertainty.com_offset_m; the arm B_axis,i / B_T,i) cannot be told from one with no arm:
+  // it counts at its share of the thrust, not at an end of its range, so it is not turned off
+  // to remove a moment the model cannot vouch for. Measured on campaigns/rotor_loss_robust.yaml
+  // (docs/ftc.md 6b): after a complete loss the spin-up's roll demand, 7 N m against none
+  // available, took both cross rotors down through the 0.02-0.06 N m of roll that the model's
+  // centre-of-mass offset gives them, and the vehicle fell (33 of 80 complete losses flown;
+  // 53 with the clip, 69 with the arm tolerance). In the exact model the cross rotors' arms
+  // are zero and the clip moves nothing but the last bits.
+  Vec3 M = st.M.cwiseQuotient(monitor_.moment_scale());
+  const RotorVector& e_alloc = alloc_.effectiveness();
+  const double arm_tol = params_.uncertainty.com_offset_m;
+  for (int ax = 0; ax < 3; ++ax) {
+    double lo = 0.0, hi = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double b = a_.B()(ax + 1, i) * e_alloc[i] * w2max_[i];
+      if (ax < 2 && std::abs(a_.B()(ax + 1, i)) <= arm_tol * a_.B()(0, i)) {
+        lo += b * u_pref[i];
+        hi += b * u_pref[i];
+      } else {
+        const double umin = alloc_.u_min()[i];
+        lo += b * (b < 0.0 ? 1.0 : umin);
+        hi += b * (b > 0.0 ? 1.0 : umin);
+      }
+    }
+    M[ax] = std::clamp(M[ax], lo, hi);
+  }
   const WlsResult& res =
       alloc_.allocate(Wrench(st.thrust_cmd_N, M.x(), M.y(), M.z()), weights, u_pref);
   *cmd = res.omega_cmd_rpm;
   for (int i = 0; i < n; ++i)
-    if (e_hat[i] < params_.fdi.lost_threshold) (*cmd)[i] = a_.speed_min_rpm()[i];
+    if (stopped_[i]) (*cmd)[i] = a_.speed_min_rpm()[i];
   return res;
 }
 
@@ -522,3 +584,4 @@ FaultDiagnosis FtcIndiController::diagnosis() const {
 }
 
 }  // namespace rotorftc::control::ftc
+

@@ -107,6 +107,12 @@ class FtcIndiController final : public Controller {
   void update_coupling_assist(const Step& st, const Wrench& allocated, const Vec3& w,
                               const RotorVector& rpm);
   void refresh_availability();
+  // The estimate below which rotor i counts as lost (and is stopped): lost_threshold, or
+  // restart_threshold while it is stopped (the hysteresis of fdi.restart_threshold).
+  double stop_threshold(int i) const {
+    return stopped_[i] ? std::max(params_.fdi.lost_threshold, params_.fdi.restart_threshold)
+                       : params_.fdi.lost_threshold;
+  }
   void set_mode(double t_s, FtcMode m, const char* reason);
 
   model::Airframe a_;
@@ -118,6 +124,7 @@ class FtcIndiController final : public Controller {
   LatencyPredictor latency_;
   WlsAllocator alloc_, probe_;
   RotorVector last_cmd_, actuator_rpm_, e_used_, w2max_, u_acai_;
+  bool stopped_[kMaxRotors] = {};  // rotor counted as lost (stop_threshold), updated each step
   double actuator_decay_;
   double e_solved_ = -1.0;
   // The collective thrust scale (monitor_.thrust_scale()) the ACAI and the equilibrium were last

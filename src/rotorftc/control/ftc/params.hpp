@@ -51,6 +51,10 @@ struct FaultMonitorParams {
   double estimation_time_constant_s = 0.02;
   double thrust_weight = 0.1;    // weight of the accelerometer residual (vs rad/s^2)
   double lost_threshold = 0.05;  // e_hat below this: rotor lost
+  // Hysteresis of the stop: a rotor stopped for an estimate below lost_threshold is used again
+  // only once its estimate exceeds restart_threshold (0, or anything below lost_threshold:
+  // lost_threshold, no hysteresis).
+  double restart_threshold = 0.0;
   int max_faults = 2;            // rotors that can be isolated (1 or 2)
   bool pair_hypotheses = true;   // also fit pairs when no single rotor explains r
   // Revision: an isolated rotor whose estimate, while it is observable, stays at or above
@@ -100,6 +104,9 @@ struct FaultMonitorParams {
              "weight of the accelerometer (thrust) residual against the moment residual");
     v.number("lost_threshold", &P::lost_threshold, "", Range::closed_open(0, 0.5),
              "an estimated effectiveness below this counts as a lost rotor");
+    v.number("restart_threshold", &P::restart_threshold, "", Range::closed_open(0, 1),
+             "a rotor stopped as lost is used again only above this estimate (hysteresis; "
+             "below lost_threshold: lost_threshold)");
     v.integer("max_faults", &P::max_faults, "", Range::closed(1, 2),
               "rotors that can be isolated (1 or 2)");
     v.boolean("pair_hypotheses", &P::pair_hypotheses,
