@@ -232,7 +232,7 @@ def test_bad_settings_are_refused():
 def test_observation_and_reward_are_the_documented_functions_of_the_flight(observation, reward):
     # The features, rewards and outcome are computed beside each flight's step; here they are
     # recomputed with numpy from the flight's observation (BatchSimulation.step's dict) as the
-    # module's doc defines them, and must agree exactly.
+    # module's doc defines them, and must agree exactly (the rewards to an ulp of exp()).
     over = dict(DEFAULT_OVERRIDES, duration_s=5.0)
     venv = VectorRotorFailureEnv(6, overrides=over, observation=observation, reward=reward,
                                  action_type="thrust_rates", max_position_error_m=0.05)
@@ -261,7 +261,9 @@ def test_observation_and_reward_are_the_documented_functions_of_the_flight(obser
              "euler_rad": o["euler_rad"], "rates_radps": o["rates_radps"], "action": a,
              "terminated": np.zeros(6, dtype=bool), "dt_s": venv.dt_s,
              "duration_s": venv.duration_s}
-        np.testing.assert_array_equal(r[live], REWARDS[reward](d)[live])
+        # exp() is libm's in the module and numpy's (often a SIMD one) here: equal to an ulp,
+        # not always to the bit (1 ulp apart on this machine's numpy)
+        np.testing.assert_allclose(r[live], REWARDS[reward](d)[live], rtol=1e-13, atol=0)
         for i in np.flatnonzero(ended):
             f = info["final_obs"][i]
             far = np.linalg.norm(f[:3]) > 0.05 if observation == "truth" else None

@@ -428,12 +428,15 @@ const WlsResult& FtcIndiController::allocate(const Step& st, RotorVector* cmd) {
   // (docs/ftc.md 6b): after a complete loss the spin-up's roll demand, 7 N m against none
   // available, took both cross rotors down through the 0.02-0.06 N m of roll that the model's
   // centre-of-mass offset gives them, and the vehicle fell (33 of 80 complete losses flown;
-  // 53 with the clip, 69 with the arm tolerance). In the exact model the cross rotors' arms
-  // are zero and the clip moves nothing but the last bits.
+  // 53 with the clip, 69 with the arm tolerance). Only with that uncertainty declared: the clip
+  // alone changes how an infeasible demand is traded between the axes, and on the X quad with
+  // rotor reaction torque it took the complete loss of rotor 3 from under 3 m of altitude lost
+  // to 5.9 m (test Rotors/FtcQuadX.SingleRotorTargetsWithReactionTorque), so the default
+  // allocation is left as it was tuned.
   Vec3 M = st.M.cwiseQuotient(monitor_.moment_scale());
   const RotorVector& e_alloc = alloc_.effectiveness();
   const double arm_tol = params_.uncertainty.com_offset_m;
-  for (int ax = 0; ax < 3; ++ax) {
+  for (int ax = 0; ax < 3 && arm_tol > 0.0; ++ax) {
     double lo = 0.0, hi = 0.0;
     for (int i = 0; i < n; ++i) {
       const double b = a_.B()(ax + 1, i) * e_alloc[i] * w2max_[i];
