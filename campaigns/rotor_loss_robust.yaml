@@ -14,7 +14,9 @@
 # gyro up to 4 ms later than the preset's 2 ms, compensated at that upper end) and learns its
 # moment effectiveness (fdi.adapt_moment) and its collective thrust effectiveness
 # (fdi.adapt_thrust); a rotor it stops as lost is used again only once its estimate exceeds 0.3
-# (fdi.restart_threshold), and is out of the allocation while stopped.
+# (fdi.restart_threshold), and is out of the allocation while stopped; a rotor's loss is raised
+# when it exceeds what the declared uncertainty can cause along that rotor's own signature
+# (fdi.hypothesis_bound).
 # Healthy flights (loss 0), 50% and complete losses of each rotor at t = 10 s, 20 vehicles each:
 # 4 rotors x 3 losses x 20 = 240 flights of 40 s.
 #   rotorftc campaign campaigns/rotor_loss_robust.yaml --out out/robust --jobs 2
@@ -33,6 +35,7 @@ set:
   controller.ftc.fdi.adapt_moment: true
   controller.ftc.fdi.adapt_thrust: true
   controller.ftc.fdi.restart_threshold: 0.3  # a stopped rotor restarts only above 0.3, and is out of the allocation
+  controller.ftc.fdi.hypothesis_bound: true  # each rotor's loss tested against the bound along its own signature
   model_error.rotors: [{}, {}, {}, {}]  # one item per rotor, for the sampled keys below
 grid:
   faults.0.rotor: [1, 2, 3, 4]

@@ -230,6 +230,123 @@ TEST(FtcFlight, RobustConfigurationCarriesThirtyPercentMoreInertia) {
                                "what the configuration buys";
 }
 
+// One of the randomised vehicles of campaigns/rotor_loss_robust.yaml (its run 44: the model's
+// centre of mass 2-4 mm off, each rotor's b and d off by up to 9 %, the motors 0.8-1.7x their
+// modelled bandwidth, the gyro 2 ms later than told), on the realistic preset, loses rotor 1
+// completely. With rotor 1 gone and its opposite idle, only the two cross rotors (3 and 4) can
+// carry the weight: sqrt(m g / (2 b)) = 6233 rpm against their 6250 rpm maximum on the S500, so
+// through the spin-up they must run near full speed. Before the moment demand was clipped to
+// what the rotors can give (and the cross rotors' arms within the declared centre-of-mass
+// uncertainty counted at their thrust share), the spin-up's unattainable roll demand took them
+// to 0-2600 rpm through the small roll moment the model gives them, and the vehicle fell 11 m
+// in 1.6 s. The same vehicle then completes the flight and comes back into the 0.1 m band.
+// What campaigns/rotor_loss_robust.yaml declares and learns (its set: lines), with `more`.
+std::vector<std::string> robust_declaration(std::vector<std::string> more) {
+  std::vector<std::string> v = {"controller.ftc.uncertainty.mass=0.1",
+                                "controller.ftc.uncertainty.inertia=0.3",
+                                "controller.ftc.uncertainty.rotor_thrust_coefficient=0.1",
+                                "controller.ftc.uncertainty.com_offset_m=0.01",
+                                "controller.ftc.latency.gyro_uncertainty_s=0.004",
+                                "controller.ftc.fdi.adapt_moment=true",
+                                "controller.ftc.fdi.adapt_thrust=true",
+                                "model_error.rotors=[{}, {}, {}, {}]"};
+  v.insert(v.end(), more.begin(), more.end());
+  return v;
+}
+
+TEST(FtcFlight, ARandomisedVehicleKeepsItsCrossRotorsCarryingTheWeight) {
+  const std::vector<std::string> vehicle = robust_declaration({
+      "controller.ftc.fdi.restart_threshold=0.3",
+      "faults.0.rotor=1",
+      "faults.0.loss=1.0",
+      "model_error.mass_scale=1.0402",
+      "model_error.inertia_scale=1.0642",
+      "model_error.rotors.0.thrust_coeff_scale=0.9964",
+      "model_error.rotors.1.thrust_coeff_scale=0.9662",
+      "model_error.rotors.2.thrust_coeff_scale=0.9681",
+      "model_error.rotors.3.thrust_coeff_scale=1.0039",
+      "model_error.rotors.0.torque_coeff_scale=1.0425",
+      "model_error.rotors.1.torque_coeff_scale=0.9492",
+      "model_error.rotors.2.torque_coeff_scale=1.0271",
+      "model_error.rotors.3.torque_coeff_scale=0.9142",
+      "model_error.rotors.0.motor_bandwidth_scale=1.4231",
+      "model_error.rotors.1.motor_bandwidth_scale=1.7152",
+      "model_error.rotors.2.motor_bandwidth_scale=0.7771",
+      "model_error.rotors.3.motor_bandwidth_scale=1.6022",
+      "model_error.com_offset_x_m=0.00239",
+      "model_error.com_offset_y_m=-0.002355",
+      "model_error.com_offset_z_m=-0.003663",
+      "model_error.gyro_delay_steps=1"});
+  std::vector<std::string> spin_up = vehicle;
+  spin_up.push_back("duration_s=11");
+  const Flight s = fly("realistic/fault50.yaml", spin_up, 10.1);
+  ASSERT_TRUE(s.completed()) << s.out.metrics.status_reason;
+  for (int i : {2, 3})
+    EXPECT_GT(s.probe->late_rpm_mean(i), 0.85 * 6250.0)
+        << "rotor " << i + 1 << " between 10.1 and 11 s";
+  std::vector<std::string> whole = vehicle;
+  whole.push_back("duration_s=40");
+  const Flight f = fly("realistic/fault50.yaml", whole);
+  ASSERT_TRUE(f.completed()) << f.out.metrics.status_reason;
+  EXPECT_TRUE(f.out.metrics.recovered);
+  EXPECT_EQ(f.out.metrics.false_isolations, 0);
+}
+
+// fdi.hypothesis_bound on another randomised vehicle (run 39 of campaigns/rotor_loss_robust.yaml:
+// the model's centre of mass 6 mm off in x and in y, rotors 1-3 10 % weaker in the model than
+// they are). Its rotor 1 loses half its thrust. The norm test (|r| above the floor plus the
+// whole bound) never fires: the bound sums every rotor's 10 % and the centre of mass on every
+// axis, 38 rad/s^2 at hover, against the 41 rad/s^2 the loss leaves once rotor 1 is at full
+// speed. Along rotor 1's own signature (roll) the declared errors can explain an apparent loss
+// of about (2 x 10 % of a side rotor's roll + 6 mm x T / Ixx) / rotor 1's roll, 0.2-0.4, and the
+// fitted loss is 0.55: the per-hypothesis test isolates rotor 1 and nothing else. The same
+// vehicle healthy raises no alarm either way, over 40 s.
+TEST(FtcFlight, APerHypothesisBoundDetectsAHalfLossTheNormBoundHides) {
+  const std::vector<std::string> vehicle = robust_declaration({
+      "duration_s=25",
+      "faults.0.rotor=1",
+      "model_error.mass_scale=0.99297",
+      "model_error.inertia_scale=0.90219",
+      "model_error.rotors.0.thrust_coeff_scale=1.1098",
+      "model_error.rotors.1.thrust_coeff_scale=1.1105",
+      "model_error.rotors.2.thrust_coeff_scale=1.0886",
+      "model_error.rotors.3.thrust_coeff_scale=0.95155",
+      "model_error.rotors.0.torque_coeff_scale=0.94464",
+      "model_error.rotors.1.torque_coeff_scale=1.1082",
+      "model_error.rotors.2.torque_coeff_scale=1.0099",
+      "model_error.rotors.3.torque_coeff_scale=0.99688",
+      "model_error.rotors.0.motor_bandwidth_scale=1.2803",
+      "model_error.rotors.1.motor_bandwidth_scale=0.95747",
+      "model_error.rotors.2.motor_bandwidth_scale=0.95328",
+      "model_error.rotors.3.motor_bandwidth_scale=0.76311",
+      "model_error.com_offset_x_m=0.0062386",
+      "model_error.com_offset_y_m=0.0058825",
+      "model_error.com_offset_z_m=-0.0043951"});
+  std::vector<std::string> norm = vehicle, per = vehicle;
+  norm.push_back("faults.0.loss=0.5");
+  per.push_back("faults.0.loss=0.5");
+  per.push_back("controller.ftc.fdi.hypothesis_bound=true");
+  const Flight n = fly("realistic/fault50.yaml", norm);
+  ASSERT_TRUE(n.completed()) << n.out.metrics.status_reason;
+  EXPECT_EQ(n.count_events("fault_detected"), 0)
+      << "the norm test now detects this loss: the test no longer shows what the key buys";
+  const Flight f = fly("realistic/fault50.yaml", per);
+  ASSERT_TRUE(f.completed()) << f.out.metrics.status_reason;
+  EXPECT_TRUE(f.has_event("fault_detected", "rotor 1:"));
+  EXPECT_EQ(f.count_events("fault_detected"), 1);
+  EXPECT_EQ(f.out.metrics.false_isolations, 0);
+  EXPECT_EQ(f.out.metrics.isolation_correct, 1.0);
+  for (const bool on : {false, true}) {
+    std::vector<std::string> healthy = vehicle;
+    healthy.push_back("faults.0.loss=0");
+    healthy.push_back("duration_s=40");
+    healthy.push_back(std::string("controller.ftc.fdi.hypothesis_bound=") + (on ? "true" : "false"));
+    const Flight h = fly("realistic/fault50.yaml", healthy);
+    ASSERT_TRUE(h.completed()) << h.out.metrics.status_reason;
+    EXPECT_FALSE(h.out.metrics.false_alarm) << "hypothesis_bound " << on;
+  }
+}
+
 // from_scenario and an explicit latency are refused together, naming the full key.
 // Revisable isolation (fdi.clear_effectiveness): a 30 % loss of rotor 1 from 10 s that heals at
 // 15 s. Isolated, then, once the rotor gives its full thrust again, its estimate climbs back to 1

@@ -178,6 +178,7 @@ Eigen::Vector4d FaultMonitor::residual(const Wrench& pred) {
     const double bMn = bM.norm();  // (as norm, then squared: the form before the new terms)
     const double bTt = u.motor_bandwidth > 0 ? bT + sqrt_wT_ * bT_motor / mass : bT;
     status_.residual_bound = std::sqrt(bTt * bTt + bMn * bMn);
+    bound_rows_ << bTt, bM;
   } else {
     status_.residual_bound = 0.0;
   }
@@ -260,6 +261,16 @@ FaultMonitor::Hypothesis FaultMonitor::best_single(const Signatures& sig,
     }
   }
   return best;
+}
+
+// Each row of the model-error part of r is within its bound b, so its component along h_j is at
+// most sum_rows |h_j| b (Hoelder), an apparent loss of that over |h_j|^2; the floor (noise, what
+// is not modelled) adds floor / |h_j|. A loss beyond both is evidence the declared uncertainty
+// cannot explain, whatever the other rows hold: the test of fdi.hypothesis_bound.
+double FaultMonitor::hypothesis_threshold(const Signatures& sig, int j) const {
+  const Eigen::Vector4d& h = sig.h[j];
+  const double hh = h.squaredNorm();
+  return (h.cwiseAbs().dot(bound_rows_) + params_.residual_floor_radps2 * std::sqrt(hh)) / hh;
 }
 
 FaultMonitor::Hypothesis FaultMonitor::best_pair(const Signatures& sig,
@@ -379,9 +390,17 @@ void FaultMonitor::update(double t_s, const Vec3& gyro, const Vec3& accel, const
   status_.candidate_explained = single.explained;
   status_.candidate2 = -1;
   const bool big = residual_significant();
+  // The single-rotor test: |r| above the floor plus the whole bound, or (hypothesis_bound) the
+  // candidate's fitted loss above what the bound and the floor can cause along its signature.
+  const bool single_big =
+      params_.hypothesis_bound && single.a >= 0
+          ? status_.residual_norm >= params_.residual_floor_radps2 &&
+                -single.de_a >= hypothesis_threshold(sig, single.a)
+          : big;
   Hypothesis raise;
   if (single.a >= 0 && single.de_a <= -params_.detection_threshold &&
-      single.explained >= params_.explained_min && big && status_.n_isolated < params_.max_faults) {
+      single.explained >= params_.explained_min && single_big &&
+      status_.n_isolated < params_.max_faults) {
     raise = single;
   } else if (params_.pair_hypotheses && big && single.explained < params_.explained_min &&
              status_.n_isolated + 2 <= params_.max_faults) {

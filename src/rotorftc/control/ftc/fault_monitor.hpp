@@ -109,6 +109,9 @@ class FaultMonitor {
   void revise(const Signatures& sig);
   void isolate(int i);  // appends to the isolated list and to ever_isolated
   Hypothesis best_single(const Signatures& sig, const Eigen::Vector4d& r) const;
+  // The apparent loss of rotor j that the declared uncertainty and the floor can cause along its
+  // signature: (sum_rows |h_j| b + floor |h_j|) / |h_j|^2 (fdi.hypothesis_bound).
+  double hypothesis_threshold(const Signatures& sig, int j) const;
   Hypothesis best_pair(const Signatures& sig, const Eigen::Vector4d& r) const;
   void confirm(double t_s, const Hypothesis& raise);  // persistence, then isolation
   // Extends the fits' freeze while a fault is suspected (a detection streak, or a residual the
@@ -138,6 +141,8 @@ class FaultMonitor {
   // Collective thrust fit: the scale and its weighted sums.
   double k_T_ = 1.0, sxx_T_ = 0.0, sxy_T_ = 0.0;
   bool adapt_started_ = false;
+  // This step's bound of the declared uncertainty per row of r (thrust, weighted; p', q', r').
+  Eigen::Vector4d bound_rows_ = Eigen::Vector4d::Zero();
   FaultMonitorStatus status_;
 };
 

@@ -257,7 +257,12 @@ void FtcIndiController::update_mode(double t_s) {
 // The spinning equilibrium of the failed rotor, solved again when its estimate moves by 0.02,
 // and the largest thrust along it with reduced_speed_headroom on the busiest rotor.
 void FtcIndiController::refresh_equilibrium(int failed) {
-  const RotorVector& e_hat = monitor_.effectiveness();
+  // With the stop's hysteresis the equilibrium is solved for what the rotors are commanded to
+  // give: a stopped rotor gives nothing (the allocation's effectiveness), not its frozen
+  // estimate at failed_usable_fraction of its speed.
+  const RotorVector& e_hat = params_.fdi.restart_threshold > params_.fdi.lost_threshold
+                                 ? alloc_.effectiveness()
+                                 : monitor_.effectiveness();
   if (e_solved_ >= 0 && std::abs(e_hat[failed] - e_solved_) <= 0.02 && k_T_solved_ == k_T_used_)
     return;
   status_.equilibrium = solve_spin_equilibrium(a_, e_hat, failed, params_.spin, 1.0 / k_T_used_);

@@ -63,6 +63,10 @@ struct FaultMonitorParams {
   // 0: an isolation is final.
   double clear_effectiveness = 0.0;
   double clear_time_s = 0.5;
+  // The single-rotor test per hypothesis: a candidate rotor is raised when its fitted loss
+  // exceeds what the declared uncertainty and the floor can cause along its own signature,
+  // instead of when |r| exceeds the floor plus the norm of the whole bound.
+  bool hypothesis_bound = false;
   // Moment effectiveness adaptation (adaptive INDI, after Smeur et al. 2016): per axis, the
   // scale k of the rotors' modelled angular acceleration I^-1 B_M diag(e_hat) w, fitted by
   // exponentially weighted least squares on the high-passed (bias-free) filtered signals
@@ -116,6 +120,10 @@ struct FaultMonitorParams {
              "is observable is cleared (healed, or wrongly isolated); 0: isolation is final");
     v.number("clear_time_s", &P::clear_time_s, "s", Range::open(0, 1e3),
              "how long the estimate must stay at or above clear_effectiveness");
+    v.boolean("hypothesis_bound", &P::hypothesis_bound,
+              "raise a single-rotor fault when its fitted loss exceeds what the declared "
+              "uncertainty and the floor can cause along that rotor's signature (instead of |r| "
+              "above the floor plus the whole bound)");
     v.boolean("adapt_moment", &P::adapt_moment,
               "learn a per-axis scale of the modelled rotor moments (inertia and thrust "
               "coefficient error) from the high-passed angular acceleration");
