@@ -127,8 +127,8 @@ void FtcIndiController::refresh_availability() {
     double thrust = full[0];
     for (int k = 0; k < (c > 0.0 ? 3 : 1); ++k) {
       const double tol = c * thrust;
-      big[1] = std::clamp(full[1], -tol, tol);
-      big[2] = std::clamp(full[2], -tol, tol);
+      big[1] = c > 0.0 ? std::clamp(full[1], -tol, tol) : 0.0;
+      big[2] = c > 0.0 ? std::clamp(full[2], -tol, tol) : 0.0;
       thrust = probe_.allocate(big, weights, ones).wrench[0];
     }
     return thrust;
