@@ -592,4 +592,3 @@ FaultDiagnosis FtcIndiController::diagnosis() const {
 }
 
 }  // namespace rotorftc::control::ftc
-
