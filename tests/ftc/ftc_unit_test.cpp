@@ -324,6 +324,67 @@ TEST(FtcFdi, ResidualBoundAtHoverByHand) {
   EXPECT_EQ(none.status().residual_bound, 0.0);
 }
 
+// fdi.hypothesis_bound by hand. At a still hover (gyro 0, accelerometer -g) rotor 1 is measured
+// turning with (1 + delta) times its hover square: the model expects roll (and thrust and yaw)
+// the body does not show, r = -(delta / (1 + delta)) h_1, an apparent loss L = delta / (1 + delta)
+// of rotor 1 that explains all of r. Declared: each rotor's b 10 %, the centre of mass 1 cm.
+// The bound of each row of r, worked out from section 6a's terms: thrust sqrt(w_T) u_r T / m;
+// roll u_r L b (w_1^2 + w_2^2) / Ixx + c T / Ixx (rotors 1 and 2 are on the y arm); pitch
+// u_r L b (w_3^2 + w_4^2) / Iyy + c T / Iyy; yaw u_r d sum w_i^2 / Izz. Rotor 1's threshold is
+// (sum_rows |h_1| b + floor |h_1|) / |h_1|^2 with h_1 = [sqrt(w_T) b w_1^2 / m, L b w_1^2 / Ixx,
+// 0, d w_1^2 / Izz]. A loss 0.03 above it is raised on rotor 1 within a few steps, one 0.03 below
+// is not; the norm test (|r| above the floor plus the norm of the bound) raises neither.
+TEST(FtcFdi, PerHypothesisThresholdByHand) {
+  const model::Airframe a(kVehicle);
+  FaultMonitorParams fdi;
+  fdi.uncertainty.rotor_thrust_coefficient = 0.1;
+  fdi.uncertainty.com_offset_m = 0.01;
+  const double g = kVehicle.gravity_mps2, m = kVehicle.mass_kg;
+  const double w2h = m * g / (4.0 * kB);
+  const double d = kVehicle.torque_coeff_Nm_per_rpm2;
+  const Vec3& I = kVehicle.inertia_kgm2;
+  const double sw = std::sqrt(fdi.thrust_weight), ur = 0.1, c = 0.01, floor = 3.0;
+  // Apparent loss minus rotor 1's threshold, and |r| minus (floor + the bound's norm).
+  auto margins = [&](double delta) {
+    const double w1 = (1.0 + delta) * w2h, T = kB * w2h * (4.0 + delta);
+    const Eigen::Vector4d b(sw * ur * T / m, ur * kL * kB * (w1 + w2h) / I.x() + c * T / I.x(),
+                            ur * kL * kB * 2.0 * w2h / I.y() + c * T / I.y(),
+                            ur * d * w2h * (4.0 + delta) / I.z());
+    const Eigen::Vector4d h(sw * kB * w1 / m, kL * kB * w1 / I.x(), 0.0, d * w1 / I.z());
+    const double L = delta / (1.0 + delta);
+    const double thr = (h.cwiseAbs().dot(b) + floor * h.norm()) / h.squaredNorm();
+    return std::pair<double, double>{L - thr, L * h.norm() - (floor + b.norm())};
+  };
+  // delta where the apparent loss is the threshold +- 0.03 (the margin rises with delta)
+  auto solve = [&](double target) {
+    double lo = 0.0, hi = 3.0;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (margins(mid).first < target ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  auto first_fault = [&](double delta, bool per_hypothesis) {
+    FaultMonitorParams p = fdi;
+    p.hypothesis_bound = per_hypothesis;
+    FaultMonitor mon(a, p, 2e-3);
+    RotorVector rpm = RotorVector::Constant(4, std::sqrt(w2h));
+    rpm[0] = std::sqrt((1.0 + delta) * w2h);
+    mon.reset(Vec3::Zero(), rpm, -g);
+    for (int n = 0; n < 50; ++n) {
+      mon.update(2e-3 * n, Vec3::Zero(), Vec3(0, 0, -g), rpm);
+      if (mon.status().new_fault >= 0) return mon.status().new_fault;
+    }
+    return -1;
+  };
+  const double above = solve(0.03), below = solve(-0.03);
+  ASSERT_GT(above / (1.0 + above), fdi.detection_threshold);  // the usual test is passed
+  ASSERT_LT(margins(above).second, 0.0) << "the norm test would raise it too";
+  EXPECT_EQ(first_fault(above, true), 0);
+  EXPECT_EQ(first_fault(below, true), -1);
+  EXPECT_EQ(first_fault(above, false), -1);
+}
+
 // The motor-bandwidth term of the bound, by hand. With the speeds from a motor model whose
 // bandwidth is off by u, a square changing at R = d(Omega^2)/dt is off by u R / omega0 (the
 // model's lag 1 / omega0 against the motor's). At a steady hover R = 0 and the term is zero.
