@@ -1,7 +1,7 @@
 #include "rotorftc/scenario/metrics.hpp"
 
-#include <bit>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <nlohmann/json.hpp>
 

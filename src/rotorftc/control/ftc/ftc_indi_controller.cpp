@@ -202,7 +202,7 @@ void FtcIndiController::update_monitor(double t_s, const Vec3& gyro, const Vec3&
   // says nothing of what it gives at the speed it is held at (its minimum). Without it, the
   // allocation keeps the small estimate a complete loss leaves (the defaults are tuned to it).
   RotorVector e_alloc = e_hat;
-  if (params_.fdi.restart_threshold > params_.fdi.lost_threshold)
+  if (stop_hysteresis())
     for (int i = 0; i < a_.n_rotors(); ++i)
       if (stopped_[i]) e_alloc[i] = 0.0;
   if ((e_hat - e_used_).cwiseAbs().maxCoeff() > 2e-3) {
@@ -260,9 +260,7 @@ void FtcIndiController::refresh_equilibrium(int failed) {
   // With the stop's hysteresis the equilibrium is solved for what the rotors are commanded to
   // give: a stopped rotor gives nothing (the allocation's effectiveness), not its frozen
   // estimate at failed_usable_fraction of its speed.
-  const RotorVector& e_hat = params_.fdi.restart_threshold > params_.fdi.lost_threshold
-                                 ? alloc_.effectiveness()
-                                 : monitor_.effectiveness();
+  const RotorVector& e_hat = stop_hysteresis() ? alloc_.effectiveness() : monitor_.effectiveness();
   if (e_solved_ >= 0 && std::abs(e_hat[failed] - e_solved_) <= 0.02 && k_T_solved_ == k_T_used_)
     return;
   status_.equilibrium = solve_spin_equilibrium(a_, e_hat, failed, params_.spin, 1.0 / k_T_used_);

@@ -107,11 +107,16 @@ class FtcIndiController final : public Controller {
   void update_coupling_assist(const Step& st, const Wrench& allocated, const Vec3& w,
                               const RotorVector& rpm);
   void refresh_availability();
+  // fdi.restart_threshold above lost_threshold: the stop has a hysteresis, and a stopped rotor is
+  // out of the allocation and the spinning equilibrium.
+  bool stop_hysteresis() const {
+    return params_.fdi.restart_threshold > params_.fdi.lost_threshold;
+  }
   // The estimate below which rotor i counts as lost (and is stopped): lost_threshold, or
-  // restart_threshold while it is stopped (the hysteresis of fdi.restart_threshold).
+  // restart_threshold while it is stopped with the hysteresis on.
   double stop_threshold(int i) const {
-    return stopped_[i] ? std::max(params_.fdi.lost_threshold, params_.fdi.restart_threshold)
-                       : params_.fdi.lost_threshold;
+    return stopped_[i] && stop_hysteresis() ? params_.fdi.restart_threshold
+                                            : params_.fdi.lost_threshold;
   }
   void set_mode(double t_s, FtcMode m, const char* reason);
 
