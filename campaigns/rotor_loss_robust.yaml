@@ -16,7 +16,10 @@
 # (fdi.adapt_thrust); a rotor it stops as lost is used again only once its estimate exceeds 0.3
 # (fdi.restart_threshold), and is out of the allocation while stopped; a rotor's loss is raised
 # when it exceeds what the declared uncertainty can cause along that rotor's own signature
-# (fdi.hypothesis_bound).
+# (fdi.hypothesis_bound). While spinning, the rate loop predicts 6 ms further than the delay's
+# upper end (latency.gyro_lead_s: phase lead for the spinning hover's 60 1/s rate loop), and the
+# moment scale moves at most 1/s (fdi.adapt_rate_limit_1ps: a fault's first milliseconds cannot
+# carry it to a bound before the detection freezes it).
 # Healthy flights (loss 0), 50% and complete losses of each rotor at t = 10 s, 20 vehicles each:
 # 4 rotors x 3 losses x 20 = 240 flights of 40 s.
 #   rotorftc campaign campaigns/rotor_loss_robust.yaml --out out/robust --jobs 2
@@ -32,8 +35,10 @@ set:
   controller.ftc.uncertainty.rotor_thrust_coefficient: 0.1  # each rotor on its own
   controller.ftc.uncertainty.com_offset_m: 0.01
   controller.ftc.latency.gyro_uncertainty_s: 0.004  # the gyro may be up to 4 ms later than told
+  controller.ftc.latency.gyro_lead_s: 0.006  # while spinning, predict 6 ms beyond that upper end
   controller.ftc.fdi.adapt_moment: true
   controller.ftc.fdi.adapt_thrust: true
+  controller.ftc.fdi.adapt_rate_limit_1ps: 1.0  # the moment scale moves at most 1 per second
   controller.ftc.fdi.restart_threshold: 0.3  # a stopped rotor restarts only above 0.3, and is out of the allocation
   controller.ftc.fdi.hypothesis_bound: true  # each rotor's loss tested against the bound along its own signature
   model_error.rotors: [{}, {}, {}, {}]  # one item per rotor, for the sampled keys below

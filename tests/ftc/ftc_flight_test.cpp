@@ -347,6 +347,108 @@ TEST(FtcFlight, APerHypothesisBoundDetectsAHalfLossTheNormBoundHides) {
   }
 }
 
+// latency.gyro_lead_s on a randomised vehicle at the upper end of the unknown gyro delay (run 106
+// of campaigns/rotor_loss_robust.yaml: the gyro 4 ms later than told, which the declared
+// gyro_uncertainty_s compensates exactly; the true inertia 23 % below the model, the motors up to
+// 1.5x slower than modelled). It loses rotor 2 completely. Compensating only the delay's upper
+// end, the spinning hover's rate loop (60 1/s) locks into a limit cycle between the rotor limits
+// (about 6 Hz) and the vehicle falls 11 m in 3 s. A prediction one to three steps further
+// (6 ms) while spinning holds it. The lead acts only while spinning: the same vehicle healthy
+// flies the same flight to the bit with and without it.
+std::vector<std::string> run106(std::vector<std::string> more) {
+  std::vector<std::string> v = robust_declaration({
+      "controller.ftc.fdi.restart_threshold=0.3",
+      "controller.ftc.fdi.hypothesis_bound=true",
+      "duration_s=40",
+      "faults.0.rotor=2",
+      "model_error.mass_scale=1.0747705432245382",
+      "model_error.inertia_scale=1.2999920980802004",
+      "model_error.rotors.0.thrust_coeff_scale=0.9751981865646452",
+      "model_error.rotors.1.thrust_coeff_scale=0.9948050988138417",
+      "model_error.rotors.2.thrust_coeff_scale=0.9153303497320701",
+      "model_error.rotors.3.thrust_coeff_scale=1.0541650214430829",
+      "model_error.rotors.0.torque_coeff_scale=1.1048000714616233",
+      "model_error.rotors.1.torque_coeff_scale=0.9899534028863484",
+      "model_error.rotors.2.torque_coeff_scale=0.9833377577980573",
+      "model_error.rotors.3.torque_coeff_scale=1.0627730518744107",
+      "model_error.rotors.0.motor_bandwidth_scale=1.3966576969781763",
+      "model_error.rotors.1.motor_bandwidth_scale=1.5267638102313525",
+      "model_error.rotors.2.motor_bandwidth_scale=1.0428401869932225",
+      "model_error.rotors.3.motor_bandwidth_scale=1.4482565398631797",
+      "model_error.com_offset_x_m=0.002158086780538716",
+      "model_error.com_offset_y_m=0.00514201014876636",
+      "model_error.com_offset_z_m=-0.0005306682671960203",
+      "model_error.gyro_delay_steps=2",
+      "seed=452899247377504"});
+  v.insert(v.end(), more.begin(), more.end());
+  return v;
+}
+
+TEST(FtcFlight, ALeadWhileSpinningHoldsTheRateLoopAtTheGyroDelaysUpperEnd) {
+  const Flight upper = fly("realistic/fault50.yaml", run106({"faults.0.loss=1.0"}));
+  EXPECT_FALSE(upper.completed()) << "the limit cycle this test guards against is gone";
+  const Flight led = fly("realistic/fault50.yaml",
+                         run106({"faults.0.loss=1.0", "controller.ftc.latency.gyro_lead_s=0.006"}));
+  ASSERT_TRUE(led.completed()) << led.out.metrics.status_reason;
+  EXPECT_TRUE(led.out.metrics.recovered);
+  EXPECT_EQ(led.out.metrics.false_isolations, 0);
+  const Flight healthy = fly("realistic/fault50.yaml", run106({"faults.0.loss=0.0"}));
+  const Flight healthy_led = fly(
+      "realistic/fault50.yaml",
+      run106({"faults.0.loss=0.0", "controller.ftc.latency.gyro_lead_s=0.006"}));
+  ASSERT_TRUE(healthy.completed());
+  EXPECT_EQ(healthy_led.out.metrics.position_rmse_m, healthy.out.metrics.position_rmse_m);
+  EXPECT_EQ(healthy_led.probe->sum_e2, healthy.probe->sum_e2);
+  EXPECT_FALSE(healthy_led.out.metrics.false_alarm);
+}
+
+// fdi.adapt_rate_limit_1ps on another randomised vehicle (run 203 of the campaign at seed 31337:
+// the true inertia 28 % below the model, the gyro 4 ms later than told). Before its fault the
+// moment scale has learned the inertia error (k_M = 1.45 in pitch). Rotor 4 then loses half its
+// thrust, and within the 50 ms before the detection freezes the fit, the fault's own residual
+// carries the pitch scale from 1.45 to its 0.5 bound. With the rotor moments halved in the
+// model, the monitor blames rotor 3 as well and stops it: the vehicle falls 11 m. Limited to a
+// rate of 1/s, the scale moves by at most 0.05 in those 50 ms: rotor 4 alone is isolated and the
+// vehicle stays within 5 cm.
+TEST(FtcFlight, ARateLimitedMomentScaleDoesNotAbsorbAFaultBeforeItsDetection) {
+  const std::vector<std::string> vehicle = robust_declaration({
+      "controller.ftc.fdi.restart_threshold=0.3",
+      "controller.ftc.fdi.hypothesis_bound=true",
+      "controller.ftc.latency.gyro_lead_s=0.006",
+      "duration_s=25",
+      "faults.0.rotor=4",
+      "faults.0.loss=0.5",
+      "model_error.mass_scale=0.9464852235926974",
+      "model_error.inertia_scale=1.3874211715714004",
+      "model_error.rotors.0.thrust_coeff_scale=0.9314163666627764",
+      "model_error.rotors.1.thrust_coeff_scale=1.0032113287152695",
+      "model_error.rotors.2.thrust_coeff_scale=1.1070818703020948",
+      "model_error.rotors.3.thrust_coeff_scale=0.9458152050300342",
+      "model_error.rotors.0.torque_coeff_scale=1.0128102481071728",
+      "model_error.rotors.1.torque_coeff_scale=0.9235949177176918",
+      "model_error.rotors.2.torque_coeff_scale=0.9224383622187672",
+      "model_error.rotors.3.torque_coeff_scale=1.0878009906476",
+      "model_error.rotors.0.motor_bandwidth_scale=1.3373674662732664",
+      "model_error.rotors.1.motor_bandwidth_scale=1.6838328083913099",
+      "model_error.rotors.2.motor_bandwidth_scale=1.6111520711162126",
+      "model_error.rotors.3.motor_bandwidth_scale=1.0609699391670628",
+      "model_error.com_offset_x_m=0.006850216450814651",
+      "model_error.com_offset_y_m=0.00018092863095668307",
+      "model_error.com_offset_z_m=0.0041330802148543495",
+      "model_error.gyro_delay_steps=2",
+      "seed=973054927392923"});
+  const Flight free = fly("realistic/fault50.yaml", vehicle);
+  EXPECT_GE(free.out.metrics.false_isolations, 1)
+      << "the false isolation this test guards against is gone without the limit";
+  std::vector<std::string> limited = vehicle;
+  limited.push_back("controller.ftc.fdi.adapt_rate_limit_1ps=1.0");
+  const Flight f = fly("realistic/fault50.yaml", limited);
+  ASSERT_TRUE(f.completed()) << f.out.metrics.status_reason;
+  EXPECT_EQ(f.out.metrics.false_isolations, 0);
+  EXPECT_EQ(f.out.metrics.isolated_rotors, std::vector<int>{3});  // 0-based: rotor 4
+  EXPECT_LT(f.out.metrics.position_rmse_after_fault_m, 0.1);
+}
+
 // from_scenario and an explicit latency are refused together, naming the full key.
 // Revisable isolation (fdi.clear_effectiveness): a 30 % loss of rotor 1 from 10 s that heals at
 // 15 s. Isolated, then, once the rotor gives its full thrust again, its estimate climbs back to 1

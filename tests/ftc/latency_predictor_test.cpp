@@ -72,6 +72,65 @@ TEST(LatencyPredictor, GyroUncertaintyCompensatesTheUpperEnd) {
   }
 }
 
+// latency.gyro_lead_s: where predict() is asked for the lead, it integrates from a gyro that many
+// steps older, exactly as a predictor that compensates that much more gyro delay does; without
+// it, as one without the lead. The monitor's matched signals never see the lead: align() gives
+// the same gyro and rotor speeds as without it. Driven by a varying gyro and telemetry and an
+// effectiveness with rotor 1 lost, so that every step of the integration shows.
+TEST(LatencyPredictor, TheLeadReachesFurtherForTheRateLoopOnly) {
+  const Rig rig;
+  LatencyParams base;
+  base.gyro_s = 0.002;
+  base.gyro_uncertainty_s = 0.004;
+  base.rotor_speed_s = 0.002;
+  base.actuator_s = 0.006;
+  LatencyParams led = base;
+  led.gyro_lead_s = 0.005;  // rounded up with the rest: 11 ms, 6 steps
+  LatencyParams more = base;
+  more.gyro_uncertainty_s = 0.004 + 0.005;
+  EXPECT_DOUBLE_EQ(led.gyro_predicted_s(), 0.011);
+  LatencyPredictor a(rig.a, base, kDt, rig.decay), b(rig.a, led, kDt, rig.decay),
+      c(rig.a, more, kDt, rig.decay);
+  EXPECT_EQ(b.gyro_steps(), 3);
+  EXPECT_EQ(b.prediction_gyro_steps(), 6);
+  EXPECT_EQ(c.gyro_steps(), 6);
+  for (LatencyPredictor* p : {&a, &b, &c}) p->reset(Vec3::Zero(), Vec3::Zero(), all(4400.0));
+  RotorVector e = all(1.0);
+  e[0] = 0.0;
+  const Quat q0(Eigen::AngleAxisd(0.2, Vec3(1, -1, 2).normalized()));
+  for (int k = 0; k < 12; ++k) {
+    const Vec3 gyro(0.1 * k, -0.05 * k, 3.0 + 0.2 * k);
+    const RotorVector tele = all(4400.0 + 50.0 * k);
+    const LatencyPredictor::Aligned al_a = a.align(gyro, Vec3::Zero(), &tele);
+    const LatencyPredictor::Aligned al_b = b.align(gyro, Vec3::Zero(), &tele);
+    c.align(gyro, Vec3::Zero(), &tele);
+    EXPECT_EQ(al_b.gyro, al_a.gyro) << k;
+    EXPECT_EQ(al_b.rpm, al_a.rpm) << k;
+    LatencyPredictor::Prediction pa, pb, pb_off, pc;
+    a.predict(gyro, q0, e, Vec3::Zero(), rig.monitor, true, &pa);
+    b.predict(gyro, q0, e, Vec3::Zero(), rig.monitor, true, &pb);
+    b.predict(gyro, q0, e, Vec3::Zero(), rig.monitor, false, &pb_off);
+    c.predict(gyro, q0, e, Vec3::Zero(), rig.monitor, false, &pc);
+    EXPECT_EQ(pb.w, pc.w) << k;
+    EXPECT_EQ(pb.q.coeffs(), pc.q.coeffs()) << k;
+    EXPECT_EQ(pb.rpm, pc.rpm) << k;
+    EXPECT_EQ(pb_off.w, pa.w) << k;
+    EXPECT_EQ(pb_off.q.coeffs(), pa.q.coeffs()) << k;
+    // The lead changes the prediction: rotor 1 lost, the roll rate grows over 3 more steps.
+    EXPECT_GT(pb.w.x() - pa.w.x(), 0.0) << k;
+    const RotorVector cmd = all(4600.0 + 30.0 * k);
+    for (LatencyPredictor* p : {&a, &b, &c}) p->push_command(cmd);
+  }
+  LatencyParams too_far = base;
+  too_far.gyro_lead_s = 0.06;  // 66 ms: above the 31 steps the predictor holds
+  try {
+    too_far.validate(kDt);
+    ADD_FAILURE() << "66 ms accepted";
+  } catch (const std::invalid_argument& err) {
+    EXPECT_NE(std::string(err.what()).find("gyro_lead_s = 0.06"), std::string::npos) << err.what();
+  }
+}
+
 // Telemetry one step old, commands three steps in flight: from the telemetry's time to the time
 // this step's command lands, the motor sees four held commands: Omega = c + (Omega_0 - c) a^4.
 TEST(LatencyPredictor, RotorSpeedsFollowTheFirstOrderMotorThroughTheCommandsInFlight) {
@@ -83,12 +142,12 @@ TEST(LatencyPredictor, RotorSpeedsFollowTheFirstOrderMotorThroughTheCommandsInFl
   for (int k = 0; k < 6; ++k) {
     const RotorVector tele = all(4200.0);
     p.align(Vec3::Zero(), Vec3::Zero(), &tele);
-    p.predict(Vec3::Zero(), Quat::Identity(), all(1.0), Vec3::Zero(), rig.monitor, &out);
+    p.predict(Vec3::Zero(), Quat::Identity(), all(1.0), Vec3::Zero(), rig.monitor, false, &out);
     p.push_command(c);
   }
   const RotorVector tele = all(4200.0);
   p.align(Vec3::Zero(), Vec3::Zero(), &tele);
-  p.predict(Vec3::Zero(), Quat::Identity(), all(1.0), Vec3::Zero(), rig.monitor, &out);
+  p.predict(Vec3::Zero(), Quat::Identity(), all(1.0), Vec3::Zero(), rig.monitor, false, &out);
   const double expected = 5000.0 + (4200.0 - 5000.0) * std::pow(rig.decay, 4);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(out.rpm[i], expected, 1e-9) << i;
 }
@@ -103,7 +162,7 @@ TEST(LatencyPredictor, RatesAdvanceByTheResidualOverTheWholeLatency) {
   p.align(Vec3::Zero(), Vec3::Zero(), &tele);
   const Vec3 r_M(1.0, -2.0, 0.5);
   LatencyPredictor::Prediction out;
-  p.predict(Vec3::Zero(), Quat::Identity(), all(1.0), r_M, rig.monitor, &out);
+  p.predict(Vec3::Zero(), Quat::Identity(), all(1.0), r_M, rig.monitor, false, &out);
   // Once the rates are not zero the Euler and drag terms act: second order in r_M dt.
   const Vec3 expected = r_M * kDt * 5.0;
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(out.w[i], expected[i], 1e-5) << i;
@@ -122,7 +181,7 @@ TEST(LatencyPredictor, RatesFollowTheEstimatedEffectiveness) {
   RotorVector e = all(1.0);
   e[0] = 0.0;
   LatencyPredictor::Prediction out;
-  p.predict(Vec3::Zero(), Quat::Identity(), e, Vec3::Zero(), rig.monitor, &out);
+  p.predict(Vec3::Zero(), Quat::Identity(), e, Vec3::Zero(), rig.monitor, false, &out);
   const double b = 7.89 / (6250.0 * 6250.0);
   const double pdot = b * 0.243 * 4400.0 * 4400.0 / 0.0176;  // rad/s^2, rotor 2 on the left
   EXPECT_NEAR(out.w.x(), pdot * 3 * kDt, 0.01 * pdot * 3 * kDt);
@@ -141,7 +200,7 @@ TEST(LatencyPredictor, AttitudeTurnsWithThePredictedRates) {
   p.align(w0, Vec3::Zero(), &tele);
   const Quat q0(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()));
   LatencyPredictor::Prediction out;
-  p.predict(w0, q0, all(1.0), Vec3::Zero(), rig.monitor, &out);
+  p.predict(w0, q0, all(1.0), Vec3::Zero(), rig.monitor, false, &out);
   const Quat expected = q0 * Quat(Eigen::AngleAxisd(10.0 * 4 * kDt, Vec3::UnitZ()));
   EXPECT_LT(out.q.angularDistance(expected), 2e-4);
   EXPECT_LT(out.w.z(), 10.0);

@@ -343,9 +343,13 @@ void FaultMonitor::adapt_moment_scale(double t_s, const Wrench& pred) {
   sxx_ += a * (xh.cwiseProduct(xh) - sxx_);
   sxy_ += a * (xh.cwiseProduct(yh) - sxy_);
   const double ex2 = params_.adapt_min_excitation_radps2 * params_.adapt_min_excitation_radps2;
-  for (int k = 0; k < 3; ++k)
-    if (sxx_[k] > ex2)
-      k_M_[k] = std::clamp(sxy_[k] / sxx_[k], params_.adapt_min, params_.adapt_max);
+  const double step = params_.adapt_rate_limit_1ps * dt_s_;
+  for (int k = 0; k < 3; ++k) {
+    if (sxx_[k] <= ex2) continue;
+    double kk = std::clamp(sxy_[k] / sxx_[k], params_.adapt_min, params_.adapt_max);
+    if (step > 0.0) kk = std::clamp(kk, k_M_[k] - step, k_M_[k] + step);
+    k_M_[k] = kk;
+  }
 }
 
 // A residual the detector could act on (above the floor and what the declared uncertainty

@@ -507,8 +507,11 @@ RotorVector FtcIndiController::update(const ControllerObservation& obs) {
         obs.gyro_B_radps, obs.accel_B_mps2, obs.has_rotor_speed ? &obs.rotor_speed_rpm : nullptr);
     update_monitor(obs.t_s, al.gyro, al.accel, al.rpm);
     LatencyPredictor::Prediction pr;
+    // The lead (latency.gyro_lead_s) only while spinning: the spinning hover's rate loop is
+    // the one without phase margin to spare (docs/ftc.md 4a).
     latency_.predict(obs.gyro_B_radps, obs.q_WB, monitor_.effectiveness(),
-                     monitor_.status().residual_moment_radps2, monitor_, &pr);
+                     monitor_.status().residual_moment_radps2, monitor_,
+                     status_.mode == FtcMode::kReducedAttitude, &pr);
     st.w = pr.w;
     st.q = pr.q;
     rpm = pr.rpm;

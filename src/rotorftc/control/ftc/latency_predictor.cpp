@@ -24,6 +24,8 @@ void LatencyParams::validate(double dt_s) const {
   detail::require(math::steps_at_or_after(gyro_s, dt_s) <= max, "gyro_s", gyro_s, expected.c_str());
   detail::require(math::steps_at_or_after(gyro_compensated_s(), dt_s) <= max, "gyro_uncertainty_s",
                   gyro_uncertainty_s, (expected + " with gyro_s").c_str());
+  detail::require(math::steps_at_or_after(gyro_predicted_s(), dt_s) <= max, "gyro_lead_s",
+                  gyro_lead_s, (expected + " with gyro_s and gyro_uncertainty_s").c_str());
   detail::require(math::steps_at_or_after(rotor_speed_s, dt_s) <= max, "rotor_speed_s",
                   rotor_speed_s, expected.c_str());
   detail::require(math::steps_at_or_after(actuator_s, dt_s) <= max, "actuator_s", actuator_s,
@@ -38,6 +40,7 @@ LatencyPredictor::LatencyPredictor(const model::Airframe& airframe, const Latenc
       // Rounded up: a sample or command that late is served at the first control step at or
       // after it, by the sensor stages as by the actuator stage.
       n_g_(math::steps_at_or_after(params.gyro_compensated_s(), dt_s)),
+      n_p_(math::steps_at_or_after(params.gyro_predicted_s(), dt_s)),
       n_t_(math::steps_at_or_after(params.rotor_speed_s, dt_s)),
       n_a_(math::steps_at_or_after(params.actuator_s, dt_s)),
       inv_I_(airframe.body().inertia_kgm2.cwiseInverse()) {
@@ -90,18 +93,20 @@ const LatencyPredictor::Aligned& LatencyPredictor::align(const Vec3& gyro, const
 }
 
 void LatencyPredictor::predict(const Vec3& gyro, const Quat& q_WB, const RotorVector& e_hat,
-                               const Vec3& r_M, const FaultMonitor& monitor,
+                               const Vec3& r_M, const FaultMonitor& monitor, bool lead,
                                Prediction* out) const {
   const int n = a_.n_rotors();
+  const int n_p = lead ? n_p_ : n_g_;
   RotorVector R = base_, u(n);
   Vec3 w = gyro;
   Quat q = q_WB;
   // Step m (relative to this one, k = 0) runs from the older of the two samples to k + n_a - 1:
-  // the rates advance from m = -n_g on, the rotor speeds from m = -base_lag_ on, driven by the
-  // command issued at m - n_a (n_a - 1 - m steps before the last one). Before the telemetry's
-  // time (a gyro older than it), the speeds are held at the telemetry's.
-  for (int m = -std::max(base_lag_, n_g_); m < n_a_; ++m) {
-    if (m >= -n_g_) {
+  // the rates advance from m = -n_p on (n_p = n_g, or with `lead` n_g plus the lead: the gyro
+  // sample taken that old), the rotor speeds from m = -base_lag_ on, driven by the command
+  // issued at m - n_a (n_a - 1 - m steps before the last one). Before the telemetry's time (a
+  // gyro older than it), the speeds are held at the telemetry's.
+  for (int m = -std::max(base_lag_, n_p); m < n_a_; ++m) {
+    if (m >= -n_p) {
       for (int i = 0; i < n; ++i) u[i] = e_hat[i] * R[i] * R[i];
       const Vec3 M = a_.B().bottomRows<3>() * u + monitor.nonrotor_moment(w, R);
       const Vec3 w_next = w + dt_s_ * (inv_I_.cwiseProduct(M) + r_M);

@@ -34,8 +34,9 @@ class LatencyPredictor {
   LatencyPredictor(const model::Airframe& airframe, const LatencyParams& params, double dt_s,
                    double actuator_decay);
 
-  bool active() const { return n_g_ + n_t_ + n_a_ > 0; }
+  bool active() const { return n_p_ + n_t_ + n_a_ > 0; }
   int gyro_steps() const { return n_g_; }
+  int prediction_gyro_steps() const { return n_p_; }
   int rotor_speed_steps() const { return n_t_; }
   int actuator_steps() const { return n_a_; }
 
@@ -52,16 +53,16 @@ class LatencyPredictor {
   const Aligned& align(const Vec3& gyro, const Vec3& accel, const RotorVector* telemetry);
 
   /// Body rates, attitude and rotor speeds at step k + n_a, from this step's gyro and attitude
-  /// (both of step k - n_g) and the rotor speeds align() took; the estimated effectiveness
-  /// `e_hat`, the filtered residual `r_M` (rad/s^2) and the monitor's non-rotor moment.
-  /// Allocation-free.
+  /// (both taken as of step k - n_p: n_g plus the lead where `lead`, else n_g) and the rotor
+  /// speeds align() took; the estimated effectiveness `e_hat`, the filtered residual `r_M`
+  /// (rad/s^2) and the monitor's non-rotor moment. Allocation-free.
   struct Prediction {
     Vec3 w = Vec3::Zero();
     Quat q = Quat::Identity();
     RotorVector rpm;
   };
   void predict(const Vec3& gyro, const Quat& q_WB, const RotorVector& e_hat, const Vec3& r_M,
-               const FaultMonitor& monitor, Prediction* out) const;
+               const FaultMonitor& monitor, bool lead, Prediction* out) const;
 
   /// The command issued this step (after predict()).
   void push_command(const RotorVector& cmd);
@@ -82,7 +83,7 @@ class LatencyPredictor {
   };
   model::Airframe a_;
   double dt_s_, decay_;
-  int n_g_, n_t_, n_a_;
+  int n_g_, n_p_, n_t_, n_a_;  // n_p_: n_g_ plus the rate loop's lead (gyro_lead_s)
   Vec3 inv_I_;
   Ring<RotorVector> cmd_;    // commands issued; at(0) the last one
   Ring<RotorVector> model_;  // the actuator model's rotor speeds, at(0) at this step

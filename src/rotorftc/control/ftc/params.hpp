@@ -78,6 +78,9 @@ struct FaultMonitorParams {
   double adapt_min_excitation_radps2 = 1.0;  // RMS of the high-passed x below this: k held
   double adapt_hold_s = 0.3;                 // sums frozen this long after a detection
   double adapt_min = 0.5, adapt_max = 2.0;   // range of k
+  // Largest rate of change of k (1/s; 0: none). A fault's first milliseconds, before any
+  // detection can freeze the fit, otherwise move k from its learned value to either bound.
+  double adapt_rate_limit_1ps = 0.0;
   // Collective thrust effectiveness: the scale k_T of the rotors' modelled specific force
   // B_T diag(e_hat) w / m that the accelerometer measures, k_T = (b / b_model)(m_model / m):
   // the mass and the thrust coefficient together. Exponentially weighted least squares on the
@@ -138,6 +141,9 @@ struct FaultMonitorParams {
              "the moment-scale fit is frozen this long after a fault is suspected or isolated");
     v.number("adapt_min", &P::adapt_min, "", Range::open_closed(0, 1), "smallest moment scale");
     v.number("adapt_max", &P::adapt_max, "", Range::closed_open(1, 100), "largest moment scale");
+    v.number("adapt_rate_limit_1ps", &P::adapt_rate_limit_1ps, "1/s", Range::closed_open(0, 1e6),
+             "largest rate of change of the moment scale (0: none): a fault's first "
+             "milliseconds, before a detection freezes the fit, cannot carry the scale far");
     v.boolean("adapt_thrust", &P::adapt_thrust,
               "learn the collective thrust effectiveness k_T = (b / b_model)(m_model / m) from the "
               "accelerometer; the thrust command, its limits, the spinning equilibrium and the "
@@ -168,6 +174,12 @@ struct LatencyParams {
   // compensating up to 4 ms more than the truth costs a complete loss nothing, compensating
   // 2 ms less crashes a third of them.
   double gyro_uncertainty_s = 0.0;
+  // How much further than that the rate loop's prediction reaches while spinning (phase lead
+  // for the spinning hover's rate loop only; the fault monitor's signals stay matched at
+  // gyro_s + gyro_uncertainty_s). Measured (docs/ftc.md 4a): a prediction one step past the
+  // upper end of the delay keeps the spinning hover's rate loop stable at that upper end on
+  // randomised vehicles.
+  double gyro_lead_s = 0.0;
 
   template <class V>
   static void fields(V& v) {
@@ -187,9 +199,16 @@ struct LatencyParams {
              "how much later than gyro_s (or the scenario's sensors.imu.delay_s) the gyro may "
              "be; the controller compensates the upper end, gyro_s + this (over-compensating "
              "is benign, under-compensating is not: docs/ftc.md 4a)");
+    v.number("gyro_lead_s", &P::gyro_lead_s, "s", Range::closed(0, 0.1),
+             "how much further than gyro_s + gyro_uncertainty_s the rate loop's prediction "
+             "reaches while spinning (yaw given up): phase lead for the spinning hover's rate "
+             "loop only; the fault monitor's signals stay matched at gyro_s + "
+             "gyro_uncertainty_s; rounded up to control steps");
   }
   /// The gyro latency the controller compensates: gyro_s plus gyro_uncertainty_s.
   double gyro_compensated_s() const { return gyro_s + gyro_uncertainty_s; }
+  /// How far back the rate loop's prediction starts: gyro_compensated_s() plus gyro_lead_s.
+  double gyro_predicted_s() const { return gyro_compensated_s() + gyro_lead_s; }
   /// Throws std::invalid_argument ("latency.KEY = value: expected ...") when a latency is more
   /// than LatencyPredictor::kMaxSteps control steps, or is set beside from_scenario.
   void validate(double dt_s) const;
