@@ -352,7 +352,7 @@ TEST(FtcFlight, APerHypothesisBoundDetectsAHalfLossTheNormBoundHides) {
 // gyro_uncertainty_s compensates exactly; the true inertia 23 % below the model, the motors up to
 // 1.5x slower than modelled). It loses rotor 2 completely. Compensating only the delay's upper
 // end, the spinning hover's rate loop (60 1/s) locks into a limit cycle between the rotor limits
-// (about 6 Hz) and the vehicle falls 11 m in 3 s. A prediction one to three steps further
+// (about 6 Hz) and the vehicle falls 11 m in 3 s. A prediction three control steps further
 // (6 ms) while spinning holds it. The lead acts only while spinning: the same vehicle healthy
 // flies the same flight to the bit with and without it.
 std::vector<std::string> run106(std::vector<std::string> more) {

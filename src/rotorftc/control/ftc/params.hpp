@@ -176,9 +176,10 @@ struct LatencyParams {
   double gyro_uncertainty_s = 0.0;
   // How much further than that the rate loop's prediction reaches while spinning (phase lead
   // for the spinning hover's rate loop only; the fault monitor's signals stay matched at
-  // gyro_s + gyro_uncertainty_s). Measured (docs/ftc.md 4a): a prediction one step past the
-  // upper end of the delay keeps the spinning hover's rate loop stable at that upper end on
-  // randomised vehicles.
+  // gyro_s + gyro_uncertainty_s). Measured (docs/ftc.md 4a): on randomised vehicles a
+  // prediction 2-4 control steps (4-8 ms) past the upper end of the delay keeps the spinning
+  // hover's rate loop stable at that upper end (6 ms in campaigns/rotor_loss_robust.yaml); one
+  // step (2 ms) leaves some of those flights to the limit cycle.
   double gyro_lead_s = 0.0;
 
   template <class V>
